@@ -1,0 +1,58 @@
+// lgt: SUMO traffic simulation coupled with the Lane Graph Transformer predictor.
+// Exit codes: 0 ok, 2 bad input (file, option, id), 1 internal error.
+#include <malloc.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+#include "commands.h"
+#include "lgt/maps/error.h"
+
+namespace lgt::cli {
+int& exit_code() {
+  static int code = 0;
+  return code;
+}
+std::vector<CommandSpec>& registry() {
+  static std::vector<CommandSpec> specs;
+  return specs;
+}
+}  // namespace lgt::cli
+
+int main(int argc, char** argv) {
+  // Large tensors churn mmap: raising the thresholds keeps forward passes steady.
+  mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+  if (std::getenv("SUMO_HOME") == nullptr) setenv("SUMO_HOME", "/usr/share/sumo", 0);
+
+  CLI::App app{
+      "lgt " LGT_VERSION " (" LGT_GIT_REVISION ")\n"
+      "SUMO traffic simulation coupled with the Lane Graph Transformer trajectory predictor:\n"
+      "forecast six futures for every vehicle, grade them online against what SUMO then does\n"
+      "(Argoverse 2 minADE/minFDE/MR/brier-minFDE), and render forecast pictures headlessly.",
+      "lgt"};
+  app.set_version_flag("--version", std::string("lgt " LGT_VERSION " (" LGT_GIT_REVISION ")"));
+  app.require_subcommand(1);
+  app.footer("Exit codes: 0 ok, 2 bad input, 1 internal error.\nRun 'lgt <command> --help' for a command's options.");
+
+  auto& specs = lgt::cli::registry();
+  std::sort(specs.begin(), specs.end(),
+            [](const auto& a, const auto& b) { return a.order < b.order; });
+  for (const auto& spec : specs) spec.add(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  } catch (const lgt::InputError& e) {
+    std::cerr << "lgt: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "lgt: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return lgt::cli::exit_code();
+}

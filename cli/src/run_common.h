@@ -1,0 +1,20 @@
+// What the run-like subcommands share: the bundled default, run-folder naming, manifest.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace lgt::cli {
+
+// The bundled default scenario (scenarios/default/default.sumocfg in the source tree).
+std::string default_scenario();
+// "default" for ".../default/default.sumocfg": the file name without .sumocfg.
+std::string scenario_name(const std::string& sumocfg);
+// <results_dir>/<scenario>-<predictor>-s<seed>-<UTC timestamp>, made unique.
+std::filesystem::path make_run_dir(const std::string& results_dir, const std::string& scenario,
+                                   const std::string& predictor, int seed);
+// lgt version, git revision, command, UTC start time, host cores.
+nlohmann::json base_manifest(const std::string& command);
+
+}  // namespace lgt::cli

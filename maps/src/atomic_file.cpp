@@ -1,0 +1,48 @@
+#include "lgt/maps/atomic_file.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "lgt/maps/error.h"
+
+namespace lgt {
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  tmp_path_ = path_ + ".tmp." + std::to_string(::getpid());
+  out_.open(tmp_path_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw InputError(path_ + ": cannot write (temporary file " + tmp_path_ + ")");
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    out_.close();
+    std::remove(tmp_path_.c_str());
+  }
+}
+
+void AtomicFile::commit() {
+  out_.flush();
+  if (!out_) throw Error(path_ + ": write failed (disk full?)");
+  out_.close();
+  // fsync the data before the rename makes it visible under the final name.
+  const int fd = ::open(tmp_path_.c_str(), O_RDONLY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp_path_, path_, ec);
+  if (ec) throw Error(path_ + ": cannot rename temporary file into place: " + ec.message());
+  committed_ = true;
+}
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  AtomicFile f(path);
+  f.stream() << content;
+  f.commit();
+}
+
+}  // namespace lgt

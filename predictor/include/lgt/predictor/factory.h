@@ -1,0 +1,20 @@
+// Predictors by name, as the CLI offers them.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "lgt/predictor/predictor.h"
+
+namespace lgt::predictor {
+
+// The shipped LGT weights (predictor/models/lgt_default.pt in the source tree).
+std::string default_model_path();
+
+// name: "lgt", "lane", "cv", or "default" (lgt when the shipped weights exist, else lane).
+// model_path: LGT checkpoint ("" = the shipped one). threads: LibTorch CPU threads.
+// Throws lgt::InputError on an unknown name or an unreadable checkpoint.
+std::unique_ptr<Predictor> make_predictor(const std::string& name, const std::string& model_path,
+                                          int threads);
+
+}  // namespace lgt::predictor

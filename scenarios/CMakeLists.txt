@@ -1,0 +1,1 @@
+lgt_library(scenarios PUBLIC lgt::maps)

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Configures and builds lgt into build/ (Release with debug info, Ninja, -j2).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${LGT_BUILD_DIR:-$root/build}"
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build "$build" -j "${LGT_JOBS:-2}"

@@ -1,0 +1,53 @@
+// The closed-loop driver: steps SUMO, keeps histories, asks for forecasts on every
+// prediction tick and grades them online. Knows no predictor type: forecasts come from a
+// callback, so sim/ stays free of LibTorch.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "lgt/sim/forecast.h"
+#include "lgt/sim/scorer.h"
+#include "lgt/sim/session.h"
+#include "lgt/sim/snapshot.h"
+
+namespace lgt::sim {
+
+// Forecasts for `targets` (vehicle ids present in the snapshot), one per target, in order.
+using ForecastFn = std::function<std::vector<Forecast>(
+    const SceneSnapshot& snapshot, const History& history, const std::vector<std::string>& targets)>;
+
+struct LoopProgress {
+  double time_s = 0.0, end_s = 0.0;
+  std::size_t vehicles = 0, graded = 0, pending = 0;
+  double running_min_fde6 = 0.0;
+};
+
+struct LoopOptions {
+  std::string scenario = "scenario";  // name used in scenario ids
+  double predict_every_s = 1.0;       // prediction tick
+  double min_history_s = 1.0;         // vehicles seen for less are not forecast yet
+  std::size_t history_steps = 50;     // 5 s at 10 Hz
+  double progress_every_s = 1.0;      // simulated seconds between progress callbacks
+  std::function<void(const LoopProgress&)> on_progress;
+  std::function<void(const SceneSnapshot&)> on_step;  // after each step (e.g. tracks.csv)
+  std::function<void(const GradedForecast&)> on_graded;
+  // Called with the forecasts of each tick and the states they were made from.
+  std::function<void(const std::vector<Forecast>&, const SceneSnapshot&, const History&)>
+      on_forecasts;
+};
+
+struct LoopResult {
+  RunMetrics metrics;
+  std::size_t steps = 0, forecasts = 0, max_vehicles = 0;
+  double sim_time_s = 0.0;
+  // Wall time split: SUMO stepping (incl. reading state), history, forecasting, scoring.
+  double wall_s = 0.0, step_s = 0.0, history_s = 0.0, predict_s = 0.0, score_s = 0.0;
+};
+
+// Runs until the session finishes. `forecast` may be empty (bare stepping, for benchmarks).
+LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
+                           const LoopOptions& options);
+
+}  // namespace lgt::sim

@@ -1,0 +1,51 @@
+// Argoverse 2 motion-forecasting metrics for one forecast and their aggregates.
+#pragma once
+
+#include <Eigen/Core>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace lgt::sim {
+
+inline constexpr double kMissThresholdM = 2.0;  // a miss is minFDE strictly above 2 m
+
+// The grade of one forecast against its truth.
+struct ForecastScore {
+  double min_ade6 = 0.0, min_fde6 = 0.0, brier_min_fde6 = 0.0;
+  bool miss6 = false;
+  double min_ade1 = 0.0, min_fde1 = 0.0;
+  bool miss1 = false;
+  double p_best = 0.0;  // renormalised probability of the min-FDE mode among the top 6
+  int best_mode = -1;   // index (into the input modes) of the min-FDE mode
+};
+
+// AV2 conventions: keep the top-K modes by probability (ties: lower index first),
+// renormalise their probabilities to sum to 1, pick the mode with the smallest final
+// displacement; minADE is that mode's average displacement; brier adds (1 - p_best)^2.
+// K = 1 uses the most probable mode. Throws lgt::InputError when modes and probabilities
+// disagree in count, a mode's length differs from the truth's, or probabilities are
+// negative / not finite.
+ForecastScore score_forecast(const std::vector<std::vector<Eigen::Vector2d>>& modes,
+                             const std::vector<double>& probabilities,
+                             const std::vector<Eigen::Vector2d>& truth);
+
+// Means over graded forecasts, in the paper's Table I columns.
+struct MetricSummary {
+  std::size_t count = 0;
+  double b_min_fde6 = 0.0, min_ade6 = 0.0, min_fde6 = 0.0, mr6 = 0.0;
+  double min_ade1 = 0.0, min_fde1 = 0.0, mr1 = 0.0;
+};
+
+class MetricAccumulator {
+ public:
+  void add(const ForecastScore& s);
+  MetricSummary summary() const;
+  std::size_t count() const { return n_; }
+
+ private:
+  std::size_t n_ = 0;
+  double b6_ = 0, ade6_ = 0, fde6_ = 0, mr6_ = 0, ade1_ = 0, fde1_ = 0, mr1_ = 0;
+};
+
+}  // namespace lgt::sim

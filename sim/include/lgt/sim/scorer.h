@@ -1,0 +1,93 @@
+// Online grading: forecasts wait until the simulation reaches the end of their horizon.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "lgt/sim/forecast.h"
+#include "lgt/sim/metrics.h"
+#include "lgt/sim/snapshot.h"
+
+namespace lgt::sim {
+
+// What the vehicle did over the horizon, from what SUMO knows (roads and lanes driven):
+// a junction passage is a turn when the heading changed by more than 45 degrees.
+enum class Maneuver : std::uint8_t {
+  kKeepLane,
+  kLaneChange,
+  kJunctionStraight,
+  kTurnLeft,
+  kTurnRight
+};
+inline constexpr int kNumManeuvers = 5;
+const char* to_string(Maneuver m);
+bool maneuver_from_string(const std::string& s, Maneuver* out);
+bool agent_class_from_string(const std::string& s, AgentClass* out);
+
+// Why a forecast could not be graded.
+enum class Unscorable : std::uint8_t { kLeftNetwork, kTeleported, kCollided, kRunEnded };
+inline constexpr int kNumUnscorable = 4;
+const char* to_string(Unscorable u);
+
+struct GradedForecast {
+  std::string scenario_id;  // "<scenario>@<t0>"
+  AgentClass cls = AgentClass::kCar;
+  Maneuver maneuver = Maneuver::kKeepLane;
+  ForecastScore score;
+  Forecast forecast;
+  std::vector<Eigen::Vector2d> truth;  // kHorizonSteps points
+};
+
+// Aggregates over a run: overall, by class, by manoeuvre, plus unscorable counts.
+struct RunMetrics {
+  MetricAccumulator overall;
+  std::array<MetricAccumulator, kNumAgentClasses> by_class;
+  std::array<MetricAccumulator, kNumManeuvers> by_maneuver;
+  std::array<std::size_t, kNumUnscorable> unscorable{};
+  void add(const GradedForecast& g);
+};
+
+std::string make_scenario_id(const std::string& scenario, double t0_s);
+
+class Scorer {
+ public:
+  // step_length_s: the simulation step; must divide the forecast step (0.1 s).
+  Scorer(std::string scenario, double step_length_s);
+
+  // Queues a forecast made at snapshot time t0 for `vehicle` (its state at t0).
+  void submit(Forecast forecast, const VehicleState& vehicle);
+  // Feeds the state after one more step; returns the forecasts whose horizon ended now.
+  std::vector<GradedForecast> observe(const SceneSnapshot& snapshot);
+  // Ends the run: what is still pending is counted as kRunEnded.
+  void finish();
+
+  const RunMetrics& metrics() const { return metrics_; }
+  std::size_t pending() const { return pending_count_; }
+
+ private:
+  struct Pending {
+    Forecast forecast;
+    AgentClass cls;
+    std::string start_road;
+    int start_lane_index;
+    double start_heading_rad;
+    std::vector<Eigen::Vector2d> truth;
+    bool crossed_junction = false;
+    bool changed_lane = false;
+    double last_heading_rad;
+    std::string last_road;
+  };
+  void drop(const std::string& id, Unscorable why);
+
+  std::string scenario_;
+  int steps_per_point_;
+  std::unordered_map<std::string, std::vector<Pending>> pending_;
+  std::size_t pending_count_ = 0;
+  RunMetrics metrics_;
+};
+
+}  // namespace lgt::sim

@@ -1,0 +1,61 @@
+// RAII owner of the one libsumo simulation a process may hold.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lgt/sim/snapshot.h"
+
+namespace lgt::sim {
+
+struct SessionOptions {
+  std::string sumocfg;                   // either a .sumocfg ...
+  std::string net_file;                  // ... or a net plus route files
+  std::vector<std::string> route_files;  //
+  double step_length_s = 0.1;            // 10 Hz, the forecast resolution
+  int seed = 42;
+  double demand_scale = 1.0;  // SUMO's --scale
+  double end_s = -1.0;        // stop time; < 0 = the scenario's own end
+  std::vector<std::string> extra_args;  // passed to SUMO verbatim
+  // false: step() advances SUMO without reading vehicle states (bare-stepping baseline).
+  bool observe = true;
+};
+
+class Session {
+ public:
+  // Loads the scenario. Throws lgt::InputError (with SUMO's message) on bad input and
+  // lgt::Error if another Session is alive in this process.
+  explicit Session(const SessionOptions& options);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  // Advances one step and returns the new state.
+  const SceneSnapshot& step();
+  const SceneSnapshot& snapshot() const { return snapshot_; }
+  // True when the end time is reached or no vehicle is running or waiting.
+  bool finished() const;
+  double time_s() const;
+  // The end time in simulated seconds (the option, or the scenario's own; < 0 = none).
+  double end_s() const { return end_s_; }
+  // The network file the scenario uses (resolved from the .sumocfg).
+  const std::string& net_file() const { return net_file_; }
+  const SessionOptions& options() const { return options_; }
+
+  // Drives a vehicle along an explicit trajectory (moveToXY each step) — used when the
+  // predictor controls chosen vehicles.
+  void move_to(const std::string& vehicle_id, double x, double y, double heading_rad);
+
+ private:
+  void read_state();
+  SessionOptions options_;
+  std::string net_file_;
+  SceneSnapshot snapshot_;
+  double end_s_ = -1.0;
+};
+
+// Resolves the net file a .sumocfg names (relative to the .sumocfg). Throws InputError.
+std::string net_file_of_sumocfg(const std::string& sumocfg);
+
+}  // namespace lgt::sim

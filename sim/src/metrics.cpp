@@ -1,0 +1,104 @@
+#include "lgt/sim/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "lgt/maps/error.h"
+
+namespace lgt::sim {
+namespace {
+
+struct ModeErrors {
+  double ade = 0.0, fde = 0.0;
+};
+
+ModeErrors errors_of(const std::vector<Eigen::Vector2d>& mode,
+                     const std::vector<Eigen::Vector2d>& truth) {
+  ModeErrors e;
+  for (std::size_t t = 0; t < truth.size(); ++t) e.ade += (mode[t] - truth[t]).norm();
+  e.ade /= static_cast<double>(truth.size());
+  e.fde = (mode.back() - truth.back()).norm();
+  return e;
+}
+
+}  // namespace
+
+ForecastScore score_forecast(const std::vector<std::vector<Eigen::Vector2d>>& modes,
+                             const std::vector<double>& probabilities,
+                             const std::vector<Eigen::Vector2d>& truth) {
+  if (modes.empty()) throw InputError("forecast has no modes");
+  if (modes.size() != probabilities.size()) {
+    throw InputError("forecast has " + std::to_string(modes.size()) + " modes but " +
+                     std::to_string(probabilities.size()) + " probabilities");
+  }
+  if (truth.empty()) throw InputError("ground truth is empty");
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    if (modes[k].size() != truth.size()) {
+      throw InputError("mode " + std::to_string(k) + " has " + std::to_string(modes[k].size()) +
+                       " steps, the truth has " + std::to_string(truth.size()));
+    }
+    if (!std::isfinite(probabilities[k]) || probabilities[k] < 0.0) {
+      throw InputError("mode " + std::to_string(k) + " has an invalid probability");
+    }
+  }
+  // Order by probability, highest first; stable so that ties keep the submitted order.
+  std::vector<int> order(modes.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return probabilities[a] > probabilities[b]; });
+  const std::size_t k6 = std::min<std::size_t>(6, order.size());
+  double mass = 0.0;
+  for (std::size_t i = 0; i < k6; ++i) mass += probabilities[order[i]];
+
+  ForecastScore s;
+  double best_fde = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < k6; ++i) {
+    const int k = order[i];
+    const ModeErrors e = errors_of(modes[k], truth);
+    if (e.fde < best_fde) {
+      best_fde = e.fde;
+      s.min_fde6 = e.fde;
+      s.min_ade6 = e.ade;
+      s.best_mode = k;
+      // Zero total mass: every kept mode is equally likely.
+      s.p_best = mass > 0.0 ? probabilities[k] / mass : 1.0 / static_cast<double>(k6);
+    }
+  }
+  s.miss6 = s.min_fde6 > kMissThresholdM;
+  s.brier_min_fde6 = s.min_fde6 + (1.0 - s.p_best) * (1.0 - s.p_best);
+
+  const ModeErrors top = errors_of(modes[order[0]], truth);
+  s.min_ade1 = top.ade;
+  s.min_fde1 = top.fde;
+  s.miss1 = s.min_fde1 > kMissThresholdM;
+  return s;
+}
+
+void MetricAccumulator::add(const ForecastScore& s) {
+  ++n_;
+  b6_ += s.brier_min_fde6;
+  ade6_ += s.min_ade6;
+  fde6_ += s.min_fde6;
+  mr6_ += s.miss6 ? 1.0 : 0.0;
+  ade1_ += s.min_ade1;
+  fde1_ += s.min_fde1;
+  mr1_ += s.miss1 ? 1.0 : 0.0;
+}
+
+MetricSummary MetricAccumulator::summary() const {
+  MetricSummary m;
+  m.count = n_;
+  if (n_ == 0) return m;
+  const double n = static_cast<double>(n_);
+  m.b_min_fde6 = b6_ / n;
+  m.min_ade6 = ade6_ / n;
+  m.min_fde6 = fde6_ / n;
+  m.mr6 = mr6_ / n;
+  m.min_ade1 = ade1_ / n;
+  m.min_fde1 = fde1_ / n;
+  m.mr1 = mr1_ / n;
+  return m;
+}
+
+}  // namespace lgt::sim

@@ -1,0 +1,179 @@
+#include "lgt/sim/session.h"
+
+#include <libsumo/libsumo.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <pugixml.hpp>
+
+#include "lgt/maps/error.h"
+
+namespace lgt::sim {
+namespace {
+
+std::atomic<bool> g_session_alive{false};
+
+constexpr double kPi = 3.14159265358979323846;
+
+// SUMO's angle is navigational (0 = north, clockwise, degrees); ours is mathematical.
+double heading_from_sumo_angle(double angle_deg) {
+  double h = kPi / 2.0 - angle_deg * kPi / 180.0;
+  while (h > kPi) h -= 2.0 * kPi;
+  while (h <= -kPi) h += 2.0 * kPi;
+  return h;
+}
+
+std::string fmt_double(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+std::string net_file_of_sumocfg(const std::string& sumocfg) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(sumocfg)) throw InputError(sumocfg + ": scenario file not found");
+  pugi::xml_document doc;
+  const auto res = doc.load_file(sumocfg.c_str());
+  if (!res) {
+    throw InputError(sumocfg + ": malformed XML at offset " + std::to_string(res.offset) + ": " +
+                     res.description());
+  }
+  const auto node = doc.select_node("//input/net-file");
+  if (!node) throw InputError(sumocfg + ": no <input><net-file value=...> in the configuration");
+  std::string value = node.node().attribute("value").as_string();
+  if (value.empty()) throw InputError(sumocfg + ": <net-file> has no value");
+  fs::path p(value);
+  if (p.is_relative()) p = fs::path(sumocfg).parent_path() / p;
+  if (!fs::exists(p)) throw InputError(sumocfg + ": net file " + p.string() + " not found");
+  return p.lexically_normal().string();
+}
+
+Session::Session(const SessionOptions& options) : options_(options) {
+  bool expected = false;
+  if (!g_session_alive.compare_exchange_strong(expected, true)) {
+    throw Error("a libsumo session is already alive in this process (libsumo holds one)");
+  }
+  try {
+    std::vector<std::string> args;  // libsumo takes the arguments without a program name
+    if (!options.sumocfg.empty()) {
+      net_file_ = net_file_of_sumocfg(options.sumocfg);
+      args.insert(args.end(), {"-c", options.sumocfg});
+    } else {
+      if (options.net_file.empty()) throw InputError("no scenario: give a .sumocfg or a net file");
+      if (!std::filesystem::exists(options.net_file)) {
+        throw InputError(options.net_file + ": net file not found");
+      }
+      net_file_ = options.net_file;
+      args.insert(args.end(), {"-n", options.net_file});
+      std::string routes;
+      for (const auto& r : options.route_files) {
+        if (!std::filesystem::exists(r)) throw InputError(r + ": route file not found");
+        routes += (routes.empty() ? "" : ",") + r;
+      }
+      if (!routes.empty()) args.insert(args.end(), {"-r", routes});
+    }
+    if (options.step_length_s <= 0.0 || options.step_length_s > 1.0) {
+      throw InputError("step length must be in (0, 1] s, got " + fmt_double(options.step_length_s));
+    }
+    if (options.demand_scale <= 0.0) {
+      throw InputError("demand scale must be > 0, got " + fmt_double(options.demand_scale));
+    }
+    args.insert(args.end(), {"--step-length", fmt_double(options.step_length_s), "--seed",
+                             std::to_string(options.seed), "--scale",
+                             fmt_double(options.demand_scale), "--no-step-log", "true",
+                             "--no-warnings", "true", "--duration-log.disable", "true",
+                             "--collision.action", "remove", "--xml-validation", "never"});
+    if (options.end_s > 0.0) args.insert(args.end(), {"--end", fmt_double(options.end_s)});
+    args.insert(args.end(), options.extra_args.begin(), options.extra_args.end());
+    try {
+      libsumo::Simulation::load(args);
+    } catch (const std::exception& e) {
+      const std::string what = options.sumocfg.empty() ? net_file_ : options.sumocfg;
+      throw InputError(what + ": SUMO could not load the scenario: " + e.what() +
+                       " (SUMO's details are on stderr above)");
+    }
+    end_s_ = options.end_s > 0.0 ? options.end_s : libsumo::Simulation::getEndTime();
+    read_state();
+  } catch (...) {
+    if (libsumo::Simulation::isLoaded()) libsumo::Simulation::close();
+    g_session_alive = false;
+    throw;
+  }
+}
+
+Session::~Session() {
+  try {
+    if (libsumo::Simulation::isLoaded()) libsumo::Simulation::close();
+  } catch (...) {
+    // closing must not throw from a destructor
+  }
+  g_session_alive = false;
+}
+
+double Session::time_s() const { return libsumo::Simulation::getTime(); }
+
+bool Session::finished() const {
+  if (end_s_ > 0.0 && time_s() >= end_s_ - 1e-9) return true;
+  return libsumo::Simulation::getMinExpectedNumber() <= 0;
+}
+
+const SceneSnapshot& Session::step() {
+  try {
+    libsumo::Simulation::step();
+  } catch (const std::exception& e) {
+    throw Error(std::string("SUMO failed to step at t=") + fmt_double(time_s()) + ": " + e.what());
+  }
+  if (options_.observe) {
+    read_state();
+  } else {
+    snapshot_.time_s = libsumo::Simulation::getTime();
+    snapshot_.step = static_cast<std::int64_t>(std::llround(snapshot_.time_s / options_.step_length_s));
+  }
+  return snapshot_;
+}
+
+void Session::read_state() {
+  using libsumo::Vehicle;
+  SceneSnapshot s;
+  s.time_s = libsumo::Simulation::getTime();
+  s.step = static_cast<std::int64_t>(std::llround(s.time_s / options_.step_length_s));
+  const auto ids = Vehicle::getIDList();
+  s.vehicles.reserve(ids.size());
+  for (const auto& id : ids) {
+    VehicleState v;
+    v.id = id;
+    v.cls = agent_class_from_sumo(Vehicle::getVehicleClass(id));
+    const auto pos = Vehicle::getPosition(id);
+    v.heading_rad = heading_from_sumo_angle(Vehicle::getAngle(id));
+    v.length_m = Vehicle::getLength(id);
+    v.width_m = Vehicle::getWidth(id);
+    const Eigen::Vector2d dir(std::cos(v.heading_rad), std::sin(v.heading_rad));
+    // SUMO reports the middle of the front bumper; we track the box centre.
+    v.center_m = Eigen::Vector2d(pos.x, pos.y) - 0.5 * v.length_m * dir;
+    v.speed_mps = Vehicle::getSpeed(id);
+    v.velocity_mps = v.speed_mps * dir;
+    v.lane_id = Vehicle::getLaneID(id);
+    v.lane_pos_m = Vehicle::getLanePosition(id);
+    v.lane_index = Vehicle::getLaneIndex(id);
+    v.road_id = Vehicle::getRoadID(id);
+    s.vehicles.push_back(std::move(v));
+  }
+  s.arrived = libsumo::Simulation::getArrivedIDList();
+  s.teleported = libsumo::Simulation::getStartingTeleportIDList();
+  s.collided = libsumo::Simulation::getCollidingVehiclesIDList();
+  snapshot_ = std::move(s);
+}
+
+void Session::move_to(const std::string& vehicle_id, double x, double y, double heading_rad) {
+  const double angle_deg = 90.0 - heading_rad * 180.0 / kPi;
+  try {
+    libsumo::Vehicle::moveToXY(vehicle_id, "", -1, x, y, angle_deg, 2);
+  } catch (const std::exception& e) {
+    throw InputError("vehicle " + vehicle_id + ": moveToXY failed: " + e.what());
+  }
+}
+
+}  // namespace lgt::sim

@@ -1,0 +1,62 @@
+#include "lgt/sim/snapshot.h"
+
+#include <unordered_set>
+
+namespace lgt::sim {
+
+const char* to_string(AgentClass c) {
+  switch (c) {
+    case AgentClass::kCar: return "car";
+    case AgentClass::kBus: return "bus";
+    case AgentClass::kTruck: return "truck";
+    case AgentClass::kMotorcycle: return "motorcycle";
+    case AgentClass::kBicycle: return "bicycle";
+    case AgentClass::kOther: return "other";
+  }
+  return "other";
+}
+
+AgentClass agent_class_from_sumo(const std::string& vclass) {
+  if (vclass == "passenger" || vclass == "private" || vclass == "taxi" || vclass == "evehicle" ||
+      vclass == "emergency" || vclass == "authority" || vclass == "army" || vclass == "vip" ||
+      vclass == "custom1" || vclass == "custom2") {
+    return AgentClass::kCar;
+  }
+  if (vclass == "bus" || vclass == "coach") return AgentClass::kBus;
+  if (vclass == "truck" || vclass == "trailer" || vclass == "delivery") return AgentClass::kTruck;
+  if (vclass == "motorcycle" || vclass == "moped") return AgentClass::kMotorcycle;
+  if (vclass == "bicycle") return AgentClass::kBicycle;
+  return AgentClass::kOther;
+}
+
+void History::push(const SceneSnapshot& snapshot) {
+  std::unordered_set<std::string> present;
+  present.reserve(snapshot.vehicles.size() * 2);
+  for (const auto& v : snapshot.vehicles) {
+    present.insert(v.id);
+    auto& buf = buffers_[v.id];
+    // A teleport is a jump, not motion: restart the history of that vehicle.
+    buf.push_back({snapshot.time_s, v.center_m, v.heading_rad, v.velocity_mps, v.lane_id,
+                   v.lane_index, v.road_id});
+    while (buf.size() > capacity_) buf.pop_front();
+  }
+  for (const auto& id : snapshot.teleported) {
+    auto it = buffers_.find(id);
+    if (it != buffers_.end()) it->second.clear();
+  }
+  for (auto it = buffers_.begin(); it != buffers_.end();) {
+    if (present.count(it->first) == 0) {
+      it = buffers_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+const std::deque<HistoryPoint>& History::of(const std::string& id) const {
+  static const std::deque<HistoryPoint> kEmpty;
+  const auto it = buffers_.find(id);
+  return it == buffers_.end() ? kEmpty : it->second;
+}
+
+}  // namespace lgt::sim

@@ -1,0 +1,6 @@
+# Tests mirror the sources: tests/<folder>/ holds the tests of <folder>/.
+foreach(dir maps sim predictor render scenarios cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

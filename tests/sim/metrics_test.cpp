@@ -1,0 +1,111 @@
+// The AV2 metric conventions, against values computed by hand.
+#include "lgt/sim/metrics.h"
+
+#include <gtest/gtest.h>
+
+#include "lgt/maps/error.h"
+
+namespace lgt::sim {
+namespace {
+
+using Path = std::vector<Eigen::Vector2d>;
+constexpr int kHorizon = 60;
+
+// A straight truth along +x at 1 m per step.
+Path truth_line() {
+  Path p(kHorizon);
+  for (int t = 0; t < kHorizon; ++t) p[t] = {t + 1.0, 0.0};
+  return p;
+}
+Path shifted(const Path& p, double dy) {
+  Path q = p;
+  for (auto& v : q) v.y() += dy;
+  return q;
+}
+
+
+TEST(Metrics, ForecastEqualToTruthScoresZero) {
+  const Path truth = truth_line();
+  const ForecastScore s = score_forecast({truth}, {1.0}, truth);
+  EXPECT_DOUBLE_EQ(s.min_fde6, 0.0);
+  EXPECT_DOUBLE_EQ(s.min_ade6, 0.0);
+  EXPECT_DOUBLE_EQ(s.brier_min_fde6, 0.0);
+  EXPECT_DOUBLE_EQ(s.min_fde1, 0.0);
+  EXPECT_FALSE(s.miss6);
+  EXPECT_DOUBLE_EQ(s.p_best, 1.0);
+}
+
+TEST(Metrics, KOneUsesTheMostProbableModeAndBrierUsesItsProbability) {
+  const Path truth = truth_line();
+  // Mode 0 is exact but unlikely; mode 1 is 3 m off and likely.
+  const ForecastScore s = score_forecast({truth, shifted(truth, 3.0)}, {0.2, 0.8}, truth);
+  EXPECT_DOUBLE_EQ(s.min_fde6, 0.0);
+  EXPECT_EQ(s.best_mode, 0);
+  EXPECT_NEAR(s.p_best, 0.2, 1e-12);
+  EXPECT_NEAR(s.brier_min_fde6, 0.0 + 0.8 * 0.8, 1e-12);
+  EXPECT_NEAR(s.min_ade1, 3.0, 1e-12);
+  EXPECT_NEAR(s.min_fde1, 3.0, 1e-12);
+  EXPECT_TRUE(s.miss1);
+  EXPECT_FALSE(s.miss6);
+}
+
+TEST(Metrics, OnlyTheTopSixModesCountAndTheirProbabilitiesAreRenormalised) {
+  const Path truth = truth_line();
+  // Mode i is (i + 1) m off, except mode 6 (rank 7 by probability) which is exact.
+  std::vector<Path> modes;
+  for (int i = 0; i < 8; ++i) modes.push_back(shifted(truth, i + 1.0));
+  modes[6] = truth;
+  const std::vector<double> p = {0.3, 0.2, 0.1, 0.1, 0.1, 0.1, 0.05, 0.05};
+  const ForecastScore s = score_forecast(modes, p, truth);
+  EXPECT_NEAR(s.min_fde6, 1.0, 1e-12);  // the exact 7th mode is dropped
+  EXPECT_EQ(s.best_mode, 0);
+  EXPECT_NEAR(s.p_best, 0.3 / 0.9, 1e-12);
+  EXPECT_NEAR(s.brier_min_fde6, 1.0 + (1.0 - 1.0 / 3.0) * (1.0 - 1.0 / 3.0), 1e-12);
+}
+
+TEST(Metrics, MinAdeIsTheAdeOfTheMinFdeModeNotTheSmallestAde) {
+  const Path truth = truth_line();
+  // Mode 0: 5 m off at the start, exact at the end (ADE large, FDE 0).
+  Path ramp = truth;
+  for (int t = 0; t < kHorizon; ++t) ramp[t].y() += 5.0 * (kHorizon - 1 - t) / (kHorizon - 1);
+  // Mode 1: 0.5 m off everywhere (ADE 0.5, FDE 0.5).
+  const ForecastScore s = score_forecast({ramp, shifted(truth, 0.5)}, {0.5, 0.5}, truth);
+  EXPECT_NEAR(s.min_fde6, 0.0, 1e-12);
+  EXPECT_NEAR(s.min_ade6, 2.5, 1e-12);  // mean of 5 * (59 - t) / 59 over t = 0..59
+}
+
+TEST(Metrics, MissIsStrictlyAboveTwoMetres) {
+  const Path truth = truth_line();
+  EXPECT_FALSE(score_forecast({shifted(truth, 2.0)}, {1.0}, truth).miss6);
+  EXPECT_TRUE(score_forecast({shifted(truth, 2.001)}, {1.0}, truth).miss6);
+  EXPECT_TRUE(score_forecast({shifted(truth, 2.001)}, {1.0}, truth).miss1);
+}
+
+TEST(Metrics, ProbabilitiesThatDoNotSumToOneAreRenormalised) {
+  const Path truth = truth_line();
+  const ForecastScore s = score_forecast({truth, shifted(truth, 4.0)}, {2.0, 6.0}, truth);
+  EXPECT_NEAR(s.p_best, 0.25, 1e-12);
+}
+
+TEST(Metrics, BadForecastsAreRejected) {
+  const Path truth = truth_line();
+  EXPECT_THROW(score_forecast({truth}, {0.5, 0.5}, truth), InputError);
+  EXPECT_THROW(score_forecast({Path(10)}, {1.0}, truth), InputError);
+  EXPECT_THROW(score_forecast({truth}, {-1.0}, truth), InputError);
+  EXPECT_THROW(score_forecast({}, {}, truth), InputError);
+}
+
+TEST(Metrics, AccumulatorAveragesInTableColumns) {
+  const Path truth = truth_line();
+  MetricAccumulator acc;
+  acc.add(score_forecast({truth}, {1.0}, truth));
+  acc.add(score_forecast({shifted(truth, 3.0)}, {1.0}, truth));
+  const MetricSummary m = acc.summary();
+  EXPECT_EQ(m.count, 2u);
+  EXPECT_NEAR(m.min_fde6, 1.5, 1e-12);
+  EXPECT_NEAR(m.mr6, 0.5, 1e-12);
+  EXPECT_NEAR(m.b_min_fde6, 1.5, 1e-12);
+}
+
+}  // namespace
+}  // namespace lgt::sim

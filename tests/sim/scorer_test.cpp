@@ -1,0 +1,114 @@
+// The online scorer: pending forecasts, grading at the horizon, unscorable causes.
+#include "lgt/sim/scorer.h"
+
+#include <gtest/gtest.h>
+
+namespace lgt::sim {
+namespace {
+
+VehicleState car_at(const std::string& id, double x, const std::string& road = "e1",
+                    int lane_index = 0) {
+  VehicleState v;
+  v.id = id;
+  v.center_m = {x, 0.0};
+  v.velocity_mps = {10.0, 0.0};
+  v.speed_mps = 10.0;
+  v.road_id = road;
+  v.lane_id = road + "_" + std::to_string(lane_index);
+  v.lane_index = lane_index;
+  return v;
+}
+
+// A forecast that is the truth of a car moving at 10 m/s along +x from x0.
+Forecast exact_forecast(const std::string& id, double t0, double x0) {
+  Forecast f{id, t0, {std::vector<Eigen::Vector2d>(kHorizonSteps)}, {1.0}};
+  for (int t = 0; t < kHorizonSteps; ++t) f.modes[0][t] = {x0 + 1.0 * (t + 1), 0.0};
+  return f;
+}
+
+SceneSnapshot at_step(int step, std::vector<VehicleState> vs) {
+  SceneSnapshot s;
+  s.step = step;
+  s.time_s = step * 0.1;
+  s.vehicles = std::move(vs);
+  return s;
+}
+
+TEST(Scorer, GradesWhenTheHorizonEndsAndNotBefore) {
+  Scorer scorer("test", 0.1);
+  scorer.submit(exact_forecast("a", 1.0, 10.0), car_at("a", 10.0));
+  for (int k = 1; k <= kHorizonSteps; ++k) {
+    const auto done = scorer.observe(at_step(10 + k, {car_at("a", 10.0 + k)}));
+    if (k < kHorizonSteps) {
+      ASSERT_TRUE(done.empty()) << "graded early at step " << k;
+    } else {
+      ASSERT_EQ(done.size(), 1u);
+      EXPECT_NEAR(done[0].score.min_fde6, 0.0, 1e-9);
+      EXPECT_EQ(done[0].scenario_id, "test@1.0");
+      EXPECT_EQ(done[0].maneuver, Maneuver::kKeepLane);
+      EXPECT_EQ(done[0].truth.size(), static_cast<std::size_t>(kHorizonSteps));
+    }
+  }
+  EXPECT_EQ(scorer.pending(), 0u);
+  EXPECT_EQ(scorer.metrics().overall.count(), 1u);
+}
+
+TEST(Scorer, AVehicleThatLeavesIsUnscorableNotGraded) {
+  Scorer scorer("test", 0.1);
+  scorer.submit(exact_forecast("a", 0.0, 0.0), car_at("a", 0.0));
+  scorer.observe(at_step(1, {car_at("a", 1.0)}));
+  scorer.observe(at_step(2, {}));  // gone
+  EXPECT_EQ(scorer.pending(), 0u);
+  EXPECT_EQ(scorer.metrics().overall.count(), 0u);
+  EXPECT_EQ(scorer.metrics().unscorable[static_cast<int>(Unscorable::kLeftNetwork)], 1u);
+}
+
+TEST(Scorer, TeleportsAndCollisionsAreCountedByCause) {
+  Scorer scorer("test", 0.1);
+  scorer.submit(exact_forecast("a", 0.0, 0.0), car_at("a", 0.0));
+  scorer.submit(exact_forecast("b", 0.0, 0.0), car_at("b", 0.0));
+  SceneSnapshot s = at_step(1, {car_at("a", 500.0), car_at("b", 1.0)});
+  s.teleported = {"a"};
+  scorer.observe(s);
+  SceneSnapshot s2 = at_step(2, {car_at("a", 501.0)});
+  s2.collided = {"b"};
+  scorer.observe(s2);
+  const auto& u = scorer.metrics().unscorable;
+  EXPECT_EQ(u[static_cast<int>(Unscorable::kTeleported)], 1u);
+  EXPECT_EQ(u[static_cast<int>(Unscorable::kCollided)], 1u);
+  EXPECT_EQ(u[static_cast<int>(Unscorable::kLeftNetwork)], 0u);
+  EXPECT_EQ(scorer.metrics().overall.count(), 0u);
+}
+
+TEST(Scorer, FinishCountsWhatIsStillPending) {
+  Scorer scorer("test", 0.1);
+  scorer.submit(exact_forecast("a", 0.0, 0.0), car_at("a", 0.0));
+  scorer.observe(at_step(1, {car_at("a", 1.0)}));
+  scorer.finish();
+  EXPECT_EQ(scorer.metrics().unscorable[static_cast<int>(Unscorable::kRunEnded)], 1u);
+}
+
+TEST(Scorer, LaneChangeAndJunctionAreRecognised) {
+  Scorer scorer("test", 0.1);
+  scorer.submit(exact_forecast("lc", 0.0, 0.0), car_at("lc", 0.0, "e1", 0));
+  scorer.submit(exact_forecast("jn", 0.0, 0.0), car_at("jn", 0.0, "e1", 0));
+  std::vector<GradedForecast> all;
+  for (int k = 1; k <= kHorizonSteps; ++k) {
+    const auto lc = car_at("lc", k, "e1", k > 30 ? 1 : 0);
+    const auto jn = car_at("jn", k, k < 20 ? "e1" : (k < 30 ? ":j0_0" : "e2"), 0);
+    for (auto& g : scorer.observe(at_step(k, {lc, jn}))) all.push_back(std::move(g));
+  }
+  ASSERT_EQ(all.size(), 2u);
+  for (const auto& g : all) {
+    if (g.forecast.vehicle_id == "lc") EXPECT_EQ(g.maneuver, Maneuver::kLaneChange);
+    if (g.forecast.vehicle_id == "jn") EXPECT_EQ(g.maneuver, Maneuver::kJunctionStraight);
+  }
+}
+
+TEST(Scorer, RejectsAStepThatDoesNotDivideTheForecastStep) {
+  EXPECT_THROW(Scorer("x", 0.3), std::exception);
+  EXPECT_NO_THROW(Scorer("x", 0.05));
+}
+
+}  // namespace
+}  // namespace lgt::sim

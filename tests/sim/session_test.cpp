@@ -1,0 +1,117 @@
+// A real libsumo simulation: determinism, physics sanity, and bad input.
+#include "lgt/sim/session.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "lgt/maps/error.h"
+#include "lgt/predictor/predictor.h"
+#include "lgt/sim/closed_loop.h"
+#include "lgt/sim/results.h"
+
+namespace lgt::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string scenario(const std::string& name) {
+  return std::string(LGT_SOURCE_DIR) + "/scenarios/" + name + "/" + name + ".sumocfg";
+}
+
+LoopResult run_with(std::unique_ptr<predictor::Predictor> p, const SessionOptions& so) {
+  Session session(so);
+  LoopOptions lo;
+  lo.scenario = "test";
+  const auto fn = [&](const SceneSnapshot& s, const History& h,
+                      const std::vector<std::string>& targets) {
+    return p->predict({&s, &h, nullptr, targets});
+  };
+  return run_closed_loop(session, fn, lo);
+}
+
+TEST(Session, ASecondLiveSessionIsRefused) {
+  SessionOptions so;
+  so.sumocfg = scenario("ci_small");
+  Session first(so);
+  EXPECT_THROW(Session second(so), Error);
+}
+
+TEST(Session, TheSameSeedTwiceGivesIdenticalMetrics) {
+  SessionOptions so;
+  so.sumocfg = scenario("ci_small");
+  so.end_s = 60.0;
+  so.seed = 7;
+  const auto a = run_with(predictor::make_constant_velocity(), so);
+  const auto b = run_with(predictor::make_constant_velocity(), so);
+  ASSERT_GT(a.metrics.overall.count(), 10u);
+  EXPECT_EQ(to_json(a.metrics).dump(), to_json(b.metrics).dump());
+  EXPECT_EQ(a.forecasts, b.forecasts);
+}
+
+TEST(Session, ConstantVelocityOnAStraightRoadAtConstantSpeedScoresNearZero) {
+  SessionOptions so;
+  so.sumocfg = scenario("straight_road");
+  const auto r = run_with(predictor::make_constant_velocity(), so);
+  const auto m = r.metrics.overall.summary();
+  ASSERT_GT(m.count, 20u);
+  EXPECT_LT(m.min_fde6, 0.05);
+  EXPECT_LT(m.min_ade6, 0.05);
+  EXPECT_EQ(m.mr6, 0.0);
+}
+
+TEST(Session, SnapshotReportsTheBoxCentreAndMathHeading) {
+  SessionOptions so;
+  so.sumocfg = scenario("straight_road");
+  Session session(so);
+  for (int i = 0; i < 100 && session.snapshot().vehicles.empty(); ++i) session.step();
+  for (int i = 0; i < 20; ++i) session.step();
+  ASSERT_FALSE(session.snapshot().vehicles.empty());
+  const VehicleState& v = session.snapshot().vehicles.front();
+  // The straight road runs east (+x): heading 0, velocity along +x, centre behind the front.
+  EXPECT_NEAR(v.heading_rad, 0.0, 1e-6);
+  EXPECT_GT(v.velocity_mps.x(), 1.0);
+  EXPECT_NEAR(v.velocity_mps.y(), 0.0, 1e-6);
+  EXPECT_NEAR(v.lane_pos_m - v.center_m.x(), 0.5 * v.length_m, 0.5);
+  EXPECT_NEAR(session.time_s(), 0.1 * session.snapshot().step, 1e-9);
+}
+
+TEST(Session, BadInputIsAnInputErrorAndTheProcessCanLoadAgain) {
+  SessionOptions missing;
+  missing.sumocfg = "/nonexistent/x.sumocfg";
+  EXPECT_THROW(Session s(missing), InputError);
+
+  const fs::path dir = fs::temp_directory_path() / "lgt_session_test";
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.rou.xml") << "<routes><vehicle id=\"v\" depart=\"0\" route=\"nope\"/>";
+  SessionOptions bad_routes;
+  bad_routes.net_file = std::string(LGT_SOURCE_DIR) + "/scenarios/straight_road/straight_road.net.xml";
+  bad_routes.route_files = {(dir / "bad.rou.xml").string()};
+  EXPECT_THROW(Session s(bad_routes), InputError);
+
+  std::ofstream(dir / "bad.net.xml") << "<net><edge id=";
+  SessionOptions bad_net;
+  bad_net.net_file = (dir / "bad.net.xml").string();
+  EXPECT_THROW(Session s(bad_net), InputError);
+
+  SessionOptions good;
+  good.sumocfg = scenario("ci_small");
+  good.end_s = 5.0;
+  EXPECT_NO_THROW({
+    Session s(good);
+    s.step();
+  });
+}
+
+TEST(Session, AScenarioWithNoVehiclesGivesACleanEmptyResult) {
+  SessionOptions so;
+  so.net_file = std::string(LGT_SOURCE_DIR) + "/scenarios/straight_road/straight_road.net.xml";
+  const auto r = run_with(predictor::make_constant_velocity(), so);
+  EXPECT_EQ(r.metrics.overall.count(), 0u);
+  EXPECT_EQ(r.forecasts, 0u);
+}
+
+}  // namespace
+}  // namespace lgt::sim
