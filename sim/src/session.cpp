@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <pugixml.hpp>
 
@@ -145,11 +146,18 @@ void Session::read_state() {
   for (const auto& id : ids) {
     VehicleState v;
     v.id = id;
-    v.cls = agent_class_from_sumo(Vehicle::getVehicleClass(id));
+    auto info = static_info_.find(id);
+    if (info == static_info_.end()) {
+      info = static_info_
+                 .emplace(id, StaticInfo{agent_class_from_sumo(Vehicle::getVehicleClass(id)),
+                                         Vehicle::getLength(id), Vehicle::getWidth(id)})
+                 .first;
+    }
+    v.cls = info->second.cls;
+    v.length_m = info->second.length_m;
+    v.width_m = info->second.width_m;
     const auto pos = Vehicle::getPosition(id);
     v.heading_rad = heading_from_sumo_angle(Vehicle::getAngle(id));
-    v.length_m = Vehicle::getLength(id);
-    v.width_m = Vehicle::getWidth(id);
     const Eigen::Vector2d dir(std::cos(v.heading_rad), std::sin(v.heading_rad));
     // SUMO reports the middle of the front bumper; we track the box centre.
     v.center_m = Eigen::Vector2d(pos.x, pos.y) - 0.5 * v.length_m * dir;
@@ -157,13 +165,22 @@ void Session::read_state() {
     v.velocity_mps = v.speed_mps * dir;
     v.lane_id = Vehicle::getLaneID(id);
     v.lane_pos_m = Vehicle::getLanePosition(id);
-    v.lane_index = Vehicle::getLaneIndex(id);
-    v.road_id = Vehicle::getRoadID(id);
+    // Lane ids are "<edge>_<index>": the road and index follow without two more lookups.
+    const auto underscore = v.lane_id.rfind('_');
+    if (underscore != std::string::npos) {
+      v.road_id = v.lane_id.substr(0, underscore);
+      v.lane_index = std::atoi(v.lane_id.c_str() + underscore + 1);
+    } else {
+      v.road_id = Vehicle::getRoadID(id);
+      v.lane_index = Vehicle::getLaneIndex(id);
+    }
     s.vehicles.push_back(std::move(v));
   }
   s.arrived = libsumo::Simulation::getArrivedIDList();
   s.teleported = libsumo::Simulation::getStartingTeleportIDList();
   s.collided = libsumo::Simulation::getCollidingVehiclesIDList();
+  for (const auto& id : s.arrived) static_info_.erase(id);
+  for (const auto& id : s.collided) static_info_.erase(id);
   snapshot_ = std::move(s);
 }
 

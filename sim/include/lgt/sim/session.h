@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <unordered_map>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,13 @@ class Session {
   std::string net_file_;
   SceneSnapshot snapshot_;
   double end_s_ = -1.0;
+  // What does not change while a vehicle drives (class and size), read once per vehicle:
+  // every libsumo getter costs a lookup by id, and reading state is the loop's hot path.
+  struct StaticInfo {
+    AgentClass cls;
+    double length_m, width_m;
+  };
+  std::unordered_map<std::string, StaticInfo> static_info_;
 };
 
 // Resolves the net file a .sumocfg names (relative to the .sumocfg). Throws InputError.

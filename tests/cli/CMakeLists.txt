@@ -1,0 +1,31 @@
+# The CLI itself, with real arguments: exit codes, one-line errors, outputs.
+# expect_exit.sh CODE PATTERN CMD... passes when CMD exits with CODE and prints PATTERN.
+set(LGT $<TARGET_FILE:lgt>)
+set(SCN ${PROJECT_SOURCE_DIR}/scenarios)
+set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh)
+
+function(cli_test name code pattern)
+  add_test(NAME ${name} COMMAND ${EXPECT} ${code} ${pattern} ${ARGN})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "SUMO_HOME=${SUMO_HOME_DIR}" TIMEOUT 300
+                                          LABELS cli)
+endfunction()
+
+cli_test(cli_help 0 "Exit codes" ${LGT} --help)
+cli_test(cli_run_help 0 "--predict-every" ${LGT} run --help)
+cli_test(cli_version 0 "lgt [0-9]+\\.[0-9]+" ${LGT} --version)
+cli_test(cli_no_command 2 "subcommand" ${LGT})
+cli_test(cli_unknown_option 2 "no-such-option" ${LGT} run --no-such-option)
+cli_test(cli_unknown_command 2 "frobnicate" ${LGT} frobnicate)
+cli_test(cli_run_missing_scenario 2 "x.sumocfg" ${LGT} run /nonexistent/x.sumocfg)
+cli_test(cli_run_unknown_predictor 2 "unknown predictor 'nope'" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p nope -q -o ${OUT}/bad)
+cli_test(cli_run_bad_scale 2 "scale" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg --scale -1)
+cli_test(cli_run_malformed_cfg 2 "malformed.sumocfg: malformed XML" ${LGT} run ${DATA}/malformed.sumocfg -q -o ${OUT}/malformed)
+cli_test(cli_run_bad_routes 2 "no_such_route" ${LGT} run ${DATA}/bad_routes.sumocfg -q -o ${OUT}/bad_routes)
+cli_test(cli_run_no_vehicles 0 "all +0 " ${LGT} run ${DATA}/no_vehicles.sumocfg -q -o ${OUT}/empty)
+cli_test(cli_run_ci_small 0 "results: .*ci_small" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lane --save-forecasts -q -o ${OUT}/ci_small)
+# Grading the run's own forecasts and truth from outside gives the run's numbers.
+cli_test(cli_score_roundtrip 0 "roundtrip ok" ${CMAKE_CURRENT_SOURCE_DIR}/score_roundtrip.sh ${LGT} ${OUT}/ci_small)
+set_tests_properties(cli_score_roundtrip PROPERTIES DEPENDS cli_run_ci_small)
+cli_test(cli_score_missing_file 2 "nonexistent.csv" ${LGT} score /nonexistent.csv /nonexistent2.csv)
