@@ -64,9 +64,10 @@ int main(int argc, char** argv) {
   std::printf("max simultaneous vehicles %zu, forecasts %zu, graded %zu\n", last.max_vehicles,
               last.forecasts, last.metrics.overall.count());
   std::printf("bare SUMO stepping  %.3f s (best of %d)\n", best_bare, reps);
-  std::printf("closed loop         %.3f s (best of %d): step+read %.3f, history %.3f, "
-              "predict %.3f, score %.3f\n",
-              best_full, reps, last.step_s, last.history_s, last.predict_s, last.score_s);
+  std::printf("closed loop         %.3f s (best of %d): step %.3f of which reading states %.3f, "
+              "history %.3f, predict %.3f, score %.3f\n",
+              best_full, reps, last.step_s, last.read_s, last.history_s, last.predict_s,
+              last.score_s);
   std::printf("overhead ratio      %.3f (target <= 1.25)\n", best_full / best_bare);
   return 0;
 }

@@ -85,6 +85,7 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
   scorer.finish();
   result.metrics = scorer.metrics();
   result.sim_time_s = session.time_s();
+  result.read_s = session.read_s();
   result.wall_s = seconds_since(start);
   return result;
 }

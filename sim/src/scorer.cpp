@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <unordered_set>
 
 #include "lgt/maps/error.h"
 
@@ -96,15 +95,15 @@ void Scorer::submit(Forecast forecast, const VehicleState& vehicle) {
             vehicle.heading_rad, {}, is_internal(vehicle.road_id), false, vehicle.heading_rad,
             vehicle.road_id};
   p.truth.reserve(kHorizonSteps);
-  pending_[vehicle.id].push_back(std::move(p));
+  pending_[vehicle.id].items.push_back(std::move(p));
   ++pending_count_;
 }
 
 void Scorer::drop(const std::string& id, Unscorable why) {
   const auto it = pending_.find(id);
   if (it == pending_.end()) return;
-  metrics_.unscorable[static_cast<int>(why)] += it->second.size();
-  pending_count_ -= it->second.size();
+  metrics_.unscorable[static_cast<int>(why)] += it->second.items.size();
+  pending_count_ -= it->second.items.size();
   pending_.erase(it);
 }
 
@@ -115,13 +114,11 @@ std::vector<GradedForecast> Scorer::observe(const SceneSnapshot& snapshot) {
   for (const auto& id : snapshot.collided) drop(id, Unscorable::kCollided);
   if (pending_.empty()) return done;
 
-  std::unordered_set<std::string> present;
-  present.reserve(snapshot.vehicles.size() * 2);
   for (const auto& v : snapshot.vehicles) {
-    present.insert(v.id);
     const auto it = pending_.find(v.id);
     if (it == pending_.end()) continue;
-    auto& list = it->second;
+    it->second.last_seen_step = snapshot.step;
+    auto& list = it->second.items;
     for (auto& p : list) {
       // Truth points are sampled at t0 + k * 0.1 s.
       const double dt = snapshot.time_s - p.forecast.time_s;
@@ -169,7 +166,7 @@ std::vector<GradedForecast> Scorer::observe(const SceneSnapshot& snapshot) {
   // Vehicles with pending forecasts that are gone left the network before the horizon.
   std::vector<std::string> gone;
   for (const auto& [id, list] : pending_) {
-    if (present.count(id) == 0) gone.push_back(id);
+    if (list.last_seen_step != snapshot.step) gone.push_back(id);
   }
   for (const auto& id : gone) drop(id, Unscorable::kLeftNetwork);
   return done;
@@ -177,7 +174,7 @@ std::vector<GradedForecast> Scorer::observe(const SceneSnapshot& snapshot) {
 
 void Scorer::finish() {
   for (const auto& [id, list] : pending_) {
-    metrics_.unscorable[static_cast<int>(Unscorable::kRunEnded)] += list.size();
+    metrics_.unscorable[static_cast<int>(Unscorable::kRunEnded)] += list.items.size();
   }
   pending_.clear();
   pending_count_ = 0;

@@ -3,6 +3,7 @@
 #include <libsumo/libsumo.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -128,7 +129,9 @@ const SceneSnapshot& Session::step() {
     throw Error(std::string("SUMO failed to step at t=") + fmt_double(time_s()) + ": " + e.what());
   }
   if (options_.observe) {
+    const auto t0 = std::chrono::steady_clock::now();
     read_state();
+    read_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   } else {
     snapshot_.time_s = libsumo::Simulation::getTime();
     snapshot_.step = static_cast<std::int64_t>(std::llround(snapshot_.time_s / options_.step_length_s));

@@ -1,6 +1,5 @@
 #include "lgt/sim/snapshot.h"
 
-#include <unordered_set>
 
 namespace lgt::sim {
 
@@ -30,22 +29,23 @@ AgentClass agent_class_from_sumo(const std::string& vclass) {
 }
 
 void History::push(const SceneSnapshot& snapshot) {
-  std::unordered_set<std::string> present;
-  present.reserve(snapshot.vehicles.size() * 2);
+  // One hash lookup per vehicle: buffers not touched at this step belong to vehicles that
+  // are gone and are dropped after the pass.
   for (const auto& v : snapshot.vehicles) {
-    present.insert(v.id);
     auto& buf = buffers_[v.id];
-    // A teleport is a jump, not motion: restart the history of that vehicle.
-    buf.push_back({snapshot.time_s, v.center_m, v.heading_rad, v.velocity_mps, v.lane_id,
-                   v.lane_index, v.road_id});
-    while (buf.size() > capacity_) buf.pop_front();
+    buf.last_step = snapshot.step;
+    buf.points.push_back({snapshot.time_s, v.center_m, v.heading_rad, v.velocity_mps, v.lane_id,
+                          v.lane_index, v.road_id});
+    while (buf.points.size() > capacity_) buf.points.pop_front();
   }
+  // A teleport is a jump, not motion: restart the history of that vehicle.
   for (const auto& id : snapshot.teleported) {
     auto it = buffers_.find(id);
-    if (it != buffers_.end()) it->second.clear();
+    if (it != buffers_.end()) it->second.points.clear();
   }
+  if (buffers_.size() == snapshot.vehicles.size()) return;
   for (auto it = buffers_.begin(); it != buffers_.end();) {
-    if (present.count(it->first) == 0) {
+    if (it->second.last_step != snapshot.step) {
       it = buffers_.erase(it);
     } else {
       ++it;
@@ -56,7 +56,7 @@ void History::push(const SceneSnapshot& snapshot) {
 const std::deque<HistoryPoint>& History::of(const std::string& id) const {
   static const std::deque<HistoryPoint> kEmpty;
   const auto it = buffers_.find(id);
-  return it == buffers_.end() ? kEmpty : it->second;
+  return it == buffers_.end() ? kEmpty : it->second.points;
 }
 
 }  // namespace lgt::sim

@@ -42,8 +42,9 @@ struct LoopResult {
   RunMetrics metrics;
   std::size_t steps = 0, forecasts = 0, max_vehicles = 0;
   double sim_time_s = 0.0;
-  // Wall time split: SUMO stepping (incl. reading state), history, forecasting, scoring.
-  double wall_s = 0.0, step_s = 0.0, history_s = 0.0, predict_s = 0.0, score_s = 0.0;
+  // Wall time split: SUMO stepping (step_s includes read_s, reading the states), history,
+  // forecasting, scoring.
+  double wall_s = 0.0, step_s = 0.0, read_s = 0.0, history_s = 0.0, predict_s = 0.0, score_s = 0.0;
 };
 
 // Runs until the session finishes. `forecast` may be empty (bare stepping, for benchmarks).

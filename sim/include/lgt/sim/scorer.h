@@ -85,7 +85,11 @@ class Scorer {
 
   std::string scenario_;
   int steps_per_point_;
-  std::unordered_map<std::string, std::vector<Pending>> pending_;
+  struct PendingList {
+    std::vector<Pending> items;
+    std::int64_t last_seen_step = -1;
+  };
+  std::unordered_map<std::string, PendingList> pending_;
   std::size_t pending_count_ = 0;
   RunMetrics metrics_;
 };

@@ -43,6 +43,8 @@ class Session {
   // The network file the scenario uses (resolved from the .sumocfg).
   const std::string& net_file() const { return net_file_; }
   const SessionOptions& options() const { return options_; }
+  // Wall time spent reading vehicle states from libsumo so far (part of step()).
+  double read_s() const { return read_s_; }
 
   // Drives a vehicle along an explicit trajectory (moveToXY each step) — used when the
   // predictor controls chosen vehicles.
@@ -54,6 +56,7 @@ class Session {
   std::string net_file_;
   SceneSnapshot snapshot_;
   double end_s_ = -1.0;
+  double read_s_ = 0.0;
   // What does not change while a vehicle drives (class and size), read once per vehicle:
   // every libsumo getter costs a lookup by id, and reading state is the loop's hot path.
   struct StaticInfo {

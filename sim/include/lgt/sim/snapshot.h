@@ -62,8 +62,12 @@ class History {
   void clear() { buffers_.clear(); }
 
  private:
+  struct Buffer {
+    std::deque<HistoryPoint> points;
+    std::int64_t last_step = -1;
+  };
   std::size_t capacity_;
-  std::unordered_map<std::string, std::deque<HistoryPoint>> buffers_;
+  std::unordered_map<std::string, Buffer> buffers_;
 };
 
 }  // namespace lgt::sim

@@ -1,0 +1,100 @@
+// lgt map: a SUMO network as an Argoverse 2 lane graph (JSON), with a one-screen summary.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "lgt/maps/av2_json.h"
+#include "lgt/maps/builder.h"
+#include "lgt/maps/error.h"
+#include "lgt/maps/summary.h"
+
+namespace lgt::cli {
+namespace {
+
+struct MapArgs {
+  std::string net;
+  std::string out;
+  maps::LaneGraphOptions options;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void print_summary(const MapArgs& a, const maps::LaneGraph& g, double build_s, double write_s) {
+  const maps::LaneGraphSummary s = maps::summarize(g);
+  const maps::LaneGraphOptions& o = g.options();
+  std::printf("lgt map: %s -> %s\n", a.net.c_str(),
+              a.out.empty() ? "(not written)" : a.out.c_str());
+  std::printf("  segments            %zu (cut from %zu SUMO lanes; %zu internal segments)\n",
+              s.segments, s.sumo_lanes, s.internal_segments);
+  std::printf("  lane types          vehicle %zu, bus %zu, bike %zu segments\n", s.vehicle, s.bus,
+              s.bike);
+  std::printf("  lane-change limits  %zu SUMO lanes may not change to a neighbour\n",
+              s.lanes_with_change_prohibition);
+  std::printf("  dead ends           %zu segments without successors\n", s.dead_ends);
+  std::printf("  components          %zu (connected by successor and neighbour links)\n",
+              s.components);
+  std::printf("  bounds              x %.1f .. %.1f m, y %.1f .. %.1f m%s\n", s.min.x(), s.max.x(),
+              s.min.y(), s.max.y(), g.lefthand() ? " (lefthand net)" : "");
+  std::printf("  options             segments <= %g m, %d centerline points, SPD cap %d hops\n",
+              o.max_segment_length_m, o.centerline_points, o.spd_cap);
+  std::printf("  time                %.3f s (build %.3f s, write %.3f s)\n", build_s + write_s,
+              build_s, write_s);
+}
+
+int run(const MapArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const maps::LaneGraph graph = maps::build_lane_graph(a.net, a.options);
+  const double build_s = seconds_since(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  if (!a.out.empty()) {
+    const std::filesystem::path parent = std::filesystem::path(a.out).parent_path();
+    std::error_code ec;
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    if (ec)
+      throw InputError(a.out + ": cannot create folder " + parent.string() + ": " + ec.message());
+    maps::write_av2_json(graph, a.out);
+  }
+  print_summary(a, graph, build_s, seconds_since(t1));
+  return 0;
+}
+
+void add(CLI::App& app) {
+  auto args = std::make_shared<MapArgs>();
+  auto* cmd = app.add_subcommand(
+      "map",
+      "Convert a SUMO network (.net.xml) into the lane graph the predictor uses and write it\n"
+      "as Argoverse 2 map JSON (lane_segments with centerlines, boundaries, lane marks,\n"
+      "neighbours, predecessors and successors, plus an \"lgt\" extension that makes the file\n"
+      "read back into the identical graph). Prints a summary: segment counts by kind, lanes\n"
+      "with lane-change prohibitions, dead ends, connected components, bounds, time taken.");
+  cmd->add_option("net", args->net, "SUMO network file (.net.xml), e.g. from netconvert")
+      ->required();
+  cmd->add_option("-o,--out", args->out,
+                  "output map JSON (Argoverse 2 layout), written atomically; its folder is\n"
+                  "created if needed. Without -o only the summary is printed.");
+  cmd->add_option("--segment-length", args->options.max_segment_length_m,
+                  "cut lanes into pieces of at most this many metres (AV2 lane segments are\n"
+                  "short); all lanes of one edge get the same number of pieces")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--points", args->options.centerline_points,
+                  "centerline points per segment, evenly spaced by arc length (AV2 uses 10)")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 1000));
+  cmd->add_option("--spd-cap", args->options.spd_cap,
+                  "hop counts beyond this are treated as unreachable in the PRE/SUC\n"
+                  "shortest-path-distance matrices (stored in the map for its users)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 32767));
+  cmd->callback([args] { exit_code() = run(*args); });
+}
+
+LGT_REGISTER_COMMAND(20, add);
+
+}  // namespace
+}  // namespace lgt::cli

@@ -1,0 +1,24 @@
+// Counts that describe a lane graph at a glance (what `lgt map` prints).
+#pragma once
+
+#include <cstddef>
+
+#include "lgt/maps/lane_graph.h"
+
+namespace lgt::maps {
+
+struct LaneGraphSummary {
+  std::size_t segments = 0;
+  std::size_t sumo_lanes = 0;                  // distinct SUMO lanes the segments were cut from
+  std::size_t internal_segments = 0;           // is_intersection
+  std::size_t vehicle = 0, bus = 0, bike = 0;  // segments by LaneType
+  // SUMO lanes with a same-direction neighbour they may not change to (kSolid/kSolidDashed).
+  std::size_t lanes_with_change_prohibition = 0;
+  std::size_t dead_ends = 0;   // segments without successors
+  std::size_t components = 0;  // weakly connected, over successor and neighbour links
+  Point2 min = Point2::Zero(), max = Point2::Zero();  // LaneGraph::bounds()
+};
+
+LaneGraphSummary summarize(const LaneGraph& graph);
+
+}  // namespace lgt::maps
