@@ -53,6 +53,10 @@ int run(const RunArgs& a) {
   const std::string net = sim::net_file_of_sumocfg(sumocfg);
   const maps::LaneGraph graph = maps::build_lane_graph(net);
   auto predictor = predictor::make_predictor(a.predictor, a.model, a.threads);
+  if (a.predictor == "default" && predictor->name() != "lgt") {
+    std::cerr << "lgt run: note: no shipped LGT weights at " << predictor::default_model_path()
+              << "; forecasting with the lane-following baseline\n";
+  }
 
   const fs::path dir = a.out.empty() ? make_run_dir(a.results_dir, scenario, predictor->name(),
                                                     a.seed)

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "lgt/maps/error.h"
+#include "lgt/predictor/lgt_predictor.h"
 
 namespace lgt::predictor {
 
@@ -13,10 +14,18 @@ std::string default_model_path() {
 
 std::unique_ptr<Predictor> make_predictor(const std::string& name, const std::string& model_path,
                                           int threads) {
-  (void)threads;
-  (void)model_path;
   if (name == "cv") return make_constant_velocity();
-  if (name == "lane" || name == "default") return make_lane_following();
+  if (name == "lane") return make_lane_following();
+  if (name == "lgt" || name == "default") {
+    const std::string path = model_path.empty() ? default_model_path() : model_path;
+    if (name == "default" && model_path.empty() && !std::filesystem::exists(path)) {
+      return make_lane_following();
+    }
+    if (!std::filesystem::exists(path)) throw InputError(path + ": LGT checkpoint not found");
+    LgtPredictorOptions options;
+    options.threads = threads;
+    return make_lgt_predictor(path, options);
+  }
   throw InputError("unknown predictor '" + name + "' (choose lgt, lane or cv)");
 }
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "lgt/maps/error.h"
 
@@ -88,6 +89,33 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
   result.read_s = session.read_s();
   result.wall_s = seconds_since(start);
   return result;
+}
+
+OverheadReport measure_overhead(SessionOptions so, const ForecastFn& forecast,
+                                const LoopOptions& options, int reps,
+                                const std::function<void(int, const OverheadReport&)>& on_rep) {
+  if (reps < 1) throw InputError("--reps must be at least 1");
+  OverheadReport report;
+  report.bare_s = report.full_s = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < reps; ++r) {
+    {
+      so.observe = false;
+      Session session(so);
+      const auto t0 = Clock::now();
+      while (!session.finished()) session.step();
+      report.bare_s = std::min(report.bare_s, seconds_since(t0));
+    }
+    {
+      so.observe = true;
+      Session session(so);
+      report.full = run_closed_loop(session, forecast, options);
+      report.full_s = std::min(report.full_s, report.full.wall_s);
+    }
+    report.reps = r + 1;
+    report.ratio = report.full_s / report.bare_s;
+    if (on_rep) on_rep(r + 1, report);
+  }
+  return report;
 }
 
 }  // namespace lgt::sim

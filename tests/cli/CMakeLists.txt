@@ -29,3 +29,4 @@ cli_test(cli_run_ci_small 0 "results: .*ci_small" ${LGT} run ${SCN}/ci_small/ci_
 cli_test(cli_score_roundtrip 0 "roundtrip ok" ${CMAKE_CURRENT_SOURCE_DIR}/score_roundtrip.sh ${LGT} ${OUT}/ci_small)
 set_tests_properties(cli_score_roundtrip PROPERTIES DEPENDS cli_run_ci_small)
 cli_test(cli_score_missing_file 2 "nonexistent.csv" ${LGT} score /nonexistent.csv /nonexistent2.csv)
+cli_test(cli_bench_small 0 "overhead ratio" ${LGT} bench ${SCN}/ci_small/ci_small.sumocfg --end 20 --reps 1 --scale 1)

@@ -11,7 +11,8 @@ namespace lgt::predictor {
 // The shipped LGT weights (predictor/models/lgt_default.pt in the source tree).
 std::string default_model_path();
 
-// name: "lgt", "lane", "cv", or "default" (lgt when the shipped weights exist, else lane).
+// name: "lgt", "lane", "cv", or "default" (lgt when the shipped weights exist, else lane
+// — a checkout without trained weights still runs end to end).
 // model_path: LGT checkpoint ("" = the shipped one). threads: LibTorch CPU threads.
 // Throws lgt::InputError on an unknown name or an unreadable checkpoint.
 std::unique_ptr<Predictor> make_predictor(const std::string& name, const std::string& model_path,

@@ -51,4 +51,17 @@ struct LoopResult {
 LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
                            const LoopOptions& options);
 
+// What history, forecasting and scoring add to bare SUMO stepping, measured in one process:
+// `reps` bare runs (SessionOptions::observe = false) alternate with `reps` closed-loop runs
+// of the same scenario; the best of each is kept, so background load hurts both alike.
+struct OverheadReport {
+  double bare_s = 0.0, full_s = 0.0;  // best wall times
+  double ratio = 0.0;                 // full_s / bare_s
+  int reps = 0;
+  LoopResult full;                    // the last closed-loop run (its breakdown)
+};
+OverheadReport measure_overhead(SessionOptions session_options, const ForecastFn& forecast,
+                                const LoopOptions& options, int reps,
+                                const std::function<void(int, const OverheadReport&)>& on_rep = {});
+
 }  // namespace lgt::sim

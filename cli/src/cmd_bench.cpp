@@ -1,0 +1,104 @@
+// lgt bench: the closed-loop overhead benchmark — what history, forecasting and scoring add
+// to bare SUMO stepping, as a ratio measured in one process (target: at most 1.25 with the
+// constant-velocity baseline at ~200 simultaneous vehicles, forecasting everyone at 1 Hz).
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "lgt/maps/atomic_file.h"
+#include "lgt/maps/builder.h"
+#include "lgt/predictor/factory.h"
+#include "lgt/sim/closed_loop.h"
+#include "run_common.h"
+
+namespace lgt::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BenchArgs {
+  std::string scenario;
+  std::string predictor = "cv";
+  std::string model;
+  double scale = 2.0;
+  double end_s = 300.0;
+  int reps = 3;
+  int threads = 2;
+  std::string out;
+};
+
+int bench(const BenchArgs& a) {
+  const std::string cfg =
+      a.scenario.empty()
+          ? (fs::path(LGT_SOURCE_DIR) / "scenarios/grid_signalized/grid_signalized.sumocfg").string()
+          : a.scenario;
+  const auto graph = maps::build_lane_graph(sim::net_file_of_sumocfg(cfg));
+  auto predictor = predictor::make_predictor(a.predictor, a.model, a.threads);
+  sim::SessionOptions so;
+  so.sumocfg = cfg;
+  so.demand_scale = a.scale;
+  so.end_s = a.end_s;
+  sim::LoopOptions lo;
+  lo.scenario = scenario_name(cfg);
+  const auto fn = [&](const sim::SceneSnapshot& s, const sim::History& h,
+                      const std::vector<std::string>& targets) {
+    return predictor->predict({&s, &h, &graph, targets});
+  };
+  std::cerr << "lgt bench: " << lo.scenario << " at scale " << a.scale << ", " << a.end_s
+            << " s, predictor " << predictor->name() << ", " << a.reps
+            << " alternating bare/closed-loop repetitions\n";
+  const auto r = sim::measure_overhead(so, fn, lo, a.reps, [](int rep, const sim::OverheadReport& o) {
+    std::fprintf(stderr, "  rep %d: best bare %.2f s, best closed loop %.2f s\n", rep, o.bare_s,
+                 o.full_s);
+  });
+  const auto& f = r.full;
+  const double per_vehicle_ms = f.forecasts > 0 ? 1e3 * f.predict_s / f.forecasts : 0.0;
+  std::printf("scenario %s, scale %.2f, %.0f s simulated, predictor %s, forecast every 1 s\n",
+              lo.scenario.c_str(), a.scale, a.end_s, predictor->name().c_str());
+  std::printf("max simultaneous vehicles %zu, forecasts %zu, graded %zu\n", f.max_vehicles,
+              f.forecasts, f.metrics.overall.count());
+  std::printf("bare SUMO stepping  %.3f s (best of %d)\n", r.bare_s, r.reps);
+  std::printf("closed loop         %.3f s (best of %d)\n", r.full_s, r.reps);
+  std::printf("  SUMO step %.3f s (reading states %.3f), history %.3f, predict %.3f "
+              "(%.3f ms per vehicle), score %.3f\n",
+              f.step_s, f.read_s, f.history_s, f.predict_s, per_vehicle_ms, f.score_s);
+  std::printf("overhead ratio      %.3f\n", r.ratio);
+  if (!a.out.empty()) {
+    nlohmann::json j = base_manifest("bench");
+    j.update({{"scenario", lo.scenario}, {"scale", a.scale}, {"end_s", a.end_s},
+              {"predictor", predictor->name()}, {"reps", r.reps}, {"bare_s", r.bare_s},
+              {"closed_loop_s", r.full_s}, {"ratio", r.ratio}, {"max_vehicles", f.max_vehicles},
+              {"forecasts", f.forecasts}, {"predict_ms_per_vehicle", per_vehicle_ms},
+              {"breakdown_s", {{"sumo_step", f.step_s}, {"read_states", f.read_s},
+                               {"history", f.history_s}, {"predict", f.predict_s},
+                               {"score", f.score_s}}}});
+    write_file_atomic(a.out, j.dump(2) + "\n");
+  }
+  return 0;
+}
+
+void add(CLI::App& app) {
+  auto opts = std::make_shared<BenchArgs>();
+  auto* cmd = app.add_subcommand(
+      "bench",
+      "Measure what history, forecasting and scoring add to bare SUMO stepping: bare and\n"
+      "closed-loop runs of one scenario alternate in this process; prints the ratio.");
+  cmd->add_option("scenario", opts->scenario,
+                  "SUMO .sumocfg (default: scenarios/grid_signalized, ~200 vehicles at scale 2)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-p,--predictor", opts->predictor, "lgt, lane or cv")->capture_default_str();
+  cmd->add_option("-m,--model", opts->model, "LGT checkpoint (default: the shipped one)");
+  cmd->add_option("--scale", opts->scale, "demand scale")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--end", opts->end_s, "simulated seconds per run")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--reps", opts->reps, "repetitions of each (best is kept)")->capture_default_str()->check(CLI::Range(1, 100));
+  cmd->add_option("-j,--threads", opts->threads, "CPU threads for the network")->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->add_option("-o,--out", opts->out, "also write the numbers as JSON to this file");
+  cmd->callback([opts] { exit_code() = bench(*opts); });
+}
+
+LGT_REGISTER_COMMAND(90, add);
+
+}  // namespace
+}  // namespace lgt::cli
