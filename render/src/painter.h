@@ -1,0 +1,58 @@
+// The layers of a picture, each appending triangles to a Batch in pixel space. Split from
+// scene_renderer.cpp (GL plumbing) so that the drawing conventions read in one place.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "batch.h"
+#include "font.h"
+#include "lgt/maps/lane_graph.h"
+#include "lgt/render/scene_renderer.h"
+
+namespace lgt::render::internal {
+
+// Text sizes for an image: index 0 = normal, 1 = small.
+std::vector<float> text_sizes_for(int width_px, int height_px);
+
+class Painter {
+ public:
+  Painter(Batch& batch, const FontAtlas& font, const View& view)
+      : b_(batch), font_(font), view_(view) {}
+
+  void lanes(const maps::LaneGraph& graph, const Layers& layers);
+  void vehicles(const ForecastScene& scene, bool target_only, bool skip_target);
+  void trajectories(const ForecastScene& scene, const Layers& layers);
+  void forecast_header(const ForecastScene& scene);
+  void map_header(const maps::LaneGraph& graph);
+  void forecast_legend(const ForecastScene& scene);
+  void map_legend();
+  void scale_bar();
+  void north_arrow();
+
+ private:
+  Vec2 px(const Eigen::Vector2d& w) const { return view_.to_pixel(w); }
+  std::vector<Vec2> px(const std::vector<Eigen::Vector2d>& w) const;
+  double m(double metres, double min_px) const;  // metres -> pixels, at least min_px
+  void border(const std::vector<Eigen::Vector2d>& world_line, maps::LaneMark mark, double our_side);
+  void arrows(const maps::LaneGraph& graph, const std::vector<maps::SegmentId>& visible);
+  // A text label with a translucent box; avoids earlier labels. Returns false if it was
+  // dropped (no free place).
+  bool label(const std::string& text, const Vec2& anchor, double gap, Rgba color, int size);
+  // A panel of rows; each row: an optional swatch drawer and a text.
+  struct Row {
+    std::string text;
+    int kind =
+        0;  // 0 none, 1 solid line, 2 dashed line, 3 box, 4 double line, 5 arrow, 6 lane mark
+    Rgba color{}, color2{};
+    int size = 1;
+  };
+  void panel(const std::vector<Row>& rows, bool bottom, bool right);
+
+  Batch& b_;
+  const FontAtlas& font_;
+  const View& view_;
+  std::vector<Eigen::Vector4d> taken_;  // label boxes x0 y0 x1 y1
+};
+
+}  // namespace lgt::render::internal

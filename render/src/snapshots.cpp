@@ -1,0 +1,231 @@
+#include "lgt/render/snapshots.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "lgt/maps/atomic_file.h"
+#include "lgt/maps/error.h"
+#include "lgt/render/context.h"
+#include "lgt/render/png.h"
+
+namespace lgt::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string safe_name(const std::string& id) {
+  std::string s = id;
+  for (char& c : s) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-')) c = '_';
+  }
+  return s.empty() ? "_" : s;
+}
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
+    }
+  }
+  return o;
+}
+
+std::string md_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '|' || c == '*' || c == '_' || c == '[' || c == ']' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o;
+}
+
+double fde_of(const ForecastScene& s) { return s.metrics ? s.metrics->min_fde6 : -1.0; }
+
+}  // namespace
+
+// ---------------------------------------------------------------------------- writer
+
+SnapshotWriter::SnapshotWriter(const fs::path& run_dir, SnapshotOptions options)
+    : folder_(run_dir / "snapshots"), options_(std::move(options)) {
+  check_image_size(options_.size_px, options_.size_px);
+  std::error_code ec;
+  fs::create_directories(folder_, ec);
+  if (ec) throw InputError(folder_.string() + ": cannot create snapshot folder: " + ec.message());
+  renderer_ =
+      std::make_unique<SceneRenderer>(options_.size_px, options_.size_px, options_.renderer);
+}
+
+SnapshotWriter::~SnapshotWriter() = default;
+
+fs::path SnapshotWriter::write(const maps::LaneGraph& graph, const ForecastScene& scene) {
+  const View view = renderer_->view_of(options_.view, graph, scene, options_.extent_m);
+  const std::string file = safe_name(scene.target_id) + "_" + fmt("%.1f", scene.time_s) + ".png";
+  const fs::path path = folder_ / file;
+  write_png(renderer_->render(graph, scene, view), path);
+  // A rewrite of the same picture replaces its record.
+  auto it = std::find_if(records_.begin(), records_.end(),
+                         [&](const SnapshotRecord& r) { return r.file == file; });
+  SnapshotRecord rec{scene.target_id, scene.time_s, scene.metrics, file};
+  if (it != records_.end())
+    *it = rec;
+  else
+    records_.push_back(rec);
+  return path;
+}
+
+void SnapshotWriter::write_index(const std::string& title) const {
+  std::vector<SnapshotRecord> rows = records_;
+  std::stable_sort(rows.begin(), rows.end(), [](const SnapshotRecord& a, const SnapshotRecord& b) {
+    return a.time_s != b.time_s ? a.time_s < b.time_s : a.vehicle_id < b.vehicle_id;
+  });
+  auto metric = [](const SnapshotRecord& r, int which) -> std::string {
+    if (!r.metrics) return "-";
+    switch (which) {
+      case 0:
+        return fmt("%.2f", r.metrics->min_ade6);
+      case 1:
+        return fmt("%.2f", r.metrics->min_fde6);
+      default:
+        return r.metrics->miss6 ? "miss" : "hit";
+    }
+  };
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << html_escape(title)
+    << "</title>\n"
+    << "<style>body{font-family:DejaVu Sans,sans-serif;margin:2em;color:#1e2328}"
+       "table{border-collapse:collapse}td,th{padding:4px 10px;border-bottom:1px solid "
+       "#ddd;text-align:right}"
+       "td:first-child,th:first-child{text-align:left}img{width:256px;display:block}"
+       "tr.miss td.mr{color:#b3261e;font-weight:bold}</style></head><body>\n"
+    << "<h1>" << html_escape(title) << "</h1>\n<p>" << rows.size()
+    << " pictures. Blue: history, green: ground truth, red dashed: predictions (opacity by "
+       "probability)."
+       " MR: miss when minFDE6 &gt; 2 m.</p>\n"
+    << "<table>\n<tr><th>picture</th><th>vehicle</th><th>t0 (s)</th><th>minADE6 "
+       "(m)</th><th>minFDE6 (m)</th>"
+       "<th>MR</th></tr>\n";
+  for (const auto& r : rows) {
+    const std::string f = html_escape(r.file);
+    h << "<tr" << (r.metrics && r.metrics->miss6 ? " class=\"miss\"" : "") << "><td><a href=\"" << f
+      << "\"><img src=\"" << f << "\" alt=\"" << f << "\" loading=\"lazy\"></a></td><td>"
+      << html_escape(r.vehicle_id) << "</td><td>" << fmt("%.1f", r.time_s) << "</td><td>"
+      << metric(r, 0) << "</td><td>" << metric(r, 1) << "</td><td class=\"mr\">" << metric(r, 2)
+      << "</td></tr>\n";
+  }
+  h << "</table>\n</body></html>\n";
+  write_file_atomic((folder_ / "index.html").string(), h.str());
+
+  std::ostringstream m;
+  m << "# " << title << "\n\n"
+    << rows.size() << " pictures (minFDE6 > 2 m is a miss).\n\n"
+    << "| picture | vehicle | t0 (s) | minADE6 (m) | minFDE6 (m) | MR "
+       "|\n|---|---|---:|---:|---:|---|\n";
+  for (const auto& r : rows) {
+    m << "| [" << md_escape(r.file) << "](" << r.file << ") | " << md_escape(r.vehicle_id) << " | "
+      << fmt("%.1f", r.time_s) << " | " << metric(r, 0) << " | " << metric(r, 1) << " | "
+      << metric(r, 2) << " |\n";
+  }
+  write_file_atomic((folder_ / "index.md").string(), m.str());
+}
+
+bool SnapshotWriter::write_animation(const std::string& vehicle_id, const fs::path& out,
+                                     double frames_per_s) const {
+  std::vector<SnapshotRecord> mine;
+  for (const auto& r : records_) {
+    if (r.vehicle_id == vehicle_id) mine.push_back(r);
+  }
+  if (mine.size() < 2) return false;
+  std::stable_sort(mine.begin(), mine.end(),
+                   [](const auto& a, const auto& b) { return a.time_s < b.time_s; });
+  std::vector<fs::path> frames;
+  for (const auto& r : mine) frames.push_back(folder_ / r.file);
+  AnimationOptions o;
+  o.frames_per_s = frames_per_s;
+  encode_animation(frames, out, o);
+  return true;
+}
+
+// ---------------------------------------------------------------------------- selector
+
+SnapshotSelector::SnapshotSelector(SnapshotPolicy policy) : policy_(std::move(policy)) {
+  if (policy_.every_s < 0.0 || !std::isfinite(policy_.every_s)) {
+    throw InputError("snapshot interval must be >= 0 s, got " + std::to_string(policy_.every_s));
+  }
+}
+
+bool SnapshotSelector::tick_selected(double t0_s) {
+  if (policy_.every_s <= 0.0) return true;
+  const long long key = std::llround(t0_s * 10.0);
+  if (seen_ticks_.count(key)) return selected_ticks_.count(key) != 0;
+  if (t0_s < clock_s_) return false;  // out of order and never seen: not a selected tick
+  clock_s_ = t0_s;
+  seen_ticks_.insert(key);
+  if (t0_s + 1e-6 < next_due_s_) return false;
+  selected_ticks_.insert(key);
+  next_due_s_ = (std::floor(t0_s / policy_.every_s + 1e-9) + 1.0) * policy_.every_s;
+  return true;
+}
+
+bool SnapshotSelector::qualifies(const std::string& vehicle_id, double t0_s) {
+  if (!policy_.vehicle_id.empty() && vehicle_id != policy_.vehicle_id) return false;
+  return tick_selected(t0_s);
+}
+
+bool SnapshotSelector::wants(const std::string& vehicle_id, double t0_s) {
+  return qualifies(vehicle_id, t0_s);
+}
+
+std::vector<ForecastScene> SnapshotSelector::offer(ForecastScene scene) {
+  std::vector<ForecastScene> now;
+  if (!scene.metrics || !qualifies(scene.target_id, scene.time_s)) return now;
+  if (policy_.misses_only && !scene.metrics->miss6) return now;
+  if (policy_.worst_k == 0) {
+    now.push_back(std::move(scene));
+    return now;
+  }
+  // Min-heap on minFDE6: the front is the mildest of the worst k.
+  auto milder = [](const ForecastScene& a, const ForecastScene& b) {
+    return fde_of(a) > fde_of(b);
+  };
+  if (worst_.size() < policy_.worst_k) {
+    worst_.push_back(std::move(scene));
+    std::push_heap(worst_.begin(), worst_.end(), milder);
+  } else if (fde_of(scene) > fde_of(worst_.front())) {
+    std::pop_heap(worst_.begin(), worst_.end(), milder);
+    worst_.back() = std::move(scene);
+    std::push_heap(worst_.begin(), worst_.end(), milder);
+  }
+  return now;
+}
+
+std::vector<ForecastScene> SnapshotSelector::finish() {
+  std::vector<ForecastScene> out = std::move(worst_);
+  worst_.clear();
+  std::stable_sort(out.begin(), out.end(),
+                   [](const auto& a, const auto& b) { return fde_of(a) > fde_of(b); });
+  return out;
+}
+
+}  // namespace lgt::render

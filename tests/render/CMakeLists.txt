@@ -1,0 +1,27 @@
+lgt_test(render_test
+  SOURCES scene_renderer_test.cpp png_test.cpp run_reader_test.cpp snapshots_test.cpp
+  LIBS lgt::render)
+
+# Linked with libGL first (kept even if unused): the situation inside the lgt executable.
+lgt_test(render_libgl_test SOURCES libgl_coexistence_test.cpp LIBS -Wl,--no-as-needed GL lgt::render)
+
+# `lgt render` on a hand-made run folder (tests/render/data/run_fixture, on ci_small's net).
+set(fixture ${CMAKE_CURRENT_SOURCE_DIR}/data/run_fixture)
+add_test(NAME render_cli_target_view
+  COMMAND lgt render ${fixture} --vehicle v1 --time 20 --size 512 -o ${CMAKE_CURRENT_BINARY_DIR}/cli_v1.png)
+add_test(NAME render_cli_scene_view
+  COMMAND lgt render ${fixture} --vehicle v1 --time 20.0 --view scene -o ${CMAKE_CURRENT_BINARY_DIR}/cli_v1_scene.png)
+# A bad-input case: exit code 2 and a message that contains `expect`.
+function(render_cli_bad name expect)
+  list(JOIN ARGN " " args)
+  set(cmd "\"$<TARGET_FILE:lgt>\" render ${args}")
+  add_test(NAME render_cli_bad_${name}
+    COMMAND sh -c "${cmd} > out_${name}.txt 2>&1; code=$?; cat out_${name}.txt; grep -q -- '${expect}' out_${name}.txt && test $code -eq 2"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+set(ok_args ${fixture} --vehicle v1 --time 20 -o ${CMAKE_CURRENT_BINARY_DIR}/cli_bad.png)
+render_cli_bad(size_0 8192 ${ok_args} --size 0)
+render_cli_bad(size_big 8192 ${ok_args} --size 9000)
+render_cli_bad(vehicle "v1, v2" ${fixture} --vehicle nobody --time 20)
+render_cli_bad(time "20.0, 21.0" ${fixture} --vehicle v1 --time 99)
+render_cli_bad(folder no_such_run ${fixture}/no_such_run --vehicle v1 --time 20)

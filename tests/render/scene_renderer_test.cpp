@@ -1,0 +1,227 @@
+// Pixel-level checks of the scene renderer on the hand-built demo graph (render/demo.h):
+//
+//            -E0 (westbound)          <- double yellow between the directions
+//   x=-60 ------------------------ 0 | J | 16 -------- 60   E0_1 (target veh0), E0_0
+//                                      |  right turn
+//                                      E2 (southbound, x = 12)
+#include "lgt/render/scene_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "lgt/maps/error.h"
+#include "lgt/render/context.h"
+#include "lgt/render/demo.h"
+#include "lgt/render/png.h"
+
+namespace lgt::render {
+namespace {
+
+int channel_diff(Rgba a, Rgba b) {
+  return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
+}
+
+Layers nothing_but_vehicles() {
+  Layers l;
+  l.lanes = l.trajectories = l.header = l.legend = l.scale_bar = false;
+  return l;
+}
+
+std::size_t count_not(const Image& img, Rgba c, int y0, int y1) {
+  std::size_t n = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = 0; x < img.width; ++x) n += img.at(x, y) != c ? 1 : 0;
+  }
+  return n;
+}
+
+TEST(SceneRenderer, VehicleBoxHasItsClassColourAtItsPosition) {
+  SceneRenderer r(512, 512);
+  const auto g = demo_graph();
+  const auto sc = demo_scene();
+  for (ViewKind kind : {ViewKind::kTarget, ViewKind::kScene}) {
+    const View view = r.view_of(kind, g, sc, 120.0);
+    Layers layers;
+    layers.trajectories = false;  // lines and labels may cross other vehicles
+    const Image img = r.render(g, sc, view, layers);
+    for (const auto& v : sc.vehicles) {
+      const Eigen::Vector2d p = view.to_pixel(v.center_m);
+      if (p.x() < 2 || p.y() < 2 || p.x() > 510 || p.y() > 510) continue;
+      EXPECT_EQ(img.at(static_cast<int>(p.x()), static_cast<int>(p.y())), class_color(v.cls))
+          << v.id << " at pixel " << p.transpose();
+    }
+  }
+  // With everything drawn, the target box lies on top of its own trajectories.
+  const View view = r.view_of(ViewKind::kTarget, g, sc, 120.0);
+  const Image img = r.render(g, sc, view);
+  EXPECT_EQ(img.at(256, 256), class_color(sim::AgentClass::kCar));
+}
+
+TEST(SceneRenderer, EmptySceneIsBackgroundOnly) {
+  SceneRenderer r(200, 120);
+  const maps::LaneGraph empty;
+  const ForecastScene none;
+  const Image img = r.render(empty, none, r.view_of(ViewKind::kScene, empty, none));
+  ASSERT_EQ(img.width, 200);
+  ASSERT_EQ(img.height, 120);
+  EXPECT_EQ(count_not(img, palette::kBackground, 0, img.height), 0u);
+}
+
+TEST(SceneRenderer, ImageIsNotUpsideDownOrMirrored) {
+  SceneRenderer r(200, 200);
+  const maps::LaneGraph empty;
+  ForecastScene sc;
+  sim::VehicleState v;
+  v.id = "north";
+  v.cls = sim::AgentClass::kBus;
+  v.center_m = {30.0, 30.0};  // north-east of the centre
+  sc.vehicles.push_back(v);
+  const View view = View::centered({0.0, 0.0}, M_PI / 2.0, 100.0, 200, 200);  // north up, 2 px/m
+  const Image img = r.render(empty, sc, view, nothing_but_vehicles());
+  EXPECT_GT(count_not(img, palette::kBackground, 0, 100), 0u);
+  EXPECT_EQ(count_not(img, palette::kBackground, 100, 200), 0u);
+  EXPECT_EQ(img.at(160, 40), class_color(sim::AgentClass::kBus));  // right half, top half
+  EXPECT_EQ(img.at(40, 40), palette::kBackground);
+}
+
+TEST(SceneRenderer, TargetViewPutsTheHeadingUp) {
+  SceneRenderer r(200, 200);
+  const maps::LaneGraph empty;
+  ForecastScene sc;
+  sc.target_id = "t";
+  sim::VehicleState t;
+  t.id = "t";
+  t.center_m = {100.0, 50.0};
+  t.heading_rad = M_PI;  // driving west
+  sim::VehicleState ahead = t;
+  ahead.id = "ahead";
+  ahead.cls = sim::AgentClass::kTruck;
+  ahead.center_m = {85.0, 50.0};  // 15 m west: ahead of the target
+  sim::VehicleState left = t;
+  left.id = "left";
+  left.cls = sim::AgentClass::kBicycle;
+  left.center_m = {100.0, 40.0};  // 10 m south: on the target's left when it drives west
+  sc.vehicles = {t, ahead, left};
+  const View view = r.view_of(ViewKind::kTarget, empty, sc, 50.0);  // 4 px/m
+  const Image img = r.render(empty, sc, view, nothing_but_vehicles());
+  EXPECT_EQ(img.at(100, 100), class_color(sim::AgentClass::kCar));
+  EXPECT_EQ(img.at(100, 40), class_color(sim::AgentClass::kTruck));
+  EXPECT_EQ(img.at(60, 100), class_color(sim::AgentClass::kBicycle));
+}
+
+TEST(SceneRenderer, TextIsDrawn) {
+  SceneRenderer r(400, 300);
+  const auto g = demo_graph();
+  ForecastScene a = demo_scene(), b = demo_scene();
+  b.time_s = 987.6;
+  b.target_id = "other-vehicle";
+  b.metrics->min_fde6 = 8.88;
+  Layers only_header = nothing_but_vehicles();
+  only_header.vehicles = false;
+  only_header.header = true;
+  const View view = View::centered({0, 0}, M_PI / 2, 100, 400, 300);
+  const Image ia = r.render(g, a, view, only_header), ib = r.render(g, b, view, only_header);
+  std::size_t differ = 0, ink = 0;
+  for (int y = 0; y < 80; ++y) {
+    for (int x = 0; x < 250; ++x) {
+      differ += ia.at(x, y) != ib.at(x, y) ? 1 : 0;
+      ink += channel_diff(ia.at(x, y), palette::kText) < 60 ? 1 : 0;  // dark text pixels
+    }
+  }
+  EXPECT_GT(differ, 50u);
+  EXPECT_GT(ink, 20u);
+}
+
+TEST(SceneRenderer, WorksWithoutADisplay) {
+  ::unsetenv("DISPLAY");
+  ::unsetenv("WAYLAND_DISPLAY");
+  SceneRenderer r(64, 64);
+  const auto g = demo_graph();
+  const Image img = r.render_map(g);
+  EXPECT_GT(count_not(img, palette::kBackground, 0, 64), 0u);
+}
+
+TEST(SceneRenderer, ResizeKeepsWorking) {
+  SceneRenderer r(100, 100);
+  const auto g = demo_graph();
+  r.resize(300, 150);
+  const Image img = r.render_map(g);
+  EXPECT_EQ(img.width, 300);
+  EXPECT_EQ(img.height, 150);
+  EXPECT_GT(count_not(img, palette::kBackground, 0, 150), 0u);
+}
+
+TEST(SceneRenderer, BadSizesAreInputErrors) {
+  EXPECT_THROW(SceneRenderer(0, 100), InputError);
+  EXPECT_THROW(SceneRenderer(100, kMaxImageSizePx + 1), InputError);
+  EXPECT_THROW(SceneRenderer(-5, 100), InputError);
+  EXPECT_THROW(View::centered({0, 0}, 0.0, 0.0, 100, 100), InputError);
+  EXPECT_THROW(render_map_png(demo_graph(), "/tmp/never.png", 0), InputError);
+  EXPECT_THROW(render_map_png(demo_graph(), "/tmp/never.png", 9000), InputError);
+  try {
+    check_image_size(0, 0);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("8192"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneRenderer, UnknownTargetIsAnInputErrorNamingIt) {
+  SceneRenderer r(64, 64);
+  const auto g = demo_graph();
+  ForecastScene sc = demo_scene();
+  sc.target_id = "ghost_17";
+  try {
+    r.view_of(ViewKind::kTarget, g, sc);
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ghost_17"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneRenderer, ModesAndProbabilitiesMustAgree) {
+  SceneRenderer r(64, 64);
+  const auto g = demo_graph();
+  ForecastScene sc = demo_scene();
+  sc.probabilities.pop_back();
+  EXPECT_THROW(r.render(g, sc, r.view_of(ViewKind::kScene, g, sc)), Error);
+}
+
+// Golden picture: the demo scene, target view, 256 x 256. Regenerate after an intended
+// change of the drawing with  LGT_UPDATE_GOLDEN=1 ./render_test --gtest_filter=*Golden*
+// and look at tests/render/data/golden_target_256.png before committing it.
+TEST(SceneRenderer, MatchesGoldenImage) {
+  const std::filesystem::path golden =
+      std::filesystem::path(LGT_TEST_DATA_DIR) / "golden_target_256.png";
+  SceneRenderer r(256, 256);
+  const auto g = demo_graph();
+  const auto sc = demo_scene();
+  const Image img = r.render(g, sc, r.view_of(ViewKind::kTarget, g, sc, 120.0));
+  const char* update = std::getenv("LGT_UPDATE_GOLDEN");
+  if (update != nullptr && std::string(update) == "1") {
+    write_png(img, golden);
+    GTEST_SKIP() << "wrote " << golden;
+  }
+  const Image want = read_png(golden);
+  ASSERT_EQ(want.width, img.width);
+  ASSERT_EQ(want.height, img.height);
+  constexpr int kTolerance = 24;         // per channel: rasteriser / MSAA resolve differences
+  constexpr double kMaxFraction = 0.01;  // of pixels beyond the tolerance
+  std::size_t bad = 0;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x)
+      bad += channel_diff(img.at(x, y), want.at(x, y)) > kTolerance ? 1 : 0;
+  }
+  const double fraction = static_cast<double>(bad) / (img.width * img.height);
+  if (fraction > kMaxFraction)
+    write_png(img, std::filesystem::temp_directory_path() / "golden_target_256.actual.png");
+  EXPECT_LE(fraction, kMaxFraction)
+      << bad << " pixels differ; actual picture written to "
+      << std::filesystem::temp_directory_path() / "golden_target_256.actual.png";
+}
+
+}  // namespace
+}  // namespace lgt::render
