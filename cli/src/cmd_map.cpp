@@ -10,6 +10,7 @@
 #include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
 #include "lgt/maps/summary.h"
+#include "lgt/render/scene_renderer.h"
 
 namespace lgt::cli {
 namespace {
@@ -17,6 +18,8 @@ namespace {
 struct MapArgs {
   std::string net;
   std::string out;
+  std::string png;
+  int png_size = 2048;
   maps::LaneGraphOptions options;
 };
 
@@ -59,7 +62,14 @@ int run(const MapArgs& a) {
       throw InputError(a.out + ": cannot create folder " + parent.string() + ": " + ec.message());
     maps::write_av2_json(graph, a.out);
   }
-  print_summary(a, graph, build_s, seconds_since(t1));
+  const double write_s = seconds_since(t1);
+  print_summary(a, graph, build_s, write_s);
+  if (!a.png.empty()) {
+    const auto t2 = std::chrono::steady_clock::now();
+    render::render_map_png(graph, a.png, a.png_size);
+    std::printf("  picture             %s (%d px, %.3f s)\n", a.png.c_str(), a.png_size,
+                seconds_since(t2));
+  }
   return 0;
 }
 
@@ -91,6 +101,12 @@ void add(CLI::App& app) {
                   "shortest-path-distance matrices (stored in the map for its users)")
       ->capture_default_str()
       ->check(CLI::Range(1, 32767));
+  cmd->add_option("--png", args->png,
+                  "also draw the lane graph to this PNG: lane surfaces, centerlines, lane marks\n"
+                  "(dashed = lane change allowed, solid = not), junctions tinted, successor arrows");
+  cmd->add_option("--png-size", args->png_size, "picture size in pixels (square)")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 8192));
   cmd->callback([args] { exit_code() = run(*args); });
 }
 

@@ -7,12 +7,14 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <unordered_map>
 
 #include "commands.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
 #include "lgt/predictor/factory.h"
+#include "lgt/render/snapshots.h"
 #include "lgt/sim/closed_loop.h"
 #include "lgt/sim/results.h"
 #include "progress.h"
@@ -37,6 +39,80 @@ struct RunArgs {
   bool save_forecasts = false;
   bool quiet = false;
   int threads = 2;
+  // Snapshots (pictures of chosen forecasts).
+  bool snapshots = false;
+  render::SnapshotPolicy snapshot_policy;
+  int snapshot_size = 1024;
+  std::string snapshot_view = "target";
+  std::string animate;  // vehicle id: its forecasts over time as an animation
+  std::string animate_format = "gif";
+};
+
+// Keeps the scenes of forecasts the selector may want until they are graded, then hands
+// the chosen ones to the writer.
+class SnapshotTaker {
+ public:
+  SnapshotTaker(const RunArgs& a, const std::filesystem::path& dir, const maps::LaneGraph& graph)
+      : graph_(graph), selector_(policy_of(a)), writer_(dir, options_of(a)) {}
+
+  void on_forecasts(const std::vector<sim::Forecast>& forecasts, const sim::SceneSnapshot& s,
+                    const sim::History& h) {
+    for (const auto& f : forecasts) {
+      if (!selector_.wants(f.vehicle_id, f.time_s)) continue;
+      kept_[key(f.vehicle_id, f.time_s)] = render::make_forecast_scene(
+          f.vehicle_id, f.time_s, s.vehicles, h.of(f.vehicle_id), {}, f.modes, f.probabilities,
+          std::nullopt);
+    }
+  }
+  void on_graded(const sim::GradedForecast& g) {
+    const auto it = kept_.find(key(g.forecast.vehicle_id, g.forecast.time_s));
+    if (it == kept_.end()) return;
+    render::ForecastScene scene = std::move(it->second);
+    kept_.erase(it);
+    scene.title = g.scenario_id;
+    scene.truth = g.truth;
+    scene.metrics = render::to_metrics(g.score);
+    for (const auto& chosen : selector_.offer(std::move(scene))) writer_.write(graph_, chosen);
+  }
+  // Draws the worst-k pictures, writes the index and the animation; returns the count.
+  std::size_t finish(const std::string& title, const RunArgs& a) {
+    for (const auto& chosen : selector_.finish()) writer_.write(graph_, chosen);
+    writer_.write_index(title);
+    if (!a.animate.empty()) {
+      const auto out = writer_.folder() / (a.animate + "." + a.animate_format);
+      if (!writer_.write_animation(a.animate, out)) {
+        std::cerr << "lgt run: note: fewer than two graded forecasts of " << a.animate
+                  << ", no animation written\n";
+      }
+    }
+    return writer_.records().size();
+  }
+  const std::filesystem::path& folder() const { return writer_.folder(); }
+
+ private:
+  static long long key_t(double t) { return std::llround(t * 10.0); }
+  static std::string key(const std::string& id, double t) {
+    return id + "@" + std::to_string(key_t(t));
+  }
+  static render::SnapshotPolicy policy_of(const RunArgs& a) {
+    render::SnapshotPolicy p = a.snapshot_policy;
+    if (!a.animate.empty()) p.vehicle_id = a.animate;
+    // --snapshots alone: the 12 worst forecasts of the run.
+    if (p.every_s <= 0.0 && p.worst_k == 0 && !p.misses_only && p.vehicle_id.empty()) {
+      p.worst_k = 12;
+    }
+    return p;
+  }
+  static render::SnapshotOptions options_of(const RunArgs& a) {
+    render::SnapshotOptions o;
+    o.size_px = a.snapshot_size;
+    o.view = a.snapshot_view == "scene" ? render::ViewKind::kScene : render::ViewKind::kTarget;
+    return o;
+  }
+  const maps::LaneGraph& graph_;
+  render::SnapshotSelector selector_;
+  render::SnapshotWriter writer_;
+  std::unordered_map<std::string, render::ForecastScene> kept_;
 };
 
 int run(const RunArgs& a) {
@@ -80,6 +156,9 @@ int run(const RunArgs& a) {
     sim::write_tracks_header(tracks_csv->stream());
   }
 
+  std::optional<SnapshotTaker> snapshots;
+  if (a.snapshots || !a.animate.empty()) snapshots.emplace(a, dir, graph);
+
   sim::Session session(so);
   Progress progress(!a.quiet);
   sim::LoopOptions lo;
@@ -95,13 +174,19 @@ int run(const RunArgs& a) {
   lo.on_graded = [&](const sim::GradedForecast& g) {
     sim::write_graded_row(graded_csv.stream(), g);
     if (truth_csv) sim::write_truth_row(truth_csv->stream(), g);
+    if (snapshots) snapshots->on_graded(g);
   };
   if (a.save_forecasts) {
     lo.on_step = [&](const sim::SceneSnapshot& s) { sim::write_tracks_rows(tracks_csv->stream(), s); };
+  }
+  if (a.save_forecasts || snapshots) {
     lo.on_forecasts = [&](const std::vector<sim::Forecast>& fs, const sim::SceneSnapshot& s,
-                          const sim::History&) {
-      const std::string id = sim::make_scenario_id(scenario, s.time_s);
-      for (const auto& f : fs) sim::write_forecast_rows(forecasts_csv->stream(), id, f);
+                          const sim::History& h) {
+      if (forecasts_csv) {
+        const std::string id = sim::make_scenario_id(scenario, s.time_s);
+        for (const auto& f : fs) sim::write_forecast_rows(forecasts_csv->stream(), id, f);
+      }
+      if (snapshots) snapshots->on_forecasts(fs, s, h);
     };
   }
   const auto forecast = [&](const sim::SceneSnapshot& s, const sim::History& h,
@@ -111,6 +196,12 @@ int run(const RunArgs& a) {
   const sim::LoopResult r = sim::run_closed_loop(session, forecast, lo);
   progress.done();
 
+  std::size_t pictures = 0;
+  if (snapshots) {
+    pictures = snapshots->finish(scenario + " — " + predictor->name() + ", seed " +
+                                     std::to_string(a.seed),
+                                 a);
+  }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   nlohmann::json manifest = base_manifest("run");
@@ -127,6 +218,7 @@ int run(const RunArgs& a) {
                    {"simulated_s", r.sim_time_s},
                    {"forecasts", r.forecasts},
                    {"max_vehicles", r.max_vehicles},
+                   {"snapshots", pictures},
                    {"wall_s", wall_s},
                    {"timing_s",
                     {{"sumo_step", r.step_s},
@@ -151,6 +243,10 @@ int run(const RunArgs& a) {
     std::cout.unsetf(std::ios::fixed);
   }
   sim::print_metric_table(std::cout, r.metrics);
+  if (snapshots) {
+    std::cout << "snapshots: " << pictures << " pictures, index "
+              << (snapshots->folder() / "index.html").string() << "\n";
+  }
   std::cout << "results: " << dir.string() << "\n";
   return 0;
 }
@@ -192,6 +288,40 @@ void add(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   cmd->add_flag("-q,--quiet", opts->quiet, "no progress, only the final table");
+  auto* snap = "Snapshots";
+  cmd->add_flag("--snapshots", opts->snapshots,
+                "write pictures of chosen forecasts to <run>/snapshots/ with index.html and\n"
+                "index.md; alone it picks the 12 worst forecasts by minFDE6")
+      ->group(snap);
+  cmd->add_option("--snapshot-every", opts->snapshot_policy.every_s,
+                  "pictures of the forecasts of the first tick after every N simulated seconds")
+      ->group(snap)
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--snapshot-worst", opts->snapshot_policy.worst_k,
+                  "pictures of the K worst forecasts by minFDE6")
+      ->group(snap);
+  cmd->add_flag("--snapshot-misses", opts->snapshot_policy.misses_only,
+                "only forecasts that missed (minFDE6 > 2 m)")
+      ->group(snap);
+  cmd->add_option("--snapshot-vehicle", opts->snapshot_policy.vehicle_id,
+                  "only this vehicle's forecasts")
+      ->group(snap);
+  cmd->add_option("--snapshot-size", opts->snapshot_size, "picture size in pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 8192))
+      ->group(snap);
+  cmd->add_option("--snapshot-view", opts->snapshot_view,
+                  "target: centred on the vehicle, its heading up; scene: the whole network")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"target", "scene"}))
+      ->group(snap);
+  cmd->add_option("--animate", opts->animate,
+                  "one vehicle's forecasts over time as an animation in snapshots/ (ffmpeg)")
+      ->group(snap);
+  cmd->add_option("--animate-format", opts->animate_format, "gif or mp4")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"gif", "mp4"}))
+      ->group(snap);
   cmd->callback([opts] { exit_code() = run(*opts); });
 }
 

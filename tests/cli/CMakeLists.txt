@@ -30,3 +30,6 @@ cli_test(cli_score_roundtrip 0 "roundtrip ok" ${CMAKE_CURRENT_SOURCE_DIR}/score_
 set_tests_properties(cli_score_roundtrip PROPERTIES DEPENDS cli_run_ci_small)
 cli_test(cli_score_missing_file 2 "nonexistent.csv" ${LGT} score /nonexistent.csv /nonexistent2.csv)
 cli_test(cli_bench_small 0 "overhead ratio" ${LGT} bench ${SCN}/ci_small/ci_small.sumocfg --end 20 --reps 1 --scale 1)
+cli_test(cli_run_snapshots 0 "snapshots: 3 pictures" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lane --snapshots --snapshot-worst 3 --snapshot-size 256 -q -o ${OUT}/snapshots)
+cli_test(cli_run_snapshot_bad_view 2 "snapshot-view" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg --snapshots --snapshot-view upside)
+cli_test(cli_map_png 0 "picture +.*lanes.png" ${LGT} map ${SCN}/ci_small/ci_small.net.xml --png ${OUT}/lanes.png --png-size 512)

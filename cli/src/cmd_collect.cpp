@@ -1,0 +1,162 @@
+// lgt collect: run SUMO scenarios and write LGT training samples as dataset shards.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "lgt/maps/builder.h"
+#include "lgt/maps/error.h"
+#include "lgt/predictor/dataset.h"
+#include "lgt/sim/session.h"
+#include "progress.h"
+#include "run_common.h"
+
+namespace lgt::cli {
+namespace {
+namespace fs = std::filesystem;
+
+struct CollectArgs {
+  std::vector<std::string> scenarios;
+  std::vector<int> seeds{1};
+  std::vector<double> scales{1.0};
+  std::string out = "data/lgt";
+  std::vector<std::string> test_scenarios{"roundabout", "lefthand", "random_net"};
+  std::vector<int> val_seeds;
+  double end_s = -1.0;
+  double period_s = 1.0;
+  double min_history_s = 1.0;
+  bool skip_existing = false;
+  bool quiet = false;
+  predictor::FeatureOptions features;
+};
+
+// A bare name means the bundled scenarios/<name>/<name>.sumocfg.
+std::string resolve_scenario(const std::string& s) {
+  if (s.size() > 8 && s.rfind(".sumocfg") == s.size() - 8) return s;
+  const fs::path p = fs::path(LGT_SOURCE_DIR) / "scenarios" / s / (s + ".sumocfg");
+  if (!fs::exists(p)) throw InputError("collect: no scenario '" + s + "' (looked for " + p.string() + ")");
+  return p.string();
+}
+
+std::string scale_tag(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", s);
+  return buf;
+}
+
+int run(const CollectArgs& a) {
+  if (a.scenarios.empty()) throw InputError("collect: no scenarios given");
+  if (!(a.period_s > 0)) throw InputError("collect: --period must be > 0");
+  const std::set<std::string> test(a.test_scenarios.begin(), a.test_scenarios.end());
+  const std::set<int> val(a.val_seeds.begin(), a.val_seeds.end());
+  std::size_t total = 0, total_dropped = 0;
+  const auto t_start = std::chrono::steady_clock::now();
+  for (const auto& sc : a.scenarios) {
+    const std::string cfg = resolve_scenario(sc);
+    const std::string name = scenario_name(cfg);
+    for (int seed : a.seeds) {
+      for (double scale : a.scales) {
+        const std::string sp = test.count(name) ? "test" : val.count(seed) ? "val" : "train";
+        const fs::path dir = fs::path(a.out) / sp;
+        const fs::path shard =
+            dir / (name + "-s" + std::to_string(seed) + "-x" + scale_tag(scale) + predictor::kShardExtension);
+        if (a.skip_existing && fs::exists(shard)) {
+          std::fprintf(stderr, "collect: %s exists, skipped\n", shard.string().c_str());
+          continue;
+        }
+        std::error_code ec;
+        fs::create_directories(dir, ec);
+        if (ec) throw InputError("collect: cannot create " + dir.string() + ": " + ec.message());
+
+        sim::SessionOptions so;
+        so.sumocfg = cfg;
+        so.seed = seed;
+        so.demand_scale = scale;
+        so.end_s = a.end_s;
+        sim::Session session(so);
+        const maps::LaneGraph graph = maps::build_lane_graph(session.net_file());
+        predictor::SampleMeta base;
+        base.scenario = name;
+        base.net_file = session.net_file();
+        base.seed = seed;
+        base.scale = scale;
+        predictor::CollectorOptions co;
+        co.features = a.features;
+        co.sample_period_s = a.period_s;
+        co.min_history_steps = std::max(1, static_cast<int>(std::lround(a.min_history_s / 0.1)));
+        co.history_capacity = static_cast<std::size_t>(a.features.history_steps);
+        predictor::SampleCollector collector(graph, base, co);
+        std::vector<predictor::Sample> samples;
+        Progress progress(!a.quiet);
+        while (!session.finished()) {
+          const sim::SceneSnapshot& snap = session.step();
+          collector.push(snap);
+          for (auto& s : collector.take_completed()) samples.push_back(std::move(s));
+          char line[256];
+          std::snprintf(line, sizeof(line), "%s s%d x%s [%s]: t=%.0f s, %zu vehicles, %zu samples, %zu dropped",
+                        name.c_str(), seed, scale_tag(scale).c_str(), sp.c_str(), snap.time_s,
+                        snap.vehicles.size(), samples.size(), collector.dropped());
+          progress.update(a.end_s > 0 ? std::min(1.0, snap.time_s / a.end_s) : -1.0, line);
+        }
+        progress.done();
+        predictor::write_shard(shard.string(), samples, a.features, sp);
+        total += samples.size();
+        total_dropped += collector.dropped();
+        std::fprintf(stderr, "collect: %s: %zu samples (%zu dropped: vehicle left / teleported before 6 s), %.0f s elapsed\n",
+                     shard.string().c_str(), samples.size(), collector.dropped(),
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
+      }
+    }
+  }
+  std::printf("lgt collect: %zu samples written below %s (%zu dropped)\n", total, a.out.c_str(),
+              total_dropped);
+  return 0;
+}
+
+void add(CLI::App& app) {
+  auto a = std::make_shared<CollectArgs>();
+  auto* cmd = app.add_subcommand(
+      "collect",
+      "Run SUMO scenarios and write LGT training samples: every vehicle once per --period\n"
+      "whose full 6 s future then happens in the simulation (vehicles that leave or teleport\n"
+      "earlier are dropped and counted), with its 5 s history (shorter ones padded and\n"
+      "flagged), its neighbours and nearby lane segments in its own frame. One shard per\n"
+      "(scenario, seed, scale) in <out>/<split>/; splits are by scenario and seed, never by\n"
+      "sample: --test scenarios go to test/ whole, --val-seeds to val/, the rest to train/.");
+  cmd->add_option("scenarios", a->scenarios,
+                  "scenario names (scenarios/<name>/<name>.sumocfg) or .sumocfg paths")
+      ->required();
+  cmd->add_option("--seeds", a->seeds, "SUMO seeds, one run each")->delimiter(',')->capture_default_str();
+  cmd->add_option("--scale", a->scales, "demand scales (SUMO --scale), one run each")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("-o,--out", a->out, "dataset folder")->capture_default_str();
+  cmd->add_option("--test", a->test_scenarios, "scenarios held out whole for test/")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--val-seeds", a->val_seeds, "seeds whose runs go to val/ (non-test scenarios)")
+      ->delimiter(',');
+  cmd->add_option("--end", a->end_s, "stop each run after this many simulated seconds (default: the scenario's end)");
+  cmd->add_option("--period", a->period_s, "seconds between two samples of one vehicle")->capture_default_str();
+  cmd->add_option("--min-history", a->min_history_s, "skip vehicles observed for less than this (s)")
+      ->capture_default_str();
+  cmd->add_option("--max-agents", a->features.max_agents, "agents per sample (target included)")
+      ->capture_default_str();
+  cmd->add_option("--max-lanes", a->features.max_lanes, "lane segments per sample")->capture_default_str();
+  cmd->add_flag("--skip-existing", a->skip_existing, "keep shards that already exist (resume a collection)");
+  cmd->add_flag("-q,--quiet", a->quiet, "no progress line");
+  cmd->callback([a] { exit_code() = run(*a); });
+}
+
+}  // namespace
+
+LGT_REGISTER_COMMAND(60, add);
+
+}  // namespace lgt::cli

@@ -1,0 +1,189 @@
+// lgt eval: open-loop metrics of LGT and the physics baselines on held-out dataset shards.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "lgt/maps/atomic_file.h"
+#include "lgt/maps/builder.h"
+#include "lgt/maps/error.h"
+#include "lgt/predictor/dataset.h"
+#include "lgt/predictor/factory.h"
+#include "lgt/predictor/lgt_predictor.h"
+#include "lgt/predictor/predictor.h"
+#include "lgt/sim/metrics.h"
+#include "progress.h"
+#include "run_common.h"
+
+namespace lgt::cli {
+namespace {
+namespace fs = std::filesystem;
+
+struct EvalArgs {
+  std::vector<std::string> data{"data/lgt/test"};
+  std::string model;  // "" = shipped
+  std::vector<std::string> predictors{"lgt", "lane", "cv"};
+  std::string json_out;
+  std::size_t max_samples = 0;
+  std::size_t every = 1;
+  int threads = 2;
+  bool quiet = false;
+};
+
+nlohmann::json summary_json(const sim::MetricSummary& m) {
+  return {{"count", m.count},       {"b_min_fde6", m.b_min_fde6}, {"min_ade6", m.min_ade6},
+          {"min_fde6", m.min_fde6}, {"mr6", m.mr6},               {"min_ade1", m.min_ade1},
+          {"min_fde1", m.min_fde1}, {"mr1", m.mr1}};
+}
+
+struct Scores {
+  sim::MetricAccumulator overall;
+  std::map<std::string, sim::MetricAccumulator> by_scenario, by_class;
+  double seconds = 0.0;
+  void add(const predictor::Sample& s, const sim::ForecastScore& sc) {
+    overall.add(sc);
+    by_scenario[s.meta.scenario].add(sc);
+    by_class[sim::to_string(s.meta.cls)].add(sc);
+  }
+};
+
+void print_row(const std::string& name, const sim::MetricSummary& m) {
+  std::printf("| %-10s | %8zu | %9.3f | %7.3f | %7.3f | %5.3f | %7.3f | %7.3f | %5.3f |\n",
+              name.c_str(), m.count, m.b_min_fde6, m.min_ade6, m.min_fde6, m.mr6, m.min_ade1,
+              m.min_fde1, m.mr1);
+}
+
+int run(const EvalArgs& a) {
+  std::vector<predictor::Sample> samples;
+  for (const auto& d : a.data) {
+    for (const auto& shard : predictor::find_shards(d)) {
+      auto part = predictor::read_shard(shard);
+      for (std::size_t i = 0; i < part.size(); i += std::max<std::size_t>(1, a.every)) {
+        if (a.max_samples > 0 && samples.size() >= a.max_samples) break;
+        samples.push_back(std::move(part[i]));
+      }
+    }
+  }
+  if (samples.empty()) throw InputError("eval: the shards hold no samples");
+  const std::string model = a.model.empty() ? predictor::default_model_path() : a.model;
+  std::map<std::string, Scores> results;
+  std::map<std::string, maps::LaneGraph> graphs;
+  for (const auto& name : a.predictors) {
+    Scores& sc = results[name];
+    const auto t0 = std::chrono::steady_clock::now();
+    Progress progress(!a.quiet);
+    if (name == "lgt") {
+      predictor::LgtPredictorOptions po;
+      po.threads = a.threads;
+      predictor::LgtForecaster fc(model, po);
+      const std::size_t batch = 256;
+      for (std::size_t start = 0; start < samples.size(); start += batch) {
+        std::vector<const predictor::SceneFeatures*> scenes;
+        const std::size_t end = std::min(samples.size(), start + batch);
+        for (std::size_t i = start; i < end; ++i) scenes.push_back(&samples[i].features);
+        const auto out = fc.forecast(scenes);
+        for (std::size_t i = start; i < end; ++i) {
+          const auto& f = out[i - start];
+          sc.add(samples[i], sim::score_forecast(f.modes, f.probabilities, predictor::truth_world(samples[i])));
+        }
+        progress.update(double(end) / samples.size(), "lgt " + std::to_string(end) + " samples");
+      }
+    } else {
+      std::unique_ptr<predictor::Predictor> p;
+      if (name == "cv") {
+        p = predictor::make_constant_velocity();
+      } else if (name == "lane") {
+        p = predictor::make_lane_following();
+      } else {
+        throw InputError("eval: unknown predictor '" + name + "' (choose lgt, lane, cv)");
+      }
+      for (std::size_t i = 0; i < samples.size(); ++i) {
+        const auto& s = samples[i];
+        auto it = graphs.find(s.meta.net_file);
+        if (it == graphs.end()) {
+          it = graphs.emplace(s.meta.net_file, maps::build_lane_graph(s.meta.net_file)).first;
+        }
+        const auto scene = predictor::reconstruct_scene(s);
+        predictor::PredictionRequest req;
+        req.snapshot = &scene.snapshot;
+        req.history = &scene.history;
+        req.graph = &it->second;
+        req.targets = {s.meta.vehicle_id};
+        const auto out = p->predict(req);
+        sc.add(s, sim::score_forecast(out.at(0).modes, out.at(0).probabilities, scene.truth_world));
+        if (i % 500 == 0) progress.update(double(i) / samples.size(), name + " " + std::to_string(i) + " samples");
+      }
+    }
+    progress.done();
+    sc.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  std::printf("lgt eval: %zu held-out samples (%s), model %s\n", samples.size(),
+              a.data.front().c_str(), model.c_str());
+  std::printf("| predictor  |  samples | b-minFDE6 | minADE6 | minFDE6 |   MR6 | minADE1 | minFDE1 |   MR1 |\n");
+  std::printf("|------------|---------:|----------:|--------:|--------:|------:|--------:|--------:|------:|\n");
+  for (const auto& name : a.predictors) print_row(name, results[name].overall.summary());
+  std::printf("\nby scenario (minFDE6 / minFDE1 / MR6):\n");
+  for (const auto& name : a.predictors) {
+    for (const auto& [scn, acc] : results[name].by_scenario) {
+      const auto m = acc.summary();
+      std::printf("  %-6s %-20s n=%6zu  %.3f / %.3f / %.3f\n", name.c_str(), scn.c_str(), m.count,
+                  m.min_fde6, m.min_fde1, m.mr6);
+    }
+  }
+  if (!a.json_out.empty()) {
+    nlohmann::json j;
+    j["manifest"] = base_manifest("eval");
+    j["manifest"]["model"] = model;
+    j["manifest"]["data"] = a.data;
+    j["manifest"]["samples"] = samples.size();
+    j["manifest"]["every"] = a.every;
+    for (const auto& name : a.predictors) {
+      const auto& r = results[name];
+      nlohmann::json pj;
+      pj["overall"] = summary_json(r.overall.summary());
+      for (const auto& [k, v] : r.by_scenario) pj["by_scenario"][k] = summary_json(v.summary());
+      for (const auto& [k, v] : r.by_class) pj["by_class"][k] = summary_json(v.summary());
+      pj["seconds"] = r.seconds;
+      j["predictors"][name] = pj;
+    }
+    const fs::path parent = fs::path(a.json_out).parent_path();
+    if (!parent.empty()) fs::create_directories(parent);
+    write_file_atomic(a.json_out, j.dump(2) + "\n");
+    std::printf("\nwrote %s\n", a.json_out.c_str());
+  }
+  return 0;
+}
+
+void add(CLI::App& app) {
+  auto a = std::make_shared<EvalArgs>();
+  auto* cmd = app.add_subcommand(
+      "eval",
+      "Open-loop metrics on held-out dataset shards (lgt collect) for LGT and the physics\n"
+      "baselines, in the paper's Table I columns (b-minFDE6, minADE6, minFDE6, MR6, minADE1,\n"
+      "minFDE1, MR1; Argoverse 2 definitions, miss = minFDE > 2 m), overall, by scenario and\n"
+      "by vehicle class. Baselines see the scene rebuilt from the sample (target lane, speed,\n"
+      "histories) and the scenario's lane graph.");
+  cmd->add_option("data", a->data, "shards or folders (default data/lgt/test)")->capture_default_str();
+  cmd->add_option("-m,--model", a->model, "LGT checkpoint (default: the shipped one)");
+  cmd->add_option("-p,--predictors", a->predictors, "which to evaluate")->delimiter(',')->capture_default_str();
+  cmd->add_option("--json", a->json_out, "also write the metrics as JSON (atomically)");
+  cmd->add_option("--max-samples", a->max_samples, "evaluate at most this many samples (0 = all)");
+  cmd->add_option("--every", a->every, "use every n-th sample of each shard (an even subsample)")
+      ->capture_default_str();
+  cmd->add_option("-j,--threads", a->threads, "LibTorch CPU threads")->capture_default_str();
+  cmd->add_flag("-q,--quiet", a->quiet, "no progress line");
+  cmd->callback([a] { exit_code() = run(*a); });
+}
+
+}  // namespace
+
+LGT_REGISTER_COMMAND(62, add);
+
+}  // namespace lgt::cli

@@ -1,0 +1,223 @@
+// lgt suite: scenarios x seeds x scales x predictors from a manifest, every run its own
+// `lgt run` process (libsumo holds one simulation per process), at most -j at once; then
+// summary.json (deterministic), summary.md, timing.json and, for density sweeps, density.png.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "commands.h"
+#include "lgt/maps/atomic_file.h"
+#include "lgt/maps/error.h"
+#include "lgt/scenarios/manifest.h"
+#include "lgt/scenarios/process_pool.h"
+#include "lgt/scenarios/suite.h"
+
+namespace lgt::cli {
+namespace {
+
+namespace fs = std::filesystem;
+namespace sc = lgt::scenarios;
+using nlohmann::json;
+
+struct SuiteArgs {
+  std::string manifest;
+  int jobs = 0;  // 0 = hardware threads
+  std::string scales;
+  std::string out;
+  std::string results_dir = "lgt-results";
+  double end_s = -1.0;
+};
+
+std::string utc_stamp(const char* format) {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[64];
+  std::strftime(buf, sizeof(buf), format, &tm);
+  return buf;
+}
+
+std::string indent(const std::string& text, const std::string& prefix) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t j = std::min(text.find('\n', i), text.size());
+    out += prefix + text.substr(i, j - i) + "\n";
+    i = j + 1;
+  }
+  return out;
+}
+
+int suite(const SuiteArgs& a) {
+  const fs::path source(LGT_SOURCE_DIR);
+  const std::string manifest_path =
+      a.manifest.empty() ? (source / "scenarios" / "suites" / "default.json").string() : a.manifest;
+  sc::ManifestOptions mo;
+  mo.bundled_dir = (source / "scenarios").string();
+  mo.known_predictors = {"lgt", "lane", "cv"};
+  sc::SuiteManifest m = sc::load_manifest(manifest_path, mo);
+  if (!a.scales.empty()) m.scales = sc::parse_scale_list(a.scales);
+  if (a.end_s > 0.0) m.end_s = a.end_s;
+
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(hw);
+  const int threads = std::max(1, static_cast<int>(hw) / jobs);
+  fs::path dir = a.out;
+  if (dir.empty()) {
+    dir = fs::path(a.results_dir) / ("suite-" + m.name + "-" + utc_stamp("%Y%m%d-%H%M%S"));
+    for (int i = 2; fs::exists(dir); ++i) {
+      dir = fs::path(a.results_dir) / ("suite-" + m.name + "-" + utc_stamp("%Y%m%d-%H%M%S") + "-" +
+                                       std::to_string(i));
+    }
+  }
+  const fs::path runs_dir = dir / "runs";
+  fs::create_directories(runs_dir);
+
+  const std::vector<sc::RunSpec> plan = sc::plan_runs(m);
+  std::vector<sc::Job> job_list;
+  for (const auto& r : plan) {
+    const fs::path rd = runs_dir / r.id;
+    fs::remove_all(rd);  // never read a stale metrics.json from an earlier suite
+    fs::create_directories(rd);
+    job_list.push_back({sc::run_arguments(m, r, rd.string(), threads), (rd / "stdout.log").string(),
+                        (rd / "stderr.log").string()});
+  }
+  const auto n = [](std::size_t k, const char* what) {
+    return std::to_string(k) + " " + what + (k == 1 ? "" : "s");
+  };
+  std::cerr << "lgt suite: " << m.name << " (" << manifest_path << "): "
+            << n(m.scenarios.size(), "scenario") << " x " << n(m.seeds.size(), "seed") << " x "
+            << n(m.scales.size(), "scale") << " x " << n(m.predictors.size(), "predictor") << " = "
+            << n(plan.size(), "run") << ", " << jobs << " at a time -> " << dir.string() << "\n";
+
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  std::size_t done = 0, failed = 0;
+  const std::string started_utc = utc_stamp("%Y-%m-%dT%H:%M:%SZ");
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto on_done = [&](std::size_t i, const sc::JobResult& r) {
+    ++done;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!r.ok()) {
+      ++failed;
+      std::string why = r.error.empty() ? (r.signal ? "killed by signal " + std::to_string(r.signal)
+                                                    : "exit code " + std::to_string(r.exit_code))
+                                        : r.error;
+      if (tty) std::fprintf(stderr, "\r\033[K");
+      std::fprintf(stderr, "FAILED %s (%s); last lines of %s:\n%s", plan[i].id.c_str(), why.c_str(),
+                   job_list[i].stderr_path.c_str(),
+                   indent(sc::tail_of_file(job_list[i].stderr_path, 12), "  | ").c_str());
+    }
+    char line[256];
+    std::snprintf(line, sizeof(line), "[%zu/%zu runs done, %zu failed, %.0f s] %s %s (%.1f s)",
+                  done, plan.size(), failed, elapsed, r.ok() ? "ok" : "FAILED", plan[i].id.c_str(),
+                  r.wall_s);
+    if (tty) {
+      std::fprintf(stderr, "\r%s\033[K%s", line, done == plan.size() ? "\n" : "");
+    } else {
+      std::fprintf(stderr, "%s\n", line);
+    }
+    std::fflush(stderr);
+  };
+  const std::vector<sc::JobResult> results =
+      sc::run_jobs(sc::self_executable(), job_list, jobs, on_done);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::vector<sc::RunOutcome> outcomes;
+  json timing_runs = json::object();
+  double sum_wall = 0.0;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    sc::RunOutcome o;
+    o.spec = plan[i];
+    o.exit_code = results[i].exit_code;
+    if (results[i].ok()) {
+      const fs::path mj = runs_dir / plan[i].id / "metrics.json";
+      std::ifstream in(mj);
+      try {
+        o.metrics = json::parse(in);
+        o.ok = o.metrics.contains("overall");
+      } catch (const json::exception&) {
+        o.ok = false;
+      }
+      if (!o.ok) {
+        ++failed;
+        std::fprintf(stderr, "FAILED %s: exit 0 but no readable %s\n", plan[i].id.c_str(),
+                     mj.string().c_str());
+      }
+    }
+    outcomes.push_back(o);
+    timing_runs[plan[i].id] = {{"wall_s", results[i].wall_s}, {"exit_code", results[i].exit_code}};
+    sum_wall += results[i].wall_s;
+  }
+
+  const json summary = sc::make_summary(m, outcomes);
+  write_file_atomic((dir / "summary.json").string(), summary.dump(2) + "\n");
+  write_file_atomic((dir / "summary.md").string(), sc::summary_markdown(summary));
+  if (m.scales.size() > 1) sc::write_density_plot(summary, (dir / "density.png").string());
+  const json timing = {{"started_utc", started_utc},
+                       {"manifest", fs::absolute(manifest_path).lexically_normal().string()},
+                       {"lgt_version", LGT_VERSION},
+                       {"git_revision", LGT_GIT_REVISION},
+                       {"jobs", jobs},
+                       {"threads_per_run", threads},
+                       {"hardware_threads", hw},
+                       {"runs_total", plan.size()},
+                       {"runs_failed", failed},
+                       {"wall_s", wall_s},
+                       {"sum_run_wall_s", sum_wall},
+                       {"runs", timing_runs}};
+  write_file_atomic((dir / "timing.json").string(), timing.dump(2) + "\n");
+
+  char buf[256];
+  for (const auto& p : m.predictors) {
+    const json& g = summary["overall"][p];
+    const auto v = [&](const char* k) { return g[k].is_number() ? g[k].get<double>() : NAN; };
+    std::snprintf(buf, sizeof(buf), "overall %-6s n %6lld  minADE6 %.3f  minFDE6 %.3f  MR6 %.3f  "
+                  "b-minFDE6 %.3f  minFDE1 %.3f\n", p.c_str(), g["count"].get<long long>(),
+                  v("min_ade6"), v("min_fde6"), v("mr6"), v("b_min_fde6"), v("min_fde1"));
+    std::cout << buf;
+  }
+  std::snprintf(buf, sizeof(buf), "%zu runs in %.1f s wall (%d at a time), %zu failed\n",
+                plan.size(), wall_s, jobs, failed);
+  std::cout << buf << "results: " << dir.string() << "/summary.md\n";
+  return failed > 0 ? 1 : 0;
+}
+
+void add(CLI::App& app) {
+  auto opts = std::make_shared<SuiteArgs>();
+  auto* cmd = app.add_subcommand(
+      "suite",
+      "Run a suite: every scenario x seed x scale x predictor of a manifest, each run in its\n"
+      "own process, at most -j at once; writes summary.json (deterministic), summary.md,\n"
+      "timing.json and, with several scales, density.png. Exit 1 when any run failed.");
+  cmd->add_option("manifest", opts->manifest,
+                  "suite manifest JSON (default: the bundled scenarios/suites/default.json)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-j,--jobs", opts->jobs, "runs at once (default: the number of CPU threads)")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--scale", opts->scales,
+                  "comma-separated demand scales, e.g. 0.5,1,2 (overrides the manifest's): a "
+                  "density sweep with metric-versus-density tables and density.png");
+  cmd->add_option("--end", opts->end_s, "stop each run after this many simulated seconds "
+                                        "(overrides the manifest's end_s)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("-o,--out", opts->out, "the suite folder (default: <results-dir>/suite-<name>-<UTC time>)");
+  cmd->add_option("-r,--results-dir", opts->results_dir, "where the default suite folder goes")
+      ->capture_default_str();
+  cmd->callback([opts] { exit_code() = suite(*opts); });
+}
+
+LGT_REGISTER_COMMAND(30, add);
+
+}  // namespace
+}  // namespace lgt::cli

@@ -1,0 +1,161 @@
+// lgt train: train the LGT model on dataset shards written by `lgt collect`.
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "lgt/maps/error.h"
+#include "lgt/predictor/dataset.h"
+#include "lgt/predictor/lgt_options.h"
+#include "lgt/predictor/train.h"
+
+namespace lgt::cli {
+namespace {
+namespace fs = std::filesystem;
+
+struct TrainArgs {
+  std::string data;                     // folder with train/ and val/
+  std::vector<std::string> train, val;  // explicit shards or folders instead
+  std::size_t max_train_samples = 0;
+  double keep_fraction = 1.0;
+  bool no_rpe_bias = false, no_spd = false, no_local = false;
+  predictor::TrainOptions options;
+};
+
+// Deterministic per-sample subsampling (the same samples on every run and resume).
+bool keep(const predictor::Sample& s, double fraction) {
+  if (fraction >= 1.0) return true;
+  const std::string key = s.meta.scenario + "|" + std::to_string(s.meta.seed) + "|" +
+                          std::to_string(s.meta.scale) + "|" + std::to_string(s.meta.time_s) +
+                          "|" + s.meta.vehicle_id;
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : key) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdull;
+  h ^= h >> 33;
+  return static_cast<double>(h >> 11) / 9007199254740992.0 < fraction;
+}
+
+std::vector<predictor::Sample> load(const std::vector<std::string>& paths, const char* what,
+                                    predictor::FeatureOptions* features, std::size_t max_samples,
+                                    double fraction) {
+  std::vector<predictor::Sample> out;
+  bool first = true;
+  for (const auto& p : paths) {
+    for (const auto& shard : predictor::find_shards(p)) {
+      predictor::ShardInfo info;
+      auto samples = predictor::read_shard(shard, &info);
+      const std::string fo = predictor::to_json_string(info.features);
+      if (first && features != nullptr) *features = info.features;
+      if (features != nullptr && fo != predictor::to_json_string(*features)) {
+        throw InputError(shard + ": built with other feature options than the first shard (" + fo + ")");
+      }
+      first = false;
+      for (auto& s : samples) {
+        if (max_samples > 0 && out.size() >= max_samples) break;
+        if (keep(s, fraction)) out.push_back(std::move(s));
+      }
+      std::fprintf(stderr, "train: %s %s: %zu samples (total %zu)\n", what, shard.c_str(),
+                   samples.size(), out.size());
+    }
+  }
+  return out;
+}
+
+int run(TrainArgs& a) {
+  auto& o = a.options;
+  if (!a.data.empty()) {
+    if (a.train.empty()) a.train.push_back((fs::path(a.data) / "train").string());
+    if (a.val.empty() && fs::exists(fs::path(a.data) / "val")) a.val.push_back((fs::path(a.data) / "val").string());
+  }
+  if (a.train.empty()) throw InputError("train: give --data or --train");
+  if (o.checkpoint.empty()) throw InputError("train: give -o/--out (the checkpoint)");
+  if (a.no_rpe_bias) o.model.use_rpe_bias = false;
+  if (a.no_spd) o.model.use_spd = false;
+  if (a.no_local) o.model.use_local_attention = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  predictor::FeatureOptions features;
+  if (!(a.keep_fraction > 0.0) || a.keep_fraction > 1.0) {
+    throw InputError("train: --keep-fraction must be in (0, 1]");
+  }
+  const auto train = load(a.train, "train", &features, a.max_train_samples, a.keep_fraction);
+  predictor::FeatureOptions val_features = features;
+  const auto val = a.val.empty() ? std::vector<predictor::Sample>{}
+                                 : load(a.val, "val", &val_features, 0, 1.0);
+  if (predictor::to_json_string(val_features) != predictor::to_json_string(features)) {
+    throw InputError("train: validation shards were built with other feature options");
+  }
+  o.features = features;
+  o.model.history_steps = features.history_steps;
+  o.model.lane_points = features.lane_points;
+  std::fprintf(stderr, "train: %zu train / %zu val samples loaded in %.1f s\n", train.size(),
+               val.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  const fs::path parent = fs::path(o.checkpoint).parent_path();
+  if (!parent.empty()) fs::create_directories(parent);
+  const auto r = predictor::train_lgt(o, train, val);
+  std::printf("lgt train: %d epochs, %.1f min training, %zu samples seen, %.0f samples/s%s -> %s\n",
+              r.epochs_done, r.elapsed_s / 60.0, r.samples_seen, r.samples_per_s,
+              r.stopped_by_time ? " (stopped by --max-minutes)" : "", o.checkpoint.c_str());
+  if (!r.history.empty()) {
+    const auto& e = r.history.back();
+    std::printf("  last epoch: val minADE6 %.3f minFDE6 %.3f MR6 %.3f minADE1 %.3f minFDE1 %.3f MR1 %.3f (n=%zu)\n",
+                e.val_min_ade6, e.val_min_fde6, e.val_mr6, e.val_min_ade1, e.val_min_fde1, e.val_mr1,
+                e.val_count);
+  }
+  return 0;
+}
+
+void add(CLI::App& app) {
+  auto a = std::make_shared<TrainArgs>();
+  auto& o = a->options;
+  auto* cmd = app.add_subcommand(
+      "train",
+      "Train the LGT model on dataset shards (lgt collect): Adam, batch 64, lr 5e-4 stepping\n"
+      "down to 1e-4 once --lr-decay-at of the run (epochs or --max-minutes) is done; loss =\n"
+      "smooth-L1 on the best mode + max-margin confidence + goal. Validation metrics and an\n"
+      "atomic checkpoint after every epoch (plus <out>.best.pt on a new best val minFDE6);\n"
+      "--resume continues a run from its checkpoint; --max-minutes saves and stops cleanly.");
+  cmd->add_option("-d,--data", a->data, "dataset folder holding train/ and val/");
+  cmd->add_option("--train", a->train, "training shards or folders (instead of <data>/train)");
+  cmd->add_option("--val", a->val, "validation shards or folders (instead of <data>/val)");
+  cmd->add_option("-o,--out", o.checkpoint, "checkpoint to write (and to --resume from)")->required();
+  cmd->add_flag("--resume", o.resume, "continue from --out (weights, optimizer, epoch, clock)");
+  cmd->add_option("--epochs", o.epochs, "epochs in total (a resumed run counts the earlier ones)")
+      ->capture_default_str();
+  cmd->add_option("--max-minutes", o.max_minutes, "training time budget; 0 = none")->capture_default_str();
+  cmd->add_option("--batch", o.batch_size, "batch size")->capture_default_str();
+  cmd->add_option("--lr", o.lr, "initial learning rate")->capture_default_str();
+  cmd->add_option("--lr-final", o.lr_final, "learning rate after the decay step")->capture_default_str();
+  cmd->add_option("--lr-decay-at", o.lr_decay_at, "fraction of the run after which lr = --lr-final")
+      ->capture_default_str();
+  cmd->add_option("--seed", o.seed, "seed of initialisation and shuffling")->capture_default_str();
+  cmd->add_option("-j,--threads", o.threads, "LibTorch CPU threads")->capture_default_str();
+  cmd->add_option("--max-train-samples", a->max_train_samples, "use at most this many training samples (0 = all)");
+  cmd->add_option("--keep-fraction", a->keep_fraction,
+                  "keep this fraction of the training samples (deterministic per sample)")
+      ->capture_default_str();
+  cmd->add_option("--max-val-samples", o.max_val_samples, "validation subset size")->capture_default_str();
+  cmd->add_option("--log-every", o.log_every, "batches between progress lines")->capture_default_str();
+  cmd->add_option("--d-model", o.model.d_model, "model width D")->capture_default_str();
+  cmd->add_option("--heads", o.model.heads, "attention heads")->capture_default_str();
+  cmd->add_option("--lgt-layers", o.model.lgt_layers, "MapNet LGT layers")->capture_default_str();
+  cmd->add_option("--margin", o.loss.cls_margin, "epsilon of the max-margin classification loss")
+      ->capture_default_str();
+  cmd->add_flag("--no-rpe-bias", a->no_rpe_bias, "ablation: LGT without B (plain QK^T)");
+  cmd->add_flag("--no-spd", a->no_spd, "ablation: LGT without D_inter / D_outer");
+  cmd->add_flag("--no-local-attention", a->no_local, "ablation: global attention in A2L, L2A, A2A");
+  cmd->callback([a] { exit_code() = run(*a); });
+}
+
+}  // namespace
+
+LGT_REGISTER_COMMAND(61, add);
+
+}  // namespace lgt::cli
