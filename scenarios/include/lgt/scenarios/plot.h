@@ -1,0 +1,28 @@
+// A small self-contained line-chart rasteriser (libpng, a built-in 5x7 bitmap font): axes,
+// ticks with labels, one polyline with markers per series, a legend. For suite plots;
+// nothing here needs a display or OpenGL.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace lgt::scenarios {
+
+struct Series {
+  std::string label;
+  std::vector<double> x, y;  // same length; non-finite y values are left out
+};
+
+struct LineChart {
+  std::string title, x_label, y_label;
+  std::vector<Series> series;
+  bool log_x = false;  // x positions by log(x) (scales 0.5, 1, 2 equally spaced)
+  std::vector<double> x_ticks;  // empty: chosen automatically
+};
+
+// Draws the charts side by side, each panel_width x panel_height pixels, and writes an
+// RGB PNG. Throws lgt::Error when the file cannot be written.
+void write_line_charts_png(const std::string& path, const std::vector<LineChart>& charts,
+                           int panel_width = 520, int panel_height = 380);
+
+}  // namespace lgt::scenarios

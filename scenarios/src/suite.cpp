@@ -1,0 +1,158 @@
+#include "lgt/scenarios/suite.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace lgt::scenarios {
+namespace {
+
+using nlohmann::json;
+
+// Pools runs: means weighted by their forecast counts.
+struct Pool {
+  int runs = 0, failed = 0;
+  double count = 0.0;
+  std::vector<double> sums = std::vector<double>(suite_metrics().size(), 0.0);
+
+  void add(const RunOutcome& o) {
+    ++runs;
+    if (!o.ok) {
+      ++failed;
+      return;
+    }
+    const json& m = o.metrics.at("overall");
+    const double n = m.value("count", 0.0);
+    if (n <= 0.0) return;
+    count += n;
+    for (std::size_t i = 0; i < sums.size(); ++i) sums[i] += n * m.at(suite_metrics()[i].key).get<double>();
+  }
+
+  json to_json() const {
+    json j = {{"runs", runs}, {"failed", failed}, {"count", static_cast<long long>(count)}};
+    for (std::size_t i = 0; i < sums.size(); ++i) {
+      // Rounded to 1e-6: far below any meaningful difference, and keeps the file readable.
+      j[suite_metrics()[i].key] =
+          count > 0.0 ? json(std::round(sums[i] / count * 1e6) / 1e6) : json(nullptr);
+    }
+    return j;
+  }
+};
+
+}  // namespace
+
+const std::vector<MetricInfo>& suite_metrics() {
+  static const std::vector<MetricInfo> m = {{"b_min_fde6", "b-minFDE6"}, {"min_ade6", "minADE6"},
+                                            {"min_fde6", "minFDE6"},     {"mr6", "MR6"},
+                                            {"min_ade1", "minADE1"},     {"min_fde1", "minFDE1"},
+                                            {"mr1", "MR1"}};
+  return m;
+}
+
+std::vector<RunSpec> plan_runs(const SuiteManifest& m) {
+  std::vector<RunSpec> out;
+  for (const auto& sc : m.scenarios) {
+    for (double scale : m.scales) {
+      for (int seed : m.seeds) {
+        for (const auto& p : m.predictors) {
+          RunSpec r;
+          r.scenario = sc.name;
+          r.sumocfg = sc.sumocfg;
+          r.seed = seed;
+          r.scale = scale;
+          r.predictor = p;
+          r.id = sc.name + "-" + p + "-s" + std::to_string(seed) + "-x" + format_scale(scale);
+          out.push_back(r);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> run_arguments(const SuiteManifest& m, const RunSpec& r,
+                                       const std::string& out_dir, int threads) {
+  char scale[32];
+  std::snprintf(scale, sizeof(scale), "%.17g", r.scale);
+  std::vector<std::string> a = {"run", r.sumocfg, "-p", r.predictor, "-s", std::to_string(r.seed),
+                                "--scale", scale, "-j", std::to_string(threads), "-q", "-o", out_dir};
+  char num[32];
+  if (m.end_s) {
+    std::snprintf(num, sizeof(num), "%.17g", *m.end_s);
+    a.insert(a.end(), {"--end", num});
+  }
+  if (m.predict_every_s) {
+    std::snprintf(num, sizeof(num), "%.17g", *m.predict_every_s);
+    a.insert(a.end(), {"--predict-every", num});
+  }
+  return a;
+}
+
+json make_summary(const SuiteManifest& m, const std::vector<RunOutcome>& outcomes) {
+  // Index outcomes by id, then walk the plan: the order (and so every sum) is fixed.
+  std::map<std::string, const RunOutcome*> by_id;
+  for (const auto& o : outcomes) by_id[o.spec.id] = &o;
+
+  json suite = {{"name", m.name},
+                {"description", m.description},
+                {"seeds", m.seeds},
+                {"predictors", m.predictors},
+                {"end_s", m.end_s ? json(*m.end_s) : json(nullptr)},
+                {"predict_every_s", m.predict_every_s ? json(*m.predict_every_s) : json(nullptr)}};
+  suite["scenarios"] = json::array();
+  for (const auto& s : m.scenarios) suite["scenarios"].push_back({{"name", s.name}, {"entry", s.entry}});
+  suite["scales"] = json::array();
+  for (double s : m.scales) suite["scales"].push_back(s);
+
+  std::map<std::string, std::map<std::string, Pool>> per_scenario;
+  std::map<std::string, std::map<std::string, std::map<std::string, Pool>>> per_scenario_scale;
+  std::map<std::string, Pool> overall;
+  std::map<std::string, std::map<std::string, Pool>> overall_scale;
+  json runs = json::array();
+  json failed = json::array();
+  for (const auto& spec : plan_runs(m)) {
+    const auto it = by_id.find(spec.id);
+    RunOutcome missing;
+    missing.spec = spec;
+    missing.exit_code = -1;
+    const RunOutcome& o = it == by_id.end() ? missing : *it->second;
+    const std::string sc = format_scale(spec.scale);
+    per_scenario[spec.scenario][spec.predictor].add(o);
+    per_scenario_scale[spec.scenario][sc][spec.predictor].add(o);
+    overall[spec.predictor].add(o);
+    overall_scale[sc][spec.predictor].add(o);
+
+    json r = {{"id", spec.id},          {"scenario", spec.scenario},  {"seed", spec.seed},
+              {"scale", spec.scale},    {"predictor", spec.predictor},
+              {"status", o.ok ? "ok" : "failed"}, {"exit_code", o.exit_code}};
+    if (o.ok) {
+      r["overall"] = o.metrics.at("overall");
+      r["unscorable"] = o.metrics.value("unscorable", json::object());
+      const json man = o.metrics.value("manifest", json::object());
+      for (const char* k : {"forecasts", "max_vehicles", "simulated_s"}) {
+        r[k] = man.value(k, json(nullptr));
+      }
+    } else {
+      failed.push_back(spec.id);
+    }
+    runs.push_back(r);
+  }
+
+  json j = {{"format", "lgt-suite-summary/1"}, {"suite", suite}, {"runs", runs}};
+  for (const auto& [name, preds] : per_scenario) {
+    for (const auto& [p, pool] : preds) j["scenarios"][name][p] = pool.to_json();
+  }
+  for (const auto& [name, scales] : per_scenario_scale) {
+    for (const auto& [s, preds] : scales) {
+      for (const auto& [p, pool] : preds) j["scenarios_by_scale"][name][s][p] = pool.to_json();
+    }
+  }
+  for (const auto& [p, pool] : overall) j["overall"][p] = pool.to_json();
+  for (const auto& [s, preds] : overall_scale) {
+    for (const auto& [p, pool] : preds) j["overall_by_scale"][s][p] = pool.to_json();
+  }
+  j["failed_runs"] = failed;
+  return j;
+}
+
+}  // namespace lgt::scenarios

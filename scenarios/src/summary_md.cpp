@@ -1,0 +1,121 @@
+// summary.md: the human-readable face of summary.json.
+#include <cstdio>
+#include <sstream>
+
+#include "lgt/scenarios/suite.h"
+
+namespace lgt::scenarios {
+namespace {
+
+using nlohmann::json;
+
+std::string cell(const json& v) {
+  if (!v.is_number()) return "—";
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.3f", v.get<double>());
+  return buf;
+}
+
+std::string count_cell(const json& group) {
+  std::string s = std::to_string(group.value("count", 0LL));
+  if (group.value("failed", 0) > 0) s += " (" + std::to_string(group.value("failed", 0)) + " failed)";
+  return s;
+}
+
+// One row per key of `rows` (label, group-by-predictor object), columns grouped by predictor.
+void table(std::ostream& os, const std::string& first, const std::vector<std::string>& predictors,
+           const std::vector<std::pair<std::string, const json*>>& rows,
+           const std::vector<MetricInfo>& metrics) {
+  os << "| " << first << " |";
+  for (const auto& p : predictors) {
+    os << " " << p << " n |";
+    for (const auto& m : metrics) os << " " << p << " " << m.label << " |";
+  }
+  os << "\n|---|";
+  for (std::size_t i = 0; i < predictors.size(); ++i) {
+    for (std::size_t k = 0; k <= metrics.size(); ++k) os << "---:|";
+  }
+  os << "\n";
+  for (const auto& [label, groups] : rows) {
+    os << "| " << label << " |";
+    for (const auto& p : predictors) {
+      const json g = groups && groups->contains(p) ? (*groups)[p] : json::object();
+      os << " " << count_cell(g) << " |";
+      for (const auto& m : metrics) os << " " << cell(g.value(m.key, json(nullptr))) << " |";
+    }
+    os << "\n";
+  }
+}
+
+const json* find(const json& j, const std::string& a, const std::string& b = "") {
+  if (!j.contains(a)) return nullptr;
+  if (b.empty()) return &j[a];
+  return j[a].contains(b) ? &j[a][b] : nullptr;
+}
+
+}  // namespace
+
+std::string summary_markdown(const json& s) {
+  std::ostringstream os;
+  const json& suite = s.at("suite");
+  std::vector<std::string> predictors = suite.at("predictors").get<std::vector<std::string>>();
+  std::vector<std::string> scenarios;
+  for (const auto& sc : suite.at("scenarios")) scenarios.push_back(sc.at("name").get<std::string>());
+  std::vector<std::string> scales;
+  for (const auto& x : suite.at("scales")) scales.push_back(format_scale(x.get<double>()));
+
+  const std::size_t runs = s.at("runs").size();
+  const std::size_t failed = s.at("failed_runs").size();
+  os << "# Suite `" << suite.at("name").get<std::string>() << "`\n\n";
+  if (!suite.value("description", "").empty()) os << suite["description"].get<std::string>() << "\n\n";
+  const auto n = [](std::size_t k, const char* what) {
+    return std::to_string(k) + " " + what + (k == 1 ? "" : "s");
+  };
+  os << n(scenarios.size(), "scenario") << " x " << n(suite.at("seeds").size(), "seed") << " x "
+     << n(scales.size(), "scale") << " x " << n(predictors.size(), "predictor") << " = "
+     << n(runs, "run") << ", " << failed << " failed. Seeds:";
+  for (const auto& x : suite.at("seeds")) os << " " << x.get<int>();
+  os << "; scales:";
+  for (const auto& x : scales) os << " " << x;
+  if (suite["end_s"].is_number()) os << "; end " << suite["end_s"].get<double>() << " s";
+  os << ".\n\nMetrics pool every graded forecast of a scenario's runs (means weighted by the "
+        "forecast count n); lower is better for all of them. Distances in metres, MR in [0, 1].\n\n";
+
+  os << "## Per scenario and overall\n\n";
+  std::vector<std::pair<std::string, const json*>> rows;
+  for (const auto& sc : scenarios) rows.emplace_back(sc, find(s, "scenarios", sc));
+  rows.emplace_back("**overall**", find(s, "overall"));
+  table(os, "scenario", predictors, rows, suite_metrics());
+
+  if (scales.size() > 1) {
+    const std::vector<MetricInfo> sweep = {{"min_fde6", "minFDE6"}, {"mr6", "MR6"},
+                                           {"min_ade6", "minADE6"}, {"b_min_fde6", "b-minFDE6"}};
+    os << "\n## Metric versus density\n\nDemand scale (SUMO `--scale`): 2 = twice the vehicles "
+          "of the scenario's demand.\n\n![minFDE6 and MR6 versus scale](density.png)\n\n"
+          "### overall\n\n";
+    rows.clear();
+    for (const auto& x : scales) rows.emplace_back(x, find(s.at("overall_by_scale"), x));
+    table(os, "scale", predictors, rows, sweep);
+    for (const auto& sc : scenarios) {
+      os << "\n### " << sc << "\n\n";
+      rows.clear();
+      const json* by = find(s.at("scenarios_by_scale"), sc);
+      for (const auto& x : scales) rows.emplace_back(x, by ? find(*by, x) : nullptr);
+      table(os, "scale", predictors, rows, sweep);
+    }
+  }
+
+  if (failed > 0) {
+    os << "\n## Failed runs\n\n";
+    for (const auto& r : s.at("runs")) {
+      if (r.at("status") != "ok") {
+        os << "- `" << r.at("id").get<std::string>() << "` (exit code "
+           << r.at("exit_code").get<int>() << "): see `runs/" << r.at("id").get<std::string>()
+           << "/stderr.log`\n";
+      }
+    }
+  }
+  return os.str();
+}
+
+}  // namespace lgt::scenarios

@@ -1,0 +1,185 @@
+// Suite manifests: good ones parse; bad ones are rejected naming the key and the line, and
+// every problem is reported, not only the first.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "lgt/maps/error.h"
+#include "lgt/scenarios/manifest.h"
+
+namespace sc = lgt::scenarios;
+namespace fs = std::filesystem;
+
+namespace {
+
+sc::ManifestOptions options() {
+  sc::ManifestOptions o;
+  o.bundled_dir = std::string(LGT_SOURCE_DIR) + "/scenarios";
+  o.known_predictors = {"lgt", "lane", "cv"};
+  return o;
+}
+
+// The problems of `text`, as check_manifest finds them (manifest in the working directory).
+std::vector<sc::ManifestProblem> problems(const std::string& text) {
+  sc::SuiteManifest m;
+  return sc::check_manifest(text, "suite.json", options(), &m);
+}
+
+// The error message parse_manifest throws for `text`.
+std::string error_of(const std::string& text) {
+  try {
+    sc::parse_manifest(text, "suite.json", options());
+  } catch (const lgt::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kGood = R"({
+  "name": "mini",
+  "scenarios": ["ci_small", "roundabout"],
+  "seeds": [1, 2],
+  "scales": [0.5, 1],
+  "predictors": ["lane", "cv"],
+  "end_s": 60,
+  "predict_every_s": 2
+})";
+
+}  // namespace
+
+TEST(Manifest, GoodManifestParses) {
+  const sc::SuiteManifest m = sc::parse_manifest(kGood, "suite.json", options());
+  EXPECT_EQ(m.name, "mini");
+  ASSERT_EQ(m.scenarios.size(), 2u);
+  EXPECT_EQ(m.scenarios[0].name, "ci_small");
+  EXPECT_TRUE(fs::is_regular_file(m.scenarios[0].sumocfg)) << m.scenarios[0].sumocfg;
+  EXPECT_EQ(m.seeds, (std::vector<int>{1, 2}));
+  EXPECT_EQ(m.scales, (std::vector<double>{0.5, 1.0}));
+  EXPECT_EQ(m.predictors, (std::vector<std::string>{"lane", "cv"}));
+  ASSERT_TRUE(m.end_s.has_value());
+  EXPECT_DOUBLE_EQ(*m.end_s, 60.0);
+  EXPECT_DOUBLE_EQ(m.predict_every_s.value_or(0), 2.0);
+}
+
+TEST(Manifest, ScalesDefaultToOne) {
+  const auto m = sc::parse_manifest(
+      R"({"name": "x", "scenarios": ["ci_small"], "seeds": [1], "predictors": ["cv"]})", "",
+      options());
+  EXPECT_EQ(m.scales, std::vector<double>{1.0});
+  EXPECT_FALSE(m.end_s.has_value());
+}
+
+TEST(Manifest, BundledSuitesParse) {
+  for (const char* name : {"default", "ci"}) {
+    const std::string path = std::string(LGT_SOURCE_DIR) + "/scenarios/suites/" + name + ".json";
+    EXPECT_NO_THROW(sc::load_manifest(path, options())) << path;
+  }
+  const auto m = sc::load_manifest(std::string(LGT_SOURCE_DIR) + "/scenarios/suites/default.json",
+                                   options());
+  for (const auto& s : m.scenarios) EXPECT_NE(s.name, "straight_road");
+}
+
+TEST(Manifest, PathsAreRelativeToTheManifest) {
+  const fs::path dir = fs::temp_directory_path() / "lgt_manifest_test";
+  fs::create_directories(dir / "mine");
+  std::ofstream(dir / "mine" / "town.sumocfg") << "<configuration/>\n";
+  std::ofstream(dir / "suite.json")
+      << R"({"name": "own", "scenarios": ["mine/town.sumocfg"], "seeds": [3], "predictors": ["lane"]})";
+  const auto m = sc::load_manifest((dir / "suite.json").string(), options());
+  ASSERT_EQ(m.scenarios.size(), 1u);
+  EXPECT_EQ(m.scenarios[0].name, "town");
+  EXPECT_EQ(fs::path(m.scenarios[0].sumocfg), (dir / "mine" / "town.sumocfg").lexically_normal());
+  fs::remove_all(dir);
+}
+
+TEST(Manifest, SyntaxErrorNamesLineAndKey) {
+  // Line 3 lacks the comma after the seeds list.
+  const std::string msg = error_of("{\n  \"name\": \"x\",\n  \"seeds\": [1, 2]\n  \"predictors\": []\n}");
+  EXPECT_NE(msg.find("suite.json:4:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("JSON syntax error"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("seeds"), std::string::npos) << msg;
+}
+
+TEST(Manifest, UnknownKeyNamesKeyLineAndSuggestion) {
+  const auto ps = problems(
+      "{\n  \"name\": \"x\",\n  \"scenarios\": [\"ci_small\"],\n  \"seed\": [1],\n"
+      "  \"predictors\": [\"lane\"]\n}");
+  // "seed" is unknown (line 4) and the required "seeds" is missing (the object, line 1):
+  // both reported, in line order.
+  ASSERT_EQ(ps.size(), 2u);
+  EXPECT_EQ(ps[0].line, 1);
+  EXPECT_NE(ps[0].message.find("'seeds' is missing"), std::string::npos) << ps[0].message;
+  EXPECT_EQ(ps[1].line, 4);
+  EXPECT_EQ(ps[1].key, "/seed");
+  EXPECT_NE(ps[1].message.find("did you mean 'seeds'"), std::string::npos) << ps[1].message;
+}
+
+TEST(Manifest, WrongTypesEmptyListsAndBadElementsAllReported) {
+  const std::string text =
+      "{\n"
+      "  \"name\": \"x\",\n"                          // 2
+      "  \"scenarios\": [\"ci_small\",\n"            // 3
+      "                \"no_such_scenario\"],\n"     // 4
+      "  \"seeds\": [1, 2.5, \"3\", 1],\n"            // 5
+      "  \"scales\": [],\n"                           // 6
+      "  \"predictors\": [\"lane\",\n"                // 7
+      "                 \"kalman\"],\n"               // 8
+      "  \"end_s\": \"60\"\n"                         // 9
+      "}\n";
+  const auto ps = problems(text);
+  std::map<std::string, int> line_of;
+  for (const auto& p : ps) line_of[p.key] = p.line;
+  EXPECT_EQ(line_of["/scenarios/1"], 4);
+  EXPECT_EQ(line_of["/seeds/1"], 5);   // 2.5 is not an integer
+  EXPECT_EQ(line_of["/seeds/2"], 5);   // "3" is a string
+  EXPECT_EQ(line_of["/seeds/3"], 5);   // 1 twice
+  EXPECT_EQ(line_of["/scales"], 6);    // empty
+  EXPECT_EQ(line_of["/predictors/1"], 8);
+  EXPECT_EQ(line_of["/end_s"], 9);
+  EXPECT_EQ(ps.size(), 7u);
+  const std::string msg = error_of(text);
+  EXPECT_NE(msg.find("7 problems"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("suite.json:8: key 'predictors[1]': unknown predictor 'kalman'"),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("suite.json:4: key 'scenarios[1]': no bundled scenario 'no_such_scenario'"),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("suite.json:6: key 'scales': the list is empty"), std::string::npos) << msg;
+}
+
+TEST(Manifest, MissingScenarioFileNamesThePath) {
+  const auto ps = problems(
+      R"({"name": "x", "scenarios": ["nets/gone.sumocfg"], "seeds": [1], "predictors": ["cv"]})");
+  ASSERT_EQ(ps.size(), 1u);
+  EXPECT_EQ(ps[0].line, 1);
+  EXPECT_EQ(ps[0].key, "/scenarios/0");
+  EXPECT_NE(ps[0].message.find("nets/gone.sumocfg"), std::string::npos) << ps[0].message;
+}
+
+TEST(Manifest, TopLevelMustBeAnObjectAndNamesAreChecked) {
+  EXPECT_NE(error_of("[1, 2]").find("a manifest is a JSON object"), std::string::npos);
+  const auto ps = problems(
+      "{\"name\": \"bad name/x\",\n \"scenarios\": [\"ci_small\", \"ci_small\"],\n"
+      " \"seeds\": [-1], \"predictors\": [\"cv\"], \"scales\": [0]}");
+  ASSERT_EQ(ps.size(), 4u);
+  EXPECT_EQ(ps[0].key, "/name");
+  EXPECT_EQ(ps[1].key, "/scenarios/1");  // the same scenario twice
+  EXPECT_EQ(ps[1].line, 2);
+  EXPECT_EQ(ps[2].key, "/seeds/0");
+  EXPECT_EQ(ps[3].key, "/scales/0");
+  EXPECT_EQ(ps[3].line, 3);
+}
+
+TEST(Manifest, ScaleList) {
+  EXPECT_EQ(sc::parse_scale_list("0.5,1,2"), (std::vector<double>{0.5, 1.0, 2.0}));
+  EXPECT_THROW(sc::parse_scale_list("0.5,,2"), lgt::InputError);
+  EXPECT_THROW(sc::parse_scale_list("1,-2"), lgt::InputError);
+  EXPECT_THROW(sc::parse_scale_list("1,x"), lgt::InputError);
+  EXPECT_THROW(sc::parse_scale_list("1,1"), lgt::InputError);
+  EXPECT_THROW(sc::parse_scale_list("1,"), lgt::InputError);
+  EXPECT_EQ(sc::format_scale(0.5), "0.5");
+  EXPECT_EQ(sc::format_scale(2.0), "2");
+}

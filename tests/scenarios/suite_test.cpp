@@ -1,0 +1,142 @@
+// Suite plans and summaries: the run grid, count-weighted pooling, deterministic output,
+// the markdown tables and the density plot.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "lgt/scenarios/suite.h"
+
+namespace sc = lgt::scenarios;
+using nlohmann::json;
+
+namespace {
+
+sc::SuiteManifest two_by_two() {
+  sc::SuiteManifest m;
+  m.name = "t";
+  m.scenarios = {{"a", "a", "a.sumocfg"}, {"b", "b", "b.sumocfg"}};
+  m.seeds = {1, 2};
+  m.scales = {0.5, 2};
+  m.predictors = {"lane", "cv"};
+  m.end_s = 30.0;
+  return m;
+}
+
+json metrics(long long count, double fde6, double mr6) {
+  json o = {{"count", count}, {"b_min_fde6", fde6 + 1}, {"min_ade6", fde6 / 2},
+            {"min_fde6", fde6}, {"mr6", mr6},           {"min_ade1", fde6},
+            {"min_fde1", fde6 * 2}, {"mr1", mr6}};
+  return {{"overall", o},
+          {"unscorable", {{"left_network", 0}}},
+          {"manifest", {{"forecasts", count}, {"wall_s", 1.234}, {"started_utc", "now"}}}};
+}
+
+std::vector<sc::RunOutcome> outcomes(const sc::SuiteManifest& m) {
+  std::vector<sc::RunOutcome> out;
+  int k = 0;
+  for (const auto& r : sc::plan_runs(m)) {
+    sc::RunOutcome o;
+    o.spec = r;
+    o.ok = true;
+    o.metrics = metrics(10 + k, 1.0 + k, (k % 3) / 3.0);
+    ++k;
+    out.push_back(o);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Suite, PlanIsTheFullGridInManifestOrder) {
+  const auto m = two_by_two();
+  const auto plan = sc::plan_runs(m);
+  ASSERT_EQ(plan.size(), 16u);
+  EXPECT_EQ(plan[0].id, "a-lane-s1-x0.5");
+  EXPECT_EQ(plan[1].id, "a-cv-s1-x0.5");
+  EXPECT_EQ(plan[2].id, "a-lane-s2-x0.5");
+  EXPECT_EQ(plan[15].id, "b-cv-s2-x2");
+  const auto args = sc::run_arguments(m, plan[0], "out/x", 1);
+  const std::vector<std::string> expect = {"run",  "a.sumocfg", "-p", "lane", "-s",   "1",
+                                           "--scale", "0.5", "-j", "1",      "-q",   "-o",
+                                           "out/x", "--end", "30"};
+  EXPECT_EQ(args, expect);
+}
+
+TEST(Suite, GroupsPoolForecastsWeightedByCount) {
+  auto m = two_by_two();
+  m.scales = {1};
+  m.seeds = {1};
+  m.scenarios.resize(1);
+  m.predictors = {"lane"};
+  sc::RunOutcome o;
+  o.spec = sc::plan_runs(m)[0];
+  o.ok = true;
+  o.metrics = metrics(30, 2.0, 0.5);
+  const json s1 = sc::make_summary(m, {o});
+  EXPECT_DOUBLE_EQ(s1["overall"]["lane"]["min_fde6"].get<double>(), 2.0);
+
+  m.seeds = {1, 2};
+  const auto plan = sc::plan_runs(m);
+  std::vector<sc::RunOutcome> os(2);
+  os[0].spec = plan[0], os[0].ok = true, os[0].metrics = metrics(30, 2.0, 0.5);
+  os[1].spec = plan[1], os[1].ok = true, os[1].metrics = metrics(10, 6.0, 1.0);
+  const json s = sc::make_summary(m, os);
+  const json& g = s["scenarios"]["a"]["lane"];
+  EXPECT_EQ(g["count"], 40);
+  EXPECT_EQ(g["runs"], 2);
+  EXPECT_DOUBLE_EQ(g["min_fde6"].get<double>(), (30 * 2.0 + 10 * 6.0) / 40);
+  EXPECT_DOUBLE_EQ(g["mr6"].get<double>(), (30 * 0.5 + 10 * 1.0) / 40);
+  EXPECT_EQ(s["overall"]["lane"], g);
+}
+
+TEST(Suite, FailedRunsAreCountedAndListed) {
+  auto m = two_by_two();
+  auto os = outcomes(m);
+  os[3].ok = false;
+  os[3].exit_code = 2;
+  os[3].metrics = nullptr;
+  const json s = sc::make_summary(m, os);
+  ASSERT_EQ(s["failed_runs"].size(), 1u);
+  EXPECT_EQ(s["failed_runs"][0], os[3].spec.id);
+  EXPECT_EQ(s["runs"][3]["status"], "failed");
+  EXPECT_EQ(s["scenarios"]["a"]["cv"]["failed"], 1);
+  EXPECT_NE(sc::summary_markdown(s).find("## Failed runs"), std::string::npos);
+}
+
+TEST(Suite, SummaryIsDeterministicAndHasNoTiming) {
+  const auto m = two_by_two();
+  auto os = outcomes(m);
+  const std::string a = sc::make_summary(m, os).dump(2);
+  std::reverse(os.begin(), os.end());  // completion order must not matter
+  const std::string b = sc::make_summary(m, os).dump(2);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a.find("wall_s"), std::string::npos);
+  EXPECT_EQ(a.find("started_utc"), std::string::npos);
+}
+
+TEST(Suite, MarkdownHasScenarioTablesAndDensityTables) {
+  const auto m = two_by_two();
+  const json s = sc::make_summary(m, outcomes(m));
+  const std::string md = sc::summary_markdown(s);
+  EXPECT_NE(md.find("| scenario | lane n | lane b-minFDE6 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| cv n | cv b-minFDE6 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| **overall** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("## Metric versus density"), std::string::npos) << md;
+  EXPECT_NE(md.find("| scale | lane n | lane minFDE6 | lane MR6 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.5 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("density.png"), std::string::npos) << md;
+}
+
+TEST(Suite, DensityPlotIsAPng) {
+  const auto m = two_by_two();
+  const json s = sc::make_summary(m, outcomes(m));
+  const auto path = std::filesystem::temp_directory_path() / "lgt_suite_test_density.png";
+  sc::write_density_plot(s, path.string());
+  std::ifstream in(path, std::ios::binary);
+  char sig[8] = {};
+  in.read(sig, 8);
+  EXPECT_EQ(std::string(sig + 1, 3), "PNG");
+  EXPECT_GT(std::filesystem::file_size(path), 2000u);
+  std::filesystem::remove(path);
+}
