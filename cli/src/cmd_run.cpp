@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <queue>
 #include <unordered_map>
 
 #include "commands.h"
@@ -48,30 +49,37 @@ struct RunArgs {
   std::string animate_format = "gif";
 };
 
-// Keeps the scenes of forecasts the selector may want until they are graded, then hands
-// the chosen ones to the writer.
+// Keeps what the pictures of forecasts the selector may want need (the vehicles of their
+// tick, shared; the target's history; the modes) until they are graded, then hands the
+// chosen ones to the writer. For worst-k it skips grades that cannot make the cut, so the
+// cost stays with the pictures, not with every forecast.
 class SnapshotTaker {
  public:
   SnapshotTaker(const RunArgs& a, const std::filesystem::path& dir, const maps::LaneGraph& graph)
-      : graph_(graph), selector_(policy_of(a)), writer_(dir, options_of(a)) {}
+      : graph_(graph), policy_(policy_of(a)), selector_(policy_), writer_(dir, options_of(a)) {}
 
   void on_forecasts(const std::vector<sim::Forecast>& forecasts, const sim::SceneSnapshot& s,
                     const sim::History& h) {
+    std::shared_ptr<const std::vector<sim::VehicleState>> vehicles;
     for (const auto& f : forecasts) {
       if (!selector_.wants(f.vehicle_id, f.time_s)) continue;
-      kept_[key(f.vehicle_id, f.time_s)] = render::make_forecast_scene(
-          f.vehicle_id, f.time_s, s.vehicles, h.of(f.vehicle_id), {}, f.modes, f.probabilities,
-          std::nullopt);
+      if (!vehicles) vehicles = std::make_shared<const std::vector<sim::VehicleState>>(s.vehicles);
+      Kept k{vehicles, {}, f.modes, f.probabilities};
+      for (const auto& p : h.of(f.vehicle_id)) k.history.push_back(p);
+      kept_[key(f.vehicle_id, f.time_s)] = std::move(k);
     }
   }
   void on_graded(const sim::GradedForecast& g) {
     const auto it = kept_.find(key(g.forecast.vehicle_id, g.forecast.time_s));
     if (it == kept_.end()) return;
-    render::ForecastScene scene = std::move(it->second);
+    Kept k = std::move(it->second);
     kept_.erase(it);
+    if (!could_be_worst(g.score.min_fde6)) return;
+    auto scene = render::make_forecast_scene(g.forecast.vehicle_id, g.forecast.time_s,
+                                             *k.vehicles, k.history, g.truth, std::move(k.modes),
+                                             std::move(k.probabilities),
+                                             render::to_metrics(g.score));
     scene.title = g.scenario_id;
-    scene.truth = g.truth;
-    scene.metrics = render::to_metrics(g.score);
     for (const auto& chosen : selector_.offer(std::move(scene))) writer_.write(graph_, chosen);
   }
   // Draws the worst-k pictures, writes the index and the animation; returns the count.
@@ -90,9 +98,29 @@ class SnapshotTaker {
   const std::filesystem::path& folder() const { return writer_.folder(); }
 
  private:
-  static long long key_t(double t) { return std::llround(t * 10.0); }
+  struct Kept {
+    std::shared_ptr<const std::vector<sim::VehicleState>> vehicles;
+    std::vector<sim::HistoryPoint> history;
+    std::vector<std::vector<Eigen::Vector2d>> modes;
+    std::vector<double> probabilities;
+  };
+  // Worst-k keeps the k largest minFDE6 seen so far (a min-heap of their values): a grade
+  // below the smallest of a full heap can never be selected. Misses-only grades qualify
+  // only when they miss, so they are filtered the same way by the selector itself.
+  bool could_be_worst(double min_fde6) {
+    if (policy_.worst_k == 0) return true;
+    if (policy_.misses_only && min_fde6 <= 2.0) return false;
+    if (worst_.size() < policy_.worst_k) {
+      worst_.push(min_fde6);
+      return true;
+    }
+    if (min_fde6 <= worst_.top()) return false;
+    worst_.pop();
+    worst_.push(min_fde6);
+    return true;
+  }
   static std::string key(const std::string& id, double t) {
-    return id + "@" + std::to_string(key_t(t));
+    return id + "@" + std::to_string(std::llround(t * 10.0));
   }
   static render::SnapshotPolicy policy_of(const RunArgs& a) {
     render::SnapshotPolicy p = a.snapshot_policy;
@@ -110,10 +138,19 @@ class SnapshotTaker {
     return o;
   }
   const maps::LaneGraph& graph_;
+  render::SnapshotPolicy policy_;
   render::SnapshotSelector selector_;
   render::SnapshotWriter writer_;
-  std::unordered_map<std::string, render::ForecastScene> kept_;
+  std::unordered_map<std::string, Kept> kept_;
+  std::priority_queue<double, std::vector<double>, std::greater<double>> worst_;
 };
+
+// Any snapshot option asks for snapshots.
+bool wants_snapshots(const RunArgs& a) {
+  const auto& p = a.snapshot_policy;
+  return a.snapshots || !a.animate.empty() || p.every_s > 0.0 || p.worst_k > 0 || p.misses_only ||
+         !p.vehicle_id.empty();
+}
 
 int run(const RunArgs& a) {
   const std::string sumocfg = a.scenario.empty() ? default_scenario() : a.scenario;
@@ -157,7 +194,7 @@ int run(const RunArgs& a) {
   }
 
   std::optional<SnapshotTaker> snapshots;
-  if (a.snapshots || !a.animate.empty()) snapshots.emplace(a, dir, graph);
+  if (wants_snapshots(a)) snapshots.emplace(a, dir, graph);
 
   sim::Session session(so);
   Progress progress(!a.quiet);
@@ -291,7 +328,8 @@ void add(CLI::App& app) {
   auto* snap = "Snapshots";
   cmd->add_flag("--snapshots", opts->snapshots,
                 "write pictures of chosen forecasts to <run>/snapshots/ with index.html and\n"
-                "index.md; alone it picks the 12 worst forecasts by minFDE6")
+                "index.md; alone it picks the 12 worst forecasts by minFDE6 (any --snapshot-*\n"
+                "option below also turns snapshots on)")
       ->group(snap);
   cmd->add_option("--snapshot-every", opts->snapshot_policy.every_s,
                   "pictures of the forecasts of the first tick after every N simulated seconds")
