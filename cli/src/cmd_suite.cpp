@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "commands.h"
+#include "run_common.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 #include "lgt/scenarios/manifest.h"
@@ -36,15 +37,6 @@ struct SuiteArgs {
   std::string results_dir = "lgt-results";
   double end_s = -1.0;
 };
-
-std::string utc_stamp(const char* format) {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[64];
-  std::strftime(buf, sizeof(buf), format, &tm);
-  return buf;
-}
 
 std::string indent(const std::string& text, const std::string& prefix) {
   std::string out;

@@ -19,7 +19,7 @@ std::string scenario_name(const std::string& sumocfg) {
   return name;
 }
 
-static std::string utc_stamp(const char* format) {
+std::string utc_stamp(const char* format) {
   const std::time_t now = std::time(nullptr);
   std::tm tm{};
   gmtime_r(&now, &tm);

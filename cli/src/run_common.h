@@ -14,6 +14,8 @@ std::string scenario_name(const std::string& sumocfg);
 // <results_dir>/<scenario>-<predictor>-s<seed>-<UTC timestamp>, made unique.
 std::filesystem::path make_run_dir(const std::string& results_dir, const std::string& scenario,
                                    const std::string& predictor, int seed);
+// The current UTC time formatted with strftime's format.
+std::string utc_stamp(const char* format);
 // lgt version, git revision, command, UTC start time, host cores.
 nlohmann::json base_manifest(const std::string& command);
 
