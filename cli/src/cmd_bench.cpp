@@ -32,7 +32,8 @@ struct BenchArgs {
 int bench(const BenchArgs& a) {
   const std::string cfg =
       a.scenario.empty()
-          ? (fs::path(LGT_SOURCE_DIR) / "scenarios/grid_signalized/grid_signalized.sumocfg").string()
+          ? (fs::path(LGT_SOURCE_DIR) / "scenarios/grid_signalized/grid_signalized.sumocfg")
+                .string()
           : a.scenario;
   const auto graph = maps::build_lane_graph(sim::net_file_of_sumocfg(cfg));
   auto predictor = predictor::make_predictor(a.predictor, a.model, a.threads);
@@ -49,10 +50,11 @@ int bench(const BenchArgs& a) {
   std::cerr << "lgt bench: " << lo.scenario << " at scale " << a.scale << ", " << a.end_s
             << " s, predictor " << predictor->name() << ", " << a.reps
             << " alternating bare/closed-loop repetitions\n";
-  const auto r = sim::measure_overhead(so, fn, lo, a.reps, [](int rep, const sim::OverheadReport& o) {
-    std::fprintf(stderr, "  rep %d: best bare %.2f s, best closed loop %.2f s\n", rep, o.bare_s,
-                 o.full_s);
-  });
+  const auto r =
+      sim::measure_overhead(so, fn, lo, a.reps, [](int rep, const sim::OverheadReport& o) {
+        std::fprintf(stderr, "  rep %d: best bare %.2f s, best closed loop %.2f s\n", rep, o.bare_s,
+                     o.full_s);
+      });
   const auto& f = r.full;
   const double per_vehicle_ms = f.forecasts > 0 ? 1e3 * f.predict_s / f.forecasts : 0.0;
   std::printf("scenario %s, scale %.2f, %.0f s simulated, predictor %s, forecast every 1 s\n",
@@ -61,19 +63,30 @@ int bench(const BenchArgs& a) {
               f.forecasts, f.metrics.overall.count());
   std::printf("bare SUMO stepping  %.3f s (best of %d)\n", r.bare_s, r.reps);
   std::printf("closed loop         %.3f s (best of %d)\n", r.full_s, r.reps);
-  std::printf("  SUMO step %.3f s (reading states %.3f), history %.3f, predict %.3f "
-              "(%.3f ms per vehicle), score %.3f\n",
-              f.step_s, f.read_s, f.history_s, f.predict_s, per_vehicle_ms, f.score_s);
+  std::printf(
+      "  SUMO step %.3f s (reading states %.3f), history %.3f, predict %.3f "
+      "(%.3f ms per vehicle), score %.3f\n",
+      f.step_s, f.read_s, f.history_s, f.predict_s, per_vehicle_ms, f.score_s);
   std::printf("overhead ratio      %.3f\n", r.ratio);
   if (!a.out.empty()) {
     nlohmann::json j = base_manifest("bench");
-    j.update({{"scenario", lo.scenario}, {"scale", a.scale}, {"end_s", a.end_s},
-              {"predictor", predictor->name()}, {"reps", r.reps}, {"bare_s", r.bare_s},
-              {"closed_loop_s", r.full_s}, {"ratio", r.ratio}, {"max_vehicles", f.max_vehicles},
-              {"forecasts", f.forecasts}, {"predict_ms_per_vehicle", per_vehicle_ms},
-              {"breakdown_s", {{"sumo_step", f.step_s}, {"read_states", f.read_s},
-                               {"history", f.history_s}, {"predict", f.predict_s},
-                               {"score", f.score_s}}}});
+    j.update({{"scenario", lo.scenario},
+              {"scale", a.scale},
+              {"end_s", a.end_s},
+              {"predictor", predictor->name()},
+              {"reps", r.reps},
+              {"bare_s", r.bare_s},
+              {"closed_loop_s", r.full_s},
+              {"ratio", r.ratio},
+              {"max_vehicles", f.max_vehicles},
+              {"forecasts", f.forecasts},
+              {"predict_ms_per_vehicle", per_vehicle_ms},
+              {"breakdown_s",
+               {{"sumo_step", f.step_s},
+                {"read_states", f.read_s},
+                {"history", f.history_s},
+                {"predict", f.predict_s},
+                {"score", f.score_s}}}});
     write_file_atomic(a.out, j.dump(2) + "\n");
   }
   return 0;
@@ -90,10 +103,18 @@ void add(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("-p,--predictor", opts->predictor, "lgt, lane or cv")->capture_default_str();
   cmd->add_option("-m,--model", opts->model, "LGT checkpoint (default: the shipped one)");
-  cmd->add_option("--scale", opts->scale, "demand scale")->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_option("--end", opts->end_s, "simulated seconds per run")->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_option("--reps", opts->reps, "repetitions of each (best is kept)")->capture_default_str()->check(CLI::Range(1, 100));
-  cmd->add_option("-j,--threads", opts->threads, "CPU threads for the network")->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->add_option("--scale", opts->scale, "demand scale")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--end", opts->end_s, "simulated seconds per run")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--reps", opts->reps, "repetitions of each (best is kept)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  cmd->add_option("-j,--threads", opts->threads, "CPU threads for the network")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
   cmd->add_option("-o,--out", opts->out, "also write the numbers as JSON to this file");
   cmd->callback([opts] { exit_code() = bench(*opts); });
 }

@@ -32,7 +32,8 @@ void add(CLI::App& app) {
       "metric (lower is better for all). A change counts when it exceeds both tolerances.\n"
       "Exit 0 = no regression, 3 = NEW worse than BASE on some metric (named in the last\n"
       "line), 2 = the inputs cannot be compared.");
-  cmd->add_option("base", opts->base, "BASE: run or suite folder (or its metrics.json / summary.json)")
+  cmd->add_option("base", opts->base,
+                  "BASE: run or suite folder (or its metrics.json / summary.json)")
       ->required();
   cmd->add_option("new", opts->now, "NEW: run or suite folder of the same kind")->required();
   cmd->add_option("--tolerance", opts->options.tolerance, "relative tolerance, of |BASE|")

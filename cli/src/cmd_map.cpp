@@ -101,9 +101,10 @@ void add(CLI::App& app) {
                   "shortest-path-distance matrices (stored in the map for its users)")
       ->capture_default_str()
       ->check(CLI::Range(1, 32767));
-  cmd->add_option("--png", args->png,
-                  "also draw the lane graph to this PNG: lane surfaces, centerlines, lane marks\n"
-                  "(dashed = lane change allowed, solid = not), junctions tinted, successor arrows");
+  cmd->add_option(
+      "--png", args->png,
+      "also draw the lane graph to this PNG: lane surfaces, centerlines, lane marks\n"
+      "(dashed = lane change allowed, solid = not), junctions tinted, successor arrows");
   cmd->add_option("--png-size", args->png_size, "picture size in pixels (square)")
       ->capture_default_str()
       ->check(CLI::Range(16, 8192));

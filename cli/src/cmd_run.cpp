@@ -75,10 +75,9 @@ class SnapshotTaker {
     Kept k = std::move(it->second);
     kept_.erase(it);
     if (!could_be_worst(g.score.min_fde6)) return;
-    auto scene = render::make_forecast_scene(g.forecast.vehicle_id, g.forecast.time_s,
-                                             *k.vehicles, k.history, g.truth, std::move(k.modes),
-                                             std::move(k.probabilities),
-                                             render::to_metrics(g.score));
+    auto scene = render::make_forecast_scene(
+        g.forecast.vehicle_id, g.forecast.time_s, *k.vehicles, k.history, g.truth,
+        std::move(k.modes), std::move(k.probabilities), render::to_metrics(g.score));
     scene.title = g.scenario_id;
     for (const auto& chosen : selector_.offer(std::move(scene))) writer_.write(graph_, chosen);
   }
@@ -171,9 +170,9 @@ int run(const RunArgs& a) {
               << "; forecasting with the lane-following baseline\n";
   }
 
-  const fs::path dir = a.out.empty() ? make_run_dir(a.results_dir, scenario, predictor->name(),
-                                                    a.seed)
-                                     : fs::path(a.out);
+  const fs::path dir = a.out.empty()
+                           ? make_run_dir(a.results_dir, scenario, predictor->name(), a.seed)
+                           : fs::path(a.out);
   fs::create_directories(dir);
   if (!a.quiet) {
     std::cerr << "lgt run: " << scenario << " (" << sumocfg << "), predictor " << predictor->name()
@@ -204,8 +203,9 @@ int run(const RunArgs& a) {
   lo.min_history_s = a.min_history_s;
   lo.on_progress = [&](const sim::LoopProgress& p) {
     char text[160];
-    std::snprintf(text, sizeof(text), "t=%.0fs  vehicles %zu  graded %zu  pending %zu  minFDE6 %.2f m",
-                  p.time_s, p.vehicles, p.graded, p.pending, p.running_min_fde6);
+    std::snprintf(text, sizeof(text),
+                  "t=%.0fs  vehicles %zu  graded %zu  pending %zu  minFDE6 %.2f m", p.time_s,
+                  p.vehicles, p.graded, p.pending, p.running_min_fde6);
     progress.update(p.end_s > 0 ? std::min(1.0, p.time_s / p.end_s) : -1.0, text);
   };
   lo.on_graded = [&](const sim::GradedForecast& g) {
@@ -214,7 +214,9 @@ int run(const RunArgs& a) {
     if (snapshots) snapshots->on_graded(g);
   };
   if (a.save_forecasts) {
-    lo.on_step = [&](const sim::SceneSnapshot& s) { sim::write_tracks_rows(tracks_csv->stream(), s); };
+    lo.on_step = [&](const sim::SceneSnapshot& s) {
+      sim::write_tracks_rows(tracks_csv->stream(), s);
+    };
   }
   if (a.save_forecasts || snapshots) {
     lo.on_forecasts = [&](const std::vector<sim::Forecast>& fs, const sim::SceneSnapshot& s,
@@ -235,9 +237,8 @@ int run(const RunArgs& a) {
 
   std::size_t pictures = 0;
   if (snapshots) {
-    pictures = snapshots->finish(scenario + " — " + predictor->name() + ", seed " +
-                                     std::to_string(a.seed),
-                                 a);
+    pictures = snapshots->finish(
+        scenario + " — " + predictor->name() + ", seed " + std::to_string(a.seed), a);
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -273,7 +274,8 @@ int run(const RunArgs& a) {
   write_file_atomic((dir / "metrics.json").string(), out.dump(2) + "\n");
 
   if (!a.quiet) {
-    std::cout << "\n" << scenario << " — " << predictor->name() << ", seed " << a.seed << ", "
+    std::cout << "\n"
+              << scenario << " — " << predictor->name() << ", seed " << a.seed << ", "
               << r.sim_time_s << " s simulated in " << std::fixed << std::setprecision(1) << wall_s
               << " s wall, " << r.forecasts << " forecasts, up to " << r.max_vehicles
               << " vehicles\n";
@@ -306,8 +308,9 @@ void add(CLI::App& app) {
   cmd->add_option("--scale", opts->scale, "demand scale (SUMO --scale): 2 = twice the vehicles")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--end", opts->end_s, "stop after this many simulated seconds (default: the "
-                                        "scenario's end)");
+  cmd->add_option("--end", opts->end_s,
+                  "stop after this many simulated seconds (default: the "
+                  "scenario's end)");
   cmd->add_option("--predict-every", opts->predict_every_s, "seconds between prediction ticks")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -52,10 +52,12 @@ void add(CLI::App& app) {
       "score",
       "Grade forecasts from outside lgt (forecasts.csv, AV2-submission-like) against a truth\n"
       "file (truth.csv) with the AV2 metrics; formats in docs/formats.md.");
-  cmd->add_option("forecasts", opts->forecasts, "forecasts CSV: scenario_id,track_id,probability,x_1,y_1,...")
+  cmd->add_option("forecasts", opts->forecasts,
+                  "forecasts CSV: scenario_id,track_id,probability,x_1,y_1,...")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("truth", opts->truth, "truth CSV: scenario_id,track_id,class,maneuver,x_1,y_1,...")
+  cmd->add_option("truth", opts->truth,
+                  "truth CSV: scenario_id,track_id,class,maneuver,x_1,y_1,...")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", opts->out, "write metrics.json and graded.csv into this folder");

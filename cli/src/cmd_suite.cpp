@@ -15,12 +15,12 @@
 #include <thread>
 
 #include "commands.h"
-#include "run_common.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 #include "lgt/scenarios/manifest.h"
 #include "lgt/scenarios/process_pool.h"
 #include "lgt/scenarios/suite.h"
+#include "run_common.h"
 
 namespace lgt::cli {
 namespace {
@@ -67,8 +67,8 @@ int suite(const SuiteArgs& a) {
   if (dir.empty()) {
     dir = fs::path(a.results_dir) / ("suite-" + m.name + "-" + utc_stamp("%Y%m%d-%H%M%S"));
     for (int i = 2; fs::exists(dir); ++i) {
-      dir = fs::path(a.results_dir) / ("suite-" + m.name + "-" + utc_stamp("%Y%m%d-%H%M%S") + "-" +
-                                       std::to_string(i));
+      dir = fs::path(a.results_dir) /
+            ("suite-" + m.name + "-" + utc_stamp("%Y%m%d-%H%M%S") + "-" + std::to_string(i));
     }
   }
   const fs::path runs_dir = dir / "runs";
@@ -86,10 +86,11 @@ int suite(const SuiteArgs& a) {
   const auto n = [](std::size_t k, const char* what) {
     return std::to_string(k) + " " + what + (k == 1 ? "" : "s");
   };
-  std::cerr << "lgt suite: " << m.name << " (" << manifest_path << "): "
-            << n(m.scenarios.size(), "scenario") << " x " << n(m.seeds.size(), "seed") << " x "
-            << n(m.scales.size(), "scale") << " x " << n(m.predictors.size(), "predictor") << " = "
-            << n(plan.size(), "run") << ", " << jobs << " at a time -> " << dir.string() << "\n";
+  std::cerr << "lgt suite: " << m.name << " (" << manifest_path
+            << "): " << n(m.scenarios.size(), "scenario") << " x " << n(m.seeds.size(), "seed")
+            << " x " << n(m.scales.size(), "scale") << " x " << n(m.predictors.size(), "predictor")
+            << " = " << n(plan.size(), "run") << ", " << jobs << " at a time -> " << dir.string()
+            << "\n";
 
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   std::size_t done = 0, failed = 0;
@@ -174,9 +175,11 @@ int suite(const SuiteArgs& a) {
   for (const auto& p : m.predictors) {
     const json& g = summary["overall"][p];
     const auto v = [&](const char* k) { return g[k].is_number() ? g[k].get<double>() : NAN; };
-    std::snprintf(buf, sizeof(buf), "overall %-6s n %6lld  minADE6 %.3f  minFDE6 %.3f  MR6 %.3f  "
-                  "b-minFDE6 %.3f  minFDE1 %.3f\n", p.c_str(), g["count"].get<long long>(),
-                  v("min_ade6"), v("min_fde6"), v("mr6"), v("b_min_fde6"), v("min_fde1"));
+    std::snprintf(buf, sizeof(buf),
+                  "overall %-6s n %6lld  minADE6 %.3f  minFDE6 %.3f  MR6 %.3f  "
+                  "b-minFDE6 %.3f  minFDE1 %.3f\n",
+                  p.c_str(), g["count"].get<long long>(), v("min_ade6"), v("min_fde6"), v("mr6"),
+                  v("b_min_fde6"), v("min_fde1"));
     std::cout << buf;
   }
   std::snprintf(buf, sizeof(buf), "%zu runs in %.1f s wall (%d at a time), %zu failed\n",
@@ -200,10 +203,12 @@ void add(CLI::App& app) {
   cmd->add_option("--scale", opts->scales,
                   "comma-separated demand scales, e.g. 0.5,1,2 (overrides the manifest's): a "
                   "density sweep with metric-versus-density tables and density.png");
-  cmd->add_option("--end", opts->end_s, "stop each run after this many simulated seconds "
-                                        "(overrides the manifest's end_s)")
+  cmd->add_option("--end", opts->end_s,
+                  "stop each run after this many simulated seconds "
+                  "(overrides the manifest's end_s)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("-o,--out", opts->out, "the suite folder (default: <results-dir>/suite-<name>-<UTC time>)");
+  cmd->add_option("-o,--out", opts->out,
+                  "the suite folder (default: <results-dir>/suite-<name>-<UTC time>)");
   cmd->add_option("-r,--results-dir", opts->results_dir, "where the default suite folder goes")
       ->capture_default_str();
   cmd->callback([opts] { exit_code() = suite(*opts); });

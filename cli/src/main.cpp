@@ -28,14 +28,17 @@ int main(int argc, char** argv) {
   if (std::getenv("SUMO_HOME") == nullptr) setenv("SUMO_HOME", "/usr/share/sumo", 0);
 
   CLI::App app{
-      "lgt " LGT_VERSION " (" LGT_GIT_REVISION ")\n"
+      "lgt " LGT_VERSION " (" LGT_GIT_REVISION
+      ")\n"
       "SUMO traffic simulation coupled with the Lane Graph Transformer trajectory predictor:\n"
       "forecast six futures for every vehicle, grade them online against what SUMO then does\n"
       "(Argoverse 2 minADE/minFDE/MR/brier-minFDE), and render forecast pictures headlessly.",
       "lgt"};
   app.set_version_flag("--version", std::string("lgt " LGT_VERSION " (" LGT_GIT_REVISION ")"));
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 ok, 2 bad input, 1 internal error.\nRun 'lgt <command> --help' for a command's options.");
+  app.footer(
+      "Exit codes: 0 ok, 2 bad input, 1 internal error.\nRun 'lgt <command> --help' for a "
+      "command's options.");
 
   auto& specs = lgt::cli::registry();
   std::sort(specs.begin(), specs.end(),

@@ -30,10 +30,11 @@ std::string utc_stamp(const char* format) {
 
 fs::path make_run_dir(const std::string& results_dir, const std::string& scenario,
                       const std::string& predictor, int seed) {
-  const std::string base = scenario + "-" + predictor + "-s" + std::to_string(seed) + "-" +
-                           utc_stamp("%Y%m%d-%H%M%S");
+  const std::string base =
+      scenario + "-" + predictor + "-s" + std::to_string(seed) + "-" + utc_stamp("%Y%m%d-%H%M%S");
   fs::path dir = fs::path(results_dir) / base;
-  for (int i = 2; fs::exists(dir); ++i) dir = fs::path(results_dir) / (base + "-" + std::to_string(i));
+  for (int i = 2; fs::exists(dir); ++i)
+    dir = fs::path(results_dir) / (base + "-" + std::to_string(i));
   return dir;
 }
 

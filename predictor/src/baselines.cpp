@@ -116,9 +116,8 @@ std::vector<Branch> enumerate_branches(const maps::LaneGraph& g, maps::SegmentId
       open.resize(std::min(open.size(), max_branches));
     }
   }
-  std::stable_sort(done.begin(), done.end(), [](const Branch& a, const Branch& c) {
-    return a.probability > c.probability;
-  });
+  std::stable_sort(done.begin(), done.end(),
+                   [](const Branch& a, const Branch& c) { return a.probability > c.probability; });
   if (done.size() > max_branches) done.resize(max_branches);
   return done;
 }

@@ -67,7 +67,8 @@ class Comparer {
 
 std::vector<std::string> names_of(const json& list, const char* key = nullptr) {
   std::vector<std::string> out;
-  for (const auto& x : list) out.push_back(key ? x.at(key).get<std::string>() : x.get<std::string>());
+  for (const auto& x : list)
+    out.push_back(key ? x.at(key).get<std::string>() : x.get<std::string>());
   return out;
 }
 
@@ -100,7 +101,8 @@ void compare_suites(const json& b, const json& n, const CompareOptions& o, Compa
   for (const auto& x : sn.at("scales")) scales_n.push_back(format_scale(x.get<double>()));
   same_set("scales", scales, scales_n);
   if (sb.at("seeds") != sn.at("seeds")) {
-    rep.notes.push_back("seeds differ: BASE " + sb.at("seeds").dump() + ", NEW " + sn.at("seeds").dump());
+    rep.notes.push_back("seeds differ: BASE " + sb.at("seeds").dump() + ", NEW " +
+                        sn.at("seeds").dump());
   }
   for (const char* k : {"end_s", "predict_every_s"}) {
     if (sb.value(k, json()) != sn.value(k, json())) {
@@ -142,7 +144,8 @@ void compare_runs(const json& b, const json& n, const CompareOptions& o, Compare
   const json mb = b.value("manifest", json::object()), mn = n.value("manifest", json::object());
   const std::string scb = mb.value("scenario", ""), scn = mn.value("scenario", "");
   if (scb != scn) {
-    throw InputError("the two runs are of different scenarios: BASE '" + scb + "', NEW '" + scn + "'");
+    throw InputError("the two runs are of different scenarios: BASE '" + scb + "', NEW '" + scn +
+                     "'");
   }
   for (const char* k : {"seed", "scale", "predict_every_s"}) {
     if (mb.value(k, json()) != mn.value(k, json())) {
@@ -154,8 +157,8 @@ void compare_runs(const json& b, const json& n, const CompareOptions& o, Compare
   const std::string pred = pb == pn ? pb : pb + " -> " + pn;
   Comparer c(o, rep);
   c.group("overall", pred, b.at("overall"), n.at("overall"), false);
-  for (const auto& [section, label] : {std::pair<const char*, const char*>{"by_class", "class"},
-                                       {"by_maneuver", "maneuver"}}) {
+  for (const auto& [section, label] :
+       {std::pair<const char*, const char*>{"by_class", "class"}, {"by_maneuver", "maneuver"}}) {
     const json gb = b.value(section, json::object()), gn = n.value(section, json::object());
     std::set<std::string> keys;
     for (const auto& [k, v] : gb.items()) keys.insert(k);
@@ -284,21 +287,30 @@ std::string format_report(const CompareReport& rep, const CompareOptions& o,
       change = buf;
     }
     switch (r.verdict) {
-      case Verdict::kWorse: mark = "WORSE", ++worse; break;
-      case Verdict::kBetter: mark = "better", ++better; break;
-      case Verdict::kWithin: mark = "~ within tolerance", ++within; break;
-      case Verdict::kAdded: mark = "new in NEW"; break;
-      case Verdict::kEqual: mark = integer || !r.base ? "" : "="; break;
+      case Verdict::kWorse:
+        mark = "WORSE", ++worse;
+        break;
+      case Verdict::kBetter:
+        mark = "better", ++better;
+        break;
+      case Verdict::kWithin:
+        mark = "~ within tolerance", ++within;
+        break;
+      case Verdict::kAdded:
+        mark = "new in NEW";
+        break;
+      case Verdict::kEqual:
+        mark = integer || !r.base ? "" : "=";
+        break;
     }
     if (r.metric == "n" && r.base != r.now) mark = "(count differs)";
     const std::string group = r.scope + "|" + r.predictor;
     const bool first = group != last_group;
     last_group = group;
     std::snprintf(line, sizeof(line), "%-*s  %-*s  %-11s %10s %10s  %-20s %s\n",
-                  static_cast<int>(w_scope), first ? r.scope.c_str() : "",
-                  static_cast<int>(w_pred), first ? r.predictor.c_str() : "", r.metric.c_str(),
-                  fmt(r.base, integer).c_str(), fmt(r.now, integer).c_str(), change.c_str(),
-                  mark.c_str());
+                  static_cast<int>(w_scope), first ? r.scope.c_str() : "", static_cast<int>(w_pred),
+                  first ? r.predictor.c_str() : "", r.metric.c_str(), fmt(r.base, integer).c_str(),
+                  fmt(r.now, integer).c_str(), change.c_str(), mark.c_str());
     os << line;
   }
   for (const auto& n : rep.notes) os << "note: " << n << "\n";

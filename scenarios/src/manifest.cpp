@@ -17,11 +17,11 @@ namespace lgt::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 using internal::JsonLineIndex;
+using nlohmann::json;
 
-const std::vector<std::string> kKeys = {"name",       "description", "scenarios",     "seeds",
-                                        "scales",     "predictors",  "end_s",         "predict_every_s"};
+const std::vector<std::string> kKeys = {"name",   "description", "scenarios", "seeds",
+                                        "scales", "predictors",  "end_s",     "predict_every_s"};
 const std::vector<std::string> kRequired = {"name", "scenarios", "seeds", "predictors"};
 
 std::string type_name(const json& v) {
@@ -184,8 +184,8 @@ class Checker {
       }
       ScenarioRef ref;
       ref.entry = v[i].get<std::string>();
-      const bool is_path = ref.entry.find('/') != std::string::npos ||
-                           fs::path(ref.entry).extension() == ".sumocfg";
+      const bool is_path =
+          ref.entry.find('/') != std::string::npos || fs::path(ref.entry).extension() == ".sumocfg";
       fs::path file;
       if (is_path) {
         file = fs::path(ref.entry).is_absolute() ? fs::path(ref.entry) : base / ref.entry;
@@ -315,8 +315,9 @@ std::vector<ManifestProblem> check_manifest(const std::string& text, const std::
   SuiteManifest scratch;
   auto problems = Checker(text, path, options).run(out ? out : &scratch);
   // In file order, as an editor would walk them (ties keep the order they were found in).
-  std::stable_sort(problems.begin(), problems.end(),
-                   [](const ManifestProblem& a, const ManifestProblem& b) { return a.line < b.line; });
+  std::stable_sort(
+      problems.begin(), problems.end(),
+      [](const ManifestProblem& a, const ManifestProblem& b) { return a.line < b.line; });
   return problems;
 }
 

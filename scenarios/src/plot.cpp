@@ -18,7 +18,7 @@ namespace {
 using Rgb = std::array<std::uint8_t, 3>;
 constexpr Rgb kWhite{255, 255, 255}, kBlack{20, 20, 20}, kGrid{225, 225, 225}, kGrey{110, 110, 110};
 // Colour-blind-safe palette (Okabe-Ito).
-const Rgb kPalette[] = {{0, 114, 178}, {230, 159, 0}, {0, 158, 115}, {204, 121, 167},
+const Rgb kPalette[] = {{0, 114, 178},  {230, 159, 0}, {0, 158, 115},  {204, 121, 167},
                         {86, 180, 233}, {213, 94, 0},  {240, 228, 66}, {0, 0, 0}};
 
 class Canvas {
@@ -143,8 +143,8 @@ void draw_chart(Canvas& cv, int ox, int oy, int w, int h, const LineChart& c) {
       xs.insert(s.x[i]);
     }
   }
-  const std::vector<double> xticks = c.x_ticks.empty() ? std::vector<double>(xs.begin(), xs.end())
-                                                       : c.x_ticks;
+  const std::vector<double> xticks =
+      c.x_ticks.empty() ? std::vector<double>(xs.begin(), xs.end()) : c.x_ticks;
   for (double x : xticks) {
     xmin = std::min(xmin, x);
     xmax = std::max(xmax, x);
@@ -161,7 +161,9 @@ void draw_chart(Canvas& cv, int ox, int oy, int w, int h, const LineChart& c) {
     const int pad = 24;
     return static_cast<int>(std::lround(x0 + pad + t * (x1 - x0 - 2 * pad)));
   };
-  const auto fy = [&](double y) { return static_cast<int>(std::lround(y1 - y / ytop * (y1 - y0))); };
+  const auto fy = [&](double y) {
+    return static_cast<int>(std::lround(y1 - y / ytop * (y1 - y0)));
+  };
 
   // Grid, axes, ticks.
   for (double y = 0.0; y <= ytop + 1e-9 * ytop; y += ystep) {

@@ -25,7 +25,8 @@ struct Pool {
     const double n = m.value("count", 0.0);
     if (n <= 0.0) return;
     count += n;
-    for (std::size_t i = 0; i < sums.size(); ++i) sums[i] += n * m.at(suite_metrics()[i].key).get<double>();
+    for (std::size_t i = 0; i < sums.size(); ++i)
+      sums[i] += n * m.at(suite_metrics()[i].key).get<double>();
   }
 
   json to_json() const {
@@ -42,10 +43,9 @@ struct Pool {
 }  // namespace
 
 const std::vector<MetricInfo>& suite_metrics() {
-  static const std::vector<MetricInfo> m = {{"b_min_fde6", "b-minFDE6"}, {"min_ade6", "minADE6"},
-                                            {"min_fde6", "minFDE6"},     {"mr6", "MR6"},
-                                            {"min_ade1", "minADE1"},     {"min_fde1", "minFDE1"},
-                                            {"mr1", "MR1"}};
+  static const std::vector<MetricInfo> m = {
+      {"b_min_fde6", "b-minFDE6"}, {"min_ade6", "minADE6"}, {"min_fde6", "minFDE6"}, {"mr6", "MR6"},
+      {"min_ade1", "minADE1"},     {"min_fde1", "minFDE1"}, {"mr1", "MR1"}};
   return m;
 }
 
@@ -74,8 +74,13 @@ std::vector<std::string> run_arguments(const SuiteManifest& m, const RunSpec& r,
                                        const std::string& out_dir, int threads) {
   char scale[32];
   std::snprintf(scale, sizeof(scale), "%.17g", r.scale);
-  std::vector<std::string> a = {"run", r.sumocfg, "-p", r.predictor, "-s", std::to_string(r.seed),
-                                "--scale", scale, "-j", std::to_string(threads), "-q", "-o", out_dir};
+  std::vector<std::string> a = {"run",     r.sumocfg,
+                                "-p",      r.predictor,
+                                "-s",      std::to_string(r.seed),
+                                "--scale", scale,
+                                "-j",      std::to_string(threads),
+                                "-q",      "-o",
+                                out_dir};
   char num[32];
   if (m.end_s) {
     std::snprintf(num, sizeof(num), "%.17g", *m.end_s);
@@ -100,7 +105,8 @@ json make_summary(const SuiteManifest& m, const std::vector<RunOutcome>& outcome
                 {"end_s", m.end_s ? json(*m.end_s) : json(nullptr)},
                 {"predict_every_s", m.predict_every_s ? json(*m.predict_every_s) : json(nullptr)}};
   suite["scenarios"] = json::array();
-  for (const auto& s : m.scenarios) suite["scenarios"].push_back({{"name", s.name}, {"entry", s.entry}});
+  for (const auto& s : m.scenarios)
+    suite["scenarios"].push_back({{"name", s.name}, {"entry", s.entry}});
   suite["scales"] = json::array();
   for (double s : m.scales) suite["scales"].push_back(s);
 
@@ -122,9 +128,13 @@ json make_summary(const SuiteManifest& m, const std::vector<RunOutcome>& outcome
     overall[spec.predictor].add(o);
     overall_scale[sc][spec.predictor].add(o);
 
-    json r = {{"id", spec.id},          {"scenario", spec.scenario},  {"seed", spec.seed},
-              {"scale", spec.scale},    {"predictor", spec.predictor},
-              {"status", o.ok ? "ok" : "failed"}, {"exit_code", o.exit_code}};
+    json r = {{"id", spec.id},
+              {"scenario", spec.scenario},
+              {"seed", spec.seed},
+              {"scale", spec.scale},
+              {"predictor", spec.predictor},
+              {"status", o.ok ? "ok" : "failed"},
+              {"exit_code", o.exit_code}};
     if (o.ok) {
       r["overall"] = o.metrics.at("overall");
       r["unscorable"] = o.metrics.value("unscorable", json::object());

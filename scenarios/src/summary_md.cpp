@@ -18,7 +18,8 @@ std::string cell(const json& v) {
 
 std::string count_cell(const json& group) {
   std::string s = std::to_string(group.value("count", 0LL));
-  if (group.value("failed", 0) > 0) s += " (" + std::to_string(group.value("failed", 0)) + " failed)";
+  if (group.value("failed", 0) > 0)
+    s += " (" + std::to_string(group.value("failed", 0)) + " failed)";
   return s;
 }
 
@@ -60,14 +61,16 @@ std::string summary_markdown(const json& s) {
   const json& suite = s.at("suite");
   std::vector<std::string> predictors = suite.at("predictors").get<std::vector<std::string>>();
   std::vector<std::string> scenarios;
-  for (const auto& sc : suite.at("scenarios")) scenarios.push_back(sc.at("name").get<std::string>());
+  for (const auto& sc : suite.at("scenarios"))
+    scenarios.push_back(sc.at("name").get<std::string>());
   std::vector<std::string> scales;
   for (const auto& x : suite.at("scales")) scales.push_back(format_scale(x.get<double>()));
 
   const std::size_t runs = s.at("runs").size();
   const std::size_t failed = s.at("failed_runs").size();
   os << "# Suite `" << suite.at("name").get<std::string>() << "`\n\n";
-  if (!suite.value("description", "").empty()) os << suite["description"].get<std::string>() << "\n\n";
+  if (!suite.value("description", "").empty())
+    os << suite["description"].get<std::string>() << "\n\n";
   const auto n = [](std::size_t k, const char* what) {
     return std::to_string(k) + " " + what + (k == 1 ? "" : "s");
   };
@@ -79,7 +82,8 @@ std::string summary_markdown(const json& s) {
   for (const auto& x : scales) os << " " << x;
   if (suite["end_s"].is_number()) os << "; end " << suite["end_s"].get<double>() << " s";
   os << ".\n\nMetrics pool every graded forecast of a scenario's runs (means weighted by the "
-        "forecast count n); lower is better for all of them. Distances in metres, MR in [0, 1].\n\n";
+        "forecast count n); lower is better for all of them. Distances in metres, MR in [0, "
+        "1].\n\n";
 
   os << "## Per scenario and overall\n\n";
   std::vector<std::pair<std::string, const json*>> rows;
@@ -88,8 +92,10 @@ std::string summary_markdown(const json& s) {
   table(os, "scenario", predictors, rows, suite_metrics());
 
   if (scales.size() > 1) {
-    const std::vector<MetricInfo> sweep = {{"min_fde6", "minFDE6"}, {"mr6", "MR6"},
-                                           {"min_ade6", "minADE6"}, {"b_min_fde6", "b-minFDE6"}};
+    const std::vector<MetricInfo> sweep = {{"min_fde6", "minFDE6"},
+                                           {"mr6", "MR6"},
+                                           {"min_ade6", "minADE6"},
+                                           {"b_min_fde6", "b-minFDE6"}};
     os << "\n## Metric versus density\n\nDemand scale (SUMO `--scale`): 2 = twice the vehicles "
           "of the scenario's demand.\n\n![minFDE6 and MR6 versus scale](density.png)\n\n"
           "### overall\n\n";

@@ -22,8 +22,7 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
   const double dt = session.options().step_length_s;
   const auto steps_per_tick = static_cast<std::int64_t>(std::lround(options.predict_every_s / dt));
   if (steps_per_tick < 1) throw InputError("--predict-every is shorter than one step");
-  const auto progress_steps =
-      std::max<std::int64_t>(1, std::lround(options.progress_every_s / dt));
+  const auto progress_steps = std::max<std::int64_t>(1, std::lround(options.progress_every_s / dt));
   const auto min_points = static_cast<std::size_t>(std::lround(options.min_history_s / dt)) + 1;
 
   LoopResult result;
@@ -62,8 +61,8 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
       if (!targets.empty()) {
         auto forecasts = forecast(snap, history, targets);
         if (forecasts.size() != targets.size()) {
-          throw Error("predictor returned " + std::to_string(forecasts.size()) +
-                      " forecasts for " + std::to_string(targets.size()) + " targets");
+          throw Error("predictor returned " + std::to_string(forecasts.size()) + " forecasts for " +
+                      std::to_string(targets.size()) + " targets");
         }
         result.predict_s += seconds_since(t);
         if (options.on_forecasts) options.on_forecasts(forecasts, snap, history);

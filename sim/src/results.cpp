@@ -44,11 +44,12 @@ double parse_double(const std::string& s, const std::string& where) {
   return v;
 }
 
-std::vector<Eigen::Vector2d> parse_points(const std::vector<std::string>& cols,
-                                          std::size_t first, const std::string& where) {
+std::vector<Eigen::Vector2d> parse_points(const std::vector<std::string>& cols, std::size_t first,
+                                          const std::string& where) {
   std::vector<Eigen::Vector2d> pts(kHorizonSteps);
   for (int t = 0; t < kHorizonSteps; ++t) {
-    pts[t] = {parse_double(cols[first + 2 * t], where), parse_double(cols[first + 2 * t + 1], where)};
+    pts[t] = {parse_double(cols[first + 2 * t], where),
+              parse_double(cols[first + 2 * t + 1], where)};
   }
   return pts;
 }
@@ -62,8 +63,9 @@ double t0_of(const std::string& scenario_id) {
 }  // namespace
 
 nlohmann::json to_json(const MetricSummary& m) {
-  return {{"count", m.count},       {"b_min_fde6", m.b_min_fde6}, {"min_ade6", m.min_ade6},
-          {"min_fde6", m.min_fde6}, {"mr6", m.mr6},               {"min_ade1", m.min_ade1},
+  return {{"count", m.count},       {"b_min_fde6", m.b_min_fde6},
+          {"min_ade6", m.min_ade6}, {"min_fde6", m.min_fde6},
+          {"mr6", m.mr6},           {"min_ade1", m.min_ade1},
           {"min_fde1", m.min_fde1}, {"mr1", m.mr1}};
 }
 
@@ -269,10 +271,10 @@ ExternalScoreResult score_files(const std::string& forecasts_csv, const std::str
 
 void print_metric_table(std::ostream& os, const RunMetrics& m) {
   auto row = [&](const std::string& name, const MetricSummary& s) {
-    os << std::left << std::setw(20) << name << std::right << std::setw(8) << s.count
-       << std::fixed << std::setprecision(2) << std::setw(10) << s.b_min_fde6 << std::setw(9)
-       << s.min_ade6 << std::setw(9) << s.min_fde6 << std::setw(7) << s.mr6 << std::setw(9)
-       << s.min_ade1 << std::setw(9) << s.min_fde1 << std::setw(7) << s.mr1 << '\n';
+    os << std::left << std::setw(20) << name << std::right << std::setw(8) << s.count << std::fixed
+       << std::setprecision(2) << std::setw(10) << s.b_min_fde6 << std::setw(9) << s.min_ade6
+       << std::setw(9) << s.min_fde6 << std::setw(7) << s.mr6 << std::setw(9) << s.min_ade1
+       << std::setw(9) << s.min_fde1 << std::setw(7) << s.mr1 << '\n';
   };
   os << std::left << std::setw(20) << "" << std::right << std::setw(8) << "count" << std::setw(10)
      << "b-minFDE6" << std::setw(9) << "minADE6" << std::setw(9) << "minFDE6" << std::setw(7)

@@ -23,11 +23,16 @@ bool is_internal(const std::string& road) { return !road.empty() && road[0] == '
 
 const char* to_string(Maneuver m) {
   switch (m) {
-    case Maneuver::kKeepLane: return "keep_lane";
-    case Maneuver::kLaneChange: return "lane_change";
-    case Maneuver::kJunctionStraight: return "junction_straight";
-    case Maneuver::kTurnLeft: return "turn_left";
-    case Maneuver::kTurnRight: return "turn_right";
+    case Maneuver::kKeepLane:
+      return "keep_lane";
+    case Maneuver::kLaneChange:
+      return "lane_change";
+    case Maneuver::kJunctionStraight:
+      return "junction_straight";
+    case Maneuver::kTurnLeft:
+      return "turn_left";
+    case Maneuver::kTurnRight:
+      return "turn_right";
   }
   return "keep_lane";
 }
@@ -54,10 +59,14 @@ bool agent_class_from_string(const std::string& s, AgentClass* out) {
 
 const char* to_string(Unscorable u) {
   switch (u) {
-    case Unscorable::kLeftNetwork: return "left_network";
-    case Unscorable::kTeleported: return "teleported";
-    case Unscorable::kCollided: return "collided";
-    case Unscorable::kRunEnded: return "run_ended";
+    case Unscorable::kLeftNetwork:
+      return "left_network";
+    case Unscorable::kTeleported:
+      return "teleported";
+    case Unscorable::kCollided:
+      return "collided";
+    case Unscorable::kRunEnded:
+      return "run_ended";
   }
   return "left_network";
 }
@@ -91,8 +100,15 @@ void Scorer::submit(Forecast forecast, const VehicleState& vehicle) {
                   " steps, expected " + std::to_string(kHorizonSteps));
     }
   }
-  Pending p{std::move(forecast), vehicle.cls, vehicle.road_id, vehicle.lane_index,
-            vehicle.heading_rad, {}, is_internal(vehicle.road_id), false, vehicle.heading_rad,
+  Pending p{std::move(forecast),
+            vehicle.cls,
+            vehicle.road_id,
+            vehicle.lane_index,
+            vehicle.heading_rad,
+            {},
+            is_internal(vehicle.road_id),
+            false,
+            vehicle.heading_rad,
             vehicle.road_id};
   p.truth.reserve(kHorizonSteps);
   pending_[vehicle.id].items.push_back(std::move(p));

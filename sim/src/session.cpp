@@ -83,11 +83,11 @@ Session::Session(const SessionOptions& options) : options_(options) {
     if (options.demand_scale <= 0.0) {
       throw InputError("demand scale must be > 0, got " + fmt_double(options.demand_scale));
     }
-    args.insert(args.end(), {"--step-length", fmt_double(options.step_length_s), "--seed",
-                             std::to_string(options.seed), "--scale",
-                             fmt_double(options.demand_scale), "--no-step-log", "true",
-                             "--no-warnings", "true", "--duration-log.disable", "true",
-                             "--collision.action", "remove", "--xml-validation", "never"});
+    args.insert(args.end(),
+                {"--step-length", fmt_double(options.step_length_s), "--seed",
+                 std::to_string(options.seed), "--scale", fmt_double(options.demand_scale),
+                 "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
+                 "--collision.action", "remove", "--xml-validation", "never"});
     if (options.end_s > 0.0) args.insert(args.end(), {"--end", fmt_double(options.end_s)});
     args.insert(args.end(), options.extra_args.begin(), options.extra_args.end());
     try {
@@ -134,7 +134,8 @@ const SceneSnapshot& Session::step() {
     read_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   } else {
     snapshot_.time_s = libsumo::Simulation::getTime();
-    snapshot_.step = static_cast<std::int64_t>(std::llround(snapshot_.time_s / options_.step_length_s));
+    snapshot_.step =
+        static_cast<std::int64_t>(std::llround(snapshot_.time_s / options_.step_length_s));
   }
   return snapshot_;
 }

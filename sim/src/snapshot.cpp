@@ -1,16 +1,21 @@
 #include "lgt/sim/snapshot.h"
 
-
 namespace lgt::sim {
 
 const char* to_string(AgentClass c) {
   switch (c) {
-    case AgentClass::kCar: return "car";
-    case AgentClass::kBus: return "bus";
-    case AgentClass::kTruck: return "truck";
-    case AgentClass::kMotorcycle: return "motorcycle";
-    case AgentClass::kBicycle: return "bicycle";
-    case AgentClass::kOther: return "other";
+    case AgentClass::kCar:
+      return "car";
+    case AgentClass::kBus:
+      return "bus";
+    case AgentClass::kTruck:
+      return "truck";
+    case AgentClass::kMotorcycle:
+      return "motorcycle";
+    case AgentClass::kBicycle:
+      return "bicycle";
+    case AgentClass::kOther:
+      return "other";
   }
   return "other";
 }

@@ -1,9 +1,10 @@
 // lgt compare's engine: identical inputs are no regression; a metric worsened beyond both
 // tolerances is, and is named; mismatched inputs are bad input.
+#include "lgt/scenarios/compare.h"
+
 #include <gtest/gtest.h>
 
 #include "lgt/maps/error.h"
-#include "lgt/scenarios/compare.h"
 #include "lgt/scenarios/suite.h"
 
 namespace sc = lgt::scenarios;
@@ -12,9 +13,8 @@ using nlohmann::json;
 namespace {
 
 json group(double fde6, double mr6, long long count = 100) {
-  return {{"count", count}, {"b_min_fde6", fde6 + 1}, {"min_ade6", fde6 / 2},
-          {"min_fde6", fde6}, {"mr6", mr6},           {"min_ade1", fde6},
-          {"min_fde1", fde6 * 2}, {"mr1", mr6}};
+  return {{"count", count}, {"b_min_fde6", fde6 + 1}, {"min_ade6", fde6 / 2}, {"min_fde6", fde6},
+          {"mr6", mr6},     {"min_ade1", fde6},       {"min_fde1", fde6 * 2}, {"mr1", mr6}};
 }
 
 sc::LoadedResult suite(double fde6 = 4.0, double mr6 = 0.4) {
@@ -65,7 +65,7 @@ TEST(Compare, WorseBeyondBothTolerancesIsARegressionNamedInTheLastLine) {
 
 TEST(Compare, ChangesWithinEitherToleranceDoNotCount) {
   auto now = suite();
-  now.doc["overall"]["lane"]["mr6"] = 0.44;      // +10 % but only +0.04
+  now.doc["overall"]["lane"]["mr6"] = 0.44;       // +10 % but only +0.04
   now.doc["overall"]["lane"]["min_fde6"] = 4.15;  // +0.15 m but only +3.75 %
   now.doc["overall"]["cv"]["min_fde6"] = 3.0;     // better
   const auto r = sc::compare_results(suite(), now, {});

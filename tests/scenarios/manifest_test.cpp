@@ -1,5 +1,7 @@
 // Suite manifests: good ones parse; bad ones are rejected naming the key and the line, and
 // every problem is reported, not only the first.
+#include "lgt/scenarios/manifest.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -7,7 +9,6 @@
 #include <string>
 
 #include "lgt/maps/error.h"
-#include "lgt/scenarios/manifest.h"
 
 namespace sc = lgt::scenarios;
 namespace fs = std::filesystem;
@@ -76,8 +77,8 @@ TEST(Manifest, BundledSuitesParse) {
     const std::string path = std::string(LGT_SOURCE_DIR) + "/scenarios/suites/" + name + ".json";
     EXPECT_NO_THROW(sc::load_manifest(path, options())) << path;
   }
-  const auto m = sc::load_manifest(std::string(LGT_SOURCE_DIR) + "/scenarios/suites/default.json",
-                                   options());
+  const auto m =
+      sc::load_manifest(std::string(LGT_SOURCE_DIR) + "/scenarios/suites/default.json", options());
   for (const auto& s : m.scenarios) EXPECT_NE(s.name, "straight_road");
 }
 
@@ -96,7 +97,8 @@ TEST(Manifest, PathsAreRelativeToTheManifest) {
 
 TEST(Manifest, SyntaxErrorNamesLineAndKey) {
   // Line 3 lacks the comma after the seeds list.
-  const std::string msg = error_of("{\n  \"name\": \"x\",\n  \"seeds\": [1, 2]\n  \"predictors\": []\n}");
+  const std::string msg =
+      error_of("{\n  \"name\": \"x\",\n  \"seeds\": [1, 2]\n  \"predictors\": []\n}");
   EXPECT_NE(msg.find("suite.json:4:"), std::string::npos) << msg;
   EXPECT_NE(msg.find("JSON syntax error"), std::string::npos) << msg;
   EXPECT_NE(msg.find("seeds"), std::string::npos) << msg;
@@ -119,23 +121,23 @@ TEST(Manifest, UnknownKeyNamesKeyLineAndSuggestion) {
 TEST(Manifest, WrongTypesEmptyListsAndBadElementsAllReported) {
   const std::string text =
       "{\n"
-      "  \"name\": \"x\",\n"                          // 2
-      "  \"scenarios\": [\"ci_small\",\n"            // 3
-      "                \"no_such_scenario\"],\n"     // 4
-      "  \"seeds\": [1, 2.5, \"3\", 1],\n"            // 5
-      "  \"scales\": [],\n"                           // 6
-      "  \"predictors\": [\"lane\",\n"                // 7
-      "                 \"kalman\"],\n"               // 8
-      "  \"end_s\": \"60\"\n"                         // 9
+      "  \"name\": \"x\",\n"                      // 2
+      "  \"scenarios\": [\"ci_small\",\n"         // 3
+      "                \"no_such_scenario\"],\n"  // 4
+      "  \"seeds\": [1, 2.5, \"3\", 1],\n"        // 5
+      "  \"scales\": [],\n"                       // 6
+      "  \"predictors\": [\"lane\",\n"            // 7
+      "                 \"kalman\"],\n"           // 8
+      "  \"end_s\": \"60\"\n"                     // 9
       "}\n";
   const auto ps = problems(text);
   std::map<std::string, int> line_of;
   for (const auto& p : ps) line_of[p.key] = p.line;
   EXPECT_EQ(line_of["/scenarios/1"], 4);
-  EXPECT_EQ(line_of["/seeds/1"], 5);   // 2.5 is not an integer
-  EXPECT_EQ(line_of["/seeds/2"], 5);   // "3" is a string
-  EXPECT_EQ(line_of["/seeds/3"], 5);   // 1 twice
-  EXPECT_EQ(line_of["/scales"], 6);    // empty
+  EXPECT_EQ(line_of["/seeds/1"], 5);  // 2.5 is not an integer
+  EXPECT_EQ(line_of["/seeds/2"], 5);  // "3" is a string
+  EXPECT_EQ(line_of["/seeds/3"], 5);  // 1 twice
+  EXPECT_EQ(line_of["/scales"], 6);   // empty
   EXPECT_EQ(line_of["/predictors/1"], 8);
   EXPECT_EQ(line_of["/end_s"], 9);
   EXPECT_EQ(ps.size(), 7u);

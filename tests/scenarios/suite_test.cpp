@@ -1,11 +1,11 @@
 // Suite plans and summaries: the run grid, count-weighted pooling, deterministic output,
 // the markdown tables and the density plot.
+#include "lgt/scenarios/suite.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include "lgt/scenarios/suite.h"
 
 namespace sc = lgt::scenarios;
 using nlohmann::json;
@@ -24,9 +24,8 @@ sc::SuiteManifest two_by_two() {
 }
 
 json metrics(long long count, double fde6, double mr6) {
-  json o = {{"count", count}, {"b_min_fde6", fde6 + 1}, {"min_ade6", fde6 / 2},
-            {"min_fde6", fde6}, {"mr6", mr6},           {"min_ade1", fde6},
-            {"min_fde1", fde6 * 2}, {"mr1", mr6}};
+  json o = {{"count", count}, {"b_min_fde6", fde6 + 1}, {"min_ade6", fde6 / 2}, {"min_fde6", fde6},
+            {"mr6", mr6},     {"min_ade1", fde6},       {"min_fde1", fde6 * 2}, {"mr1", mr6}};
   return {{"overall", o},
           {"unscorable", {{"left_network", 0}}},
           {"manifest", {{"forecasts", count}, {"wall_s", 1.234}, {"started_utc", "now"}}}};
@@ -57,9 +56,9 @@ TEST(Suite, PlanIsTheFullGridInManifestOrder) {
   EXPECT_EQ(plan[2].id, "a-lane-s2-x0.5");
   EXPECT_EQ(plan[15].id, "b-cv-s2-x2");
   const auto args = sc::run_arguments(m, plan[0], "out/x", 1);
-  const std::vector<std::string> expect = {"run",  "a.sumocfg", "-p", "lane", "-s",   "1",
-                                           "--scale", "0.5", "-j", "1",      "-q",   "-o",
-                                           "out/x", "--end", "30"};
+  const std::vector<std::string> expect = {"run", "a.sumocfg", "-p",    "lane",  "-s",
+                                           "1",   "--scale",   "0.5",   "-j",    "1",
+                                           "-q",  "-o",        "out/x", "--end", "30"};
   EXPECT_EQ(args, expect);
 }
 

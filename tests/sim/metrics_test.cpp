@@ -23,7 +23,6 @@ Path shifted(const Path& p, double dy) {
   return q;
 }
 
-
 TEST(Metrics, ForecastEqualToTruthScoresZero) {
   const Path truth = truth_line();
   const ForecastScore s = score_forecast({truth}, {1.0}, truth);

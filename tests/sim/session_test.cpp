@@ -87,7 +87,8 @@ TEST(Session, BadInputIsAnInputErrorAndTheProcessCanLoadAgain) {
   fs::create_directories(dir);
   std::ofstream(dir / "bad.rou.xml") << "<routes><vehicle id=\"v\" depart=\"0\" route=\"nope\"/>";
   SessionOptions bad_routes;
-  bad_routes.net_file = std::string(LGT_SOURCE_DIR) + "/scenarios/straight_road/straight_road.net.xml";
+  bad_routes.net_file =
+      std::string(LGT_SOURCE_DIR) + "/scenarios/straight_road/straight_road.net.xml";
   bad_routes.route_files = {(dir / "bad.rou.xml").string()};
   EXPECT_THROW(Session s(bad_routes), InputError);
 

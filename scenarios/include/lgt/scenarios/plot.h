@@ -16,7 +16,7 @@ struct Series {
 struct LineChart {
   std::string title, x_label, y_label;
   std::vector<Series> series;
-  bool log_x = false;  // x positions by log(x) (scales 0.5, 1, 2 equally spaced)
+  bool log_x = false;           // x positions by log(x) (scales 0.5, 1, 2 equally spaced)
   std::vector<double> x_ticks;  // empty: chosen automatically
 };
 

@@ -10,7 +10,7 @@
 namespace lgt::scenarios {
 
 struct Job {
-  std::vector<std::string> args;  // argv[1..]; argv[0] is the program
+  std::vector<std::string> args;         // argv[1..]; argv[0] is the program
   std::string stdout_path, stderr_path;  // where the child's output goes (created/truncated)
 };
 
@@ -18,7 +18,7 @@ struct JobResult {
   int exit_code = -1;  // the child's exit status; -1 when it could not start
   int signal = 0;      // the signal that killed it, 0 if none
   double wall_s = 0.0;
-  std::string error;   // why it could not start, if it did not
+  std::string error;  // why it could not start, if it did not
   bool ok() const { return exit_code == 0 && signal == 0; }
 };
 

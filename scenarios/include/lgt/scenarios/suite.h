@@ -31,7 +31,8 @@ struct MetricInfo {
   const char* key;    // "min_fde6"
   const char* label;  // "minFDE6"
 };
-const std::vector<MetricInfo>& suite_metrics();  // b-minFDE6, minADE6, minFDE6, MR6, minADE1, minFDE1, MR1
+const std::vector<MetricInfo>&
+suite_metrics();  // b-minFDE6, minADE6, minFDE6, MR6, minADE1, minFDE1, MR1
 
 struct RunSpec {
   std::string id;  // "<scenario>-<predictor>-s<seed>-x<scale>", also its folder under runs/
@@ -52,9 +53,9 @@ std::vector<std::string> run_arguments(const SuiteManifest& m, const RunSpec& r,
 
 struct RunOutcome {
   RunSpec spec;
-  int exit_code = 0;         // of the `lgt run` process; != 0 (or a signal) = failed
-  bool ok = false;           // exit 0 and a readable metrics.json
-  nlohmann::json metrics;    // the run's metrics.json (null when it failed)
+  int exit_code = 0;       // of the `lgt run` process; != 0 (or a signal) = failed
+  bool ok = false;         // exit 0 and a readable metrics.json
+  nlohmann::json metrics;  // the run's metrics.json (null when it failed)
 };
 
 // summary.json for the outcomes (one per plan_runs entry, in any order).

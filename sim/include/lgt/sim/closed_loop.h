@@ -15,8 +15,9 @@
 namespace lgt::sim {
 
 // Forecasts for `targets` (vehicle ids present in the snapshot), one per target, in order.
-using ForecastFn = std::function<std::vector<Forecast>(
-    const SceneSnapshot& snapshot, const History& history, const std::vector<std::string>& targets)>;
+using ForecastFn =
+    std::function<std::vector<Forecast>(const SceneSnapshot& snapshot, const History& history,
+                                        const std::vector<std::string>& targets)>;
 
 struct LoopProgress {
   double time_s = 0.0, end_s = 0.0;
@@ -58,7 +59,7 @@ struct OverheadReport {
   double bare_s = 0.0, full_s = 0.0;  // best wall times
   double ratio = 0.0;                 // full_s / bare_s
   int reps = 0;
-  LoopResult full;                    // the last closed-loop run (its breakdown)
+  LoopResult full;  // the last closed-loop run (its breakdown)
 };
 OverheadReport measure_overhead(SessionOptions session_options, const ForecastFn& forecast,
                                 const LoopOptions& options, int reps,

@@ -2,8 +2,8 @@
 #pragma once
 
 #include <memory>
-#include <unordered_map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "lgt/sim/snapshot.h"
@@ -16,8 +16,8 @@ struct SessionOptions {
   std::vector<std::string> route_files;  //
   double step_length_s = 0.1;            // 10 Hz, the forecast resolution
   int seed = 42;
-  double demand_scale = 1.0;  // SUMO's --scale
-  double end_s = -1.0;        // stop time; < 0 = the scenario's own end
+  double demand_scale = 1.0;            // SUMO's --scale
+  double end_s = -1.0;                  // stop time; < 0 = the scenario's own end
   std::vector<std::string> extra_args;  // passed to SUMO verbatim
   // false: step() advances SUMO without reading vehicle states (bare-stepping baseline).
   bool observe = true;

@@ -19,8 +19,8 @@ AgentClass agent_class_from_sumo(const std::string& vclass);
 struct VehicleState {
   std::string id;
   AgentClass cls = AgentClass::kCar;
-  Eigen::Vector2d center_m = Eigen::Vector2d::Zero();    // box centre (SUMO gives the front)
-  double heading_rad = 0.0;                               // math convention: 0 = +x, CCW
+  Eigen::Vector2d center_m = Eigen::Vector2d::Zero();      // box centre (SUMO gives the front)
+  double heading_rad = 0.0;                                // math convention: 0 = +x, CCW
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();  // world frame
   double speed_mps = 0.0;
   double length_m = 5.0;
