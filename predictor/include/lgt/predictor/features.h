@@ -1,0 +1,93 @@
+// Model inputs for one target vehicle, built from a snapshot + history + lane graph.
+//
+// This is the single code path shared by `lgt collect` (dataset samples) and inference
+// (make_lgt_predictor): both call build_features(). No LibTorch here: the tensors are flat
+// float vectors that the model side collates into batches.
+//
+// Frame: the target agent's frame at t = 0 (its last observed state): origin at its box
+// centre, x along its heading, y to its left. Units: metres, radians, m/s.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lgt/maps/lane_graph.h"
+#include "lgt/sim/snapshot.h"
+
+namespace lgt::predictor {
+
+// Per history step of one agent, the paper's P_i^t:
+//   0 x, 1 y            position (target frame, m)
+//   2 padding           1 = observed at this step, 0 = absent (then all features are 0)
+//   3 category          history quality 0..3 (3 = full history; see category_of_history)
+//   4 type              sim::AgentClass as a number (0 car .. 5 other)
+//   5 heading           relative to the target's heading at t = 0, wrapped to (-pi, pi]
+//   6 vx, 7 vy          velocity (target frame, m/s)
+inline constexpr int kAgentFeatures = 8;
+// Per centerline point of one lane segment:
+//   0 x, 1 y            position (target frame, m)
+//   2 dx, 3 dy          unit direction of the centerline at this point (target frame)
+//   4 lane_type         maps::LaneType as a number (0 vehicle, 1 bus, 2 bike)
+//   5 is_intersection   1 for internal junction lanes
+//   6 speed_limit_mps
+//   7 valid             1 (padded lanes are all-zero)
+inline constexpr int kLaneFeatures = 8;
+// Relation matrices per scene, in this order: M_p, M_s, M_l, M_r, M_pre_spd, M_suc_spd.
+inline constexpr int kRelationKinds = 6;
+
+struct FeatureOptions {
+  int history_steps = 50;          // T: 5 s at 10 Hz, the last one is t = 0
+  double step_s = 0.1;             // history sampling period
+  int max_agents = 16;             // target + up to 15 neighbours (CPU latency budget)
+  double agent_radius_m = 50.0;    // neighbours farther than this are left out
+  int max_lanes = 32;              // nearest lane segments kept (CPU latency budget)
+  double lane_radius_m = 50.0;     // around the lane query point
+  double lane_lookahead_s = 2.0;   // lane query point = position + heading * speed * this ...
+  double lane_lookahead_max_m = 40.0;  // ... capped at this distance
+  int lane_points = 10;            // centerline points per segment (resampled if needed)
+};
+
+struct SceneFeatures {
+  int num_agents = 0;     // A >= 1, agent 0 is the target
+  int history_steps = 0;  // T
+  int num_lanes = 0;      // L >= 0
+  int lane_points = 0;    // P
+  Eigen::Vector2d origin_m = Eigen::Vector2d::Zero();  // target frame origin (world)
+  double heading_rad = 0.0;                            // target frame x axis (world)
+  std::vector<float> agents;     // [A][T][kAgentFeatures]
+  std::vector<float> lanes;      // [L][P][kLaneFeatures]
+  std::vector<float> relations;  // [kRelationKinds][L][L], row = query lane
+  std::vector<std::int8_t> lateral;  // [L][L]: maps::LaneMark of the border i->j, -1 none
+  std::vector<maps::SegmentId> lane_ids;  // the lane subset (graph ids), nearest first
+
+  float agent(int a, int t, int f) const {
+    return agents[(static_cast<std::size_t>(a) * history_steps + t) * kAgentFeatures + f];
+  }
+  float lane(int l, int p, int f) const {
+    return lanes[(static_cast<std::size_t>(l) * lane_points + p) * kLaneFeatures + f];
+  }
+  float relation(int kind, int i, int j) const {
+    return relations[(static_cast<std::size_t>(kind) * num_lanes + i) * num_lanes + j];
+  }
+  // Throws lgt::Error when the vector sizes disagree with the counts.
+  void validate() const;
+};
+
+// 3 for a full history, 2 for >= 3 s, 1 for >= 1 s, 0 below (the paper's "category").
+int category_of_history(int observed_steps, int history_steps);
+
+// Builds the inputs for `target_id`. Its states come from `history` (oldest first, placed
+// by time relative to the snapshot time) plus the snapshot state itself if the history
+// does not end at the snapshot time. Throws lgt::InputError if the target is not in the
+// snapshot.
+SceneFeatures build_features(const sim::SceneSnapshot& snapshot, const sim::History& history,
+                             const maps::LaneGraph& graph, const std::string& target_id,
+                             const FeatureOptions& options = {});
+
+// Frame helpers.
+Eigen::Vector2d to_target_frame(const SceneFeatures& f, const Eigen::Vector2d& world);
+Eigen::Vector2d to_world_frame(const SceneFeatures& f, const Eigen::Vector2d& local);
+
+}  // namespace lgt::predictor

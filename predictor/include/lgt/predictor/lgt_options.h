@@ -1,0 +1,66 @@
+// Hyperparameters of the LGT model (no LibTorch here). Saved in every checkpoint; a loaded
+// model is rebuilt from the checkpoint's copy, never from the caller's defaults.
+#pragma once
+
+#include <string>
+
+#include "lgt/predictor/features.h"
+
+namespace lgt::predictor {
+
+struct LgtModelOptions {
+  // Sizes. D_agent = D_map = D (the paper).
+  int d_model = 64;
+  int heads = 4;
+  int ffn_mult = 2;  // FFN hidden = ffn_mult * D
+  // History Trajectory Encoder: T steps grouped into tokens of hte_patch_steps steps
+  // (patch embedding by the input MLP), then hte_layers transformer layers over tokens,
+  // then the MLP aggregator over the flattened tokens.
+  int history_steps = 50;
+  int hte_patch_steps = 10;  // 5 tokens of 1 s (CPU latency budget; see README)
+  int hte_layers = 1;
+  int ain_layers = 1;  // Agents Interaction Net
+  // Nodes Encoder: same structure as HTE over the centerline points of one lane segment.
+  int lane_points = 10;
+  int ne_patch_steps = 5;  // 2 tokens of 5 points
+  int ne_layers = 1;
+  int lgt_layers = 2;  // MapNet LGT layers
+  // FusionNet, in this order.
+  int a2l_layers = 1;
+  int l2l_layers = 1;  // LGT layers, sharing MapNet's B / D_inter / D_outer
+  int l2a_layers = 1;
+  int a2a_layers = 1;
+  int a2a_neighbors = 16;  // e of the local attention (the paper's grid search)
+  int a2l_neighbors = 32;
+  int l2a_neighbors = 8;
+  int ct_hidden = 16;  // the small MLP that aggregates the one-hot lateral type M_c
+  // Header.
+  int modes = 6;
+  int horizon_steps = 60;
+  // Fixed input scaling (inputs are raw metres / m/s).
+  double pos_scale_m = 50.0;
+  double vel_scale_mps = 20.0;
+  // Ablation switches (the paper's Table II).
+  bool use_rpe_bias = true;        // B; off = plain QK^T
+  bool use_spd = true;             // D_inter / D_outer; off = 0 / 1
+  bool use_local_attention = true;  // off = global (masked) attention in A2L, L2A, A2A
+
+  // Throws lgt::InputError naming the bad field.
+  void validate() const;
+  // The feature layout the model expects (history_steps, lane_points from here).
+  FeatureOptions feature_options(FeatureOptions base = {}) const;
+};
+
+// The loss weights and margin.
+struct LgtLossOptions {
+  double cls_margin = 0.2;  // epsilon of the max-margin term
+  double reg_weight = 1.0, cls_weight = 1.0, goal_weight = 1.0;
+};
+
+std::string to_json_string(const LgtModelOptions& o);
+// Throws lgt::InputError on malformed / missing fields.
+LgtModelOptions model_options_from_json(const std::string& json);
+std::string to_json_string(const FeatureOptions& f);
+FeatureOptions feature_options_from_json(const std::string& json);
+
+}  // namespace lgt::predictor

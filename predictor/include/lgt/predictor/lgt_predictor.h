@@ -1,0 +1,49 @@
+// The LGT predictor: a trained checkpoint behind the Predictor interface.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lgt/predictor/features.h"
+#include "lgt/predictor/lgt_options.h"
+#include "lgt/predictor/predictor.h"
+
+namespace lgt::predictor {
+
+struct LgtPredictorOptions {
+  int threads = 2;          // LibTorch intra-op threads (torch::set_num_threads)
+  int max_batch = 512;      // targets per forward pass; larger ticks are split
+  // Scene construction at inference; history_steps / lane_points always come from the
+  // checkpoint, the rest (radii, counts) from the checkpoint unless overridden here.
+  bool override_feature_options = false;
+  FeatureOptions features;
+};
+
+// Batched forward passes on prebuilt features (used by the predictor and by `lgt eval`).
+class LgtForecaster {
+ public:
+  // Throws lgt::InputError for a missing / truncated / corrupted / mismatched checkpoint.
+  explicit LgtForecaster(const std::string& checkpoint_path, const LgtPredictorOptions& options = {});
+  ~LgtForecaster();
+  LgtForecaster(const LgtForecaster&) = delete;
+  LgtForecaster& operator=(const LgtForecaster&) = delete;
+
+  const LgtModelOptions& model_options() const;
+  const FeatureOptions& feature_options() const;  // what build_features() should use
+  // One forward pass (under c10::InferenceMode) per max_batch scenes. Forecasts are in
+  // the world frame (each scene's origin/heading), probabilities = softmax(confidences),
+  // modes sorted by probability, vehicle_id / time_s left empty for the caller.
+  std::vector<Forecast> forecast(const std::vector<const SceneFeatures*>& scenes);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The Predictor: builds features for every target (build_features) and runs one batched
+// forward pass per predict() call. Throws lgt::InputError like LgtForecaster.
+std::unique_ptr<Predictor> make_lgt_predictor(const std::string& checkpoint_path,
+                                              const LgtPredictorOptions& options = {});
+
+}  // namespace lgt::predictor

@@ -1,0 +1,56 @@
+// Training the LGT model on dataset shards (Adam, smooth-L1 + max-margin + goal loss).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "lgt/predictor/dataset.h"
+#include "lgt/predictor/lgt_options.h"
+
+namespace lgt::predictor {
+
+struct TrainOptions {
+  std::string checkpoint;  // written (atomically) after every epoch; read by resume
+  bool resume = false;     // continue from `checkpoint` (weights, optimizer, epoch, clock)
+  int epochs = 30;
+  double max_minutes = 0.0;  // > 0: save and stop cleanly once this much training time is used
+  int batch_size = 64;
+  double lr = 5e-4;          // the paper: 5e-4 ...
+  double lr_final = 1e-4;    // ... decaying to 1e-4
+  double lr_decay_at = 0.7;  // step decay once this fraction of the run (epochs or time) is done
+  int seed = 1;
+  int threads = 2;
+  std::size_t max_val_samples = 3000;  // validation subset (fixed, first N after a seeded shuffle)
+  int log_every = 50;                  // batches between progress lines
+  LgtModelOptions model;
+  LgtLossOptions loss;
+  FeatureOptions features;  // how the shards were built; recorded in the checkpoint
+  std::function<void(const std::string&)> log;  // progress lines; default: stderr
+};
+
+struct EpochStats {
+  int epoch = 0;
+  double lr = 0.0;
+  double train_loss = 0.0, train_reg = 0.0, train_cls = 0.0, train_goal = 0.0;
+  std::size_t val_count = 0;
+  double val_min_ade6 = 0.0, val_min_fde6 = 0.0, val_mr6 = 0.0;
+  double val_min_ade1 = 0.0, val_min_fde1 = 0.0, val_mr1 = 0.0;
+  double samples_per_s = 0.0;
+  double elapsed_s = 0.0;  // cumulative training wall time at the end of the epoch
+};
+
+struct TrainResult {
+  int epochs_done = 0;
+  bool stopped_by_time = false;
+  double elapsed_s = 0.0;
+  std::size_t samples_seen = 0;
+  double samples_per_s = 0.0;
+  std::vector<EpochStats> history;
+};
+
+// Throws lgt::InputError for bad options, empty data or a bad checkpoint to resume.
+TrainResult train_lgt(const TrainOptions& options, const std::vector<Sample>& train,
+                      const std::vector<Sample>& val);
+
+}  // namespace lgt::predictor

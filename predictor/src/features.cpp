@@ -1,0 +1,227 @@
+#include "lgt/predictor/features.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lgt/maps/error.h"
+
+namespace lgt::predictor {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double wrap_angle(double a) {
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a < 0) a += 2.0 * kPi;
+  return a - kPi;
+}
+
+// Resamples a polyline to n points evenly spaced by arc length.
+std::vector<maps::Point2> resample(const std::vector<maps::Point2>& line, int n) {
+  if (static_cast<int>(line.size()) == n || line.empty()) return line;
+  if (line.size() == 1) return std::vector<maps::Point2>(n, line[0]);
+  std::vector<double> cum(line.size(), 0.0);
+  for (std::size_t i = 1; i < line.size(); ++i) cum[i] = cum[i - 1] + (line[i] - line[i - 1]).norm();
+  std::vector<maps::Point2> out;
+  out.reserve(n);
+  std::size_t seg = 1;
+  for (int k = 0; k < n; ++k) {
+    const double s = n == 1 ? 0.0 : cum.back() * k / (n - 1);
+    while (seg + 1 < line.size() && cum[seg] < s) ++seg;
+    const double len = cum[seg] - cum[seg - 1];
+    const double u = len > 1e-9 ? std::clamp((s - cum[seg - 1]) / len, 0.0, 1.0) : 0.0;
+    out.push_back(line[seg - 1] + u * (line[seg] - line[seg - 1]));
+  }
+  return out;
+}
+
+struct Frame {
+  Eigen::Vector2d origin;
+  double c, s, heading;
+  Eigen::Vector2d point(const Eigen::Vector2d& w) const {
+    const Eigen::Vector2d d = w - origin;
+    return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+  }
+  Eigen::Vector2d vector(const Eigen::Vector2d& w) const {
+    return {c * w.x() + s * w.y(), -s * w.x() + c * w.y()};
+  }
+};
+
+// Fills one agent's T x 8 block from its history (oldest first) and current state.
+void fill_agent(float* out, const std::deque<sim::HistoryPoint>& hist,
+                const sim::VehicleState& now, double t0, const Frame& frame,
+                const FeatureOptions& opt) {
+  const int T = opt.history_steps;
+  std::vector<const sim::HistoryPoint*> slot(T, nullptr);
+  sim::HistoryPoint current{t0, now.center_m, now.heading_rad, now.velocity_mps,
+                            now.lane_id, now.lane_index, now.road_id};
+  for (const auto& h : hist) {
+    if (h.time_s > t0 + 1e-6) continue;
+    const long back = std::lround((t0 - h.time_s) / opt.step_s);
+    if (back < 0 || back >= T) continue;
+    slot[T - 1 - back] = &h;
+  }
+  // The snapshot state is t = 0 whatever the history says.
+  slot[T - 1] = &current;
+  int observed = 0;
+  for (const auto* p : slot) observed += p != nullptr;
+  const float category = static_cast<float>(category_of_history(observed, T));
+  const float type = static_cast<float>(static_cast<int>(now.cls));
+  for (int t = 0; t < T; ++t) {
+    float* f = out + static_cast<std::size_t>(t) * kAgentFeatures;
+    const auto* p = slot[t];
+    if (p == nullptr) continue;  // padded step: zeros
+    const Eigen::Vector2d pos = frame.point(p->center_m);
+    const Eigen::Vector2d vel = frame.vector(p->velocity_mps);
+    f[0] = static_cast<float>(pos.x());
+    f[1] = static_cast<float>(pos.y());
+    f[2] = 1.0f;
+    f[3] = category;
+    f[4] = type;
+    f[5] = static_cast<float>(wrap_angle(p->heading_rad - frame.heading));
+    f[6] = static_cast<float>(vel.x());
+    f[7] = static_cast<float>(vel.y());
+  }
+}
+
+}  // namespace
+
+void SceneFeatures::validate() const {
+  const auto need = [](std::size_t got, std::size_t want, const char* what) {
+    if (got != want) {
+      throw Error(std::string("SceneFeatures: ") + what + " has " + std::to_string(got) +
+                  " values, expected " + std::to_string(want));
+    }
+  };
+  if (num_agents < 1) throw Error("SceneFeatures: no agents (the target is agent 0)");
+  need(agents.size(), std::size_t(num_agents) * history_steps * kAgentFeatures, "agents");
+  need(lanes.size(), std::size_t(num_lanes) * lane_points * kLaneFeatures, "lanes");
+  need(relations.size(), std::size_t(kRelationKinds) * num_lanes * num_lanes, "relations");
+  need(lateral.size(), std::size_t(num_lanes) * num_lanes, "lateral");
+}
+
+int category_of_history(int observed_steps, int history_steps) {
+  if (observed_steps >= history_steps) return 3;
+  if (observed_steps >= 30) return 2;
+  if (observed_steps >= 10) return 1;
+  return 0;
+}
+
+Eigen::Vector2d to_target_frame(const SceneFeatures& f, const Eigen::Vector2d& world) {
+  const Frame fr{f.origin_m, std::cos(f.heading_rad), std::sin(f.heading_rad), f.heading_rad};
+  return fr.point(world);
+}
+
+Eigen::Vector2d to_world_frame(const SceneFeatures& f, const Eigen::Vector2d& local) {
+  const double c = std::cos(f.heading_rad), s = std::sin(f.heading_rad);
+  return f.origin_m + Eigen::Vector2d(c * local.x() - s * local.y(), s * local.x() + c * local.y());
+}
+
+SceneFeatures build_features(const sim::SceneSnapshot& snapshot, const sim::History& history,
+                             const maps::LaneGraph& graph, const std::string& target_id,
+                             const FeatureOptions& opt) {
+  const sim::VehicleState* target = nullptr;
+  for (const auto& v : snapshot.vehicles) {
+    if (v.id == target_id) target = &v;
+  }
+  if (target == nullptr) {
+    throw InputError("build_features: vehicle '" + target_id + "' is not in the snapshot at t=" +
+                     std::to_string(snapshot.time_s) + " s");
+  }
+  SceneFeatures out;
+  out.origin_m = target->center_m;
+  out.heading_rad = target->heading_rad;
+  const Frame frame{target->center_m, std::cos(target->heading_rad),
+                    std::sin(target->heading_rad), target->heading_rad};
+
+  // Agents: the target first, then the nearest neighbours within the radius.
+  std::vector<std::pair<double, const sim::VehicleState*>> others;
+  for (const auto& v : snapshot.vehicles) {
+    if (&v == target) continue;
+    const double d = (v.center_m - target->center_m).norm();
+    if (d <= opt.agent_radius_m) others.emplace_back(d, &v);
+  }
+  std::sort(others.begin(), others.end(), [](const auto& a, const auto& b) {
+    return a.first < b.first || (a.first == b.first && a.second->id < b.second->id);
+  });
+  const int max_others = std::max(0, opt.max_agents - 1);
+  if (static_cast<int>(others.size()) > max_others) others.resize(max_others);
+  out.num_agents = 1 + static_cast<int>(others.size());
+  out.history_steps = opt.history_steps;
+  out.agents.assign(std::size_t(out.num_agents) * opt.history_steps * kAgentFeatures, 0.0f);
+  const std::size_t block = std::size_t(opt.history_steps) * kAgentFeatures;
+  fill_agent(out.agents.data(), history.of(target->id), *target, snapshot.time_s, frame, opt);
+  for (std::size_t i = 0; i < others.size(); ++i) {
+    fill_agent(out.agents.data() + (i + 1) * block, history.of(others[i].second->id),
+               *others[i].second, snapshot.time_s, frame, opt);
+  }
+
+  // Lanes: nearest segments around a point a little ahead of the target.
+  const Eigen::Vector2d dir(std::cos(target->heading_rad), std::sin(target->heading_rad));
+  const double ahead = std::min(opt.lane_lookahead_max_m, target->speed_mps * opt.lane_lookahead_s);
+  const Eigen::Vector2d query = target->center_m + std::max(0.0, ahead) * dir;
+  std::vector<maps::SegmentId> subset;
+  if (graph.size() > 0 && opt.max_lanes > 0) {
+    subset = graph.near(query, opt.lane_radius_m);
+    if (subset.empty()) subset = graph.nearest(query, static_cast<std::size_t>(opt.max_lanes));
+    if (static_cast<int>(subset.size()) > opt.max_lanes) subset.resize(opt.max_lanes);
+  }
+  const int L = static_cast<int>(subset.size());
+  const int P = opt.lane_points;
+  out.num_lanes = L;
+  out.lane_points = P;
+  out.lane_ids = subset;
+  out.lanes.assign(std::size_t(L) * P * kLaneFeatures, 0.0f);
+  for (int l = 0; l < L; ++l) {
+    const auto& seg = graph.segment(subset[l]);
+    const auto pts = resample(seg.centerline, P);
+    for (int p = 0; p < P && p < static_cast<int>(pts.size()); ++p) {
+      const Eigen::Vector2d pos = frame.point(pts[p]);
+      Eigen::Vector2d d = p + 1 < static_cast<int>(pts.size()) ? pts[p + 1] - pts[p]
+                          : p > 0 ? pts[p] - pts[p - 1]
+                                  : Eigen::Vector2d(1, 0);
+      if (d.norm() > 1e-9) d.normalize();
+      const Eigen::Vector2d dl = frame.vector(d);
+      float* f = out.lanes.data() + (std::size_t(l) * P + p) * kLaneFeatures;
+      f[0] = static_cast<float>(pos.x());
+      f[1] = static_cast<float>(pos.y());
+      f[2] = static_cast<float>(dl.x());
+      f[3] = static_cast<float>(dl.y());
+      f[4] = static_cast<float>(static_cast<int>(seg.type));
+      f[5] = seg.is_intersection ? 1.0f : 0.0f;
+      f[6] = static_cast<float>(seg.speed_limit_mps);
+      f[7] = 1.0f;
+    }
+  }
+  out.relations.assign(std::size_t(kRelationKinds) * L * L, 0.0f);
+  out.lateral.assign(std::size_t(L) * L, static_cast<std::int8_t>(-1));
+  if (L > 0) {
+    const maps::RelationMatrices rm = graph.relation_matrices(subset);
+    const maps::Matrix* mats[kRelationKinds] = {&rm.pred, &rm.succ, &rm.left,
+                                                &rm.right, &rm.pre_spd, &rm.suc_spd};
+    for (int k = 0; k < kRelationKinds; ++k) {
+      if (mats[k]->rows() != L || mats[k]->cols() != L) {
+        throw Error("build_features: relation matrix " + std::to_string(k) + " is " +
+                    std::to_string(mats[k]->rows()) + "x" + std::to_string(mats[k]->cols()) +
+                    ", expected " + std::to_string(L) + "x" + std::to_string(L));
+      }
+      for (int i = 0; i < L; ++i) {
+        for (int j = 0; j < L; ++j) {
+          out.relations[(std::size_t(k) * L + i) * L + j] = (*mats[k])(i, j);
+        }
+      }
+    }
+    for (int m = 0; m < static_cast<int>(rm.lateral_type.size()); ++m) {
+      const auto& mt = rm.lateral_type[m];
+      if (mt.rows() != L || mt.cols() != L) continue;
+      for (int i = 0; i < L; ++i) {
+        for (int j = 0; j < L; ++j) {
+          if (mt(i, j) > 0.5f) out.lateral[std::size_t(i) * L + j] = static_cast<std::int8_t>(m);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace lgt::predictor

@@ -1,0 +1,502 @@
+// The LGT network (paper section III), its loss and its checkpoint container.
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "lgt/maps/atomic_file.h"
+#include "lgt/maps/error.h"
+#include "lgt/maps/lane_graph.h"
+#include "lgt_model_impl.h"
+
+namespace lgt::predictor::detail {
+
+using torch::indexing::Slice;
+
+// ---- batching ------------------------------------------------------------------------
+
+LgtBatch collate(const std::vector<const SceneFeatures*>& scenes, const LgtModelOptions& o) {
+  const int64_t B = static_cast<int64_t>(scenes.size());
+  if (B == 0) throw Error("collate: empty batch");
+  int64_t A = 1, L = 1;
+  const int64_t T = o.history_steps, P = o.lane_points;
+  for (const auto* s : scenes) {
+    s->validate();
+    if (s->history_steps != T) {
+      throw InputError("LGT input: scene has " + std::to_string(s->history_steps) +
+                       " history steps, the model expects " + std::to_string(T));
+    }
+    if (s->num_lanes > 0 && s->lane_points != P) {
+      throw InputError("LGT input: scene has " + std::to_string(s->lane_points) +
+                       " points per lane, the model expects " + std::to_string(P));
+    }
+    A = std::max<int64_t>(A, s->num_agents);
+    L = std::max<int64_t>(L, s->num_lanes);
+  }
+  LgtBatch b;
+  b.agents = torch::zeros({B, A, T, kAgentFeatures});
+  b.agent_mask = torch::zeros({B, A}, torch::kBool);
+  b.lanes = torch::zeros({B, L, P, kLaneFeatures});
+  b.lane_mask = torch::zeros({B, L}, torch::kBool);
+  b.relations = torch::zeros({B, kRelationKinds, L, L});
+  b.lateral = torch::zeros({B, L, L}, torch::kLong);
+  float* ag = b.agents.data_ptr<float>();
+  bool* am = b.agent_mask.data_ptr<bool>();
+  float* ln = b.lanes.data_ptr<float>();
+  bool* lm = b.lane_mask.data_ptr<bool>();
+  float* rel = b.relations.data_ptr<float>();
+  int64_t* lat = b.lateral.data_ptr<int64_t>();
+  for (int64_t i = 0; i < B; ++i) {
+    const SceneFeatures& s = *scenes[i];
+    std::memcpy(ag + i * A * T * kAgentFeatures, s.agents.data(), s.agents.size() * sizeof(float));
+    for (int a = 0; a < s.num_agents; ++a) am[i * A + a] = true;
+    const int64_t nl = s.num_lanes;
+    if (nl == 0) continue;
+    std::memcpy(ln + i * L * P * kLaneFeatures, s.lanes.data(), s.lanes.size() * sizeof(float));
+    for (int64_t l = 0; l < nl; ++l) lm[i * L + l] = true;
+    for (int k = 0; k < kRelationKinds; ++k) {
+      for (int64_t r = 0; r < nl; ++r) {
+        std::memcpy(rel + ((i * kRelationKinds + k) * L + r) * L,
+                    s.relations.data() + (k * nl + r) * nl, nl * sizeof(float));
+      }
+    }
+    for (int64_t r = 0; r < nl; ++r) {
+      for (int64_t c = 0; c < nl; ++c) lat[(i * L + r) * L + c] = s.lateral[r * nl + c] + 1;
+    }
+  }
+  return b;
+}
+
+// ---- building blocks -----------------------------------------------------------------
+
+MlpImpl::MlpImpl(int64_t in, int64_t hidden, int64_t out) {
+  fc1 = register_module("fc1", torch::nn::Linear(in, hidden));
+  norm = register_module("norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({hidden})));
+  fc2 = register_module("fc2", torch::nn::Linear(hidden, out));
+}
+
+torch::Tensor MlpImpl::forward(const torch::Tensor& x) {
+  return fc2(torch::relu(norm(fc1(x))));
+}
+
+AttentionImpl::AttentionImpl(int64_t d_model, int64_t h) : heads(h), d_head(d_model / h) {
+  TORCH_CHECK(d_model % h == 0, "d_model must be divisible by heads");
+  q = register_module("q", torch::nn::Linear(d_model, d_model));
+  k = register_module("k", torch::nn::Linear(d_model, d_model));
+  v = register_module("v", torch::nn::Linear(d_model, d_model));
+  o = register_module("o", torch::nn::Linear(d_model, d_model));
+}
+
+torch::Tensor AttentionImpl::forward(const torch::Tensor& q_in, const torch::Tensor& kv_in,
+                                     const torch::Tensor& key_mask, const LgtBias* bias) {
+  const int64_t N = q_in.size(0), Q = q_in.size(1), K = kv_in.size(1), D = q_in.size(2);
+  TORCH_CHECK(kv_in.size(0) == N && kv_in.size(2) == D, "attention: q/kv shapes disagree");
+  const auto qh = q(q_in).view({N, Q, heads, d_head}).transpose(1, 2);   // [N,H,Q,dh]
+  const auto kh = k(kv_in).view({N, K, heads, d_head}).transpose(1, 2);  // [N,H,K,dh]
+  const auto vh = v(kv_in).view({N, K, heads, d_head}).transpose(1, 2);
+  auto scores = torch::matmul(qh, kh.transpose(-2, -1)) / std::sqrt(static_cast<double>(d_head));
+  if (bias != nullptr && bias->b.defined()) scores = scores * bias->b;
+  if (bias != nullptr && bias->d_inter.defined()) scores = scores + bias->d_inter;
+  const auto m = key_mask.dim() == 2 ? key_mask.view({N, 1, 1, K}) : key_mask.view({N, 1, Q, K});
+  scores = scores.masked_fill(m.logical_not(), -1e9);
+  auto w = torch::softmax(scores, -1) * m.to(scores.scalar_type());
+  if (bias != nullptr && bias->d_outer.defined()) w = w * bias->d_outer;
+  const auto out = torch::matmul(w, vh).transpose(1, 2).reshape({N, Q, D});
+  return o(out);
+}
+
+TransformerLayerImpl::TransformerLayerImpl(int64_t d_model, int64_t heads, int64_t ffn_hidden) {
+  norm_q = register_module("norm_q", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d_model})));
+  norm_kv =
+      register_module("norm_kv", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d_model})));
+  attn = register_module("attn", Attention(d_model, heads));
+  norm_ff =
+      register_module("norm_ff", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d_model})));
+  ff1 = register_module("ff1", torch::nn::Linear(d_model, ffn_hidden));
+  ff2 = register_module("ff2", torch::nn::Linear(ffn_hidden, d_model));
+}
+
+torch::Tensor TransformerLayerImpl::forward(const torch::Tensor& x, const torch::Tensor& ctx,
+                                            const torch::Tensor& key_mask, const LgtBias* bias) {
+  // Self-attention normalises keys with norm_kv too, so every layer owns the same
+  // parameter set whether it is used for self- or cross-attention.
+  const auto hq = norm_q(x);
+  const auto kv = norm_kv(ctx.defined() ? ctx : x);
+  auto y = x + attn(hq, kv, key_mask, bias);
+  return y + ff2(torch::relu(ff1(norm_ff(y))));
+}
+
+SequenceEncoderImpl::SequenceEncoderImpl(int64_t steps_, int64_t features_, int64_t patch_,
+                                         int64_t d_model_, int64_t heads, int64_t ffn_hidden,
+                                         int64_t n_layers)
+    : steps(steps_), features(features_), patch(patch_), tokens(steps_ / patch_), d_model(d_model_) {
+  TORCH_CHECK(steps % patch == 0, "sequence length must be a multiple of the patch size");
+  input = register_module("input", Mlp(patch * features, d_model, d_model));
+  position = register_parameter("position", torch::randn({tokens, d_model}) * 0.02);
+  layers = register_module("layers", torch::nn::ModuleList());
+  for (int64_t i = 0; i < n_layers; ++i) layers->push_back(TransformerLayer(d_model, heads, ffn_hidden));
+  aggregator = register_module("aggregator", Mlp(tokens * d_model, d_model, d_model));
+}
+
+torch::Tensor SequenceEncoderImpl::forward(const torch::Tensor& x, const torch::Tensor& valid) {
+  const int64_t N = x.size(0);
+  TORCH_CHECK(x.size(1) == steps && x.size(2) == features, "sequence encoder: bad input shape");
+  const auto tok_valid = valid.view({N, tokens, patch}).any(-1);  // [N, tokens]
+  auto h = input(x.reshape({N, tokens, patch * features})) + position;
+  for (const auto& layer : *layers) h = layer->as<TransformerLayer>()->forward(h, {}, tok_valid);
+  h = h * tok_valid.unsqueeze(-1).to(h.scalar_type());
+  return aggregator(h.reshape({N, tokens * d_model}));
+}
+
+RelationBiasImpl::RelationBiasImpl(int64_t heads, int64_t ct_hidden, bool rpe, bool spd)
+    : use_rpe_bias(rpe), use_spd(spd) {
+  const auto init = [&](const char* name) {
+    return register_parameter(name, torch::full({heads}, 0.1));
+  };
+  if (use_rpe_bias) {
+    w_p = init("w_p");
+    w_s = init("w_s");
+    w_l = init("w_l");
+    w_r = init("w_r");
+    ct_mlp = register_module("ct_mlp", Mlp(maps::kNumLaneMarks, ct_hidden, heads));
+  }
+  if (use_spd) {
+    w_pre1 = init("w_pre1");
+    w_suc1 = init("w_suc1");
+    w_pre2 = init("w_pre2");
+    w_suc2 = init("w_suc2");
+  }
+}
+
+LgtBias RelationBiasImpl::forward(const torch::Tensor& rel, const torch::Tensor& lateral) {
+  LgtBias out;
+  const auto per_head = [](const torch::Tensor& w, const torch::Tensor& m) {
+    return w.view({1, -1, 1, 1}) * m.unsqueeze(1);  // [B,H,L,L]
+  };
+  const auto M = [&](int k) { return rel.select(1, k); };
+  if (use_rpe_bias) {
+    // W_c M_c: the one-hot lateral type of a pair through a small MLP. A pair's one-hot
+    // takes one of kNumLaneMarks + 1 values (no lateral neighbour = all zeros), so the MLP
+    // runs on those rows once and is looked up per pair (identical result, far cheaper).
+    const int64_t H = w_p.size(0);
+    auto codes = torch::zeros({maps::kNumLaneMarks + 1, maps::kNumLaneMarks});
+    codes.index_put_({Slice(1, torch::indexing::None)}, torch::eye(maps::kNumLaneMarks));
+    const auto table = ct_mlp(codes);  // [kNumLaneMarks + 1, H]
+    const auto sz = lateral.sizes();
+    const auto wc = table.index_select(0, lateral.reshape(-1))
+                        .view({sz[0], sz[1], sz[2], H})
+                        .permute({0, 3, 1, 2});  // [B,H,L,L]
+    out.b = 1.0 + per_head(w_p, M(0)) + per_head(w_s, M(1)) +
+            wc * (per_head(w_l, M(2)) + per_head(w_r, M(3)));
+  }
+  if (use_spd) {
+    out.d_inter = per_head(w_pre1, M(4)) + per_head(w_suc1, M(5));
+    out.d_outer = 1.0 + per_head(w_pre2, M(4)) + per_head(w_suc2, M(5));
+  }
+  return out;
+}
+
+// ---- the model -----------------------------------------------------------------------
+
+namespace {
+
+torch::nn::ModuleList make_layers(torch::nn::Module& parent, const char* name, int n,
+                                  const LgtModelOptions& o) {
+  auto list = parent.register_module(name, torch::nn::ModuleList());
+  for (int i = 0; i < n; ++i) {
+    list->push_back(TransformerLayer(o.d_model, o.heads, int64_t(o.ffn_mult) * o.d_model));
+  }
+  return list;
+}
+
+TransformerLayer layer_at(const torch::nn::ModuleList& list, size_t i) {
+  return TransformerLayer(list->ptr<TransformerLayerImpl>(i));
+}
+
+// Cross attention of q over kv: local over the e nearest keys (Euclidean distance of
+// positions) or global when switched off or when e covers all keys (then identical).
+torch::Tensor fuse(TransformerLayer layer, const torch::Tensor& q, const torch::Tensor& kv,
+                   const torch::Tensor& q_pos, const torch::Tensor& k_pos,
+                   const torch::Tensor& k_mask, int64_t e, bool local) {
+  const int64_t B = q.size(0), Q = q.size(1), K = kv.size(1), D = q.size(2);
+  if (!local || e >= K) return layer->forward(q, kv, k_mask);
+  auto dist = torch::cdist(q_pos, k_pos);  // [B,Q,K]
+  dist = dist.masked_fill(k_mask.unsqueeze(1).logical_not(), 1e9);
+  const auto idx = std::get<1>(dist.topk(e, -1, /*largest=*/false, /*sorted=*/false));
+  const auto gidx = (idx + torch::arange(B).view({B, 1, 1}) * K).reshape(-1);
+  const auto sel = kv.reshape({B * K, D}).index_select(0, gidx).view({B * Q, e, D});
+  const auto msel = k_mask.reshape(-1).index_select(0, gidx).view({B * Q, e});
+  return layer->forward(q.reshape({B * Q, 1, D}), sel, msel).view({B, Q, D});
+}
+
+torch::Tensor encode_valid(SequenceEncoder& enc, const torch::Tensor& x, const torch::Tensor& step_valid,
+                           const torch::Tensor& mask, int64_t d) {
+  // Runs the encoder on real rows only (padding is most of a batch) and scatters back.
+  const int64_t B = x.size(0), N = x.size(1);
+  const auto flat_x = x.reshape({B * N, x.size(2), x.size(3)});
+  const auto flat_v = step_valid.reshape({B * N, step_valid.size(2)});
+  const auto idx = mask.reshape(-1).nonzero().squeeze(1);
+  auto out = torch::zeros({B * N, d}, x.options());
+  if (idx.numel() > 0) {
+    out = out.index_copy(0, idx, enc->forward(flat_x.index_select(0, idx), flat_v.index_select(0, idx)));
+  }
+  return out.view({B, N, d});
+}
+
+}  // namespace
+
+LgtModelImpl::LgtModelImpl(const LgtModelOptions& o) : options(o) {
+  options.validate();
+  const int64_t D = o.d_model, ffn = int64_t(o.ffn_mult) * o.d_model;
+  hte = register_module("hte", SequenceEncoder(o.history_steps, kAgentFeatures, o.hte_patch_steps,
+                                               D, o.heads, ffn, o.hte_layers));
+  ain = make_layers(*this, "ain", o.ain_layers, o);
+  ne = register_module("ne", SequenceEncoder(o.lane_points, kLaneFeatures, o.ne_patch_steps, D,
+                                             o.heads, ffn, o.ne_layers));
+  relation_bias = register_module(
+      "relation_bias", RelationBias(o.heads, o.ct_hidden, o.use_rpe_bias, o.use_spd));
+  lgt = make_layers(*this, "lgt", o.lgt_layers, o);
+  a2l = make_layers(*this, "a2l", o.a2l_layers, o);
+  l2l = make_layers(*this, "l2l", o.l2l_layers, o);
+  l2a = make_layers(*this, "l2a", o.l2a_layers, o);
+  a2a = make_layers(*this, "a2a", o.a2a_layers, o);
+  header = register_module("header", torch::nn::ModuleList());
+  for (int k = 0; k < o.modes; ++k) header->push_back(Mlp(D, 2 * D, int64_t(o.horizon_steps) * 2 + 1));
+}
+
+LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
+  const auto& o = options;
+  const int64_t D = o.d_model, T = o.history_steps, P = o.lane_points;
+  TORCH_CHECK(batch.agents.dim() == 4 && batch.agents.size(2) == T &&
+                  batch.agents.size(3) == kAgentFeatures,
+              "LGT: agents must be [B, A, ", T, ", ", kAgentFeatures, "]");
+  TORCH_CHECK(batch.lanes.dim() == 4 && batch.lanes.size(2) == P &&
+                  batch.lanes.size(3) == kLaneFeatures,
+              "LGT: lanes must be [B, L, ", P, ", ", kLaneFeatures, "]");
+  const int64_t B = batch.size(), L = batch.lanes.size(1);
+  TORCH_CHECK(batch.relations.sizes() == torch::IntArrayRef({B, kRelationKinds, L, L}),
+              "LGT: relations must be [B, 6, L, L]");
+  const double ps = 1.0 / o.pos_scale_m, vs = 1.0 / o.vel_scale_mps;
+  const auto a_scale = torch::tensor({ps, ps, 1.0, 1.0 / 3.0, 1.0 / 5.0, 1.0 / M_PI, vs, vs},
+                                     torch::kFloat);
+  const auto l_scale = torch::tensor({ps, ps, 1.0, 1.0, 0.5, 1.0, 1.0 / 30.0, 1.0}, torch::kFloat);
+
+  // AgentNet: HTE per agent, then AIN across the agents of a scene.
+  const auto a_steps = batch.agents.select(-1, 2) > 0.5;  // padding flag
+  auto a = encode_valid(hte, batch.agents * a_scale, a_steps, batch.agent_mask, D);
+  for (size_t i = 0; i < ain->size(); ++i) a = layer_at(ain, i)->forward(a, {}, batch.agent_mask);
+
+  // MapNet: Nodes Encoder per lane segment, then LGT layers with the shared B / D terms.
+  const auto l_steps = batch.lanes.select(-1, 7) > 0.5;
+  auto l = encode_valid(ne, batch.lanes * l_scale, l_steps, batch.lane_mask, D);
+  const LgtBias bias = relation_bias->forward(batch.relations, batch.lateral);
+  for (size_t i = 0; i < lgt->size(); ++i) l = layer_at(lgt, i)->forward(l, {}, batch.lane_mask, &bias);
+
+  // FusionNet: A2L, L2L (LGT), L2A, A2A.
+  const auto a_pos = batch.agents.select(2, T - 1).slice(-1, 0, 2);  // t = 0
+  const auto lv = l_steps.to(torch::kFloat).unsqueeze(-1);
+  const auto l_pos = (batch.lanes.slice(-1, 0, 2) * lv).sum(2) / lv.sum(2).clamp_min(1.0);
+  const bool local = o.use_local_attention;
+  for (size_t i = 0; i < a2l->size(); ++i) {
+    l = fuse(layer_at(a2l, i), l, a, l_pos, a_pos, batch.agent_mask, o.a2l_neighbors, local);
+  }
+  for (size_t i = 0; i < l2l->size(); ++i) l = layer_at(l2l, i)->forward(l, {}, batch.lane_mask, &bias);
+  for (size_t i = 0; i < l2a->size(); ++i) {
+    a = fuse(layer_at(l2a, i), a, l, a_pos, l_pos, batch.lane_mask, o.l2a_neighbors, local);
+  }
+  for (size_t i = 0; i < a2a->size(); ++i) {
+    a = fuse(layer_at(a2a, i), a, a, a_pos, a_pos, batch.agent_mask, o.a2a_neighbors, local);
+  }
+
+  // Header: one MLP per mode on the target agent's feature.
+  const auto target = a.select(1, 0);  // [B, D]
+  std::vector<torch::Tensor> trajs, confs;
+  const int64_t H2 = int64_t(o.horizon_steps) * 2;
+  for (size_t k = 0; k < header->size(); ++k) {
+    const auto y = header->ptr<MlpImpl>(k)->forward(target);
+    trajs.push_back(y.slice(-1, 0, H2).view({B, o.horizon_steps, 2}) * o.pos_scale_m);
+    confs.push_back(y.select(-1, H2));
+  }
+  return {torch::stack(trajs, 1), torch::stack(confs, 1)};
+}
+
+// ---- loss ----------------------------------------------------------------------------
+
+LossParts lgt_loss(const LgtOutput& out, const torch::Tensor& gt, const LgtLossOptions& lo) {
+  const auto& traj = out.trajectories;  // [B,K,T',2]
+  const int64_t B = traj.size(0), K = traj.size(1);
+  TORCH_CHECK(gt.dim() == 3 && gt.size(0) == B && gt.size(1) == traj.size(2) && gt.size(2) == 2,
+              "loss: ground truth must be [B, T', 2]");
+  const auto fde = (traj.select(2, -1) - gt.select(1, -1).unsqueeze(1)).norm(2, -1);  // [B,K]
+  const auto best = std::get<1>(fde.detach().min(1));                                 // [B]
+  const auto rows = torch::arange(B);
+  const auto tb = traj.index({rows, best});  // [B,T',2]
+  LossParts p;
+  p.reg = torch::smooth_l1_loss(tb, gt, torch::Reduction::None).sum(-1).mean();
+  p.goal = torch::smooth_l1_loss(tb.select(1, -1), gt.select(1, -1), torch::Reduction::None)
+               .sum(-1)
+               .mean();
+  const auto& c = out.confidences;
+  const auto cb = c.gather(1, best.unsqueeze(1));  // [B,1]
+  const auto others = torch::ones({B, K}).scatter(1, best.unsqueeze(1), 0.0);
+  const auto margin = torch::relu(c + lo.cls_margin - cb) * others;
+  p.cls = K > 1 ? margin.sum() / double(B * (K - 1)) : margin.sum() * 0.0;
+  p.total = lo.reg_weight * p.reg + lo.cls_weight * p.cls + lo.goal_weight * p.goal;
+  return p;
+}
+
+// ---- checkpoint ----------------------------------------------------------------------
+
+namespace {
+
+constexpr char kMagic[8] = {'L', 'G', 'T', 'C', 'K', 'P', 'T', '\0'};
+
+std::uint64_t fnv1a(const char* data, std::size_t n) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+template <typename T>
+void put(std::string& s, T v) {
+  s.append(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+
+void put_block(std::string& s, const std::string& block) {
+  put<std::uint64_t>(s, block.size());
+  s += block;
+}
+
+}  // namespace
+
+void save_checkpoint(const std::string& path, LgtModel& model, torch::optim::Optimizer* optimizer,
+                     const CheckpointMeta& meta) {
+  nlohmann::json header;
+  header["format"] = "lgt-checkpoint";
+  header["version"] = kCheckpointVersion;
+  header["model_options"] = nlohmann::json::parse(to_json_string(meta.model));
+  header["feature_options"] = nlohmann::json::parse(to_json_string(meta.features));
+  header["train_state"] = nlohmann::json::parse(meta.train_state_json);
+
+  std::ostringstream ms;
+  {
+    torch::serialize::OutputArchive ar;
+    for (const auto& p : model->named_parameters(true)) ar.write(p.key(), p.value().detach());
+    for (const auto& b : model->named_buffers(true)) ar.write(b.key(), b.value(), true);
+    ar.save_to(ms);
+  }
+  std::string optim;
+  if (optimizer != nullptr) {
+    std::ostringstream os;
+    torch::serialize::OutputArchive ar;
+    optimizer->save(ar);
+    ar.save_to(os);
+    optim = os.str();
+  }
+  std::string out(kMagic, sizeof(kMagic));
+  put<std::uint32_t>(out, kCheckpointVersion);
+  put_block(out, header.dump());
+  put_block(out, ms.str());
+  put_block(out, optim);
+  put<std::uint64_t>(out, fnv1a(out.data(), out.size()));
+  write_file_atomic(path, out);
+}
+
+LoadedCheckpoint load_checkpoint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("checkpoint " + path + ": cannot open");
+  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto bad = [&](const std::string& what) {
+    return InputError("checkpoint " + path + ": " + what);
+  };
+  std::size_t pos = 0;
+  const auto take = [&](std::size_t n, const char* what) {
+    if (data.size() - pos < n) {
+      throw bad(std::string("truncated (") + what + " at byte " + std::to_string(pos) + ", file has " +
+                std::to_string(data.size()) + " bytes)");
+    }
+    const std::size_t at = pos;
+    pos += n;
+    return at;
+  };
+  if (data.size() < sizeof(kMagic) || std::memcmp(data.data(), kMagic, sizeof(kMagic)) != 0) {
+    throw bad("not an lgt checkpoint (bad magic)");
+  }
+  pos = sizeof(kMagic);
+  std::uint32_t version = 0;
+  std::memcpy(&version, data.data() + take(4, "version"), 4);
+  if (version != kCheckpointVersion) {
+    throw bad("format version " + std::to_string(version) + ", this build reads version " +
+              std::to_string(kCheckpointVersion));
+  }
+  const auto block = [&](const char* what) {
+    std::uint64_t n = 0;
+    std::memcpy(&n, data.data() + take(8, what), 8);
+    if (n > data.size()) throw bad(std::string("truncated or corrupted (") + what + " length)");
+    const std::size_t at = take(static_cast<std::size_t>(n), what);
+    return std::string(data.data() + at, static_cast<std::size_t>(n));
+  };
+  const std::string header_s = block("header");
+  const std::string model_s = block("model weights");
+  LoadedCheckpoint out;
+  out.optimizer_blob = block("optimizer state");
+  const std::size_t body = pos;
+  std::uint64_t sum = 0;
+  std::memcpy(&sum, data.data() + take(8, "checksum"), 8);
+  if (pos != data.size()) throw bad("trailing bytes after the checksum");
+  if (sum != fnv1a(data.data(), body)) throw bad("checksum mismatch (file corrupted)");
+
+  nlohmann::json header;
+  try {
+    header = nlohmann::json::parse(header_s);
+    out.meta.model = model_options_from_json(header.at("model_options").dump());
+    out.meta.features = feature_options_from_json(header.at("feature_options").dump());
+    out.meta.train_state_json = header.value("train_state", nlohmann::json::object()).dump();
+  } catch (const nlohmann::json::exception& e) {
+    throw bad(std::string("bad header: ") + e.what());
+  } catch (const InputError& e) {
+    throw bad(e.what());
+  }
+  try {
+    out.model = LgtModel(out.meta.model);
+    torch::serialize::InputArchive ar;
+    ar.load_from(model_s.data(), model_s.size());
+    torch::NoGradGuard no_grad;
+    for (auto& p : out.model->named_parameters(true)) {
+      torch::Tensor t;
+      if (!ar.try_read(p.key(), t)) throw bad("parameter '" + p.key() + "' missing");
+      if (t.sizes() != p.value().sizes()) {
+        throw bad("parameter '" + p.key() + "' has shape " + c10::str(t.sizes()) +
+                  ", the model options give " + c10::str(p.value().sizes()));
+      }
+      p.value().copy_(t);
+    }
+    for (auto& b : out.model->named_buffers(true)) {
+      torch::Tensor t;
+      if (!ar.try_read(b.key(), t, true)) throw bad("buffer '" + b.key() + "' missing");
+      b.value().copy_(t);
+    }
+  } catch (const c10::Error& e) {
+    throw bad(std::string("cannot read the weights: ") + e.what_without_backtrace());
+  }
+  return out;
+}
+
+void load_optimizer_state(const std::string& path, const std::string& blob,
+                          torch::optim::Optimizer& optimizer) {
+  if (blob.empty()) throw InputError("checkpoint " + path + ": holds no optimizer state to resume");
+  try {
+    torch::serialize::InputArchive ar;
+    ar.load_from(blob.data(), blob.size());
+    optimizer.load(ar);
+  } catch (const c10::Error& e) {
+    throw InputError("checkpoint " + path + ": cannot read the optimizer state: " +
+                     e.what_without_backtrace());
+  }
+}
+
+}  // namespace lgt::predictor::detail

@@ -1,0 +1,159 @@
+// Internal: the LGT network in LibTorch (section III of the paper), its loss, batching of
+// SceneFeatures into tensors, and the checkpoint container. Include only from the few
+// translation units that may see <torch/torch.h> (lgt_model.cpp, lgt_runtime.cpp, tests).
+#pragma once
+
+#include <torch/torch.h>
+
+#include <string>
+#include <vector>
+
+#include "lgt/predictor/features.h"
+#include "lgt/predictor/lgt_options.h"
+
+namespace lgt::predictor::detail {
+
+// ---- batching ------------------------------------------------------------------------
+
+// B scenes padded to the largest agent / lane count of the batch (at least 1 lane slot).
+struct LgtBatch {
+  torch::Tensor agents;      // [B, A, T, 8] float, raw units
+  torch::Tensor agent_mask;  // [B, A] bool, true = real agent
+  torch::Tensor lanes;       // [B, L, P, 8] float
+  torch::Tensor lane_mask;   // [B, L] bool
+  torch::Tensor relations;   // [B, 6, L, L] float (M_p, M_s, M_l, M_r, M_pre_spd, M_suc_spd)
+  torch::Tensor lateral;     // [B, L, L] int64: LaneMark + 1, 0 = no lateral neighbour
+  int64_t size() const { return agents.size(0); }
+};
+// Throws lgt::InputError when a scene's T or P differs from the model's.
+LgtBatch collate(const std::vector<const SceneFeatures*>& scenes, const LgtModelOptions& o);
+
+// ---- building blocks -----------------------------------------------------------------
+
+// Linear -> LayerNorm -> ReLU -> Linear.
+struct MlpImpl : torch::nn::Module {
+  MlpImpl(int64_t in, int64_t hidden, int64_t out);
+  torch::Tensor forward(const torch::Tensor& x);
+  torch::nn::Linear fc1{nullptr}, fc2{nullptr};
+  torch::nn::LayerNorm norm{nullptr};
+};
+TORCH_MODULE(Mlp);
+
+// The structural terms of LGTAttn for one scene batch, shared by every LGT layer.
+struct LgtBias {
+  torch::Tensor b;        // [B, H, L, L] multiplies the scaled scores; undefined = off
+  torch::Tensor d_inter;  // [B, H, L, L] added to the scores; undefined = off
+  torch::Tensor d_outer;  // [B, H, L, L] multiplies the softmax; undefined = off
+};
+
+// Multi-head attention with masking and the optional LGT terms:
+//   out = [D_outer (.) softmax(QK^T / sqrt(d) (.) B + D_inter)] V
+// Masked keys get -1e9 before the softmax and weight 0 after it (so a row with no valid
+// key yields 0, not NaN).
+struct AttentionImpl : torch::nn::Module {
+  AttentionImpl(int64_t d_model, int64_t heads);
+  // q_in [N, Q, D], kv_in [N, K, D], key_mask [N, K] or [N, Q, K] bool.
+  torch::Tensor forward(const torch::Tensor& q_in, const torch::Tensor& kv_in,
+                        const torch::Tensor& key_mask, const LgtBias* bias = nullptr);
+  int64_t heads, d_head;
+  torch::nn::Linear q{nullptr}, k{nullptr}, v{nullptr}, o{nullptr};
+};
+TORCH_MODULE(Attention);
+
+// Pre-LayerNorm transformer layer: x += Attn(LN(x), LN(ctx)); x += FFN(LN(x)).
+struct TransformerLayerImpl : torch::nn::Module {
+  TransformerLayerImpl(int64_t d_model, int64_t heads, int64_t ffn_hidden);
+  // ctx undefined = self-attention over x.
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& ctx,
+                        const torch::Tensor& key_mask, const LgtBias* bias = nullptr);
+  torch::nn::LayerNorm norm_q{nullptr}, norm_kv{nullptr}, norm_ff{nullptr};
+  Attention attn{nullptr};
+  torch::nn::Linear ff1{nullptr}, ff2{nullptr};
+};
+TORCH_MODULE(TransformerLayer);
+
+// HTE / Nodes Encoder: per-step MLP (steps grouped into patches), learned position
+// embedding, stacked transformer over the tokens, MLP aggregator over the flattened
+// tokens -> one vector per sequence.
+struct SequenceEncoderImpl : torch::nn::Module {
+  SequenceEncoderImpl(int64_t steps, int64_t features, int64_t patch, int64_t d_model,
+                      int64_t heads, int64_t ffn_hidden, int64_t layers);
+  // x [N, steps, features] (already scaled), valid [N, steps] bool -> [N, D]
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& valid);
+  int64_t steps, features, patch, tokens, d_model;
+  Mlp input{nullptr};
+  torch::Tensor position;  // [tokens, D]
+  torch::nn::ModuleList layers{nullptr};
+  Mlp aggregator{nullptr};
+};
+TORCH_MODULE(SequenceEncoder);
+
+// B, D_inter, D_outer from the relation matrices (per-head learned scalars; M_c one-hot
+// through a small MLP). Neutral values when switched off or when a pair has no relation:
+// B = 1, D_inter = 0, D_outer = 1 (see predictor/README.md for why the "1 +").
+struct RelationBiasImpl : torch::nn::Module {
+  RelationBiasImpl(int64_t heads, int64_t ct_hidden, bool use_rpe_bias, bool use_spd);
+  LgtBias forward(const torch::Tensor& relations, const torch::Tensor& lateral);
+  bool use_rpe_bias, use_spd;
+  torch::Tensor w_p, w_s, w_l, w_r;            // [H]
+  torch::Tensor w_pre1, w_suc1, w_pre2, w_suc2;  // [H]
+  Mlp ct_mlp{nullptr};                          // kNumLaneMarks -> ct_hidden -> H
+};
+TORCH_MODULE(RelationBias);
+
+struct LgtOutput {
+  torch::Tensor trajectories;  // [B, K, T', 2] metres, target frame
+  torch::Tensor confidences;   // [B, K] (softmax gives probabilities)
+};
+
+struct LgtModelImpl : torch::nn::Module {
+  explicit LgtModelImpl(const LgtModelOptions& options);
+  LgtOutput forward(const LgtBatch& batch);
+  LgtModelOptions options;
+  SequenceEncoder hte{nullptr};     // AgentNet / History Trajectory Encoder
+  torch::nn::ModuleList ain{nullptr};  // AgentNet / Agents Interaction Net
+  SequenceEncoder ne{nullptr};      // MapNet / Nodes Encoder
+  RelationBias relation_bias{nullptr};
+  torch::nn::ModuleList lgt{nullptr};  // MapNet / LGT layers
+  torch::nn::ModuleList a2l{nullptr}, l2l{nullptr}, l2a{nullptr}, a2a{nullptr};  // FusionNet
+  torch::nn::ModuleList header{nullptr};  // one Mlp per mode: T'*2 + 1 outputs
+};
+TORCH_MODULE(LgtModel);
+
+// ---- loss ----------------------------------------------------------------------------
+
+struct LossParts {
+  torch::Tensor total, reg, cls, goal;
+};
+// gt [B, T', 2] target frame. Best mode = smallest final displacement.
+LossParts lgt_loss(const LgtOutput& out, const torch::Tensor& gt, const LgtLossOptions& o);
+
+// ---- checkpoint ----------------------------------------------------------------------
+
+// Container: "LGTCKPT\0", u32 version, then three u64-length-prefixed blocks (JSON
+// header, model archive, optimizer archive; the last may be empty), then a u64 FNV-1a
+// checksum of everything before it. See predictor/README.md.
+inline constexpr std::uint32_t kCheckpointVersion = 1;
+
+struct CheckpointMeta {
+  LgtModelOptions model;
+  FeatureOptions features;
+  std::string train_state_json = "{}";  // epoch, step, elapsed, metrics history...
+};
+
+// Atomic (tmp + rename). optimizer may be null.
+void save_checkpoint(const std::string& path, LgtModel& model, torch::optim::Optimizer* optimizer,
+                     const CheckpointMeta& meta);
+
+struct LoadedCheckpoint {
+  CheckpointMeta meta;
+  LgtModel model{nullptr};
+  std::string optimizer_blob;  // feed to load_optimizer_state
+};
+// Throws lgt::InputError (file name + what is wrong) for a missing, truncated, corrupted
+// or mismatched file.
+LoadedCheckpoint load_checkpoint(const std::string& path);
+void load_optimizer_state(const std::string& path, const std::string& blob,
+                          torch::optim::Optimizer& optimizer);
+
+}  // namespace lgt::predictor::detail

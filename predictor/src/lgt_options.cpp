@@ -1,0 +1,123 @@
+#include "lgt/predictor/lgt_options.h"
+
+#include <nlohmann/json.hpp>
+
+#include "lgt/maps/error.h"
+
+namespace lgt::predictor {
+namespace {
+
+using nlohmann::json;
+
+#define LGT_MODEL_FIELDS(X)                                                                \
+  X(d_model) X(heads) X(ffn_mult) X(history_steps) X(hte_patch_steps) X(hte_layers)         \
+  X(ain_layers) X(lane_points) X(ne_patch_steps) X(ne_layers) X(lgt_layers) X(a2l_layers)  \
+  X(l2l_layers) X(l2a_layers) X(a2a_layers) X(a2a_neighbors) X(a2l_neighbors)               \
+  X(l2a_neighbors) X(ct_hidden) X(modes) X(horizon_steps) X(pos_scale_m) X(vel_scale_mps)  \
+  X(use_rpe_bias) X(use_spd) X(use_local_attention)
+
+#define LGT_FEATURE_FIELDS(X)                                                          \
+  X(history_steps) X(step_s) X(max_agents) X(agent_radius_m) X(max_lanes) X(lane_radius_m) \
+  X(lane_lookahead_s) X(lane_lookahead_max_m) X(lane_points)
+
+template <typename T>
+void read_field(const json& j, const char* name, T& out, const char* what) {
+  if (!j.contains(name)) {
+    throw InputError(std::string(what) + ": missing field '" + name + "'");
+  }
+  try {
+    out = j.at(name).get<T>();
+  } catch (const json::exception& e) {
+    throw InputError(std::string(what) + ": field '" + name + "': " + e.what());
+  }
+}
+
+json parse(const std::string& s, const char* what) {
+  try {
+    return json::parse(s);
+  } catch (const json::exception& e) {
+    throw InputError(std::string(what) + ": malformed JSON: " + e.what());
+  }
+}
+
+}  // namespace
+
+void LgtModelOptions::validate() const {
+  const auto positive = [](int v, const char* name) {
+    if (v <= 0) throw InputError(std::string("LGT options: ") + name + " must be > 0, got " +
+                                 std::to_string(v));
+  };
+  positive(d_model, "d_model");
+  positive(heads, "heads");
+  positive(ffn_mult, "ffn_mult");
+  positive(history_steps, "history_steps");
+  positive(hte_patch_steps, "hte_patch_steps");
+  positive(lane_points, "lane_points");
+  positive(ne_patch_steps, "ne_patch_steps");
+  positive(modes, "modes");
+  positive(horizon_steps, "horizon_steps");
+  positive(a2a_neighbors, "a2a_neighbors");
+  positive(a2l_neighbors, "a2l_neighbors");
+  positive(l2a_neighbors, "l2a_neighbors");
+  positive(ct_hidden, "ct_hidden");
+  if (d_model % heads != 0) {
+    throw InputError("LGT options: d_model (" + std::to_string(d_model) +
+                     ") must be divisible by heads (" + std::to_string(heads) + ")");
+  }
+  if (history_steps % hte_patch_steps != 0) {
+    throw InputError("LGT options: history_steps must be a multiple of hte_patch_steps");
+  }
+  if (lane_points % ne_patch_steps != 0) {
+    throw InputError("LGT options: lane_points must be a multiple of ne_patch_steps");
+  }
+  for (int v : {hte_layers, ain_layers, ne_layers, lgt_layers, a2l_layers, l2l_layers,
+                l2a_layers, a2a_layers}) {
+    if (v < 0) throw InputError("LGT options: layer counts must be >= 0");
+  }
+  if (!(pos_scale_m > 0) || !(vel_scale_mps > 0)) {
+    throw InputError("LGT options: pos_scale_m and vel_scale_mps must be > 0");
+  }
+}
+
+FeatureOptions LgtModelOptions::feature_options(FeatureOptions base) const {
+  base.history_steps = history_steps;
+  base.lane_points = lane_points;
+  return base;
+}
+
+std::string to_json_string(const LgtModelOptions& o) {
+  json j;
+#define X(f) j[#f] = o.f;
+  LGT_MODEL_FIELDS(X)
+#undef X
+  return j.dump();
+}
+
+LgtModelOptions model_options_from_json(const std::string& s) {
+  const json j = parse(s, "LGT model options");
+  LgtModelOptions o;
+#define X(f) read_field(j, #f, o.f, "LGT model options");
+  LGT_MODEL_FIELDS(X)
+#undef X
+  o.validate();
+  return o;
+}
+
+std::string to_json_string(const FeatureOptions& o) {
+  json j;
+#define X(f) j[#f] = o.f;
+  LGT_FEATURE_FIELDS(X)
+#undef X
+  return j.dump();
+}
+
+FeatureOptions feature_options_from_json(const std::string& s) {
+  const json j = parse(s, "feature options");
+  FeatureOptions o;
+#define X(f) read_field(j, #f, o.f, "feature options");
+  LGT_FEATURE_FIELDS(X)
+#undef X
+  return o;
+}
+
+}  // namespace lgt::predictor

@@ -1,0 +1,419 @@
+// LibTorch side of inference (LgtForecaster, the LGT Predictor) and training (train_lgt).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <random>
+#include <sstream>
+
+#include "lgt/maps/error.h"
+#include "lgt/predictor/lgt_predictor.h"
+#include "lgt/predictor/train.h"
+#include "lgt/sim/metrics.h"
+#include "lgt_model_impl.h"
+
+namespace lgt::predictor {
+
+// ---- inference -----------------------------------------------------------------------
+
+struct LgtForecaster::Impl {
+  detail::LgtModel model{nullptr};
+  LgtModelOptions model_options;
+  FeatureOptions features;
+  LgtPredictorOptions options;
+};
+
+LgtForecaster::LgtForecaster(const std::string& path, const LgtPredictorOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  if (options.threads > 0) torch::set_num_threads(options.threads);
+  auto ck = detail::load_checkpoint(path);
+  impl_->model = ck.model;
+  impl_->model->eval();
+  impl_->model_options = ck.meta.model;
+  impl_->features = options.override_feature_options
+                        ? ck.meta.model.feature_options(options.features)
+                        : ck.meta.model.feature_options(ck.meta.features);
+  impl_->options = options;
+  if (impl_->options.max_batch <= 0) impl_->options.max_batch = 512;
+}
+
+LgtForecaster::~LgtForecaster() = default;
+
+const LgtModelOptions& LgtForecaster::model_options() const { return impl_->model_options; }
+const FeatureOptions& LgtForecaster::feature_options() const { return impl_->features; }
+
+namespace {
+
+// Tensor outputs of one batch -> world-frame forecasts (modes sorted by probability).
+void to_forecasts(const detail::LgtOutput& out, const std::vector<const SceneFeatures*>& scenes,
+                  std::vector<Forecast>& dst) {
+  const auto traj = out.trajectories.contiguous();
+  const auto prob = torch::softmax(out.confidences, -1).contiguous();
+  const int64_t K = traj.size(1), H = traj.size(2);
+  const float* tp = traj.data_ptr<float>();
+  const float* pp = prob.data_ptr<float>();
+  for (std::size_t b = 0; b < scenes.size(); ++b) {
+    std::vector<int> order(K);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int x, int y) { return pp[b * K + x] > pp[b * K + y]; });
+    Forecast f;
+    for (int k : order) {
+      std::vector<Eigen::Vector2d> mode;
+      mode.reserve(H);
+      const float* m = tp + (b * K + k) * H * 2;
+      for (int64_t t = 0; t < H; ++t) {
+        mode.push_back(to_world_frame(*scenes[b], Eigen::Vector2d(m[2 * t], m[2 * t + 1])));
+      }
+      f.modes.push_back(std::move(mode));
+      f.probabilities.push_back(pp[b * K + k]);
+    }
+    dst.push_back(std::move(f));
+  }
+}
+
+}  // namespace
+
+std::vector<Forecast> LgtForecaster::forecast(const std::vector<const SceneFeatures*>& scenes) {
+  std::vector<Forecast> out;
+  out.reserve(scenes.size());
+  c10::InferenceMode guard;
+  const std::size_t chunk = static_cast<std::size_t>(impl_->options.max_batch);
+  for (std::size_t start = 0; start < scenes.size(); start += chunk) {
+    const std::vector<const SceneFeatures*> part(
+        scenes.begin() + start, scenes.begin() + std::min(scenes.size(), start + chunk));
+    const auto batch = detail::collate(part, impl_->model_options);
+    to_forecasts(impl_->model->forward(batch), part, out);
+  }
+  return out;
+}
+
+namespace {
+
+class LgtPredictor final : public Predictor {
+ public:
+  LgtPredictor(const std::string& path, const LgtPredictorOptions& o) : forecaster_(path, o) {}
+  std::string name() const override { return "lgt"; }
+  std::vector<Forecast> predict(const PredictionRequest& r) override {
+    if (r.snapshot == nullptr || r.history == nullptr || r.graph == nullptr) {
+      throw Error("lgt predictor: request without snapshot, history or graph");
+    }
+    std::vector<SceneFeatures> feats;
+    feats.reserve(r.targets.size());
+    for (const auto& id : r.targets) {
+      feats.push_back(build_features(*r.snapshot, *r.history, *r.graph, id,
+                                     forecaster_.feature_options()));
+    }
+    std::vector<const SceneFeatures*> ptrs;
+    for (const auto& f : feats) ptrs.push_back(&f);
+    auto out = forecaster_.forecast(ptrs);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      out[i].vehicle_id = r.targets[i];
+      out[i].time_s = r.snapshot->time_s;
+    }
+    return out;
+  }
+
+ private:
+  LgtForecaster forecaster_;
+};
+
+}  // namespace
+
+std::unique_ptr<Predictor> make_lgt_predictor(const std::string& checkpoint_path,
+                                              const LgtPredictorOptions& options) {
+  return std::make_unique<LgtPredictor>(checkpoint_path, options);
+}
+
+// ---- training ------------------------------------------------------------------------
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+torch::Tensor futures(const std::vector<const Sample*>& batch, int horizon) {
+  auto gt = torch::empty({static_cast<int64_t>(batch.size()), horizon, 2});
+  float* p = gt.data_ptr<float>();
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    if (batch[i]->horizon_steps() != horizon) {
+      throw InputError("training: sample of " + batch[i]->meta.vehicle_id + " at t=" +
+                       std::to_string(batch[i]->meta.time_s) + " has " +
+                       std::to_string(batch[i]->horizon_steps()) + " future steps, the model " +
+                       std::to_string(horizon));
+    }
+    std::copy(batch[i]->future.begin(), batch[i]->future.end(), p + i * horizon * 2);
+  }
+  return gt;
+}
+
+std::vector<const SceneFeatures*> scenes_of(const std::vector<const Sample*>& batch) {
+  std::vector<const SceneFeatures*> out;
+  out.reserve(batch.size());
+  for (const auto* s : batch) out.push_back(&s->features);
+  return out;
+}
+
+// AV2 metrics of the model on a sample subset (target frame: the metrics are rigid-motion
+// invariant, so no world transform is needed).
+sim::MetricSummary validate(detail::LgtModel& model, const std::vector<const Sample*>& val) {
+  sim::MetricAccumulator acc;
+  c10::InferenceMode guard;
+  model->eval();
+  const auto& o = model->options;
+  for (std::size_t start = 0; start < val.size(); start += 256) {
+    const std::vector<const Sample*> part(val.begin() + start,
+                                          val.begin() + std::min(val.size(), start + 256));
+    const auto out = model->forward(detail::collate(scenes_of(part), o));
+    const auto traj = out.trajectories.contiguous();
+    const auto prob = torch::softmax(out.confidences, -1).contiguous();
+    const int64_t K = traj.size(1), H = traj.size(2);
+    for (std::size_t b = 0; b < part.size(); ++b) {
+      std::vector<std::vector<Eigen::Vector2d>> modes(K);
+      std::vector<double> p(K);
+      for (int64_t k = 0; k < K; ++k) {
+        const float* m = traj.data_ptr<float>() + (b * K + k) * H * 2;
+        for (int64_t t = 0; t < H; ++t) modes[k].emplace_back(m[2 * t], m[2 * t + 1]);
+        p[k] = prob.data_ptr<float>()[b * K + k];
+      }
+      std::vector<Eigen::Vector2d> truth;
+      for (int64_t t = 0; t < H; ++t) truth.emplace_back(part[b]->future[2 * t], part[b]->future[2 * t + 1]);
+      acc.add(sim::score_forecast(modes, p, truth));
+    }
+  }
+  model->train();
+  return acc.summary();
+}
+
+nlohmann::json stats_json(const EpochStats& e) {
+  return {{"epoch", e.epoch},
+          {"lr", e.lr},
+          {"train_loss", e.train_loss},
+          {"train_reg", e.train_reg},
+          {"train_cls", e.train_cls},
+          {"train_goal", e.train_goal},
+          {"val_count", e.val_count},
+          {"val_min_ade6", e.val_min_ade6},
+          {"val_min_fde6", e.val_min_fde6},
+          {"val_mr6", e.val_mr6},
+          {"val_min_ade1", e.val_min_ade1},
+          {"val_min_fde1", e.val_min_fde1},
+          {"val_mr1", e.val_mr1},
+          {"samples_per_s", e.samples_per_s},
+          {"elapsed_s", e.elapsed_s}};
+}
+
+EpochStats stats_from_json(const nlohmann::json& j) {
+  EpochStats e;
+  e.epoch = j.value("epoch", 0);
+  e.lr = j.value("lr", 0.0);
+  e.train_loss = j.value("train_loss", 0.0);
+  e.train_reg = j.value("train_reg", 0.0);
+  e.train_cls = j.value("train_cls", 0.0);
+  e.train_goal = j.value("train_goal", 0.0);
+  e.val_count = j.value("val_count", std::size_t(0));
+  e.val_min_ade6 = j.value("val_min_ade6", 0.0);
+  e.val_min_fde6 = j.value("val_min_fde6", 0.0);
+  e.val_mr6 = j.value("val_mr6", 0.0);
+  e.val_min_ade1 = j.value("val_min_ade1", 0.0);
+  e.val_min_fde1 = j.value("val_min_fde1", 0.0);
+  e.val_mr1 = j.value("val_mr1", 0.0);
+  e.samples_per_s = j.value("samples_per_s", 0.0);
+  e.elapsed_s = j.value("elapsed_s", 0.0);
+  return e;
+}
+
+std::string best_path(const std::string& path) {
+  const auto dot = path.rfind(".pt");
+  return dot != std::string::npos && dot + 3 == path.size() ? path.substr(0, dot) + ".best.pt"
+                                                             : path + ".best";
+}
+
+}  // namespace
+
+TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
+                      const std::vector<Sample>& val) {
+  const auto log = opt.log ? opt.log : [](const std::string& s) { std::cerr << s << std::endl; };
+  if (train.empty()) throw InputError("training: no training samples");
+  if (opt.checkpoint.empty()) throw InputError("training: no checkpoint path given");
+  if (opt.batch_size <= 0 || opt.epochs <= 0) throw InputError("training: batch size and epochs must be > 0");
+  if (opt.threads > 0) torch::set_num_threads(opt.threads);
+  torch::manual_seed(static_cast<uint64_t>(opt.seed));
+
+  detail::LgtModel model{nullptr};
+  detail::CheckpointMeta meta;
+  TrainResult result;
+  double best_fde = 1e30;
+  std::string optimizer_blob;
+  if (opt.resume) {
+    auto ck = detail::load_checkpoint(opt.checkpoint);
+    model = ck.model;
+    meta = ck.meta;
+    optimizer_blob = ck.optimizer_blob;
+    const auto st = nlohmann::json::parse(meta.train_state_json);
+    result.epochs_done = st.value("epochs_done", 0);
+    result.elapsed_s = st.value("elapsed_s", 0.0);
+    result.samples_seen = st.value("samples_seen", std::size_t(0));
+    best_fde = st.value("best_val_min_fde6", 1e30);
+    for (const auto& e : st.value("history", nlohmann::json::array())) {
+      result.history.push_back(stats_from_json(e));
+    }
+    if (to_json_string(meta.model) != to_json_string(opt.model)) {
+      log("resume: using the model options stored in " + opt.checkpoint);
+    }
+    log("resume: " + opt.checkpoint + " after epoch " + std::to_string(result.epochs_done) + ", " +
+        std::to_string(result.elapsed_s / 60.0) + " min trained");
+  } else {
+    opt.model.validate();
+    model = detail::LgtModel(opt.model);
+    meta.model = opt.model;
+    meta.features = opt.model.feature_options(opt.features);
+  }
+  model->train();
+  torch::optim::Adam adam(model->parameters(), torch::optim::AdamOptions(opt.lr));
+  if (!optimizer_blob.empty()) detail::load_optimizer_state(opt.checkpoint, optimizer_blob, adam);
+
+  std::vector<const Sample*> val_set;
+  {
+    std::vector<std::size_t> idx(val.size());
+    std::iota(idx.begin(), idx.end(), 0);
+    std::mt19937 rng(static_cast<unsigned>(opt.seed) * 7919u + 17u);
+    std::shuffle(idx.begin(), idx.end(), rng);
+    if (idx.size() > opt.max_val_samples) idx.resize(opt.max_val_samples);
+    std::sort(idx.begin(), idx.end());
+    for (auto i : idx) val_set.push_back(&val[i]);
+  }
+
+  const std::size_t n = train.size();
+  const std::size_t nb = (n + opt.batch_size - 1) / opt.batch_size;
+  const double budget_s = opt.max_minutes > 0 ? opt.max_minutes * 60.0 : 0.0;
+  const int horizon = model->options.horizon_steps;
+  bool out_of_time = budget_s > 0 && result.elapsed_s >= budget_s;
+
+  while (!out_of_time && result.epochs_done < opt.epochs) {
+    const int epoch = result.epochs_done + 1;
+    std::vector<std::size_t> perm(n);
+    std::iota(perm.begin(), perm.end(), 0);
+    std::mt19937 rng(static_cast<unsigned>(opt.seed) * 1000003u + static_cast<unsigned>(epoch));
+    std::shuffle(perm.begin(), perm.end(), rng);
+    double sum_loss = 0, sum_reg = 0, sum_cls = 0, sum_goal = 0;
+    std::size_t seen = 0;
+    double epoch_train_s = 0.0, lr = opt.lr;
+    auto last_log = Clock::now();
+    std::size_t seen_since_log = 0;
+    for (std::size_t b = 0; b < nb; ++b) {
+      const double progress =
+          std::max((epoch - 1 + double(b) / nb) / opt.epochs,
+                   budget_s > 0 ? (result.elapsed_s + epoch_train_s) / budget_s : 0.0);
+      lr = progress < opt.lr_decay_at ? opt.lr : opt.lr_final;
+      for (auto& group : adam.param_groups()) {
+        static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+      }
+      const auto t0 = Clock::now();
+      std::vector<const Sample*> batch;
+      for (std::size_t i = b * opt.batch_size; i < std::min(n, (b + 1) * opt.batch_size); ++i) {
+        batch.push_back(&train[perm[i]]);
+      }
+      const auto inputs = detail::collate(scenes_of(batch), model->options);
+      const auto gt = futures(batch, horizon);
+      const auto out = model->forward(inputs);
+      const auto loss = detail::lgt_loss(out, gt, opt.loss);
+      adam.zero_grad();
+      loss.total.backward();
+      torch::nn::utils::clip_grad_norm_(model->parameters(), 5.0);
+      adam.step();
+      const double l = loss.total.item<double>();
+      if (!std::isfinite(l)) throw Error("training: loss became " + std::to_string(l) + " at epoch " + std::to_string(epoch));
+      const double bs = static_cast<double>(batch.size());
+      sum_loss += l * bs;
+      sum_reg += loss.reg.item<double>() * bs;
+      sum_cls += loss.cls.item<double>() * bs;
+      sum_goal += loss.goal.item<double>() * bs;
+      seen += batch.size();
+      seen_since_log += batch.size();
+      epoch_train_s += std::chrono::duration<double>(Clock::now() - t0).count();
+      if (opt.log_every > 0 && ((b + 1) % opt.log_every == 0 || b + 1 == nb)) {
+        const double dt = std::chrono::duration<double>(Clock::now() - last_log).count();
+        char line[320];
+        std::snprintf(line, sizeof(line),
+                      "epoch %d batch %zu/%zu loss %.4f (reg %.4f cls %.4f goal %.4f) "
+                      "%.0f samples/s lr %.1e trained %.1f min",
+                      epoch, b + 1, nb, sum_loss / seen, sum_reg / seen, sum_cls / seen,
+                      sum_goal / seen, seen_since_log / std::max(dt, 1e-9), lr,
+                      (result.elapsed_s + epoch_train_s) / 60.0);
+        log(line);
+        last_log = Clock::now();
+        seen_since_log = 0;
+      }
+      if (budget_s > 0 && result.elapsed_s + epoch_train_s >= budget_s) {
+        out_of_time = true;
+        break;
+      }
+    }
+    result.elapsed_s += epoch_train_s;
+    result.samples_seen += seen;
+    EpochStats st;
+    st.epoch = epoch;
+    st.lr = lr;
+    st.train_loss = sum_loss / std::max<std::size_t>(seen, 1);
+    st.train_reg = sum_reg / std::max<std::size_t>(seen, 1);
+    st.train_cls = sum_cls / std::max<std::size_t>(seen, 1);
+    st.train_goal = sum_goal / std::max<std::size_t>(seen, 1);
+    st.samples_per_s = seen / std::max(epoch_train_s, 1e-9);
+    st.elapsed_s = result.elapsed_s;
+    if (!val_set.empty()) {
+      const auto m = validate(model, val_set);
+      st.val_count = m.count;
+      st.val_min_ade6 = m.min_ade6;
+      st.val_min_fde6 = m.min_fde6;
+      st.val_mr6 = m.mr6;
+      st.val_min_ade1 = m.min_ade1;
+      st.val_min_fde1 = m.min_fde1;
+      st.val_mr1 = m.mr1;
+    }
+    result.epochs_done = epoch;
+    result.history.push_back(st);
+    result.stopped_by_time = out_of_time;
+    result.samples_per_s = result.samples_seen / std::max(result.elapsed_s, 1e-9);
+    const bool improved = !val_set.empty() && st.val_min_fde6 < best_fde;
+    if (improved) best_fde = st.val_min_fde6;
+
+    nlohmann::json state;
+    state["epochs_done"] = result.epochs_done;
+    state["elapsed_s"] = result.elapsed_s;
+    state["samples_seen"] = result.samples_seen;
+    state["samples_per_s"] = result.samples_per_s;
+    state["best_val_min_fde6"] = best_fde;
+    state["stopped_by_time"] = out_of_time;
+    state["train_samples"] = n;
+    state["val_samples"] = val_set.size();
+    state["batch_size"] = opt.batch_size;
+    state["lr"] = opt.lr;
+    state["lr_final"] = opt.lr_final;
+    state["lr_decay_at"] = opt.lr_decay_at;
+    state["epochs_planned"] = opt.epochs;
+    state["max_minutes"] = opt.max_minutes;
+    state["seed"] = opt.seed;
+    state["loss"] = {{"cls_margin", opt.loss.cls_margin}};
+    nlohmann::json hist = nlohmann::json::array();
+    for (const auto& e : result.history) hist.push_back(stats_json(e));
+    state["history"] = hist;
+    meta.train_state_json = state.dump();
+    detail::save_checkpoint(opt.checkpoint, model, &adam, meta);
+    if (improved) detail::save_checkpoint(best_path(opt.checkpoint), model, nullptr, meta);
+    char line[320];
+    std::snprintf(line, sizeof(line),
+                  "epoch %d done: loss %.4f val(n=%zu) minADE6 %.3f minFDE6 %.3f MR6 %.3f "
+                  "minFDE1 %.3f | %.0f samples/s, trained %.1f min%s -> %s",
+                  epoch, st.train_loss, st.val_count, st.val_min_ade6, st.val_min_fde6,
+                  st.val_mr6, st.val_min_fde1, st.samples_per_s, result.elapsed_s / 60.0,
+                  out_of_time ? " (time budget reached)" : "", opt.checkpoint.c_str());
+    log(line);
+  }
+  result.stopped_by_time = out_of_time;
+  return result;
+}
+
+}  // namespace lgt::predictor

@@ -1,0 +1,9 @@
+# predictor/ tests. lgt_model_test is the one test TU that sees LibTorch (the model's
+# internal header); the others use the public, torch-free headers.
+lgt_test(predictor_model_test NO_CLI SOURCES lgt_model_test.cpp
+  LIBS lgt::predictor lgt::sim ${TORCH_LIBRARIES} LABELS predictor)
+target_include_directories(predictor_model_test PRIVATE ${PROJECT_SOURCE_DIR}/predictor/src)
+lgt_test(predictor_training_test NO_CLI SOURCES training_test.cpp
+  LIBS lgt::predictor lgt::sim LABELS predictor)
+lgt_test(predictor_features_test NO_CLI SOURCES features_test.cpp dataset_test.cpp
+  LIBS lgt::predictor lgt::sim lgt::maps LABELS predictor)

@@ -1,0 +1,141 @@
+// Dataset shards (round trip, broken files) and the sample collector.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "lgt/maps/builder.h"
+#include "lgt/maps/error.h"
+#include "lgt/predictor/dataset.h"
+#include "synthetic.h"
+
+namespace lgt::predictor {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Shards : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("lgt_shard_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& n) const { return (dir_ / n).string(); }
+  fs::path dir_;
+};
+
+TEST_F(Shards, RoundTripIsExact) {
+  std::vector<Sample> in{test::synthetic_sample(1), test::synthetic_sample(2, 3, 2, 1)};
+  in[0].meta.net_file = "x.net.xml";
+  in[0].meta.seed = 7;
+  in[0].meta.lane_id = ":j_0_0";
+  in[0].features.origin_m = {12.5, -3.25};
+  in[0].features.heading_rad = 0.75;
+  write_shard(path("a.lgtds"), in, FeatureOptions{}, "train");
+  ShardInfo info;
+  const auto out = read_shard(path("a.lgtds"), &info);
+  EXPECT_EQ(info.split, "train");
+  EXPECT_EQ(info.count, 2u);
+  ASSERT_EQ(out.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(out[i].features.agents, in[i].features.agents);
+    EXPECT_EQ(out[i].features.lanes, in[i].features.lanes);
+    EXPECT_EQ(out[i].features.relations, in[i].features.relations);
+    EXPECT_EQ(out[i].features.lateral, in[i].features.lateral);
+    EXPECT_EQ(out[i].features.lane_ids, in[i].features.lane_ids);
+    EXPECT_EQ(out[i].future, in[i].future);
+    EXPECT_EQ(out[i].meta.vehicle_id, in[i].meta.vehicle_id);
+  }
+  EXPECT_EQ(out[0].meta.lane_id, ":j_0_0");
+  EXPECT_EQ(out[0].meta.seed, 7);
+  EXPECT_EQ(out[0].features.origin_m, in[0].features.origin_m);
+  EXPECT_EQ(out[0].features.heading_rad, 0.75);
+  EXPECT_EQ(find_shards(dir_.string()), std::vector<std::string>{path("a.lgtds")});
+  // The world-frame truth goes back through the sample's frame.
+  const auto truth = truth_world(out[0]);
+  ASSERT_EQ(truth.size(), 60u);
+  EXPECT_NEAR(truth[9].x(), 12.5 + 10.0 * std::cos(0.75), 1e-4);
+}
+
+TEST_F(Shards, BrokenShardsGiveAClearInputError) {
+  write_shard(path("good.lgtds"), {test::synthetic_sample(1), test::synthetic_sample(2)},
+              FeatureOptions{}, "val");
+  std::ifstream in(path("good.lgtds"), std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto bad = [&](const std::string& content, const std::string& expect) {
+    std::ofstream(path("bad.lgtds"), std::ios::binary) << content;
+    try {
+      read_shard(path("bad.lgtds"));
+      ADD_FAILURE() << "no error, expected " << expect;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bad.lgtds"), std::string::npos) << e.what();
+    }
+  };
+  bad(bytes.substr(0, bytes.size() - 20), "truncated");
+  bad(bytes.substr(0, bytes.size() / 2), "truncated");
+  bad("not a shard at all", "bad magic");
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] ^= 0x11;
+  bad(flipped, "corrupted");
+  std::string version = bytes;
+  version[8] = 42;
+  bad(version, "version");
+  EXPECT_THROW(find_shards(path("nothing-here")), InputError);
+}
+
+// The collector: one sample per vehicle per second once 6 s of future are known; a vehicle
+// that leaves before that is dropped and counted.
+TEST(Collector, SamplesOncePerSecondWithTheFullFuture) {
+  const std::string net = R"(<?xml version="1.0" encoding="UTF-8"?>
+<net version="1.9">
+  <location netOffset="0.00,0.00" convBoundary="0,0,400,10" projParameter="!"/>
+  <edge id="ab" from="a" to="b">
+    <lane id="ab_0" index="0" speed="13.89" length="400.00" shape="0,0 400,0"/>
+  </edge>
+</net>
+)";
+  const auto g = maps::build_lane_graph_from_string(net, {}, "line");
+  CollectorOptions co;
+  SampleCollector c(g, SampleMeta{}, co);
+  // "a" drives for 12 s at 10 m/s; "b" leaves after 4 s.
+  for (int k = 0; k <= 120; ++k) {
+    sim::SceneSnapshot s;
+    s.time_s = 0.1 * k;
+    s.step = k;
+    sim::VehicleState a;
+    a.id = "a";
+    a.center_m = {1.0 * k, 0.0};
+    a.velocity_mps = {10.0, 0.0};
+    a.speed_mps = 10.0;
+    s.vehicles.push_back(a);
+    if (k <= 40) {
+      sim::VehicleState b = a;
+      b.id = "b";
+      b.center_m = {100.0 + 0.5 * k, 0.0};
+      s.vehicles.push_back(b);
+    }
+    c.push(s);
+  }
+  const auto out = c.take_completed();
+  // Ticks at 1 s .. 6 s have 6 s of future for "a" within 12 s (history >= 1 s from t = 1 s).
+  ASSERT_EQ(out.size(), 6u);
+  for (const auto& s : out) {
+    EXPECT_EQ(s.meta.vehicle_id, "a");
+    ASSERT_EQ(s.horizon_steps(), 60);
+    // The future in the target frame: 1 m per step straight ahead.
+    EXPECT_NEAR(s.future[0], 1.0, 1e-5);
+    EXPECT_NEAR(s.future[2 * 59], 60.0, 1e-4);
+    EXPECT_NEAR(s.future[2 * 59 + 1], 0.0, 1e-5);
+  }
+  EXPECT_EQ(out[0].meta.time_s, 1.0);
+  EXPECT_EQ(out[0].features.agent(0, 49, 3), 1.0f);  // 11 observed steps -> category 1
+  EXPECT_EQ(c.dropped(), 4u);  // "b": the samples started at 1, 2, 3 and 4 s
+  EXPECT_EQ(c.pending(), 6u);  // "a" at 7 .. 12 s
+}
+
+}  // namespace
+}  // namespace lgt::predictor

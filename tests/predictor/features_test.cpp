@@ -1,0 +1,187 @@
+// build_features: what the model is fed matches the lane graph and the scene.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lgt/maps/builder.h"
+#include "lgt/maps/error.h"
+#include "lgt/predictor/features.h"
+
+namespace lgt::predictor {
+namespace {
+
+// Two 2-lane edges in a row, lanes cut into 2 pieces of 25 m, one junction lane linking
+// ab_0 to bc_0 (ab_1 -> bc_1 directly). Driving +x, index 1 is the left lane.
+//
+//   ab_1[0] -> ab_1[1] ------------------> bc_1[0] -> bc_1[1]      y = 3.2
+//   ab_0[0] -> ab_0[1] -> :b_0_0 (5 m) -> bc_0[0] -> bc_0[1]      y = 0
+//   x: 0        25        50      55      55        80       105
+std::string two_edge_net() {
+  return R"(<?xml version="1.0" encoding="UTF-8"?>
+<net version="1.9">
+  <location netOffset="0.00,0.00" convBoundary="0,0,105,10" projParameter="!"/>
+  <edge id=":b_0" function="internal">
+    <lane id=":b_0_0" index="0" speed="8.00" length="5.00" shape="50,0 55,0"/>
+  </edge>
+  <edge id="ab" from="a" to="b">
+    <lane id="ab_0" index="0" speed="13.89" length="50.00" shape="0,0 50,0"/>
+    <lane id="ab_1" index="1" speed="13.89" length="50.00" shape="0,3.2 50,3.2" changeRight="ignoring"/>
+  </edge>
+  <edge id="bc" from="b" to="c">
+    <lane id="bc_0" index="0" speed="13.89" length="50.00" shape="55,0 105,0"/>
+    <lane id="bc_1" index="1" speed="13.89" length="50.00" shape="55,3.2 105,3.2"/>
+  </edge>
+  <connection from="ab" to="bc" fromLane="0" toLane="0" via=":b_0_0"/>
+  <connection from=":b_0" to="bc" fromLane="0" toLane="0"/>
+  <connection from="ab" to="bc" fromLane="1" toLane="1"/>
+</net>
+)";
+}
+
+maps::LaneGraph graph() {
+  maps::LaneGraphOptions o;
+  o.max_segment_length_m = 25.0;
+  return maps::build_lane_graph_from_string(two_edge_net(), o, "two_edge_net");
+}
+
+sim::VehicleState vehicle(const std::string& id, double x, double y, double heading, double v) {
+  sim::VehicleState s;
+  s.id = id;
+  s.center_m = {x, y};
+  s.heading_rad = heading;
+  s.velocity_mps = {v * std::cos(heading), v * std::sin(heading)};
+  s.speed_mps = v;
+  return s;
+}
+
+struct Scene {
+  sim::SceneSnapshot snap;
+  sim::History history{50};
+};
+
+// Two vehicles driving +x for `steps` steps (the target "t" from x = 10, "o" behind it on
+// the left lane); "late" appears only for the last 5 steps.
+Scene scene(int steps = 60) {
+  Scene s;
+  for (int k = 0; k < steps; ++k) {
+    sim::SceneSnapshot snap;
+    snap.time_s = 0.1 * k;
+    snap.step = k;
+    snap.vehicles.push_back(vehicle("t", 10.0 + 1.0 * k * 0.1 * 10, 0.0, 0.0, 10.0));
+    snap.vehicles.push_back(vehicle("o", 5.0 + 0.8 * k, 3.2, 0.0, 8.0));
+    if (k >= steps - 5) snap.vehicles.push_back(vehicle("late", 30.0, 3.2, 0.1, 3.0));
+    s.history.push(snap);
+    s.snap = snap;
+  }
+  return s;
+}
+
+TEST(Features, RelationAndSpdMatricesMatchTheLaneGraph) {
+  const auto g = graph();
+  const auto sc = scene();
+  FeatureOptions fo;
+  fo.lane_radius_m = 200.0;  // the whole net
+  const auto f = build_features(sc.snap, sc.history, g, "t", fo);
+  ASSERT_EQ(f.num_lanes, static_cast<int>(g.size()));
+  const int L = f.num_lanes;
+  const auto hops = g.hop_matrices(f.lane_ids);
+  int succ_pairs = 0, lateral_pairs = 0;
+  for (int i = 0; i < L; ++i) {
+    for (int j = 0; j < L; ++j) {
+      const auto rel = g.relation(f.lane_ids[i], f.lane_ids[j]);
+      EXPECT_EQ(f.relation(1, i, j) > 0, maps::has(rel, maps::Relation::kSuccessor)) << i << "," << j;
+      EXPECT_EQ(f.relation(0, i, j) > 0, maps::has(rel, maps::Relation::kPredecessor));
+      EXPECT_EQ(f.relation(2, i, j) > 0, maps::has(rel, maps::Relation::kLeft));
+      EXPECT_EQ(f.relation(3, i, j) > 0, maps::has(rel, maps::Relation::kRight));
+      succ_pairs += f.relation(1, i, j) > 0;
+      // Reciprocal hop counts, pre = suc transposed.
+      const int h = hops.suc(i, j);
+      EXPECT_FLOAT_EQ(f.relation(5, i, j), h > 0 ? 1.0f / h : 0.0f);
+      EXPECT_FLOAT_EQ(f.relation(4, j, i), f.relation(5, i, j));
+      // The lateral type is set exactly for left / right neighbours, with the graph's mark.
+      const auto& si = g.segment(f.lane_ids[i]);
+      const bool lateral = maps::has(rel, maps::Relation::kLeft) || maps::has(rel, maps::Relation::kRight);
+      EXPECT_EQ(f.lateral[std::size_t(i) * L + j] >= 0, lateral);
+      if (lateral) {
+        ++lateral_pairs;
+        const auto mark = si.left == f.lane_ids[j] ? si.left_mark : si.right_mark;
+        EXPECT_EQ(f.lateral[std::size_t(i) * L + j], static_cast<int>(mark));
+      }
+      // 1/d for connected pairs, with d the centre distance floored at 1 m.
+      if (f.relation(1, i, j) > 0) {
+        const auto& sj = g.segment(f.lane_ids[j]);
+        Eigen::Vector2d ci = Eigen::Vector2d::Zero(), cj = Eigen::Vector2d::Zero();
+        for (const auto& p : si.centerline) ci += p / si.centerline.size();
+        for (const auto& p : sj.centerline) cj += p / sj.centerline.size();
+        EXPECT_NEAR(f.relation(1, i, j), 1.0 / std::max(1.0, (ci - cj).norm()), 0.02);
+      }
+    }
+  }
+  EXPECT_EQ(succ_pairs, 7);     // 3 along ab_0 -> :b_0_0 -> bc_0, 1 + 1 + 1 along lane 1 ... see net
+  EXPECT_EQ(lateral_pairs, 8);  // 4 pieces x 2 directions
+}
+
+TEST(Features, AgentsAreInTheTargetFrameAndPadded) {
+  const auto g = graph();
+  const auto sc = scene();
+  const auto f = build_features(sc.snap, sc.history, g, "t");
+  ASSERT_EQ(f.num_agents, 3);
+  ASSERT_EQ(f.history_steps, 50);
+  // Target at t = 0 is the origin, heading 0, velocity along +x.
+  EXPECT_FLOAT_EQ(f.agent(0, 49, 0), 0.0f);
+  EXPECT_FLOAT_EQ(f.agent(0, 49, 1), 0.0f);
+  EXPECT_FLOAT_EQ(f.agent(0, 49, 2), 1.0f);
+  EXPECT_FLOAT_EQ(f.agent(0, 49, 3), 3.0f);  // full history
+  EXPECT_NEAR(f.agent(0, 49, 6), 10.0f, 1e-4);
+  // 1 m per step: the oldest kept step (49 steps back) is 49 m behind.
+  EXPECT_NEAR(f.agent(0, 0, 0), -49.0f, 1e-4);
+  // Nearest neighbour first: "o" (16.8 m away) then "late" (39 m).
+  EXPECT_NEAR(f.agent(1, 49, 0), 52.2f - 69.0f, 1e-3);
+  EXPECT_NEAR(f.agent(1, 49, 1), 3.2f, 1e-4);
+  // "late" was seen for 5 steps: earlier steps are padding (all zero), category 0.
+  EXPECT_FLOAT_EQ(f.agent(2, 44, 2), 0.0f);
+  EXPECT_FLOAT_EQ(f.agent(2, 44, 0), 0.0f);
+  EXPECT_FLOAT_EQ(f.agent(2, 45, 2), 1.0f);
+  EXPECT_FLOAT_EQ(f.agent(2, 49, 3), 0.0f);
+  EXPECT_NEAR(f.agent(2, 49, 5), 0.1f, 1e-5);  // relative heading
+}
+
+TEST(Features, RotationIntoTheTargetFrame) {
+  // A target heading +y: a neighbour 5 m further along +y is at (5, 0) in its frame.
+  const auto g = graph();
+  sim::SceneSnapshot snap;
+  snap.time_s = 1.0;
+  snap.vehicles = {vehicle("t", 20, 1, M_PI / 2, 4.0), vehicle("n", 20, 6, M_PI / 2, 4.0)};
+  sim::History h(50);
+  h.push(snap);
+  const auto f = build_features(snap, h, g, "t");
+  ASSERT_EQ(f.num_agents, 2);
+  EXPECT_NEAR(f.agent(1, 49, 0), 5.0, 1e-5);
+  EXPECT_NEAR(f.agent(1, 49, 1), 0.0, 1e-5);
+  EXPECT_NEAR(f.agent(0, 49, 6), 4.0, 1e-5);  // velocity along its own x
+  EXPECT_NEAR(f.agent(0, 49, 7), 0.0, 1e-5);
+  // Padding: only one observed step, the rest zero, category 0.
+  EXPECT_FLOAT_EQ(f.agent(0, 48, 2), 0.0f);
+  EXPECT_FLOAT_EQ(f.agent(0, 49, 3), 0.0f);
+  // Lane points too: lane ab_0 runs along +x in world = -y in the target frame.
+  bool found = false;
+  for (int l = 0; l < f.num_lanes; ++l) {
+    if (g.segment(f.lane_ids[l]).sumo_lane == "ab_0") {
+      found = true;
+      EXPECT_NEAR(f.lane(l, 0, 3), -1.0, 1e-5);  // direction dy in the target frame
+    }
+  }
+  EXPECT_TRUE(found);
+  const Eigen::Vector2d back = to_world_frame(f, to_target_frame(f, {3.0, -7.0}));
+  EXPECT_NEAR(back.x(), 3.0, 1e-9);
+  EXPECT_NEAR(back.y(), -7.0, 1e-9);
+}
+
+TEST(Features, UnknownTargetIsAnInputError) {
+  const auto g = graph();
+  const auto sc = scene(3);
+  EXPECT_THROW(build_features(sc.snap, sc.history, g, "nobody"), InputError);
+}
+
+}  // namespace
+}  // namespace lgt::predictor

@@ -1,0 +1,259 @@
+// The LGT network itself: shapes, ablation switches, gradients, loss, checkpoints.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "lgt/maps/error.h"
+#include "lgt/predictor/lgt_predictor.h"
+#include "lgt_model_impl.h"
+#include "synthetic.h"
+
+namespace lgt::predictor {
+namespace {
+
+using detail::LgtModel;
+namespace fs = std::filesystem;
+
+LgtModelOptions small_options() {
+  LgtModelOptions o;
+  o.d_model = 32;
+  o.heads = 4;
+  return o;
+}
+
+// 3 scenes of different sizes: padding of agents and lanes is exercised; 24 agents and
+// 24 lanes make the local attention (e = 16 / 8) really local.
+std::vector<Sample> scenes() {
+  return {test::synthetic_sample(1, 24, 8, 3), test::synthetic_sample(2, 5, 4, 2),
+          test::synthetic_sample(3, 12, 6, 3, 5.f, true)};
+}
+
+detail::LgtBatch batch_of(const std::vector<Sample>& s, const LgtModelOptions& o) {
+  std::vector<const SceneFeatures*> p;
+  for (const auto& x : s) p.push_back(&x.features);
+  return detail::collate(p, o);
+}
+
+torch::Tensor gt_of(const std::vector<Sample>& s) {
+  auto gt = torch::empty({static_cast<int64_t>(s.size()), 60, 2});
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    for (int t = 0; t < 120; ++t) gt.data_ptr<float>()[i * 120 + t] = s[i].future[t];
+  }
+  return gt;
+}
+
+// Copies every parameter that exists (same name and shape) in both models.
+void copy_shared(LgtModel& from, LgtModel& to) {
+  torch::NoGradGuard g;
+  auto src = from->named_parameters(true);
+  for (auto& p : to->named_parameters(true)) {
+    if (const auto* q = src.find(p.key())) {
+      if (q->sizes() == p.value().sizes()) p.value().copy_(*q);
+    }
+  }
+}
+
+torch::Tensor run(LgtModel& m, const detail::LgtBatch& b) {
+  torch::NoGradGuard g;
+  m->eval();
+  return m->forward(b).trajectories;
+}
+
+TEST(LgtModel, OutputShapes) {
+  const auto o = small_options();
+  LgtModel m(o);
+  const auto s = scenes();
+  const auto b = batch_of(s, o);
+  EXPECT_EQ(b.agents.sizes(), torch::IntArrayRef({3, 24, 50, 8}));
+  EXPECT_EQ(b.lanes.sizes(), torch::IntArrayRef({3, 24, 10, 8}));
+  const auto out = m->forward(b);
+  EXPECT_EQ(out.trajectories.sizes(), torch::IntArrayRef({3, 6, 60, 2}));
+  EXPECT_EQ(out.confidences.sizes(), torch::IntArrayRef({3, 6}));
+  EXPECT_TRUE(torch::isfinite(out.trajectories).all().item<bool>());
+}
+
+TEST(LgtModel, PaddingDoesNotLeakIntoAScene) {
+  // A scene's forecast must not depend on which other scenes share its batch.
+  const auto o = small_options();
+  LgtModel m(o);
+  const auto s = scenes();
+  const auto alone = run(m, batch_of({s[1]}, o));
+  const auto together = run(m, batch_of(s, o)).select(0, 1).unsqueeze(0);
+  EXPECT_TRUE(torch::allclose(alone, together, 1e-4, 1e-4));
+}
+
+TEST(LgtModel, EachAblationSwitchChangesTheComputation) {
+  const auto o = small_options();
+  torch::manual_seed(0);
+  LgtModel full(o);
+  const auto b = batch_of(scenes(), o);
+  const auto ref = run(full, b);
+  for (int which = 0; which < 3; ++which) {
+    auto oa = o;
+    if (which == 0) oa.use_rpe_bias = false;
+    if (which == 1) oa.use_spd = false;
+    if (which == 2) oa.use_local_attention = false;
+    LgtModel ablated(oa);
+    copy_shared(full, ablated);
+    const auto out = run(ablated, b);
+    EXPECT_GT((out - ref).abs().max().item<double>(), 1e-5) << "switch " << which;
+  }
+  // Sanity: the same options and weights give the same output.
+  LgtModel same(o);
+  copy_shared(full, same);
+  EXPECT_TRUE(torch::allclose(run(same, b), ref));
+}
+
+TEST(LgtModel, WithoutBTheRelationWeightsAreAbsent) {
+  auto o = small_options();
+  o.use_rpe_bias = false;
+  o.use_spd = false;
+  LgtModel m(o);
+  for (const auto& p : m->named_parameters(true)) {
+    EXPECT_EQ(p.key().find("relation_bias"), std::string::npos) << p.key();
+  }
+}
+
+TEST(LgtModel, GradientsReachEveryParameter) {
+  // Every parameter is connected to the outputs ...
+  const auto o = small_options();
+  LgtModel m(o);
+  const auto s = scenes();
+  const auto out = m->forward(batch_of(s, o));
+  (out.trajectories.sum() + out.confidences.sum()).backward();
+  for (const auto& p : m->named_parameters(true)) {
+    ASSERT_TRUE(p.value().grad().defined()) << p.key();
+    EXPECT_GT(p.value().grad().abs().sum().item<double>(), 0.0) << p.key();
+  }
+}
+
+TEST(LgtModel, TheLossReachesEveryEncoderParameter) {
+  // ... and the training loss reaches all of them but the header MLPs of modes that are
+  // neither the best mode of a scene nor inside the confidence margin (winner-takes-all,
+  // as in the paper).
+  const auto o = small_options();
+  LgtModel m(o);
+  const auto s = scenes();
+  const auto loss = detail::lgt_loss(m->forward(batch_of(s, o)), gt_of(s), {});
+  loss.total.backward();
+  for (const auto& p : m->named_parameters(true)) {
+    if (p.key().rfind("header.", 0) == 0) continue;
+    ASSERT_TRUE(p.value().grad().defined()) << p.key();
+    EXPECT_GT(p.value().grad().abs().sum().item<double>(), 0.0) << p.key();
+  }
+}
+
+TEST(LgtLoss, BestModeTermsAndMargin) {
+  // Two modes, the second ends on the truth: reg and goal vanish, the margin term is
+  // max(0, c_0 + eps - c_1) / (N (K - 1)).
+  detail::LgtOutput out;
+  auto gt = torch::zeros({1, 60, 2});
+  out.trajectories = torch::zeros({1, 2, 60, 2});
+  out.trajectories.index_put_({0, 0}, torch::ones({60, 2}) * 5.0);
+  out.confidences = torch::tensor({{0.5f, 0.4f}});
+  LgtLossOptions lo;
+  lo.cls_margin = 0.2;
+  const auto l = detail::lgt_loss(out, gt, lo);
+  EXPECT_NEAR(l.reg.item<double>(), 0.0, 1e-7);
+  EXPECT_NEAR(l.goal.item<double>(), 0.0, 1e-7);
+  EXPECT_NEAR(l.cls.item<double>(), 0.5 + 0.2 - 0.4, 1e-6);
+  // Smooth-L1 of the best mode: a 0.5 m offset in x at every step -> 0.5 * 0.5^2 = 0.125.
+  out.trajectories.index_put_({0, 1}, torch::full({60, 2}, 0.0).index_put_({torch::indexing::Slice(), 0}, 0.5));
+  const auto l2 = detail::lgt_loss(out, gt, lo);
+  EXPECT_NEAR(l2.reg.item<double>(), 0.125, 1e-6);
+  EXPECT_NEAR(l2.goal.item<double>(), 0.125, 1e-6);
+}
+
+class Checkpoints : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("lgt_ckpt_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& n) const { return (dir_ / n).string(); }
+  fs::path dir_;
+};
+
+TEST_F(Checkpoints, SaveThenLoadGivesIdenticalOutputs) {
+  const auto o = small_options();
+  LgtModel m(o);
+  const auto b = batch_of(scenes(), o);
+  detail::CheckpointMeta meta;
+  meta.model = o;
+  detail::save_checkpoint(path("a.pt"), m, nullptr, meta);
+  auto loaded = detail::load_checkpoint(path("a.pt"));
+  EXPECT_EQ(to_json_string(loaded.meta.model), to_json_string(o));
+  EXPECT_TRUE(torch::equal(run(m, b), run(loaded.model, b)));
+  // And through the public forecaster: probabilities sum to 1, modes sorted.
+  LgtForecaster fc(path("a.pt"));
+  const auto s = scenes();
+  const auto f = fc.forecast({&s[0].features, &s[1].features});
+  ASSERT_EQ(f.size(), 2u);
+  double sum = 0;
+  for (std::size_t k = 0; k < f[0].probabilities.size(); ++k) {
+    sum += f[0].probabilities[k];
+    if (k > 0) {
+      EXPECT_LE(f[0].probabilities[k], f[0].probabilities[k - 1]);
+    }
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-5);
+  EXPECT_EQ(f[0].modes.size(), 6u);
+  EXPECT_EQ(f[0].modes[0].size(), 60u);
+}
+
+std::string expect_input_error(const std::string& p) {
+  try {
+    detail::load_checkpoint(p);
+  } catch (const InputError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "wrong exception type: " << e.what();
+    return "";
+  }
+  ADD_FAILURE() << "no exception for " << p;
+  return "";
+}
+
+TEST_F(Checkpoints, BrokenFilesGiveAClearInputError) {
+  const auto o = small_options();
+  LgtModel m(o);
+  detail::CheckpointMeta meta;
+  meta.model = o;
+  detail::save_checkpoint(path("good.pt"), m, nullptr, meta);
+  std::ifstream in(path("good.pt"), std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+
+  const auto write = [&](const std::string& name, const std::string& content) {
+    std::ofstream(path(name), std::ios::binary) << content;
+    return path(name);
+  };
+  EXPECT_NE(expect_input_error(path("missing.pt")).find("cannot open"), std::string::npos);
+  EXPECT_NE(expect_input_error(write("empty.pt", "")).find("bad magic"), std::string::npos);
+  EXPECT_NE(expect_input_error(write("trunc.pt", bytes.substr(0, bytes.size() / 2))).find("truncated"),
+            std::string::npos);
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] ^= 0x5a;
+  EXPECT_NE(expect_input_error(write("flip.pt", flipped)).find("checksum"), std::string::npos);
+  std::string version = bytes;
+  version[8] = 99;
+  EXPECT_NE(expect_input_error(write("ver.pt", version)).find("version"), std::string::npos);
+  EXPECT_NE(expect_input_error(write("junk.pt", std::string(4096, 'x'))).find("bad magic"),
+            std::string::npos);
+
+  // Weights that do not fit the options the header declares.
+  auto other = o;
+  other.d_model = 64;
+  detail::CheckpointMeta lie;
+  lie.model = other;
+  detail::save_checkpoint(path("mismatch.pt"), m, nullptr, lie);
+  const auto msg = expect_input_error(path("mismatch.pt"));
+  EXPECT_NE(msg.find("shape"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("mismatch.pt"), std::string::npos) << msg;
+  // The public entry point reports the same way.
+  EXPECT_THROW(make_lgt_predictor(path("trunc.pt")), InputError);
+}
+
+}  // namespace
+}  // namespace lgt::predictor

@@ -1,0 +1,88 @@
+// Synthetic, full-structure samples for the predictor tests (no lane graph needed): a
+// corridor of `rows` parallel lanes x `cols` pieces of 10 m, agents driving along it.
+#pragma once
+
+#include <random>
+
+#include "lgt/predictor/dataset.h"
+
+namespace lgt::predictor::test {
+
+// target drives along +x at `speed`; its future continues straight, or curves left when
+// `turn` is set (so that a model has something to tell apart).
+inline Sample synthetic_sample(unsigned seed, int agents = 12, int cols = 8, int rows = 3,
+                               float speed = 10.f, bool turn = false) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-1.f, 1.f);
+  Sample s;
+  s.meta.scenario = "synthetic";
+  s.meta.vehicle_id = "v" + std::to_string(seed);
+  SceneFeatures& f = s.features;
+  f.history_steps = 50;
+  f.lane_points = 10;
+  f.num_agents = agents;
+  f.num_lanes = cols * rows;
+  f.agents.assign(std::size_t(agents) * 50 * kAgentFeatures, 0.f);
+  for (int a = 0; a < agents; ++a) {
+    const float y0 = a == 0 ? 0.f : 3.5f * std::floor((u(rng) + 1.f) * 1.5f) - 3.5f;
+    const float x0 = a == 0 ? 0.f : 40.f * u(rng);
+    const float v = a == 0 ? speed : 10.f + 3.f * u(rng);
+    const int first = a % 5 == 3 ? 30 : 0;  // some short histories
+    for (int t = first; t < 50; ++t) {
+      float* p = f.agents.data() + (std::size_t(a) * 50 + t) * kAgentFeatures;
+      p[0] = x0 - v * 0.1f * (49 - t);
+      p[1] = y0;
+      p[2] = 1.f;
+      p[3] = first == 0 ? 3.f : 2.f;
+      p[6] = v;
+    }
+  }
+  const int L = f.num_lanes;
+  f.lanes.assign(std::size_t(L) * 10 * kLaneFeatures, 0.f);
+  f.relations.assign(std::size_t(kRelationKinds) * L * L, 0.f);
+  f.lateral.assign(std::size_t(L) * L, -1);
+  const auto id = [&](int r, int c) { return r * cols + c; };
+  const auto set = [&](int k, int i, int j, float v) {
+    f.relations[(std::size_t(k) * L + i) * L + j] = v;
+  };
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const int l = id(r, c);
+      f.lane_ids.push_back(l);
+      for (int p = 0; p < 10; ++p) {
+        float* q = f.lanes.data() + (std::size_t(l) * 10 + p) * kLaneFeatures;
+        q[0] = -30.f + 10.f * c + p * 10.f / 9.f;
+        q[1] = -3.5f + 3.5f * r;
+        q[2] = 1.f;
+        q[4] = r == 0 && c % 3 == 0 ? 1.f : 0.f;
+        q[5] = c == 4 ? 1.f : 0.f;
+        q[6] = 13.9f;
+        q[7] = 1.f;
+      }
+      if (c + 1 < cols) {
+        set(1, l, id(r, c + 1), 0.1f);
+        set(0, id(r, c + 1), l, 0.1f);
+      }
+      for (int c2 = c + 1; c2 < cols; ++c2) {
+        set(5, l, id(r, c2), 1.f / (c2 - c));
+        set(4, id(r, c2), l, 1.f / (c2 - c));
+      }
+      if (r + 1 < rows) {
+        set(2, l, id(r + 1, c), 1.f / 3.5f);
+        f.lateral[std::size_t(l) * L + id(r + 1, c)] = r == 0 ? 1 : 4;
+      }
+      if (r > 0) {
+        set(3, l, id(r - 1, c), 1.f / 3.5f);
+        f.lateral[std::size_t(l) * L + id(r - 1, c)] = r == 1 ? 1 : 4;
+      }
+    }
+  }
+  for (int t = 1; t <= 60; ++t) {
+    const float x = speed * 0.1f * t;
+    s.future.push_back(x);
+    s.future.push_back(turn ? 0.02f * x * x : 0.f);
+  }
+  return s;
+}
+
+}  // namespace lgt::predictor::test

@@ -1,0 +1,93 @@
+// Real training runs on tiny data: the loss must fall far (the model can learn), resume
+// continues where a run stopped, and the time budget stops a run cleanly.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <unistd.h>
+
+#include "lgt/maps/error.h"
+#include "lgt/predictor/lgt_predictor.h"
+#include "lgt/predictor/train.h"
+#include "synthetic.h"
+
+namespace lgt::predictor {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<Sample> tiny_set() {
+  std::vector<Sample> out;
+  for (unsigned i = 0; i < 8; ++i) {
+    out.push_back(test::synthetic_sample(100 + i, 6, 4, 2, 6.f + 1.5f * i, i % 2 == 1));
+  }
+  return out;
+}
+
+TrainOptions tiny_options(const std::string& ckpt) {
+  TrainOptions o;
+  o.checkpoint = ckpt;
+  o.batch_size = 8;
+  o.epochs = 150;
+  o.lr = 2e-3;
+  o.lr_final = 5e-4;
+  o.lr_decay_at = 0.8;
+  o.model.d_model = 32;
+  o.log_every = 0;
+  o.log = [](const std::string&) {};
+  return o;
+}
+
+class Training : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("lgt_train_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(Training, OverfitsATinyDataset) {
+  const auto data = tiny_set();
+  auto o = tiny_options((dir_ / "tiny.pt").string());
+  const auto r = train_lgt(o, data, data);
+  ASSERT_EQ(r.epochs_done, 150);
+  const auto& first = r.history.front();
+  const auto& last = r.history.back();
+  EXPECT_LT(last.train_loss, 0.1 * first.train_loss)
+      << "loss " << first.train_loss << " -> " << last.train_loss;
+  EXPECT_LT(last.val_min_fde6, 1.0) << "minFDE6 on the training samples themselves";
+  EXPECT_GT(r.samples_per_s, 0.0);
+  // The checkpoint predicts what the run measured.
+  LgtForecaster fc(o.checkpoint);
+  const auto f = fc.forecast({&data[1].features});
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].modes.size(), 6u);
+}
+
+TEST_F(Training, ResumeContinuesAndTheBudgetStops) {
+  const auto data = tiny_set();
+  auto o = tiny_options((dir_ / "resume.pt").string());
+  o.epochs = 3;
+  const auto a = train_lgt(o, data, data);
+  EXPECT_EQ(a.epochs_done, 3);
+  o.epochs = 5;
+  o.resume = true;
+  const auto b = train_lgt(o, data, data);
+  EXPECT_EQ(b.epochs_done, 5);
+  ASSERT_EQ(b.history.size(), 5u);
+  EXPECT_DOUBLE_EQ(b.history[2].train_loss, a.history[2].train_loss);
+  EXPECT_GT(b.elapsed_s, a.elapsed_s);
+  // A budget already used up: no further epoch, a clean return.
+  o.epochs = 50;
+  o.max_minutes = b.elapsed_s / 60.0;
+  const auto c = train_lgt(o, data, data);
+  EXPECT_EQ(c.epochs_done, 5);
+  EXPECT_TRUE(c.stopped_by_time);
+  // Resuming from a file that is not a checkpoint is an input error.
+  o.checkpoint = (dir_ / "none.pt").string();
+  EXPECT_THROW(train_lgt(o, data, data), InputError);
+}
+
+}  // namespace
+}  // namespace lgt::predictor
