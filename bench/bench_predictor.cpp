@@ -8,8 +8,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <cstdlib>
+#include <filesystem>
 #include <random>
 
 #include "lgt/maps/builder.h"
@@ -145,10 +145,15 @@ void BM_LgtForecastTick(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * n);
   state.counters["ms_per_vehicle"] = benchmark::Counter(
-      static_cast<double>(n) * 1e-3, benchmark::Counter::kIsIterationInvariantRate |
-                                         benchmark::Counter::kInvert);
+      static_cast<double>(n) * 1e-3,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_LgtForecastTick)->Arg(200)->Arg(50)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_LgtForecastTick)
+    ->Arg(200)
+    ->Arg(50)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 // The whole predictor on a real network: build_features (lane query, relation / SPD
 // matrices) for every vehicle of a 200-vehicle tick, then one batched forward pass.
@@ -188,7 +193,8 @@ void BM_LgtPredictTick(benchmark::State& state) {
   const std::string shipped = std::string(LGT_SOURCE_DIR) + "/predictor/models/lgt_default.pt";
   LgtPredictorOptions po;
   po.threads = env_int("LGT_BENCH_THREADS", po.threads);
-  auto predictor = make_lgt_predictor(std::filesystem::exists(shipped) ? shipped : bench_checkpoint(), po);
+  auto predictor =
+      make_lgt_predictor(std::filesystem::exists(shipped) ? shipped : bench_checkpoint(), po);
   PredictionRequest req;
   req.snapshot = &now;
   req.history = &history;
@@ -200,10 +206,14 @@ void BM_LgtPredictTick(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * n);
   state.counters["ms_per_vehicle"] = benchmark::Counter(
-      static_cast<double>(n) * 1e-3, benchmark::Counter::kIsIterationInvariantRate |
-                                         benchmark::Counter::kInvert);
+      static_cast<double>(n) * 1e-3,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_LgtPredictTick)->Arg(200)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_LgtPredictTick)
+    ->Arg(200)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_LgtTrainEpoch(benchmark::State& state) {
   std::mt19937 rng(7);
@@ -223,7 +233,11 @@ void BM_LgtTrainEpoch(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 256);
   state.counters["train_samples_per_s"] = sps;
 }
-BENCHMARK(BM_LgtTrainEpoch)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(2);
+BENCHMARK(BM_LgtTrainEpoch)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Iterations(2);
 
 }  // namespace
 

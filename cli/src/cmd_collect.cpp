@@ -41,7 +41,8 @@ struct CollectArgs {
 std::string resolve_scenario(const std::string& s) {
   if (s.size() > 8 && s.rfind(".sumocfg") == s.size() - 8) return s;
   const fs::path p = fs::path(LGT_SOURCE_DIR) / "scenarios" / s / (s + ".sumocfg");
-  if (!fs::exists(p)) throw InputError("collect: no scenario '" + s + "' (looked for " + p.string() + ")");
+  if (!fs::exists(p))
+    throw InputError("collect: no scenario '" + s + "' (looked for " + p.string() + ")");
   return p.string();
 }
 
@@ -65,8 +66,8 @@ int run(const CollectArgs& a) {
       for (double scale : a.scales) {
         const std::string sp = test.count(name) ? "test" : val.count(seed) ? "val" : "train";
         const fs::path dir = fs::path(a.out) / sp;
-        const fs::path shard =
-            dir / (name + "-s" + std::to_string(seed) + "-x" + scale_tag(scale) + predictor::kShardExtension);
+        const fs::path shard = dir / (name + "-s" + std::to_string(seed) + "-x" + scale_tag(scale) +
+                                      predictor::kShardExtension);
         if (a.skip_existing && fs::exists(shard)) {
           std::fprintf(stderr, "collect: %s exists, skipped\n", shard.string().c_str());
           continue;
@@ -100,7 +101,8 @@ int run(const CollectArgs& a) {
           collector.push(snap);
           for (auto& s : collector.take_completed()) samples.push_back(std::move(s));
           char line[256];
-          std::snprintf(line, sizeof(line), "%s s%d x%s [%s]: t=%.0f s, %zu vehicles, %zu samples, %zu dropped",
+          std::snprintf(line, sizeof(line),
+                        "%s s%d x%s [%s]: t=%.0f s, %zu vehicles, %zu samples, %zu dropped",
                         name.c_str(), seed, scale_tag(scale).c_str(), sp.c_str(), snap.time_s,
                         snap.vehicles.size(), samples.size(), collector.dropped());
           progress.update(a.end_s > 0 ? std::min(1.0, snap.time_s / a.end_s) : -1.0, line);
@@ -109,9 +111,12 @@ int run(const CollectArgs& a) {
         predictor::write_shard(shard.string(), samples, a.features, sp);
         total += samples.size();
         total_dropped += collector.dropped();
-        std::fprintf(stderr, "collect: %s: %zu samples (%zu dropped: vehicle left / teleported before 6 s), %.0f s elapsed\n",
-                     shard.string().c_str(), samples.size(), collector.dropped(),
-                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
+        std::fprintf(
+            stderr,
+            "collect: %s: %zu samples (%zu dropped: vehicle left / teleported before 6 s), %.0f s "
+            "elapsed\n",
+            shard.string().c_str(), samples.size(), collector.dropped(),
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
       }
     }
   }
@@ -133,7 +138,9 @@ void add(CLI::App& app) {
   cmd->add_option("scenarios", a->scenarios,
                   "scenario names (scenarios/<name>/<name>.sumocfg) or .sumocfg paths")
       ->required();
-  cmd->add_option("--seeds", a->seeds, "SUMO seeds, one run each")->delimiter(',')->capture_default_str();
+  cmd->add_option("--seeds", a->seeds, "SUMO seeds, one run each")
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->add_option("--scale", a->scales, "demand scales (SUMO --scale), one run each")
       ->delimiter(',')
       ->capture_default_str();
@@ -143,14 +150,19 @@ void add(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--val-seeds", a->val_seeds, "seeds whose runs go to val/ (non-test scenarios)")
       ->delimiter(',');
-  cmd->add_option("--end", a->end_s, "stop each run after this many simulated seconds (default: the scenario's end)");
-  cmd->add_option("--period", a->period_s, "seconds between two samples of one vehicle")->capture_default_str();
-  cmd->add_option("--min-history", a->min_history_s, "skip vehicles observed for less than this (s)")
+  cmd->add_option("--end", a->end_s,
+                  "stop each run after this many simulated seconds (default: the scenario's end)");
+  cmd->add_option("--period", a->period_s, "seconds between two samples of one vehicle")
+      ->capture_default_str();
+  cmd->add_option("--min-history", a->min_history_s,
+                  "skip vehicles observed for less than this (s)")
       ->capture_default_str();
   cmd->add_option("--max-agents", a->features.max_agents, "agents per sample (target included)")
       ->capture_default_str();
-  cmd->add_option("--max-lanes", a->features.max_lanes, "lane segments per sample")->capture_default_str();
-  cmd->add_flag("--skip-existing", a->skip_existing, "keep shards that already exist (resume a collection)");
+  cmd->add_option("--max-lanes", a->features.max_lanes, "lane segments per sample")
+      ->capture_default_str();
+  cmd->add_flag("--skip-existing", a->skip_existing,
+                "keep shards that already exist (resume a collection)");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress line");
   cmd->callback([a] { exit_code() = run(*a); });
 }

@@ -37,8 +37,9 @@ struct EvalArgs {
 };
 
 nlohmann::json summary_json(const sim::MetricSummary& m) {
-  return {{"count", m.count},       {"b_min_fde6", m.b_min_fde6}, {"min_ade6", m.min_ade6},
-          {"min_fde6", m.min_fde6}, {"mr6", m.mr6},               {"min_ade1", m.min_ade1},
+  return {{"count", m.count},       {"b_min_fde6", m.b_min_fde6},
+          {"min_ade6", m.min_ade6}, {"min_fde6", m.min_fde6},
+          {"mr6", m.mr6},           {"min_ade1", m.min_ade1},
           {"min_fde1", m.min_fde1}, {"mr1", m.mr1}};
 }
 
@@ -90,7 +91,8 @@ int run(const EvalArgs& a) {
         const auto out = fc.forecast(scenes);
         for (std::size_t i = start; i < end; ++i) {
           const auto& f = out[i - start];
-          sc.add(samples[i], sim::score_forecast(f.modes, f.probabilities, predictor::truth_world(samples[i])));
+          sc.add(samples[i],
+                 sim::score_forecast(f.modes, f.probabilities, predictor::truth_world(samples[i])));
         }
         progress.update(double(end) / samples.size(), "lgt " + std::to_string(end) + " samples");
       }
@@ -117,7 +119,8 @@ int run(const EvalArgs& a) {
         req.targets = {s.meta.vehicle_id};
         const auto out = p->predict(req);
         sc.add(s, sim::score_forecast(out.at(0).modes, out.at(0).probabilities, scene.truth_world));
-        if (i % 500 == 0) progress.update(double(i) / samples.size(), name + " " + std::to_string(i) + " samples");
+        if (i % 500 == 0)
+          progress.update(double(i) / samples.size(), name + " " + std::to_string(i) + " samples");
       }
     }
     progress.done();
@@ -126,8 +129,12 @@ int run(const EvalArgs& a) {
 
   std::printf("lgt eval: %zu held-out samples (%s), model %s\n", samples.size(),
               a.data.front().c_str(), model.c_str());
-  std::printf("| predictor  |  samples | b-minFDE6 | minADE6 | minFDE6 |   MR6 | minADE1 | minFDE1 |   MR1 |\n");
-  std::printf("|------------|---------:|----------:|--------:|--------:|------:|--------:|--------:|------:|\n");
+  std::printf(
+      "| predictor  |  samples | b-minFDE6 | minADE6 | minFDE6 |   MR6 | minADE1 | minFDE1 |   MR1 "
+      "|\n");
+  std::printf(
+      "|------------|---------:|----------:|--------:|--------:|------:|--------:|--------:|------:"
+      "|\n");
   for (const auto& name : a.predictors) print_row(name, results[name].overall.summary());
   std::printf("\nby scenario (minFDE6 / minFDE1 / MR6):\n");
   for (const auto& name : a.predictors) {
@@ -170,9 +177,12 @@ void add(CLI::App& app) {
       "minFDE1, MR1; Argoverse 2 definitions, miss = minFDE > 2 m), overall, by scenario and\n"
       "by vehicle class. Baselines see the scene rebuilt from the sample (target lane, speed,\n"
       "histories) and the scenario's lane graph.");
-  cmd->add_option("data", a->data, "shards or folders (default data/lgt/test)")->capture_default_str();
+  cmd->add_option("data", a->data, "shards or folders (default data/lgt/test)")
+      ->capture_default_str();
   cmd->add_option("-m,--model", a->model, "LGT checkpoint (default: the shipped one)");
-  cmd->add_option("-p,--predictors", a->predictors, "which to evaluate")->delimiter(',')->capture_default_str();
+  cmd->add_option("-p,--predictors", a->predictors, "which to evaluate")
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->add_option("--json", a->json_out, "also write the metrics as JSON (atomically)");
   cmd->add_option("--max-samples", a->max_samples, "evaluate at most this many samples (0 = all)");
   cmd->add_option("--every", a->every, "use every n-th sample of each shard (an even subsample)")

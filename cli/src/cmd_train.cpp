@@ -30,8 +30,8 @@ struct TrainArgs {
 bool keep(const predictor::Sample& s, double fraction) {
   if (fraction >= 1.0) return true;
   const std::string key = s.meta.scenario + "|" + std::to_string(s.meta.seed) + "|" +
-                          std::to_string(s.meta.scale) + "|" + std::to_string(s.meta.time_s) +
-                          "|" + s.meta.vehicle_id;
+                          std::to_string(s.meta.scale) + "|" + std::to_string(s.meta.time_s) + "|" +
+                          s.meta.vehicle_id;
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : key) {
     h ^= c;
@@ -55,7 +55,8 @@ std::vector<predictor::Sample> load(const std::vector<std::string>& paths, const
       const std::string fo = predictor::to_json_string(info.features);
       if (first && features != nullptr) *features = info.features;
       if (features != nullptr && fo != predictor::to_json_string(*features)) {
-        throw InputError(shard + ": built with other feature options than the first shard (" + fo + ")");
+        throw InputError(shard + ": built with other feature options than the first shard (" + fo +
+                         ")");
       }
       first = false;
       for (auto& s : samples) {
@@ -73,7 +74,8 @@ int run(TrainArgs& a) {
   auto& o = a.options;
   if (!a.data.empty()) {
     if (a.train.empty()) a.train.push_back((fs::path(a.data) / "train").string());
-    if (a.val.empty() && fs::exists(fs::path(a.data) / "val")) a.val.push_back((fs::path(a.data) / "val").string());
+    if (a.val.empty() && fs::exists(fs::path(a.data) / "val"))
+      a.val.push_back((fs::path(a.data) / "val").string());
   }
   if (a.train.empty()) throw InputError("train: give --data or --train");
   if (o.checkpoint.empty()) throw InputError("train: give -o/--out (the checkpoint)");
@@ -87,8 +89,8 @@ int run(TrainArgs& a) {
   }
   const auto train = load(a.train, "train", &features, a.max_train_samples, a.keep_fraction);
   predictor::FeatureOptions val_features = features;
-  const auto val = a.val.empty() ? std::vector<predictor::Sample>{}
-                                 : load(a.val, "val", &val_features, 0, 1.0);
+  const auto val =
+      a.val.empty() ? std::vector<predictor::Sample>{} : load(a.val, "val", &val_features, 0, 1.0);
   if (predictor::to_json_string(val_features) != predictor::to_json_string(features)) {
     throw InputError("train: validation shards were built with other feature options");
   }
@@ -96,7 +98,8 @@ int run(TrainArgs& a) {
   o.model.history_steps = features.history_steps;
   o.model.lane_points = features.lane_points;
   std::fprintf(stderr, "train: %zu train / %zu val samples loaded in %.1f s\n", train.size(),
-               val.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+               val.size(),
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   const fs::path parent = fs::path(o.checkpoint).parent_path();
   if (!parent.empty()) fs::create_directories(parent);
   const auto r = predictor::train_lgt(o, train, val);
@@ -105,9 +108,11 @@ int run(TrainArgs& a) {
               r.stopped_by_time ? " (stopped by --max-minutes)" : "", o.checkpoint.c_str());
   if (!r.history.empty()) {
     const auto& e = r.history.back();
-    std::printf("  last epoch: val minADE6 %.3f minFDE6 %.3f MR6 %.3f minADE1 %.3f minFDE1 %.3f MR1 %.3f (n=%zu)\n",
-                e.val_min_ade6, e.val_min_fde6, e.val_mr6, e.val_min_ade1, e.val_min_fde1, e.val_mr1,
-                e.val_count);
+    std::printf(
+        "  last epoch: val minADE6 %.3f minFDE6 %.3f MR6 %.3f minADE1 %.3f minFDE1 %.3f MR1 %.3f "
+        "(n=%zu)\n",
+        e.val_min_ade6, e.val_min_fde6, e.val_mr6, e.val_min_ade1, e.val_min_fde1, e.val_mr1,
+        e.val_count);
   }
   return 0;
 }
@@ -125,24 +130,30 @@ void add(CLI::App& app) {
   cmd->add_option("-d,--data", a->data, "dataset folder holding train/ and val/");
   cmd->add_option("--train", a->train, "training shards or folders (instead of <data>/train)");
   cmd->add_option("--val", a->val, "validation shards or folders (instead of <data>/val)");
-  cmd->add_option("-o,--out", o.checkpoint, "checkpoint to write (and to --resume from)")->required();
+  cmd->add_option("-o,--out", o.checkpoint, "checkpoint to write (and to --resume from)")
+      ->required();
   cmd->add_flag("--resume", o.resume, "continue from --out (weights, optimizer, epoch, clock)");
   cmd->add_option("--epochs", o.epochs, "epochs in total (a resumed run counts the earlier ones)")
       ->capture_default_str();
-  cmd->add_option("--max-minutes", o.max_minutes, "training time budget; 0 = none")->capture_default_str();
+  cmd->add_option("--max-minutes", o.max_minutes, "training time budget; 0 = none")
+      ->capture_default_str();
   cmd->add_option("--batch", o.batch_size, "batch size")->capture_default_str();
   cmd->add_option("--lr", o.lr, "initial learning rate")->capture_default_str();
-  cmd->add_option("--lr-final", o.lr_final, "learning rate after the decay step")->capture_default_str();
+  cmd->add_option("--lr-final", o.lr_final, "learning rate after the decay step")
+      ->capture_default_str();
   cmd->add_option("--lr-decay-at", o.lr_decay_at, "fraction of the run after which lr = --lr-final")
       ->capture_default_str();
   cmd->add_option("--seed", o.seed, "seed of initialisation and shuffling")->capture_default_str();
   cmd->add_option("-j,--threads", o.threads, "LibTorch CPU threads")->capture_default_str();
-  cmd->add_option("--max-train-samples", a->max_train_samples, "use at most this many training samples (0 = all)");
+  cmd->add_option("--max-train-samples", a->max_train_samples,
+                  "use at most this many training samples (0 = all)");
   cmd->add_option("--keep-fraction", a->keep_fraction,
                   "keep this fraction of the training samples (deterministic per sample)")
       ->capture_default_str();
-  cmd->add_option("--max-val-samples", o.max_val_samples, "validation subset size")->capture_default_str();
-  cmd->add_option("--log-every", o.log_every, "batches between progress lines")->capture_default_str();
+  cmd->add_option("--max-val-samples", o.max_val_samples, "validation subset size")
+      ->capture_default_str();
+  cmd->add_option("--log-every", o.log_every, "batches between progress lines")
+      ->capture_default_str();
   cmd->add_option("--d-model", o.model.d_model, "model width D")->capture_default_str();
   cmd->add_option("--heads", o.model.heads, "attention heads")->capture_default_str();
   cmd->add_option("--lgt-layers", o.model.lgt_layers, "MapNet LGT layers")->capture_default_str();

@@ -74,11 +74,20 @@ struct Reader {
 };
 
 nlohmann::json meta_to_json(const SampleMeta& m) {
-  return {{"scenario", m.scenario}, {"net_file", m.net_file}, {"seed", m.seed},
-          {"scale", m.scale},       {"time_s", m.time_s},     {"vehicle_id", m.vehicle_id},
-          {"cls", static_cast<int>(m.cls)}, {"lane_id", m.lane_id}, {"road_id", m.road_id},
-          {"lane_pos_m", m.lane_pos_m}, {"lane_index", m.lane_index}, {"speed_mps", m.speed_mps},
-          {"length_m", m.length_m}, {"width_m", m.width_m}};
+  return {{"scenario", m.scenario},
+          {"net_file", m.net_file},
+          {"seed", m.seed},
+          {"scale", m.scale},
+          {"time_s", m.time_s},
+          {"vehicle_id", m.vehicle_id},
+          {"cls", static_cast<int>(m.cls)},
+          {"lane_id", m.lane_id},
+          {"road_id", m.road_id},
+          {"lane_pos_m", m.lane_pos_m},
+          {"lane_index", m.lane_index},
+          {"speed_mps", m.speed_mps},
+          {"length_m", m.length_m},
+          {"width_m", m.width_m}};
 }
 
 SampleMeta meta_from_json(const nlohmann::json& j) {
@@ -170,7 +179,8 @@ Sample decode_record(Reader& rd) {
   if (f.num_agents < 1 || f.num_agents > 4096 || f.history_steps < 1 || f.history_steps > 1000 ||
       f.num_lanes < 0 || f.num_lanes > 4096 || f.lane_points < 0 || f.lane_points > 1000 ||
       horizon < 1 || horizon > 1000) {
-    throw InputError("dataset shard " + rd.path + ": corrupted record (implausible counts at byte " +
+    throw InputError("dataset shard " + rd.path +
+                     ": corrupted record (implausible counts at byte " +
                      std::to_string(rd.base + rd.pos) + ")");
   }
   const int L = f.num_lanes;
@@ -327,10 +337,12 @@ std::vector<std::string> find_shards(const std::string& file_or_dir) {
     throw InputError(file_or_dir + ": no such dataset shard or directory");
   }
   for (const auto& e : fs::recursive_directory_iterator(file_or_dir)) {
-    if (e.is_regular_file() && e.path().extension() == kShardExtension) out.push_back(e.path().string());
+    if (e.is_regular_file() && e.path().extension() == kShardExtension)
+      out.push_back(e.path().string());
   }
   std::sort(out.begin(), out.end());
-  if (out.empty()) throw InputError(file_or_dir + ": no *" + std::string(kShardExtension) + " shards");
+  if (out.empty())
+    throw InputError(file_or_dir + ": no *" + std::string(kShardExtension) + " shards");
   return out;
 }
 
@@ -338,7 +350,10 @@ std::vector<std::string> find_shards(const std::string& file_or_dir) {
 
 SampleCollector::SampleCollector(const maps::LaneGraph& graph, SampleMeta base,
                                  CollectorOptions options)
-    : graph_(graph), base_(std::move(base)), options_(options), history_(options.history_capacity) {}
+    : graph_(graph),
+      base_(std::move(base)),
+      options_(options),
+      history_(options.history_capacity) {}
 
 void SampleCollector::push(const sim::SceneSnapshot& snap) {
   history_.push(snap);
@@ -416,7 +431,9 @@ ReconstructedScene reconstruct_scene(const Sample& s) {
   const int T = f.history_steps;
   const double step = 0.1;
   const double c = std::cos(f.heading_rad), sn = std::sin(f.heading_rad);
-  const auto rot = [&](double x, double y) { return Eigen::Vector2d(c * x - sn * y, sn * x + c * y); };
+  const auto rot = [&](double x, double y) {
+    return Eigen::Vector2d(c * x - sn * y, sn * x + c * y);
+  };
   ReconstructedScene out{sim::SceneSnapshot{}, sim::History(static_cast<std::size_t>(T)), {}};
   const auto state = [&](int a, int t) {
     sim::VehicleState v;

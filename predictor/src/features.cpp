@@ -21,7 +21,8 @@ std::vector<maps::Point2> resample(const std::vector<maps::Point2>& line, int n)
   if (static_cast<int>(line.size()) == n || line.empty()) return line;
   if (line.size() == 1) return std::vector<maps::Point2>(n, line[0]);
   std::vector<double> cum(line.size(), 0.0);
-  for (std::size_t i = 1; i < line.size(); ++i) cum[i] = cum[i - 1] + (line[i] - line[i - 1]).norm();
+  for (std::size_t i = 1; i < line.size(); ++i)
+    cum[i] = cum[i - 1] + (line[i] - line[i - 1]).norm();
   std::vector<maps::Point2> out;
   out.reserve(n);
   std::size_t seg = 1;
@@ -48,12 +49,11 @@ struct Frame {
 };
 
 // Fills one agent's T x 8 block from its history (oldest first) and current state.
-void fill_agent(float* out, const std::deque<sim::HistoryPoint>& hist,
-                const sim::VehicleState& now, double t0, const Frame& frame,
-                const FeatureOptions& opt) {
+void fill_agent(float* out, const std::deque<sim::HistoryPoint>& hist, const sim::VehicleState& now,
+                double t0, const Frame& frame, const FeatureOptions& opt) {
   const int T = opt.history_steps;
   std::vector<const sim::HistoryPoint*> slot(T, nullptr);
-  sim::HistoryPoint current{t0, now.center_m, now.heading_rad, now.velocity_mps,
+  sim::HistoryPoint current{t0,          now.center_m,   now.heading_rad, now.velocity_mps,
                             now.lane_id, now.lane_index, now.road_id};
   for (const auto& h : hist) {
     if (h.time_s > t0 + 1e-6) continue;
@@ -125,14 +125,14 @@ SceneFeatures build_features(const sim::SceneSnapshot& snapshot, const sim::Hist
     if (v.id == target_id) target = &v;
   }
   if (target == nullptr) {
-    throw InputError("build_features: vehicle '" + target_id + "' is not in the snapshot at t=" +
-                     std::to_string(snapshot.time_s) + " s");
+    throw InputError("build_features: vehicle '" + target_id +
+                     "' is not in the snapshot at t=" + std::to_string(snapshot.time_s) + " s");
   }
   SceneFeatures out;
   out.origin_m = target->center_m;
   out.heading_rad = target->heading_rad;
-  const Frame frame{target->center_m, std::cos(target->heading_rad),
-                    std::sin(target->heading_rad), target->heading_rad};
+  const Frame frame{target->center_m, std::cos(target->heading_rad), std::sin(target->heading_rad),
+                    target->heading_rad};
 
   // Agents: the target first, then the nearest neighbours within the radius.
   std::vector<std::pair<double, const sim::VehicleState*>> others;
@@ -178,8 +178,8 @@ SceneFeatures build_features(const sim::SceneSnapshot& snapshot, const sim::Hist
     for (int p = 0; p < P && p < static_cast<int>(pts.size()); ++p) {
       const Eigen::Vector2d pos = frame.point(pts[p]);
       Eigen::Vector2d d = p + 1 < static_cast<int>(pts.size()) ? pts[p + 1] - pts[p]
-                          : p > 0 ? pts[p] - pts[p - 1]
-                                  : Eigen::Vector2d(1, 0);
+                          : p > 0                              ? pts[p] - pts[p - 1]
+                                                               : Eigen::Vector2d(1, 0);
       if (d.norm() > 1e-9) d.normalize();
       const Eigen::Vector2d dl = frame.vector(d);
       float* f = out.lanes.data() + (std::size_t(l) * P + p) * kLaneFeatures;
@@ -197,7 +197,7 @@ SceneFeatures build_features(const sim::SceneSnapshot& snapshot, const sim::Hist
   out.lateral.assign(std::size_t(L) * L, static_cast<std::int8_t>(-1));
   if (L > 0) {
     const maps::RelationMatrices rm = graph.relation_matrices(subset);
-    const maps::Matrix* mats[kRelationKinds] = {&rm.pred, &rm.succ, &rm.left,
+    const maps::Matrix* mats[kRelationKinds] = {&rm.pred,  &rm.succ,    &rm.left,
                                                 &rm.right, &rm.pre_spd, &rm.suc_spd};
     for (int k = 0; k < kRelationKinds; ++k) {
       if (mats[k]->rows() != L || mats[k]->cols() != L) {

@@ -9,16 +9,18 @@ namespace {
 
 using nlohmann::json;
 
-#define LGT_MODEL_FIELDS(X)                                                                \
-  X(d_model) X(heads) X(ffn_mult) X(history_steps) X(hte_patch_steps) X(hte_layers)         \
-  X(ain_layers) X(lane_points) X(ne_patch_steps) X(ne_layers) X(lgt_layers) X(a2l_layers)  \
-  X(l2l_layers) X(l2a_layers) X(a2a_layers) X(a2a_neighbors) X(a2l_neighbors)               \
-  X(l2a_neighbors) X(ct_hidden) X(modes) X(horizon_steps) X(pos_scale_m) X(vel_scale_mps)  \
-  X(use_rpe_bias) X(use_spd) X(use_local_attention)
+#define LGT_MODEL_FIELDS(X)                                                                   \
+  X(d_model)                                                                                  \
+  X(heads) X(ffn_mult) X(history_steps) X(hte_patch_steps) X(hte_layers) X(ain_layers)        \
+      X(lane_points) X(ne_patch_steps) X(ne_layers) X(lgt_layers) X(a2l_layers) X(l2l_layers) \
+          X(l2a_layers) X(a2a_layers) X(a2a_neighbors) X(a2l_neighbors) X(l2a_neighbors)      \
+              X(ct_hidden) X(modes) X(horizon_steps) X(pos_scale_m) X(vel_scale_mps)          \
+                  X(use_rpe_bias) X(use_spd) X(use_local_attention)
 
-#define LGT_FEATURE_FIELDS(X)                                                          \
-  X(history_steps) X(step_s) X(max_agents) X(agent_radius_m) X(max_lanes) X(lane_radius_m) \
-  X(lane_lookahead_s) X(lane_lookahead_max_m) X(lane_points)
+#define LGT_FEATURE_FIELDS(X)                                                                 \
+  X(history_steps)                                                                            \
+  X(step_s) X(max_agents) X(agent_radius_m) X(max_lanes) X(lane_radius_m) X(lane_lookahead_s) \
+      X(lane_lookahead_max_m) X(lane_points)
 
 template <typename T>
 void read_field(const json& j, const char* name, T& out, const char* what) {
@@ -44,8 +46,9 @@ json parse(const std::string& s, const char* what) {
 
 void LgtModelOptions::validate() const {
   const auto positive = [](int v, const char* name) {
-    if (v <= 0) throw InputError(std::string("LGT options: ") + name + " must be > 0, got " +
-                                 std::to_string(v));
+    if (v <= 0)
+      throw InputError(std::string("LGT options: ") + name + " must be > 0, got " +
+                       std::to_string(v));
   };
   positive(d_model, "d_model");
   positive(heads, "heads");
@@ -70,8 +73,8 @@ void LgtModelOptions::validate() const {
   if (lane_points % ne_patch_steps != 0) {
     throw InputError("LGT options: lane_points must be a multiple of ne_patch_steps");
   }
-  for (int v : {hte_layers, ain_layers, ne_layers, lgt_layers, a2l_layers, l2l_layers,
-                l2a_layers, a2a_layers}) {
+  for (int v : {hte_layers, ain_layers, ne_layers, lgt_layers, a2l_layers, l2l_layers, l2a_layers,
+                a2a_layers}) {
     if (v < 0) throw InputError("LGT options: layer counts must be >= 0");
   }
   if (!(pos_scale_m > 0) || !(vel_scale_mps > 0)) {
