@@ -1,4 +1,5 @@
 // Dataset shards (binary, versioned) and the per-step sample collector.
+#include "binary_io.h"
 #include "lgt/predictor/dataset.h"
 
 #include <algorithm>
@@ -18,23 +19,9 @@ namespace {
 constexpr char kMagic[8] = {'L', 'G', 'T', 'D', 'S', 'H', 'R', 'D'};
 constexpr char kEndMagic[8] = {'L', 'G', 'T', 'D', 'S', 'E', 'N', 'D'};
 
-std::uint64_t fnv1a(const char* data, std::size_t n) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
-template <typename T>
-void put(std::string& s, T v) {
-  s.append(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-template <typename T>
-void put_array(std::string& s, const std::vector<T>& v) {
-  s.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-}
+using internal::fnv1a;
+using internal::put;
+using internal::put_array;
 
 // Bounds-checked reader over one buffer; errors name the file and the byte offset.
 struct Reader {

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "binary_io.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 #include "lgt/maps/lane_graph.h"
@@ -352,19 +353,8 @@ namespace {
 
 constexpr char kMagic[8] = {'L', 'G', 'T', 'C', 'K', 'P', 'T', '\0'};
 
-std::uint64_t fnv1a(const char* data, std::size_t n) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
-template <typename T>
-void put(std::string& s, T v) {
-  s.append(reinterpret_cast<const char*>(&v), sizeof(T));
-}
+using internal::fnv1a;
+using internal::put;
 
 void put_block(std::string& s, const std::string& block) {
   put<std::uint64_t>(s, block.size());
