@@ -22,7 +22,7 @@ add_test(NAME cli_map_missing_file
   COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:lgt>
           -DARGS=map|${CMAKE_CURRENT_SOURCE_DIR}/data/no_such.net.xml|-o|${map_out}/x.json
           -DEXPECT_CODE=2 -DEXPECT_STDERR=no_such.net.xml
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+          -P ${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake)
 add_test(NAME cli_map_help COMMAND $<TARGET_FILE:lgt> map --help)
 set_tests_properties(cli_map_help PROPERTIES
   PASS_REGULAR_EXPRESSION "--segment-length.*--points.*--spd-cap")

@@ -27,17 +27,17 @@ set_tests_properties(cli_suite_ci_matches_golden PROPERTIES ${env} FIXTURES_REQU
 # a suite against a run, or a missing folder, is bad input (exit 2).
 add_test(NAME cli_compare_identical
   COMMAND ${expect} -DARGS=compare|${golden}|${golden} -DEXPECT_CODE=0
-          -DEXPECT_LAST_LINE=^no\ regression -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+          -DEXPECT_LAST_LINE=^no\ regression -P ${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake)
 add_test(NAME cli_compare_planted_regression
   COMMAND ${CMAKE_COMMAND} -DLGT=${lgt_bin} -DGOLDEN=${golden} -DWORK=${work}/planted
           -P ${CMAKE_CURRENT_SOURCE_DIR}/plant_regression.cmake)
 add_test(NAME cli_compare_suite_vs_run
   COMMAND ${expect} -DARGS=compare|${golden}|${data}/run_ci_small -DEXPECT_CODE=2
           "-DEXPECT_STDERR=cannot compare a suite .* with a run"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+          -P ${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake)
 add_test(NAME cli_compare_missing
   COMMAND ${expect} -DARGS=compare|${golden}|${work}/no_such_suite -DEXPECT_CODE=2
-          -DEXPECT_STDERR=no_such_suite -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+          -DEXPECT_STDERR=no_such_suite -P ${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake)
 
 # lgt suite: the same seeds twice (-j 2 and -j 1) give byte-identical summaries; a bad
 # manifest is rejected with file, line and key; one failing run fails the suite (exit 1)
@@ -49,11 +49,11 @@ set_tests_properties(cli_suite_rerun_identical PROPERTIES ${env} TIMEOUT 300)
 add_test(NAME cli_suite_bad_manifest
   COMMAND ${expect} -DARGS=suite|${data}/bad_manifest.json|-o|${work}/bad -DEXPECT_CODE=2
           "-DEXPECT_STDERR=bad_manifest.json:4: key 'seeds': expected a list.*bad_manifest.json:5: key 'predictors\\[1\\]': unknown predictor 'kalman'.*bad_manifest.json:6: key 'end': unknown key \\(did you mean 'end_s'"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+          -P ${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake)
 add_test(NAME cli_suite_failed_run
   COMMAND ${expect} -DARGS=suite|${data}/failing_suite.json|-j|2|-o|${work}/failing -DEXPECT_CODE=1
           "-DEXPECT_STDERR=FAILED broken-cv-s1-x1 \\(exit code 2\\).*missing.net.xml.*2/2 runs done, 1 failed"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+          -P ${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake)
 set_tests_properties(cli_suite_failed_run PROPERTIES ${env} TIMEOUT 120)
 
 # A user's own scenario, unchanged: an OpenStreetMap extract (with a footway, a railway

@@ -1,5 +1,5 @@
 # cmake -DCMD=prog -DARGS=a|b|c -DEXPECT_CODE=n [-DEXPECT_STDERR=regex] [-DEXPECT_STDOUT=regex]
-#       [-DEXPECT_LAST_LINE=regex] -P expect_exit.cmake
+#       [-DEXPECT_LAST_LINE=regex] -P cmake/ExpectExit.cmake
 # Runs prog with the |-separated arguments; fails unless it exits with EXPECT_CODE and its
 # output matches. (CTest's WILL_FAIL accepts any non-zero code; this checks the exact one.)
 string(REPLACE "|" ";" args "${ARGS}")
