@@ -1,5 +1,4 @@
 // Dataset shards (binary, versioned) and the per-step sample collector.
-#include "binary_io.h"
 #include "lgt/predictor/dataset.h"
 
 #include <algorithm>
@@ -9,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "binary_io.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 #include "lgt/predictor/lgt_options.h"

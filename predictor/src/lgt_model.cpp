@@ -77,9 +77,7 @@ MlpImpl::MlpImpl(int64_t in, int64_t hidden, int64_t out) {
   fc2 = register_module("fc2", torch::nn::Linear(hidden, out));
 }
 
-torch::Tensor MlpImpl::forward(const torch::Tensor& x) {
-  return fc2(torch::relu(norm(fc1(x))));
-}
+torch::Tensor MlpImpl::forward(const torch::Tensor& x) { return fc2(torch::relu(norm(fc1(x)))); }
 
 AttentionImpl::AttentionImpl(int64_t d_model, int64_t h) : heads(h), d_head(d_model / h) {
   TORCH_CHECK(d_model % h == 0, "d_model must be divisible by heads");
@@ -131,12 +129,17 @@ torch::Tensor TransformerLayerImpl::forward(const torch::Tensor& x, const torch:
 SequenceEncoderImpl::SequenceEncoderImpl(int64_t steps_, int64_t features_, int64_t patch_,
                                          int64_t d_model_, int64_t heads, int64_t ffn_hidden,
                                          int64_t n_layers)
-    : steps(steps_), features(features_), patch(patch_), tokens(steps_ / patch_), d_model(d_model_) {
+    : steps(steps_),
+      features(features_),
+      patch(patch_),
+      tokens(steps_ / patch_),
+      d_model(d_model_) {
   TORCH_CHECK(steps % patch == 0, "sequence length must be a multiple of the patch size");
   input = register_module("input", Mlp(patch * features, d_model, d_model));
   position = register_parameter("position", torch::randn({tokens, d_model}) * 0.02);
   layers = register_module("layers", torch::nn::ModuleList());
-  for (int64_t i = 0; i < n_layers; ++i) layers->push_back(TransformerLayer(d_model, heads, ffn_hidden));
+  for (int64_t i = 0; i < n_layers; ++i)
+    layers->push_back(TransformerLayer(d_model, heads, ffn_hidden));
   aggregator = register_module("aggregator", Mlp(tokens * d_model, d_model, d_model));
 }
 
@@ -231,8 +234,8 @@ torch::Tensor fuse(TransformerLayer layer, const torch::Tensor& q, const torch::
   return layer->forward(q.reshape({B * Q, 1, D}), sel, msel).view({B, Q, D});
 }
 
-torch::Tensor encode_valid(SequenceEncoder& enc, const torch::Tensor& x, const torch::Tensor& step_valid,
-                           const torch::Tensor& mask, int64_t d) {
+torch::Tensor encode_valid(SequenceEncoder& enc, const torch::Tensor& x,
+                           const torch::Tensor& step_valid, const torch::Tensor& mask, int64_t d) {
   // Runs the encoder on real rows only (padding is most of a batch) and scatters back.
   const int64_t B = x.size(0), N = x.size(1);
   const auto flat_x = x.reshape({B * N, x.size(2), x.size(3)});
@@ -240,7 +243,8 @@ torch::Tensor encode_valid(SequenceEncoder& enc, const torch::Tensor& x, const t
   const auto idx = mask.reshape(-1).nonzero().squeeze(1);
   auto out = torch::zeros({B * N, d}, x.options());
   if (idx.numel() > 0) {
-    out = out.index_copy(0, idx, enc->forward(flat_x.index_select(0, idx), flat_v.index_select(0, idx)));
+    out = out.index_copy(0, idx,
+                         enc->forward(flat_x.index_select(0, idx), flat_v.index_select(0, idx)));
   }
   return out.view({B, N, d});
 }
@@ -255,15 +259,16 @@ LgtModelImpl::LgtModelImpl(const LgtModelOptions& o) : options(o) {
   ain = make_layers(*this, "ain", o.ain_layers, o);
   ne = register_module("ne", SequenceEncoder(o.lane_points, kLaneFeatures, o.ne_patch_steps, D,
                                              o.heads, ffn, o.ne_layers));
-  relation_bias = register_module(
-      "relation_bias", RelationBias(o.heads, o.ct_hidden, o.use_rpe_bias, o.use_spd));
+  relation_bias = register_module("relation_bias",
+                                  RelationBias(o.heads, o.ct_hidden, o.use_rpe_bias, o.use_spd));
   lgt = make_layers(*this, "lgt", o.lgt_layers, o);
   a2l = make_layers(*this, "a2l", o.a2l_layers, o);
   l2l = make_layers(*this, "l2l", o.l2l_layers, o);
   l2a = make_layers(*this, "l2a", o.l2a_layers, o);
   a2a = make_layers(*this, "a2a", o.a2a_layers, o);
   header = register_module("header", torch::nn::ModuleList());
-  for (int k = 0; k < o.modes; ++k) header->push_back(Mlp(D, 2 * D, int64_t(o.horizon_steps) * 2 + 1));
+  for (int k = 0; k < o.modes; ++k)
+    header->push_back(Mlp(D, 2 * D, int64_t(o.horizon_steps) * 2 + 1));
 }
 
 LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
@@ -272,15 +277,15 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
   TORCH_CHECK(batch.agents.dim() == 4 && batch.agents.size(2) == T &&
                   batch.agents.size(3) == kAgentFeatures,
               "LGT: agents must be [B, A, ", T, ", ", kAgentFeatures, "]");
-  TORCH_CHECK(batch.lanes.dim() == 4 && batch.lanes.size(2) == P &&
-                  batch.lanes.size(3) == kLaneFeatures,
-              "LGT: lanes must be [B, L, ", P, ", ", kLaneFeatures, "]");
+  TORCH_CHECK(
+      batch.lanes.dim() == 4 && batch.lanes.size(2) == P && batch.lanes.size(3) == kLaneFeatures,
+      "LGT: lanes must be [B, L, ", P, ", ", kLaneFeatures, "]");
   const int64_t B = batch.size(), L = batch.lanes.size(1);
   TORCH_CHECK(batch.relations.sizes() == torch::IntArrayRef({B, kRelationKinds, L, L}),
               "LGT: relations must be [B, 6, L, L]");
   const double ps = 1.0 / o.pos_scale_m, vs = 1.0 / o.vel_scale_mps;
-  const auto a_scale = torch::tensor({ps, ps, 1.0, 1.0 / 3.0, 1.0 / 5.0, 1.0 / M_PI, vs, vs},
-                                     torch::kFloat);
+  const auto a_scale =
+      torch::tensor({ps, ps, 1.0, 1.0 / 3.0, 1.0 / 5.0, 1.0 / M_PI, vs, vs}, torch::kFloat);
   const auto l_scale = torch::tensor({ps, ps, 1.0, 1.0, 0.5, 1.0, 1.0 / 30.0, 1.0}, torch::kFloat);
 
   // AgentNet: HTE per agent, then AIN across the agents of a scene.
@@ -292,7 +297,8 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
   const auto l_steps = batch.lanes.select(-1, 7) > 0.5;
   auto l = encode_valid(ne, batch.lanes * l_scale, l_steps, batch.lane_mask, D);
   const LgtBias bias = relation_bias->forward(batch.relations, batch.lateral);
-  for (size_t i = 0; i < lgt->size(); ++i) l = layer_at(lgt, i)->forward(l, {}, batch.lane_mask, &bias);
+  for (size_t i = 0; i < lgt->size(); ++i)
+    l = layer_at(lgt, i)->forward(l, {}, batch.lane_mask, &bias);
 
   // FusionNet: A2L, L2L (LGT), L2A, A2A.
   const auto a_pos = batch.agents.select(2, T - 1).slice(-1, 0, 2);  // t = 0
@@ -302,7 +308,8 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
   for (size_t i = 0; i < a2l->size(); ++i) {
     l = fuse(layer_at(a2l, i), l, a, l_pos, a_pos, batch.agent_mask, o.a2l_neighbors, local);
   }
-  for (size_t i = 0; i < l2l->size(); ++i) l = layer_at(l2l, i)->forward(l, {}, batch.lane_mask, &bias);
+  for (size_t i = 0; i < l2l->size(); ++i)
+    l = layer_at(l2l, i)->forward(l, {}, batch.lane_mask, &bias);
   for (size_t i = 0; i < l2a->size(); ++i) {
     a = fuse(layer_at(l2a, i), a, l, a_pos, l_pos, batch.lane_mask, o.l2a_neighbors, local);
   }
@@ -406,8 +413,8 @@ LoadedCheckpoint load_checkpoint(const std::string& path) {
   std::size_t pos = 0;
   const auto take = [&](std::size_t n, const char* what) {
     if (data.size() - pos < n) {
-      throw bad(std::string("truncated (") + what + " at byte " + std::to_string(pos) + ", file has " +
-                std::to_string(data.size()) + " bytes)");
+      throw bad(std::string("truncated (") + what + " at byte " + std::to_string(pos) +
+                ", file has " + std::to_string(data.size()) + " bytes)");
     }
     const std::size_t at = pos;
     pos += n;
@@ -484,8 +491,8 @@ void load_optimizer_state(const std::string& path, const std::string& blob,
     ar.load_from(blob.data(), blob.size());
     optimizer.load(ar);
   } catch (const c10::Error& e) {
-    throw InputError("checkpoint " + path + ": cannot read the optimizer state: " +
-                     e.what_without_backtrace());
+    throw InputError("checkpoint " + path +
+                     ": cannot read the optimizer state: " + e.what_without_backtrace());
   }
 }
 

@@ -95,9 +95,9 @@ struct RelationBiasImpl : torch::nn::Module {
   RelationBiasImpl(int64_t heads, int64_t ct_hidden, bool use_rpe_bias, bool use_spd);
   LgtBias forward(const torch::Tensor& relations, const torch::Tensor& lateral);
   bool use_rpe_bias, use_spd;
-  torch::Tensor w_p, w_s, w_l, w_r;            // [H]
+  torch::Tensor w_p, w_s, w_l, w_r;              // [H]
   torch::Tensor w_pre1, w_suc1, w_pre2, w_suc2;  // [H]
-  Mlp ct_mlp{nullptr};                          // kNumLaneMarks -> ct_hidden -> H
+  Mlp ct_mlp{nullptr};                           // kNumLaneMarks -> ct_hidden -> H
 };
 TORCH_MODULE(RelationBias);
 
@@ -110,9 +110,9 @@ struct LgtModelImpl : torch::nn::Module {
   explicit LgtModelImpl(const LgtModelOptions& options);
   LgtOutput forward(const LgtBatch& batch);
   LgtModelOptions options;
-  SequenceEncoder hte{nullptr};     // AgentNet / History Trajectory Encoder
+  SequenceEncoder hte{nullptr};        // AgentNet / History Trajectory Encoder
   torch::nn::ModuleList ain{nullptr};  // AgentNet / Agents Interaction Net
-  SequenceEncoder ne{nullptr};      // MapNet / Nodes Encoder
+  SequenceEncoder ne{nullptr};         // MapNet / Nodes Encoder
   RelationBias relation_bias{nullptr};
   torch::nn::ModuleList lgt{nullptr};  // MapNet / LGT layers
   torch::nn::ModuleList a2l{nullptr}, l2l{nullptr}, l2a{nullptr}, a2a{nullptr};  // FusionNet

@@ -104,8 +104,8 @@ class LgtPredictor final : public Predictor {
     std::vector<SceneFeatures> feats;
     feats.reserve(r.targets.size());
     for (const auto& id : r.targets) {
-      feats.push_back(build_features(*r.snapshot, *r.history, *r.graph, id,
-                                     forecaster_.feature_options()));
+      feats.push_back(
+          build_features(*r.snapshot, *r.history, *r.graph, id, forecaster_.feature_options()));
     }
     std::vector<const SceneFeatures*> ptrs;
     for (const auto& f : feats) ptrs.push_back(&f);
@@ -139,8 +139,8 @@ torch::Tensor futures(const std::vector<const Sample*>& batch, int horizon) {
   float* p = gt.data_ptr<float>();
   for (std::size_t i = 0; i < batch.size(); ++i) {
     if (batch[i]->horizon_steps() != horizon) {
-      throw InputError("training: sample of " + batch[i]->meta.vehicle_id + " at t=" +
-                       std::to_string(batch[i]->meta.time_s) + " has " +
+      throw InputError("training: sample of " + batch[i]->meta.vehicle_id +
+                       " at t=" + std::to_string(batch[i]->meta.time_s) + " has " +
                        std::to_string(batch[i]->horizon_steps()) + " future steps, the model " +
                        std::to_string(horizon));
     }
@@ -179,7 +179,8 @@ sim::MetricSummary validate(detail::LgtModel& model, const std::vector<const Sam
         p[k] = prob.data_ptr<float>()[b * K + k];
       }
       std::vector<Eigen::Vector2d> truth;
-      for (int64_t t = 0; t < H; ++t) truth.emplace_back(part[b]->future[2 * t], part[b]->future[2 * t + 1]);
+      for (int64_t t = 0; t < H; ++t)
+        truth.emplace_back(part[b]->future[2 * t], part[b]->future[2 * t + 1]);
       acc.add(sim::score_forecast(modes, p, truth));
     }
   }
@@ -228,7 +229,7 @@ EpochStats stats_from_json(const nlohmann::json& j) {
 std::string best_path(const std::string& path) {
   const auto dot = path.rfind(".pt");
   return dot != std::string::npos && dot + 3 == path.size() ? path.substr(0, dot) + ".best.pt"
-                                                             : path + ".best";
+                                                            : path + ".best";
 }
 
 }  // namespace
@@ -238,7 +239,8 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
   const auto log = opt.log ? opt.log : [](const std::string& s) { std::cerr << s << std::endl; };
   if (train.empty()) throw InputError("training: no training samples");
   if (opt.checkpoint.empty()) throw InputError("training: no checkpoint path given");
-  if (opt.batch_size <= 0 || opt.epochs <= 0) throw InputError("training: batch size and epochs must be > 0");
+  if (opt.batch_size <= 0 || opt.epochs <= 0)
+    throw InputError("training: batch size and epochs must be > 0");
   if (opt.threads > 0) torch::set_num_threads(opt.threads);
   torch::manual_seed(static_cast<uint64_t>(opt.seed));
 
@@ -325,7 +327,9 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
       torch::nn::utils::clip_grad_norm_(model->parameters(), 5.0);
       adam.step();
       const double l = loss.total.item<double>();
-      if (!std::isfinite(l)) throw Error("training: loss became " + std::to_string(l) + " at epoch " + std::to_string(epoch));
+      if (!std::isfinite(l))
+        throw Error("training: loss became " + std::to_string(l) + " at epoch " +
+                    std::to_string(epoch));
       const double bs = static_cast<double>(batch.size());
       sum_loss += l * bs;
       sum_reg += loss.reg.item<double>() * bs;
@@ -407,8 +411,8 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     std::snprintf(line, sizeof(line),
                   "epoch %d done: loss %.4f val(n=%zu) minADE6 %.3f minFDE6 %.3f MR6 %.3f "
                   "minFDE1 %.3f | %.0f samples/s, trained %.1f min%s -> %s",
-                  epoch, st.train_loss, st.val_count, st.val_min_ade6, st.val_min_fde6,
-                  st.val_mr6, st.val_min_fde1, st.samples_per_s, result.elapsed_s / 60.0,
+                  epoch, st.train_loss, st.val_count, st.val_min_ade6, st.val_min_fde6, st.val_mr6,
+                  st.val_min_fde1, st.samples_per_s, result.elapsed_s / 60.0,
                   out_of_time ? " (time budget reached)" : "", opt.checkpoint.c_str());
     log(line);
   }

@@ -1,14 +1,15 @@
 // Dataset shards (round trip, broken files) and the sample collector.
+#include "lgt/predictor/dataset.h"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
-#include "lgt/predictor/dataset.h"
 #include "synthetic.h"
 
 namespace lgt::predictor {
@@ -133,8 +134,8 @@ TEST(Collector, SamplesOncePerSecondWithTheFullFuture) {
   }
   EXPECT_EQ(out[0].meta.time_s, 1.0);
   EXPECT_EQ(out[0].features.agent(0, 49, 3), 1.0f);  // 11 observed steps -> category 1
-  EXPECT_EQ(c.dropped(), 4u);  // "b": the samples started at 1, 2, 3 and 4 s
-  EXPECT_EQ(c.pending(), 6u);  // "a" at 7 .. 12 s
+  EXPECT_EQ(c.dropped(), 4u);                        // "b": the samples started at 1, 2, 3 and 4 s
+  EXPECT_EQ(c.pending(), 6u);                        // "a" at 7 .. 12 s
 }
 
 }  // namespace

@@ -1,11 +1,12 @@
 // build_features: what the model is fed matches the lane graph and the scene.
+#include "lgt/predictor/features.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
-#include "lgt/predictor/features.h"
 
 namespace lgt::predictor {
 namespace {
@@ -89,7 +90,8 @@ TEST(Features, RelationAndSpdMatricesMatchTheLaneGraph) {
   for (int i = 0; i < L; ++i) {
     for (int j = 0; j < L; ++j) {
       const auto rel = g.relation(f.lane_ids[i], f.lane_ids[j]);
-      EXPECT_EQ(f.relation(1, i, j) > 0, maps::has(rel, maps::Relation::kSuccessor)) << i << "," << j;
+      EXPECT_EQ(f.relation(1, i, j) > 0, maps::has(rel, maps::Relation::kSuccessor))
+          << i << "," << j;
       EXPECT_EQ(f.relation(0, i, j) > 0, maps::has(rel, maps::Relation::kPredecessor));
       EXPECT_EQ(f.relation(2, i, j) > 0, maps::has(rel, maps::Relation::kLeft));
       EXPECT_EQ(f.relation(3, i, j) > 0, maps::has(rel, maps::Relation::kRight));
@@ -100,7 +102,8 @@ TEST(Features, RelationAndSpdMatricesMatchTheLaneGraph) {
       EXPECT_FLOAT_EQ(f.relation(4, j, i), f.relation(5, i, j));
       // The lateral type is set exactly for left / right neighbours, with the graph's mark.
       const auto& si = g.segment(f.lane_ids[i]);
-      const bool lateral = maps::has(rel, maps::Relation::kLeft) || maps::has(rel, maps::Relation::kRight);
+      const bool lateral =
+          maps::has(rel, maps::Relation::kLeft) || maps::has(rel, maps::Relation::kRight);
       EXPECT_EQ(f.lateral[std::size_t(i) * L + j] >= 0, lateral);
       if (lateral) {
         ++lateral_pairs;
@@ -117,7 +120,7 @@ TEST(Features, RelationAndSpdMatricesMatchTheLaneGraph) {
       }
     }
   }
-  EXPECT_EQ(succ_pairs, 7);     // 3 along ab_0 -> :b_0_0 -> bc_0, 1 + 1 + 1 along lane 1 ... see net
+  EXPECT_EQ(succ_pairs, 7);  // 3 along ab_0 -> :b_0_0 -> bc_0, 1 + 1 + 1 along lane 1 ... see net
   EXPECT_EQ(lateral_pairs, 8);  // 4 pieces x 2 directions
 }
 

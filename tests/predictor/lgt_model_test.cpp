@@ -159,7 +159,8 @@ TEST(LgtLoss, BestModeTermsAndMargin) {
   EXPECT_NEAR(l.goal.item<double>(), 0.0, 1e-7);
   EXPECT_NEAR(l.cls.item<double>(), 0.5 + 0.2 - 0.4, 1e-6);
   // Smooth-L1 of the best mode: a 0.5 m offset in x at every step -> 0.5 * 0.5^2 = 0.125.
-  out.trajectories.index_put_({0, 1}, torch::full({60, 2}, 0.0).index_put_({torch::indexing::Slice(), 0}, 0.5));
+  out.trajectories.index_put_(
+      {0, 1}, torch::full({60, 2}, 0.0).index_put_({torch::indexing::Slice(), 0}, 0.5));
   const auto l2 = detail::lgt_loss(out, gt, lo);
   EXPECT_NEAR(l2.reg.item<double>(), 0.125, 1e-6);
   EXPECT_NEAR(l2.goal.item<double>(), 0.125, 1e-6);
@@ -231,8 +232,9 @@ TEST_F(Checkpoints, BrokenFilesGiveAClearInputError) {
   };
   EXPECT_NE(expect_input_error(path("missing.pt")).find("cannot open"), std::string::npos);
   EXPECT_NE(expect_input_error(write("empty.pt", "")).find("bad magic"), std::string::npos);
-  EXPECT_NE(expect_input_error(write("trunc.pt", bytes.substr(0, bytes.size() / 2))).find("truncated"),
-            std::string::npos);
+  EXPECT_NE(
+      expect_input_error(write("trunc.pt", bytes.substr(0, bytes.size() / 2))).find("truncated"),
+      std::string::npos);
   std::string flipped = bytes;
   flipped[bytes.size() / 2] ^= 0x5a;
   EXPECT_NE(expect_input_error(write("flip.pt", flipped)).find("checksum"), std::string::npos);

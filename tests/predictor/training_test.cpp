@@ -1,9 +1,9 @@
 // Real training runs on tiny data: the loss must fall far (the model can learn), resume
 // continues where a run stopped, and the time budget stops a run cleanly.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
-#include <unistd.h>
 
 #include "lgt/maps/error.h"
 #include "lgt/predictor/lgt_predictor.h"

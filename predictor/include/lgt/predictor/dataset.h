@@ -17,8 +17,8 @@ struct SampleMeta {
   std::string scenario;  // scenario name, e.g. "roundabout"
   std::string net_file;  // the .net.xml the run used (path as resolved at collect time)
   int seed = 0;
-  double scale = 1.0;    // SUMO --scale of the run
-  double time_s = 0.0;   // t0
+  double scale = 1.0;   // SUMO --scale of the run
+  double time_s = 0.0;  // t0
   std::string vehicle_id;
   sim::AgentClass cls = sim::AgentClass::kCar;
   // The target's state at t0 (what the baselines need besides the features).

@@ -38,28 +38,28 @@ inline constexpr int kLaneFeatures = 8;
 inline constexpr int kRelationKinds = 6;
 
 struct FeatureOptions {
-  int history_steps = 50;          // T: 5 s at 10 Hz, the last one is t = 0
-  double step_s = 0.1;             // history sampling period
-  int max_agents = 16;             // target + up to 15 neighbours (CPU latency budget)
-  double agent_radius_m = 50.0;    // neighbours farther than this are left out
-  int max_lanes = 32;              // nearest lane segments kept (CPU latency budget)
-  double lane_radius_m = 50.0;     // around the lane query point
-  double lane_lookahead_s = 2.0;   // lane query point = position + heading * speed * this ...
+  int history_steps = 50;              // T: 5 s at 10 Hz, the last one is t = 0
+  double step_s = 0.1;                 // history sampling period
+  int max_agents = 16;                 // target + up to 15 neighbours (CPU latency budget)
+  double agent_radius_m = 50.0;        // neighbours farther than this are left out
+  int max_lanes = 32;                  // nearest lane segments kept (CPU latency budget)
+  double lane_radius_m = 50.0;         // around the lane query point
+  double lane_lookahead_s = 2.0;       // lane query point = position + heading * speed * this ...
   double lane_lookahead_max_m = 40.0;  // ... capped at this distance
-  int lane_points = 10;            // centerline points per segment (resampled if needed)
+  int lane_points = 10;                // centerline points per segment (resampled if needed)
 };
 
 struct SceneFeatures {
-  int num_agents = 0;     // A >= 1, agent 0 is the target
-  int history_steps = 0;  // T
-  int num_lanes = 0;      // L >= 0
-  int lane_points = 0;    // P
+  int num_agents = 0;                                  // A >= 1, agent 0 is the target
+  int history_steps = 0;                               // T
+  int num_lanes = 0;                                   // L >= 0
+  int lane_points = 0;                                 // P
   Eigen::Vector2d origin_m = Eigen::Vector2d::Zero();  // target frame origin (world)
   double heading_rad = 0.0;                            // target frame x axis (world)
-  std::vector<float> agents;     // [A][T][kAgentFeatures]
-  std::vector<float> lanes;      // [L][P][kLaneFeatures]
-  std::vector<float> relations;  // [kRelationKinds][L][L], row = query lane
-  std::vector<std::int8_t> lateral;  // [L][L]: maps::LaneMark of the border i->j, -1 none
+  std::vector<float> agents;                           // [A][T][kAgentFeatures]
+  std::vector<float> lanes;                            // [L][P][kLaneFeatures]
+  std::vector<float> relations;                        // [kRelationKinds][L][L], row = query lane
+  std::vector<std::int8_t> lateral;       // [L][L]: maps::LaneMark of the border i->j, -1 none
   std::vector<maps::SegmentId> lane_ids;  // the lane subset (graph ids), nearest first
 
   float agent(int a, int t, int f) const {

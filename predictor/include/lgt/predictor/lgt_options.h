@@ -41,8 +41,8 @@ struct LgtModelOptions {
   double pos_scale_m = 50.0;
   double vel_scale_mps = 20.0;
   // Ablation switches (the paper's Table II).
-  bool use_rpe_bias = true;        // B; off = plain QK^T
-  bool use_spd = true;             // D_inter / D_outer; off = 0 / 1
+  bool use_rpe_bias = true;         // B; off = plain QK^T
+  bool use_spd = true;              // D_inter / D_outer; off = 0 / 1
   bool use_local_attention = true;  // off = global (masked) attention in A2L, L2A, A2A
 
   // Throws lgt::InputError naming the bad field.

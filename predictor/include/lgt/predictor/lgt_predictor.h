@@ -12,8 +12,8 @@
 namespace lgt::predictor {
 
 struct LgtPredictorOptions {
-  int threads = 2;          // LibTorch intra-op threads (torch::set_num_threads)
-  int max_batch = 512;      // targets per forward pass; larger ticks are split
+  int threads = 2;      // LibTorch intra-op threads (torch::set_num_threads)
+  int max_batch = 512;  // targets per forward pass; larger ticks are split
   // Scene construction at inference; history_steps / lane_points always come from the
   // checkpoint, the rest (radii, counts) from the checkpoint unless overridden here.
   bool override_feature_options = false;
@@ -24,7 +24,8 @@ struct LgtPredictorOptions {
 class LgtForecaster {
  public:
   // Throws lgt::InputError for a missing / truncated / corrupted / mismatched checkpoint.
-  explicit LgtForecaster(const std::string& checkpoint_path, const LgtPredictorOptions& options = {});
+  explicit LgtForecaster(const std::string& checkpoint_path,
+                         const LgtPredictorOptions& options = {});
   ~LgtForecaster();
   LgtForecaster(const LgtForecaster&) = delete;
   LgtForecaster& operator=(const LgtForecaster&) = delete;
