@@ -123,7 +123,7 @@ void BM_Render(benchmark::State& state, ViewKind kind, bool encode, bool write, 
   const auto path = std::filesystem::temp_directory_path() / "bench_render.png";
   std::size_t bytes = 0;
   for (auto _ : state) {
-    Image img = r.render(t.graph, t.scene, view);
+    const Image& img = r.render(t.graph, t.scene, view);
     if (write) {
       write_png(img, path);
     } else if (encode) {

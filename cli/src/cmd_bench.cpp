@@ -26,6 +26,7 @@ struct BenchArgs {
   double end_s = 300.0;
   int reps = 3;
   int threads = 2;
+  bool serial = false;
   std::string out;
 };
 
@@ -43,13 +44,15 @@ int bench(const BenchArgs& a) {
   so.end_s = a.end_s;
   sim::LoopOptions lo;
   lo.scenario = scenario_name(cfg);
+  lo.pipelined = !a.serial;
   const auto fn = [&](const sim::SceneSnapshot& s, const sim::History& h,
                       const std::vector<std::string>& targets) {
     return predictor->predict({&s, &h, &graph, targets});
   };
   std::cerr << "lgt bench: " << lo.scenario << " at scale " << a.scale << ", " << a.end_s
             << " s, predictor " << predictor->name() << ", " << a.reps
-            << " alternating bare/closed-loop repetitions\n";
+            << " alternating bare/closed-loop repetitions, "
+            << (a.serial ? "serial" : "pipelined") << " loop\n";
   const auto r =
       sim::measure_overhead(so, fn, lo, a.reps, [](int rep, const sim::OverheadReport& o) {
         std::fprintf(stderr, "  rep %d: best bare %.2f s, best closed loop %.2f s\n", rep, o.bare_s,
@@ -62,12 +65,21 @@ int bench(const BenchArgs& a) {
   std::printf("max simultaneous vehicles %zu, forecasts %zu, graded %zu\n", f.max_vehicles,
               f.forecasts, f.metrics.overall.count());
   std::printf("bare SUMO stepping  %.3f s (best of %d)\n", r.bare_s, r.reps);
-  std::printf("closed loop         %.3f s (best of %d)\n", r.full_s, r.reps);
+  std::printf("closed loop         %.3f s (best of %d, %s)\n", r.full_s, r.reps,
+              f.pipelined ? "pipelined" : "serial");
   std::printf(
       "  SUMO step %.3f s (reading states %.3f), history %.3f, predict %.3f "
       "(%.3f ms per vehicle), score %.3f\n",
       f.step_s, f.read_s, f.history_s, f.predict_s, per_vehicle_ms, f.score_s);
-  std::printf("overhead ratio      %.3f\n", r.ratio);
+  if (f.pipelined) {
+    std::printf(
+        "  (history, predict and score ran on the worker thread; the stepping thread spent "
+        "%.3f s handing snapshots over and %.3f s waiting for it)\n",
+        f.handoff_s, f.stall_s);
+  }
+  std::printf("overhead ratio      %.3f  (wall time, the target's measure)\n", r.ratio);
+  std::printf("CPU time            bare %.3f s, closed loop %.3f s, ratio %.3f (all threads)\n",
+              r.bare_cpu_s, r.full_cpu_s, r.cpu_ratio);
   if (!a.out.empty()) {
     nlohmann::json j = base_manifest("bench");
     j.update({{"scenario", lo.scenario},
@@ -78,6 +90,10 @@ int bench(const BenchArgs& a) {
               {"bare_s", r.bare_s},
               {"closed_loop_s", r.full_s},
               {"ratio", r.ratio},
+              {"pipelined", f.pipelined},
+              {"bare_cpu_s", r.bare_cpu_s},
+              {"closed_loop_cpu_s", r.full_cpu_s},
+              {"cpu_ratio", r.cpu_ratio},
               {"max_vehicles", f.max_vehicles},
               {"forecasts", f.forecasts},
               {"predict_ms_per_vehicle", per_vehicle_ms},
@@ -86,7 +102,9 @@ int bench(const BenchArgs& a) {
                 {"read_states", f.read_s},
                 {"history", f.history_s},
                 {"predict", f.predict_s},
-                {"score", f.score_s}}}});
+                {"score", f.score_s},
+                {"handoff", f.handoff_s},
+                {"stall", f.stall_s}}}});
     write_file_atomic(a.out, j.dump(2) + "\n");
   }
   return 0;
@@ -115,6 +133,9 @@ void add(CLI::App& app) {
   cmd->add_option("-j,--threads", opts->threads, "CPU threads for the network")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
+  cmd->add_flag("--serial", opts->serial,
+                "measure the serial loop (everything on the stepping thread) instead of the "
+                "default pipelined one");
   cmd->add_option("-o,--out", opts->out, "also write the numbers as JSON to this file");
   cmd->callback([opts] { exit_code() = bench(*opts); });
 }

@@ -39,6 +39,7 @@ struct RunArgs {
   std::string out;
   bool save_forecasts = false;
   bool quiet = false;
+  bool serial = false;
   int threads = 2;
   // Snapshots (pictures of chosen forecasts).
   bool snapshots = false;
@@ -201,6 +202,7 @@ int run(const RunArgs& a) {
   lo.scenario = scenario;
   lo.predict_every_s = a.predict_every_s;
   lo.min_history_s = a.min_history_s;
+  lo.pipelined = !a.serial;
   lo.on_progress = [&](const sim::LoopProgress& p) {
     char text[160];
     std::snprintf(text, sizeof(text),
@@ -260,9 +262,14 @@ int run(const RunArgs& a) {
                    {"wall_s", wall_s},
                    {"timing_s",
                     {{"sumo_step", r.step_s},
+                     {"read_states", r.read_s},
                      {"history", r.history_s},
                      {"predict", r.predict_s},
-                     {"score", r.score_s}}}});
+                     {"score", r.score_s},
+                     {"handoff", r.handoff_s},
+                     {"stall", r.stall_s},
+                     {"cpu", r.cpu_s}}},
+                   {"pipelined", r.pipelined}});
   nlohmann::json out = sim::to_json(r.metrics);
   out["manifest"] = manifest;
   graded_csv.commit();
@@ -328,6 +335,9 @@ void add(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   cmd->add_flag("-q,--quiet", opts->quiet, "no progress, only the final table");
+  cmd->add_flag("--serial", opts->serial,
+                "grade and forecast on the stepping thread instead of a worker thread that "
+                "runs a few steps behind SUMO (same results, slower)");
   auto* snap = "Snapshots";
   cmd->add_flag("--snapshots", opts->snapshots,
                 "write pictures of chosen forecasts to <run>/snapshots/ with index.html and\n"

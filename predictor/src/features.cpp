@@ -49,12 +49,11 @@ struct Frame {
 };
 
 // Fills one agent's T x 8 block from its history (oldest first) and current state.
-void fill_agent(float* out, const std::deque<sim::HistoryPoint>& hist, const sim::VehicleState& now,
+void fill_agent(float* out, sim::HistoryView hist, const sim::VehicleState& now,
                 double t0, const Frame& frame, const FeatureOptions& opt) {
   const int T = opt.history_steps;
   std::vector<const sim::HistoryPoint*> slot(T, nullptr);
-  sim::HistoryPoint current{t0,          now.center_m,   now.heading_rad, now.velocity_mps,
-                            now.lane_id, now.lane_index, now.road_id};
+  const sim::HistoryPoint current{t0, now.center_m, now.heading_rad, now.velocity_mps};
   for (const auto& h : hist) {
     if (h.time_s > t0 + 1e-6) continue;
     const long back = std::lround((t0 - h.time_s) / opt.step_s);

@@ -9,7 +9,6 @@
 // clang-format on
 
 #include <algorithm>
-#include <cstring>
 #include <thread>
 #include <vector>
 
@@ -29,7 +28,7 @@ void check_image_size(int width_px, int height_px) {
 struct Context::Impl {
   OSMesaContext ctx = nullptr;
   std::thread::id owner;
-  std::vector<unsigned char> buffer;  // the OSMesa colour buffer, RGBA, GL row 0 first
+  Image frame;  // its rgba is the OSMesa colour buffer (GL row 0 first): frames are not copied
   int width = 0, height = 0;
   Antialiasing requested = Antialiasing::kMsaa4, mode = Antialiasing::kNone;
   int samples = 1;
@@ -42,7 +41,7 @@ struct Context::Impl {
           "render: an OSMesa context was used from a thread other than its creator's;"
           " create one renderer per thread");
     }
-    if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
+    if (!OSMesaMakeCurrent(ctx, frame.rgba.data(), GL_UNSIGNED_BYTE, width, height)) {
       throw Error("render: OSMesaMakeCurrent failed for a " + std::to_string(width) + "x" +
                   std::to_string(height) + " buffer");
     }
@@ -97,7 +96,9 @@ struct Context::Impl {
     check_image_size(w, h);
     width = w;
     height = h;
-    buffer.assign(static_cast<std::size_t>(w) * h * 4, 0);
+    frame.width = w;
+    frame.height = h;
+    frame.rgba.assign(static_cast<std::size_t>(w) * h * 4, 0);
     make_current();
     create_fbo();
   }
@@ -133,7 +134,9 @@ Context::Context(int width_px, int height_px, Antialiasing aa) : impl_(std::make
   try {
     m.width = width_px;
     m.height = height_px;
-    m.buffer.assign(static_cast<std::size_t>(width_px) * height_px * 4, 0);
+    m.frame.width = width_px;
+    m.frame.height = height_px;
+    m.frame.rgba.assign(static_cast<std::size_t>(width_px) * height_px * 4, 0);
     m.make_current();
     m.load_functions();
     m.create_fbo();
@@ -146,7 +149,7 @@ Context::Context(int width_px, int height_px, Antialiasing aa) : impl_(std::make
 Context::~Context() {
   if (impl_ && impl_->ctx != nullptr) {
     if (std::this_thread::get_id() == impl_->owner &&
-        OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, impl_->width,
+        OSMesaMakeCurrent(impl_->ctx, impl_->frame.rgba.data(), GL_UNSIGNED_BYTE, impl_->width,
                           impl_->height)) {
       impl_->destroy_fbo();
     }
@@ -180,7 +183,7 @@ void Context::begin_frame() {
   m.gl.glViewport(0, 0, m.width, m.height);
 }
 
-void Context::end_frame(Image& out) {
+const Image& Context::end_frame() {
   Impl& m = *impl_;
   const auto& gl = m.gl;
   if (m.fbo != 0) {
@@ -193,10 +196,7 @@ void Context::end_frame(Image& out) {
   gl.glFinish();
   const GLenum err = gl.glGetError();
   if (err != GL_NO_ERROR) throw Error("render: GL error " + std::to_string(err) + " in a frame");
-  out.width = m.width;
-  out.height = m.height;
-  out.rgba.resize(m.buffer.size());
-  std::memcpy(out.rgba.data(), m.buffer.data(), m.buffer.size());
+  return m.frame;
 }
 
 namespace internal {

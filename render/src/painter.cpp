@@ -555,7 +555,8 @@ void Painter::forecast_legend(const ForecastScene& scene) {
   if (!scene.history.empty()) rows.push_back({"history", 1, palette::kHistory, {}, 1});
   if (!scene.truth.empty()) rows.push_back({"ground truth", 1, palette::kTruth, {}, 1});
   if (!scene.modes.empty()) {
-    rows.push_back({std::to_string(scene.modes.size()) + " predictions (opacity: probability)",
+    rows.push_back({std::to_string(scene.modes.size()) +
+                        (scene.modes.size() == 1 ? " prediction" : " predictions (opacity: probability)"),
                     2,
                     palette::kPrediction,
                     {},

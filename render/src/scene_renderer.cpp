@@ -89,7 +89,7 @@ struct SceneRenderer::Impl {
     gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   }
 
-  Image draw() {
+  const Image& draw() {
     context.begin_frame();
     const auto& gl = internal::gl(context);
     const Rgba bg = palette::kBackground;
@@ -135,9 +135,7 @@ struct SceneRenderer::Impl {
       gl.glDisableClientState(GL_TEXTURE_COORD_ARRAY);
       gl.glDisableClientState(GL_COLOR_ARRAY);
     }
-    Image out;
-    context.end_frame(out);
-    return out;
+    return context.end_frame();
   }
 
   void begin_batch() {
@@ -212,7 +210,7 @@ View SceneRenderer::view_of(ViewKind kind, const maps::LaneGraph& graph, const F
   return View::fit(lo, hi, w, h);
 }
 
-Image SceneRenderer::render(const maps::LaneGraph& graph, const ForecastScene& scene,
+const Image& SceneRenderer::render(const maps::LaneGraph& graph, const ForecastScene& scene,
                             const View& view, const Layers& layers) {
   if (scene.modes.size() != scene.probabilities.size()) {
     throw Error("render: forecast of '" + scene.target_id + "' has " +
@@ -241,7 +239,7 @@ Image SceneRenderer::render(const maps::LaneGraph& graph, const ForecastScene& s
   return impl_->draw();
 }
 
-Image SceneRenderer::render_map(const maps::LaneGraph& graph) {
+const Image& SceneRenderer::render_map(const maps::LaneGraph& graph) {
   const ForecastScene none;
   const View view = view_of(ViewKind::kScene, graph, none);
   Layers layers;

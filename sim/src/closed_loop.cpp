@@ -1,8 +1,15 @@
 #include "lgt/sim/closed_loop.h"
 
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <limits>
+#include <mutex>
+#include <thread>
 
 #include "lgt/maps/error.h"
 
@@ -14,79 +21,235 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Everything the loop does with a snapshot after SUMO produced it: grading, history,
+// forecasts on ticks, callbacks. Runs on the stepping thread or on the worker.
+class Consumer {
+ public:
+  Consumer(const ForecastFn& forecast, const LoopOptions& options, double dt, double end_s,
+           LoopResult& result)
+      : forecast_(forecast),
+        options_(options),
+        end_s_(end_s),
+        result_(result),
+        scorer_(options.scenario, dt),
+        history_(options.history_steps) {
+    steps_per_tick_ = static_cast<std::int64_t>(std::lround(options.predict_every_s / dt));
+    progress_steps_ = std::max<std::int64_t>(1, std::lround(options.progress_every_s / dt));
+    min_points_ = static_cast<std::size_t>(std::lround(options.min_history_s / dt)) + 1;
+  }
+
+  std::int64_t steps_per_tick() const { return steps_per_tick_; }
+
+  void consume(const SceneSnapshot& snap) {
+    if (options_.on_step) options_.on_step(snap);
+
+    auto t = Clock::now();
+    auto graded = scorer_.observe(snap);
+    for (const auto& g : graded) {
+      running_.add(g.score);
+      if (options_.on_graded) options_.on_graded(g);
+    }
+    result_.score_s += seconds_since(t);
+
+    t = Clock::now();
+    history_.push(snap);
+    result_.history_s += seconds_since(t);
+
+    if (forecast_ && snap.step % steps_per_tick_ == 0) predict(snap);
+    if (options_.on_progress && snap.step % progress_steps_ == 0) {
+      options_.on_progress({snap.time_s, end_s_, snap.vehicles.size(), running_.count(),
+                            scorer_.pending(), running_.summary().min_fde6});
+    }
+  }
+
+  void finish() {
+    scorer_.finish();
+    result_.metrics = scorer_.metrics();
+  }
+
+ private:
+  void predict(const SceneSnapshot& snap) {
+    auto t = Clock::now();
+    targets_.clear();
+    for (const auto& v : snap.vehicles) {
+      if (history_.of(v.id).size() >= min_points_) targets_.push_back(v.id);
+    }
+    if (targets_.empty()) return;
+    auto forecasts = forecast_(snap, history_, targets_);
+    if (forecasts.size() != targets_.size()) {
+      throw Error("predictor returned " + std::to_string(forecasts.size()) + " forecasts for " +
+                  std::to_string(targets_.size()) + " targets");
+    }
+    result_.predict_s += seconds_since(t);
+    if (options_.on_forecasts) options_.on_forecasts(forecasts, snap, history_);
+    t = Clock::now();
+    // Targets and vehicles share the snapshot's order, so one forward walk pairs them.
+    std::size_t vi = 0;
+    for (std::size_t i = 0; i < targets_.size(); ++i) {
+      while (snap.vehicles[vi].id != targets_[i]) ++vi;
+      scorer_.submit(std::move(forecasts[i]), snap.vehicles[vi]);
+    }
+    result_.forecasts += targets_.size();
+    result_.score_s += seconds_since(t);
+  }
+
+  const ForecastFn& forecast_;
+  const LoopOptions& options_;
+  double end_s_;
+  LoopResult& result_;
+  Scorer scorer_;
+  History history_;
+  MetricAccumulator running_;
+  std::vector<std::string> targets_;
+  std::int64_t steps_per_tick_ = 1, progress_steps_ = 1;
+  std::size_t min_points_ = 1;
+};
+
+// Bounded hand-over of snapshots from the stepping thread to the worker. Slots are reused,
+// so copying a snapshot into one overwrites strings and vectors in place.
+class SnapshotPipe {
+ public:
+  explicit SnapshotPipe(std::size_t depth) : slots_(std::max<std::size_t>(depth, 1)) {
+    for (auto& s : slots_) free_.push_back(&s);
+  }
+
+  // Stepping thread: a free slot, waiting while all are in flight; nullptr once the
+  // worker has failed.
+  SceneSnapshot* acquire() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    freed_.wait(lock, [&] { return !free_.empty() || failed_; });
+    if (failed_) return nullptr;
+    SceneSnapshot* s = free_.front();
+    free_.pop_front();
+    return s;
+  }
+  void push(SceneSnapshot* s) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ready_.push_back(s);
+    }
+    filled_.notify_one();
+  }
+  void close() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      closed_ = true;
+    }
+    filled_.notify_one();
+  }
+
+  // Worker: the next snapshot in order, nullptr when closed and drained.
+  SceneSnapshot* pop() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    filled_.wait(lock, [&] { return !ready_.empty() || closed_; });
+    if (ready_.empty()) return nullptr;
+    SceneSnapshot* s = ready_.front();
+    ready_.pop_front();
+    return s;
+  }
+  void release(SceneSnapshot* s) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      free_.push_back(s);
+    }
+    freed_.notify_one();
+  }
+  void fail(std::exception_ptr e) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      failed_ = true;
+      error_ = std::move(e);
+    }
+    freed_.notify_all();
+  }
+  std::exception_ptr error() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return error_;
+  }
+
+ private:
+  std::vector<SceneSnapshot> slots_;
+  std::deque<SceneSnapshot*> free_, ready_;
+  std::mutex mutex_;
+  std::condition_variable filled_, freed_;
+  bool closed_ = false, failed_ = false;
+  std::exception_ptr error_;
+};
+
 }  // namespace
 
 LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
                            const LoopOptions& options) {
   if (options.predict_every_s <= 0.0) throw InputError("--predict-every must be > 0");
   const double dt = session.options().step_length_s;
-  const auto steps_per_tick = static_cast<std::int64_t>(std::lround(options.predict_every_s / dt));
-  if (steps_per_tick < 1) throw InputError("--predict-every is shorter than one step");
-  const auto progress_steps = std::max<std::int64_t>(1, std::lround(options.progress_every_s / dt));
-  const auto min_points = static_cast<std::size_t>(std::lround(options.min_history_s / dt)) + 1;
+  if (std::lround(options.predict_every_s / dt) < 1) {
+    throw InputError("--predict-every is shorter than one step");
+  }
 
   LoopResult result;
-  Scorer scorer(options.scenario, dt);
-  History history(options.history_steps);
-  MetricAccumulator running;
+  result.pipelined = options.pipelined;
   const auto start = Clock::now();
-  std::vector<std::string> targets;
+  const double cpu0 = process_cpu_s();
+  Consumer consumer(forecast, options, dt, session.end_s(), result);
+  const std::int64_t steps_per_tick = consumer.steps_per_tick();
 
-  while (!session.finished()) {
-    auto t = Clock::now();
-    const SceneSnapshot& snap = session.step();
+  // One SUMO step; lane positions are only read for the steps that get forecasts.
+  const auto step = [&]() -> const SceneSnapshot& {
+    const auto t = Clock::now();
+    const bool tick = forecast && (session.snapshot().step + 1) % steps_per_tick == 0;
+    const SceneSnapshot& snap = session.step(tick);
     result.step_s += seconds_since(t);
     ++result.steps;
     result.max_vehicles = std::max(result.max_vehicles, snap.vehicles.size());
-    if (options.on_step) options.on_step(snap);
+    return snap;
+  };
 
-    t = Clock::now();
-    auto graded = scorer.observe(snap);
-    for (const auto& g : graded) {
-      running.add(g.score);
-      if (options.on_graded) options.on_graded(g);
-    }
-    result.score_s += seconds_since(t);
-
-    t = Clock::now();
-    history.push(snap);
-    result.history_s += seconds_since(t);
-
-    if (forecast && snap.step % steps_per_tick == 0) {
-      t = Clock::now();
-      targets.clear();
-      for (const auto& v : snap.vehicles) {
-        if (history.of(v.id).size() >= min_points) targets.push_back(v.id);
-      }
-      if (!targets.empty()) {
-        auto forecasts = forecast(snap, history, targets);
-        if (forecasts.size() != targets.size()) {
-          throw Error("predictor returned " + std::to_string(forecasts.size()) + " forecasts for " +
-                      std::to_string(targets.size()) + " targets");
+  if (!options.pipelined) {
+    while (!session.finished()) consumer.consume(step());
+  } else {
+    SnapshotPipe pipe(options.pipeline_depth);
+    std::thread worker([&] {
+      try {
+        while (SceneSnapshot* s = pipe.pop()) {
+          consumer.consume(*s);
+          pipe.release(s);
         }
-        result.predict_s += seconds_since(t);
-        if (options.on_forecasts) options.on_forecasts(forecasts, snap, history);
+      } catch (...) {
+        pipe.fail(std::current_exception());
+      }
+    });
+    try {
+      while (!session.finished()) {
+        const SceneSnapshot& snap = step();
+        auto t = Clock::now();
+        SceneSnapshot* slot = pipe.acquire();
+        result.stall_s += seconds_since(t);
+        if (slot == nullptr) break;  // the worker failed: its error is rethrown below
         t = Clock::now();
-        // Targets and vehicles share the snapshot's order, so one forward walk pairs them.
-        std::size_t vi = 0;
-        for (std::size_t i = 0; i < targets.size(); ++i) {
-          while (snap.vehicles[vi].id != targets[i]) ++vi;
-          scorer.submit(std::move(forecasts[i]), snap.vehicles[vi]);
-        }
-        result.forecasts += targets.size();
-        result.score_s += seconds_since(t);
+        *slot = snap;
+        pipe.push(slot);
+        result.handoff_s += seconds_since(t);
       }
+    } catch (...) {
+      pipe.close();
+      worker.join();
+      throw;
     }
-    if (options.on_progress && snap.step % progress_steps == 0) {
-      options.on_progress({snap.time_s, session.end_s(), snap.vehicles.size(), running.count(),
-                           scorer.pending(), running.summary().min_fde6});
-    }
+    pipe.close();
+    worker.join();
+    if (auto e = pipe.error()) std::rethrow_exception(e);
   }
-  scorer.finish();
-  result.metrics = scorer.metrics();
+  consumer.finish();
   result.sim_time_s = session.time_s();
   result.read_s = session.read_s();
   result.wall_s = seconds_since(start);
+  result.cpu_s = process_cpu_s() - cpu0;
   return result;
 }
 
@@ -101,17 +264,26 @@ OverheadReport measure_overhead(SessionOptions so, const ForecastFn& forecast,
       so.observe = false;
       Session session(so);
       const auto t0 = Clock::now();
+      const double cpu0 = process_cpu_s();
       while (!session.finished()) session.step();
-      report.bare_s = std::min(report.bare_s, seconds_since(t0));
+      const double wall = seconds_since(t0);
+      if (wall < report.bare_s) {
+        report.bare_s = wall;
+        report.bare_cpu_s = process_cpu_s() - cpu0;
+      }
     }
     {
       so.observe = true;
       Session session(so);
       report.full = run_closed_loop(session, forecast, options);
-      report.full_s = std::min(report.full_s, report.full.wall_s);
+      if (report.full.wall_s < report.full_s) {
+        report.full_s = report.full.wall_s;
+        report.full_cpu_s = report.full.cpu_s;
+      }
     }
     report.reps = r + 1;
     report.ratio = report.full_s / report.bare_s;
+    report.cpu_ratio = report.bare_cpu_s > 0.0 ? report.full_cpu_s / report.bare_cpu_s : 0.0;
     if (on_rep) on_rep(r + 1, report);
   }
   return report;

@@ -83,13 +83,27 @@ std::string make_scenario_id(const std::string& scenario, double t0_s) {
   return scenario + "@" + buf;
 }
 
-Scorer::Scorer(std::string scenario, double step_length_s) : scenario_(std::move(scenario)) {
+Scorer::Scorer(std::string scenario, double step_length_s)
+    : scenario_(std::move(scenario)), step_length_s_(step_length_s) {
   const double ratio = kForecastStepS / step_length_s;
   steps_per_point_ = static_cast<int>(std::lround(ratio));
   if (steps_per_point_ < 1 || std::abs(ratio - steps_per_point_) > 1e-6) {
     throw InputError("step length " + std::to_string(step_length_s) +
                      " s does not divide the forecast step of 0.1 s");
   }
+}
+
+std::int64_t Scorer::step_of(double time_s) const {
+  return static_cast<std::int64_t>(std::llround(time_s / step_length_s_));
+}
+
+void Scorer::Track::append(std::int64_t step, const VehicleState& v) {
+  if (v.road_id != road) {
+    road = v.road_id;
+    ++road_epoch;
+  }
+  points.push_back({v.center_m, v.heading_rad, road_epoch, v.lane_index, is_internal(v.road_id)});
+  last_seen_step = step;
 }
 
 void Scorer::submit(Forecast forecast, const VehicleState& vehicle) {
@@ -100,27 +114,68 @@ void Scorer::submit(Forecast forecast, const VehicleState& vehicle) {
                   " steps, expected " + std::to_string(kHorizonSteps));
     }
   }
-  Pending p{std::move(forecast),
-            vehicle.cls,
-            vehicle.road_id,
-            vehicle.lane_index,
-            vehicle.heading_rad,
-            {},
-            is_internal(vehicle.road_id),
-            false,
-            vehicle.heading_rad,
-            vehicle.road_id};
-  p.truth.reserve(kHorizonSteps);
-  pending_[vehicle.id].items.push_back(std::move(p));
+  const std::int64_t t0 = step_of(forecast.time_s);
+  Track& track = tracks_[vehicle.id];
+  if (!track.points.empty() && track.last_seen_step == t0 - 1) {
+    track.append(t0, vehicle);  // submitted before this step was observed
+  } else if (track.points.empty() || track.last_seen_step != t0) {
+    // A new track, or one with a hole before t0: what it still waits for cannot be graded.
+    if (!track.pending.empty()) {
+      metrics_.unscorable[static_cast<int>(Unscorable::kLeftNetwork)] += track.pending.size();
+      pending_count_ -= track.pending.size();
+      track.pending.clear();
+    }
+    track.points.clear();
+    track.first_step = t0;
+    track.append(t0, vehicle);
+  }
+  track.pending.push_back({std::move(forecast), vehicle.cls, t0});
   ++pending_count_;
 }
 
 void Scorer::drop(const std::string& id, Unscorable why) {
-  const auto it = pending_.find(id);
-  if (it == pending_.end()) return;
-  metrics_.unscorable[static_cast<int>(why)] += it->second.items.size();
-  pending_count_ -= it->second.items.size();
-  pending_.erase(it);
+  const auto it = tracks_.find(id);
+  if (it == tracks_.end()) return;
+  metrics_.unscorable[static_cast<int>(why)] += it->second.pending.size();
+  pending_count_ -= it->second.pending.size();
+  tracks_.erase(it);
+}
+
+GradedForecast Scorer::grade(const Track& track, Pending&& p) const {
+  // Truth point k (k = 1..60) is the state at t0 + k * 0.1 s.
+  const auto at = [&](std::int64_t k) -> const TrackPoint& {
+    return track.points[static_cast<std::size_t>(p.t0_step - track.first_step +
+                                                 k * steps_per_point_)];
+  };
+  const TrackPoint& start = at(0);
+  const TrackPoint& last = at(kHorizonSteps);
+  GradedForecast g;
+  g.truth.reserve(kHorizonSteps);
+  bool crossed_junction = start.internal, changed_lane = false;
+  for (int k = 1; k <= kHorizonSteps; ++k) {
+    const TrackPoint& q = at(k);
+    g.truth.push_back(q.center_m);
+    crossed_junction = crossed_junction || q.internal;
+    // A lane change: another lane of the road the vehicle started on, same passage.
+    changed_lane = changed_lane || (!q.internal && q.road_epoch == start.road_epoch &&
+                                    q.lane_index != start.lane_index);
+  }
+  g.scenario_id = make_scenario_id(scenario_, p.forecast.time_s);
+  g.cls = p.cls;
+  const double turn = wrap_angle(last.heading_rad - start.heading_rad);
+  const bool left_road = last.road_epoch != start.road_epoch;
+  if (crossed_junction || (left_road && std::abs(turn) > kTurnThresholdRad)) {
+    g.maneuver = turn > kTurnThresholdRad    ? Maneuver::kTurnLeft
+                 : turn < -kTurnThresholdRad ? Maneuver::kTurnRight
+                                             : Maneuver::kJunctionStraight;
+  } else if (changed_lane) {
+    g.maneuver = Maneuver::kLaneChange;
+  } else {
+    g.maneuver = Maneuver::kKeepLane;
+  }
+  g.score = score_forecast(p.forecast.modes, p.forecast.probabilities, g.truth);
+  g.forecast = std::move(p.forecast);
+  return g;
 }
 
 std::vector<GradedForecast> Scorer::observe(const SceneSnapshot& snapshot) {
@@ -128,71 +183,65 @@ std::vector<GradedForecast> Scorer::observe(const SceneSnapshot& snapshot) {
   // A teleport or a collision removal is a jump, never motion to grade.
   for (const auto& id : snapshot.teleported) drop(id, Unscorable::kTeleported);
   for (const auto& id : snapshot.collided) drop(id, Unscorable::kCollided);
-  if (pending_.empty()) return done;
+  if (tracks_.empty()) return done;
 
+  const std::int64_t step = step_of(snapshot.time_s);
+  const std::int64_t horizon = std::int64_t{kHorizonSteps} * steps_per_point_;
+  std::size_t current = 0;  // tracks that are still open and have this step
+  std::vector<std::string> gapped;
   for (const auto& v : snapshot.vehicles) {
-    const auto it = pending_.find(v.id);
-    if (it == pending_.end()) continue;
-    it->second.last_seen_step = snapshot.step;
-    auto& list = it->second.items;
-    for (auto& p : list) {
-      // Truth points are sampled at t0 + k * 0.1 s.
-      const double dt = snapshot.time_s - p.forecast.time_s;
-      const long k = std::lround(dt / kForecastStepS);
-      if (k < 1 || std::abs(dt - k * kForecastStepS) > 1e-6) continue;
-      if (static_cast<long>(p.truth.size()) != k - 1) continue;  // a missed step: see below
-      p.truth.push_back(v.center_m);
-      if (is_internal(v.road_id)) p.crossed_junction = true;
-      if (!is_internal(v.road_id) && v.road_id == p.start_road &&
-          v.lane_index != p.start_lane_index) {
-        p.changed_lane = true;
-      }
-      p.last_heading_rad = v.heading_rad;
-      p.last_road = v.road_id;
+    const auto it = tracks_.find(v.id);
+    if (it == tracks_.end()) continue;
+    Track& track = it->second;
+    if (track.last_seen_step == step) {  // already has this step (submitted first)
+      ++current;
+      continue;
     }
-    for (auto pit = list.begin(); pit != list.end();) {
-      if (static_cast<int>(pit->truth.size()) < kHorizonSteps) {
-        ++pit;
-        continue;
-      }
-      GradedForecast g;
-      g.scenario_id = make_scenario_id(scenario_, pit->forecast.time_s);
-      g.cls = pit->cls;
-      const double turn = wrap_angle(pit->last_heading_rad - pit->start_heading_rad);
-      const bool left_road = pit->last_road != pit->start_road;
-      if (pit->crossed_junction || (left_road && std::abs(turn) > kTurnThresholdRad)) {
-        g.maneuver = turn > kTurnThresholdRad    ? Maneuver::kTurnLeft
-                     : turn < -kTurnThresholdRad ? Maneuver::kTurnRight
-                                                 : Maneuver::kJunctionStraight;
-      } else if (pit->changed_lane) {
-        g.maneuver = Maneuver::kLaneChange;
-      } else {
-        g.maneuver = Maneuver::kKeepLane;
-      }
-      g.score = score_forecast(pit->forecast.modes, pit->forecast.probabilities, pit->truth);
-      g.truth = std::move(pit->truth);
-      g.forecast = std::move(pit->forecast);
+    if (track.last_seen_step != step - 1) {
+      gapped.push_back(v.id);  // a missed step: the track is not the motion any more
+      continue;
+    }
+    track.append(step, v);
+    // Grade what is complete: pending is oldest first, so stop at the first open one.
+    std::size_t n_done = 0;
+    while (n_done < track.pending.size() && track.pending[n_done].t0_step + horizon <= step) {
+      GradedForecast g = grade(track, std::move(track.pending[n_done]));
       metrics_.add(g);
       done.push_back(std::move(g));
-      pit = list.erase(pit);
-      --pending_count_;
+      ++n_done;
     }
-    if (list.empty()) pending_.erase(it);
+    if (n_done > 0) {
+      track.pending.erase(track.pending.begin(),
+                          track.pending.begin() + static_cast<std::ptrdiff_t>(n_done));
+      pending_count_ -= n_done;
+      if (track.pending.empty()) {
+        tracks_.erase(it);
+        continue;
+      }
+      // Forget the points before the oldest open t0.
+      const auto keep_from = track.pending.front().t0_step - track.first_step;
+      track.points.erase(track.points.begin(), track.points.begin() + keep_from);
+      track.first_step = track.pending.front().t0_step;
+    }
+    ++current;
   }
+  for (const auto& id : gapped) drop(id, Unscorable::kLeftNetwork);
   // Vehicles with pending forecasts that are gone left the network before the horizon.
-  std::vector<std::string> gone;
-  for (const auto& [id, list] : pending_) {
-    if (list.last_seen_step != snapshot.step) gone.push_back(id);
+  if (current != tracks_.size()) {
+    std::vector<std::string> gone;
+    for (const auto& [id, track] : tracks_) {
+      if (track.last_seen_step != step) gone.push_back(id);
+    }
+    for (const auto& id : gone) drop(id, Unscorable::kLeftNetwork);
   }
-  for (const auto& id : gone) drop(id, Unscorable::kLeftNetwork);
   return done;
 }
 
 void Scorer::finish() {
-  for (const auto& [id, list] : pending_) {
-    metrics_.unscorable[static_cast<int>(Unscorable::kRunEnded)] += list.items.size();
+  for (const auto& [id, track] : tracks_) {
+    metrics_.unscorable[static_cast<int>(Unscorable::kRunEnded)] += track.pending.size();
   }
-  pending_.clear();
+  tracks_.clear();
   pending_count_ = 0;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <pugixml.hpp>
 
 #include "lgt/maps/error.h"
@@ -98,7 +99,7 @@ Session::Session(const SessionOptions& options) : options_(options) {
                        " (SUMO's details are on stderr above)");
     }
     end_s_ = options.end_s > 0.0 ? options.end_s : libsumo::Simulation::getEndTime();
-    read_state();
+    read_state(true);
   } catch (...) {
     if (libsumo::Simulation::isLoaded()) libsumo::Simulation::close();
     g_session_alive = false;
@@ -122,7 +123,7 @@ bool Session::finished() const {
   return libsumo::Simulation::getMinExpectedNumber() <= 0;
 }
 
-const SceneSnapshot& Session::step() {
+const SceneSnapshot& Session::step(bool lane_positions) {
   try {
     libsumo::Simulation::step();
   } catch (const std::exception& e) {
@@ -130,7 +131,7 @@ const SceneSnapshot& Session::step() {
   }
   if (options_.observe) {
     const auto t0 = std::chrono::steady_clock::now();
-    read_state();
+    read_state(lane_positions);
     read_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   } else {
     snapshot_.time_s = libsumo::Simulation::getTime();
@@ -140,26 +141,36 @@ const SceneSnapshot& Session::step() {
   return snapshot_;
 }
 
-void Session::read_state() {
+void Session::read_state(bool lane_positions) {
   using libsumo::Vehicle;
-  SceneSnapshot s;
+  // Two snapshots take turns, so the strings and vectors of the one from two steps ago are
+  // overwritten in place instead of allocated again: this is the loop's hot path, and
+  // every libsumo getter costs a lookup of the vehicle by id.
+  std::swap(snapshot_, previous_);
+  SceneSnapshot& s = snapshot_;
+  const std::vector<VehicleState>& before = previous_.vehicles;
   s.time_s = libsumo::Simulation::getTime();
   s.step = static_cast<std::int64_t>(std::llround(s.time_s / options_.step_length_s));
   const auto ids = Vehicle::getIDList();
-  s.vehicles.reserve(ids.size());
-  for (const auto& id : ids) {
-    VehicleState v;
-    v.id = id;
-    auto info = static_info_.find(id);
-    if (info == static_info_.end()) {
-      info = static_info_
-                 .emplace(id, StaticInfo{agent_class_from_sumo(Vehicle::getVehicleClass(id)),
-                                         Vehicle::getLength(id), Vehicle::getWidth(id)})
-                 .first;
+  s.vehicles.resize(ids.size());
+  // SUMO lists vehicles sorted by id, so one forward walk over the previous step finds each
+  // vehicle's class and size (which do not change while it drives) without asking again.
+  // Should the order ever not hold, every vehicle is simply read in full.
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const std::string& id = ids[i];
+    VehicleState& v = s.vehicles[i];
+    while (j < before.size() && before[j].id < id) ++j;
+    if (j < before.size() && before[j].id == id) {
+      v.cls = before[j].cls;
+      v.length_m = before[j].length_m;
+      v.width_m = before[j].width_m;
+    } else {
+      v.cls = agent_class_from_sumo(Vehicle::getVehicleClass(id));
+      v.length_m = Vehicle::getLength(id);
+      v.width_m = Vehicle::getWidth(id);
     }
-    v.cls = info->second.cls;
-    v.length_m = info->second.length_m;
-    v.width_m = info->second.width_m;
+    v.id = id;
     const auto pos = Vehicle::getPosition(id);
     v.heading_rad = heading_from_sumo_angle(Vehicle::getAngle(id));
     const Eigen::Vector2d dir(std::cos(v.heading_rad), std::sin(v.heading_rad));
@@ -168,24 +179,21 @@ void Session::read_state() {
     v.speed_mps = Vehicle::getSpeed(id);
     v.velocity_mps = v.speed_mps * dir;
     v.lane_id = Vehicle::getLaneID(id);
-    v.lane_pos_m = Vehicle::getLanePosition(id);
+    v.lane_pos_m = lane_positions ? Vehicle::getLanePosition(id)
+                                  : std::numeric_limits<double>::quiet_NaN();
     // Lane ids are "<edge>_<index>": the road and index follow without two more lookups.
     const auto underscore = v.lane_id.rfind('_');
     if (underscore != std::string::npos) {
-      v.road_id = v.lane_id.substr(0, underscore);
+      v.road_id.assign(v.lane_id, 0, underscore);
       v.lane_index = std::atoi(v.lane_id.c_str() + underscore + 1);
     } else {
       v.road_id = Vehicle::getRoadID(id);
       v.lane_index = Vehicle::getLaneIndex(id);
     }
-    s.vehicles.push_back(std::move(v));
   }
   s.arrived = libsumo::Simulation::getArrivedIDList();
   s.teleported = libsumo::Simulation::getStartingTeleportIDList();
   s.collided = libsumo::Simulation::getCollidingVehiclesIDList();
-  for (const auto& id : s.arrived) static_info_.erase(id);
-  for (const auto& id : s.collided) static_info_.erase(id);
-  snapshot_ = std::move(s);
 }
 
 void Session::move_to(const std::string& vehicle_id, double x, double y, double heading_rad) {

@@ -105,6 +105,53 @@ TEST(Scorer, LaneChangeAndJunctionAreRecognised) {
   }
 }
 
+TEST(Scorer, AtHalfTheForecastStepTruthIsEveryOtherStep) {
+  // 0.05 s steps: the 60 truth points are the states at t0 + 0.1 s, 0.2 s, ...; the ones in
+  // between must not be graded as forecast points.
+  Scorer scorer("test", 0.05);
+  const auto at = [](int step, double x) {
+    SceneSnapshot s;
+    s.step = step;
+    s.time_s = step * 0.05;
+    s.vehicles = {car_at("a", x)};
+    return s;
+  };
+  // Moving 0.5 m per 0.05 s step = 1 m per forecast step, as exact_forecast expects.
+  scorer.observe(at(20, 10.0));
+  scorer.submit(exact_forecast("a", 1.0, 10.0), car_at("a", 10.0));
+  std::vector<GradedForecast> graded;
+  for (int k = 1; k <= 2 * kHorizonSteps; ++k) {
+    auto g = scorer.observe(at(20 + k, 10.0 + 0.5 * k));
+    graded.insert(graded.end(), g.begin(), g.end());
+    if (k < 2 * kHorizonSteps) ASSERT_TRUE(graded.empty()) << "graded early at step " << k;
+  }
+  ASSERT_EQ(graded.size(), 1u);
+  EXPECT_NEAR(graded[0].score.min_fde6, 0.0, 1e-9);
+  EXPECT_NEAR(graded[0].score.min_ade6, 0.0, 1e-9);
+  EXPECT_EQ(graded[0].truth.size(), static_cast<std::size_t>(kHorizonSteps));
+}
+
+TEST(Scorer, OverlappingForecastsOfOneVehicleAreGradedInTurn) {
+  // A vehicle forecast every second has six forecasts open at once; each is graded when
+  // its own horizon ends, against its own window of the shared track.
+  Scorer scorer("test", 0.1);
+  std::vector<GradedForecast> graded;
+  for (int step = 10; step <= 200; ++step) {
+    SceneSnapshot s = at_step(step, {car_at("a", step * 1.0)});
+    auto g = scorer.observe(s);
+    graded.insert(graded.end(), g.begin(), g.end());
+    if (step % 10 == 0 && step <= 120) {
+      scorer.submit(exact_forecast("a", step * 0.1, step * 1.0), s.vehicles[0]);
+    }
+  }
+  ASSERT_EQ(graded.size(), 12u);
+  for (std::size_t i = 0; i < graded.size(); ++i) {
+    EXPECT_NEAR(graded[i].forecast.time_s, 1.0 + static_cast<double>(i), 1e-9);
+    EXPECT_NEAR(graded[i].score.min_fde6, 0.0, 1e-9) << "forecast " << i;
+  }
+  EXPECT_EQ(scorer.pending(), 0u);
+}
+
 TEST(Scorer, RejectsAStepThatDoesNotDivideTheForecastStep) {
   EXPECT_THROW(Scorer("x", 0.3), std::exception);
   EXPECT_NO_THROW(Scorer("x", 0.05));

@@ -21,10 +21,12 @@ std::string scenario(const std::string& name) {
   return std::string(LGT_SOURCE_DIR) + "/scenarios/" + name + "/" + name + ".sumocfg";
 }
 
-LoopResult run_with(std::unique_ptr<predictor::Predictor> p, const SessionOptions& so) {
+LoopResult run_with(std::unique_ptr<predictor::Predictor> p, const SessionOptions& so,
+                    bool pipelined = true) {
   Session session(so);
   LoopOptions lo;
   lo.scenario = "test";
+  lo.pipelined = pipelined;
   const auto fn = [&](const SceneSnapshot& s, const History& h,
                       const std::vector<std::string>& targets) {
     return p->predict({&s, &h, nullptr, targets});
@@ -49,6 +51,66 @@ TEST(Session, TheSameSeedTwiceGivesIdenticalMetrics) {
   ASSERT_GT(a.metrics.overall.count(), 10u);
   EXPECT_EQ(to_json(a.metrics).dump(), to_json(b.metrics).dump());
   EXPECT_EQ(a.forecasts, b.forecasts);
+}
+
+TEST(Session, PipelinedAndSerialLoopsGradeTheSameForecasts) {
+  SessionOptions so;
+  so.sumocfg = scenario("ci_small");
+  so.end_s = 90.0;
+  const auto serial = run_with(predictor::make_constant_velocity(), so, /*pipelined=*/false);
+  const auto piped = run_with(predictor::make_constant_velocity(), so, /*pipelined=*/true);
+  ASSERT_GT(serial.metrics.overall.count(), 10u);
+  EXPECT_FALSE(serial.pipelined);
+  EXPECT_TRUE(piped.pipelined);
+  EXPECT_EQ(to_json(serial.metrics).dump(), to_json(piped.metrics).dump());
+  EXPECT_EQ(serial.forecasts, piped.forecasts);
+  EXPECT_EQ(serial.steps, piped.steps);
+}
+
+TEST(Session, AnErrorOnTheWorkerThreadReachesTheCaller) {
+  SessionOptions so;
+  so.sumocfg = scenario("ci_small");
+  so.end_s = 60.0;
+  Session session(so);
+  LoopOptions lo;
+  lo.pipeline_depth = 2;  // the stepping thread has to wait for the failing worker
+  auto cv = predictor::make_constant_velocity();
+  int calls = 0;
+  const auto fn = [&](const SceneSnapshot& s, const History& h,
+                      const std::vector<std::string>& targets) {
+    if (++calls == 3) throw InputError("predictor broke on its third tick");
+    return cv->predict({&s, &h, nullptr, targets});
+  };
+  try {
+    run_closed_loop(session, fn, lo);
+    FAIL() << "the worker's error was lost";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "predictor broke on its third tick");
+  }
+  EXPECT_EQ(calls, 3);
+}
+
+TEST(Session, VehiclesComeSortedByIdAndLanePositionsOnlyWhenAsked) {
+  // Session::read_state reuses class and size from the previous step by walking both id
+  // lists in order; SUMO lists vehicles sorted by id. Should that change, the reads stay
+  // correct but slower, and this test says why.
+  SessionOptions so;
+  so.sumocfg = scenario("ci_small");
+  Session session(so);
+  std::size_t seen = 0;
+  for (int i = 0; i < 300; ++i) {
+    const auto& s = session.step(/*lane_positions=*/i % 10 == 0);
+    for (std::size_t k = 1; k < s.vehicles.size(); ++k) {
+      ASSERT_LT(s.vehicles[k - 1].id, s.vehicles[k].id) << "at t=" << s.time_s;
+    }
+    for (const auto& v : s.vehicles) {
+      EXPECT_EQ(std::isnan(v.lane_pos_m), i % 10 != 0) << v.id << " at t=" << s.time_s;
+      EXPECT_GT(v.length_m, 0.0) << v.id;
+      EXPECT_EQ(v.road_id + "_" + std::to_string(v.lane_index), v.lane_id);
+    }
+    seen += s.vehicles.size();
+  }
+  EXPECT_GT(seen, 100u);
 }
 
 TEST(Session, ConstantVelocityOnAStraightRoadAtConstantSpeedScoresNearZero) {

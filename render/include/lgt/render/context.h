@@ -1,7 +1,7 @@
 // RAII owner of one off-screen OpenGL context (OSMesa, software llvmpipe: no display, no GPU).
 //
 // A Context renders into a 4x multisampled framebuffer object that end_frame() resolves
-// into the OSMesa colour buffer and returns as an Image. On llvmpipe that resolve is most
+// into the OSMesa colour buffer and returns as an Image, without copying it. On llvmpipe that resolve is most
 // of a frame's fixed cost (~8 ms of CPU at 1024x1024, see results/bench_render.md;
 // 2x2 supersampling measured slower still); Antialiasing::kNone skips it. It belongs to the thread
 // that created it (OSMesa binds contexts per thread): create one per rendering thread. All GL entry
@@ -46,11 +46,12 @@ class Context {
   // Makes the context current on this thread and binds the multisampled framebuffer with a
   // viewport covering the image. Throws lgt::Error when called from another thread.
   void begin_frame();
-  // Resolves the samples into the OSMesa buffer, waits for GL, and copies it into `out`.
+  // Resolves the samples into the OSMesa buffer, waits for GL, and returns that buffer as an
+  // Image (no copy: valid until the next frame, a resize or the context's end).
   // Drawing is expected in pixel coordinates with y = 0 at the top (see the projection set
   // up by the scene renderer): OSMesa's row 0 is GL's bottom row, so the buffer then holds
   // the top row first and needs no flip.
-  void end_frame(Image& out);
+  const Image& end_frame();
 
   struct Impl;  // defined in render/src (GL function table, handles)
   Impl& impl() { return *impl_; }

@@ -117,10 +117,12 @@ class SceneRenderer {
                double extent_m = 160.0) const;
 
   // One forecast picture. Throws lgt::Error when modes and probabilities differ in count.
-  Image render(const maps::LaneGraph& graph, const ForecastScene& scene, const View& view,
+  // The picture is the renderer's own frame buffer, not a copy: it stays valid until the
+  // next render, a resize or the renderer's end (copy it to keep it).
+  const Image& render(const maps::LaneGraph& graph, const ForecastScene& scene, const View& view,
                const Layers& layers = {});
   // A map picture: the whole graph fitted, with successor arrows and a lane-mark legend.
-  Image render_map(const maps::LaneGraph& graph);
+  const Image& render_map(const maps::LaneGraph& graph);  // same lifetime as render()
 
  private:
   struct Impl;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "lgt/render/scene_renderer.h"
@@ -57,6 +58,7 @@ class SnapshotWriter {
   std::filesystem::path folder_;
   SnapshotOptions options_;
   std::unique_ptr<SceneRenderer> renderer_;
+  std::thread::id renderer_thread_;  // the thread renderer_'s context belongs to
   std::vector<SnapshotRecord> records_;
 };
 

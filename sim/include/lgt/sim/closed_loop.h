@@ -37,6 +37,13 @@ struct LoopOptions {
   // Called with the forecasts of each tick and the states they were made from.
   std::function<void(const std::vector<Forecast>&, const SceneSnapshot&, const History&)>
       on_forecasts;
+  // true: SUMO steps on the calling thread while one worker thread keeps the histories,
+  // forecasts and grades, a few steps behind (a copy of each snapshot is handed over).
+  // The results are the same either way (the worker sees every snapshot in order); every
+  // callback above then runs on the worker thread, one at a time. false: all on the
+  // calling thread.
+  bool pipelined = true;
+  std::size_t pipeline_depth = 32;  // snapshots in flight before SUMO waits for the worker
 };
 
 struct LoopResult {
@@ -44,8 +51,14 @@ struct LoopResult {
   std::size_t steps = 0, forecasts = 0, max_vehicles = 0;
   double sim_time_s = 0.0;
   // Wall time split: SUMO stepping (step_s includes read_s, reading the states), history,
-  // forecasting, scoring.
+  // forecasting, scoring. Pipelined, history/predict/score are the worker's times (they
+  // overlap the stepping), handoff_s is what the stepping thread spent copying snapshots to
+  // the worker and stall_s what it waited for a free slot (the worker falling behind).
   double wall_s = 0.0, step_s = 0.0, read_s = 0.0, history_s = 0.0, predict_s = 0.0, score_s = 0.0;
+  double handoff_s = 0.0, stall_s = 0.0;
+  bool pipelined = false;
+  // Process CPU time (all threads) over the run.
+  double cpu_s = 0.0;
 };
 
 // Runs until the session finishes. `forecast` may be empty (bare stepping, for benchmarks).
@@ -56,8 +69,10 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
 // `reps` bare runs (SessionOptions::observe = false) alternate with `reps` closed-loop runs
 // of the same scenario; the best of each is kept, so background load hurts both alike.
 struct OverheadReport {
-  double bare_s = 0.0, full_s = 0.0;  // best wall times
-  double ratio = 0.0;                 // full_s / bare_s
+  double bare_s = 0.0, full_s = 0.0;          // best wall times
+  double ratio = 0.0;                         // full_s / bare_s
+  double bare_cpu_s = 0.0, full_cpu_s = 0.0;  // process CPU time of those best runs
+  double cpu_ratio = 0.0;                     // full_cpu_s / bare_cpu_s
   int reps = 0;
   LoopResult full;  // the last closed-loop run (its breakdown)
 };

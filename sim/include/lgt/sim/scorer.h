@@ -3,7 +3,6 @@
 
 #include <array>
 #include <cstdint>
-#include <map>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -69,27 +68,38 @@ class Scorer {
   std::size_t pending() const { return pending_count_; }
 
  private:
+  // What the scorer keeps of a vehicle's drive at each step since its oldest pending t0.
+  // One point per vehicle per step, shared by all its pending forecasts: grading reads the
+  // truth and the manoeuvre off this track instead of every forecast copying its own.
+  struct TrackPoint {
+    Eigen::Vector2d center_m;
+    double heading_rad;
+    std::int32_t road_epoch;  // +1 each time the vehicle is on a different road
+    std::int32_t lane_index;
+    bool internal;  // on a junction-internal lane
+  };
   struct Pending {
     Forecast forecast;
     AgentClass cls;
-    std::string start_road;
-    int start_lane_index;
-    double start_heading_rad;
-    std::vector<Eigen::Vector2d> truth;
-    bool crossed_junction = false;
-    bool changed_lane = false;
-    double last_heading_rad;
-    std::string last_road;
+    std::int64_t t0_step;
   };
+  struct Track {
+    std::vector<TrackPoint> points;  // points[i] is the state at step first_step + i
+    std::int64_t first_step = 0;
+    std::string road;  // the road of the newest point
+    std::int32_t road_epoch = 0;
+    std::int64_t last_seen_step = -1;
+    std::vector<Pending> pending;  // in submission order, so oldest t0 first
+    void append(std::int64_t step, const VehicleState& v);
+  };
+  std::int64_t step_of(double time_s) const;
+  GradedForecast grade(const Track& track, Pending&& p) const;
   void drop(const std::string& id, Unscorable why);
 
   std::string scenario_;
+  double step_length_s_;
   int steps_per_point_;
-  struct PendingList {
-    std::vector<Pending> items;
-    std::int64_t last_seen_step = -1;
-  };
-  std::unordered_map<std::string, PendingList> pending_;
+  std::unordered_map<std::string, Track> tracks_;  // vehicles with pending forecasts
   std::size_t pending_count_ = 0;
   RunMetrics metrics_;
 };

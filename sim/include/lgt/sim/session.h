@@ -3,7 +3,6 @@
 
 #include <memory>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "lgt/sim/snapshot.h"
@@ -32,8 +31,9 @@ class Session {
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
 
-  // Advances one step and returns the new state.
-  const SceneSnapshot& step();
+  // Advances one step and returns the new state. Without lane_positions, lane_pos_m is NaN
+  // (one libsumo lookup less per vehicle: the closed loop asks only on forecast ticks).
+  const SceneSnapshot& step(bool lane_positions = true);
   const SceneSnapshot& snapshot() const { return snapshot_; }
   // True when the end time is reached or no vehicle is running or waiting.
   bool finished() const;
@@ -51,19 +51,12 @@ class Session {
   void move_to(const std::string& vehicle_id, double x, double y, double heading_rad);
 
  private:
-  void read_state();
+  void read_state(bool lane_positions);
   SessionOptions options_;
   std::string net_file_;
-  SceneSnapshot snapshot_;
+  SceneSnapshot snapshot_, previous_;
   double end_s_ = -1.0;
   double read_s_ = 0.0;
-  // What does not change while a vehicle drives (class and size), read once per vehicle:
-  // every libsumo getter costs a lookup by id, and reading state is the loop's hot path.
-  struct StaticInfo {
-    AgentClass cls;
-    double length_m, width_m;
-  };
-  std::unordered_map<std::string, StaticInfo> static_info_;
 };
 
 // Resolves the net file a .sumocfg names (relative to the .sumocfg). Throws InputError.

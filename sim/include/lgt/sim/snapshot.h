@@ -3,7 +3,6 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <deque>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -25,8 +24,10 @@ struct VehicleState {
   double speed_mps = 0.0;
   double length_m = 5.0;
   double width_m = 1.8;
-  std::string lane_id;      // SUMO lane (may be an internal ":..." lane)
-  double lane_pos_m = 0.0;  // front bumper position along the lane
+  std::string lane_id;  // SUMO lane (may be an internal ":..." lane)
+  // Front bumper position along the lane. Session reads it only when asked (it costs a
+  // libsumo lookup per vehicle): NaN in snapshots taken without lane positions.
+  double lane_pos_m = 0.0;
   int lane_index = 0;
   std::string road_id;
 };
@@ -39,31 +40,50 @@ struct SceneSnapshot {
   std::vector<std::string> arrived, teleported, collided;
 };
 
-// One past state of a vehicle, sampled each simulation step.
+// One past state of a vehicle, sampled each simulation step (plain values: the history is
+// written for every vehicle at every step, so it holds no strings).
 struct HistoryPoint {
   double time_s = 0.0;
   Eigen::Vector2d center_m = Eigen::Vector2d::Zero();
   double heading_rad = 0.0;
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
-  std::string lane_id;
-  int lane_index = 0;
-  std::string road_id;
 };
 
-// Per-vehicle ring buffers of recent states; capacity in steps (default 5 s at 10 Hz).
+// A vehicle's recent states, oldest first: a view into History, valid until the next push.
+class HistoryView {
+ public:
+  HistoryView() = default;
+  HistoryView(const HistoryPoint* data, std::size_t size) : data_(data), size_(size) {}
+  const HistoryPoint* begin() const { return data_; }
+  const HistoryPoint* end() const { return data_ + size_; }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const HistoryPoint& operator[](std::size_t i) const { return data_[i]; }
+  const HistoryPoint& front() const { return data_[0]; }
+  const HistoryPoint& back() const { return data_[size_ - 1]; }
+
+ private:
+  const HistoryPoint* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+// Per-vehicle buffers of recent states; capacity in steps (default 5 s at 10 Hz).
 class History {
  public:
-  explicit History(std::size_t capacity = 50) : capacity_(capacity) {}
+  explicit History(std::size_t capacity = 50) : capacity_(capacity < 1 ? 1 : capacity) {}
   // Appends the snapshot's states; drops vehicles that are no longer present.
   void push(const SceneSnapshot& snapshot);
   // Oldest first; empty if unknown.
-  const std::deque<HistoryPoint>& of(const std::string& id) const;
+  HistoryView of(const std::string& id) const;
   std::size_t capacity() const { return capacity_; }
   void clear() { buffers_.clear(); }
 
  private:
+  // A sliding window over a vector of 2 x capacity points: appends are O(1) and the
+  // window is compacted to the front once the vector is full, so the view is contiguous.
   struct Buffer {
-    std::deque<HistoryPoint> points;
+    std::vector<HistoryPoint> points;
+    std::size_t first = 0;
     std::int64_t last_step = -1;
   };
   std::size_t capacity_;
