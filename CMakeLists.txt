@@ -32,6 +32,10 @@ find_package(SUMO REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Torch REQUIRED)
 find_package(PNG REQUIRED)
+# libdeflate compresses the PNG image data (about twice zlib's speed at level 1); libpng
+# writes the file around it. Debian ships a pkg-config file, no CMake package.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 add_subdirectory(maps)
 add_subdirectory(sim)

@@ -1,15 +1,20 @@
-// libpng at zlib level 1 without row filters: on our flat-coloured pictures that was both
-// the fastest and the smallest of the variants measured (1024x1024: NONE 6.7 ms / 53 kB,
-// SUB 8.1 ms / 61 kB, UP 9.2 ms / 55 kB; Z_RLE was larger and slower); adaptive filtering
-// would try all five filters on every row.
+// PNG files: libpng writes the container (signature, IHDR, chunks with their CRCs) and reads
+// files back; the image data is compressed by libdeflate in one call, level 1, rows without
+// filters. Measured on 1024x1024 forecast pictures (results/bench_render.md): zlib level 1
+// through libpng took ~5 ms, of which the deflate itself ~4.3 ms; row filters (SUB, UP,
+// Paeth) and zlib's RLE / Huffman-only strategies were all slower or larger on our
+// flat-coloured pictures.
 #include "lgt/render/png.h"
 
+#include <libdeflate.h>
 #include <png.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cstdio>
+#include <algorithm>
 #include <cstring>
+#include <memory>
 #include <fstream>
 #include <string>
 
@@ -42,14 +47,51 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& optio
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
     throw Error("png: cannot encode an empty or inconsistent image");
   }
+  if (options.compression_level < 0 || options.compression_level > 12) {
+    throw Error("png: compression level " + std::to_string(options.compression_level) +
+                " is out of 0..12");
+  }
+  // The image data as PNG scanlines (filter byte 0, then RGB or RGBA), compressed in one
+  // call. Buffers and compressor are kept per thread: a picture is 3-4 MB of scanlines.
+  const int channels = options.keep_alpha ? 4 : 3;
+  const std::size_t row_bytes = 1 + static_cast<std::size_t>(image.width) * channels;
+  thread_local std::vector<std::uint8_t> scanlines, compressed;
+  thread_local std::unique_ptr<libdeflate_compressor, void (*)(libdeflate_compressor*)> deflater{
+      nullptr, libdeflate_free_compressor};
+  thread_local int deflater_level = -1;
+  scanlines.resize(row_bytes * image.height);
+  for (int y = 0; y < image.height; ++y) {
+    std::uint8_t* out = &scanlines[row_bytes * y];
+    const std::uint8_t* in = &image.rgba[static_cast<std::size_t>(y) * image.width * 4];
+    *out++ = 0;  // filter type None
+    if (channels == 4) {
+      std::memcpy(out, in, static_cast<std::size_t>(image.width) * 4);
+    } else {
+      for (int x = 0; x < image.width; ++x, in += 4, out += 3) {
+        out[0] = in[0];
+        out[1] = in[1];
+        out[2] = in[2];
+      }
+    }
+  }
+  if (!deflater || deflater_level != options.compression_level) {
+    deflater.reset(libdeflate_alloc_compressor(options.compression_level));
+    deflater_level = options.compression_level;
+    if (!deflater) throw Error("png: cannot allocate a deflate compressor");
+  }
+  compressed.resize(libdeflate_zlib_compress_bound(deflater.get(), scanlines.size()));
+  const std::size_t packed = libdeflate_zlib_compress(deflater.get(), scanlines.data(),
+                                                      scanlines.size(), compressed.data(),
+                                                      compressed.size());
+  if (packed == 0) throw Error("png: compression failed");
+
   std::string what;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &what, on_error, on_warning);
   if (png == nullptr) throw Error("png: png_create_write_struct failed");
   png_infop info = png_create_info_struct(png);
   std::vector<std::uint8_t> bytes;
-  bytes.reserve(static_cast<std::size_t>(image.width) * image.height / 4 + 1024);
+  bytes.reserve(packed + 1024);
   Sink sink{&bytes};
-  std::vector<png_bytep> rows(image.height);
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
     throw Error("png: encoding failed: " + what);
@@ -58,15 +100,14 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& optio
   png_set_IHDR(png, info, image.width, image.height, 8,
                options.keep_alpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, options.compression_level);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-  png_write_info(png, info);
-  if (!options.keep_alpha) png_set_filler(png, 0, PNG_FILLER_AFTER);  // drop the 4th byte
-  for (int y = 0; y < image.height; ++y) {
-    rows[y] = const_cast<png_bytep>(&image.rgba[static_cast<std::size_t>(y) * image.width * 4]);
+  png_write_info(png, info);  // signature and IHDR
+  // IDAT chunks are limited to 2^31 - 1 bytes; ours are far smaller, but split anyway.
+  constexpr std::size_t kMaxChunk = std::size_t{1} << 30;
+  for (std::size_t off = 0; off < packed; off += kMaxChunk) {
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), compressed.data() + off,
+                    std::min(kMaxChunk, packed - off));
   }
-  png_write_image(png, rows.data());
-  png_write_end(png, nullptr);
+  png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
   png_destroy_write_struct(&png, &info);
   return bytes;
 }

@@ -112,10 +112,13 @@ class Consumer {
 };
 
 // Bounded hand-over of snapshots from the stepping thread to the worker. Slots are reused,
-// so copying a snapshot into one overwrites strings and vectors in place.
+// so each state is written over an old one in place. Waking a thread costs a system call
+// (tens of microseconds on a VM, against ~0.5 ms per SUMO step), so the worker is woken
+// once `batch` snapshots are ready, and either side is only notified while it waits.
 class SnapshotPipe {
  public:
-  explicit SnapshotPipe(std::size_t depth) : slots_(std::max<std::size_t>(depth, 1)) {
+  explicit SnapshotPipe(std::size_t depth)
+      : slots_(std::max<std::size_t>(depth, 2)), batch_(std::min<std::size_t>(8, slots_.size() / 2)) {
     for (auto& s : slots_) free_.push_back(&s);
   }
 
@@ -123,18 +126,24 @@ class SnapshotPipe {
   // worker has failed.
   SceneSnapshot* acquire() {
     std::unique_lock<std::mutex> lock(mutex_);
-    freed_.wait(lock, [&] { return !free_.empty() || failed_; });
+    if (free_.empty() && !failed_) {
+      stepper_waits_ = true;
+      freed_.wait(lock, [&] { return !free_.empty() || failed_; });
+      stepper_waits_ = false;
+    }
     if (failed_) return nullptr;
     SceneSnapshot* s = free_.front();
     free_.pop_front();
     return s;
   }
   void push(SceneSnapshot* s) {
+    bool wake = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       ready_.push_back(s);
+      wake = worker_waits_ && ready_.size() >= batch_;
     }
-    filled_.notify_one();
+    if (wake) filled_.notify_one();
   }
   void close() {
     {
@@ -147,18 +156,25 @@ class SnapshotPipe {
   // Worker: the next snapshot in order, nullptr when closed and drained.
   SceneSnapshot* pop() {
     std::unique_lock<std::mutex> lock(mutex_);
-    filled_.wait(lock, [&] { return !ready_.empty() || closed_; });
+    if (ready_.empty() && !closed_) {
+      // depth >= 2 * batch: when the stepper waits for a slot, at least `batch` are ready.
+      worker_waits_ = true;
+      filled_.wait(lock, [&] { return ready_.size() >= batch_ || closed_; });
+      worker_waits_ = false;
+    }
     if (ready_.empty()) return nullptr;
     SceneSnapshot* s = ready_.front();
     ready_.pop_front();
     return s;
   }
   void release(SceneSnapshot* s) {
+    bool wake = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       free_.push_back(s);
+      wake = stepper_waits_;
     }
-    freed_.notify_one();
+    if (wake) freed_.notify_one();
   }
   void fail(std::exception_ptr e) {
     {
@@ -175,10 +191,11 @@ class SnapshotPipe {
 
  private:
   std::vector<SceneSnapshot> slots_;
+  std::size_t batch_;
   std::deque<SceneSnapshot*> free_, ready_;
   std::mutex mutex_;
   std::condition_variable filled_, freed_;
-  bool closed_ = false, failed_ = false;
+  bool closed_ = false, failed_ = false, stepper_waits_ = false, worker_waits_ = false;
   std::exception_ptr error_;
 };
 
@@ -199,20 +216,25 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
   Consumer consumer(forecast, options, dt, session.end_s(), result);
   const std::int64_t steps_per_tick = consumer.steps_per_tick();
 
-  // One SUMO step; lane positions are only read for the steps that get forecasts.
-  const auto step = [&]() -> const SceneSnapshot& {
-    const auto t = Clock::now();
-    const bool tick = forecast && (session.snapshot().step + 1) % steps_per_tick == 0;
-    const SceneSnapshot& snap = session.step(tick);
+  // Lane positions are only read for the steps that get forecasts.
+  const auto next_is_tick = [&] {
+    return forecast && (session.step_index() + 1) % steps_per_tick == 0;
+  };
+  const auto count = [&](const SceneSnapshot& snap, Clock::time_point t) {
     result.step_s += seconds_since(t);
     ++result.steps;
     result.max_vehicles = std::max(result.max_vehicles, snap.vehicles.size());
-    return snap;
   };
 
   if (!options.pipelined) {
-    while (!session.finished()) consumer.consume(step());
+    while (!session.finished()) {
+      const auto t = Clock::now();
+      const SceneSnapshot& snap = session.step(next_is_tick());
+      count(snap, t);
+      consumer.consume(snap);
+    }
   } else {
+    // SUMO writes each state straight into a free slot of the pipe: nothing is copied.
     SnapshotPipe pipe(options.pipeline_depth);
     std::thread worker([&] {
       try {
@@ -226,13 +248,14 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
     });
     try {
       while (!session.finished()) {
-        const SceneSnapshot& snap = step();
         auto t = Clock::now();
         SceneSnapshot* slot = pipe.acquire();
         result.stall_s += seconds_since(t);
         if (slot == nullptr) break;  // the worker failed: its error is rethrown below
         t = Clock::now();
-        *slot = snap;
+        session.step_into(*slot, next_is_tick());
+        count(*slot, t);
+        t = Clock::now();
         pipe.push(slot);
         result.handoff_s += seconds_since(t);
       }

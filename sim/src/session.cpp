@@ -99,7 +99,7 @@ Session::Session(const SessionOptions& options) : options_(options) {
                        " (SUMO's details are on stderr above)");
     }
     end_s_ = options.end_s > 0.0 ? options.end_s : libsumo::Simulation::getEndTime();
-    read_state(true);
+    read_state(snapshot_, true);
   } catch (...) {
     if (libsumo::Simulation::isLoaded()) libsumo::Simulation::close();
     g_session_alive = false;
@@ -123,16 +123,19 @@ bool Session::finished() const {
   return libsumo::Simulation::getMinExpectedNumber() <= 0;
 }
 
-const SceneSnapshot& Session::step(bool lane_positions) {
+void Session::advance() {
   try {
     libsumo::Simulation::step();
   } catch (const std::exception& e) {
     throw Error(std::string("SUMO failed to step at t=") + fmt_double(time_s()) + ": " + e.what());
   }
+  ++step_;
+}
+
+const SceneSnapshot& Session::step(bool lane_positions) {
+  advance();
   if (options_.observe) {
-    const auto t0 = std::chrono::steady_clock::now();
-    read_state(lane_positions);
-    read_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    read_state(snapshot_, lane_positions);
   } else {
     snapshot_.time_s = libsumo::Simulation::getTime();
     snapshot_.step =
@@ -141,36 +144,48 @@ const SceneSnapshot& Session::step(bool lane_positions) {
   return snapshot_;
 }
 
-void Session::read_state(bool lane_positions) {
+void Session::step_into(SceneSnapshot& out, bool lane_positions) {
+  if (!options_.observe) throw Error("Session::step_into needs a session that observes");
+  advance();
+  read_state(out, lane_positions);
+}
+
+void Session::read_state(SceneSnapshot& s, bool lane_positions) {
   using libsumo::Vehicle;
-  // Two snapshots take turns, so the strings and vectors of the one from two steps ago are
-  // overwritten in place instead of allocated again: this is the loop's hot path, and
-  // every libsumo getter costs a lookup of the vehicle by id.
-  std::swap(snapshot_, previous_);
-  SceneSnapshot& s = snapshot_;
-  const std::vector<VehicleState>& before = previous_.vehicles;
+  const auto t0 = std::chrono::steady_clock::now();
+  // `s` is overwritten in place (its strings and vectors keep their storage): this is the
+  // loop's hot path, and every libsumo getter costs a lookup of the vehicle by id.
   s.time_s = libsumo::Simulation::getTime();
   s.step = static_cast<std::int64_t>(std::llround(s.time_s / options_.step_length_s));
+  step_ = s.step;
   const auto ids = Vehicle::getIDList();
   s.vehicles.resize(ids.size());
-  // SUMO lists vehicles sorted by id, so one forward walk over the previous step finds each
-  // vehicle's class and size (which do not change while it drives) without asking again.
-  // Should the order ever not hold, every vehicle is simply read in full.
+  // Class and size do not change while a vehicle drives: they are read once and kept in a
+  // table sorted by id. SUMO lists vehicles sorted by id too, so one forward walk over the
+  // table finds them; should that order ever not hold, vehicles are simply read in full.
+  const std::vector<StaticInfo>& known = static_info_;
+  std::vector<StaticInfo>& next = next_static_info_;
+  next.resize(ids.size());
   std::size_t j = 0;
   for (std::size_t i = 0; i < ids.size(); ++i) {
     const std::string& id = ids[i];
     VehicleState& v = s.vehicles[i];
-    while (j < before.size() && before[j].id < id) ++j;
-    if (j < before.size() && before[j].id == id) {
-      v.cls = before[j].cls;
-      v.length_m = before[j].length_m;
-      v.width_m = before[j].width_m;
+    StaticInfo& info = next[i];
+    while (j < known.size() && known[j].id < id) ++j;
+    if (j < known.size() && known[j].id == id) {
+      info.cls = known[j].cls;
+      info.length_m = known[j].length_m;
+      info.width_m = known[j].width_m;
     } else {
-      v.cls = agent_class_from_sumo(Vehicle::getVehicleClass(id));
-      v.length_m = Vehicle::getLength(id);
-      v.width_m = Vehicle::getWidth(id);
+      info.cls = agent_class_from_sumo(Vehicle::getVehicleClass(id));
+      info.length_m = Vehicle::getLength(id);
+      info.width_m = Vehicle::getWidth(id);
     }
+    info.id = id;
     v.id = id;
+    v.cls = info.cls;
+    v.length_m = info.length_m;
+    v.width_m = info.width_m;
     const auto pos = Vehicle::getPosition(id);
     v.heading_rad = heading_from_sumo_angle(Vehicle::getAngle(id));
     const Eigen::Vector2d dir(std::cos(v.heading_rad), std::sin(v.heading_rad));
@@ -191,9 +206,11 @@ void Session::read_state(bool lane_positions) {
       v.lane_index = Vehicle::getLaneIndex(id);
     }
   }
+  static_info_.swap(next_static_info_);
   s.arrived = libsumo::Simulation::getArrivedIDList();
   s.teleported = libsumo::Simulation::getStartingTeleportIDList();
   s.collided = libsumo::Simulation::getCollidingVehiclesIDList();
+  read_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void Session::move_to(const std::string& vehicle_id, double x, double y, double heading_rad) {

@@ -1,4 +1,4 @@
-// PNG encoding and decoding with libpng.
+// PNG encoding (libpng container, libdeflate compression) and decoding (libpng).
 #pragma once
 
 #include <cstdint>
@@ -10,7 +10,7 @@
 namespace lgt::render {
 
 struct PngOptions {
-  int compression_level = 1;  // zlib 0..9; 1 encodes 1024x1024 in ~8 ms and stays small
+  int compression_level = 1;  // libdeflate 0..12; 1 is the fastest that still compresses
   bool keep_alpha = false;    // false: write RGB (our pictures are opaque), 25% less data
 };
 

@@ -38,7 +38,8 @@ struct LoopOptions {
   std::function<void(const std::vector<Forecast>&, const SceneSnapshot&, const History&)>
       on_forecasts;
   // true: SUMO steps on the calling thread while one worker thread keeps the histories,
-  // forecasts and grades, a few steps behind (a copy of each snapshot is handed over).
+  // forecasts and grades, a few steps behind (SUMO's state is read straight into a free
+  // slot of a small ring the worker drains in order).
   // The results are the same either way (the worker sees every snapshot in order); every
   // callback above then runs on the worker thread, one at a time. false: all on the
   // calling thread.
@@ -52,8 +53,8 @@ struct LoopResult {
   double sim_time_s = 0.0;
   // Wall time split: SUMO stepping (step_s includes read_s, reading the states), history,
   // forecasting, scoring. Pipelined, history/predict/score are the worker's times (they
-  // overlap the stepping), handoff_s is what the stepping thread spent copying snapshots to
-  // the worker and stall_s what it waited for a free slot (the worker falling behind).
+  // overlap the stepping), handoff_s is what the stepping thread spent handing snapshots
+  // to the worker and stall_s what it waited for a free slot (the worker falling behind).
   double wall_s = 0.0, step_s = 0.0, read_s = 0.0, history_s = 0.0, predict_s = 0.0, score_s = 0.0;
   double handoff_s = 0.0, stall_s = 0.0;
   bool pipelined = false;

@@ -1,6 +1,7 @@
 // RAII owner of the one libsumo simulation a process may hold.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,6 +35,12 @@ class Session {
   // Advances one step and returns the new state. Without lane_positions, lane_pos_m is NaN
   // (one libsumo lookup less per vehicle: the closed loop asks only on forecast ticks).
   const SceneSnapshot& step(bool lane_positions = true);
+  // The same, but the state goes into `out` (overwritten in place, its storage reused)
+  // and snapshot() is left as it was: lets a caller hand snapshots to another thread
+  // without copying them. Needs SessionOptions::observe.
+  void step_into(SceneSnapshot& out, bool lane_positions = true);
+  // Steps since load (the step index of the newest state, whichever way it was read).
+  std::int64_t step_index() const { return step_; }
   const SceneSnapshot& snapshot() const { return snapshot_; }
   // True when the end time is reached or no vehicle is running or waiting.
   bool finished() const;
@@ -51,10 +58,19 @@ class Session {
   void move_to(const std::string& vehicle_id, double x, double y, double heading_rad);
 
  private:
-  void read_state(bool lane_positions);
+  void advance();
+  void read_state(SceneSnapshot& out, bool lane_positions);
   SessionOptions options_;
   std::string net_file_;
-  SceneSnapshot snapshot_, previous_;
+  SceneSnapshot snapshot_;
+  std::int64_t step_ = 0;
+  // Class and size of the vehicles of the last read, sorted by id (see read_state).
+  struct StaticInfo {
+    std::string id;
+    AgentClass cls = AgentClass::kCar;
+    double length_m = 0.0, width_m = 0.0;
+  };
+  std::vector<StaticInfo> static_info_, next_static_info_;
   double end_s_ = -1.0;
   double read_s_ = 0.0;
 };
