@@ -16,13 +16,8 @@ option(LGT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra)
 
-# Version and git revision are baked into the binary for the run manifest.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-  OUTPUT_VARIABLE LGT_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT LGT_GIT_REVISION)
-  set(LGT_GIT_REVISION "unknown")
-endif()
+# The version is baked into the binary for the run manifest; the git revision too, but
+# refreshed at every build (cli/CMakeLists.txt), not only when CMake configures.
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(pugixml REQUIRED)

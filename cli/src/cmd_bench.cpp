@@ -51,8 +51,8 @@ int bench(const BenchArgs& a) {
   };
   std::cerr << "lgt bench: " << lo.scenario << " at scale " << a.scale << ", " << a.end_s
             << " s, predictor " << predictor->name() << ", " << a.reps
-            << " alternating bare/closed-loop repetitions, "
-            << (a.serial ? "serial" : "pipelined") << " loop\n";
+            << " alternating bare/closed-loop repetitions, " << (a.serial ? "serial" : "pipelined")
+            << " loop\n";
   const auto r =
       sim::measure_overhead(so, fn, lo, a.reps, [](int rep, const sim::OverheadReport& o) {
         std::fprintf(stderr, "  rep %d: best bare %.2f s, best closed loop %.2f s\n", rep, o.bare_s,

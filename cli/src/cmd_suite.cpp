@@ -160,7 +160,7 @@ int suite(const SuiteArgs& a) {
   const json timing = {{"started_utc", started_utc},
                        {"manifest", fs::absolute(manifest_path).lexically_normal().string()},
                        {"lgt_version", LGT_VERSION},
-                       {"git_revision", LGT_GIT_REVISION},
+                       {"git_revision", git_revision()},
                        {"jobs", jobs},
                        {"threads_per_run", threads},
                        {"hardware_threads", hw},

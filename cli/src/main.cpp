@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <string>
 
 #include "commands.h"
 #include "lgt/maps/error.h"
+#include "run_common.h"
 
 namespace lgt::cli {
 int& exit_code() {
@@ -27,14 +29,15 @@ int main(int argc, char** argv) {
   mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
   if (std::getenv("SUMO_HOME") == nullptr) setenv("SUMO_HOME", "/usr/share/sumo", 0);
 
+  const std::string version = std::string("lgt " LGT_VERSION " (") + lgt::cli::git_revision() + ")";
   CLI::App app{
-      "lgt " LGT_VERSION " (" LGT_GIT_REVISION
-      ")\n"
-      "SUMO traffic simulation coupled with the Lane Graph Transformer trajectory predictor:\n"
-      "forecast six futures for every vehicle, grade them online against what SUMO then does\n"
-      "(Argoverse 2 minADE/minFDE/MR/brier-minFDE), and render forecast pictures headlessly.",
+      version +
+          "\n"
+          "SUMO traffic simulation coupled with the Lane Graph Transformer trajectory predictor:\n"
+          "forecast six futures for every vehicle, grade them online against what SUMO then does\n"
+          "(Argoverse 2 minADE/minFDE/MR/brier-minFDE), and render forecast pictures headlessly.",
       "lgt"};
-  app.set_version_flag("--version", std::string("lgt " LGT_VERSION " (" LGT_GIT_REVISION ")"));
+  app.set_version_flag("--version", version);
   app.require_subcommand(1);
   app.footer(
       "Exit codes: 0 ok, 2 bad input, 1 internal error.\nRun 'lgt <command> --help' for a "

@@ -3,8 +3,12 @@
 #include <ctime>
 #include <thread>
 
+#include "lgt_git_revision.h"
+
 namespace lgt::cli {
 namespace fs = std::filesystem;
+
+const char* git_revision() { return LGT_GIT_REVISION; }
 
 std::string default_scenario() {
   return (fs::path(LGT_SOURCE_DIR) / "scenarios" / "default" / "default.sumocfg").string();
@@ -40,7 +44,7 @@ fs::path make_run_dir(const std::string& results_dir, const std::string& scenari
 
 nlohmann::json base_manifest(const std::string& command) {
   return {{"lgt_version", LGT_VERSION},
-          {"git_revision", LGT_GIT_REVISION},
+          {"git_revision", git_revision()},
           {"command", command},
           {"started_utc", utc_stamp("%Y-%m-%dT%H:%M:%SZ")},
           {"hardware_threads", std::thread::hardware_concurrency()}};

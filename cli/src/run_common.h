@@ -16,6 +16,9 @@ std::filesystem::path make_run_dir(const std::string& results_dir, const std::st
                                    const std::string& predictor, int seed);
 // The current UTC time formatted with strftime's format.
 std::string utc_stamp(const char* format);
+// The git revision of the build ("<12 hex>", "-dirty" with uncommitted changes, or
+// "unknown"), refreshed at every build; only run_common.cpp sees the generated header.
+const char* git_revision();
 // lgt version, git revision, command, UTC start time, host cores.
 nlohmann::json base_manifest(const std::string& command);
 

@@ -10,12 +10,12 @@
 #include <png.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
-#include <algorithm>
 #include <cstring>
-#include <memory>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include "lgt/maps/error.h"
@@ -80,9 +80,8 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& optio
     if (!deflater) throw Error("png: cannot allocate a deflate compressor");
   }
   compressed.resize(libdeflate_zlib_compress_bound(deflater.get(), scanlines.size()));
-  const std::size_t packed = libdeflate_zlib_compress(deflater.get(), scanlines.data(),
-                                                      scanlines.size(), compressed.data(),
-                                                      compressed.size());
+  const std::size_t packed = libdeflate_zlib_compress(
+      deflater.get(), scanlines.data(), scanlines.size(), compressed.data(), compressed.size());
   if (packed == 0) throw Error("png: compression failed");
 
   std::string what;

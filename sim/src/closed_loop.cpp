@@ -118,7 +118,8 @@ class Consumer {
 class SnapshotPipe {
  public:
   explicit SnapshotPipe(std::size_t depth)
-      : slots_(std::max<std::size_t>(depth, 2)), batch_(std::min<std::size_t>(8, slots_.size() / 2)) {
+      : slots_(std::max<std::size_t>(depth, 2)),
+        batch_(std::min<std::size_t>(8, slots_.size() / 2)) {
     for (auto& s : slots_) free_.push_back(&s);
   }
 

@@ -144,8 +144,8 @@ void Scorer::drop(const std::string& id, Unscorable why) {
 GradedForecast Scorer::grade(const Track& track, Pending&& p) const {
   // Truth point k (k = 1..60) is the state at t0 + k * 0.1 s.
   const auto at = [&](std::int64_t k) -> const TrackPoint& {
-    return track.points[static_cast<std::size_t>(p.t0_step - track.first_step +
-                                                 k * steps_per_point_)];
+    return track
+        .points[static_cast<std::size_t>(p.t0_step - track.first_step + k * steps_per_point_)];
   };
   const TrackPoint& start = at(0);
   const TrackPoint& last = at(kHorizonSteps);

@@ -1,8 +1,8 @@
 // RAII owner of one off-screen OpenGL context (OSMesa, software llvmpipe: no display, no GPU).
 //
 // A Context renders into a 4x multisampled framebuffer object that end_frame() resolves
-// into the OSMesa colour buffer and returns as an Image, without copying it. On llvmpipe that resolve is most
-// of a frame's fixed cost (~8 ms of CPU at 1024x1024, see results/bench_render.md;
+// into the OSMesa colour buffer and returns as an Image, without copying it. On llvmpipe that
+// resolve is most of a frame's fixed cost (~8 ms of CPU at 1024x1024, see results/bench_render.md;
 // 2x2 supersampling measured slower still); Antialiasing::kNone skips it. It belongs to the thread
 // that created it (OSMesa binds contexts per thread): create one per rendering thread. All GL entry
 // points are fetched through OSMesaGetProcAddress, so the context keeps working in a process that

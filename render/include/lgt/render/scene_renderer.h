@@ -120,7 +120,7 @@ class SceneRenderer {
   // The picture is the renderer's own frame buffer, not a copy: it stays valid until the
   // next render, a resize or the renderer's end (copy it to keep it).
   const Image& render(const maps::LaneGraph& graph, const ForecastScene& scene, const View& view,
-               const Layers& layers = {});
+                      const Layers& layers = {});
   // A map picture: the whole graph fitted, with successor arrows and a lane-mark legend.
   const Image& render_map(const maps::LaneGraph& graph);  // same lifetime as render()
 
