@@ -40,6 +40,7 @@ struct RunArgs {
   bool save_forecasts = false;
   bool quiet = false;
   bool serial = false;
+  std::vector<std::string> drive;
   int threads = 2;
   // Snapshots (pictures of chosen forecasts).
   bool snapshots = false;
@@ -203,6 +204,7 @@ int run(const RunArgs& a) {
   lo.predict_every_s = a.predict_every_s;
   lo.min_history_s = a.min_history_s;
   lo.pipelined = !a.serial;
+  lo.drive = a.drive;
   lo.on_progress = [&](const sim::LoopProgress& p) {
     char text[160];
     std::snprintf(text, sizeof(text),
@@ -269,7 +271,12 @@ int run(const RunArgs& a) {
                      {"handoff", r.handoff_s},
                      {"stall", r.stall_s},
                      {"cpu", r.cpu_s}}},
-                   {"pipelined", r.pipelined}});
+                   {"pipelined", r.pipelined},
+                   {"drive", a.drive},
+                   {"driven_steps", r.driven_steps},
+                   {"drive_refused", r.drive_refused},
+                   {"drive_handed_back", r.drive_handed_back},
+                   {"collided_vehicles", r.collided_vehicles}});
   nlohmann::json out = sim::to_json(r.metrics);
   out["manifest"] = manifest;
   graded_csv.commit();
@@ -289,6 +296,17 @@ int run(const RunArgs& a) {
     std::cout.unsetf(std::ios::fixed);
   }
   sim::print_metric_table(std::cout, r.metrics);
+  if (!a.drive.empty()) {
+    std::cout << "driven by the predictor: " << a.drive.size() << " vehicle(s), " << r.driven_steps
+              << " placed steps, " << r.drive_refused << " placements refused by SUMO, "
+              << r.drive_handed_back << " hand-backs to SUMO on a route's last edge; "
+              << r.collided_vehicles << " vehicles in collisions (SUMO removes them)\n";
+    for (const auto& id : r.never_driven) {
+      std::cerr << "lgt run: note: vehicle " << id
+                << " was never forecast, so it was never driven (no such id, or it did not "
+                   "stay long enough)\n";
+    }
+  }
   if (snapshots) {
     std::cout << "snapshots: " << pictures << " pictures, index "
               << (snapshots->folder() / "index.html").string() << "\n";
@@ -335,6 +353,11 @@ void add(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   cmd->add_flag("-q,--quiet", opts->quiet, "no progress, only the final table");
+  cmd->add_option("--drive", opts->drive,
+                  "let the predictor drive these vehicles (ids, comma-separated or repeated): "
+                  "each is moved along its most probable mode until the next tick, so the "
+                  "forecasts change the traffic; their own forecasts are not graded")
+      ->delimiter(',');
   cmd->add_flag("--serial", opts->serial,
                 "grade and forecast on the stepping thread instead of a worker thread that "
                 "runs a few steps behind SUMO (same results, slower)");

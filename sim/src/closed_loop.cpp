@@ -10,6 +10,8 @@
 #include <limits>
 #include <mutex>
 #include <thread>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "lgt/maps/error.h"
 
@@ -40,6 +42,7 @@ class Consumer {
         scorer_(options.scenario, dt),
         history_(options.history_steps) {
     steps_per_tick_ = static_cast<std::int64_t>(std::lround(options.predict_every_s / dt));
+    driven_.insert(options.drive.begin(), options.drive.end());
     progress_steps_ = std::max<std::int64_t>(1, std::lround(options.progress_every_s / dt));
     min_points_ = static_cast<std::size_t>(std::lround(options.min_history_s / dt)) + 1;
   }
@@ -48,6 +51,7 @@ class Consumer {
 
   void consume(const SceneSnapshot& snap) {
     if (options_.on_step) options_.on_step(snap);
+    result_.collided_vehicles += snap.collided.size();
 
     auto t = Clock::now();
     auto graded = scorer_.observe(snap);
@@ -71,6 +75,37 @@ class Consumer {
   void finish() {
     scorer_.finish();
     result_.metrics = scorer_.metrics();
+    for (const auto& id : options_.drive) {
+      if (ever_planned_.count(id) == 0) result_.never_driven.push_back(id);
+    }
+  }
+
+  // Places the driven vehicles for the coming step along their latest plans.
+  void drive(Session& session) {
+    for (auto it = plans_.begin(); it != plans_.end();) {
+      Plan& plan = it->second;
+      if (plan.next >= plan.centers.size()) {
+        it = plans_.erase(it);
+        continue;
+      }
+      const std::size_t ahead = std::min(plan.centers.size() - 1, plan.next + 10);
+      const double next_second_m = (plan.centers[ahead] - plan.centers[plan.next]).norm();
+      if (session.distance_to_route_end(it->first) < std::max(10.0, 2.0 * next_second_m)) {
+        // A placed vehicle never passes its arrival point: SUMO finishes the trip.
+        ++result_.drive_handed_back;
+        it = plans_.erase(it);
+        continue;
+      }
+      if (session.place(it->first, plan.centers[plan.next], plan.headings[plan.next],
+                        plan.length_m)) {
+        ++plan.next;
+        ++result_.driven_steps;
+        ++it;
+      } else {
+        ++result_.drive_refused;  // gone, or SUMO cannot map it: SUMO drives it again
+        it = plans_.erase(it);
+      }
+    }
   }
 
  private:
@@ -93,10 +128,46 @@ class Consumer {
     std::size_t vi = 0;
     for (std::size_t i = 0; i < targets_.size(); ++i) {
       while (snap.vehicles[vi].id != targets_[i]) ++vi;
+      if (!driven_.empty() && driven_.count(targets_[i]) > 0) {
+        plan(snap.vehicles[vi], forecasts[i]);
+        scorer_.not_graded(Unscorable::kDriven);  // it would be graded against itself
+        continue;
+      }
       scorer_.submit(std::move(forecasts[i]), snap.vehicles[vi]);
     }
     result_.forecasts += targets_.size();
     result_.score_s += seconds_since(t);
+  }
+
+  // The most probable mode of a driven vehicle's latest forecast, one point per step.
+  struct Plan {
+    std::vector<Eigen::Vector2d> centers;
+    std::vector<double> headings;
+    double length_m = 0.0;
+    std::size_t next = 0;
+  };
+  void plan(const VehicleState& v, const Forecast& f) {
+    if (f.modes.empty()) return;
+    std::size_t best = 0;
+    for (std::size_t m = 1; m < f.modes.size() && m < f.probabilities.size(); ++m) {
+      if (f.probabilities[m] > f.probabilities[best]) best = m;
+    }
+    Plan p;
+    p.length_m = v.length_m;
+    p.centers = f.modes[best];
+    // Heading along the motion over the next second of the mode (a chord, so that the
+    // 0.1 s wobble of a forecast does not swing it); a vehicle that (nearly) stands keeps
+    // its heading.
+    double heading = v.heading_rad;
+    const std::size_t n = p.centers.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const Eigen::Vector2d& from = k == 0 ? v.center_m : p.centers[k - 1];
+      const Eigen::Vector2d d = p.centers[std::min(n - 1, k + 9)] - from;
+      if (d.norm() > 0.5) heading = std::atan2(d.y(), d.x());
+      p.headings.push_back(heading);
+    }
+    plans_[v.id] = std::move(p);
+    ever_planned_.insert(v.id);
   }
 
   const ForecastFn& forecast_;
@@ -107,6 +178,8 @@ class Consumer {
   History history_;
   MetricAccumulator running_;
   std::vector<std::string> targets_;
+  std::unordered_set<std::string> driven_, ever_planned_;
+  std::unordered_map<std::string, Plan> plans_;
   std::int64_t steps_per_tick_ = 1, progress_steps_ = 1;
   std::size_t min_points_ = 1;
 };
@@ -211,7 +284,9 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
   }
 
   LoopResult result;
-  result.pipelined = options.pipelined;
+  // Driving needs a tick's forecasts before SUMO's next step: no worker a few steps behind.
+  const bool pipelined = options.pipelined && options.drive.empty();
+  result.pipelined = pipelined;
   const auto start = Clock::now();
   const double cpu0 = process_cpu_s();
   Consumer consumer(forecast, options, dt, session.end_s(), result);
@@ -227,8 +302,9 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
     result.max_vehicles = std::max(result.max_vehicles, snap.vehicles.size());
   };
 
-  if (!options.pipelined) {
+  if (!pipelined) {
     while (!session.finished()) {
+      if (!options.drive.empty()) consumer.drive(session);
       const auto t = Clock::now();
       const SceneSnapshot& snap = session.step(next_is_tick());
       count(snap, t);

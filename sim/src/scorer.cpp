@@ -67,6 +67,8 @@ const char* to_string(Unscorable u) {
       return "collided";
     case Unscorable::kRunEnded:
       return "run_ended";
+    case Unscorable::kDriven:
+      return "driven";
   }
   return "left_network";
 }

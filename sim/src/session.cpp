@@ -213,12 +213,34 @@ void Session::read_state(SceneSnapshot& s, bool lane_positions) {
   read_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void Session::move_to(const std::string& vehicle_id, double x, double y, double heading_rad) {
-  const double angle_deg = 90.0 - heading_rad * 180.0 / kPi;
+double Session::distance_to_route_end(const std::string& vehicle_id) const {
   try {
-    libsumo::Vehicle::moveToXY(vehicle_id, "", -1, x, y, angle_deg, 2);
+    const int index = libsumo::Vehicle::getRouteIndex(vehicle_id);
+    const auto route = libsumo::Vehicle::getRoute(vehicle_id);
+    if (index < 0 || static_cast<std::size_t>(index) + 1 < route.size()) {
+      return std::numeric_limits<double>::infinity();
+    }
+    const std::string lane = libsumo::Vehicle::getLaneID(vehicle_id);
+    return libsumo::Lane::getLength(lane) - libsumo::Vehicle::getLanePosition(vehicle_id);
+  } catch (const std::exception&) {
+    return std::numeric_limits<double>::infinity();  // unknown vehicle: place() reports it
+  }
+}
+
+bool Session::place(const std::string& vehicle_id, const Eigen::Vector2d& center_m,
+                    double heading_rad, double length_m, std::string* why) {
+  // SUMO positions a vehicle by the middle of its front bumper.
+  const Eigen::Vector2d front =
+      center_m + 0.5 * length_m * Eigen::Vector2d(std::cos(heading_rad), std::sin(heading_rad));
+  try {
+    // No angle of ours: the vehicle takes the direction of the lane it is mapped onto, so
+    // a wobbly forecast cannot turn it sideways (or around) on a straight road.
+    libsumo::Vehicle::moveToXY(vehicle_id, "", -1, front.x(), front.y(),
+                               libsumo::INVALID_DOUBLE_VALUE, 1);
+    return true;
   } catch (const std::exception& e) {
-    throw InputError("vehicle " + vehicle_id + ": moveToXY failed: " + e.what());
+    if (why != nullptr) *why = e.what();
+    return false;
   }
 }
 

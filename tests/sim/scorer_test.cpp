@@ -100,8 +100,12 @@ TEST(Scorer, LaneChangeAndJunctionAreRecognised) {
   }
   ASSERT_EQ(all.size(), 2u);
   for (const auto& g : all) {
-    if (g.forecast.vehicle_id == "lc") EXPECT_EQ(g.maneuver, Maneuver::kLaneChange);
-    if (g.forecast.vehicle_id == "jn") EXPECT_EQ(g.maneuver, Maneuver::kJunctionStraight);
+    if (g.forecast.vehicle_id == "lc") {
+      EXPECT_EQ(g.maneuver, Maneuver::kLaneChange);
+    }
+    if (g.forecast.vehicle_id == "jn") {
+      EXPECT_EQ(g.maneuver, Maneuver::kJunctionStraight);
+    }
   }
 }
 
@@ -123,7 +127,9 @@ TEST(Scorer, AtHalfTheForecastStepTruthIsEveryOtherStep) {
   for (int k = 1; k <= 2 * kHorizonSteps; ++k) {
     auto g = scorer.observe(at(20 + k, 10.0 + 0.5 * k));
     graded.insert(graded.end(), g.begin(), g.end());
-    if (k < 2 * kHorizonSteps) ASSERT_TRUE(graded.empty()) << "graded early at step " << k;
+    if (k < 2 * kHorizonSteps) {
+      ASSERT_TRUE(graded.empty()) << "graded early at step " << k;
+    }
   }
   ASSERT_EQ(graded.size(), 1u);
   EXPECT_NEAR(graded[0].score.min_fde6, 0.0, 1e-9);

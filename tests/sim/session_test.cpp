@@ -90,6 +90,59 @@ TEST(Session, AnErrorOnTheWorkerThreadReachesTheCaller) {
   EXPECT_EQ(calls, 3);
 }
 
+TEST(Session, ADrivenVehicleFollowsItsForecastAndIsNotGraded) {
+  // On the straight road SUMO would keep every car at 20 m/s; the "predictor" here plans
+  // the driven car at half its speed, so its track shows who drives it.
+  SessionOptions so;
+  so.sumocfg = scenario("straight_road");
+  so.end_s = 40.0;
+  Session session(so);
+  auto cv = predictor::make_constant_velocity();
+  const std::string driven = "cv.1";
+  const auto fn = [&](const SceneSnapshot& s, const History& h,
+                      const std::vector<std::string>& targets) {
+    auto out = cv->predict({&s, &h, nullptr, targets});
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      if (targets[i] != driven) continue;
+      const VehicleState* v = nullptr;
+      for (const auto& x : s.vehicles) {
+        if (x.id == driven) v = &x;
+      }
+      for (auto& mode : out[i].modes) {
+        for (int k = 0; k < kHorizonSteps; ++k) {
+          mode[k] = v->center_m + 0.5 * v->velocity_mps * 0.1 * (k + 1);
+        }
+      }
+    }
+    return out;
+  };
+  LoopOptions lo;
+  lo.drive = {driven, "nobody"};
+  std::vector<std::pair<double, double>> track;  // (t, x) of the driven car
+  lo.on_step = [&](const SceneSnapshot& s) {
+    for (const auto& v : s.vehicles) {
+      if (v.id == driven) track.push_back({s.time_s, v.center_m.x()});
+    }
+  };
+  const LoopResult r = run_closed_loop(session, fn, lo);
+  EXPECT_FALSE(r.pipelined) << "driving needs the serial loop";
+  EXPECT_GT(r.driven_steps, 100u);
+  EXPECT_EQ(r.drive_refused, 0u);
+  EXPECT_EQ(r.never_driven, std::vector<std::string>{"nobody"});
+  EXPECT_GT(r.metrics.unscorable[static_cast<int>(Unscorable::kDriven)], 10u);
+  ASSERT_GT(track.size(), 200u);
+  // Once driven (after its first forecast, at >= 1 s of history), the car moves at about
+  // 10 m/s, not SUMO's 20 m/s.
+  int slow = 0, fast = 0;
+  for (std::size_t k = 30; k + 10 < track.size(); k += 10) {
+    const double v =
+        (track[k + 10].second - track[k].second) / (track[k + 10].first - track[k].first);
+    (v < 14.0 ? slow : fast)++;
+  }
+  EXPECT_GT(slow, 3 * fast) << slow << " slow vs " << fast << " fast seconds";
+  EXPECT_EQ(r.collided_vehicles, 0u);
+}
+
 TEST(Session, VehiclesComeSortedByIdAndLanePositionsOnlyWhenAsked) {
   // Session::read_state reuses class and size from the previous step by walking both id
   // lists in order; SUMO lists vehicles sorted by id. Should that change, the reads stay

@@ -44,6 +44,12 @@ struct LoopOptions {
   // callback above then runs on the worker thread, one at a time. false: all on the
   // calling thread.
   bool pipelined = true;
+  // Vehicles the predictor drives: from each tick to the next, such a vehicle is placed
+  // (libsumo moveToXY) along its most probable forecast mode instead of SUMO's own model,
+  // so the forecasts change the traffic they are graded in. Its own forecasts are not
+  // graded (Unscorable::kDriven). Driving needs each tick's forecasts before SUMO's next
+  // step, so a loop that drives runs serially.
+  std::vector<std::string> drive;
   std::size_t pipeline_depth = 32;  // snapshots in flight before SUMO waits for the worker
 };
 
@@ -58,6 +64,12 @@ struct LoopResult {
   double wall_s = 0.0, step_s = 0.0, read_s = 0.0, history_s = 0.0, predict_s = 0.0, score_s = 0.0;
   double handoff_s = 0.0, stall_s = 0.0;
   bool pipelined = false;
+  // Steps in which a driven vehicle was placed, placements SUMO refused (the vehicle is then
+  // left to SUMO until its next forecast) and plans dropped because the vehicle reached the
+  // last edge of its route (SUMO finishes the trip: a placed vehicle never arrives).
+  std::size_t driven_steps = 0, drive_refused = 0, drive_handed_back = 0;
+  std::vector<std::string> never_driven;  // ids in LoopOptions::drive never forecast
+  std::size_t collided_vehicles = 0;      // vehicles SUMO reported in collisions (removed)
   // Process CPU time (all threads) over the run.
   double cpu_s = 0.0;
 };

@@ -28,8 +28,10 @@ bool maneuver_from_string(const std::string& s, Maneuver* out);
 bool agent_class_from_string(const std::string& s, AgentClass* out);
 
 // Why a forecast could not be graded.
-enum class Unscorable : std::uint8_t { kLeftNetwork, kTeleported, kCollided, kRunEnded };
-inline constexpr int kNumUnscorable = 4;
+// kDriven: the predictor drove the vehicle (LoopOptions::drive), so its own forecasts would
+// be graded against themselves.
+enum class Unscorable : std::uint8_t { kLeftNetwork, kTeleported, kCollided, kRunEnded, kDriven };
+inline constexpr int kNumUnscorable = 5;
 const char* to_string(Unscorable u);
 
 struct GradedForecast {
@@ -61,6 +63,8 @@ class Scorer {
   void submit(Forecast forecast, const VehicleState& vehicle);
   // Feeds the state after one more step; returns the forecasts whose horizon ended now.
   std::vector<GradedForecast> observe(const SceneSnapshot& snapshot);
+  // Counts a forecast that is not submitted, by cause (e.g. kDriven).
+  void not_graded(Unscorable why) { ++metrics_.unscorable[static_cast<int>(why)]; }
   // Ends the run: what is still pending is counted as kRunEnded.
   void finish();
 

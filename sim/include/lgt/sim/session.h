@@ -53,9 +53,19 @@ class Session {
   // Wall time spent reading vehicle states from libsumo so far (part of step()).
   double read_s() const { return read_s_; }
 
-  // Drives a vehicle along an explicit trajectory (moveToXY each step) — used when the
-  // predictor controls chosen vehicles.
-  void move_to(const std::string& vehicle_id, double x, double y, double heading_rad);
+  // Places a vehicle for the next step with its box centre at `center_m` (`heading_rad`
+  // and the length locate the front bumper SUMO positions by). libsumo moveToXY with
+  // keepRoute = 1: mapped onto the nearest point of its own route and facing along that
+  // lane, so the forecast sets where along the route the vehicle is and how fast it went,
+  // while which way it turns stays SUMO's. Used when the predictor drives chosen
+  // vehicles. Returns false, with SUMO's reason in *why, when SUMO refuses (e.g. the
+  // vehicle has left).
+  // Metres to the end of the vehicle's last route edge once it drives on that edge,
+  // infinity before (a placed vehicle never passes its arrival point, so the caller hands
+  // it back to SUMO near there to finish the trip).
+  double distance_to_route_end(const std::string& vehicle_id) const;
+  bool place(const std::string& vehicle_id, const Eigen::Vector2d& center_m, double heading_rad,
+             double length_m, std::string* why = nullptr);
 
  private:
   void advance();
