@@ -33,3 +33,7 @@ cli_test(cli_bench_small 0 "overhead ratio" ${LGT} bench ${SCN}/ci_small/ci_smal
 cli_test(cli_run_snapshots 0 "snapshots: 3 pictures" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lane --snapshots --snapshot-worst 3 --snapshot-size 256 -q -o ${OUT}/snapshots)
 cli_test(cli_run_snapshot_bad_view 2 "snapshot-view" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg --snapshots --snapshot-view upside)
 cli_test(cli_map_png 0 "picture +.*lanes.png" ${LGT} map ${SCN}/ci_small/ci_small.net.xml --png ${OUT}/lanes.png --png-size 512)
+# The predictor drives a vehicle: placed steps are reported, its forecasts are not graded.
+cli_test(cli_run_drive 0 "driven by the predictor: 1 vehicle\\(s\\), [1-9][0-9]* placed steps" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --drive veh2 -q -o ${OUT}/drive)
+cli_test(cli_run_drive_unknown_id 0 "vehicle nobody was never forecast" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 30 --drive nobody -q -o ${OUT}/drive_nobody)
+cli_test(cli_run_serial 0 "all +[1-9][0-9]* " ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --serial -q -o ${OUT}/serial)
