@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 
@@ -11,7 +12,9 @@
 namespace lgt {
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  tmp_path_ = path_ + ".tmp." + std::to_string(::getpid());
+  // Unique per process and object, so concurrent writers of one name never share a file.
+  static std::atomic<unsigned> counter{0};
+  tmp_path_ = path_ + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   out_.open(tmp_path_, std::ios::binary | std::ios::trunc);
   if (!out_) throw InputError(path_ + ": cannot write (temporary file " + tmp_path_ + ")");
 }
@@ -37,6 +40,13 @@ void AtomicFile::commit() {
   std::filesystem::rename(tmp_path_, path_, ec);
   if (ec) throw Error(path_ + ": cannot rename temporary file into place: " + ec.message());
   committed_ = true;
+  // Make the rename itself durable.
+  const std::filesystem::path parent = std::filesystem::path(path_).parent_path();
+  const std::string dir = parent.empty() ? "." : parent.string();
+  if (const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY); dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {

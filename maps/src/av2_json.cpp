@@ -1,18 +1,13 @@
 #include "lgt/maps/av2_json.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <type_traits>
 
+#include "lgt/maps/atomic_file.h"
 #include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
 #include "problems.h"
@@ -204,48 +199,7 @@ std::string to_av2_json(const LaneGraph& graph) {
 }
 
 void write_av2_json(const LaneGraph& graph, const std::string& path) {
-  const std::string text = to_av2_json(graph);
-  const std::filesystem::path target(path);
-  const std::filesystem::path dir =
-      target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-  std::string tmp = (dir / ("." + target.filename().string() + ".tmpXXXXXX")).string();
-  const int fd = ::mkstemp(tmp.data());
-  if (fd < 0) {
-    throw InputError(path + ": cannot create a temporary file in " + dir.string() + ": " +
-                     std::strerror(errno));
-  }
-  const auto fail = [&](const char* what) {
-    const std::string reason = std::strerror(errno);
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    throw InputError(path + ": " + what + ": " + reason);
-  };
-  for (std::size_t done = 0; done < text.size();) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail("write failed");
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  // mkstemp creates 0600; a map is an ordinary output file.
-  if (::fchmod(fd, 0644) != 0) fail("chmod failed");
-  if (::fsync(fd) != 0) fail("fsync failed");
-  if (::close(fd) != 0) {
-    const std::string reason = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw InputError(path + ": close failed: " + reason);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw InputError(path + ": rename failed: " + reason);
-  }
-  // Make the rename itself durable.
-  if (const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY); dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  write_file_atomic(path, to_av2_json(graph));
 }
 
 LaneGraph from_av2_json(const std::string& json_text, const std::string& source) {

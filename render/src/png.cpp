@@ -8,16 +8,14 @@
 
 #include <libdeflate.h>
 #include <png.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <memory>
 #include <string>
 
+#include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 
 namespace lgt::render {
@@ -113,29 +111,10 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& optio
 
 void write_png(const Image& image, const std::filesystem::path& path, const PngOptions& options) {
   const std::vector<std::uint8_t> bytes = encode_png(image, options);
-  // Unique per process and call, so concurrent writers of one name never share a tmp file.
-  static std::atomic<unsigned> counter{0};
-  std::filesystem::path tmp = path;
-  tmp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw InputError(path.string() + ": cannot write picture (cannot create " + tmp.string() +
-                       ")");
-    out.write(reinterpret_cast<const char*>(bytes.data()),
-              static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) {
-      std::filesystem::remove(tmp);
-      throw InputError(path.string() + ": write failed (disk full?)");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw InputError(path.string() + ": cannot move picture into place: " + ec.message());
-  }
+  AtomicFile out(path.string());  // InputError naming the file when it cannot be created
+  out.stream().write(reinterpret_cast<const char*>(bytes.data()),
+                     static_cast<std::streamsize>(bytes.size()));
+  out.commit();
 }
 
 Image read_png(const std::filesystem::path& path) {
