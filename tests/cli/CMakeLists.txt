@@ -1,13 +1,16 @@
 # The CLI itself, with real arguments: exit codes, one-line errors, outputs.
-# expect_exit.sh CODE PATTERN CMD... passes when CMD exits with CODE and prints PATTERN.
+# cli_test(NAME CODE PATTERN CMD...) passes when CMD exits with CODE and its output matches
+# the regex PATTERN (cmake/ExpectExit.cmake: also no crash, and an error line for 1 and 2).
 set(LGT $<TARGET_FILE:lgt>)
 set(SCN ${PROJECT_SOURCE_DIR}/scenarios)
 set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
-set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh)
 
-function(cli_test name code pattern)
-  add_test(NAME ${name} COMMAND ${EXPECT} ${code} ${pattern} ${ARGN})
+function(cli_test name code pattern cmd)
+  list(JOIN ARGN "|" args)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DCMD=${cmd} "-DARGS=${args}" -DEXPECT_CODE=${code}
+            "-DEXPECT_OUTPUT=${pattern}" -P ${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "SUMO_HOME=${SUMO_HOME_DIR}" TIMEOUT 300
                                           LABELS cli)
 endfunction()
