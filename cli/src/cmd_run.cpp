@@ -203,7 +203,9 @@ int run(const RunArgs& a) {
   lo.scenario = scenario;
   lo.predict_every_s = a.predict_every_s;
   lo.min_history_s = a.min_history_s;
-  lo.pipelined = !a.serial;
+  // Pictures are drawn where forecasts are graded; an OSMesa context belongs to the thread
+  // that made it, so a run with snapshots keeps everything on this thread.
+  lo.pipelined = !a.serial && !snapshots;
   lo.drive = a.drive;
   lo.on_progress = [&](const sim::LoopProgress& p) {
     char text[160];
@@ -360,7 +362,8 @@ void add(CLI::App& app) {
       ->delimiter(',');
   cmd->add_flag("--serial", opts->serial,
                 "grade and forecast on the stepping thread instead of a worker thread that "
-                "runs a few steps behind SUMO (same results, slower)");
+                "runs a few steps behind SUMO (same results, slower; runs with --snapshots "
+                "or --drive are always serial)");
   auto* snap = "Snapshots";
   cmd->add_flag("--snapshots", opts->snapshots,
                 "write pictures of chosen forecasts to <run>/snapshots/ with index.html and\n"

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
-#include <thread>
 
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
@@ -74,23 +73,13 @@ SnapshotWriter::SnapshotWriter(const fs::path& run_dir, SnapshotOptions options)
   std::error_code ec;
   fs::create_directories(folder_, ec);
   if (ec) throw InputError(folder_.string() + ": cannot create snapshot folder: " + ec.message());
-  // Made here so that a missing OSMesa or font fails before the run, not at its first picture.
   renderer_ =
       std::make_unique<SceneRenderer>(options_.size_px, options_.size_px, options_.renderer);
-  renderer_thread_ = std::this_thread::get_id();
 }
 
 SnapshotWriter::~SnapshotWriter() = default;
 
 fs::path SnapshotWriter::write(const maps::LaneGraph& graph, const ForecastScene& scene) {
-  if (std::this_thread::get_id() != renderer_thread_) {
-    // An OSMesa context belongs to its thread (the closed loop grades on a worker thread):
-    // draw with a renderer of the calling thread.
-    renderer_.reset();
-    renderer_ =
-        std::make_unique<SceneRenderer>(options_.size_px, options_.size_px, options_.renderer);
-    renderer_thread_ = std::this_thread::get_id();
-  }
   const View view = renderer_->view_of(options_.view, graph, scene, options_.extent_m);
   const std::string file = safe_name(scene.target_id) + "_" + fmt("%.1f", scene.time_s) + ".png";
   const fs::path path = folder_ / file;

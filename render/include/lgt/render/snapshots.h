@@ -8,7 +8,6 @@
 #include <optional>
 #include <set>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "lgt/render/scene_renderer.h"
@@ -58,7 +57,6 @@ class SnapshotWriter {
   std::filesystem::path folder_;
   SnapshotOptions options_;
   std::unique_ptr<SceneRenderer> renderer_;
-  std::thread::id renderer_thread_;  // the thread renderer_'s context belongs to
   std::vector<SnapshotRecord> records_;
 };
 
