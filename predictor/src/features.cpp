@@ -49,8 +49,8 @@ struct Frame {
 };
 
 // Fills one agent's T x 8 block from its history (oldest first) and current state.
-void fill_agent(float* out, sim::HistoryView hist, const sim::VehicleState& now,
-                double t0, const Frame& frame, const FeatureOptions& opt) {
+void fill_agent(float* out, sim::HistoryView hist, const sim::VehicleState& now, double t0,
+                const Frame& frame, const FeatureOptions& opt) {
   const int T = opt.history_steps;
   std::vector<const sim::HistoryPoint*> slot(T, nullptr);
   const sim::HistoryPoint current{t0, now.center_m, now.heading_rad, now.velocity_mps};

@@ -555,12 +555,13 @@ void Painter::forecast_legend(const ForecastScene& scene) {
   if (!scene.history.empty()) rows.push_back({"history", 1, palette::kHistory, {}, 1});
   if (!scene.truth.empty()) rows.push_back({"ground truth", 1, palette::kTruth, {}, 1});
   if (!scene.modes.empty()) {
-    rows.push_back({std::to_string(scene.modes.size()) +
-                        (scene.modes.size() == 1 ? " prediction" : " predictions (opacity: probability)"),
-                    2,
-                    palette::kPrediction,
-                    {},
-                    1});
+    rows.push_back(
+        {std::to_string(scene.modes.size()) +
+             (scene.modes.size() == 1 ? " prediction" : " predictions (opacity: probability)"),
+         2,
+         palette::kPrediction,
+         {},
+         1});
   }
   bool seen[sim::kNumAgentClasses] = {};
   for (const auto& v : scene.vehicles) seen[static_cast<int>(v.cls)] = true;

@@ -211,7 +211,7 @@ View SceneRenderer::view_of(ViewKind kind, const maps::LaneGraph& graph, const F
 }
 
 const Image& SceneRenderer::render(const maps::LaneGraph& graph, const ForecastScene& scene,
-                            const View& view, const Layers& layers) {
+                                   const View& view, const Layers& layers) {
   if (scene.modes.size() != scene.probabilities.size()) {
     throw Error("render: forecast of '" + scene.target_id + "' has " +
                 std::to_string(scene.modes.size()) + " modes but " +
