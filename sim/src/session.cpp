@@ -228,7 +228,7 @@ double Session::distance_to_route_end(const std::string& vehicle_id) const {
 }
 
 bool Session::place(const std::string& vehicle_id, const Eigen::Vector2d& center_m,
-                    double heading_rad, double length_m, std::string* why) {
+                    double heading_rad, double length_m) {
   // SUMO positions a vehicle by the middle of its front bumper.
   const Eigen::Vector2d front =
       center_m + 0.5 * length_m * Eigen::Vector2d(std::cos(heading_rad), std::sin(heading_rad));
@@ -238,8 +238,7 @@ bool Session::place(const std::string& vehicle_id, const Eigen::Vector2d& center
     libsumo::Vehicle::moveToXY(vehicle_id, "", -1, front.x(), front.y(),
                                libsumo::INVALID_DOUBLE_VALUE, 1);
     return true;
-  } catch (const std::exception& e) {
-    if (why != nullptr) *why = e.what();
+  } catch (const std::exception&) {
     return false;
   }
 }

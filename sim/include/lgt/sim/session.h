@@ -58,14 +58,13 @@ class Session {
   // keepRoute = 1: mapped onto the nearest point of its own route and facing along that
   // lane, so the forecast sets where along the route the vehicle is and how fast it went,
   // while which way it turns stays SUMO's. Used when the predictor drives chosen
-  // vehicles. Returns false, with SUMO's reason in *why, when SUMO refuses (e.g. the
-  // vehicle has left).
+  // vehicles. Returns false when SUMO refuses (e.g. the vehicle has left).
+  bool place(const std::string& vehicle_id, const Eigen::Vector2d& center_m, double heading_rad,
+             double length_m);
   // Metres to the end of the vehicle's last route edge once it drives on that edge,
   // infinity before (a placed vehicle never passes its arrival point, so the caller hands
   // it back to SUMO near there to finish the trip).
   double distance_to_route_end(const std::string& vehicle_id) const;
-  bool place(const std::string& vehicle_id, const Eigen::Vector2d& center_m, double heading_rad,
-             double length_m, std::string* why = nullptr);
 
  private:
   void advance();
