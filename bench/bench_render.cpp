@@ -135,6 +135,23 @@ void BM_Render(benchmark::State& state, ViewKind kind, bool encode, bool write, 
   if (encode) state.counters["png_kB"] = static_cast<double>(bytes) / 1024.0;
 }
 
+// What one layer costs: the target view, render only, with one layer switched off
+// (subtract from BM_Render/target_view_*). `layer`: 0 none off, 1 lanes, 2 lane marks,
+// 3 centerlines, 4 vehicles, 5 trajectories, 6 header, 7 legend, 8 scale bar + north arrow.
+void BM_RenderWithout(benchmark::State& state, Antialiasing aa) {
+  const Town& t = town();
+  SceneRenderer r(1024, 1024, RendererOptions{aa});
+  const View view = r.view_of(ViewKind::kTarget, t.graph, t.scene);
+  Layers layers;
+  bool* off[] = {nullptr,          &layers.lanes,  &layers.lane_marks,
+                 &layers.centerlines, &layers.vehicles, &layers.trajectories,
+                 &layers.header,   &layers.legend, &layers.scale_bar};
+  const auto which = static_cast<std::size_t>(state.range(0));
+  if (which > 0 && which < std::size(off)) *off[which] = false;
+  for (auto _ : state) benchmark::DoNotOptimize(r.render(t.graph, t.scene, view, layers).rgba.data());
+  state.SetItemsProcessed(state.iterations());
+}
+
 // The fixed cost of a frame: clear, 4x MSAA resolve, read back.
 void BM_EmptyFrame(benchmark::State& state, Antialiasing aa) {
   SceneRenderer r(1024, 1024, RendererOptions{aa});
@@ -164,6 +181,10 @@ void BM_EncodePng(benchmark::State& state) {
       ->Unit(benchmark::kMillisecond)                                                         \
       ->MeasureProcessCPUTime();                                                              \
   BENCHMARK_CAPTURE(BM_Render, scene_view_png_##tag, ViewKind::kScene, true, false, aa)       \
+      ->Unit(benchmark::kMillisecond)                                                         \
+      ->MeasureProcessCPUTime();                                                              \
+  BENCHMARK_CAPTURE(BM_RenderWithout, tag, aa)                                                \
+      ->DenseRange(0, 8)                                                                      \
       ->Unit(benchmark::kMillisecond)                                                         \
       ->MeasureProcessCPUTime();                                                              \
   BENCHMARK_CAPTURE(BM_EmptyFrame, tag, aa)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();

@@ -7,6 +7,11 @@ namespace lgt::render::internal {
 namespace {
 
 constexpr double kMiterLimit = 3.0;  // offset length / half width beyond which we clamp
+// Points of a polyline closer than this to the simplified line are dropped before it is
+// triangulated. Lane centerlines come resampled to fixed point counts, so straight roads
+// carry many collinear points; each costs two triangles, and llvmpipe pays per triangle
+// (more with 4x MSAA). An eighth of a pixel is below what 4 samples per pixel can show.
+constexpr double kSimplifyPx = 0.125;
 
 Vec2 normal_of(const Vec2& d) { return {-d.y(), d.x()}; }
 
@@ -22,6 +27,50 @@ std::vector<Vec2> dedupe(const std::vector<Vec2>& pts, double eps) {
   for (const Vec2& p : pts) {
     if (!p.allFinite()) continue;
     if (out.empty() || (p - out.back()).squaredNorm() > eps * eps) out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<Vec2> simplify(const std::vector<Vec2>& pts, double tolerance) {
+  const std::size_t n = pts.size();
+  if (n < 3) return pts;
+  // Douglas-Peucker with an explicit stack: keep the point farthest from the chord of each
+  // span while it lies more than `tolerance` off it.
+  std::vector<char> keep(n, 0);
+  keep[0] = keep[n - 1] = 1;
+  std::vector<std::pair<std::size_t, std::size_t>> spans = {{0, n - 1}};
+  const double tol2 = tolerance * tolerance;
+  while (!spans.empty()) {
+    const auto [a, b] = spans.back();
+    spans.pop_back();
+    const Vec2 chord = pts[b] - pts[a];
+    const double len2 = chord.squaredNorm();
+    double worst = tol2;
+    std::size_t at = 0;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const Vec2 d = pts[i] - pts[a];
+      double dist2;
+      if (len2 <= 0.0) {
+        dist2 = d.squaredNorm();
+      } else {
+        const double t = std::clamp(d.dot(chord) / len2, 0.0, 1.0);
+        dist2 = (d - t * chord).squaredNorm();
+      }
+      if (dist2 > worst) {
+        worst = dist2;
+        at = i;
+      }
+    }
+    if (at != 0) {
+      keep[at] = 1;
+      spans.push_back({a, at});
+      spans.push_back({at, b});
+    }
+  }
+  std::vector<Vec2> out;
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (keep[i]) out.push_back(pts[i]);
   }
   return out;
 }
@@ -139,7 +188,7 @@ void Batch::ring(const Vec2& c, double radius, double width, Rgba color, int seg
 }
 
 void Batch::polyline(const std::vector<Vec2>& raw, double width, Rgba color, double extend_px) {
-  std::vector<Vec2> pts = dedupe(raw);
+  std::vector<Vec2> pts = simplify(dedupe(raw), kSimplifyPx);
   if (pts.size() < 2 || width <= 0.0) return;
   if (extend_px > 0.0) {
     pts.front() -= (pts[1] - pts[0]).normalized() * extend_px;
@@ -154,7 +203,7 @@ void Batch::polyline(const std::vector<Vec2>& raw, double width, Rgba color, dou
 
 void Batch::dashed(const std::vector<Vec2>& raw, double width, double dash_px, double gap_px,
                    Rgba color) {
-  const std::vector<Vec2> pts = dedupe(raw);
+  const std::vector<Vec2> pts = simplify(dedupe(raw), kSimplifyPx);
   if (pts.size() < 2) return;
   if (dash_px <= 0.0 || gap_px <= 0.0) return polyline(pts, width, color);
   const double total = polyline_length(pts);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -29,8 +30,15 @@ class Batch {
   void clear() {
     verts_.clear();
     runs_.clear();
+    overlay_run_ = kNoOverlay;
   }
   const std::vector<Run>& runs() const { return runs_; }
+  // What is added from now on is the overlay, drawn after the multisample resolve.
+  void begin_overlay() {
+    if (overlay_run_ == kNoOverlay) overlay_run_ = runs_.size();
+  }
+  // Index of the first overlay run (runs().size() when there is none).
+  std::size_t overlay_run() const { return std::min(overlay_run_, runs_.size()); }
   void set_white_texel(float u, float v) {
     wu_ = u;
     wv_ = v;
@@ -57,7 +65,9 @@ class Batch {
 
  private:
   void begin(State s, std::size_t n) {
-    if (runs_.empty() || runs_.back().state != s) runs_.push_back({verts_.size(), 0, s});
+    if (runs_.empty() || runs_.back().state != s || runs_.size() == overlay_run_) {
+      runs_.push_back({verts_.size(), 0, s});
+    }
     runs_.back().count += n;
   }
   void vertex(const Vec2& p, Rgba c) {
@@ -65,12 +75,17 @@ class Batch {
         {static_cast<float>(p.x()), static_cast<float>(p.y()), wu_, wv_, c.r, c.g, c.b, c.a});
   }
   std::vector<Vertex> verts_;
+  static constexpr std::size_t kNoOverlay = static_cast<std::size_t>(-1);
   std::vector<Run> runs_;
+  std::size_t overlay_run_ = kNoOverlay;
   float wu_ = 0.0f, wv_ = 0.0f;
 };
 
 // Removes points closer than eps to their predecessor.
 std::vector<Vec2> dedupe(const std::vector<Vec2>& pts, double eps = 1e-3);
+// The polyline without the interior points that lie within `tolerance` of the line through
+// the points kept (Douglas-Peucker); the end points are always kept.
+std::vector<Vec2> simplify(const std::vector<Vec2>& pts, double tolerance);
 // The polyline shifted sideways by `offset` (positive = to the left of travel in a y-up
 // frame, i.e. toward the normal (-dy, dx)), with mitered corners.
 std::vector<Vec2> offset_polyline(const std::vector<Vec2>& pts, double offset);

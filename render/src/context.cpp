@@ -32,6 +32,7 @@ struct Context::Impl {
   int width = 0, height = 0;
   Antialiasing requested = Antialiasing::kMsaa4, mode = Antialiasing::kNone;
   int samples = 1;
+  bool resolved = false;  // this frame's samples are in the OSMesa buffer
   GLuint fbo = 0, color_rb = 0;
   internal::GlApi gl;
 
@@ -181,20 +182,27 @@ void Context::begin_frame() {
   m.make_current();
   m.gl.glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
   m.gl.glViewport(0, 0, m.width, m.height);
+  m.resolved = false;
+}
+
+void Context::resolve() {
+  Impl& m = *impl_;
+  if (m.resolved) return;
+  m.resolved = true;
+  if (m.fbo == 0) return;
+  const auto& gl = m.gl;
+  gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo);
+  gl.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  gl.glBlitFramebuffer(0, 0, m.width, m.height, 0, 0, m.width, m.height, GL_COLOR_BUFFER_BIT,
+                       GL_NEAREST);
+  gl.glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 const Image& Context::end_frame() {
   Impl& m = *impl_;
-  const auto& gl = m.gl;
-  if (m.fbo != 0) {
-    gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo);
-    gl.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    gl.glBlitFramebuffer(0, 0, m.width, m.height, 0, 0, m.width, m.height, GL_COLOR_BUFFER_BIT,
-                         GL_NEAREST);
-    gl.glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  }
-  gl.glFinish();
-  const GLenum err = gl.glGetError();
+  resolve();
+  m.gl.glFinish();
+  const GLenum err = m.gl.glGetError();
   if (err != GL_NO_ERROR) throw Error("render: GL error " + std::to_string(err) + " in a frame");
   return m.frame;
 }

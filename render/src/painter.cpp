@@ -253,6 +253,14 @@ void Painter::vehicles(const ForecastScene& scene, bool target_only, bool skip_t
     // Boxes keep a minimum on-screen size so that far views still show every vehicle.
     const double len = std::max(v.length_m, 4.0 / view_.px_per_m());
     const double wid = std::max(v.width_m, 2.5 / view_.px_per_m());
+    // Off-picture vehicles are skipped: a view of a town shows few of its vehicles, and every
+    // triangle costs llvmpipe set-up time even when it is clipped away.
+    const Vec2 c = px(v.center_m);
+    const double reach = 0.5 * std::hypot(len, wid) * view_.px_per_m() + m(0.6, 3.0) + 2.0;
+    if (c.x() < -reach || c.y() < -reach || c.x() > view_.width() + reach ||
+        c.y() > view_.height() + reach) {
+      continue;
+    }
     const Eigen::Vector2d d(std::cos(v.heading_rad), std::sin(v.heading_rad));
     const Eigen::Vector2d n(-d.y(), d.x());
     auto at = [&](double fl, double fw) {
@@ -312,12 +320,6 @@ void Painter::trajectories(const ForecastScene& scene, const Layers& layers) {
     return scene.probabilities[a] < scene.probabilities[b];
   });
   const double w_pred = m(0.3, 2.2), w_true = m(0.35, 2.6);
-  struct End {
-    Vec2 p;
-    double prob;
-    double alpha;
-  };
-  std::vector<End> ends;
   for (std::size_t i : order) {
     if (scene.modes[i].empty()) continue;
     const double p = sum > 0 ? std::max(scene.probabilities[i], 0.0) / sum : 1.0 / k;
@@ -326,7 +328,7 @@ void Painter::trajectories(const ForecastScene& scene, const Layers& layers) {
     const std::vector<Vec2> line = from_origin(scene.modes[i]);
     b_.dashed(line, w_pred, m(1.4, 9.0), m(0.9, 6.0), with_alpha(palette::kPrediction, alpha));
     b_.disc(line.back(), 0.5 * w_pred + m(0.35, 2.5), with_alpha(palette::kPrediction, alpha));
-    ends.push_back({line.back(), p, alpha});
+    ends_.push_back({line.back(), p, alpha});
   }
   if (!scene.truth.empty()) {
     const std::vector<Vec2> line = from_origin(scene.truth);
@@ -336,14 +338,15 @@ void Painter::trajectories(const ForecastScene& scene, const Layers& layers) {
   }
   if (scene.history.size() >= 2) b_.polyline(px(scene.history), w_true, palette::kHistory);
   if (layers.vehicles) vehicles(scene, /*target_only=*/true, false);
+}
 
-  if (layers.probability_labels) {
-    // Most probable first gets the best spot.
-    std::sort(ends.begin(), ends.end(), [](const End& a, const End& b) { return a.prob > b.prob; });
-    for (const End& e : ends) {
-      label(fmt("%.2f", e.prob), e.p, m(0.8, 5.0), with_alpha(rgb(0x9E1518), 0.45 + 0.55 * e.alpha),
-            1);
-    }
+void Painter::probability_labels() {
+  // Most probable first gets the best spot.
+  std::stable_sort(ends_.begin(), ends_.end(),
+                   [](const ModeEnd& a, const ModeEnd& b) { return a.prob > b.prob; });
+  for (const ModeEnd& e : ends_) {
+    label(fmt("%.2f", e.prob), e.p, m(0.8, 5.0), with_alpha(rgb(0x9E1518), 0.45 + 0.55 * e.alpha),
+          1);
   }
 }
 

@@ -23,6 +23,9 @@ class Painter {
   void lanes(const maps::LaneGraph& graph, const Layers& layers);
   void vehicles(const ForecastScene& scene, bool target_only, bool skip_target);
   void trajectories(const ForecastScene& scene, const Layers& layers);
+  // The probability at each predicted endpoint drawn by trajectories() (a separate call so
+  // that the labels can go into the overlay, over everything else).
+  void probability_labels();
   void forecast_header(const ForecastScene& scene);
   void map_header(const maps::LaneGraph& graph);
   void forecast_legend(const ForecastScene& scene);
@@ -53,6 +56,12 @@ class Painter {
   const FontAtlas& font_;
   const View& view_;
   std::vector<Eigen::Vector4d> taken_;  // label boxes x0 y0 x1 y1
+  struct ModeEnd {
+    Vec2 p;
+    double prob;
+    double alpha;
+  };
+  std::vector<ModeEnd> ends_;  // endpoints of the modes drawn by trajectories()
 };
 
 }  // namespace lgt::render::internal

@@ -1,9 +1,9 @@
 // PNG files: libpng writes the container (signature, IHDR, chunks with their CRCs) and reads
-// files back; the image data is compressed by libdeflate in one call, level 1, rows without
-// filters. Measured on 1024x1024 forecast pictures (results/bench_render.md): zlib level 1
-// through libpng took ~5 ms, of which the deflate itself ~4.3 ms; row filters (SUB, UP,
-// Paeth) and zlib's RLE / Huffman-only strategies were all slower or larger on our
-// flat-coloured pictures.
+// files back; the image data (rows without filters) is compressed in one call, by
+// fast_deflate.h (default) or libdeflate. Measured on 1024x1024 forecast pictures
+// (results/bench_render.md): zlib level 1 through libpng took ~5 ms, libdeflate level 1
+// 3.6 ms, the fast encoder 0.5 ms; row filters (SUB, UP, Paeth) and zlib's RLE /
+// Huffman-only strategies were all slower or larger on our flat-coloured pictures.
 #include "lgt/render/png.h"
 
 #include <libdeflate.h>
@@ -16,6 +16,7 @@
 #include <string>
 
 #include "lgt/maps/atomic_file.h"
+#include "fast_deflate.h"
 #include "lgt/maps/error.h"
 
 namespace lgt::render {
@@ -72,15 +73,23 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& optio
       }
     }
   }
-  if (!deflater || deflater_level != options.compression_level) {
-    deflater.reset(libdeflate_alloc_compressor(options.compression_level));
-    deflater_level = options.compression_level;
-    if (!deflater) throw Error("png: cannot allocate a deflate compressor");
+  std::size_t packed = 0;
+  if (options.compression == PngCompression::kFast) {
+    compressed.clear();
+    internal::fast_zlib_compress(scanlines.data(), scanlines.size(),
+                                 static_cast<std::size_t>(channels), row_bytes, compressed);
+    packed = compressed.size();
+  } else {
+    if (!deflater || deflater_level != options.compression_level) {
+      deflater.reset(libdeflate_alloc_compressor(options.compression_level));
+      deflater_level = options.compression_level;
+      if (!deflater) throw Error("png: cannot allocate a deflate compressor");
+    }
+    compressed.resize(libdeflate_zlib_compress_bound(deflater.get(), scanlines.size()));
+    packed = libdeflate_zlib_compress(deflater.get(), scanlines.data(), scanlines.size(),
+                                      compressed.data(), compressed.size());
+    if (packed == 0) throw Error("png: compression failed");
   }
-  compressed.resize(libdeflate_zlib_compress_bound(deflater.get(), scanlines.size()));
-  const std::size_t packed = libdeflate_zlib_compress(
-      deflater.get(), scanlines.data(), scanlines.size(), compressed.data(), compressed.size());
-  if (packed == 0) throw Error("png: compression failed");
 
   std::string what;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &what, on_error, on_warning);

@@ -116,8 +116,11 @@ struct SceneRenderer::Impl {
       gl.glVertexPointer(2, GL_FLOAT, stride, &v[0].x);
       gl.glTexCoordPointer(2, GL_FLOAT, stride, &v[0].u);
       gl.glColorPointer(4, GL_UNSIGNED_BYTE, stride, &v[0].r);
-      for (const auto& run : batch.runs()) {
+      const auto& runs = batch.runs();
+      for (std::size_t i = 0; i < runs.size(); ++i) {
         using S = internal::Batch::State;
+        const auto& run = runs[i];
+        if (i == batch.overlay_run()) context.resolve();  // same projection and viewport
         if (run.state == S::kTextured)
           gl.glEnable(GL_TEXTURE_2D);
         else
@@ -228,13 +231,15 @@ const Image& SceneRenderer::render(const maps::LaneGraph& graph, const ForecastS
     p.lanes(graph, layers);
     if (layers.vehicles) p.vehicles(scene, false, /*skip_target=*/layers.trajectories);
     p.trajectories(scene, layers);
+    // The north arrow turns with the view: its slanted edges are drawn multisampled. The
+    // rest is axis-aligned boxes, lines and text: drawn after the resolve, at one sample.
+    if (layers.scale_bar && !view.north_up()) p.north_arrow();
+    impl_->batch.begin_overlay();
+    if (layers.trajectories && layers.probability_labels) p.probability_labels();
     const int side = std::min(width(), height());
     if (layers.header && side >= kMinOverlaySizePx) p.forecast_header(scene);
     if (layers.legend && side >= kMinLegendSizePx) p.forecast_legend(scene);
-    if (layers.scale_bar) {
-      p.scale_bar();
-      if (!view.north_up()) p.north_arrow();
-    }
+    if (layers.scale_bar) p.scale_bar();
   }
   return impl_->draw();
 }
@@ -248,6 +253,7 @@ const Image& SceneRenderer::render_map(const maps::LaneGraph& graph) {
   if (graph.size() > 0) {
     internal::Painter p(impl_->batch, *impl_->font, view);
     p.lanes(graph, layers);
+    impl_->batch.begin_overlay();
     const int side = std::min(width(), height());
     if (side >= kMinOverlaySizePx) p.map_header(graph);
     if (side >= kMinLegendSizePx) p.map_legend();

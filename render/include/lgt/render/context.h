@@ -46,7 +46,11 @@ class Context {
   // Makes the context current on this thread and binds the multisampled framebuffer with a
   // viewport covering the image. Throws lgt::Error when called from another thread.
   void begin_frame();
-  // Resolves the samples into the OSMesa buffer, waits for GL, and returns that buffer as an
+  // Resolves the samples into the OSMesa buffer and binds it for drawing: what is drawn
+  // after this has one sample per pixel (overlays: axis-aligned panels and text, which need
+  // no multisampling and cost less there). Once per frame; a no-op without multisampling.
+  void resolve();
+  // Resolves (unless resolve() was called), waits for GL, and returns the OSMesa buffer as an
   // Image (no copy: valid until the next frame, a resize or the context's end).
   // Drawing is expected in pixel coordinates with y = 0 at the top (see the projection set
   // up by the scene renderer): OSMesa's row 0 is GL's bottom row, so the buffer then holds

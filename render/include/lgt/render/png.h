@@ -1,4 +1,4 @@
-// PNG encoding (libpng container, libdeflate compression) and decoding (libpng).
+// PNG encoding (libpng container; lgt's fast deflate or libdeflate) and decoding (libpng).
 #pragma once
 
 #include <cstdint>
@@ -9,8 +9,17 @@
 
 namespace lgt::render {
 
+enum class PngCompression {
+  // lgt's own deflate for pictures (render/src/fast_deflate.h): ~0.5 ms for a 1024x1024
+  // forecast picture, files ~1.6x the size of kSmall's. The default.
+  kFast,
+  // libdeflate at compression_level: ~3.6 ms at level 1 for the same picture.
+  kSmall,
+};
+
 struct PngOptions {
-  int compression_level = 1;  // libdeflate 0..12; 1 is the fastest that still compresses
+  PngCompression compression = PngCompression::kFast;
+  int compression_level = 1;  // kSmall only: libdeflate 0..12
   bool keep_alpha = false;    // false: write RGB (our pictures are opaque), 25% less data
 };
 
