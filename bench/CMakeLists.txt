@@ -8,3 +8,8 @@ foreach(src ${bench_srcs})
     benchmark::benchmark nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE LGT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# Smoke runs: the benchmarks still build and run (numbers are taken by hand, on an idle
+# machine, see results/).
+add_test(NAME bench_render_smoke
+  COMMAND bench_render --benchmark_filter=target_view_png_msaa4|EncodePng --benchmark_min_time=0.01)

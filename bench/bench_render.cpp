@@ -143,12 +143,13 @@ void BM_RenderWithout(benchmark::State& state, Antialiasing aa) {
   SceneRenderer r(1024, 1024, RendererOptions{aa});
   const View view = r.view_of(ViewKind::kTarget, t.graph, t.scene);
   Layers layers;
-  bool* off[] = {nullptr,          &layers.lanes,  &layers.lane_marks,
-                 &layers.centerlines, &layers.vehicles, &layers.trajectories,
-                 &layers.header,   &layers.legend, &layers.scale_bar};
+  bool* off[] = {nullptr,          &layers.lanes,        &layers.lane_marks, &layers.centerlines,
+                 &layers.vehicles, &layers.trajectories, &layers.header,     &layers.legend,
+                 &layers.scale_bar};
   const auto which = static_cast<std::size_t>(state.range(0));
   if (which > 0 && which < std::size(off)) *off[which] = false;
-  for (auto _ : state) benchmark::DoNotOptimize(r.render(t.graph, t.scene, view, layers).rgba.data());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(r.render(t.graph, t.scene, view, layers).rgba.data());
   state.SetItemsProcessed(state.iterations());
 }
 
@@ -162,12 +163,20 @@ void BM_EmptyFrame(benchmark::State& state, Antialiasing aa) {
   state.SetItemsProcessed(state.iterations());
 }
 
-void BM_EncodePng(benchmark::State& state) {
+// PNG encoding alone, of one target-view picture: lgt's fast deflate vs libdeflate level 1.
+void BM_EncodePng(benchmark::State& state, PngCompression compression) {
   const Town& t = town();
   SceneRenderer r(1024, 1024);
   const Image img = r.render(t.graph, t.scene, r.view_of(ViewKind::kTarget, t.graph, t.scene));
-  for (auto _ : state) benchmark::DoNotOptimize(encode_png(img).size());
+  PngOptions options;
+  options.compression = compression;
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    bytes = encode_png(img, options).size();
+    benchmark::DoNotOptimize(bytes);
+  }
   state.SetItemsProcessed(state.iterations());
+  state.counters["png_kB"] = static_cast<double>(bytes) / 1024.0;
 }
 
 #define LGT_RENDER_BENCHES(aa, tag)                                                           \
@@ -191,7 +200,12 @@ void BM_EncodePng(benchmark::State& state) {
 
 LGT_RENDER_BENCHES(Antialiasing::kMsaa4, msaa4)
 LGT_RENDER_BENCHES(Antialiasing::kNone, noaa)
-BENCHMARK(BM_EncodePng)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(BM_EncodePng, fast, PngCompression::kFast)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(BM_EncodePng, small, PngCompression::kSmall)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
 
 }  // namespace
 

@@ -55,13 +55,27 @@ struct RunArgs {
 // tick, shared; the target's history; the modes) until they are graded, then hands the
 // chosen ones to the writer. For worst-k it skips grades that cannot make the cut, so the
 // cost stays with the pictures, not with every forecast.
+// Adds the time until its end to `total`.
+struct Timer {
+  explicit Timer(double& total) : total_(total) {}
+  ~Timer() {
+    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  double& total_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
 class SnapshotTaker {
  public:
   SnapshotTaker(const RunArgs& a, const std::filesystem::path& dir, const maps::LaneGraph& graph)
-      : graph_(graph), policy_(policy_of(a)), selector_(policy_), writer_(dir, options_of(a)) {}
+      : graph_(graph),
+        policy_(policy_of(a)),
+        selector_(policy_),
+        writer_(dir, options_of(a), graph) {}
 
   void on_forecasts(const std::vector<sim::Forecast>& forecasts, const sim::SceneSnapshot& s,
                     const sim::History& h) {
+    const Timer t(seconds_);
     std::shared_ptr<const std::vector<sim::VehicleState>> vehicles;
     for (const auto& f : forecasts) {
       if (!selector_.wants(f.vehicle_id, f.time_s)) continue;
@@ -72,6 +86,7 @@ class SnapshotTaker {
     }
   }
   void on_graded(const sim::GradedForecast& g) {
+    const Timer t(seconds_);
     const auto it = kept_.find(key(g.forecast.vehicle_id, g.forecast.time_s));
     if (it == kept_.end()) return;
     Kept k = std::move(it->second);
@@ -81,22 +96,27 @@ class SnapshotTaker {
         g.forecast.vehicle_id, g.forecast.time_s, *k.vehicles, k.history, g.truth,
         std::move(k.modes), std::move(k.probabilities), render::to_metrics(g.score));
     scene.title = g.scenario_id;
-    for (const auto& chosen : selector_.offer(std::move(scene))) writer_.write(graph_, chosen);
+    for (auto& chosen : selector_.offer(std::move(scene))) writer_.write(std::move(chosen));
   }
   // Draws the worst-k pictures, writes the index and the animation; returns the count.
   std::size_t finish(const std::string& title, const RunArgs& a) {
-    for (const auto& chosen : selector_.finish()) writer_.write(graph_, chosen);
-    writer_.write_index(title);
-    if (!a.animate.empty()) {
-      const auto out = writer_.folder() / (a.animate + "." + a.animate_format);
-      if (!writer_.write_animation(a.animate, out)) {
-        std::cerr << "lgt run: note: fewer than two graded forecasts of " << a.animate
-                  << ", no animation written\n";
-      }
+    const Timer t(seconds_);
+    for (auto& chosen : selector_.finish()) writer_.write(std::move(chosen));
+    const auto out = writer_.folder() / (a.animate + "." + a.animate_format);
+    const auto done = writer_.finish(title, a.animate, a.animate.empty() ? "" : out);
+    if (!a.animate.empty() && !done.animation_written) {
+      std::cerr << "lgt run: note: fewer than two graded forecasts of " << a.animate
+                << ", no animation written\n";
     }
-    return writer_.records().size();
+    drawing_s_ = done.drawing_s;
+    return done.records.size();
   }
   const std::filesystem::path& folder() const { return writer_.folder(); }
+  // Time the run loop spent on snapshots: keeping scenes, handing them over, and at the
+  // end waiting for the last pictures, the index and the animation.
+  double loop_seconds() const { return seconds_; }
+  // The drawing thread's busy time (renderer set-up, pictures, index, animation).
+  double drawing_seconds() const { return drawing_s_; }
 
  private:
   struct Kept {
@@ -138,10 +158,11 @@ class SnapshotTaker {
     o.view = a.snapshot_view == "scene" ? render::ViewKind::kScene : render::ViewKind::kTarget;
     return o;
   }
+  double seconds_ = 0.0, drawing_s_ = 0.0;
   const maps::LaneGraph& graph_;
   render::SnapshotPolicy policy_;
   render::SnapshotSelector selector_;
-  render::SnapshotWriter writer_;
+  render::BackgroundSnapshotWriter writer_;
   std::unordered_map<std::string, Kept> kept_;
   std::priority_queue<double, std::vector<double>, std::greater<double>> worst_;
 };
@@ -203,9 +224,9 @@ int run(const RunArgs& a) {
   lo.scenario = scenario;
   lo.predict_every_s = a.predict_every_s;
   lo.min_history_s = a.min_history_s;
-  // Pictures are drawn where forecasts are graded; an OSMesa context belongs to the thread
-  // that made it, so a run with snapshots keeps everything on this thread.
-  lo.pipelined = !a.serial && !snapshots;
+  // Pictures are drawn on the snapshot writer's own thread, so snapshots do not keep the
+  // loop serial (an OSMesa context belongs to the thread that made it).
+  lo.pipelined = !a.serial;
   lo.drive = a.drive;
   lo.on_progress = [&](const sim::LoopProgress& p) {
     char text[160];
@@ -272,7 +293,9 @@ int run(const RunArgs& a) {
                      {"score", r.score_s},
                      {"handoff", r.handoff_s},
                      {"stall", r.stall_s},
-                     {"cpu", r.cpu_s}}},
+                     {"cpu", r.cpu_s},
+                     {"snapshots_loop", snapshots ? snapshots->loop_seconds() : 0.0},
+                     {"snapshots_drawing", snapshots ? snapshots->drawing_seconds() : 0.0}}},
                    {"pipelined", r.pipelined},
                    {"drive", a.drive},
                    {"driven_steps", r.driven_steps},
@@ -362,8 +385,8 @@ void add(CLI::App& app) {
       ->delimiter(',');
   cmd->add_flag("--serial", opts->serial,
                 "grade and forecast on the stepping thread instead of a worker thread that "
-                "runs a few steps behind SUMO (same results, slower; runs with --snapshots "
-                "or --drive are always serial)");
+                "runs a few steps behind SUMO (same results, slower; runs with --drive are "
+                "always serial; snapshots are drawn on a thread of their own either way)");
   auto* snap = "Snapshots";
   cmd->add_flag("--snapshots", opts->snapshots,
                 "write pictures of chosen forecasts to <run>/snapshots/ with index.html and\n"

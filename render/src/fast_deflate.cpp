@@ -45,8 +45,9 @@ struct FixedCodes {
       }
       literal[s] = {reversed(c, n), n};
     }
-    static constexpr int kBase[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
-                                      31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+    static constexpr int kBase[29] = {3,  4,  5,  6,   7,   8,   9,   10,  11, 13,
+                                      15, 17, 19, 23,  27,  31,  35,  43,  51, 59,
+                                      67, 83, 99, 115, 131, 163, 195, 227, 258};
     static constexpr int kExtra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
                                        2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
     for (int len = kMinMatch; len <= static_cast<int>(kMaxMatch); ++len) {
@@ -74,8 +75,9 @@ Code distance_code(std::size_t distance) {
   return {reversed(sym, 5) | ((d & ((1u << extra) - 1u)) << 5), 5 + extra};
 }
 
-// Bytes in common at a and b, up to max.
-std::size_t common_prefix(const std::uint8_t* a, const std::uint8_t* b, std::size_t max) {
+// Bytes in common at a and b, up to max. Called twice per output symbol: inlined.
+[[gnu::always_inline]] inline std::size_t common_prefix(const std::uint8_t* a,
+                                                        const std::uint8_t* b, std::size_t max) {
   std::size_t n = 0;
   for (; n + 8 <= max; n += 8) {
     std::uint64_t x, y;
@@ -120,12 +122,11 @@ std::size_t fast_zlib_bound(std::size_t size) {
   return 2 + size + size / 8 + 8 + 4;
 }
 
-void fast_zlib_compress(const std::uint8_t* data, std::size_t size, std::size_t pixel_bytes,
-                        std::size_t row_bytes, std::vector<std::uint8_t>& out) {
+std::size_t fast_zlib_compress(const std::uint8_t* data, std::size_t size, std::size_t pixel_bytes,
+                               std::size_t row_bytes, std::vector<std::uint8_t>& out) {
   const FixedCodes& fixed = fixed_codes();
-  const std::size_t start = out.size();
-  out.resize(start + fast_zlib_bound(size));
-  std::uint8_t* o = out.data() + start;
+  if (out.size() < fast_zlib_bound(size)) out.resize(fast_zlib_bound(size));
+  std::uint8_t* o = out.data();
   *o++ = 0x78;  // deflate, 32 KiB window
   *o++ = 0x01;  // no dictionary, "fastest"; (0x78 << 8 | 0x01) % 31 == 0
   BitWriter bits(o);
@@ -138,9 +139,8 @@ void fast_zlib_compress(const std::uint8_t* data, std::size_t size, std::size_t 
   std::size_t i = 0;
   while (i < size) {
     const std::size_t max = std::min(kMaxMatch, size - i);
-    const std::size_t left = left_ok && i >= pixel_bytes
-                                 ? common_prefix(data + i, data + i - pixel_bytes, max)
-                                 : 0;
+    const std::size_t left =
+        left_ok && i >= pixel_bytes ? common_prefix(data + i, data + i - pixel_bytes, max) : 0;
     const std::size_t up =
         up_ok && i >= row_bytes ? common_prefix(data + i, data + i - row_bytes, max) : 0;
     const std::size_t len = std::max(left, up);
@@ -157,7 +157,7 @@ void fast_zlib_compress(const std::uint8_t* data, std::size_t size, std::size_t 
   o = bits.finish();
   const std::uint32_t adler = libdeflate_adler32(1, data, size);
   for (int shift = 24; shift >= 0; shift -= 8) *o++ = static_cast<std::uint8_t>(adler >> shift);
-  out.resize(static_cast<std::size_t>(o - out.data()));
+  return static_cast<std::size_t>(o - out.data());
 }
 
 }  // namespace lgt::render::internal

@@ -15,11 +15,13 @@
 
 namespace lgt::render::internal {
 
-// Appends to `out` a complete zlib stream of `data` (header, one deflate block, Adler-32).
+// Writes a complete zlib stream of `data` (header, one deflate block, Adler-32) to the start
+// of `out` and returns its length; `out` is grown to fast_zlib_bound(size) when smaller
+// (never shrunk: a buffer kept between pictures is not cleared again each time).
 // pixel_bytes and row_bytes are the distances tried for matches; a distance beyond
 // deflate's 32768-byte window is not tried. Decodes with any inflater (zlib, libpng).
-void fast_zlib_compress(const std::uint8_t* data, std::size_t size, std::size_t pixel_bytes,
-                        std::size_t row_bytes, std::vector<std::uint8_t>& out);
+std::size_t fast_zlib_compress(const std::uint8_t* data, std::size_t size, std::size_t pixel_bytes,
+                               std::size_t row_bytes, std::vector<std::uint8_t>& out);
 
 // The most bytes fast_zlib_compress can produce for `size` input bytes.
 std::size_t fast_zlib_bound(std::size_t size);

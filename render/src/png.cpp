@@ -15,8 +15,8 @@
 #include <memory>
 #include <string>
 
-#include "lgt/maps/atomic_file.h"
 #include "fast_deflate.h"
+#include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 
 namespace lgt::render {
@@ -66,26 +66,25 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& optio
     if (channels == 4) {
       std::memcpy(out, in, static_cast<std::size_t>(image.width) * 4);
     } else {
-      for (int x = 0; x < image.width; ++x, in += 4, out += 3) {
-        out[0] = in[0];
-        out[1] = in[1];
-        out[2] = in[2];
-      }
+      // Four bytes per pixel copied, three kept: the next pixel overwrites the alpha byte
+      // (the last pixel of a row copies three, so nothing lands beyond the row).
+      for (int x = 0; x + 1 < image.width; ++x, in += 4, out += 3) std::memcpy(out, in, 4);
+      std::memcpy(out, in, 3);
     }
   }
   std::size_t packed = 0;
   if (options.compression == PngCompression::kFast) {
-    compressed.clear();
-    internal::fast_zlib_compress(scanlines.data(), scanlines.size(),
-                                 static_cast<std::size_t>(channels), row_bytes, compressed);
-    packed = compressed.size();
+    packed =
+        internal::fast_zlib_compress(scanlines.data(), scanlines.size(),
+                                     static_cast<std::size_t>(channels), row_bytes, compressed);
   } else {
     if (!deflater || deflater_level != options.compression_level) {
       deflater.reset(libdeflate_alloc_compressor(options.compression_level));
       deflater_level = options.compression_level;
       if (!deflater) throw Error("png: cannot allocate a deflate compressor");
     }
-    compressed.resize(libdeflate_zlib_compress_bound(deflater.get(), scanlines.size()));
+    const std::size_t bound = libdeflate_zlib_compress_bound(deflater.get(), scanlines.size());
+    if (compressed.size() < bound) compressed.resize(bound);
     packed = libdeflate_zlib_compress(deflater.get(), scanlines.data(), scanlines.size(),
                                       compressed.data(), compressed.size());
     if (packed == 0) throw Error("png: compression failed");

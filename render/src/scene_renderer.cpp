@@ -9,6 +9,7 @@
 #include "gl_api.h"
 #include "lgt/maps/error.h"
 #include "lgt/render/context.h"
+#include "lgt/render/demo.h"
 #include "lgt/render/png.h"
 #include "painter.h"
 
@@ -260,6 +261,12 @@ const Image& SceneRenderer::render_map(const maps::LaneGraph& graph) {
     p.scale_bar();
   }
   return impl_->draw();
+}
+
+void SceneRenderer::warm_up() {
+  const maps::LaneGraph graph = demo_graph();
+  const ForecastScene scene = demo_scene();
+  encode_png(render(graph, scene, view_of(ViewKind::kTarget, graph, scene)));
 }
 
 void render_map_png(const maps::LaneGraph& graph, const std::filesystem::path& path, int size_px) {

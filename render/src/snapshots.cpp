@@ -1,9 +1,15 @@
 #include "lgt/render/snapshots.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
+#include <exception>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
@@ -63,16 +69,21 @@ std::string md_escape(const std::string& s) {
 
 double fde_of(const ForecastScene& s) { return s.metrics ? s.metrics->min_fde6 : -1.0; }
 
+fs::path make_snapshot_folder(const fs::path& run_dir, int size_px) {
+  check_image_size(size_px, size_px);
+  const fs::path folder = run_dir / "snapshots";
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) throw InputError(folder.string() + ": cannot create snapshot folder: " + ec.message());
+  return folder;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------- writer
 
 SnapshotWriter::SnapshotWriter(const fs::path& run_dir, SnapshotOptions options)
-    : folder_(run_dir / "snapshots"), options_(std::move(options)) {
-  check_image_size(options_.size_px, options_.size_px);
-  std::error_code ec;
-  fs::create_directories(folder_, ec);
-  if (ec) throw InputError(folder_.string() + ": cannot create snapshot folder: " + ec.message());
+    : folder_(make_snapshot_folder(run_dir, options.size_px)), options_(std::move(options)) {
   renderer_ =
       std::make_unique<SceneRenderer>(options_.size_px, options_.size_px, options_.renderer);
 }
@@ -165,6 +176,119 @@ bool SnapshotWriter::write_animation(const std::string& vehicle_id, const fs::pa
   o.frames_per_s = frames_per_s;
   encode_animation(frames, out, o);
   return true;
+}
+
+// ---------------------------------------------------------------------------- background
+
+struct BackgroundSnapshotWriter::Shared {
+  fs::path run_dir;
+  SnapshotOptions options;
+  const maps::LaneGraph* graph = nullptr;
+  std::size_t limit = 64;
+
+  std::mutex mutex;
+  std::condition_variable work, room;  // work: for the thread; room: for write()
+  std::deque<ForecastScene> queue;
+  bool finishing = false, stopping = false, done = false;
+  std::exception_ptr error;
+  std::string title, animate_vehicle;
+  fs::path animation_out;
+  Finished result;
+  std::thread thread;
+
+  void run() {
+    const auto start = std::chrono::steady_clock::now();
+    double idle_s = 0.0;
+    try {
+      SnapshotWriter writer(run_dir, options);  // the OSMesa context lives on this thread
+      writer.renderer().warm_up();              // while the run starts, not at its end
+      for (;;) {
+        ForecastScene scene;
+        {
+          std::unique_lock lock(mutex);
+          const auto wait_start = std::chrono::steady_clock::now();
+          work.wait(lock, [&] { return stopping || finishing || !queue.empty(); });
+          idle_s +=
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - wait_start).count();
+          if (stopping) break;
+          if (queue.empty()) break;  // finishing and drained
+          scene = std::move(queue.front());
+          queue.pop_front();
+        }
+        room.notify_one();
+        writer.write(*graph, scene);
+      }
+      std::unique_lock lock(mutex);
+      if (!stopping) {
+        lock.unlock();
+        writer.write_index(title);
+        if (!animate_vehicle.empty())
+          result.animation_written = writer.write_animation(animate_vehicle, animation_out);
+        result.records = writer.records();
+      }
+    } catch (...) {
+      std::lock_guard lock(mutex);
+      error = std::current_exception();
+    }
+    std::lock_guard lock(mutex);
+    result.drawing_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - idle_s;
+    done = true;
+    room.notify_all();
+  }
+};
+
+BackgroundSnapshotWriter::BackgroundSnapshotWriter(const fs::path& run_dir, SnapshotOptions options,
+                                                   const maps::LaneGraph& graph,
+                                                   std::size_t queue_limit)
+    : folder_(make_snapshot_folder(run_dir, options.size_px)), shared_(std::make_unique<Shared>()) {
+  Shared& s = *shared_;
+  s.run_dir = run_dir;
+  s.options = std::move(options);
+  s.graph = &graph;
+  s.limit = std::max<std::size_t>(queue_limit, 1);
+  s.thread = std::thread([&s] { s.run(); });
+}
+
+BackgroundSnapshotWriter::~BackgroundSnapshotWriter() {
+  if (!shared_->thread.joinable()) return;
+  {
+    std::lock_guard lock(shared_->mutex);
+    shared_->stopping = true;
+    shared_->queue.clear();
+  }
+  shared_->work.notify_one();
+  shared_->thread.join();
+}
+
+void BackgroundSnapshotWriter::write(ForecastScene scene) {
+  Shared& s = *shared_;
+  {
+    std::unique_lock lock(s.mutex);
+    if (s.finishing) throw Error("snapshots: write() after finish()");
+    s.room.wait(lock, [&] { return s.done || s.queue.size() < s.limit; });
+    if (s.error) std::rethrow_exception(s.error);
+    if (s.done) throw Error("snapshots: the drawing thread has stopped");
+    s.queue.push_back(std::move(scene));
+  }
+  s.work.notify_one();
+}
+
+BackgroundSnapshotWriter::Finished BackgroundSnapshotWriter::finish(
+    const std::string& title, const std::string& animate_vehicle, const fs::path& animation_out) {
+  Shared& s = *shared_;
+  if (!s.thread.joinable()) throw Error("snapshots: finish() called twice");
+  {
+    std::lock_guard lock(s.mutex);
+    s.finishing = true;
+    s.title = title;
+    s.animate_vehicle = animate_vehicle;
+    s.animation_out = animation_out;
+  }
+  s.work.notify_one();
+  s.thread.join();
+  if (s.error) std::rethrow_exception(s.error);
+  return std::move(s.result);
 }
 
 // ---------------------------------------------------------------------------- selector

@@ -77,22 +77,25 @@ TEST(Png, FastEncoderRoundTripsEveryKindOfPicture) {
   std::uniform_int_distribution<int> byte(0, 255);
   std::vector<std::pair<std::string, Image>> cases;
   cases.emplace_back("noise", filled(97, 61, [&](int, int) {
-                       return std::array<std::uint8_t, 4>{
-                           static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)),
-                           static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng))};
+                       return std::array<std::uint8_t, 4>{static_cast<std::uint8_t>(byte(rng)),
+                                                          static_cast<std::uint8_t>(byte(rng)),
+                                                          static_cast<std::uint8_t>(byte(rng)),
+                                                          static_cast<std::uint8_t>(byte(rng))};
                      }));
   cases.emplace_back("flat", filled(300, 200, [](int, int) {
                        return std::array<std::uint8_t, 4>{240, 240, 236, 255};
                      }));
-  cases.emplace_back("stripes", filled(257, 90, [](int x, int) {
-                       const auto v = static_cast<std::uint8_t>(x * 37);
-                       return std::array<std::uint8_t, 4>{v, static_cast<std::uint8_t>(v ^ 0x55), 9, 255};
-                     }));
+  cases.emplace_back(
+      "stripes", filled(257, 90, [](int x, int) {
+        const auto v = static_cast<std::uint8_t>(x * 37);
+        return std::array<std::uint8_t, 4>{v, static_cast<std::uint8_t>(v ^ 0x55), 9, 255};
+      }));
   cases.emplace_back("blocks", filled(130, 130, [](int x, int y) {
                        const bool in = (x / 13 + y / 7) % 3 == 0;
-                       return std::array<std::uint8_t, 4>{static_cast<std::uint8_t>(in ? 200 : x),
-                                                          static_cast<std::uint8_t>(in ? 30 : y), 77,
-                                                          static_cast<std::uint8_t>(in ? 255 : 128)};
+                       return std::array<std::uint8_t, 4>{
+                           static_cast<std::uint8_t>(in ? 200 : x),
+                           static_cast<std::uint8_t>(in ? 30 : y), 77,
+                           static_cast<std::uint8_t>(in ? 255 : 128)};
                      }));
   cases.emplace_back("gradient", gradient(37, 21));
   cases.emplace_back("1x1", gradient(1, 1));

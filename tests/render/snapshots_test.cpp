@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "lgt/maps/error.h"
 #include "lgt/render/demo.h"
@@ -110,6 +111,81 @@ TEST(SnapshotWriter, WritesPicturesAndBothIndexes) {
       << md;
   sc.target_id = "not-here";
   EXPECT_THROW(w.write(g, sc), InputError);
+  fs::remove_all(run);
+}
+
+// The background writer makes the same files as the plain one, from scenes handed over by
+// another thread than the one that made it (as the run loop's worker does).
+TEST(BackgroundSnapshotWriter, WritesTheSamePicturesFromAnotherThread) {
+  const fs::path run = fs::temp_directory_path() / ("lgt_bg_snap_" + std::to_string(::getpid()));
+  fs::remove_all(run);
+  SnapshotOptions o;
+  o.size_px = 160;
+  const auto g = demo_graph();
+  std::vector<ForecastScene> scenes;
+  for (int i = 0; i < 5; ++i) {
+    ForecastScene sc = demo_scene();
+    sc.time_s = 12.0 + i;
+    sc.metrics->miss6 = i % 2 == 1;
+    scenes.push_back(sc);
+  }
+  SnapshotWriter plain(run / "plain", o);
+  for (const auto& sc : scenes) plain.write(g, sc);
+  BackgroundSnapshotWriter bg(run / "bg", o, g, /*queue_limit=*/2);
+  std::thread feeder([&] {
+    for (const auto& sc : scenes) bg.write(sc);
+  });
+  feeder.join();
+  const auto done = bg.finish("bg run");
+  ASSERT_EQ(done.records.size(), plain.records().size());
+  EXPECT_GT(done.drawing_s, 0.0);
+  EXPECT_FALSE(done.animation_written);
+  for (std::size_t i = 0; i < done.records.size(); ++i) {
+    EXPECT_EQ(done.records[i].file, plain.records()[i].file);
+    EXPECT_EQ(read_png(run / "bg" / "snapshots" / done.records[i].file).rgba,
+              read_png(run / "plain" / "snapshots" / plain.records()[i].file).rgba);
+  }
+  EXPECT_NE(slurp(run / "bg" / "snapshots" / "index.md").find("bg run"), std::string::npos);
+  EXPECT_THROW(bg.finish("again"), Error);
+  fs::remove_all(run);
+}
+
+TEST(BackgroundSnapshotWriter, DrawingErrorsReachTheCaller) {
+  const fs::path run = fs::temp_directory_path() / ("lgt_bg_err_" + std::to_string(::getpid()));
+  fs::remove_all(run);
+  SnapshotOptions o;
+  o.size_px = 64;
+  const auto g = demo_graph();
+  BackgroundSnapshotWriter bg(run, o, g);
+  ForecastScene sc = demo_scene();
+  sc.target_id = "not-here";
+  bg.write(sc);
+  try {
+    bg.finish("x");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not-here"), std::string::npos) << e.what();
+  }
+  o.size_px = 0;
+  EXPECT_THROW(BackgroundSnapshotWriter(run, o, g), InputError);
+  fs::remove_all(run);
+}
+
+TEST(BackgroundSnapshotWriter, StopsWithoutFinishAndScenesStillQueued) {
+  const fs::path run = fs::temp_directory_path() / ("lgt_bg_stop_" + std::to_string(::getpid()));
+  fs::remove_all(run);
+  SnapshotOptions o;
+  o.size_px = 128;
+  const auto g = demo_graph();
+  {
+    BackgroundSnapshotWriter bg(run, o, g, /*queue_limit=*/100);
+    ForecastScene sc = demo_scene();
+    for (int i = 0; i < 50; ++i) {
+      sc.time_s = 12.0 + i;
+      bg.write(sc);
+    }
+  }  // returns without drawing all 50 and without an index
+  EXPECT_FALSE(fs::exists(run / "snapshots" / "index.html"));
   fs::remove_all(run);
 }
 

@@ -1,9 +1,11 @@
 // RAII owner of one off-screen OpenGL context (OSMesa, software llvmpipe: no display, no GPU).
 //
-// A Context renders into a 4x multisampled framebuffer object that end_frame() resolves
-// into the OSMesa colour buffer and returns as an Image, without copying it. On llvmpipe that
-// resolve is most of a frame's fixed cost (~8 ms of CPU at 1024x1024, see results/bench_render.md;
-// 2x2 supersampling measured slower still); Antialiasing::kNone skips it. It belongs to the thread
+// A Context renders into a 4x multisampled framebuffer object that resolve() (or end_frame())
+// resolves into the OSMesa colour buffer; end_frame() returns that buffer as an Image, without
+// copying it. Drawing between resolve() and end_frame() lands in the resolved picture at one
+// sample per pixel (overlays). On llvmpipe the resolve is most of a frame's fixed cost (~7.5 ms
+// of CPU at 1024x1024, see results/bench_render.md; a hand-written resolve shader and 2x2
+// supersampling measured no faster); Antialiasing::kNone skips it. It belongs to the thread
 // that created it (OSMesa binds contexts per thread): create one per rendering thread. All GL entry
 // points are fetched through OSMesaGetProcAddress, so the context keeps working in a process that
 // also loaded libGL (libsumocpp does), which would otherwise capture them.

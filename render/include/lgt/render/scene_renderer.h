@@ -124,6 +124,11 @@ class SceneRenderer {
   // A map picture: the whole graph fitted, with successor arrows and a lane-mark legend.
   const Image& render_map(const maps::LaneGraph& graph);  // same lifetime as render()
 
+  // Draws the demo scene (demo.h) once and PNG-encodes it, discarding both, so that
+  // llvmpipe compiles its shaders and the encoder's buffers exist before the first real
+  // picture (~0.1 s that would otherwise fall on it). For renderers made ahead of need.
+  void warm_up();
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -52,12 +52,54 @@ class SnapshotWriter {
 
   const std::vector<SnapshotRecord>& records() const { return records_; }
   const std::filesystem::path& folder() const { return folder_; }
+  SceneRenderer& renderer() { return *renderer_; }
 
  private:
   std::filesystem::path folder_;
   SnapshotOptions options_;
   std::unique_ptr<SceneRenderer> renderer_;
   std::vector<SnapshotRecord> records_;
+};
+
+// A SnapshotWriter on a thread of its own: write() queues a scene and returns, the thread
+// draws and writes the pictures in order. The caller's thread never holds an OSMesa context
+// (a context is bound to the thread that makes it, and the run loop's threads come and go),
+// and pictures are drawn while the run goes on. At most queue_limit scenes wait; write()
+// blocks beyond that, so a run that asks for more pictures than can be drawn slows down
+// instead of filling memory.
+class BackgroundSnapshotWriter {
+ public:
+  // Checks the size and creates <run_dir>/snapshots here (lgt::InputError); the renderer is
+  // made on the drawing thread (its errors come from write() or finish()). `graph` must
+  // outlive the writer.
+  BackgroundSnapshotWriter(const std::filesystem::path& run_dir, SnapshotOptions options,
+                           const maps::LaneGraph& graph, std::size_t queue_limit = 64);
+  // Without finish(): drops the queued scenes and stops the thread.
+  ~BackgroundSnapshotWriter();
+  BackgroundSnapshotWriter(const BackgroundSnapshotWriter&) = delete;
+  BackgroundSnapshotWriter& operator=(const BackgroundSnapshotWriter&) = delete;
+
+  // Queues one picture. Rethrows the drawing thread's first error (then nothing more is
+  // drawn).
+  void write(ForecastScene scene);
+
+  struct Finished {
+    std::vector<SnapshotRecord> records;
+    bool animation_written = false;
+    double drawing_s = 0.0;  // the thread's busy time: renderer set-up, pictures, index
+  };
+  // Draws what is queued, writes the index (SnapshotWriter::write_index) and, when
+  // animate_vehicle is not empty, that vehicle's animation to animation_out; stops the
+  // thread. Rethrows the drawing thread's first error. Once only.
+  Finished finish(const std::string& title, const std::string& animate_vehicle = {},
+                  const std::filesystem::path& animation_out = {});
+
+  const std::filesystem::path& folder() const { return folder_; }
+
+ private:
+  struct Shared;
+  std::filesystem::path folder_;
+  std::unique_ptr<Shared> shared_;
 };
 
 // The scene of one forecast from what the run loop holds: the vehicles at t0, the target's
