@@ -76,12 +76,15 @@ class SnapshotTaker {
   void on_forecasts(const std::vector<sim::Forecast>& forecasts, const sim::SceneSnapshot& s,
                     const sim::History& h) {
     const Timer t(seconds_);
+    drop_ungraded(s.time_s);
     std::shared_ptr<const std::vector<sim::VehicleState>> vehicles;
     for (const auto& f : forecasts) {
       if (!selector_.wants(f.vehicle_id, f.time_s)) continue;
       if (!vehicles) vehicles = std::make_shared<const std::vector<sim::VehicleState>>(s.vehicles);
-      Kept k{vehicles, {}, f.modes, f.probabilities};
-      for (const auto& p : h.of(f.vehicle_id)) k.history.push_back(p);
+      // The modes come back with the grade; only what is gone by then is kept.
+      Kept k{vehicles, {}, f.time_s};
+      const auto past = h.of(f.vehicle_id);
+      k.history.assign(past.begin(), past.end());
       kept_[key(f.vehicle_id, f.time_s)] = std::move(k);
     }
   }
@@ -92,9 +95,9 @@ class SnapshotTaker {
     Kept k = std::move(it->second);
     kept_.erase(it);
     if (!could_be_worst(g.score.min_fde6)) return;
-    auto scene = render::make_forecast_scene(
-        g.forecast.vehicle_id, g.forecast.time_s, *k.vehicles, k.history, g.truth,
-        std::move(k.modes), std::move(k.probabilities), render::to_metrics(g.score));
+    auto scene = render::make_forecast_scene(g.forecast.vehicle_id, g.forecast.time_s, *k.vehicles,
+                                             k.history, g.truth, g.forecast.modes,
+                                             g.forecast.probabilities, render::to_metrics(g.score));
     scene.title = g.scenario_id;
     for (auto& chosen : selector_.offer(std::move(scene))) writer_.write(std::move(chosen));
   }
@@ -120,11 +123,20 @@ class SnapshotTaker {
 
  private:
   struct Kept {
-    std::shared_ptr<const std::vector<sim::VehicleState>> vehicles;
-    std::vector<sim::HistoryPoint> history;
-    std::vector<std::vector<Eigen::Vector2d>> modes;
-    std::vector<double> probabilities;
+    std::shared_ptr<const std::vector<sim::VehicleState>> vehicles;  // at t0, shared per tick
+    std::vector<sim::HistoryPoint> history;                          // up to t0
+    double t0_s = 0.0;
   };
+  // Forecasts of vehicles that left the network are never graded: forget them once their
+  // horizon is well past (every 10 simulated seconds, a pass over what is kept).
+  void drop_ungraded(double now_s) {
+    if (now_s < next_sweep_s_) return;
+    next_sweep_s_ = now_s + 10.0;
+    const double horizon_s = sim::kHorizonSteps * sim::kForecastStepS;
+    for (auto it = kept_.begin(); it != kept_.end();) {
+      it = it->second.t0_s < now_s - horizon_s - 2.0 ? kept_.erase(it) : std::next(it);
+    }
+  }
   // Worst-k keeps the k largest minFDE6 seen so far (a min-heap of their values): a grade
   // below the smallest of a full heap can never be selected. Misses-only grades qualify
   // only when they miss, so they are filtered the same way by the selector itself.
@@ -158,7 +170,7 @@ class SnapshotTaker {
     o.view = a.snapshot_view == "scene" ? render::ViewKind::kScene : render::ViewKind::kTarget;
     return o;
   }
-  double seconds_ = 0.0, drawing_s_ = 0.0;
+  double seconds_ = 0.0, drawing_s_ = 0.0, next_sweep_s_ = 0.0;
   const maps::LaneGraph& graph_;
   render::SnapshotPolicy policy_;
   render::SnapshotSelector selector_;
