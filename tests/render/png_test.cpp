@@ -12,34 +12,6 @@
 namespace lgt::render {
 namespace {
 
-Image gradient(int w, int h) {
-  Image img;
-  img.width = w;
-  img.height = h;
-  img.rgba.resize(static_cast<std::size_t>(w) * h * 4);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      std::uint8_t* p = &img.rgba[(static_cast<std::size_t>(y) * w + x) * 4];
-      p[0] = static_cast<std::uint8_t>(x * 7);
-      p[1] = static_cast<std::uint8_t>(y * 13);
-      p[2] = static_cast<std::uint8_t>(x ^ y);
-      p[3] = 255;
-    }
-  }
-  return img;
-}
-
-TEST(Png, RoundTripsPixelsTopRowFirst) {
-  const Image img = gradient(37, 21);
-  const auto path = std::filesystem::temp_directory_path() / "lgt_png_roundtrip.png";
-  write_png(img, path);
-  const Image back = read_png(path);
-  EXPECT_EQ(back.width, 37);
-  EXPECT_EQ(back.height, 21);
-  EXPECT_EQ(back.rgba, img.rgba);
-  std::filesystem::remove(path);
-}
-
 template <typename ColorAt>
 Image filled(int w, int h, ColorAt&& color_at) {
   Image img;
@@ -53,6 +25,25 @@ Image filled(int w, int h, ColorAt&& color_at) {
     }
   }
   return img;
+}
+
+Image gradient(int w, int h) {
+  return filled(w, h, [](int x, int y) {
+    return std::array<std::uint8_t, 4>{static_cast<std::uint8_t>(x * 7),
+                                       static_cast<std::uint8_t>(y * 13),
+                                       static_cast<std::uint8_t>(x ^ y), 255};
+  });
+}
+
+TEST(Png, RoundTripsPixelsTopRowFirst) {
+  const Image img = gradient(37, 21);
+  const auto path = std::filesystem::temp_directory_path() / "lgt_png_roundtrip.png";
+  write_png(img, path);
+  const Image back = read_png(path);
+  EXPECT_EQ(back.width, 37);
+  EXPECT_EQ(back.height, 21);
+  EXPECT_EQ(back.rgba, img.rgba);
+  std::filesystem::remove(path);
 }
 
 Image decoded(const Image& img, const PngOptions& o, std::size_t* bytes = nullptr) {
