@@ -1,7 +1,8 @@
 // Triangles in pixel space (x right, y down), drawn in submission order. Consecutive
 // triangles of one state (opaque, translucent, textured text) form a run, one draw call
 // each: llvmpipe pays per fragment for texturing and blending, so opaque shapes are drawn
-// with neither (most of the picture), and layers use opaque colours where they can.
+// with neither (most of the picture), and layers use opaque colours where they can. Runs
+// from begin_overlay() on are drawn after the multisample resolve, at one sample per pixel.
 #pragma once
 
 #include <Eigen/Core>

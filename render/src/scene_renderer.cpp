@@ -1,5 +1,6 @@
 // GL plumbing of the scene renderer: one batch of triangles (see batch.h) per picture, drawn
-// with fixed-function GL into the context's multisampled framebuffer.
+// with fixed-function GL into the context's multisampled framebuffer, its overlay runs into
+// the resolved picture.
 #include "lgt/render/scene_renderer.h"
 
 #include <algorithm>
