@@ -622,6 +622,7 @@ void Painter::north_arrow() {
   b_.triangle(c + dir * (0.8 * r), c + n * (0.32 * r), c - n * (0.32 * r), palette::kText);
   b_.triangle(c - dir * (0.8 * r), c + n * (0.32 * r), c - n * (0.32 * r), rgb(0xB0B5BB));
   const float tw = font_.text_width("N", 1);
+  taken_.push_back({c.x() - r - tw - 6.0, c.y() - r, c.x() + r, c.y() + r});  // labels keep off
   font_.draw(b_, "N", static_cast<float>(c.x() - r - tw - 4),
              static_cast<float>(c.y() + font_.ascent(1) / 2), 1, palette::kText);
 }

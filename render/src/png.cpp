@@ -46,7 +46,8 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& optio
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
     throw Error("png: cannot encode an empty or inconsistent image");
   }
-  if (options.compression_level < 0 || options.compression_level > 12) {
+  if (options.compression == PngCompression::kSmall &&
+      (options.compression_level < 0 || options.compression_level > 12)) {
     throw Error("png: compression level " + std::to_string(options.compression_level) +
                 " is out of 0..12");
   }

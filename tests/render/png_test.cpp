@@ -132,6 +132,15 @@ TEST(Png, FastEncoderCompressesFlatPicturesAndSmallIsSmaller) {
   EXPECT_LE(small, fast);
 }
 
+TEST(Png, LibdeflateLevelOutsideItsRangeIsAnError) {
+  PngOptions o;
+  o.compression = PngCompression::kSmall;
+  o.compression_level = 13;
+  EXPECT_THROW(encode_png(gradient(4, 4), o), Error);
+  o.compression = PngCompression::kFast;  // has no levels: the field is not read
+  EXPECT_FALSE(encode_png(gradient(4, 4), o).empty());
+}
+
 TEST(Png, KeepsAlphaWhenAsked) {
   Image img = gradient(8, 8);
   img.rgba[3] = 17;
