@@ -9,22 +9,47 @@ namespace {
 
 using nlohmann::json;
 
-#define LGT_MODEL_FIELDS(X)                                                                        \
-  X(d_model)                                                                                       \
-  X(heads)                                                                                         \
-  X(ffn_mult)                                                                                      \
-  X(history_steps) X(hte_patch_steps) X(hte_layers) X(ain_layers) X(lane_points) X(ne_patch_steps) \
-      X(ne_layers) X(lgt_layers) X(a2l_layers) X(l2l_layers) X(l2a_layers) X(a2a_layers)           \
-          X(a2a_neighbors) X(a2l_neighbors) X(l2a_neighbors) X(ct_hidden) X(modes)                 \
-              X(horizon_steps) X(pos_scale_m) X(vel_scale_mps) X(use_rpe_bias) X(use_spd)          \
-                  X(use_local_attention)
+// One X per line; clang-format reflows X-macro lists differently on every pass.
+// clang-format off
+#define LGT_MODEL_FIELDS(X) \
+  X(d_model)                \
+  X(heads)                  \
+  X(ffn_mult)               \
+  X(history_steps)          \
+  X(hte_patch_steps)        \
+  X(hte_layers)             \
+  X(ain_layers)             \
+  X(lane_points)            \
+  X(ne_patch_steps)         \
+  X(ne_layers)              \
+  X(lgt_layers)             \
+  X(a2l_layers)             \
+  X(l2l_layers)             \
+  X(l2a_layers)             \
+  X(a2a_layers)             \
+  X(a2a_neighbors)          \
+  X(a2l_neighbors)          \
+  X(l2a_neighbors)          \
+  X(ct_hidden)              \
+  X(modes)                  \
+  X(horizon_steps)          \
+  X(pos_scale_m)            \
+  X(vel_scale_mps)          \
+  X(use_rpe_bias)           \
+  X(use_spd)                \
+  X(use_local_attention)
 
-#define LGT_FEATURE_FIELDS(X)                                                                 \
-  X(history_steps)                                                                            \
-  X(step_s)                                                                                   \
-  X(max_agents)                                                                               \
-  X(agent_radius_m) X(max_lanes) X(lane_radius_m) X(lane_lookahead_s) X(lane_lookahead_max_m) \
-      X(lane_points)
+#define LGT_FEATURE_FIELDS(X) \
+  X(history_steps)            \
+  X(step_s)                   \
+  X(max_agents)               \
+  X(agent_radius_m)           \
+  X(max_lanes)                \
+  X(lane_radius_m)            \
+  X(lane_lookahead_s)         \
+  X(lane_lookahead_max_m)     \
+  X(lane_points)
+// clang-format on
 
 template <typename T>
 void read_field(const json& j, const char* name, T& out, const char* what) {
