@@ -51,10 +51,6 @@ struct RunArgs {
   std::string animate_format = "gif";
 };
 
-// Keeps what the pictures of forecasts the selector may want need (the vehicles of their
-// tick, shared; the target's history; the modes) until they are graded, then hands the
-// chosen ones to the writer. For worst-k it skips grades that cannot make the cut, so the
-// cost stays with the pictures, not with every forecast.
 // Adds the time until its end to `total`.
 struct Timer {
   explicit Timer(double& total) : total_(total) {}
@@ -65,13 +61,14 @@ struct Timer {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+// Keeps what the pictures of forecasts the selector may want need and the grade does not
+// bring back (the vehicles of their tick, shared; the target's history) until they are
+// graded, then hands the chosen ones to the background writer. For worst-k it skips grades
+// that cannot make the cut, so the cost stays with the pictures, not with every forecast.
 class SnapshotTaker {
  public:
   SnapshotTaker(const RunArgs& a, const std::filesystem::path& dir, const maps::LaneGraph& graph)
-      : graph_(graph),
-        policy_(policy_of(a)),
-        selector_(policy_),
-        writer_(dir, options_of(a), graph) {}
+      : policy_(policy_of(a)), selector_(policy_), writer_(dir, options_of(a), graph) {}
 
   void on_forecasts(const std::vector<sim::Forecast>& forecasts, const sim::SceneSnapshot& s,
                     const sim::History& h) {
@@ -105,8 +102,9 @@ class SnapshotTaker {
   std::size_t finish(const std::string& title, const RunArgs& a) {
     const Timer t(seconds_);
     for (auto& chosen : selector_.finish()) writer_.write(std::move(chosen));
-    const auto out = writer_.folder() / (a.animate + "." + a.animate_format);
-    const auto done = writer_.finish(title, a.animate, a.animate.empty() ? "" : out);
+    const std::filesystem::path out =
+        a.animate.empty() ? "" : writer_.folder() / (a.animate + "." + a.animate_format);
+    const auto done = writer_.finish(title, a.animate, out);
     if (!a.animate.empty() && !done.animation_written) {
       std::cerr << "lgt run: note: fewer than two graded forecasts of " << a.animate
                 << ", no animation written\n";
@@ -171,7 +169,6 @@ class SnapshotTaker {
     return o;
   }
   double seconds_ = 0.0, drawing_s_ = 0.0, next_sweep_s_ = 0.0;
-  const maps::LaneGraph& graph_;
   render::SnapshotPolicy policy_;
   render::SnapshotSelector selector_;
   render::BackgroundSnapshotWriter writer_;

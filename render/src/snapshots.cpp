@@ -202,7 +202,8 @@ struct BackgroundSnapshotWriter::Shared {
     try {
       SnapshotWriter writer(run_dir, options);  // the OSMesa context lives on this thread
       writer.renderer().warm_up();              // while the run starts, not at its end
-      for (;;) {
+      bool drained = false;                     // finish() asked and every queued picture is drawn
+      while (true) {
         ForecastScene scene;
         {
           std::unique_lock lock(mutex);
@@ -211,16 +212,17 @@ struct BackgroundSnapshotWriter::Shared {
           idle_s +=
               std::chrono::duration<double>(std::chrono::steady_clock::now() - wait_start).count();
           if (stopping) break;
-          if (queue.empty()) break;  // finishing and drained
+          if (queue.empty()) {
+            drained = true;
+            break;
+          }
           scene = std::move(queue.front());
           queue.pop_front();
         }
         room.notify_one();
         writer.write(*graph, scene);
       }
-      std::unique_lock lock(mutex);
-      if (!stopping) {
-        lock.unlock();
+      if (drained) {  // title and animation were set by finish() before `finishing`
         writer.write_index(title);
         if (!animate_vehicle.empty())
           result.animation_written = writer.write_animation(animate_vehicle, animation_out);
