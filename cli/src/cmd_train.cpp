@@ -124,7 +124,8 @@ void add(CLI::App& app) {
       "train",
       "Train the LGT model on dataset shards (lgt collect): Adam, batch 64, lr 5e-4 stepping\n"
       "down to 1e-4 once --lr-decay-at of the run (epochs or --max-minutes) is done; loss =\n"
-      "smooth-L1 on the best mode + max-margin confidence + goal. Validation metrics and an\n"
+      "smooth-L1 on the best mode + confidence loss (--cls-loss) + goal. Validation metrics and "
+      "an\n"
       "atomic checkpoint after every epoch (plus <out>.best.pt on a new best val minFDE6);\n"
       "--resume continues a run from its checkpoint; --max-minutes saves and stops cleanly.");
   cmd->add_option("-d,--data", a->data, "dataset folder holding train/ and val/");
@@ -157,6 +158,17 @@ void add(CLI::App& app) {
   cmd->add_option("--d-model", o.model.d_model, "model width D")->capture_default_str();
   cmd->add_option("--heads", o.model.heads, "attention heads")->capture_default_str();
   cmd->add_option("--lgt-layers", o.model.lgt_layers, "MapNet LGT layers")->capture_default_str();
+  cmd->add_option("--decoder", o.model.decoder,
+                  "what the header emits: kinematic (acceleration + curvature integrated from the\n"
+                  "current state, within the kinematic limits), bezier (degree-5 curve from the\n"
+                  "current state), direct (the paper's 60 x 2 coordinates)")
+      ->check(CLI::IsMember({"kinematic", "bezier", "direct"}))
+      ->capture_default_str();
+  cmd->add_option("--cls-loss", o.loss.cls_loss,
+                  "confidence loss: ce (cross-entropy against the best mode) or margin (the "
+                  "paper's)")
+      ->check(CLI::IsMember({"ce", "margin"}))
+      ->capture_default_str();
   cmd->add_option("--margin", o.loss.cls_margin, "epsilon of the max-margin classification loss")
       ->capture_default_str();
   cmd->add_flag("--no-rpe-bias", a->no_rpe_bias, "ablation: LGT without B (plain QK^T)");

@@ -201,6 +201,100 @@ LgtBias RelationBiasImpl::forward(const torch::Tensor& rel, const torch::Tensor&
   return out;
 }
 
+// ---- decoders ------------------------------------------------------------------------
+
+namespace {
+
+constexpr double kStepS = 0.1;    // the forecast's point spacing
+constexpr int kBezierDegree = 5;  // 6 control points, the first two fixed by the state
+
+// [knots, H]: linear interpolation of knot values placed at steps 0, H/knots, 2H/knots ...
+// (the last knot holds to the end), so a step's control is continuous in time.
+torch::Tensor knot_interpolation(int64_t knots, int64_t H) {
+  auto w = torch::zeros({knots, H});
+  const double spacing = static_cast<double>(H) / knots;
+  for (int64_t t = 0; t < H; ++t) {
+    const double u = std::min(t / spacing, static_cast<double>(knots - 1));
+    const auto j = static_cast<int64_t>(std::floor(u));
+    const double f = u - j;
+    w[j][t] = 1.0 - f;
+    if (f > 0) w[j + 1][t] = f;
+  }
+  return w;
+}
+
+// [H, degree + 1]: Bernstein polynomials at s = (t + 1) / H.
+torch::Tensor bernstein(int64_t H) {
+  auto b = torch::zeros({H, kBezierDegree + 1});
+  for (int64_t t = 0; t < H; ++t) {
+    const double s = static_cast<double>(t + 1) / H;
+    double binom = 1.0;
+    for (int i = 0; i <= kBezierDegree; ++i) {
+      b[t][i] = binom * std::pow(s, i) * std::pow(1.0 - s, kBezierDegree - i);
+      binom = binom * (kBezierDegree - i) / (i + 1);
+    }
+  }
+  return b;
+}
+
+// Unicycle: acceleration and curvature knots (squashed into their limits) -> positions.
+torch::Tensor decode_kinematic(const torch::Tensor& raw, const torch::Tensor& velocity,
+                               const LgtModelOptions& o) {
+  const int64_t B = raw.size(0), K = raw.size(1), H = o.horizon_steps, n = o.decoder_knots;
+  const auto w = knot_interpolation(n, H).to(raw.options());
+  const auto knots = raw.view({B, K, 2, n});
+  // Interpolating bounded knot values keeps every step within the same bounds.
+  const auto ta = torch::tanh(knots.select(2, 0));
+  const auto a_knots = torch::where(ta < 0, ta * o.max_decel_mps2, ta * o.max_accel_mps2);
+  const auto accel = torch::matmul(a_knots, w);                          // [B, K, H]
+  const auto steer = torch::matmul(torch::tanh(knots.select(2, 1)), w);  // [B, K, H] in [-1, 1]
+  const auto v0 = velocity.norm(2, -1).view({B, 1, 1});
+  const auto v_end = (v0 + torch::cumsum(accel * kStepS, -1)).clamp_min(0.0);  // no reversing
+  const auto v_start = torch::cat({v0.expand({B, K, 1}), v_end.slice(-1, 0, H - 1)}, -1);
+  const auto v = 0.5 * (v_start + v_end);  // mean speed over each step
+  // |kappa| <= max curvature and |v^2 kappa| <= max lateral acceleration.
+  const auto kappa_cap = torch::minimum(torch::full_like(v, o.max_curvature_per_m),
+                                        o.max_lat_accel_mps2 / (v * v).clamp_min(1e-6));
+  const auto dtheta = steer * kappa_cap * v * kStepS;
+  const auto theta_mid = torch::cumsum(dtheta, -1) - 0.5 * dtheta;
+  const auto ds = v * kStepS;
+  const auto dx = ds * torch::cos(theta_mid), dy = ds * torch::sin(theta_mid);
+  return torch::stack({torch::cumsum(dx, -1), torch::cumsum(dy, -1)}, -1);
+}
+
+// Degree-5 Bezier over the horizon: c0 = 0, c1 = v0 * T / 5 (so the curve starts at the
+// current position with the current velocity), c2..c5 = constant-velocity points + raw.
+torch::Tensor decode_bezier(const torch::Tensor& raw, const torch::Tensor& velocity,
+                            const LgtModelOptions& o) {
+  const int64_t B = raw.size(0), K = raw.size(1), H = o.horizon_steps;
+  const double horizon_s = H * kStepS;
+  const auto frac = torch::arange(kBezierDegree + 1, raw.options()) / double(kBezierDegree);
+  const auto cv = (velocity * horizon_s).view({B, 1, 1, 2}) * frac.view({1, 1, -1, 1});
+  const auto free = raw.view({B, K, kBezierDegree - 1, 2}) * o.pos_scale_m;
+  const auto offsets = torch::cat({torch::zeros({B, K, 2, 2}, raw.options()), free}, 2);
+  const auto control = cv + offsets;                              // [B, K, 6, 2]
+  return torch::matmul(bernstein(H).to(raw.options()), control);  // [B, K, H, 2]
+}
+
+}  // namespace
+
+int64_t decoder_outputs(const LgtModelOptions& o) {
+  if (o.decoder == "kinematic") return 2 * int64_t(o.decoder_knots);
+  if (o.decoder == "bezier") return 2 * (kBezierDegree - 1);
+  return 2 * int64_t(o.horizon_steps);
+}
+
+torch::Tensor decode_trajectories(const torch::Tensor& raw, const torch::Tensor& velocity,
+                                  const LgtModelOptions& o) {
+  TORCH_CHECK(raw.dim() == 3 && raw.size(2) == decoder_outputs(o),
+              "decoder: raw values must be [B, K, ", decoder_outputs(o), "]");
+  TORCH_CHECK(velocity.dim() == 2 && velocity.size(0) == raw.size(0) && velocity.size(1) == 2,
+              "decoder: velocity must be [B, 2]");
+  if (o.decoder == "kinematic") return decode_kinematic(raw, velocity, o);
+  if (o.decoder == "bezier") return decode_bezier(raw, velocity, o);
+  return raw.view({raw.size(0), raw.size(1), o.horizon_steps, 2}) * o.pos_scale_m;
+}
+
 // ---- the model -----------------------------------------------------------------------
 
 namespace {
@@ -267,8 +361,7 @@ LgtModelImpl::LgtModelImpl(const LgtModelOptions& o) : options(o) {
   l2a = make_layers(*this, "l2a", o.l2a_layers, o);
   a2a = make_layers(*this, "a2a", o.a2a_layers, o);
   header = register_module("header", torch::nn::ModuleList());
-  for (int k = 0; k < o.modes; ++k)
-    header->push_back(Mlp(D, 2 * D, int64_t(o.horizon_steps) * 2 + 1));
+  for (int k = 0; k < o.modes; ++k) header->push_back(Mlp(D, 2 * D, decoder_outputs(o) + 1));
 }
 
 LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
@@ -317,16 +410,15 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
     a = fuse(layer_at(a2a, i), a, a, a_pos, a_pos, batch.agent_mask, o.a2a_neighbors, local);
   }
 
-  // Header: one MLP per mode on the target agent's feature.
+  // Header: one MLP per mode on the target agent's feature, then the decoder.
   const auto target = a.select(1, 0);  // [B, D]
-  std::vector<torch::Tensor> trajs, confs;
-  const int64_t H2 = int64_t(o.horizon_steps) * 2;
-  for (size_t k = 0; k < header->size(); ++k) {
-    const auto y = header->ptr<MlpImpl>(k)->forward(target);
-    trajs.push_back(y.slice(-1, 0, H2).view({B, o.horizon_steps, 2}) * o.pos_scale_m);
-    confs.push_back(y.select(-1, H2));
-  }
-  return {torch::stack(trajs, 1), torch::stack(confs, 1)};
+  std::vector<torch::Tensor> ys;
+  for (size_t k = 0; k < header->size(); ++k)
+    ys.push_back(header->ptr<MlpImpl>(k)->forward(target));
+  const auto y = torch::stack(ys, 1);  // [B, K, n + 1]
+  const int64_t n = decoder_outputs(o);
+  const auto velocity = batch.agents.select(1, 0).select(1, T - 1).slice(-1, 6, 8);  // [B, 2]
+  return {decode_trajectories(y.slice(-1, 0, n), velocity, o), y.select(-1, n)};
 }
 
 // ---- loss ----------------------------------------------------------------------------
@@ -346,10 +438,14 @@ LossParts lgt_loss(const LgtOutput& out, const torch::Tensor& gt, const LgtLossO
                .sum(-1)
                .mean();
   const auto& c = out.confidences;
-  const auto cb = c.gather(1, best.unsqueeze(1));  // [B,1]
-  const auto others = torch::ones({B, K}).scatter(1, best.unsqueeze(1), 0.0);
-  const auto margin = torch::relu(c + lo.cls_margin - cb) * others;
-  p.cls = K > 1 ? margin.sum() / double(B * (K - 1)) : margin.sum() * 0.0;
+  if (lo.cls_loss == "ce") {
+    p.cls = torch::nn::functional::cross_entropy(c, best);
+  } else {
+    const auto cb = c.gather(1, best.unsqueeze(1));  // [B,1]
+    const auto others = torch::ones({B, K}).scatter(1, best.unsqueeze(1), 0.0);
+    const auto margin = torch::relu(c + lo.cls_margin - cb) * others;
+    p.cls = K > 1 ? margin.sum() / double(B * (K - 1)) : margin.sum() * 0.0;
+  }
   p.total = lo.reg_weight * p.reg + lo.cls_weight * p.cls + lo.goal_weight * p.goal;
   return p;
 }

@@ -101,6 +101,18 @@ struct RelationBiasImpl : torch::nn::Module {
 };
 TORCH_MODULE(RelationBias);
 
+// ---- decoders (the header's output -> trajectories) ------------------------------------
+
+// Values per mode the header emits for its decoder (the confidence not included).
+int64_t decoder_outputs(const LgtModelOptions& o);
+// raw [B, K, decoder_outputs] header values, velocity [B, 2] the target's velocity at
+// t = 0 (target frame, m/s) -> [B, K, T', 2] positions (target frame, m) at 0.1 s .. T'.
+// "kinematic" and "bezier" are smooth by construction whatever the raw values are;
+// "kinematic" also keeps the speed >= 0 and within the options' acceleration and
+// curvature limits (see predictor/README.md, "Decoders").
+torch::Tensor decode_trajectories(const torch::Tensor& raw, const torch::Tensor& velocity,
+                                  const LgtModelOptions& o);
+
 struct LgtOutput {
   torch::Tensor trajectories;  // [B, K, T', 2] metres, target frame
   torch::Tensor confidences;   // [B, K] (softmax gives probabilities)
@@ -116,7 +128,7 @@ struct LgtModelImpl : torch::nn::Module {
   RelationBias relation_bias{nullptr};
   torch::nn::ModuleList lgt{nullptr};  // MapNet / LGT layers
   torch::nn::ModuleList a2l{nullptr}, l2l{nullptr}, l2a{nullptr}, a2a{nullptr};  // FusionNet
-  torch::nn::ModuleList header{nullptr};  // one Mlp per mode: T'*2 + 1 outputs
+  torch::nn::ModuleList header{nullptr};  // one Mlp per mode: decoder_outputs + 1
 };
 TORCH_MODULE(LgtModel);
 

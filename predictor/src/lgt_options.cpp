@@ -1,5 +1,6 @@
 #include "lgt/predictor/lgt_options.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "lgt/maps/error.h"
@@ -38,6 +39,15 @@ using nlohmann::json;
   X(use_rpe_bias)           \
   X(use_spd)                \
   X(use_local_attention)
+
+// Added with the smooth decoders; a checkpoint without them is a "direct" model.
+#define LGT_DECODER_FIELDS(X) \
+  X(decoder)                  \
+  X(decoder_knots)            \
+  X(max_accel_mps2)           \
+  X(max_decel_mps2)           \
+  X(max_lat_accel_mps2)       \
+  X(max_curvature_per_m)
 
 #define LGT_FEATURE_FIELDS(X) \
   X(history_steps)            \
@@ -109,6 +119,19 @@ void LgtModelOptions::validate() const {
   if (!(pos_scale_m > 0) || !(vel_scale_mps > 0)) {
     throw InputError("LGT options: pos_scale_m and vel_scale_mps must be > 0");
   }
+  if (decoder != "kinematic" && decoder != "bezier" && decoder != "direct") {
+    throw InputError("LGT options: decoder must be kinematic, bezier or direct, got '" + decoder +
+                     "'");
+  }
+  if (decoder_knots < 2 || decoder_knots > horizon_steps) {
+    throw InputError("LGT options: decoder_knots must be in [2, horizon_steps], got " +
+                     std::to_string(decoder_knots));
+  }
+  for (double v : {max_accel_mps2, max_decel_mps2, max_lat_accel_mps2, max_curvature_per_m}) {
+    if (!(v > 0) || !std::isfinite(v)) {
+      throw InputError("LGT options: the kinematic limits must be finite and > 0");
+    }
+  }
 }
 
 FeatureOptions LgtModelOptions::feature_options(FeatureOptions base) const {
@@ -121,6 +144,7 @@ std::string to_json_string(const LgtModelOptions& o) {
   json j;
 #define X(f) j[#f] = o.f;
   LGT_MODEL_FIELDS(X)
+  LGT_DECODER_FIELDS(X)
 #undef X
   return j.dump();
 }
@@ -131,6 +155,13 @@ LgtModelOptions model_options_from_json(const std::string& s) {
 #define X(f) read_field(j, #f, o.f, "LGT model options");
   LGT_MODEL_FIELDS(X)
 #undef X
+  if (!j.contains("decoder")) {
+    o.decoder = "direct";  // written before the smooth decoders existed
+  } else {
+#define X(f) read_field(j, #f, o.f, "LGT model options");
+    LGT_DECODER_FIELDS(X)
+#undef X
+  }
   o.validate();
   return o;
 }

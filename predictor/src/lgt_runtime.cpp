@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <numeric>
@@ -14,6 +15,25 @@
 #include "lgt/predictor/train.h"
 #include "lgt/sim/metrics.h"
 #include "lgt_model_impl.h"
+
+// ---- OpenMP wait policy ----------------------------------------------------------------
+//
+// Debian's LibTorch runs on libgomp, whose idle threads spin; with another process busy on
+// one of two cores, a spinning thread steals the core its partner needs (a 200-vehicle
+// forecast tick measured 12x slower). libgomp reads OMP_WAIT_POLICY once, in its own
+// constructor, before main() and before any constructor of ours. An executable's
+// .preinit_array runs earlier still (after relocation, before every library initialiser),
+// so every program that links this translation unit (everything that can run LGT) gets
+// passive waiting unless the user chose a policy. Executables only: a shared object that
+// linked this file would have its .preinit_array rejected by the linker.
+namespace {
+void passive_omp_wait_policy(int, char**, char**) {
+  setenv("OMP_WAIT_POLICY", "PASSIVE", /*overwrite=*/0);
+}
+}  // namespace
+__attribute__((section(".preinit_array"),
+               used)) static void (*const lgt_preinit_omp)(int, char**,
+                                                           char**) = &passive_omp_wait_policy;
 
 namespace lgt::predictor {
 
@@ -196,6 +216,7 @@ nlohmann::json stats_json(const EpochStats& e) {
           {"train_cls", e.train_cls},
           {"train_goal", e.train_goal},
           {"val_count", e.val_count},
+          {"val_b_min_fde6", e.val_b_min_fde6},
           {"val_min_ade6", e.val_min_ade6},
           {"val_min_fde6", e.val_min_fde6},
           {"val_mr6", e.val_mr6},
@@ -215,6 +236,7 @@ EpochStats stats_from_json(const nlohmann::json& j) {
   e.train_cls = j.value("train_cls", 0.0);
   e.train_goal = j.value("train_goal", 0.0);
   e.val_count = j.value("val_count", std::size_t(0));
+  e.val_b_min_fde6 = j.value("val_b_min_fde6", 0.0);
   e.val_min_ade6 = j.value("val_min_ade6", 0.0);
   e.val_min_fde6 = j.value("val_min_fde6", 0.0);
   e.val_mr6 = j.value("val_mr6", 0.0);
@@ -241,6 +263,9 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
   if (opt.checkpoint.empty()) throw InputError("training: no checkpoint path given");
   if (opt.batch_size <= 0 || opt.epochs <= 0)
     throw InputError("training: batch size and epochs must be > 0");
+  if (opt.loss.cls_loss != "ce" && opt.loss.cls_loss != "margin") {
+    throw InputError("training: cls_loss must be ce or margin, got '" + opt.loss.cls_loss + "'");
+  }
   if (opt.threads > 0) torch::set_num_threads(opt.threads);
   torch::manual_seed(static_cast<uint64_t>(opt.seed));
 
@@ -258,7 +283,7 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     result.epochs_done = st.value("epochs_done", 0);
     result.elapsed_s = st.value("elapsed_s", 0.0);
     result.samples_seen = st.value("samples_seen", std::size_t(0));
-    best_fde = st.value("best_val_min_fde6", 1e30);
+    best_fde = st.value("best_val_b_min_fde6", 1e30);
     for (const auto& e : st.value("history", nlohmann::json::array())) {
       result.history.push_back(stats_from_json(e));
     }
@@ -370,6 +395,7 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     if (!val_set.empty()) {
       const auto m = validate(model, val_set);
       st.val_count = m.count;
+      st.val_b_min_fde6 = m.b_min_fde6;
       st.val_min_ade6 = m.min_ade6;
       st.val_min_fde6 = m.min_fde6;
       st.val_mr6 = m.mr6;
@@ -381,15 +407,17 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     result.history.push_back(st);
     result.stopped_by_time = out_of_time;
     result.samples_per_s = result.samples_seen / std::max(result.elapsed_s, 1e-9);
-    const bool improved = !val_set.empty() && st.val_min_fde6 < best_fde;
-    if (improved) best_fde = st.val_min_fde6;
+    // The best checkpoint is chosen by brier-minFDE6 (AV2's ranking metric): it asks for
+    // good modes and a confident, right probability on the best one.
+    const bool improved = !val_set.empty() && st.val_b_min_fde6 < best_fde;
+    if (improved) best_fde = st.val_b_min_fde6;
 
     nlohmann::json state;
     state["epochs_done"] = result.epochs_done;
     state["elapsed_s"] = result.elapsed_s;
     state["samples_seen"] = result.samples_seen;
     state["samples_per_s"] = result.samples_per_s;
-    state["best_val_min_fde6"] = best_fde;
+    state["best_val_b_min_fde6"] = best_fde;
     state["stopped_by_time"] = out_of_time;
     state["train_samples"] = n;
     state["val_samples"] = val_set.size();
@@ -400,7 +428,7 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     state["epochs_planned"] = opt.epochs;
     state["max_minutes"] = opt.max_minutes;
     state["seed"] = opt.seed;
-    state["loss"] = {{"cls_margin", opt.loss.cls_margin}};
+    state["loss"] = {{"cls_loss", opt.loss.cls_loss}, {"cls_margin", opt.loss.cls_margin}};
     nlohmann::json hist = nlohmann::json::array();
     for (const auto& e : result.history) hist.push_back(stats_json(e));
     state["history"] = hist;
@@ -409,11 +437,12 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     if (improved) detail::save_checkpoint(best_path(opt.checkpoint), model, nullptr, meta);
     char line[320];
     std::snprintf(line, sizeof(line),
-                  "epoch %d done: loss %.4f val(n=%zu) minADE6 %.3f minFDE6 %.3f MR6 %.3f "
-                  "minFDE1 %.3f | %.0f samples/s, trained %.1f min%s -> %s",
-                  epoch, st.train_loss, st.val_count, st.val_min_ade6, st.val_min_fde6, st.val_mr6,
-                  st.val_min_fde1, st.samples_per_s, result.elapsed_s / 60.0,
-                  out_of_time ? " (time budget reached)" : "", opt.checkpoint.c_str());
+                  "epoch %d done: loss %.4f val(n=%zu) b-minFDE6 %.3f minADE6 %.3f minFDE6 %.3f "
+                  "MR6 %.3f minFDE1 %.3f | %.0f samples/s, trained %.1f min%s -> %s",
+                  epoch, st.train_loss, st.val_count, st.val_b_min_fde6, st.val_min_ade6,
+                  st.val_min_fde6, st.val_mr6, st.val_min_fde1, st.samples_per_s,
+                  result.elapsed_s / 60.0, out_of_time ? " (time budget reached)" : "",
+                  opt.checkpoint.c_str());
     log(line);
   }
   result.stopped_by_time = out_of_time;

@@ -1,8 +1,10 @@
 // The LGT network itself: shapes, ablation switches, gradients, loss, checkpoints.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "lgt/maps/error.h"
 #include "lgt/predictor/lgt_predictor.h"
@@ -153,6 +155,7 @@ TEST(LgtLoss, BestModeTermsAndMargin) {
   out.trajectories.index_put_({0, 0}, torch::ones({60, 2}) * 5.0);
   out.confidences = torch::tensor({{0.5f, 0.4f}});
   LgtLossOptions lo;
+  lo.cls_loss = "margin";
   lo.cls_margin = 0.2;
   const auto l = detail::lgt_loss(out, gt, lo);
   EXPECT_NEAR(l.reg.item<double>(), 0.0, 1e-7);
@@ -164,6 +167,155 @@ TEST(LgtLoss, BestModeTermsAndMargin) {
   const auto l2 = detail::lgt_loss(out, gt, lo);
   EXPECT_NEAR(l2.reg.item<double>(), 0.125, 1e-6);
   EXPECT_NEAR(l2.goal.item<double>(), 0.125, 1e-6);
+}
+
+TEST(LgtLoss, CrossEntropyAgainstTheBestMode) {
+  // Three modes, the third ends on the truth: cls = -log softmax(c)_2.
+  detail::LgtOutput out;
+  auto gt = torch::zeros({1, 60, 2});
+  out.trajectories = torch::ones({1, 3, 60, 2});
+  out.trajectories.index_put_({0, 2}, torch::zeros({60, 2}));
+  out.confidences = torch::tensor({{1.0f, 0.5f, -0.5f}});
+  const auto l = detail::lgt_loss(out, gt, {});
+  const double z = std::exp(1.0) + std::exp(0.5) + std::exp(-0.5);
+  EXPECT_NEAR(l.cls.item<double>(), -std::log(std::exp(-0.5) / z), 1e-5);
+}
+
+// What "drivable" means for a decoded mode (positions [K, H, 2] from the origin, heading
+// +x, speed v0 at t = 0), checked on the points alone: no step goes backwards, the mean
+// speed of consecutive steps changes by at most the acceleration limits, and the heading
+// turns by at most the curvature and lateral-acceleration limits allow.
+// Returns the first violation, "" when every mode is drivable.
+std::string drivable_violation(const torch::Tensor& traj, double v0, const LgtModelOptions& o) {
+  constexpr double dt = 0.1, slack = 1.01, eps = 1e-3;
+  // Largest heading rate the limits allow at speed v.
+  const auto rate_cap = [&](double v) {
+    return std::min(o.max_curvature_per_m * v, o.max_lat_accel_mps2 / std::max(v, 1e-9));
+  };
+  const auto t = traj.to(torch::kDouble).contiguous();
+  const int64_t K = t.size(0), H = t.size(1);
+  const double* p = t.data_ptr<double>();
+  for (int64_t k = 0; k < K; ++k) {
+    double px = 0, py = 0, prev_v = v0, prev_heading = 0, prev_cap = 0;
+    for (int64_t i = 0; i < H; ++i) {
+      const double x = p[(k * H + i) * 2], y = p[(k * H + i) * 2 + 1];
+      const double v = std::hypot(x - px, y - py) / dt;  // mean speed over the step
+      // Consecutive mean speeds differ by half of two steps' accelerations (the first one
+      // by half of one).
+      const double a_lim = (i == 0 ? 0.5 : 1.0) * std::max(o.max_accel_mps2, o.max_decel_mps2);
+      const std::string at = "mode " + std::to_string(k) + " step " + std::to_string(i) + ": ";
+      if (std::abs(v - prev_v) / dt > a_lim * slack + eps) {
+        return at + "speed " + std::to_string(prev_v) + " -> " + std::to_string(v) + " m/s";
+      }
+      if (v * dt > 1e-3) {
+        // The step's direction is the heading at its middle: it turns by half of this
+        // step's and half of the previous step's heading change.
+        const double heading = std::atan2(y - py, x - px);
+        const double turn = std::remainder(heading - prev_heading, 2 * M_PI);
+        const double bound = 0.5 * (rate_cap(v) + prev_cap) * dt;
+        if (std::abs(turn) > bound * slack + eps) {
+          return at + "turns " + std::to_string(turn) + " rad at " + std::to_string(v) + " m/s";
+        }
+        prev_heading = heading;
+        prev_cap = rate_cap(v);
+      }
+      prev_v = v;
+      px = x;
+      py = y;
+    }
+  }
+  return "";
+}
+
+TEST(LgtDecoder, ZeroOutputIsConstantVelocity) {
+  for (const char* name : {"kinematic", "bezier"}) {
+    LgtModelOptions o;
+    o.decoder = name;
+    const auto raw = torch::zeros({1, 2, detail::decoder_outputs(o)});
+    const auto v = torch::tensor({{12.0f, 0.0f}});
+    const auto traj = detail::decode_trajectories(raw, v, o);
+    ASSERT_EQ(traj.sizes(), torch::IntArrayRef({1, 2, 60, 2}));
+    for (int i = 0; i < 60; ++i) {
+      EXPECT_NEAR(traj[0][1][i][0].item<double>(), 12.0 * 0.1 * (i + 1), 1e-3) << name << " " << i;
+      EXPECT_NEAR(traj[0][1][i][1].item<double>(), 0.0, 1e-4) << name << " " << i;
+    }
+  }
+}
+
+TEST(LgtDecoder, KinematicModesAreDrivableWhateverTheRawValues) {
+  // Raw values far outside anything trained (N(0, 10^2)) and speeds from standstill to
+  // motorway: the unicycle keeps every mode within the limits.
+  LgtModelOptions o;
+  torch::manual_seed(3);
+  for (double v0 : {0.0, 1.5, 8.0, 33.0}) {
+    const auto raw = torch::randn({1, 64, detail::decoder_outputs(o)}) * 10.0;
+    const auto v = torch::tensor({{static_cast<float>(v0), 0.0f}});
+    EXPECT_EQ(drivable_violation(detail::decode_trajectories(raw, v, o).select(0, 0), v0, o), "")
+        << "v0 = " << v0;
+  }
+  // The check itself catches what the paper's direct header emits for the same values.
+  auto direct = o;
+  direct.decoder = "direct";
+  const auto raw = torch::randn({1, 8, detail::decoder_outputs(direct)});
+  const auto v = torch::tensor({{8.0f, 0.0f}});
+  EXPECT_NE(drivable_violation(detail::decode_trajectories(raw, v, direct).select(0, 0), 8.0, o),
+            "");
+}
+
+TEST(LgtDecoder, TheModelsKinematicModesAreDrivableForRandomWeights) {
+  // The whole network with random weights, scaled up so the header saturates.
+  auto o = small_options();
+  o.decoder = "kinematic";
+  torch::manual_seed(5);
+  LgtModel m(o);
+  {
+    torch::NoGradGuard g;
+    for (auto& p : m->named_parameters(true)) {
+      if (p.key().rfind("header.", 0) == 0) p.value().mul_(20.0);
+    }
+  }
+  const auto s = scenes();
+  const auto b = batch_of(s, o);
+  const auto traj = run(m, b);
+  for (int64_t i = 0; i < traj.size(0); ++i) {
+    const auto vel = b.agents[i][0][49];
+    const double v0 = std::hypot(vel[6].item<double>(), vel[7].item<double>());
+    EXPECT_EQ(drivable_violation(traj.select(0, i), v0, o), "") << "scene " << i;
+  }
+}
+
+TEST(LgtDecoder, BezierModesHaveBoundedJerk) {
+  // A degree-5 curve: its third derivative is bounded by 60 max|third difference of the
+  // control points| <= 60 * 8 max|c|, so the 0.1 s third differences of the points are
+  // bounded by that over 60^3, whatever the raw values.
+  LgtModelOptions o;
+  o.decoder = "bezier";
+  torch::manual_seed(4);
+  const auto raw = torch::randn({2, 6, detail::decoder_outputs(o)}) * 3.0;
+  const auto v = torch::tensor({{10.0f, 1.0f}, {0.0f, 0.0f}});
+  const auto traj = detail::decode_trajectories(raw, v, o);
+  const auto zero = torch::zeros({2, 6, 1, 2});
+  const auto p = torch::cat({zero, traj}, 2);
+  const auto d3 = p.diff(1, 2).diff(1, 2).diff(1, 2).norm(2, -1);
+  const double cmax =
+      (raw.abs().max().item<double>() * o.pos_scale_m + 10.1 * 6.0) * std::sqrt(2.0);
+  EXPECT_LE(d3.max().item<double>(), 60.0 * 8.0 * cmax / std::pow(60.0, 3) + 1e-4);
+  // It starts at the current position with the current velocity (first step within
+  // O(dt^2) of v0 * dt).
+  EXPECT_NEAR(traj[0][0][0][0].item<double>(), 1.0, 0.6);
+}
+
+TEST(LgtDecoder, OldCheckpointOptionsMeanTheDirectHeader) {
+  auto j = nlohmann::json::parse(to_json_string(LgtModelOptions{}));
+  for (const char* f : {"decoder", "decoder_knots", "max_accel_mps2", "max_decel_mps2",
+                        "max_lat_accel_mps2", "max_curvature_per_m"})
+    j.erase(f);
+  EXPECT_EQ(model_options_from_json(j.dump()).decoder, "direct");
+  j["decoder"] = "spline";
+  j["decoder_knots"] = 12;
+  j["max_accel_mps2"] = j["max_decel_mps2"] = j["max_lat_accel_mps2"] = 1.0;
+  j["max_curvature_per_m"] = 0.2;
+  EXPECT_THROW(model_options_from_json(j.dump()), InputError);
 }
 
 class Checkpoints : public ::testing::Test {

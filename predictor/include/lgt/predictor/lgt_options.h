@@ -37,6 +37,20 @@ struct LgtModelOptions {
   // Header.
   int modes = 6;
   int horizon_steps = 60;
+  // What the header emits per mode (see predictor/README.md, "Decoders"):
+  //   "kinematic": longitudinal acceleration and curvature at `decoder_knots` knots,
+  //                interpolated and integrated from the current speed and heading
+  //                (unicycle); bounded by the limits below, so every mode is drivable;
+  //   "bezier":    the free control points of a degree-5 Bezier curve whose first two
+  //                points are fixed by the current position and velocity;
+  //   "direct":    the paper's 60 x 2 coordinates (kept for Table II).
+  // Zero header output means constant velocity for "kinematic" and "bezier".
+  std::string decoder = "kinematic";
+  int decoder_knots = 12;             // "kinematic": control knots over the horizon
+  double max_accel_mps2 = 4.0;        // "kinematic": longitudinal limits ...
+  double max_decel_mps2 = 8.0;        // ... (SUMO: accel 2.6, decel 4.5, emergency 9)
+  double max_lat_accel_mps2 = 7.0;    // "kinematic": |v^2 kappa| limit
+  double max_curvature_per_m = 0.25;  // "kinematic": |kappa| limit (4 m turning radius)
   // Fixed input scaling (inputs are raw metres / m/s).
   double pos_scale_m = 50.0;
   double vel_scale_mps = 20.0;
@@ -53,6 +67,9 @@ struct LgtModelOptions {
 
 // The loss weights and margin.
 struct LgtLossOptions {
+  // "ce": cross-entropy of the confidences against the best mode (probabilities that
+  // estimate how often a mode is the best one); "margin": the paper's max-margin term.
+  std::string cls_loss = "ce";
   double cls_margin = 0.2;  // epsilon of the max-margin term
   double reg_weight = 1.0, cls_weight = 1.0, goal_weight = 1.0;
 };

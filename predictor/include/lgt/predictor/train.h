@@ -1,4 +1,4 @@
-// Training the LGT model on dataset shards (Adam, smooth-L1 + max-margin + goal loss).
+// Training the LGT model on dataset shards (Adam, smooth-L1 + confidence + goal loss).
 #pragma once
 
 #include <functional>
@@ -34,7 +34,7 @@ struct EpochStats {
   double lr = 0.0;
   double train_loss = 0.0, train_reg = 0.0, train_cls = 0.0, train_goal = 0.0;
   std::size_t val_count = 0;
-  double val_min_ade6 = 0.0, val_min_fde6 = 0.0, val_mr6 = 0.0;
+  double val_b_min_fde6 = 0.0, val_min_ade6 = 0.0, val_min_fde6 = 0.0, val_mr6 = 0.0;
   double val_min_ade1 = 0.0, val_min_fde1 = 0.0, val_mr1 = 0.0;
   double samples_per_s = 0.0;
   double elapsed_s = 0.0;  // cumulative training wall time at the end of the epoch
