@@ -1,4 +1,5 @@
 // lgt train: train the LGT model on dataset shards written by `lgt collect`.
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -22,6 +23,7 @@ struct TrainArgs {
   std::vector<std::string> train, val;  // explicit shards or folders instead
   std::size_t max_train_samples = 0;
   double keep_fraction = 1.0;
+  std::size_t max_per_shard = 0;  // 0 = no cap
   bool no_rpe_bias = false, no_spd = false, no_local = false;
   predictor::TrainOptions options;
 };
@@ -43,9 +45,11 @@ bool keep(const predictor::Sample& s, double fraction) {
   return static_cast<double>(h >> 11) / 9007199254740992.0 < fraction;
 }
 
+// A shard keeps `fraction` of its samples, or fewer so that about `per_shard` remain (0 =
+// no cap): one busy network or dense run does not outweigh the others.
 std::vector<predictor::Sample> load(const std::vector<std::string>& paths, const char* what,
                                     predictor::FeatureOptions* features, std::size_t max_samples,
-                                    double fraction) {
+                                    double fraction, std::size_t per_shard = 0) {
   std::vector<predictor::Sample> out;
   bool first = true;
   for (const auto& p : paths) {
@@ -59,9 +63,13 @@ std::vector<predictor::Sample> load(const std::vector<std::string>& paths, const
                          ")");
       }
       first = false;
+      double f = fraction;
+      if (per_shard > 0 && !samples.empty()) {
+        f = std::min(f, static_cast<double>(per_shard) / static_cast<double>(samples.size()));
+      }
       for (auto& s : samples) {
         if (max_samples > 0 && out.size() >= max_samples) break;
-        if (keep(s, fraction)) out.push_back(std::move(s));
+        if (keep(s, f)) out.push_back(std::move(s));
       }
       std::fprintf(stderr, "train: %s %s: %zu samples (total %zu)\n", what, shard.c_str(),
                    samples.size(), out.size());
@@ -87,7 +95,8 @@ int run(TrainArgs& a) {
   if (!(a.keep_fraction > 0.0) || a.keep_fraction > 1.0) {
     throw InputError("train: --keep-fraction must be in (0, 1]");
   }
-  const auto train = load(a.train, "train", &features, a.max_train_samples, a.keep_fraction);
+  const auto train =
+      load(a.train, "train", &features, a.max_train_samples, a.keep_fraction, a.max_per_shard);
   predictor::FeatureOptions val_features = features;
   const auto val =
       a.val.empty() ? std::vector<predictor::Sample>{} : load(a.val, "val", &val_features, 0, 1.0);
@@ -150,6 +159,10 @@ void add(CLI::App& app) {
                   "use at most this many training samples (0 = all)");
   cmd->add_option("--keep-fraction", a->keep_fraction,
                   "keep this fraction of the training samples (deterministic per sample)")
+      ->capture_default_str();
+  cmd->add_option("--max-per-shard", a->max_per_shard,
+                  "keep about this many training samples of each shard at most (0 = all), so that\n"
+                  "dense runs and busy networks do not outweigh the rest")
       ->capture_default_str();
   cmd->add_option("--max-val-samples", o.max_val_samples, "validation subset size")
       ->capture_default_str();

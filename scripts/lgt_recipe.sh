@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# The recipe of the shipped LGT weights: scenarios from sumo-tools' real networks, dataset
+# shards, training (resumable), open-loop evaluation on the held-out networks.
+#
+#   scripts/lgt_recipe.sh [WORK_DIR]        (default: ./data/lgt-recipe)
+#
+# Every step skips what is already there, and training resumes from its last checkpoint,
+# so the recipe can be stopped at any point and run again. Held out whole for test:
+# rw_bs3d (Braunschweig city centre, OpenStreetMap) and rw_ramp (a motorway on-ramp).
+# Environment: LGT (the binary, default build/cli/lgt), TRAIN_MINUTES (budget per call,
+# default 75), EPOCHS (default 12).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+work="${1:-data/lgt-recipe}"
+lgt="${LGT:-$root/build/cli/lgt}"
+export SUMO_HOME="${SUMO_HOME:-/usr/share/sumo}"
+scen="$work/scenarios"
+data="$work/data"
+run="$work/run"
+mkdir -p "$scen" "$data" "$run"
+
+test_nets=rw_bs3d,rw_ramp
+train_real=(rw_drt rw_corridor rw_cross rw_highway rw_racing rw_rilsa1 rw_rilsa2 rw_rilsa3 rw_rilsa4)
+synthetic=(default grid_signalized priority_junctions highway_ramps arterial bus_lanes
+           mixed_classes roundabout lefthand random_net)
+
+echo "recipe: 1/4 scenarios from $SUMO_HOME/tools -> $scen" >&2
+"$root/scripts/real_scenarios.sh" "$scen"
+cfg() { echo "$scen/$1/$1.sumocfg"; }
+real_cfgs=()
+for n in "${train_real[@]}"; do real_cfgs+=("$(cfg "$n")"); done
+
+echo "recipe: 2/4 dataset shards -> $data" >&2
+collect() { "$lgt" collect --skip-existing -q --test "$test_nets" -o "$data" "$@"; }
+# Synthetic networks: one run each, a sample every 2 s per vehicle.
+collect "${synthetic[@]}" --seeds 1 --scale 1.0 --period 2
+# Real training networks: two runs (seed 1 at the scenario's demand, seed 2 at 1.5 x),
+# validation = seed 3 (every 3 s), test = the held-out networks at two densities, every 1 s.
+collect "${real_cfgs[@]}" --seeds 1 --scale 1.0 --period 2
+collect "${real_cfgs[@]}" --seeds 2 --scale 1.5 --period 2
+collect "${real_cfgs[@]}" --seeds 3 --val-seeds 3 --scale 1.0 --period 3
+collect "$(cfg rw_bs3d)" "$(cfg rw_ramp)" --seeds 11 --scale 1.0,1.5
+
+echo "recipe: 3/4 training -> $run/lgt.pt" >&2
+resume=()
+[ -f "$run/lgt.pt" ] && resume=(--resume)
+"$lgt" train --data "$data" -o "$run/lgt.pt" "${resume[@]}" --decoder kinematic --cls-loss ce \
+  --epochs "${EPOCHS:-12}" --max-minutes "${TRAIN_MINUTES:-75}" --keep-fraction 0.3 \
+  --max-per-shard 10000 --max-val-samples 3000 --seed 1 -j 2 --log-every 200
+
+echo "recipe: 4/4 evaluation on $test_nets -> $run/eval.json" >&2
+"$lgt" eval "$data/test" -m "$run/lgt.best.pt" --every 5 --json "$run/eval.json"
+echo "recipe: done; ship with: cp $run/lgt.best.pt predictor/models/lgt_default.pt" >&2
