@@ -98,8 +98,14 @@ int run(TrainArgs& a) {
   const auto train =
       load(a.train, "train", &features, a.max_train_samples, a.keep_fraction, a.max_per_shard);
   predictor::FeatureOptions val_features = features;
-  const auto val =
-      a.val.empty() ? std::vector<predictor::Sample>{} : load(a.val, "val", &val_features, 0, 1.0);
+  // Validation uses a --max-val-samples subset: keep about twice that, spread evenly over
+  // the shards, instead of holding every validation sample in memory.
+  std::size_t val_shards = 0;
+  for (const auto& p : a.val) val_shards += predictor::find_shards(p).size();
+  const std::size_t val_cap =
+      val_shards == 0 ? 0 : std::max<std::size_t>(1, 2 * o.max_val_samples / val_shards);
+  const auto val = a.val.empty() ? std::vector<predictor::Sample>{}
+                                 : load(a.val, "val", &val_features, 0, 1.0, val_cap);
   if (predictor::to_json_string(val_features) != predictor::to_json_string(features)) {
     throw InputError("train: validation shards were built with other feature options");
   }
