@@ -6,9 +6,10 @@
 #
 # Every step skips what is already there, and training resumes from its last checkpoint,
 # so the recipe can be stopped at any point and run again. Held out whole for test:
-# rw_bs3d (Braunschweig city centre, OpenStreetMap) and rw_ramp (a motorway on-ramp).
+# rw_bs3d (Braunschweig city centre, OpenStreetMap) and rw_ramp (a motorway on-ramp);
+# rw_cross is left out of training too (its junction and flows are one of bs3d's).
 # Environment: LGT (the binary, default build/cli/lgt), TRAIN_MINUTES (budget per call,
-# default 75), EPOCHS (default 12).
+# default 65), EPOCHS (default 12).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 work="${1:-data/lgt-recipe}"
@@ -20,7 +21,7 @@ run="$work/run"
 mkdir -p "$scen" "$data" "$run"
 
 test_nets=rw_bs3d,rw_ramp
-train_real=(rw_drt rw_corridor rw_cross rw_highway rw_racing rw_rilsa1 rw_rilsa2 rw_rilsa3 rw_rilsa4)
+train_real=(rw_drt rw_corridor rw_highway rw_racing rw_rilsa1 rw_rilsa2 rw_rilsa3 rw_rilsa4)
 synthetic=(default grid_signalized priority_junctions highway_ramps arterial bus_lanes
            mixed_classes roundabout lefthand random_net)
 
@@ -35,17 +36,18 @@ collect() { "$lgt" collect --skip-existing -q --test "$test_nets" -o "$data" "$@
 # Synthetic networks: one run each, a sample every 2 s per vehicle.
 collect "${synthetic[@]}" --seeds 1 --scale 1.0 --period 2
 # Real training networks: two runs (seed 1 at the scenario's demand, seed 2 at 1.5 x),
-# validation = seed 3 (every 3 s), test = the held-out networks at two densities, every 1 s.
+# validation = seed 3 (every 3 s), test = the held-out networks at two densities (bs3d and
+# ramp are near capacity at 1.0 and back up above 1.3), every 2 s.
 collect "${real_cfgs[@]}" --seeds 1 --scale 1.0 --period 2
 collect "${real_cfgs[@]}" --seeds 2 --scale 1.5 --period 2
 collect "${real_cfgs[@]}" --seeds 3 --val-seeds 3 --scale 1.0 --period 3
-collect "$(cfg rw_bs3d)" "$(cfg rw_ramp)" --seeds 11 --scale 1.0,1.5
+collect "$(cfg rw_bs3d)" "$(cfg rw_ramp)" --seeds 11 --scale 0.7,1.0 --period 2
 
 echo "recipe: 3/4 training -> $run/lgt.pt" >&2
 resume=()
 [ -f "$run/lgt.pt" ] && resume=(--resume)
 "$lgt" train --data "$data" -o "$run/lgt.pt" "${resume[@]}" --decoder kinematic --cls-loss ce \
-  --epochs "${EPOCHS:-12}" --max-minutes "${TRAIN_MINUTES:-75}" --keep-fraction 0.3 \
+  --epochs "${EPOCHS:-12}" --max-minutes "${TRAIN_MINUTES:-65}" --keep-fraction 0.3 \
   --max-per-shard 10000 --max-val-samples 3000 --seed 1 -j 2 --log-every 200
 
 echo "recipe: 4/4 evaluation on $test_nets -> $run/eval.json" >&2

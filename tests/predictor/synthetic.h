@@ -2,14 +2,16 @@
 // corridor of `rows` parallel lanes x `cols` pieces of 10 m, agents driving along it.
 #pragma once
 
+#include <cmath>
 #include <random>
 
 #include "lgt/predictor/dataset.h"
 
 namespace lgt::predictor::test {
 
-// target drives along +x at `speed`; its future continues straight, or curves left when
-// `turn` is set (so that a model has something to tell apart).
+// target drives along +x at `speed`; its future continues straight, or curves left on a
+// 50 m radius when `turn` is set (so that a model has something to tell apart; at the
+// speeds used, <= 16.5 m/s, a drivable curve: lateral acceleration <= 5.5 m/s^2).
 inline Sample synthetic_sample(unsigned seed, int agents = 12, int cols = 8, int rows = 3,
                                float speed = 10.f, bool turn = false) {
   std::mt19937 rng(seed);
@@ -77,10 +79,11 @@ inline Sample synthetic_sample(unsigned seed, int agents = 12, int cols = 8, int
       }
     }
   }
+  constexpr float kRadius = 50.f;
   for (int t = 1; t <= 60; ++t) {
-    const float x = speed * 0.1f * t;
-    s.future.push_back(x);
-    s.future.push_back(turn ? 0.02f * x * x : 0.f);
+    const float d = speed * 0.1f * t;  // distance driven
+    s.future.push_back(turn ? kRadius * std::sin(d / kRadius) : d);
+    s.future.push_back(turn ? kRadius * (1.f - std::cos(d / kRadius)) : 0.f);
   }
   return s;
 }
