@@ -5,9 +5,13 @@
 
 #include <filesystem>
 
+#include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
+#include "lgt/predictor/dataset.h"
 #include "lgt/predictor/lgt_predictor.h"
 #include "lgt/predictor/train.h"
+#include "lgt/sim/plausibility.h"
+#include "lgt/sim/session.h"
 #include "synthetic.h"
 
 namespace lgt::predictor {
@@ -87,6 +91,57 @@ TEST_F(Training, ResumeContinuesAndTheBudgetStops) {
   // Resuming from a file that is not a checkpoint is an input error.
   o.checkpoint = (dir_ / "none.pt").string();
   EXPECT_THROW(train_lgt(o, data, data), InputError);
+}
+
+// A tiny dataset from a real network (an OpenStreetMap extract with randomTrips demand,
+// simulated by libsumo) is overfit, and what the overfit model forecasts is drivable: no
+// mode over the acceleration or yaw limits, the most probable one on the road.
+TEST_F(Training, OverfitsARealNetworkAndItsModesAreDrivable) {
+  sim::SessionOptions so;
+  so.sumocfg = LGT_SOURCE_DIR "/tests/scenarios/data/osm_small/osm_small.sumocfg";
+  so.seed = 3;
+  so.end_s = 60.0;
+  sim::Session session(so);
+  const maps::LaneGraph graph = maps::build_lane_graph(session.net_file());
+  CollectorOptions co;
+  co.sample_period_s = 4.0;
+  SampleCollector collector(graph, SampleMeta{}, co);
+  std::vector<Sample> data;
+  while (!session.finished() && data.size() < 16) {
+    collector.push(session.step());
+    for (auto& s : collector.take_completed()) {
+      if (data.size() < 16) data.push_back(std::move(s));
+    }
+  }
+  ASSERT_GE(data.size(), 8u) << "osm_small gave too few samples";
+
+  auto o = tiny_options((dir_ / "osm.pt").string());
+  o.batch_size = 16;
+  o.epochs = 120;
+  const auto r = train_lgt(o, data, data);
+  const auto& first = r.history.front();
+  const auto& last = r.history.back();
+  EXPECT_LT(last.train_loss, 0.25 * first.train_loss)
+      << "loss " << first.train_loss << " -> " << last.train_loss;
+  EXPECT_LT(last.val_min_fde6, 1.5) << "minFDE6 on the training samples themselves";
+
+  const sim::PlausibilityChecker checker({}, &graph);
+  LgtForecaster fc(o.checkpoint);
+  std::vector<const SceneFeatures*> scenes;
+  for (const auto& s : data) scenes.push_back(&s.features);
+  const auto forecasts = fc.forecast(scenes);
+  ASSERT_EQ(forecasts.size(), data.size());
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const auto& f = forecasts[i];
+    const Eigen::Vector2d origin = data[i].features.origin_m;
+    for (std::size_t k = 0; k < f.modes.size(); ++k) {
+      const auto v = checker.check(origin, f.modes[k], data[i].meta.cls);
+      EXPECT_FALSE(v.accel_10hz || v.accel_2hz || v.yaw)
+          << "sample " << i << " mode " << k << ": accel " << v.accel_10hz << "/" << v.accel_2hz
+          << " yaw " << v.yaw;
+      if (k == 0) EXPECT_FALSE(v.off_road) << "sample " << i << ": most probable mode off-road";
+    }
+  }
 }
 
 }  // namespace
