@@ -39,7 +39,8 @@ class Consumer {
         options_(options),
         end_s_(end_s),
         result_(result),
-        scorer_(options.scenario, dt),
+        scorer_(options.scenario, dt,
+                PlausibilityChecker(options.plausibility, options.lane_graph)),
         history_(options.history_steps) {
     steps_per_tick_ = static_cast<std::int64_t>(std::lround(options.predict_every_s / dt));
     driven_.insert(options.drive.begin(), options.drive.end());

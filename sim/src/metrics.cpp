@@ -24,6 +24,16 @@ ModeErrors errors_of(const std::vector<Eigen::Vector2d>& mode,
 
 }  // namespace
 
+std::vector<int> ranked_modes(const std::vector<double>& probabilities, std::size_t k) {
+  // Stable, so that ties keep the submitted order.
+  std::vector<int> order(probabilities.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return probabilities[a] > probabilities[b]; });
+  if (order.size() > k) order.resize(k);
+  return order;
+}
+
 ForecastScore score_forecast(const std::vector<std::vector<Eigen::Vector2d>>& modes,
                              const std::vector<double>& probabilities,
                              const std::vector<Eigen::Vector2d>& truth) {
@@ -42,12 +52,8 @@ ForecastScore score_forecast(const std::vector<std::vector<Eigen::Vector2d>>& mo
       throw InputError("mode " + std::to_string(k) + " has an invalid probability");
     }
   }
-  // Order by probability, highest first; stable so that ties keep the submitted order.
-  std::vector<int> order(modes.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return probabilities[a] > probabilities[b]; });
-  const std::size_t k6 = std::min<std::size_t>(6, order.size());
+  const std::vector<int> order = ranked_modes(probabilities, kGradedModes);
+  const std::size_t k6 = order.size();
   double mass = 0.0;
   for (std::size_t i = 0; i < k6; ++i) mass += probabilities[order[i]];
 

@@ -54,6 +54,47 @@ std::vector<Eigen::Vector2d> parse_points(const std::vector<std::string>& cols, 
   return pts;
 }
 
+// "12.3" of "<scenario>@12.3" (tracks.csv writes its times the same way).
+std::string t0_text_of(const std::string& scenario_id) {
+  const auto at = scenario_id.rfind('@');
+  return at == std::string::npos ? std::string() : scenario_id.substr(at + 1);
+}
+
+using ForecastKey = std::pair<std::string, std::string>;  // scenario_id, track_id
+
+// The t0 position of each wanted forecast, from tracks.csv rows (time_s, track_id, x, y).
+std::map<ForecastKey, Eigen::Vector2d> read_origins(const std::string& tracks_csv,
+                                                    const std::vector<ForecastKey>& wanted) {
+  std::map<std::pair<std::string, std::string>, std::vector<std::string>> by_time;  // t0, id
+  for (const auto& key : wanted) by_time[{t0_text_of(key.first), key.second}].push_back(key.first);
+  std::ifstream in(tracks_csv);
+  if (!in) throw InputError(tracks_csv + ": cannot open tracks file");
+  std::map<ForecastKey, Eigen::Vector2d> out;
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (n == 1 || line.empty()) continue;
+    const std::string where = tracks_csv + ":" + std::to_string(n);
+    const auto cols = split_csv(line);
+    if (cols.size() < 5) {
+      throw InputError(where + ": expected time_s,track_id,class,x,y,..., found " +
+                       std::to_string(cols.size()) + " columns");
+    }
+    const auto it = by_time.find({cols[0], cols[1]});
+    if (it == by_time.end()) continue;
+    const Eigen::Vector2d p(parse_double(cols[3], where), parse_double(cols[4], where));
+    for (const auto& scenario_id : it->second) out[{scenario_id, cols[1]}] = p;
+  }
+  if (n == 0) throw InputError(tracks_csv + ": empty file (no header)");
+  for (const auto& key : wanted) {
+    if (out.count(key) == 0) {
+      throw InputError(tracks_csv + ": no state of track " + key.second + " at t0 of " + key.first);
+    }
+  }
+  return out;
+}
+
 double t0_of(const std::string& scenario_id) {
   const auto at = scenario_id.rfind('@');
   if (at == std::string::npos) return 0.0;
@@ -67,6 +108,65 @@ nlohmann::json to_json(const MetricSummary& m) {
           {"min_ade6", m.min_ade6}, {"min_fde6", m.min_fde6},
           {"mr6", m.mr6},           {"min_ade1", m.min_ade1},
           {"min_fde1", m.min_fde1}, {"mr1", m.mr1}};
+}
+
+nlohmann::json to_json(const PlausibilitySummary& s) {
+  const auto opt = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
+  const bool any = s.count > 0;
+  return {{"count", s.count},
+          {"accel_share_10hz", any ? nlohmann::json(s.accel_10hz) : nlohmann::json(nullptr)},
+          {"accel_share_2hz", any ? nlohmann::json(s.accel_2hz) : nlohmann::json(nullptr)},
+          {"yaw_share", any ? nlohmann::json(s.yaw) : nlohmann::json(nullptr)},
+          {"off_road_count", s.off_road_count},
+          {"off_road_share", opt(s.off_road)},
+          {"wiggle_count", s.wiggle_count},
+          {"wiggle_mean_rad", opt(s.wiggle_mean_rad)},
+          {"wiggle_median_rad", opt(s.wiggle_median_rad)}};
+}
+
+nlohmann::json plausibility_json(const RunPlausibility& p, const PlausibilityLimits& limits,
+                                 bool from_t0_position) {
+  nlohmann::json classes = nlohmann::json::object();
+  for (int c = 0; c < kNumAgentClasses; ++c) {
+    classes[to_string(static_cast<AgentClass>(c))] = {
+        {"min_turn_radius_m", limits.classes[c].min_turn_radius_m},
+        {"max_lateral_accel_mps2", limits.classes[c].max_lateral_accel_mps2}};
+  }
+  return {{"modes", to_json(p.modes.summary())},
+          {"top_mode", to_json(p.top_mode.summary())},
+          {"truth", to_json(p.truth.summary())},
+          {"limits",
+           {{"max_accel_mps2", limits.max_accel_mps2},
+            {"min_step_m", limits.min_step_m},
+            {"min_chord_m", limits.min_chord_m},
+            {"max_chord_steps", limits.max_chord_steps},
+            {"off_road_tolerance_m", limits.off_road_tolerance_m},
+            {"from_t0_position", from_t0_position},
+            {"classes", classes}}}};
+}
+
+nlohmann::json to_json(const CalibrationSummary& c) {
+  const auto bins = [](const std::array<CalibrationBin, kCalibrationBins>& bs) {
+    nlohmann::json out = nlohmann::json::array();
+    for (int b = 0; b < kCalibrationBins; ++b) {
+      out.push_back({{"p_lo", static_cast<double>(b) / kCalibrationBins},
+                     {"p_hi", static_cast<double>(b + 1) / kCalibrationBins},
+                     {"count", bs[b].count},
+                     {"mean_p", bs[b].mean_p},
+                     {"best_freq", bs[b].best_freq}});
+    }
+    return out;
+  };
+  return {{"forecasts", c.forecasts},
+          {"modes", c.modes},
+          {"ece", c.ece},
+          {"top_ece", c.top_ece},
+          {"top_mean_p", c.top_mean_p},
+          {"top_best_freq", c.top_best_freq},
+          {"bins", bins(c.bins)},
+          {"top_bins", bins(c.top_bins)}};
 }
 
 nlohmann::json to_json(const RunMetrics& m) {
@@ -88,6 +188,9 @@ nlohmann::json to_json(const RunMetrics& m) {
   for (int u = 0; u < kNumUnscorable; ++u) {
     j["unscorable"][to_string(static_cast<Unscorable>(u))] = m.unscorable[u];
   }
+  j["plausibility"] =
+      plausibility_json(m.plausibility, m.plausibility_limits, m.plausibility_has_origin);
+  j["calibration"] = to_json(m.calibration.summary());
   return j;
 }
 
@@ -176,7 +279,8 @@ void write_tracks_rows(std::ostream& os, const SceneSnapshot& s) {
   }
 }
 
-ExternalScoreResult score_files(const std::string& forecasts_csv, const std::string& truth_csv) {
+ExternalScoreResult score_files(const std::string& forecasts_csv, const std::string& truth_csv,
+                                const ScoreFilesOptions& options) {
   struct Truth {
     AgentClass cls;
     Maneuver maneuver;
@@ -241,7 +345,19 @@ ExternalScoreResult score_files(const std::string& forecasts_csv, const std::str
     if (n == 0) throw InputError(forecasts_csv + ": empty file (no header)");
   }
 
+  std::map<ForecastKey, Eigen::Vector2d> origins;
+  if (!options.tracks_csv.empty()) {
+    std::vector<ForecastKey> wanted;
+    for (const auto& [key, f] : forecasts) {
+      if (truth.count(key) > 0) wanted.push_back(key);
+    }
+    origins = read_origins(options.tracks_csv, wanted);
+  }
+  const PlausibilityChecker checker(options.plausibility, options.lane_graph);
+
   ExternalScoreResult r;
+  r.metrics.plausibility_limits = options.plausibility;
+  r.metrics.plausibility_has_origin = !options.tracks_csv.empty();
   for (auto& [key, f] : forecasts) {
     const auto it = truth.find(key);
     if (it == truth.end()) {
@@ -256,6 +372,8 @@ ExternalScoreResult score_files(const std::string& forecasts_csv, const std::str
     g.maneuver = it->second.maneuver;
     g.score = score_forecast(f.modes, f.probabilities, it->second.pts);
     g.truth = it->second.pts;
+    if (!origins.empty()) g.origin_m = origins.at(key);
+    g.plausibility = check_forecast(checker, g.origin_m, f.modes, f.probabilities, g.truth, g.cls);
     g.forecast = std::move(f);
     r.metrics.add(g);
     r.graded.push_back(std::move(g));
@@ -297,6 +415,43 @@ void print_metric_table(std::ostream& os, const RunMetrics& m) {
   }
   os << '\n';
   os.unsetf(std::ios::fixed);
+  if (m.plausibility.truth.count() > 0) print_plausibility_table(os, m.plausibility);
+  if (m.calibration.forecasts() > 0) print_calibration_line(os, m.calibration.summary());
+}
+
+void print_plausibility_table(std::ostream& os, const RunPlausibility& p) {
+  const auto pct = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "%.1f%%", 100.0 * v);
+    return std::string(buf);
+  };
+  const auto row = [&](const std::string& name, const PlausibilitySummary& s) {
+    char wiggle[48] = "-";
+    if (s.wiggle_mean_rad) {
+      std::snprintf(wiggle, sizeof(wiggle), "%.3f / %.3f", *s.wiggle_mean_rad,
+                    *s.wiggle_median_rad);
+    }
+    os << std::left << std::setw(20) << name << std::right << std::setw(8) << s.count
+       << std::setw(11) << pct(s.accel_10hz) << std::setw(11) << pct(s.accel_2hz) << std::setw(9)
+       << pct(s.yaw) << std::setw(10) << (s.off_road ? pct(*s.off_road) : std::string("-")) << "  "
+       << wiggle << '\n';
+  };
+  os << std::left << std::setw(20) << "plausibility" << std::right << std::setw(8) << "count"
+     << std::setw(11) << "acc@0.1s" << std::setw(11) << "acc@0.5s" << std::setw(9) << "yaw"
+     << std::setw(10) << "off-road"
+     << "  wiggle mean / median (rad)\n";
+  row("  modes (top 6)", p.modes.summary());
+  row("  most probable", p.top_mode.summary());
+  row("  truth", p.truth.summary());
+}
+
+void print_calibration_line(std::ostream& os, const CalibrationSummary& c) {
+  char buf[256];
+  std::snprintf(buf, sizeof(buf),
+                "calibration: ECE %.3f over %zu modes; most probable mode: mean p %.2f, best "
+                "mode %.2f of the time (ECE %.3f)\n",
+                c.ece, c.modes, c.top_mean_p, c.top_best_freq, c.top_ece);
+  os << buf;
 }
 
 }  // namespace lgt::sim

@@ -77,6 +77,8 @@ void RunMetrics::add(const GradedForecast& g) {
   overall.add(g.score);
   by_class[static_cast<int>(g.cls)].add(g.score);
   by_maneuver[static_cast<int>(g.maneuver)].add(g.score);
+  if (!g.plausibility.modes.empty()) plausibility.add(g.plausibility);
+  if (g.score.best_mode >= 0) calibration.add(g.forecast.probabilities, g.score.best_mode);
 }
 
 std::string make_scenario_id(const std::string& scenario, double t0_s) {
@@ -85,8 +87,9 @@ std::string make_scenario_id(const std::string& scenario, double t0_s) {
   return scenario + "@" + buf;
 }
 
-Scorer::Scorer(std::string scenario, double step_length_s)
-    : scenario_(std::move(scenario)), step_length_s_(step_length_s) {
+Scorer::Scorer(std::string scenario, double step_length_s, PlausibilityChecker checker)
+    : scenario_(std::move(scenario)), step_length_s_(step_length_s), checker_(checker) {
+  metrics_.plausibility_limits = checker_.limits();
   const double ratio = kForecastStepS / step_length_s;
   steps_per_point_ = static_cast<int>(std::lround(ratio));
   if (steps_per_point_ < 1 || std::abs(ratio - steps_per_point_) > 1e-6) {
@@ -176,6 +179,9 @@ GradedForecast Scorer::grade(const Track& track, Pending&& p) const {
     g.maneuver = Maneuver::kKeepLane;
   }
   g.score = score_forecast(p.forecast.modes, p.forecast.probabilities, g.truth);
+  g.origin_m = start.center_m;
+  g.plausibility = check_forecast(checker_, g.origin_m, p.forecast.modes, p.forecast.probabilities,
+                                  g.truth, g.cls);
   g.forecast = std::move(p.forecast);
   return g;
 }

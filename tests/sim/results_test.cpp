@@ -104,3 +104,101 @@ TEST(Results, JsonHoldsEveryGroupAndTheUnscorableCounts) {
 
 }  // namespace
 }  // namespace lgt::sim
+
+namespace lgt::sim {
+namespace {
+
+// One straight lane along y = 50 from x = 50 to x = 250, 3.2 m wide (make_graded's truth
+// drives along it; an offset of 3 m or more leaves it).
+maps::LaneGraph lane_at_y50() {
+  maps::LaneSegment s;
+  s.id = 0;
+  s.sumo_lane = "e_0";
+  for (int i = 0; i < 10; ++i) s.centerline.push_back({50.0 + 200.0 * i / 9.0, 50.0});
+  s.length_m = 200.0;
+  return maps::LaneGraph({s}, {}, false);
+}
+
+TEST(Results, JsonHoldsPlausibilityAndCalibration) {
+  RunMetrics m;
+  GradedForecast g = make_graded("v1", 1.0, 3.0);
+  g.origin_m = Eigen::Vector2d(99.0, 50.0);
+  g.plausibility = check_forecast(PlausibilityChecker(), g.origin_m, g.forecast.modes,
+                                  g.forecast.probabilities, g.truth, g.cls);
+  m.add(g);
+  const auto j = to_json(m);
+  ASSERT_TRUE(j.contains("plausibility"));
+  EXPECT_EQ(j["plausibility"]["modes"]["count"], 2);
+  EXPECT_EQ(j["plausibility"]["top_mode"]["count"], 1);
+  EXPECT_EQ(j["plausibility"]["truth"]["count"], 1);
+  // Both modes start 3 m and 6 m to the side of the t0 position: a jump at 0.1 s.
+  EXPECT_EQ(j["plausibility"]["modes"]["accel_share_10hz"], 1.0);
+  EXPECT_EQ(j["plausibility"]["truth"]["accel_share_10hz"], 0.0);
+  EXPECT_TRUE(j["plausibility"]["modes"]["off_road_share"].is_null());  // no lane graph
+  EXPECT_EQ(j["plausibility"]["limits"]["max_accel_mps2"], 10.0);
+  EXPECT_EQ(j["plausibility"]["limits"]["classes"]["truck"]["min_turn_radius_m"], 6.0);
+  EXPECT_EQ(j["calibration"]["forecasts"], 1);
+  EXPECT_EQ(j["calibration"]["bins"].size(), 10u);
+  EXPECT_EQ(j["calibration"]["bins"][7]["count"], 1);  // p = 0.75, the best mode
+  EXPECT_EQ(j["calibration"]["bins"][7]["best_freq"], 1.0);
+}
+
+TEST(Results, ScoreFilesChecksPlausibilityFromTracksAndTheLaneGraph) {
+  const fs::path dir = fs::temp_directory_path() / "lgt_results_plausibility";
+  fs::create_directories(dir);
+  const std::vector<GradedForecast> gs = {make_graded("v1", 3.0, 0.5), make_graded("v2", 4.0, 3.0)};
+  {
+    AtomicFile f((dir / "forecasts.csv").string());
+    AtomicFile t((dir / "truth.csv").string());
+    write_forecast_header(f.stream());
+    write_truth_header(t.stream());
+    for (const auto& g : gs) {
+      write_forecast_rows(f.stream(), g.scenario_id, g.forecast);
+      write_truth_row(t.stream(), g);
+    }
+    f.commit();
+    t.commit();
+  }
+  // The vehicles at t0, one step before the truth's first point (x = 100).
+  std::ofstream(dir / "tracks.csv") << "time_s,track_id,class,x,y,heading_rad,length_m,width_m,"
+                                       "lane_id\n3.0,v1,truck,99.000,50.000,0.0,7.1,2.4,e_0\n"
+                                       "3.0,v2,truck,10.000,10.000,0.0,7.1,2.4,e_0\n"
+                                       "4.0,v2,truck,99.000,50.000,0.0,7.1,2.4,e_0\n";
+  const maps::LaneGraph graph = lane_at_y50();
+  ScoreFilesOptions o;
+  o.tracks_csv = (dir / "tracks.csv").string();
+  o.lane_graph = &graph;
+  const auto r = score_files((dir / "forecasts.csv").string(), (dir / "truth.csv").string(), o);
+  EXPECT_TRUE(r.metrics.plausibility_has_origin);
+  const auto modes = r.metrics.plausibility.modes.summary();
+  EXPECT_EQ(modes.count, 4u);
+  // v1's modes: 0.5 and 1 m to the side (1 m is 100 m/s² out of the t0 position; 0.5 m is
+  // 50), v2's 3 m and 6 m: every mode jumps; the 3 m and 6 m modes are off the lane.
+  EXPECT_DOUBLE_EQ(modes.accel_10hz, 1.0);
+  ASSERT_TRUE(modes.off_road);
+  EXPECT_DOUBLE_EQ(*modes.off_road, 0.5);
+  const auto truth = r.metrics.plausibility.truth.summary();
+  EXPECT_DOUBLE_EQ(truth.accel_10hz, 0.0);
+  EXPECT_DOUBLE_EQ(*truth.off_road, 0.0);
+
+  // Without tracks the modes start at their first point: smooth, no jump.
+  const auto plain = score_files((dir / "forecasts.csv").string(), (dir / "truth.csv").string());
+  EXPECT_FALSE(plain.metrics.plausibility_has_origin);
+  EXPECT_DOUBLE_EQ(plain.metrics.plausibility.modes.summary().accel_10hz, 0.0);
+  EXPECT_FALSE(plain.metrics.plausibility.modes.summary().off_road);
+
+  // A forecast whose vehicle the tracks lack at t0 is an error naming it.
+  std::ofstream(dir / "short_tracks.csv") << "time_s,track_id,class,x,y\n3.0,v1,car,99,50\n";
+  o.tracks_csv = (dir / "short_tracks.csv").string();
+  try {
+    score_files((dir / "forecasts.csv").string(), (dir / "truth.csv").string(), o);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no state of track v2 at t0 of unit@4.0"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace lgt::sim

@@ -163,5 +163,38 @@ TEST(Scorer, RejectsAStepThatDoesNotDivideTheForecastStep) {
   EXPECT_NO_THROW(Scorer("x", 0.05));
 }
 
+TEST(Scorer, GradedForecastsCarryTheirPlausibilityFromTheT0Position) {
+  // One lane along y = 0 (x from -10 to 200, 3.2 m wide).
+  maps::LaneSegment lane;
+  lane.id = 0;
+  lane.sumo_lane = "e1_0";
+  for (int i = 0; i < 10; ++i) lane.centerline.push_back({-10.0 + 210.0 * i / 9.0, 0.0});
+  lane.length_m = 210.0;
+  const maps::LaneGraph graph({lane}, {}, false);
+  Scorer scorer("test", 0.1, PlausibilityChecker({}, &graph));
+  Forecast f = exact_forecast("a", 0.0, 0.0);
+  f.modes.push_back(f.modes[0]);
+  for (auto& p : f.modes[1]) p.y() += 4.0;  // beside the lane, and a jump out of t0
+  f.probabilities = {0.4, 0.6};
+  scorer.submit(std::move(f), car_at("a", 0.0));
+  std::vector<GradedForecast> done;
+  for (int k = 1; k <= kHorizonSteps; ++k) done = scorer.observe(at_step(k, {car_at("a", k)}));
+  ASSERT_EQ(done.size(), 1u);
+  ASSERT_TRUE(done[0].origin_m);
+  EXPECT_EQ(*done[0].origin_m, Eigen::Vector2d(0.0, 0.0));
+  const auto& p = done[0].plausibility;
+  ASSERT_EQ(p.modes.size(), 2u);
+  EXPECT_TRUE(p.modes[0].off_road);  // the most probable (0.6) is the shifted one
+  EXPECT_TRUE(p.modes[0].accel_10hz);
+  EXPECT_FALSE(p.modes[1].off_road);
+  EXPECT_FALSE(p.modes[1].accel_10hz);
+  EXPECT_FALSE(p.truth.off_road);
+  const auto& m = scorer.metrics();
+  EXPECT_DOUBLE_EQ(*m.plausibility.modes.summary().off_road, 0.5);
+  EXPECT_DOUBLE_EQ(*m.plausibility.top_mode.summary().off_road, 1.0);
+  EXPECT_DOUBLE_EQ(*m.plausibility.truth.summary().off_road, 0.0);
+  EXPECT_EQ(m.calibration.forecasts(), 1u);
+}
+
 }  // namespace
 }  // namespace lgt::sim

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "lgt/maps/lane_graph.h"
 #include "lgt/sim/forecast.h"
+#include "lgt/sim/plausibility.h"
 #include "lgt/sim/scorer.h"
 #include "lgt/sim/session.h"
 #include "lgt/sim/snapshot.h"
@@ -51,6 +53,10 @@ struct LoopOptions {
   // step, so a loop that drives runs serially.
   std::vector<std::string> drive;
   std::size_t pipeline_depth = 32;  // snapshots in flight before SUMO waits for the worker
+  // The plausibility checks of graded forecasts (plausibility.h); the off-road check needs
+  // the lane graph of the network (not owned; null: off-road is not checked).
+  PlausibilityLimits plausibility;
+  const maps::LaneGraph* lane_graph = nullptr;
 };
 
 struct LoopResult {

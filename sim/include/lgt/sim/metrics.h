@@ -9,6 +9,11 @@
 namespace lgt::sim {
 
 inline constexpr double kMissThresholdM = 2.0;  // a miss is minFDE strictly above 2 m
+inline constexpr std::size_t kGradedModes = 6;  // K of the AV2 metrics
+
+// Indices of the (at most) k most probable modes, highest first; ties keep the lower index
+// first. The modes the metrics grade.
+std::vector<int> ranked_modes(const std::vector<double>& probabilities, std::size_t k);
 
 // The grade of one forecast against its truth.
 struct ForecastScore {

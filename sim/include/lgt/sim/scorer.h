@@ -3,12 +3,15 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
+#include "lgt/sim/calibration.h"
 #include "lgt/sim/forecast.h"
 #include "lgt/sim/metrics.h"
+#include "lgt/sim/plausibility.h"
 #include "lgt/sim/snapshot.h"
 
 namespace lgt::sim {
@@ -40,15 +43,24 @@ struct GradedForecast {
   Maneuver maneuver = Maneuver::kKeepLane;
   ForecastScore score;
   Forecast forecast;
-  std::vector<Eigen::Vector2d> truth;  // kHorizonSteps points
+  std::vector<Eigen::Vector2d> truth;       // kHorizonSteps points
+  std::optional<Eigen::Vector2d> origin_m;  // the position at t0, when known
+  // The plausibility checks of the graded modes and the truth (empty modes: not checked).
+  ForecastPlausibility plausibility;
 };
 
-// Aggregates over a run: overall, by class, by manoeuvre, plus unscorable counts.
+// Aggregates over a run: overall, by class, by manoeuvre, plus unscorable counts; the
+// plausibility of the modes and of the truth, and the calibration of the probabilities
+// (both over the whole run).
 struct RunMetrics {
   MetricAccumulator overall;
   std::array<MetricAccumulator, kNumAgentClasses> by_class;
   std::array<MetricAccumulator, kNumManeuvers> by_maneuver;
   std::array<std::size_t, kNumUnscorable> unscorable{};
+  RunPlausibility plausibility;
+  CalibrationAccumulator calibration;
+  PlausibilityLimits plausibility_limits;  // what the plausibility was checked against
+  bool plausibility_has_origin = true;     // trajectories started at the t0 position
   void add(const GradedForecast& g);
 };
 
@@ -56,8 +68,11 @@ std::string make_scenario_id(const std::string& scenario, double t0_s);
 
 class Scorer {
  public:
-  // step_length_s: the simulation step; must divide the forecast step (0.1 s).
-  Scorer(std::string scenario, double step_length_s);
+  // step_length_s: the simulation step; must divide the forecast step (0.1 s). Every
+  // graded forecast is also checked for plausibility by `checker` (from the position at
+  // t0; off-road when the checker has a lane graph).
+  Scorer(std::string scenario, double step_length_s,
+         PlausibilityChecker checker = PlausibilityChecker());
 
   // Queues a forecast made at snapshot time t0 for `vehicle` (its state at t0).
   void submit(Forecast forecast, const VehicleState& vehicle);
@@ -102,6 +117,7 @@ class Scorer {
 
   std::string scenario_;
   double step_length_s_;
+  PlausibilityChecker checker_;
   int steps_per_point_;
   std::unordered_map<std::string, Track> tracks_;  // vehicles with pending forecasts
   std::size_t pending_count_ = 0;
