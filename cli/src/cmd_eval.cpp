@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "lgt/predictor/lgt_predictor.h"
 #include "lgt/predictor/predictor.h"
 #include "lgt/sim/metrics.h"
+#include "lgt/sim/results.h"
 #include "progress.h"
 #include "run_common.h"
 
@@ -43,14 +45,54 @@ nlohmann::json summary_json(const sim::MetricSummary& m) {
           {"min_fde1", m.min_fde1}, {"mr1", m.mr1}};
 }
 
+// Lane graphs by network file, each built once, with a plausibility checker on each. The
+// baselines need the graph; for the off-road check a network file that is gone only means
+// that check is skipped (noted once).
+class Networks {
+ public:
+  struct Network {
+    std::optional<maps::LaneGraph> graph;
+    std::optional<sim::PlausibilityChecker> checker;
+  };
+  const Network& find(const std::string& net_file, bool graph_required) {
+    auto it = networks_.find(net_file);
+    if (it != networks_.end() && (it->second.graph || !graph_required)) return it->second;
+    Network& n = networks_[net_file];
+    if (graph_required || fs::exists(net_file)) {
+      n.graph = maps::build_lane_graph(net_file);
+    } else {
+      std::fprintf(stderr, "lgt eval: note: %s is gone; no off-road check for its samples\n",
+                   net_file.c_str());
+    }
+    n.checker.emplace(sim::PlausibilityLimits{}, n.graph ? &*n.graph : nullptr);
+    return n;
+  }
+
+ private:
+  std::map<std::string, Network> networks_;  // nodes stay put: checkers point at graphs
+};
+
 struct Scores {
   sim::MetricAccumulator overall;
   std::map<std::string, sim::MetricAccumulator> by_scenario, by_class;
+  sim::RunPlausibility plausibility;
+  std::map<std::string, sim::RunPlausibility> plausibility_by_scenario;
+  sim::CalibrationAccumulator calibration;
   double seconds = 0.0;
-  void add(const predictor::Sample& s, const sim::ForecastScore& sc) {
+  // Grades one forecast of a sample: AV2 metrics, plausibility from the sample's t0
+  // position (off-road when the checker has the lane graph), calibration.
+  void add(const predictor::Sample& s, const std::vector<std::vector<Eigen::Vector2d>>& modes,
+           const std::vector<double>& probabilities, const std::vector<Eigen::Vector2d>& truth,
+           const sim::PlausibilityChecker& checker) {
+    const sim::ForecastScore sc = sim::score_forecast(modes, probabilities, truth);
     overall.add(sc);
     by_scenario[s.meta.scenario].add(sc);
     by_class[sim::to_string(s.meta.cls)].add(sc);
+    const auto p =
+        sim::check_forecast(checker, s.features.origin_m, modes, probabilities, truth, s.meta.cls);
+    plausibility.add(p);
+    plausibility_by_scenario[s.meta.scenario].add(p);
+    calibration.add(probabilities, sc.best_mode);
   }
 };
 
@@ -58,6 +100,66 @@ void print_row(const std::string& name, const sim::MetricSummary& m) {
   std::printf("| %-10s | %8zu | %9.3f | %7.3f | %7.3f | %5.3f | %7.3f | %7.3f | %5.3f |\n",
               name.c_str(), m.count, m.b_min_fde6, m.min_ade6, m.min_fde6, m.mr6, m.min_ade1,
               m.min_fde1, m.mr1);
+}
+
+void print_plausibility_row(const std::string& name, const sim::PlausibilitySummary& s) {
+  const auto pct = [](std::optional<double> v) {
+    char buf[16] = "-";
+    if (v) std::snprintf(buf, sizeof(buf), "%.1f%%", 100.0 * *v);
+    return std::string(buf);
+  };
+  const auto rad = [](std::optional<double> v) {
+    char buf[16] = "-";
+    if (v) std::snprintf(buf, sizeof(buf), "%.3f", *v);
+    return std::string(buf);
+  };
+  std::printf("| %-10s | %8zu | %8s | %8s | %6s | %8s | %11s | %6s |\n", name.c_str(), s.count,
+              pct(s.accel_10hz).c_str(), pct(s.accel_2hz).c_str(), pct(s.yaw).c_str(),
+              pct(s.off_road).c_str(), rad(s.wiggle_mean_rad).c_str(),
+              rad(s.wiggle_median_rad).c_str());
+}
+
+// All graded modes and the most probable mode of each predictor, then the truth of the
+// same samples (the same for every predictor: printed once).
+void print_plausibility(const std::vector<std::string>& predictors,
+                        std::map<std::string, Scores>& results) {
+  std::printf(
+      "\nplausibility (share of trajectories over a limit, docs/formats.md; all = the graded "
+      "modes, top = the most probable; truth = the samples' real futures):\n");
+  std::printf(
+      "| trajectory |    count | acc@0.1s | acc@0.5s |    yaw | off-road | wiggle mean | median "
+      "|\n");
+  std::printf(
+      "|------------|---------:|---------:|---------:|-------:|---------:|------------:|-------:"
+      "|\n");
+  for (const auto& name : predictors) {
+    print_plausibility_row(name + " all", results[name].plausibility.modes.summary());
+    print_plausibility_row(name + " top", results[name].plausibility.top_mode.summary());
+  }
+  print_plausibility_row("truth", results[predictors.front()].plausibility.truth.summary());
+}
+
+// ECE and the reliability bins (mean p -> fraction best, count) of each predictor.
+void print_calibration(const std::vector<std::string>& predictors,
+                       std::map<std::string, Scores>& results) {
+  std::printf(
+      "\ncalibration (the graded modes binned by probability: mean p -> fraction that is the "
+      "min-FDE mode, count):\n");
+  for (const auto& name : predictors) {
+    const auto c = results[name].calibration.summary();
+    std::printf(
+        "  %-6s ECE %.3f; most probable mode: mean p %.3f, best %.3f of the time (ECE %.3f)\n",
+        name.c_str(), c.ece, c.top_mean_p, c.top_best_freq, c.top_ece);
+    std::string bins;
+    for (int b = 0; b < sim::kCalibrationBins; ++b) {
+      if (c.bins[b].count == 0) continue;
+      char buf[64];
+      std::snprintf(buf, sizeof(buf), "%s%.2f->%.2f (%zu)", bins.empty() ? "" : " | ",
+                    c.bins[b].mean_p, c.bins[b].best_freq, c.bins[b].count);
+      bins += buf;
+    }
+    std::printf("         %s\n", bins.c_str());
+  }
 }
 
 int run(const EvalArgs& a) {
@@ -74,7 +176,7 @@ int run(const EvalArgs& a) {
   if (samples.empty()) throw InputError("eval: the shards hold no samples");
   const std::string model = a.model.empty() ? predictor::default_model_path() : a.model;
   std::map<std::string, Scores> results;
-  std::map<std::string, maps::LaneGraph> graphs;
+  Networks networks;
   for (const auto& name : a.predictors) {
     Scores& sc = results[name];
     const auto t0 = std::chrono::steady_clock::now();
@@ -91,8 +193,8 @@ int run(const EvalArgs& a) {
         const auto out = fc.forecast(scenes);
         for (std::size_t i = start; i < end; ++i) {
           const auto& f = out[i - start];
-          sc.add(samples[i],
-                 sim::score_forecast(f.modes, f.probabilities, predictor::truth_world(samples[i])));
+          sc.add(samples[i], f.modes, f.probabilities, predictor::truth_world(samples[i]),
+                 *networks.find(samples[i].meta.net_file, false).checker);
         }
         progress.update(double(end) / samples.size(), "lgt " + std::to_string(end) + " samples");
       }
@@ -107,18 +209,15 @@ int run(const EvalArgs& a) {
       }
       for (std::size_t i = 0; i < samples.size(); ++i) {
         const auto& s = samples[i];
-        auto it = graphs.find(s.meta.net_file);
-        if (it == graphs.end()) {
-          it = graphs.emplace(s.meta.net_file, maps::build_lane_graph(s.meta.net_file)).first;
-        }
+        const auto& net = networks.find(s.meta.net_file, true);
         const auto scene = predictor::reconstruct_scene(s);
         predictor::PredictionRequest req;
         req.snapshot = &scene.snapshot;
         req.history = &scene.history;
-        req.graph = &it->second;
+        req.graph = &*net.graph;
         req.targets = {s.meta.vehicle_id};
         const auto out = p->predict(req);
-        sc.add(s, sim::score_forecast(out.at(0).modes, out.at(0).probabilities, scene.truth_world));
+        sc.add(s, out.at(0).modes, out.at(0).probabilities, scene.truth_world, *net.checker);
         if (i % 500 == 0)
           progress.update(double(i) / samples.size(), name + " " + std::to_string(i) + " samples");
       }
@@ -144,6 +243,8 @@ int run(const EvalArgs& a) {
                   m.min_fde6, m.min_fde1, m.mr6);
     }
   }
+  print_plausibility(a.predictors, results);
+  print_calibration(a.predictors, results);
   if (!a.json_out.empty()) {
     nlohmann::json j;
     j["manifest"] = base_manifest("eval");
@@ -157,6 +258,13 @@ int run(const EvalArgs& a) {
       pj["overall"] = summary_json(r.overall.summary());
       for (const auto& [k, v] : r.by_scenario) pj["by_scenario"][k] = summary_json(v.summary());
       for (const auto& [k, v] : r.by_class) pj["by_class"][k] = summary_json(v.summary());
+      pj["plausibility"] = sim::plausibility_json(r.plausibility, {}, true);
+      for (const auto& [k, v] : r.plausibility_by_scenario) {
+        auto e = sim::plausibility_json(v, {}, true);
+        e.erase("limits");
+        pj["plausibility_by_scenario"][k] = e;
+      }
+      pj["calibration"] = sim::to_json(r.calibration.summary());
       pj["seconds"] = r.seconds;
       j["predictors"][name] = pj;
     }

@@ -237,6 +237,7 @@ int run(const RunArgs& a) {
   // loop serial (an OSMesa context belongs to the thread that made it).
   lo.pipelined = !a.serial;
   lo.drive = a.drive;
+  lo.lane_graph = &graph;  // the off-road check of graded forecasts
   lo.on_progress = [&](const sim::LoopProgress& p) {
     char text[160];
     std::snprintf(text, sizeof(text),

@@ -27,7 +27,8 @@ cli_test(cli_run_bad_scale 2 "scale" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg
 cli_test(cli_run_malformed_cfg 2 "malformed.sumocfg: malformed XML" ${LGT} run ${DATA}/malformed.sumocfg -q -o ${OUT}/malformed)
 cli_test(cli_run_bad_routes 2 "no_such_route" ${LGT} run ${DATA}/bad_routes.sumocfg -q -o ${OUT}/bad_routes)
 cli_test(cli_run_no_vehicles 0 "all +0 " ${LGT} run ${DATA}/no_vehicles.sumocfg -q -o ${OUT}/empty)
-cli_test(cli_run_ci_small 0 "results: .*ci_small" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lane --save-forecasts -q -o ${OUT}/ci_small)
+# The table ends with the plausibility rows (modes, most probable, truth) and calibration.
+cli_test(cli_run_ci_small 0 "modes \\(top 6\\).*most probable.*truth.*calibration: ECE.*results: .*ci_small" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lane --save-forecasts -q -o ${OUT}/ci_small)
 # Grading the run's own forecasts and truth from outside gives the run's numbers.
 cli_test(cli_score_roundtrip 0 "roundtrip ok" ${CMAKE_CURRENT_SOURCE_DIR}/score_roundtrip.sh ${LGT} ${OUT}/ci_small)
 set_tests_properties(cli_score_roundtrip PROPERTIES DEPENDS cli_run_ci_small)
@@ -43,3 +44,7 @@ cli_test(cli_run_serial 0 "all +[1-9][0-9]* " ${LGT} run ${SCN}/ci_small/ci_smal
 # Pictures every N seconds are drawn while the run grades (an OSMesa context per thread:
 # such runs stay on one thread; this once crashed when they did not).
 cli_test(cli_run_snapshot_every 0 "snapshots: [1-9][0-9]* pictures" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lane --end 90 --snapshot-every 20 --snapshot-size 256 -q -o ${OUT}/snapshot_every)
+# libgomp reads OMP_WAIT_POLICY before main(): lgt sets PASSIVE earlier still (predictor's
+# .preinit_array), so its OpenMP threads sleep instead of spinning; a user's choice stands.
+cli_test(cli_omp_passive_by_default 0 "OMP_WAIT_POLICY = .PASSIVE." env -u OMP_WAIT_POLICY OMP_DISPLAY_ENV=true ${LGT} --version)
+cli_test(cli_omp_user_policy_kept 0 "OMP_WAIT_POLICY = .ACTIVE." env OMP_WAIT_POLICY=ACTIVE OMP_DISPLAY_ENV=true ${LGT} --version)
