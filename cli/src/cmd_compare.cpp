@@ -29,7 +29,8 @@ void add(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "compare",
       "Compare two run folders (metrics.json) or two suite folders (summary.json) metric by\n"
-      "metric (lower is better for all). A change counts when it exceeds both tolerances.\n"
+      "metric (lower is better for all), the plausibility shares of the modes included (the\n"
+      "truth's are notes). A change counts when it exceeds both tolerances.\n"
       "Exit 0 = no regression, 3 = NEW worse than BASE on some metric (named in the last\n"
       "line), 2 = the inputs cannot be compared.");
   cmd->add_option("base", opts->base,
@@ -40,7 +41,7 @@ void add(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--abs-tolerance", opts->options.abs_tolerance,
-                  "absolute tolerance, in the metric's unit (m, or MR as a fraction)")
+                  "absolute tolerance, in the metric's unit (m; MR and shares as fractions; rad)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->callback([opts] { exit_code() = compare(*opts); });

@@ -49,6 +49,27 @@ std::string indent(const std::string& text, const std::string& prefix) {
   return out;
 }
 
+// "  plausibility lane: acc@0.1s 25.6% (truth 18.1%), ..." from a summary group's entries.
+std::string plausibility_line(const std::string& predictor, const json& p) {
+  const json modes = p.value(sc::kPlausibilityModes, json::object());
+  const json truth = p.value(sc::kPlausibilityTruth, json::object());
+  std::string line = "  plausibility " + predictor + ":";
+  for (const auto& m : sc::plausibility_metrics()) {
+    const bool share = std::string(m.key) != "wiggle_mean_rad";
+    const auto v = [&](const json& e) {
+      const json x = e.value(m.key, json(nullptr));
+      if (!x.is_number()) return std::string("-");
+      char buf[32];
+      std::snprintf(buf, sizeof(buf), share ? "%.1f%%" : "%.3f rad",
+                    (share ? 100.0 : 1.0) * x.get<double>());
+      return std::string(buf);
+    };
+    line += std::string(line.back() == ':' ? " " : ", ") + m.label + " " + v(modes) + " (truth " +
+            v(truth) + ")";
+  }
+  return line + "\n";
+}
+
 int suite(const SuiteArgs& a) {
   const fs::path source(LGT_SOURCE_DIR);
   const std::string manifest_path =
@@ -180,7 +201,7 @@ int suite(const SuiteArgs& a) {
                   "b-minFDE6 %.3f  minFDE1 %.3f\n",
                   p.c_str(), g["count"].get<long long>(), v("min_ade6"), v("min_fde6"), v("mr6"),
                   v("b_min_fde6"), v("min_fde1"));
-    std::cout << buf;
+    std::cout << buf << plausibility_line(p, g.value("plausibility", json::object()));
   }
   std::snprintf(buf, sizeof(buf), "%zu runs in %.1f s wall (%d at a time), %zu failed\n",
                 plan.size(), wall_s, jobs, failed);

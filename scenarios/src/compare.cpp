@@ -41,6 +41,13 @@ class Comparer {
   Comparer(const CompareOptions& o, CompareReport& r) : opt_(o), rep_(r) {}
 
   // The metrics of two groups (metrics.json's "overall" or a summary group).
+  // A suite group: its metrics, then its plausibility entries.
+  void both(const std::string& scope, const std::string& predictor, const json& b, const json& n) {
+    group(scope, predictor, b, n, true);
+    plausibility(scope, predictor, b.value("plausibility", json::object()),
+                 n.value("plausibility", json::object()));
+  }
+
   void group(const std::string& scope, const std::string& predictor, const json& b, const json& n,
              bool suite) {
     auto count = [](const json& g) -> std::optional<double> { return number(g, "count"); };
@@ -57,6 +64,39 @@ class Comparer {
     for (const auto& m : suite_metrics()) {
       const auto vb = number(b, m.key), vn = number(n, m.key);
       rep_.rows.push_back({scope, predictor, m.label, vb, vn, judge(vb, vn, opt_)});
+    }
+  }
+
+  // Plausibility entries {modes, top_mode, truth} (metrics.json's or a summary group's):
+  // the predictor's modes are gated like any metric; the truth is SUMO's own future, so a
+  // change there is a note (the traffic differs), never a regression. Figures neither side
+  // has are left out.
+  void plausibility(const std::string& scope, const std::string& predictor, const json& b,
+                    const json& n) {
+    const auto entry = [](const json& p, const char* key) {
+      return p.is_object() && p.contains(key) ? p[key] : json::object();
+    };
+    for (const auto& [key, label] :
+         {std::pair<const char*, const char*>{kPlausibilityModes, "all modes"},
+          {kPlausibilityTopMode, "top mode"}}) {
+      const json eb = entry(b, key), en = entry(n, key);
+      for (const auto& m : plausibility_metrics()) {
+        const auto vb = number(eb, m.key), vn = number(en, m.key);
+        if (!vb && !vn) continue;
+        rep_.rows.push_back(
+            {scope + " [" + label + "]", predictor, m.label, vb, vn, judge(vb, vn, opt_)});
+      }
+    }
+    const json tb = entry(b, kPlausibilityTruth), tn = entry(n, kPlausibilityTruth);
+    for (const auto& m : plausibility_metrics()) {
+      const auto vb = number(tb, m.key), vn = number(tn, m.key);
+      const Verdict v = judge(vb, vn, opt_);
+      if (vb && vn && (v == Verdict::kWorse || v == Verdict::kBetter)) {
+        char buf[160];
+        std::snprintf(buf, sizeof(buf), "%s/%s: the truth's %s changed %.3f -> %.3f", scope.c_str(),
+                      predictor.c_str(), m.label, *vb, *vn);
+        rep_.notes.push_back(std::string(buf) + " (SUMO's own futures differ; not gated)");
+      }
     }
   }
 
@@ -122,20 +162,20 @@ void compare_suites(const json& b, const json& n, const CompareOptions& o, Compa
   const bool sweep = scales.size() > 1;
   for (const auto& sc : scenarios) {
     for (const auto& p : predictors) {
-      c.group(sc, p, at(b, {"scenarios", sc, p}), at(n, {"scenarios", sc, p}), true);
+      c.both(sc, p, at(b, {"scenarios", sc, p}), at(n, {"scenarios", sc, p}));
       if (!sweep) continue;
       for (const auto& x : scales) {
-        c.group(sc + " @x" + x, p, at(b, {"scenarios_by_scale", sc, x, p}),
-                at(n, {"scenarios_by_scale", sc, x, p}), true);
+        c.both(sc + " @x" + x, p, at(b, {"scenarios_by_scale", sc, x, p}),
+               at(n, {"scenarios_by_scale", sc, x, p}));
       }
     }
   }
   for (const auto& p : predictors) {
-    c.group("overall", p, at(b, {"overall", p}), at(n, {"overall", p}), true);
+    c.both("overall", p, at(b, {"overall", p}), at(n, {"overall", p}));
     if (!sweep) continue;
     for (const auto& x : scales) {
-      c.group("overall @x" + x, p, at(b, {"overall_by_scale", x, p}),
-              at(n, {"overall_by_scale", x, p}), true);
+      c.both("overall @x" + x, p, at(b, {"overall_by_scale", x, p}),
+             at(n, {"overall_by_scale", x, p}));
     }
   }
 }
@@ -157,6 +197,8 @@ void compare_runs(const json& b, const json& n, const CompareOptions& o, Compare
   const std::string pred = pb == pn ? pb : pb + " -> " + pn;
   Comparer c(o, rep);
   c.group("overall", pred, b.at("overall"), n.at("overall"), false);
+  c.plausibility("overall", pred, b.value("plausibility", json::object()),
+                 n.value("plausibility", json::object()));
   for (const auto& [section, label] :
        {std::pair<const char*, const char*>{"by_class", "class"}, {"by_maneuver", "maneuver"}}) {
     const json gb = b.value(section, json::object()), gn = n.value(section, json::object());
@@ -218,6 +260,7 @@ std::vector<std::string> CompareReport::regressed_metrics() const {
   std::vector<std::string> out;
   std::vector<std::string> order = {"failed runs"};
   for (const auto& m : suite_metrics()) order.push_back(m.label);
+  for (const auto& m : plausibility_metrics()) order.push_back(m.label);
   for (const auto& label : order) {
     for (const auto& r : rows) {
       if (r.metric == label && r.verdict == Verdict::kWorse) {

@@ -1,5 +1,6 @@
 #include "lgt/scenarios/suite.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -9,11 +10,59 @@ namespace {
 
 using nlohmann::json;
 
+// Rounded to 1e-6: far below any meaningful difference, and keeps the file readable.
+json rounded(double sum, double count) {
+  return count > 0.0 ? json(std::round(sum / count * 1e6) / 1e6) : json(nullptr);
+}
+
+double number_or_zero(const json& j, const char* key) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : 0.0;
+}
+
+// Pools one plausibility entry of runs: each share weighted by the count it is over.
+struct PlausibilityPool {
+  double count = 0.0, accel10 = 0.0, accel2 = 0.0, yaw = 0.0;
+  double off_road_count = 0.0, off_road = 0.0, wiggle_count = 0.0, wiggle = 0.0;
+
+  void add(const json& e) {
+    if (!e.is_object()) return;
+    const double n = number_or_zero(e, "count");
+    count += n;
+    accel10 += n * number_or_zero(e, "accel_share_10hz");
+    accel2 += n * number_or_zero(e, "accel_share_2hz");
+    yaw += n * number_or_zero(e, "yaw_share");
+    const double no = number_or_zero(e, "off_road_count");
+    off_road_count += no;
+    off_road += no * number_or_zero(e, "off_road_share");
+    const double nw = number_or_zero(e, "wiggle_count");
+    wiggle_count += nw;
+    wiggle += nw * number_or_zero(e, "wiggle_mean_rad");
+  }
+
+  json to_json() const {
+    return {{"count", static_cast<long long>(count)},
+            {"accel_share_10hz", rounded(accel10, count)},
+            {"accel_share_2hz", rounded(accel2, count)},
+            {"yaw_share", rounded(yaw, count)},
+            {"off_road_count", static_cast<long long>(off_road_count)},
+            {"off_road_share", rounded(off_road, off_road_count)},
+            {"wiggle_count", static_cast<long long>(wiggle_count)},
+            {"wiggle_mean_rad", rounded(wiggle, wiggle_count)}};
+  }
+};
+
+const std::array<const char*, 3>& plausibility_entries() {
+  static const std::array<const char*, 3> e = {kPlausibilityModes, kPlausibilityTopMode,
+                                               kPlausibilityTruth};
+  return e;
+}
+
 // Pools runs: means weighted by their forecast counts.
 struct Pool {
   int runs = 0, failed = 0;
   double count = 0.0;
   std::vector<double> sums = std::vector<double>(suite_metrics().size(), 0.0);
+  std::array<PlausibilityPool, 3> plausibility;
 
   void add(const RunOutcome& o) {
     ++runs;
@@ -27,14 +76,18 @@ struct Pool {
     count += n;
     for (std::size_t i = 0; i < sums.size(); ++i)
       sums[i] += n * m.at(suite_metrics()[i].key).get<double>();
+    const json p = o.metrics.value("plausibility", json::object());
+    for (std::size_t i = 0; i < plausibility.size(); ++i) {
+      plausibility[i].add(p.value(plausibility_entries()[i], json()));
+    }
   }
 
   json to_json() const {
     json j = {{"runs", runs}, {"failed", failed}, {"count", static_cast<long long>(count)}};
-    for (std::size_t i = 0; i < sums.size(); ++i) {
-      // Rounded to 1e-6: far below any meaningful difference, and keeps the file readable.
-      j[suite_metrics()[i].key] =
-          count > 0.0 ? json(std::round(sums[i] / count * 1e6) / 1e6) : json(nullptr);
+    for (std::size_t i = 0; i < sums.size(); ++i)
+      j[suite_metrics()[i].key] = rounded(sums[i], count);
+    for (std::size_t i = 0; i < plausibility.size(); ++i) {
+      j["plausibility"][plausibility_entries()[i]] = plausibility[i].to_json();
     }
     return j;
   }
@@ -46,6 +99,15 @@ const std::vector<MetricInfo>& suite_metrics() {
   static const std::vector<MetricInfo> m = {
       {"b_min_fde6", "b-minFDE6"}, {"min_ade6", "minADE6"}, {"min_fde6", "minFDE6"}, {"mr6", "MR6"},
       {"min_ade1", "minADE1"},     {"min_fde1", "minFDE1"}, {"mr1", "MR1"}};
+  return m;
+}
+
+const std::vector<MetricInfo>& plausibility_metrics() {
+  static const std::vector<MetricInfo> m = {{"accel_share_10hz", "acc@0.1s"},
+                                            {"accel_share_2hz", "acc@0.5s"},
+                                            {"yaw_share", "yaw"},
+                                            {"off_road_share", "off-road"},
+                                            {"wiggle_mean_rad", "wiggle"}};
   return m;
 }
 
@@ -138,6 +200,9 @@ json make_summary(const SuiteManifest& m, const std::vector<RunOutcome>& outcome
     if (o.ok) {
       r["overall"] = o.metrics.at("overall");
       r["unscorable"] = o.metrics.value("unscorable", json::object());
+      json p = o.metrics.value("plausibility", json::object());
+      p.erase("limits");  // the same for every run; metrics.json has them
+      r["plausibility"] = p;
       const json man = o.metrics.value("manifest", json::object());
       for (const char* k : {"forecasts", "max_vehicles", "simulated_s"}) {
         r[k] = man.value(k, json(nullptr));

@@ -48,6 +48,43 @@ void table(std::ostream& os, const std::string& first, const std::vector<std::st
   }
 }
 
+std::string percent_cell(const json& v) {
+  if (!v.is_number()) return "—";
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.1f%%", 100.0 * v.get<double>());
+  return buf;
+}
+
+// The plausibility figures of one entry (modes or truth) as cells.
+void plausibility_cells(std::ostream& os, const json& e) {
+  for (const auto& m : plausibility_metrics()) {
+    const json v = e.is_object() ? e.value(m.key, json(nullptr)) : json(nullptr);
+    os << " " << (std::string(m.key) == "wiggle_mean_rad" ? cell(v) : percent_cell(v)) << " |";
+  }
+}
+
+// One row per scenario (and overall) and predictor: its modes' figures beside the truth's.
+void plausibility_table(std::ostream& os, const std::vector<std::string>& predictors,
+                        const std::vector<std::pair<std::string, const json*>>& rows) {
+  os << "| scenario | predictor | modes |";
+  for (const auto& m : plausibility_metrics()) os << " " << m.label << " |";
+  for (const auto& m : plausibility_metrics()) os << " truth " << m.label << " |";
+  os << "\n|---|---|";
+  for (std::size_t k = 0; k <= 2 * plausibility_metrics().size(); ++k) os << "---:|";
+  os << "\n";
+  for (const auto& [label, groups] : rows) {
+    for (const auto& p : predictors) {
+      const json g = groups && groups->contains(p) ? (*groups)[p] : json::object();
+      const json pl = g.value("plausibility", json::object());
+      const json modes = pl.value(kPlausibilityModes, json::object());
+      os << "| " << label << " | " << p << " | " << modes.value("count", 0LL) << " |";
+      plausibility_cells(os, modes);
+      plausibility_cells(os, pl.value(kPlausibilityTruth, json::object()));
+      os << "\n";
+    }
+  }
+}
+
 const json* find(const json& j, const std::string& a, const std::string& b = "") {
   if (!j.contains(a)) return nullptr;
   if (b.empty()) return &j[a];
@@ -90,6 +127,13 @@ std::string summary_markdown(const json& s) {
   for (const auto& sc : scenarios) rows.emplace_back(sc, find(s, "scenarios", sc));
   rows.emplace_back("**overall**", find(s, "overall"));
   table(os, "scenario", predictors, rows, suite_metrics());
+
+  os << "\n## Plausibility\n\nShares of the graded modes (all of them, up to 6 per forecast) "
+        "over a limit, and the mean wiggle (rad), beside the same figures for the truth "
+        "(SUMO's own futures of the same forecasts); definitions in docs/formats.md. acc: "
+        "acceleration above 10 m/s² at 0.1 s / 0.5 s resolution; yaw: a turn tighter than "
+        "the class can drive; off-road: a point off every lane.\n\n";
+  plausibility_table(os, predictors, rows);
 
   if (scales.size() > 1) {
     const std::vector<MetricInfo> sweep = {{"min_fde6", "minFDE6"},

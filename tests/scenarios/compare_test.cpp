@@ -107,3 +107,77 @@ TEST(Compare, MismatchedInputsAreBadInput) {
         << e.what();
   }
 }
+
+namespace {
+
+// A plausibility entry with `share` for every share and 0.01 rad of wiggle.
+json plausibility_entry(double share, long long count = 600) {
+  return {{"count", count},        {"accel_share_10hz", share}, {"accel_share_2hz", share},
+          {"yaw_share", share},    {"off_road_count", count},   {"off_road_share", share},
+          {"wiggle_count", count}, {"wiggle_mean_rad", 0.01},   {"wiggle_median_rad", 0.01}};
+}
+
+sc::LoadedResult run_with_plausibility(double modes, double truth) {
+  auto r = run();
+  r.doc["plausibility"] = {{"modes", plausibility_entry(modes)},
+                           {"top_mode", plausibility_entry(modes, 100)},
+                           {"truth", plausibility_entry(truth, 100)}};
+  return r;
+}
+
+}  // namespace
+
+TEST(Compare, APlausibilityShareThatRisesBeyondTheToleranceIsARegression) {
+  const auto base = run_with_plausibility(0.10, 0.18);
+  EXPECT_FALSE(sc::compare_results(base, base, {}).regression());
+  // +0.03: within the 0.05 absolute tolerance.
+  EXPECT_FALSE(sc::compare_results(base, run_with_plausibility(0.13, 0.18), {}).regression());
+  auto now = run_with_plausibility(0.10, 0.18);
+  now.doc["plausibility"]["top_mode"]["accel_share_10hz"] = 0.30;  // +0.2
+  const auto r = sc::compare_results(base, now, {});
+  EXPECT_EQ(r.regressed_metrics(), std::vector<std::string>{"acc@0.1s"});
+  const std::string text = sc::format_report(r, {}, "base", "new");
+  EXPECT_NE(text.find("overall [top mode]/lane acc@0.1s"), std::string::npos) << text;
+  // Fewer implausible modes is better, not a regression.
+  EXPECT_FALSE(sc::compare_results(base, run_with_plausibility(0.0, 0.18), {}).regression());
+}
+
+TEST(Compare, TheTruthsPlausibilityIsANoteNeverARegression) {
+  const auto r =
+      sc::compare_results(run_with_plausibility(0.1, 0.18), run_with_plausibility(0.1, 0.40), {});
+  EXPECT_FALSE(r.regression());
+  bool noted = false;
+  for (const auto& n : r.notes)
+    noted |= n.find("the truth's acc@0.1s changed") != std::string::npos;
+  EXPECT_TRUE(noted);
+  for (const auto& row : r.rows) EXPECT_EQ(row.scope.find("truth"), std::string::npos);
+}
+
+TEST(Compare, PlausibilityIsComparedOnlyWhereEitherSideHasIt) {
+  // Old results without plausibility: no rows, no regression.
+  const auto r = sc::compare_results(run(), run(), {});
+  for (const auto& row : r.rows) EXPECT_EQ(row.scope.find("["), std::string::npos) << row.scope;
+  // Present in BASE, gone in NEW: a regression, as for any metric.
+  EXPECT_TRUE(sc::compare_results(run_with_plausibility(0.1, 0.1), run(), {}).regression());
+  // New in NEW: reported, not a regression.
+  EXPECT_FALSE(sc::compare_results(run(), run_with_plausibility(0.1, 0.1), {}).regression());
+}
+
+TEST(Compare, SuitesGatePlausibilityPerGroup) {
+  auto with = [](double share) {
+    auto s = suite();
+    for (auto& [name, preds] : s.doc["scenarios"].items()) {
+      for (auto& [p, g] : preds.items()) {
+        g["plausibility"] = {{"modes", plausibility_entry(share)},
+                             {"top_mode", plausibility_entry(share, 100)},
+                             {"truth", plausibility_entry(0.2, 100)}};
+      }
+    }
+    return s;
+  };
+  EXPECT_FALSE(sc::compare_results(with(0.1), with(0.1), {}).regression());
+  auto now = with(0.1);
+  now.doc["scenarios"]["b"]["lane"]["plausibility"]["modes"]["off_road_share"] = 0.5;
+  const auto r = sc::compare_results(with(0.1), now, {});
+  EXPECT_EQ(r.regressed_metrics(), std::vector<std::string>{"off-road"});
+}

@@ -139,3 +139,49 @@ TEST(Suite, DensityPlotIsAPng) {
   EXPECT_GT(std::filesystem::file_size(path), 2000u);
   std::filesystem::remove(path);
 }
+
+TEST(Suite, PlausibilityPoolsEachShareOverItsOwnCount) {
+  auto m = two_by_two();
+  m.scales = {1};
+  m.scenarios.resize(1);
+  m.predictors = {"lane"};
+  const auto plan = sc::plan_runs(m);
+  const auto entry = [](long long count, double share, long long off_count, long long wiggles,
+                        double wiggle) {
+    return json{
+        {"count", count},          {"accel_share_10hz", share},   {"accel_share_2hz", share / 2},
+        {"yaw_share", 0.0},        {"off_road_count", off_count}, {"off_road_share", share},
+        {"wiggle_count", wiggles}, {"wiggle_mean_rad", wiggle},   {"wiggle_median_rad", wiggle}};
+  };
+  std::vector<sc::RunOutcome> os(2);
+  for (int i = 0; i < 2; ++i) {
+    os[i].spec = plan[i];
+    os[i].ok = true;
+    os[i].metrics = metrics(10, 2.0, 0.5);
+  }
+  os[0].metrics["plausibility"] = {{"modes", entry(60, 0.5, 60, 50, 0.1)},
+                                   {"top_mode", entry(10, 0.2, 10, 10, 0.1)},
+                                   {"truth", entry(10, 0.1, 10, 10, 0.01)},
+                                   {"limits", {{"max_accel_mps2", 10}}}};
+  os[1].metrics["plausibility"] = {{"modes", entry(20, 0.1, 0, 10, 0.7)},
+                                   {"top_mode", entry(10, 0.4, 0, 10, 0.3)},
+                                   {"truth", entry(10, 0.3, 0, 0, 0.0)}};
+  const json s = sc::make_summary(m, os);
+  const json& p = s["scenarios"]["a"]["lane"]["plausibility"];
+  EXPECT_EQ(p["modes"]["count"], 80);
+  EXPECT_NEAR(p["modes"]["accel_share_10hz"].get<double>(), (60 * 0.5 + 20 * 0.1) / 80, 1e-6);
+  EXPECT_NEAR(p["modes"]["accel_share_2hz"].get<double>(), (60 * 0.25 + 20 * 0.05) / 80, 1e-6);
+  EXPECT_EQ(p["modes"]["off_road_count"], 60);  // the second run had no lane graph
+  EXPECT_NEAR(p["modes"]["off_road_share"].get<double>(), 0.5, 1e-6);
+  EXPECT_NEAR(p["modes"]["wiggle_mean_rad"].get<double>(), (50 * 0.1 + 10 * 0.7) / 60, 1e-6);
+  EXPECT_FALSE(p["modes"].contains("wiggle_median_rad"));  // medians do not pool
+  EXPECT_NEAR(p["top_mode"]["accel_share_10hz"].get<double>(), 0.3, 1e-6);
+  EXPECT_NEAR(p["truth"]["wiggle_mean_rad"].get<double>(), 0.01, 1e-6);
+  // Runs keep their own entries, without the limits (metrics.json has them).
+  EXPECT_EQ(s["runs"][0]["plausibility"]["modes"]["wiggle_median_rad"], 0.1);
+  EXPECT_FALSE(s["runs"][0]["plausibility"].contains("limits"));
+  const std::string md = sc::summary_markdown(s);
+  EXPECT_NE(md.find("## Plausibility"), std::string::npos) << md;
+  EXPECT_NE(md.find("| a | lane | 80 | 40.0% | 20.0% | 0.0% | 50.0% | 0.200 |"), std::string::npos)
+      << md;
+}

@@ -7,15 +7,19 @@
 //    "suite": {name, description, scenarios: [{name, entry}], seeds, scales, predictors,
 //              end_s, predict_every_s},
 //    "runs": [{id, scenario, seed, scale, predictor, status, exit_code, overall, unscorable,
-//              forecasts, max_vehicles, simulated_s}],
+//              plausibility, forecasts, max_vehicles, simulated_s}],
 //    "scenarios": {<scenario>: {<predictor>: group}},
 //    "scenarios_by_scale": {<scenario>: {<scale>: {<predictor>: group}}},
 //    "overall": {<predictor>: group},
 //    "overall_by_scale": {<scale>: {<predictor>: group}},
 //    "failed_runs": [id, ...]}
 // A group pools the graded forecasts of its runs (means weighted by count):
-//   {runs, failed, count, b_min_fde6, min_ade6, min_fde6, mr6, min_ade1, min_fde1, mr1},
-// the metric fields null when no run of the group produced a forecast.
+//   {runs, failed, count, b_min_fde6, min_ade6, min_fde6, mr6, min_ade1, min_fde1, mr1,
+//    plausibility: {modes, top_mode, truth}},
+// the metric fields null when no run of the group produced a forecast. A plausibility
+// entry pools the runs' metrics.json entries of that name, each share weighted by its own
+// count: {count, accel_share_10hz, accel_share_2hz, yaw_share, off_road_count,
+// off_road_share, wiggle_count, wiggle_mean_rad} (medians do not pool: runs keep theirs).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -33,6 +37,13 @@ struct MetricInfo {
 };
 const std::vector<MetricInfo>&
 suite_metrics();  // b-minFDE6, minADE6, minFDE6, MR6, minADE1, minFDE1, MR1
+// The plausibility figures of a plausibility entry (metrics.json / summary groups), lower
+// is better for all: acc@0.1s, acc@0.5s, yaw, off-road (shares), wiggle (mean, rad).
+const std::vector<MetricInfo>& plausibility_metrics();
+// The plausibility entries: the predictor's ("modes", "top_mode") and the truth's.
+inline constexpr const char* kPlausibilityModes = "modes";
+inline constexpr const char* kPlausibilityTopMode = "top_mode";
+inline constexpr const char* kPlausibilityTruth = "truth";
 
 struct RunSpec {
   std::string id;  // "<scenario>-<predictor>-s<seed>-x<scale>", also its folder under runs/
