@@ -52,8 +52,16 @@ struct Polyline {
     }
   }
   double length() const { return s.empty() ? 0.0 : s.back(); }
+  // The point at arc length d; before the start and beyond the end the first and the last
+  // piece are extended straight.
   Vector2d at(double d) const {
-    if (pts.size() == 1 || d <= 0.0) return pts.front();
+    if (pts.size() == 1) return pts.front();
+    if (d <= 0.0) {
+      // Before the known lanes: a vehicle whose centre is still behind the start of its
+      // lane (its front has just entered it) is there.
+      const Vector2d dir = (pts[1] - pts[0]).normalized();
+      return pts.front() + dir * d;
+    }
     if (d >= s.back()) {
       // Beyond the known lanes: keep going straight along the last direction.
       const Vector2d dir = (pts.back() - pts[pts.size() - 2]).normalized();
@@ -64,13 +72,14 @@ struct Polyline {
     const double a = (d - s[i - 1]) / std::max(1e-9, s[i] - s[i - 1]);
     return pts[i - 1] + a * (pts[i] - pts[i - 1]);
   }
-  // Arc length of the point of the polyline nearest to p.
+  // Arc length of the point of the polyline nearest to p; negative for a point behind the
+  // start (the first piece extended backwards), so that the distance to it stays lateral.
   double project(const Vector2d& p) const {
     double best = 1e18, best_s = 0.0;
     for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
       const Vector2d ab = pts[i + 1] - pts[i];
       const double len2 = std::max(1e-12, ab.squaredNorm());
-      const double a = std::clamp((p - pts[i]).dot(ab) / len2, 0.0, 1.0);
+      const double a = std::clamp((p - pts[i]).dot(ab) / len2, i == 0 ? -1e9 : 0.0, 1.0);
       const double d = (pts[i] + a * ab - p).squaredNorm();
       if (d < best) {
         best = d;
@@ -78,6 +87,27 @@ struct Polyline {
       }
     }
     return best_s;
+  }
+  // Chaikin's corner cutting, `iterations` times (the end points stay): each corner of a
+  // lane polyline becomes a gentle bend, so a vehicle following it does not swing its
+  // heading at every vertex. Resampled to 10 points per piece, the lane graph's centerlines
+  // are coarser than SUMO's own lane shapes, and their corners, at joins and on rings,
+  // read as 10-20 m/s² jolts at 0.1 s. Each pass moves a corner inwards by at most a
+  // quarter of its shorter piece.
+  Polyline smoothed(int iterations) const {
+    std::vector<Vector2d> p = pts;
+    for (int it = 0; it < iterations && p.size() > 2; ++it) {
+      std::vector<Vector2d> q = {p.front()};
+      for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+        if (i > 0) q.push_back(0.75 * p[i] + 0.25 * p[i + 1]);
+        if (i + 2 < p.size()) q.push_back(0.25 * p[i] + 0.75 * p[i + 1]);
+      }
+      q.push_back(p.back());
+      p = std::move(q);
+    }
+    Polyline out;
+    out.append(p);
+    return out;
   }
 };
 
@@ -122,6 +152,96 @@ std::vector<Branch> enumerate_branches(const maps::LaneGraph& g, maps::SegmentId
   return done;
 }
 
+// Speeds along a branch. SUMO's own drivers keep to each lane's speed limit scaled by
+// their speed factor, and netconvert gives turn lanes in junctions limits their curvature
+// allows, so a lane follower slows for them as they do instead of taking a 6 m radius
+// corner at 14 m/s; it also slows for the bends of its path (a lane's limit is for its
+// average radius, and a roundabout's ring has none). Braking and regaining speed use SUMO's
+// passenger car defaults; the current speed is never exceeded.
+constexpr double kBrakeMps2 = 4.5;
+constexpr double kAccelMps2 = 2.6;
+constexpr double kBendLateralMps2 = 5.5;  // netconvert's design value for junction turns
+constexpr double kBendChordM = 2.0;       // bends are measured over chords this long
+
+// A piecewise-constant speed limit along a branch: each cap is in force from its start to
+// the next one's (arc lengths along the branch polyline, ascending).
+struct SpeedCap {
+  double start_m = 0.0;
+  double cap_mps = 0.0;
+};
+
+// The speed each vertex's bend allows (v² x curvature = kBendLateralMps2), the curvature
+// measured between the chords to the nearest vertices at least kBendChordM away.
+std::vector<SpeedCap> bend_caps(const Polyline& line) {
+  std::vector<SpeedCap> out;
+  const std::size_t n = line.pts.size();
+  std::size_t lo = 0, hi = 1;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    while (lo + 1 < i && line.s[i] - line.s[lo + 1] >= kBendChordM) ++lo;
+    hi = std::max(hi, i + 1);
+    while (hi + 1 < n && line.s[hi] - line.s[i] < kBendChordM) ++hi;
+    const Vector2d a = line.pts[i] - line.pts[lo], b = line.pts[hi] - line.pts[i];
+    const double turn = std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
+    const double curvature = turn / (0.5 * (a.norm() + b.norm()));
+    out.push_back({line.s[i], curvature > 1e-9 ? std::sqrt(kBendLateralMps2 / curvature) : 1e9});
+  }
+  return out;
+}
+
+// The minimum of two piecewise-constant limits, as one (a merge of the sorted lists).
+std::vector<SpeedCap> tighter_of(const std::vector<SpeedCap>& a, const std::vector<SpeedCap>& b) {
+  std::vector<SpeedCap> out;
+  std::size_t i = 0, j = 0;
+  double va = 1e18, vb = 1e18;  // the caps in force
+  while (i < a.size() || j < b.size()) {
+    const bool take_a = j == b.size() || (i < a.size() && a[i].start_m <= b[j].start_m);
+    const double start = take_a ? a[i].start_m : b[j].start_m;
+    (take_a ? va : vb) = take_a ? a[i++].cap_mps : b[j++].cap_mps;
+    if (!out.empty() && out.back().start_m == start) out.pop_back();
+    out.push_back({start, std::min(va, vb)});
+  }
+  return out;
+}
+
+// Arc length after each 0.1 s step from s0 at speed v0: each step the speed heads for the
+// highest one from which every cap ahead can still be met braking at kBrakeMps2 (judged
+// where the step would end at the present speed, so the braking curve is not overrun),
+// changing by at most kBrakeMps2 / kAccelMps2 per second. Caps farther ahead than braking
+// from v0 to a standstill takes cannot bind and are not looked at.
+std::vector<double> progress_along(const std::vector<SpeedCap>& caps, double s0, double v0) {
+  std::vector<double> out(kHorizonSteps);
+  const double reach_m = v0 * v0 / (2.0 * kBrakeMps2);
+  double s = s0, v = v0;
+  std::size_t current = 0;  // the cap in force where the step ends
+  for (int t = 0; t < kHorizonSteps; ++t) {
+    const double probe = s + v * kStepS;
+    while (current + 1 < caps.size() && caps[current + 1].start_m <= probe) ++current;
+    double allowed = std::min(v0, caps.empty() ? v0 : caps[current].cap_mps);
+    for (std::size_t j = current + 1; j < caps.size(); ++j) {
+      const double ahead = caps[j].start_m - probe;
+      if (ahead > reach_m) break;
+      allowed = std::min(allowed,
+                         std::sqrt(caps[j].cap_mps * caps[j].cap_mps + 2.0 * kBrakeMps2 * ahead));
+    }
+    const double next =
+        std::max(0.0, std::clamp(allowed, v - kBrakeMps2 * kStepS, v + kAccelMps2 * kStepS));
+    s += 0.5 * (v + next) * kStepS;
+    v = next;
+    out[t] = s;
+  }
+  return out;
+}
+
+// How much of the start offset from the centerline is left at `time_s`: 1 at 0, 0 from
+// kBlendS on, with zero slope at both ends.
+constexpr double kBlendS = 3.0;
+double blend_weight(double time_s) {
+  if (time_s >= kBlendS) return 0.0;
+  return 0.5 * (1.0 + std::cos(3.14159265358979323846 * time_s / kBlendS));
+}
+
+constexpr int kSmoothingPasses = 2;  // Polyline::smoothed on every branch
+
 class LaneFollowing final : public Predictor {
  public:
   std::string name() const override { return "lane"; }
@@ -149,18 +269,34 @@ class LaneFollowing final : public Predictor {
     const double travel_m = v.speed_mps * kStepS * kHorizonSteps;
     const double needed_m = travel_m + 2.0 * g.segment(*seg).length_m;
     double total_p = 0.0;
+    // The vehicle's speed factor: how fast it drives relative to its own lane's limit.
+    const double start_limit = g.segment(*seg).speed_limit_mps;
+    const double factor = start_limit > 0.0 ? std::max(1.0, v.speed_mps / start_limit) : 1.0;
     for (const auto& b : enumerate_branches(g, *seg, needed_m, kModes)) {
       Polyline line;
-      for (const auto id : b.segments) line.append(g.segment(id).centerline);
+      std::vector<SpeedCap> caps;
+      for (const auto id : b.segments) {
+        const double limit = g.segment(id).speed_limit_mps;
+        caps.push_back({line.length(), limit > 0.0 ? factor * limit : v.speed_mps});
+        line.append(g.segment(id).centerline);
+      }
       if (line.pts.size() < 2) continue;
+      // Smoothing shortens the path a little at its bends: the lanes' starts move along.
+      const double raw_length = line.length();
+      line = line.smoothed(kSmoothingPasses);
+      for (auto& c : caps) c.start_m *= raw_length > 0.0 ? line.length() / raw_length : 1.0;
       const double s0 = line.project(v.center_m);
-      // Start from where the vehicle is and blend into the centerline over 3 s.
+      caps.front().start_m = std::min(caps.front().start_m, s0);  // s0 < 0: before the lane
+      const std::vector<double> along =
+          progress_along(tighter_of(caps, bend_caps(line)), s0, v.speed_mps);
+      // Start from where the vehicle is and blend into the centerline over 3 s, along a
+      // cosine so that the blend adds no step in velocity where it ends (a linear blend
+      // did: a kink at 3 s).
       const Vector2d offset = v.center_m - line.at(s0);
       std::vector<Vector2d> path(kHorizonSteps);
       for (int t = 0; t < kHorizonSteps; ++t) {
         const double time = kStepS * (t + 1);
-        const double blend = std::max(0.0, 1.0 - time / 3.0);
-        path[t] = line.at(s0 + v.speed_mps * time) + blend * offset;
+        path[t] = line.at(along[t]) + blend_weight(time) * offset;
       }
       f->modes.push_back(std::move(path));
       f->probabilities.push_back(b.probability);

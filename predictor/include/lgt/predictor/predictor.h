@@ -37,8 +37,9 @@ class Predictor {
 // Physics baseline: every mode is the current velocity held for 6 s (K = 1, p = 1).
 std::unique_ptr<Predictor> make_constant_velocity();
 // Lane-graph baseline: follows reachable successor paths from the vehicle's lane at the
-// current speed, one mode per distinct branch (up to kModes), probabilities from branch
-// counts; falls back to constant velocity off the graph.
+// current speed, slowing for lanes with lower speed limits ahead (junction turns) and for
+// bends, along the centerlines with their corners cut; one mode per distinct branch (up to
+// kModes), probabilities from branch counts; falls back to constant velocity off the graph.
 std::unique_ptr<Predictor> make_lane_following();
 
 }  // namespace lgt::predictor
