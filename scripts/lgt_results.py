@@ -1,7 +1,19 @@
 #!/usr/bin/env python3
-"""Writes results/lgt_eval.md and results/lgt_eval.json from `lgt eval --json` output and the
-training checkpoint's header (training wall time, throughput, per-epoch validation)."""
-import json, struct, sys
+"""Writes results/lgt_eval.md and results/lgt_eval.json from the LGT evaluation outputs:
+
+    lgt_results.py EVAL_JSON CHECKPOINT RUNS_DIR OUT_MD OUT_JSON HEADER_TEXT
+
+EVAL_JSON   `lgt eval --json` on the held-out shards (open loop; LGT and the baselines)
+CHECKPOINT  the training checkpoint (its header holds the training history)
+RUNS_DIR    closed-loop `lgt run` folders named <scenario>-<predictor> (metrics.json each)
+HEADER_TEXT markdown put under the title: date, commit and the commands that made the inputs
+"""
+import json, os, struct, sys
+
+COLS = ['b_min_fde6', 'min_ade6', 'min_fde6', 'mr6', 'min_ade1', 'min_fde1', 'mr1']
+NAMES = ['b-minFDE6', 'minADE6', 'minFDE6', 'MR6', 'minADE1', 'minFDE1', 'MR1']
+MANEUVERS = ['keep_lane', 'lane_change', 'junction_straight', 'turn_left', 'turn_right']
+
 
 def checkpoint_header(path):
     with open(path, 'rb') as f:
@@ -10,56 +22,144 @@ def checkpoint_header(path):
     n = struct.unpack_from('<Q', data, 12)[0]
     return json.loads(data[20:20 + n])
 
-def main(eval_json, ckpt, out_md, out_json, train_cmd, eval_cmd):
+
+def fmt(v, pct=False):
+    if v is None:
+        return '-'
+    return f'{100 * v:.1f}%' if pct else f'{v:.3f}'
+
+
+def table1(rows):
+    """rows: [(label, count, summary)] -> markdown lines of Table I's columns."""
+    out = ['| | n | ' + ' | '.join(NAMES) + ' |', '|---|---:|' + '---:|' * len(NAMES)]
+    for label, s in rows:
+        out.append(f"| {label} | {s['count']} | " + ' | '.join(fmt(s[c]) for c in COLS) + ' |')
+    return out
+
+
+def plaus_rows(rows):
+    out = ['| | n | acc > 10 m/s² @0.1 s | @0.5 s | yaw | off-road | wiggle mean / median (rad) |',
+           '|---|---:|---:|---:|---:|---:|---:|']
+    for label, s in rows:
+        out.append(f"| {label} | {s['count']} | {fmt(s['accel_share_10hz'], True)} | "
+                   f"{fmt(s['accel_share_2hz'], True)} | {fmt(s['yaw_share'], True)} | "
+                   f"{fmt(s['off_road_share'], True)} | {fmt(s['wiggle_mean_rad'])} / "
+                   f"{fmt(s['wiggle_median_rad'])} |")
+    return out
+
+
+def gain(lgt, base):
+    return f'{100 * (1 - lgt / base):+.0f}%' if base > 0 else '-'
+
+
+def main(eval_json, ckpt, runs_dir, out_md, out_json, header):
     ev = json.load(open(eval_json))
     hdr = checkpoint_header(ckpt)
     st = hdr['train_state']
-    ev['training'] = {'command': train_cmd, 'checkpoint': ckpt, 'model_options': hdr['model_options'],
-                      'feature_options': hdr['feature_options'], 'train_state': st}
-    ev['eval_command'] = eval_cmd
-    with open(out_json + '.tmp', 'w') as f:
-        json.dump(ev, f, indent=2)
-    import os
-    os.replace(out_json + '.tmp', out_json)
-    cols = ['b_min_fde6', 'min_ade6', 'min_fde6', 'mr6', 'min_ade1', 'min_fde1', 'mr1']
-    names = ['b-minFDE6', 'minADE6', 'minFDE6', 'MR6', 'minADE1', 'minFDE1', 'MR1']
-    L = []
-    L.append('# LGT open-loop evaluation (held-out networks)\n')
-    L.append(f"Test set: {', '.join(ev['manifest']['data'])}, {ev['manifest']['samples']} samples "
-             f"(every {ev['manifest'].get('every', 1)}th sample of each shard). Networks never seen in training: "
-             "roundabout, lefthand, random_net (seed 11, demand scale 1.0 and 1.5).\n")
-    L.append('| predictor | samples | ' + ' | '.join(names) + ' |')
-    L.append('|---|---:|' + '---:|' * len(names))
-    for p, r in ev['predictors'].items():
-        o = r['overall']
-        L.append(f"| {p} | {o['count']} | " + ' | '.join(f"{o[c]:.3f}" for c in cols) + ' |')
-    L.append('\nPaper (AV2 test, RTX 4090, full-size model): b-minFDE6 2.57, minADE6 0.95, minFDE6 1.94, '
-             'MR6 0.30, minADE1 2.39, minFDE1 6.19, MR1 0.69 — a different dataset; not comparable.\n')
-    L.append('## By scenario (minFDE6 / minFDE1 / MR6)\n')
-    L.append('| predictor | scenario | n | minFDE6 | minFDE1 | MR6 |')
-    L.append('|---|---|---:|---:|---:|---:|')
-    for p, r in ev['predictors'].items():
-        for s, o in r.get('by_scenario', {}).items():
-            L.append(f"| {p} | {s} | {o['count']} | {o['min_fde6']:.3f} | {o['min_fde1']:.3f} | {o['mr6']:.3f} |")
+    runs = {}
+    for d in sorted(os.listdir(runs_dir)):
+        m = os.path.join(runs_dir, d, 'metrics.json')
+        if os.path.exists(m):
+            scen, pred = d.rsplit('-', 1)
+            runs.setdefault(scen, {})[pred] = json.load(open(m))
+    preds = list(ev['predictors'])
+    L = ['# LGT on held-out real road networks\n', header.strip() + '\n']
+
+    L.append('## Open loop (`lgt eval`, held-out shards)\n')
+    L.append(f"{ev['manifest']['samples']} samples (every {ev['manifest'].get('every', 1)}th of "
+             f"each shard of {', '.join(ev['manifest']['data'])}).\n")
+    L += table1([(p, ev['predictors'][p]['overall']) for p in preds])
+    scen_names = sorted(ev['predictors'][preds[0]].get('by_scenario', {}))
+    for s in scen_names:
+        L.append(f'\n**{s}**\n')
+        L += table1([(p, ev['predictors'][p]['by_scenario'][s]) for p in preds])
+    if 'lgt' in preds:
+        L.append('\nLGT against the better baseline (negative = LGT is worse):\n')
+        L.append('| scenario | minFDE6 | b-minFDE6 | minFDE1 vs lane |')
+        L.append('|---|---:|---:|---:|')
+        for s in ['(all)'] + scen_names:
+            get = (lambda p: ev['predictors'][p]['overall']) if s == '(all)' else \
+                (lambda p: ev['predictors'][p]['by_scenario'][s])
+            base = [get(p) for p in preds if p != 'lgt']
+            lg = get('lgt')
+            L.append(f"| {s} | {gain(lg['min_fde6'], min(b['min_fde6'] for b in base))} | "
+                     f"{gain(lg['b_min_fde6'], min(b['b_min_fde6'] for b in base))} | "
+                     f"{gain(lg['min_fde1'], get('lane')['min_fde1']) if 'lane' in preds else '-'} |")
+
+    L.append('\n### Plausibility (open loop; definitions in docs/formats.md)\n')
+    rows = []
+    for p in preds:
+        pl = ev['predictors'][p]['plausibility']
+        rows += [(f'{p}, all modes', pl['modes']), (f'{p}, most probable', pl['top_mode'])]
+    rows.append(('truth', ev['predictors'][preds[0]]['plausibility']['truth']))
+    L += plaus_rows(rows)
+    for s in scen_names:
+        rows = []
+        for p in preds:
+            pl = ev['predictors'][p].get('plausibility_by_scenario', {}).get(s)
+            if pl:
+                rows.append((f'{p}, all modes', pl['modes']))
+        pl = ev['predictors'][preds[0]].get('plausibility_by_scenario', {}).get(s)
+        if pl:
+            rows.append(('truth', pl['truth']))
+            L.append(f'\n**{s}**\n')
+            L += plaus_rows(rows)
+
+    L.append('\n### Calibration (open loop)\n')
+    L.append('Modes binned by predicted probability: mean p -> how often a mode of the bin was '
+             'the min-FDE mode (count). ECE = count-weighted |mean p - frequency|.\n')
+    for p in preds:
+        c = ev['predictors'][p]['calibration']
+        bins = ' · '.join(f"{b['mean_p']:.2f}→{b['best_freq']:.2f} ({b['count']})"
+                          for b in c['bins'] if b['count'] > 0)
+        L.append(f"- **{p}**: ECE {c['ece']:.3f}; most probable mode: mean p {c['top_mean_p']:.2f}, "
+                 f"the best one {c['top_best_freq']:.2f} of the time. Bins: {bins}")
+
+    if runs:
+        L.append('\n## Closed loop (`lgt run`, whole scenario, seed 42)\n')
+        for scen, by_pred in sorted(runs.items()):
+            order = [p for p in ['lgt', 'lane', 'cv'] if p in by_pred]
+            L.append(f'\n**{scen}**\n')
+            rows = [(p, by_pred[p]['overall']) for p in order]
+            for mnv in MANEUVERS:
+                for p in order:
+                    s = by_pred[p].get('by_maneuver', {}).get(mnv)
+                    if s:
+                        rows.append((f'{mnv} · {p}', s))
+            L += table1(rows)
+            L.append('')
+            prow = []
+            for p in order:
+                prow.append((f'{p}, all modes', by_pred[p]['plausibility']['modes']))
+            prow.append(('truth', by_pred[order[0]]['plausibility']['truth']))
+            L += plaus_rows(prow)
+
     L.append('\n## Training\n')
-    L.append(f"Command: `{train_cmd}`\n")
-    L.append(f"- training wall time {st['elapsed_s']/60:.1f} min (forward/backward/step only; loading the shards "
-             f"and per-epoch validation not included), {st['epochs_done']} epochs, {st['samples_seen']} samples seen, "
-             f"**{st['samples_per_s']:.0f} samples/s** (batch {st['batch_size']}, 2 threads, shared 2-core CPU)")
-    L.append(f"- {st['train_samples']} training samples (train/ shards, --keep-fraction), validation subset "
-             f"{st['val_samples']} samples of val/ (seed-3 runs of the training networks)")
-    L.append(f"- stopped by the time budget: {st['stopped_by_time']}; shipped weights = best validation minFDE6 "
-             f"({st['best_val_min_fde6']:.3f} m)\n")
-    L.append('| epoch | lr | train loss | val minADE6 | val minFDE6 | val MR6 | val minFDE1 | samples/s | trained min |')
+    L.append(f"- {st['train_samples']} training samples, validation subset {st['val_samples']}; "
+             f"{st['epochs_done']} epochs, {st['samples_seen']} samples seen in "
+             f"{st['elapsed_s'] / 60:.1f} min of training (forward/backward/step; loading and "
+             f"validation not included): **{st['samples_per_s']:.0f} samples/s**, batch "
+             f"{st['batch_size']}; stopped by the time budget: {st['stopped_by_time']}")
+    L.append(f"- shipped weights = best validation brier-minFDE6 "
+             f"({st.get('best_val_b_min_fde6', float('nan')):.3f} m)\n")
+    L.append('| epoch | lr | train loss | val b-minFDE6 | val minFDE6 | val MR6 | val minFDE1 | '
+             'samples/s | trained min |')
     L.append('|---:|---:|---:|---:|---:|---:|---:|---:|---:|')
     for e in st['history']:
-        L.append(f"| {e['epoch']} | {e['lr']:.0e} | {e['train_loss']:.3f} | {e['val_min_ade6']:.3f} | "
-                 f"{e['val_min_fde6']:.3f} | {e['val_mr6']:.3f} | {e['val_min_fde1']:.3f} | "
-                 f"{e['samples_per_s']:.0f} | {e['elapsed_s']/60:.1f} |")
-    L.append(f"\nEval command: `{eval_cmd}`\n")
-    with open(out_md + '.tmp', 'w') as f:
-        f.write('\n'.join(L) + '\n')
-    os.replace(out_md + '.tmp', out_md)
+        L.append(f"| {e['epoch']} | {e['lr']:.0e} | {e['train_loss']:.3f} | "
+                 f"{e.get('val_b_min_fde6', 0):.3f} | {e['val_min_fde6']:.3f} | {e['val_mr6']:.3f} | "
+                 f"{e['val_min_fde1']:.3f} | {e['samples_per_s']:.0f} | {e['elapsed_s'] / 60:.1f} |")
+
+    ev['training'] = {'checkpoint': ckpt, 'model_options': hdr['model_options'],
+                      'feature_options': hdr['feature_options'], 'train_state': st}
+    ev['closed_loop'] = runs
+    for path, text in [(out_json, json.dumps(ev, indent=1)), (out_md, '\n'.join(L) + '\n')]:
+        with open(path + '.tmp', 'w') as f:
+            f.write(text)
+        os.replace(path + '.tmp', path)
+
 
 if __name__ == '__main__':
+    if len(sys.argv) != 7:
+        sys.exit(__doc__)
     main(*sys.argv[1:7])
