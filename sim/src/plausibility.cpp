@@ -115,18 +115,26 @@ PlausibilityChecker::PlausibilityChecker(PlausibilityLimits limits, const maps::
   }
 }
 
-bool PlausibilityChecker::on_road(const Vector2d& p, maps::SegmentId* hint) const {
-  const auto inside = [&](maps::SegmentId id) {
+bool PlausibilityChecker::on_road(const Vector2d& p, maps::SegmentId* hint,
+                                  double* margin_m) const {
+  // How far p is inside a lane's corridor (negative: outside).
+  const auto inside_by = [&](maps::SegmentId id) {
     const auto& s = graph_->segment(id);
-    return graph_->distance_to(id, p) <= 0.5 * s.width_m + limits_.off_road_tolerance_m;
+    return 0.5 * s.width_m + limits_.off_road_tolerance_m - graph_->distance_to(id, p);
+  };
+  const auto found = [&](maps::SegmentId id, double margin) {
+    if (hint != nullptr) *hint = id;
+    if (margin_m != nullptr) *margin_m = margin;
+    return true;
   };
   // Consecutive points mostly stay on one lane: try the previous point's lane first.
-  if (hint != nullptr && *hint >= 0 && inside(*hint)) return true;
+  if (hint != nullptr && *hint >= 0) {
+    const double m = inside_by(*hint);
+    if (m >= 0.0) return found(*hint, m);
+  }
   for (const maps::SegmentId id : graph_->near(p, max_reach_m_)) {
-    if (inside(id)) {
-      if (hint != nullptr) *hint = id;
-      return true;
-    }
+    const double m = inside_by(id);
+    if (m >= 0.0) return found(id, m);
   }
   return false;
 }
@@ -150,12 +158,18 @@ TrajectoryPlausibility PlausibilityChecker::check(const std::optional<Vector2d>&
   t.wiggle_rad = wiggle_of(pts, limits_.min_step_m);
   if (has_graph()) {
     t.off_road_checked = true;
+    // A point within `margin` of the last point checked is inside the same lane's corridor
+    // (the triangle inequality): only the others are looked up.
     maps::SegmentId hint = -1;
+    Vector2d anchor = Vector2d::Zero();
+    double margin = -1.0;
     for (const auto& p : points) {
-      if (!on_road(p, &hint)) {
+      if (margin >= 0.0 && (p - anchor).norm() <= margin) continue;
+      if (!on_road(p, &hint, &margin)) {
         t.off_road = true;
         break;
       }
+      anchor = p;
     }
   }
   return t;

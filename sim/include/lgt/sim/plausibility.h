@@ -73,8 +73,10 @@ class PlausibilityChecker {
                                const std::vector<Eigen::Vector2d>& points, AgentClass cls) const;
   // True when p is within half a lane width plus the tolerance of some lane of the graph.
   // `hint` (in/out, may be null) is the lane found for the previous point of a trajectory:
-  // it is tried first.
-  bool on_road(const Eigen::Vector2d& p, maps::SegmentId* hint = nullptr) const;
+  // it is tried first. `margin_m` (out, may be null): how far inside that lane's corridor
+  // p is.
+  bool on_road(const Eigen::Vector2d& p, maps::SegmentId* hint = nullptr,
+               double* margin_m = nullptr) const;
 
   const PlausibilityLimits& limits() const { return limits_; }
   bool has_graph() const { return graph_ != nullptr && graph_->size() > 0; }
