@@ -25,8 +25,8 @@ std::optional<double> number(const json& group, const char* key) {
 
 Verdict judge(const std::optional<double>& base, const std::optional<double>& now,
               const CompareOptions& o) {
-  if (!base && !now) return Verdict::kEqual;
-  if (base && !now) return Verdict::kWorse;
+  // NEW without a value (no graded forecast, a missing key) can never pass as better.
+  if (!now) return Verdict::kWorse;
   if (!base) return Verdict::kAdded;
   if (*base == *now) return Verdict::kEqual;
   const double limit = std::max(o.abs_tolerance, o.tolerance * std::abs(*base));
@@ -51,7 +51,16 @@ class Comparer {
   void group(const std::string& scope, const std::string& predictor, const json& b, const json& n,
              bool suite) {
     auto count = [](const json& g) -> std::optional<double> { return number(g, "count"); };
-    rep_.rows.push_back({scope, predictor, "n", count(b), count(n), Verdict::kEqual});
+    // Fewer graded forecasts beyond the relative tolerance (or none) is a regression: the
+    // means of what is left are not comparable, and zero graded means nothing was tested.
+    const auto cb = count(b), cn = count(n);
+    Verdict cv = Verdict::kEqual;
+    if (!cn || *cn <= 0 || (cb && *cb - *cn > opt_.tolerance * *cb)) {
+      cv = Verdict::kWorse;
+    } else if (cb && cn && *cb != *cn) {
+      cv = Verdict::kWithin;
+    }
+    rep_.rows.push_back({scope, predictor, "n", cb, cn, cv});
     if (suite) {
       const auto fb = number(b, "failed"), fn = number(n, "failed");
       if (fb.value_or(0) != 0 || fn.value_or(0) != 0) {
@@ -258,7 +267,7 @@ LoadedResult load_result(const std::string& path) {
 
 std::vector<std::string> CompareReport::regressed_metrics() const {
   std::vector<std::string> out;
-  std::vector<std::string> order = {"failed runs"};
+  std::vector<std::string> order = {"failed runs", "n"};
   for (const auto& m : suite_metrics()) order.push_back(m.label);
   for (const auto& m : plausibility_metrics()) order.push_back(m.label);
   for (const auto& label : order) {
@@ -329,7 +338,8 @@ std::string format_report(const CompareReport& rep, const CompareOptions& o,
       }
       change = buf;
     }
-    switch (r.verdict) {
+    const bool count_row = r.metric == "n" && r.verdict != Verdict::kWorse;
+    switch (count_row ? Verdict::kEqual : r.verdict) {
       case Verdict::kWorse:
         mark = "WORSE", ++worse;
         break;
@@ -346,7 +356,7 @@ std::string format_report(const CompareReport& rep, const CompareOptions& o,
         mark = integer || !r.base ? "" : "=";
         break;
     }
-    if (r.metric == "n" && r.base != r.now) mark = "(count differs)";
+    if (count_row && r.base != r.now) mark = "(count differs)";
     const std::string group = r.scope + "|" + r.predictor;
     const bool first = group != last_group;
     last_group = group;

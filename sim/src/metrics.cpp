@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include "lgt/maps/error.h"
@@ -13,10 +14,22 @@ struct ModeErrors {
   double ade = 0.0, fde = 0.0;
 };
 
+// Throws for a distance that is not finite or beyond kMaxDisplacementM: such a number
+// would never win the best-mode search (inf) or would swamp every mean it enters.
 ModeErrors errors_of(const std::vector<Eigen::Vector2d>& mode,
-                     const std::vector<Eigen::Vector2d>& truth) {
+                     const std::vector<Eigen::Vector2d>& truth, std::size_t k) {
   ModeErrors e;
-  for (std::size_t t = 0; t < truth.size(); ++t) e.ade += (mode[t] - truth[t]).norm();
+  for (std::size_t t = 0; t < truth.size(); ++t) {
+    const double d = (mode[t] - truth[t]).norm();
+    if (!std::isfinite(d) || d > kMaxDisplacementM) {
+      char buf[160];
+      std::snprintf(buf, sizeof(buf),
+                    "mode %zu is %g m from the truth at step %zu (not finite or above %g m)", k, d,
+                    t + 1, kMaxDisplacementM);
+      throw InputError(buf);
+    }
+    e.ade += d;
+  }
   e.ade /= static_cast<double>(truth.size());
   e.fde = (mode.back() - truth.back()).norm();
   return e;
@@ -56,25 +69,26 @@ ForecastScore score_forecast(const std::vector<std::vector<Eigen::Vector2d>>& mo
   const std::size_t k6 = order.size();
   double mass = 0.0;
   for (std::size_t i = 0; i < k6; ++i) mass += probabilities[order[i]];
+  if (!std::isfinite(mass)) throw InputError("forecast's probabilities sum to infinity");
 
-  ForecastScore s;
-  double best_fde = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < k6; ++i) {
-    const int k = order[i];
-    const ModeErrors e = errors_of(modes[k], truth);
-    if (e.fde < best_fde) {
-      best_fde = e.fde;
-      s.min_fde6 = e.fde;
-      s.min_ade6 = e.ade;
-      s.best_mode = k;
-      // Zero total mass: every kept mode is equally likely.
-      s.p_best = mass > 0.0 ? probabilities[k] / mass : 1.0 / static_cast<double>(k6);
-    }
+  // Every graded mode's errors first (errors_of throws for a non-finite or absurd one), so
+  // the reported mode is always one the search selected, never a default.
+  std::vector<ModeErrors> errors(k6);
+  for (std::size_t i = 0; i < k6; ++i) errors[i] = errors_of(modes[order[i]], truth, order[i]);
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < k6; ++i) {
+    if (errors[i].fde < errors[best].fde) best = i;
   }
+  ForecastScore s;
+  s.min_fde6 = errors[best].fde;
+  s.min_ade6 = errors[best].ade;
+  s.best_mode = order[best];
+  // Zero total mass: every kept mode is equally likely.
+  s.p_best = mass > 0.0 ? probabilities[order[best]] / mass : 1.0 / static_cast<double>(k6);
   s.miss6 = s.min_fde6 > kMissThresholdM;
   s.brier_min_fde6 = s.min_fde6 + (1.0 - s.p_best) * (1.0 - s.p_best);
 
-  const ModeErrors top = errors_of(modes[order[0]], truth);
+  const ModeErrors& top = errors[0];
   s.min_ade1 = top.ade;
   s.min_fde1 = top.fde;
   s.miss1 = s.min_fde1 > kMissThresholdM;

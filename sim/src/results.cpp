@@ -44,14 +44,56 @@ double parse_double(const std::string& s, const std::string& where) {
   return v;
 }
 
+// A coordinate beyond this (10,000 km) is not a position in any SUMO network: distances
+// between such points lose every digit or overflow.
+constexpr double kMaxCoordinateM = 1e7;
+
+double parse_coordinate(const std::string& s, const std::string& where) {
+  const double v = parse_double(s, where);
+  if (std::abs(v) > kMaxCoordinateM) {
+    throw InputError(where + ": coordinate '" + s + "' is outside -1e7..1e7 m");
+  }
+  return v;
+}
+
 std::vector<Eigen::Vector2d> parse_points(const std::vector<std::string>& cols, std::size_t first,
                                           const std::string& where) {
   std::vector<Eigen::Vector2d> pts(kHorizonSteps);
   for (int t = 0; t < kHorizonSteps; ++t) {
-    pts[t] = {parse_double(cols[first + 2 * t], where),
-              parse_double(cols[first + 2 * t + 1], where)};
+    pts[t] = {parse_coordinate(cols[first + 2 * t], where),
+              parse_coordinate(cols[first + 2 * t + 1], where)};
   }
   return pts;
+}
+
+// The header a reader expects: `leading` columns, then x_1,y_1,...,x_60,y_60 when `with_xy`.
+std::vector<std::string> expected_header(std::vector<std::string> leading, bool with_xy) {
+  if (with_xy) {
+    for (int t = 1; t <= kHorizonSteps; ++t) {
+      leading.push_back("x_" + std::to_string(t));
+      leading.push_back("y_" + std::to_string(t));
+    }
+  }
+  return leading;
+}
+
+// Line 1 must be the header: a file without one would silently lose its first row.
+// `prefix_only`: the file may have further columns after the expected ones.
+void check_header(const std::string& line, const std::vector<std::string>& want,
+                  const std::string& file, bool prefix_only = false) {
+  const auto cols = split_csv(line);
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    if (i >= cols.size() || cols[i] != want[i]) {
+      throw InputError(file + ":1: header column " + std::to_string(i + 1) + " is '" +
+                       (i < cols.size() ? cols[i] : std::string()) + "', expected '" + want[i] +
+                       "' (the first line must be the header " + want[0] + "," + want[1] +
+                       ",...; docs/formats.md)");
+    }
+  }
+  if (!prefix_only && cols.size() != want.size()) {
+    throw InputError(file + ":1: header has " + std::to_string(cols.size()) +
+                     " columns, expected " + std::to_string(want.size()));
+  }
 }
 
 // "12.3" of "<scenario>@12.3" (tracks.csv writes its times the same way).
@@ -74,7 +116,11 @@ std::map<ForecastKey, Eigen::Vector2d> read_origins(const std::string& tracks_cs
   std::size_t n = 0;
   while (std::getline(in, line)) {
     ++n;
-    if (n == 1 || line.empty()) continue;
+    if (n == 1) {
+      check_header(line, {"time_s", "track_id", "class", "x", "y"}, tracks_csv, true);
+      continue;
+    }
+    if (line.empty()) continue;
     const std::string where = tracks_csv + ":" + std::to_string(n);
     const auto cols = split_csv(line);
     if (cols.size() < 5) {
@@ -83,7 +129,7 @@ std::map<ForecastKey, Eigen::Vector2d> read_origins(const std::string& tracks_cs
     }
     const auto it = by_time.find({cols[0], cols[1]});
     if (it == by_time.end()) continue;
-    const Eigen::Vector2d p(parse_double(cols[3], where), parse_double(cols[4], where));
+    const Eigen::Vector2d p(parse_coordinate(cols[3], where), parse_coordinate(cols[4], where));
     for (const auto& scenario_id : it->second) out[{scenario_id, cols[1]}] = p;
   }
   if (n == 0) throw InputError(tracks_csv + ": empty file (no header)");
@@ -104,10 +150,12 @@ double t0_of(const std::string& scenario_id) {
 }  // namespace
 
 nlohmann::json to_json(const MetricSummary& m) {
-  return {{"count", m.count},       {"b_min_fde6", m.b_min_fde6},
-          {"min_ade6", m.min_ade6}, {"min_fde6", m.min_fde6},
-          {"mr6", m.mr6},           {"min_ade1", m.min_ade1},
-          {"min_fde1", m.min_fde1}, {"mr1", m.mr1}};
+  // No graded forecast: the means are undefined, written as null, never as a perfect 0.
+  const auto mean = [&](double v) { return m.count > 0 ? nlohmann::json(v) : nlohmann::json(); };
+  return {{"count", m.count},       {"b_min_fde6", mean(m.b_min_fde6)},
+          {"min_ade6", mean(m.min_ade6)}, {"min_fde6", mean(m.min_fde6)},
+          {"mr6", mean(m.mr6)},           {"min_ade1", mean(m.min_ade1)},
+          {"min_fde1", mean(m.min_fde1)}, {"mr1", mean(m.mr1)}};
 }
 
 nlohmann::json to_json(const PlausibilitySummary& s) {
@@ -294,9 +342,15 @@ ExternalScoreResult score_files(const std::string& forecasts_csv, const std::str
     std::string line;
     std::size_t n = 0;
     const std::size_t want = 4 + 2 * kHorizonSteps;
+    const auto header =
+        expected_header({"scenario_id", "track_id", "class", "maneuver"}, true);
     while (std::getline(in, line)) {
       ++n;
-      if (n == 1 || line.empty()) continue;
+      if (n == 1) {
+        check_header(line, header, truth_csv);
+        continue;
+      }
+      if (line.empty()) continue;
       const std::string where = truth_csv + ":" + std::to_string(n);
       const auto cols = split_csv(line);
       if (cols.size() != want) {
@@ -319,26 +373,47 @@ ExternalScoreResult score_files(const std::string& forecasts_csv, const std::str
   }
 
   std::map<std::pair<std::string, std::string>, Forecast> forecasts;
+  std::map<ForecastKey, std::vector<std::size_t>> mode_lines;  // each mode's line
   {
     std::ifstream in(forecasts_csv);
     if (!in) throw InputError(forecasts_csv + ": cannot open forecasts file");
     std::string line;
     std::size_t n = 0;
     const std::size_t want = 3 + 2 * kHorizonSteps;
+    const auto header = expected_header({"scenario_id", "track_id", "probability"}, true);
+    ForecastKey last_key;
     while (std::getline(in, line)) {
       ++n;
-      if (n == 1 || line.empty()) continue;
+      if (n == 1) {
+        check_header(line, header, forecasts_csv);
+        continue;
+      }
+      if (line.empty()) continue;
       const std::string where = forecasts_csv + ":" + std::to_string(n);
       const auto cols = split_csv(line);
       if (cols.size() != want) {
         throw InputError(where + ": expected " + std::to_string(want) + " columns, found " +
                          std::to_string(cols.size()));
       }
-      auto& f = forecasts[{cols[0], cols[1]}];
+      // A forecast's rows come together: the same forecast again after another one is a
+      // second copy (a file concatenated twice, a rerun appended), never more modes.
+      // (Identical rows within one block are allowed: a predictor may repeat a mode.)
+      const ForecastKey key{cols[0], cols[1]};
+      if (key != last_key) {
+        if (const auto seen = mode_lines.find(key); seen != mode_lines.end()) {
+          throw InputError(where + ": " + cols[0] + " track " + cols[1] +
+                           " already has rows from line " + std::to_string(seen->second.front()) +
+                           " (a duplicate forecast: each forecast's rows come together)");
+        }
+        last_key = key;
+      }
+      auto& lines = mode_lines[key];
+      auto& f = forecasts[key];
       f.vehicle_id = cols[1];
       f.time_s = t0_of(cols[0]);
       const double p = parse_double(cols[2], where);
       if (p < 0.0) throw InputError(where + ": negative probability");
+      lines.push_back(n);
       f.probabilities.push_back(p);
       f.modes.push_back(parse_points(cols, 3, where));
     }
@@ -370,7 +445,12 @@ ExternalScoreResult score_files(const std::string& forecasts_csv, const std::str
     g.scenario_id = key.first;
     g.cls = it->second.cls;
     g.maneuver = it->second.maneuver;
-    g.score = score_forecast(f.modes, f.probabilities, it->second.pts);
+    try {
+      g.score = score_forecast(f.modes, f.probabilities, it->second.pts);
+    } catch (const InputError& e) {
+      throw InputError(forecasts_csv + ":" + std::to_string(mode_lines.at(key).front()) + ": " +
+                       key.first + " track " + key.second + ": " + e.what());
+    }
     g.truth = it->second.pts;
     if (!origins.empty()) g.origin_m = origins.at(key);
     g.plausibility = check_forecast(checker, g.origin_m, f.modes, f.probabilities, g.truth, g.cls);
@@ -389,10 +469,15 @@ ExternalScoreResult score_files(const std::string& forecasts_csv, const std::str
 
 void print_metric_table(std::ostream& os, const RunMetrics& m) {
   auto row = [&](const std::string& name, const MetricSummary& s) {
-    os << std::left << std::setw(20) << name << std::right << std::setw(8) << s.count << std::fixed
-       << std::setprecision(2) << std::setw(10) << s.b_min_fde6 << std::setw(9) << s.min_ade6
-       << std::setw(9) << s.min_fde6 << std::setw(7) << s.mr6 << std::setw(9) << s.min_ade1
-       << std::setw(9) << s.min_fde1 << std::setw(7) << s.mr1 << '\n';
+    os << std::left << std::setw(20) << name << std::right << std::setw(8) << s.count;
+    if (s.count == 0) {  // nothing graded: no means to show
+      os << std::setw(10) << "-" << std::setw(9) << "-" << std::setw(9) << "-" << std::setw(7)
+         << "-" << std::setw(9) << "-" << std::setw(9) << "-" << std::setw(7) << "-" << '\n';
+      return;
+    }
+    os << std::fixed << std::setprecision(2) << std::setw(10) << s.b_min_fde6 << std::setw(9)
+       << s.min_ade6 << std::setw(9) << s.min_fde6 << std::setw(7) << s.mr6 << std::setw(9)
+       << s.min_ade1 << std::setw(9) << s.min_fde1 << std::setw(7) << s.mr1 << '\n';
   };
   os << std::left << std::setw(20) << "" << std::right << std::setw(8) << "count" << std::setw(10)
      << "b-minFDE6" << std::setw(9) << "minADE6" << std::setw(9) << "minFDE6" << std::setw(7)

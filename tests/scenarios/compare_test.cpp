@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "lgt/maps/error.h"
 #include "lgt/scenarios/suite.h"
 
@@ -83,6 +85,31 @@ TEST(Compare, AMetricThatVanishedOrMoreFailedRunsIsARegression) {
   now.doc["scenarios"]["a"]["lane"]["failed"] = 1;
   const auto r = sc::compare_results(suite(), now, {});
   EXPECT_EQ(r.regressed_metrics(), (std::vector<std::string>{"failed runs", "minADE1"}));
+}
+
+// Issue 11.2: a run with zero graded forecasts wrote 0.0 for every metric and compared as
+// "7 better". Its metrics are null now; null, missing or a count that drops beyond the
+// tolerance is a regression.
+TEST(Compare, AnEmptyRunOrACountThatDropsIsARegression) {
+  auto empty = run();
+  empty.doc["overall"] = {{"count", 0}};
+  for (const auto& m : sc::suite_metrics()) empty.doc["overall"][m.key] = nullptr;
+  const auto r = sc::compare_results(run(), empty, {});
+  EXPECT_TRUE(r.regression());
+  const auto regressed = r.regressed_metrics();
+  EXPECT_NE(std::find(regressed.begin(), regressed.end(), "n"), regressed.end());
+  EXPECT_NE(std::find(regressed.begin(), regressed.end(), "minFDE6"), regressed.end());
+  const std::string text = sc::format_report(r, {}, "base", "new");
+  EXPECT_NE(text.find("REGRESSION in n, "), std::string::npos) << text;
+  // Even against an empty BASE, an empty NEW is no pass.
+  EXPECT_TRUE(sc::compare_results(empty, empty, {}).regression());
+
+  auto fewer = run();
+  fewer.doc["overall"]["count"] = 90;  // -10 % > 5 %
+  EXPECT_EQ(sc::compare_results(run(), fewer, {}).regressed_metrics(),
+            std::vector<std::string>{"n"});
+  fewer.doc["overall"]["count"] = 97;  // -3 %: within
+  EXPECT_FALSE(sc::compare_results(run(), fewer, {}).regression());
 }
 
 TEST(Compare, RunsCompareOverallAndPerGroup) {

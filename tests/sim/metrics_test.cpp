@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "lgt/maps/error.h"
 
 namespace lgt::sim {
@@ -92,6 +94,36 @@ TEST(Metrics, BadForecastsAreRejected) {
   EXPECT_THROW(score_forecast({Path(10)}, {1.0}, truth), InputError);
   EXPECT_THROW(score_forecast({truth}, {-1.0}, truth), InputError);
   EXPECT_THROW(score_forecast({}, {}, truth), InputError);
+}
+
+// Issue 11.1: coordinates of 1e200 made every distance inf; the best-mode search never
+// accepted one and the zero defaults were reported as a perfect forecast.
+TEST(Metrics, NonFiniteOrAbsurdDistancesAreRejectedNotScoredZero) {
+  const Path truth = truth_line();
+  Path huge = truth;
+  for (auto& v : huge) v = {1e200, 1e200};
+  EXPECT_THROW(score_forecast({huge}, {1.0}, truth), InputError);
+  EXPECT_THROW(score_forecast({truth, huge}, {0.5, 0.5}, truth), InputError);
+  Path far = shifted(truth, 2.0 * kMaxDisplacementM);
+  EXPECT_THROW(score_forecast({far}, {1.0}, truth), InputError);
+  Path nan = truth;
+  nan[30].x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(score_forecast({nan}, {1.0}, truth), InputError);
+  EXPECT_THROW(score_forecast({truth, truth}, {1e308, 1e308}, truth), InputError);
+}
+
+// The reported mode is always one the search selected: its errors are the reported ones.
+TEST(Metrics, TheReportedModeIsTheSelectedOne) {
+  const Path truth = truth_line();
+  for (int far_first = 0; far_first < 2; ++far_first) {
+    const Path a = shifted(truth, far_first ? 900.0 : 3.0), b = shifted(truth, far_first ? 3.0 : 900.0);
+    const ForecastScore s = score_forecast({a, b}, {0.5, 0.5}, truth);
+    ASSERT_GE(s.best_mode, 0);
+    EXPECT_EQ(s.best_mode, far_first ? 1 : 0);
+    EXPECT_DOUBLE_EQ(s.min_fde6, 3.0);
+    EXPECT_DOUBLE_EQ(s.min_ade6, 3.0);
+    EXPECT_TRUE(s.miss6);
+  }
 }
 
 TEST(Metrics, AccumulatorAveragesInTableColumns) {

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "lgt/maps/atomic_file.h"
@@ -63,8 +64,13 @@ TEST(Results, WrittenForecastsAndTruthScoreBackToTheSameGrades) {
 TEST(Results, MalformedFilesNameTheFileAndLine) {
   const fs::path dir = fs::temp_directory_path() / "lgt_results_bad";
   fs::create_directories(dir);
-  std::ofstream(dir / "f.csv") << "scenario_id,track_id,probability\nunit@1.0,v1,0.5,1,2\n";
-  std::ofstream(dir / "t.csv") << "scenario_id,track_id,class,maneuver\n";
+  {
+    std::ofstream f(dir / "f.csv");
+    write_forecast_header(f);
+    f << "unit@1.0,v1,0.5,1,2\n";
+    std::ofstream t(dir / "t.csv");
+    write_truth_header(t);
+  }
   try {
     score_files((dir / "f.csv").string(), (dir / "t.csv").string());
     FAIL() << "expected an InputError";
@@ -72,6 +78,71 @@ TEST(Results, MalformedFilesNameTheFileAndLine) {
     EXPECT_NE(std::string(e.what()).find("f.csv:2"), std::string::npos) << e.what();
   }
   EXPECT_THROW(score_files((dir / "missing.csv").string(), (dir / "t.csv").string()), InputError);
+}
+
+// Writes forecasts.csv and truth.csv of `gs` into `dir`; `edit` may change the forecast text.
+void write_pair(const fs::path& dir, const std::vector<GradedForecast>& gs,
+                const std::function<std::string(std::string)>& edit_forecasts = nullptr) {
+  fs::create_directories(dir);
+  std::ostringstream f, t;
+  write_forecast_header(f);
+  write_truth_header(t);
+  for (const auto& g : gs) {
+    write_forecast_rows(f, g.scenario_id, g.forecast);
+    write_truth_row(t, g);
+  }
+  std::ofstream(dir / "forecasts.csv") << (edit_forecasts ? edit_forecasts(f.str()) : f.str());
+  std::ofstream(dir / "truth.csv") << t.str();
+}
+
+std::string score_error(const fs::path& dir) {
+  try {
+    score_files((dir / "forecasts.csv").string(), (dir / "truth.csv").string());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// Issue 11.1: huge coordinates are bad input with file:line, never a perfect score.
+TEST(Results, HugeCoordinatesAreRejectedWithFileAndLine) {
+  const fs::path dir = fs::temp_directory_path() / "lgt_results_huge";
+  auto g = make_graded("v1", 3.0, 0.5);
+  for (auto& p : g.forecast.modes[1]) p = {1e200, 1e200};
+  write_pair(dir, {g});
+  EXPECT_NE(score_error(dir).find("forecasts.csv:3"), std::string::npos) << score_error(dir);
+  // Finite coordinates whose distance is absurd: rejected when graded, at the first row.
+  g = make_graded("v1", 3.0, 0.5);
+  for (auto& p : g.forecast.modes[1]) p.y() += 5e6;
+  write_pair(dir, {g});
+  EXPECT_NE(score_error(dir).find("forecasts.csv:2: unit@3.0 track v1: mode 1"),
+            std::string::npos)
+      << score_error(dir);
+}
+
+// Issue 11.5: a file without its header lost its first row; a forecast twice became extra
+// modes. (Identical modes in one block stay legal: lgt's lane predictor repeats modes.)
+TEST(Results, HeadersAreCheckedAndDuplicateRowsAreAnError) {
+  const fs::path dir = fs::temp_directory_path() / "lgt_results_header";
+  const std::vector<GradedForecast> gs = {make_graded("v1", 3.0, 0.5),
+                                          make_graded("v2", 3.0, 1.0)};
+  write_pair(dir, gs, [](std::string s) { return s.substr(s.find('\n') + 1); });
+  EXPECT_NE(score_error(dir).find("forecasts.csv:1: header column 1 is 'unit@3.0'"),
+            std::string::npos)
+      << score_error(dir);
+  write_pair(dir, gs, [](std::string s) {
+    const auto second = s.find('\n', s.find('\n') + 1) + 1;  // the first data row
+    return s + s.substr(s.find('\n') + 1, second - s.find('\n') - 1);
+  });
+  // v1's first row again after v2's rows (lines 2-3 v1, 4-5 v2): a second copy, line 6.
+  EXPECT_NE(score_error(dir).find("forecasts.csv:6: unit@3.0 track v1 already has rows from line 2"),
+            std::string::npos)
+      << score_error(dir);
+  write_pair(dir, gs);
+  std::ofstream(dir / "truth.csv") << "scenario_id,track_id,class\n";
+  EXPECT_NE(score_error(dir).find("truth.csv:1: header"), std::string::npos) << score_error(dir);
+  write_pair(dir, gs);
+  EXPECT_EQ(score_error(dir), "no error");
 }
 
 TEST(Results, AnUncommittedAtomicFileLeavesNothingBehind) {
@@ -117,6 +188,17 @@ maps::LaneGraph lane_at_y50() {
   for (int i = 0; i < 10; ++i) s.centerline.push_back({50.0 + 200.0 * i / 9.0, 50.0});
   s.length_m = 200.0;
   return maps::LaneGraph({s}, {}, false);
+}
+
+// Issue 11.2: no graded forecast means no metric value, never a perfect 0.
+TEST(Results, AnEmptyRunHasNullMetricsNotZeros) {
+  const nlohmann::json j = to_json(RunMetrics{});
+  EXPECT_EQ(j["overall"]["count"], 0);
+  for (const char* k : {"b_min_fde6", "min_ade6", "min_fde6", "mr6", "min_ade1", "min_fde1", "mr1"})
+    EXPECT_TRUE(j["overall"][k].is_null()) << k;
+  std::ostringstream table;
+  print_metric_table(table, RunMetrics{});
+  EXPECT_EQ(table.str().find("0.00"), std::string::npos) << table.str();
 }
 
 TEST(Results, JsonHoldsPlausibilityAndCalibration) {

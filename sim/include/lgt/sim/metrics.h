@@ -10,6 +10,9 @@ namespace lgt::sim {
 
 inline constexpr double kMissThresholdM = 2.0;  // a miss is minFDE strictly above 2 m
 inline constexpr std::size_t kGradedModes = 6;  // K of the AV2 metrics
+// A forecast point farther than this from its truth point (1000 km) is not a forecast in
+// the truth's frame: grading it would give an infinite or meaningless mean.
+inline constexpr double kMaxDisplacementM = 1e6;
 
 // Indices of the (at most) k most probable modes, highest first; ties keep the lower index
 // first. The modes the metrics grade.
@@ -30,7 +33,8 @@ struct ForecastScore {
 // displacement; minADE is that mode's average displacement; brier adds (1 - p_best)^2.
 // K = 1 uses the most probable mode. Throws lgt::InputError when modes and probabilities
 // disagree in count, a mode's length differs from the truth's, or probabilities are
-// negative / not finite.
+// negative / not finite, or a graded mode's point is farther than kMaxDisplacementM from
+// the truth or its distance is not finite (the message names the mode and step).
 ForecastScore score_forecast(const std::vector<std::vector<Eigen::Vector2d>>& modes,
                              const std::vector<double>& probabilities,
                              const std::vector<Eigen::Vector2d>& truth);
