@@ -65,6 +65,9 @@ std::vector<Point2> resample(const std::vector<Point2>& shape, const std::vector
   return out;
 }
 
+// More segments than this for one lane is a broken length or --segment-length, not a map.
+constexpr int kMaxPiecesPerLane = 10000;
+
 // Step 1: a run of pieces for every usable lane; all lanes of an edge get the same count.
 Assembly cut_usable_lanes(const SumoNet& net, const LaneGraphOptions& options) {
   Assembly a;
@@ -73,8 +76,15 @@ Assembly cut_usable_lanes(const SumoNet& net, const LaneGraphOptions& options) {
     for (const SumoLane& lane : edge.lanes) {
       if (usable(edge, lane, options)) longest_m = std::max(longest_m, lane.length_m);
     }
-    const int pieces =
-        std::max(1, static_cast<int>(std::ceil(longest_m / options.max_segment_length_m - 1e-9)));
+    // The count in double first: a huge ratio would overflow the int cast and cut nothing.
+    const double ratio = std::ceil(longest_m / options.max_segment_length_m - 1e-9);
+    if (!(ratio <= kMaxPiecesPerLane)) {
+      throw InputError("edge '" + edge.id + "': a lane of " + std::to_string(longest_m) +
+                       " m in pieces of at most " + std::to_string(options.max_segment_length_m) +
+                       " m needs more than " + std::to_string(kMaxPiecesPerLane) +
+                       " segments (raise --segment-length)");
+    }
+    const int pieces = std::max(1, static_cast<int>(ratio));
     for (const SumoLane& lane : edge.lanes) {
       if (!usable(edge, lane, options)) continue;
       std::vector<double> cum(lane.shape.size(), 0.0);

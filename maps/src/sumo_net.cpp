@@ -4,10 +4,12 @@
 #include <array>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <pugixml.hpp>
 #include <sstream>
+#include <unordered_map>
 
 #include "lgt/maps/error.h"
 #include "problems.h"
@@ -115,6 +117,9 @@ std::string describe_lane(const pugi::xml_node& node, const std::string& id,
          std::to_string(problems.line_of(node)) + ")";
 }
 
+// Absolute slack of the length-versus-shape check, for very short lanes.
+constexpr double kLengthSlackM = 100.0;
+
 bool is_true(const pugi::xml_attribute& a) {
   return a && (std::strcmp(a.value(), "true") == 0 || std::strcmp(a.value(), "1") == 0);
 }
@@ -143,6 +148,20 @@ SumoLane parse_lane(const pugi::xml_node& node, const std::string& edge_id, Prob
   }
   if (!parse_shape(node.attribute("shape").value(), lane.shape)) {
     problems.add(who() + ": missing or malformed shape (need at least 2 'x,y' points)");
+  } else if (lane.length_m >= 0.0) {
+    // SUMO lets `length` differ from the geometry (a custom edge length), but not by orders
+    // of magnitude: 1e7 would cut a short lane into 333k pieces, 1e12 overflow the count.
+    double shape_m = 0.0;
+    for (std::size_t i = 1; i < lane.shape.size(); ++i)
+      shape_m += (lane.shape[i] - lane.shape[i - 1]).norm();
+    const double limit_m = 10.0 * shape_m + kLengthSlackM;
+    if (!std::isfinite(shape_m) || lane.length_m > limit_m) {
+      char buf[160];
+      std::snprintf(buf, sizeof(buf),
+                    ": length %g m does not fit its shape of %.2f m (allowed up to 10x + %g m)",
+                    lane.length_m, shape_m, kLengthSlackM);
+      problems.add(who() + buf);
+    }
   }
   lane.allowed = allowed_classes(node);
   lane.passenger_may_change_up = passenger_may_change(node, "changeLeft");
@@ -181,6 +200,9 @@ SumoNet parse_sumo_net(const std::string& xml, const std::string& source) {
   SumoNet net;
   net.lefthand =
       is_true(root.attribute("lefthand")) || is_true(root.child("location").attribute("lefthand"));
+  // Where each edge and lane id was first defined: a second definition would silently
+  // merge or shadow the first in the graph.
+  std::unordered_map<std::string, std::string> edge_at, lane_at;
   for (const pugi::xml_node e : root.children("edge")) {
     SumoEdge edge;
     edge.id = e.attribute("id").value();
@@ -190,15 +212,30 @@ SumoNet parse_sumo_net(const std::string& xml, const std::string& source) {
     edge.function = function.empty() || function == "normal" ? EdgeFunction::kNormal
                     : function == "internal"                 ? EdgeFunction::kInternal
                                                              : EdgeFunction::kOther;
+    const std::string edge_where = "edge '" + edge.id + "' (line " +
+                                   std::to_string(problems.line_of(e)) + ")";
     if (edge.id.empty()) {
       problems.add("edge at line " + std::to_string(problems.line_of(e)) + ": missing id");
+    } else if (const auto [it, fresh] = edge_at.emplace(edge.id, edge_where); !fresh) {
+      problems.add(edge_where + ": duplicate edge id, first defined as " + it->second);
     }
     for (const pugi::xml_node l : e.children("lane")) {
       edge.lanes.push_back(parse_lane(l, edge.id, problems));
+      const std::string& lane_id = edge.lanes.back().id;
+      if (lane_id.empty()) continue;
+      const std::string where = describe_lane(l, lane_id, edge.id, problems);
+      if (const auto [it, fresh] = lane_at.emplace(lane_id, where); !fresh) {
+        problems.add(where + ": duplicate lane id, first defined as " + it->second);
+      }
     }
     std::sort(edge.lanes.begin(), edge.lanes.end(),
               [](const SumoLane& a, const SumoLane& b) { return a.index < b.index; });
     for (std::size_t i = 0; i < edge.lanes.size(); ++i) {
+      if (i > 0 && edge.lanes[i].index == edge.lanes[i - 1].index) {
+        problems.add("edge '" + edge.id + "': lanes '" + edge.lanes[i - 1].id + "' and '" +
+                     edge.lanes[i].id + "' both have index " + std::to_string(edge.lanes[i].index));
+        break;
+      }
       if (edge.lanes[i].index != static_cast<int>(i)) {
         problems.add("edge '" + edge.id + "': lane indices are not 0.." +
                      std::to_string(edge.lanes.size() - 1));

@@ -406,6 +406,66 @@ TEST(Builder, BadInputThrowsInputError) {
   EXPECT_NE(dangling.find("unknown to lane f_0"), std::string::npos) << dangling;
 }
 
+// Issue 11.3: a lane id on two edges was accepted and the graph silently wrong; duplicate
+// edge ids and two lanes with one index got misleading messages. Each names both places.
+TEST(Builder, DuplicateIdsNameBothPlaces) {
+  const std::string lane = message_of([] {
+    build_lane_graph_from_string(net(R"(<edge id="a" from="x" to="y">
+      <lane id="l_0" index="0" speed="10" length="10" shape="0,0 10,0"/></edge>
+      <edge id="b" from="y" to="z">
+      <lane id="l_0" index="0" speed="10" length="10" shape="10,0 20,0"/></edge>
+)"),
+                                 {}, "dup.net.xml");
+  });
+  EXPECT_NE(lane.find("dup.net.xml"), std::string::npos) << lane;
+  EXPECT_NE(lane.find("lane 'l_0' of edge 'b' (line 7): duplicate lane id, first defined as "
+                      "lane 'l_0' of edge 'a' (line 5)"),
+            std::string::npos)
+      << lane;
+  const std::string edge = message_of([] {
+    build_lane_graph_from_string(net(R"(<edge id="a" from="x" to="y">
+      <lane id="a_0" index="0" speed="10" length="10" shape="0,0 10,0"/></edge>
+      <edge id="a" from="y" to="z">
+      <lane id="a_1" index="0" speed="10" length="10" shape="10,0 20,0"/></edge>
+)"));
+  });
+  EXPECT_NE(edge.find("edge 'a' (line 6): duplicate edge id, first defined as edge 'a' (line 4)"),
+            std::string::npos)
+      << edge;
+  const std::string index = message_of([] {
+    build_lane_graph_from_string(net(R"(<edge id="a" from="x" to="y">
+      <lane id="a_0" index="0" speed="10" length="10" shape="0,0 10,0"/>
+      <lane id="a_1" index="0" speed="10" length="10" shape="0,3 10,3"/></edge>
+)"));
+  });
+  EXPECT_NE(index.find("lanes 'a_0' and 'a_1' both have index 0"), std::string::npos) << index;
+}
+
+// Issue 11.8: length="1e7" on a 10 m shape built 333k segments (6.4 GB); 1e12 or a tiny
+// --segment-length overflowed the piece count and cut nothing.
+TEST(Builder, LengthsAreCheckedAgainstTheShapeAndPieceCountsBounded) {
+  for (const char* len : {"1e7", "1e12"}) {
+    const std::string m = message_of([&] {
+      build_lane_graph_from_string(net(std::string(R"(<edge id="a" from="x" to="y">
+      <lane id="a_0" index="0" speed="10" length=")") + len +
+                                       R"(" shape="0,0 10,0"/></edge>
+)"));
+    });
+    EXPECT_NE(m.find("lane 'a_0' of edge 'a' (line 5): length"), std::string::npos) << m;
+    EXPECT_NE(m.find("does not fit its shape of 10.00 m"), std::string::npos) << m;
+  }
+  LaneGraphOptions tiny;
+  tiny.max_segment_length_m = 1e-9;
+  const std::string m = message_of([&] {
+    build_lane_graph_from_string(net(R"(<edge id="a" from="x" to="y">
+      <lane id="a_0" index="0" speed="10" length="10" shape="0,0 10,0"/></edge>
+)"),
+                                 tiny);
+  });
+  EXPECT_NE(m.find("edge 'a'"), std::string::npos) << m;
+  EXPECT_NE(m.find("segments"), std::string::npos) << m;
+}
+
 TEST(Builder, ValidatorReportsEveryProblemWithLaneId) {
   LaneGraph g = build_lane_graph(fixture("three_lane_righthand.net.xml"));
   std::vector<LaneSegment> segments = g.segments();
