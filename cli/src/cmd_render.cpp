@@ -10,6 +10,7 @@
 #include "lgt/render/context.h"
 #include "lgt/render/png.h"
 #include "lgt/render/run_reader.h"
+#include "lgt/render/snapshots.h"
 #include "lgt/render/scene_renderer.h"
 
 namespace lgt::cli {
@@ -40,7 +41,7 @@ int run(const RenderArgs& a) {
   if (out.empty()) {
     char t[32];
     std::snprintf(t, sizeof t, "%.1f", rec.scene.time_s);
-    out = a.vehicle + "_" + t + ".png";
+    out = render::snapshot_file_stem(a.vehicle) + "_" + t + ".png";  // ids like v/6
   }
   render::write_png(renderer.render(graph, rec.scene, view), out);
   std::cout << out << "\n";

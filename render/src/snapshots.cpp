@@ -21,13 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string safe_name(const std::string& id) {
-  std::string s = id;
-  for (char& c : s) {
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-')) c = '_';
-  }
-  return s.empty() ? "_" : s;
-}
 
 std::string fmt(const char* f, double v) {
   char b[64];
@@ -80,6 +73,23 @@ fs::path make_snapshot_folder(const fs::path& run_dir, int size_px) {
 
 }  // namespace
 
+std::string snapshot_file_stem(const std::string& id) {
+  // Injective, so ids that differ only in punctuation (v#1, v_1, v:1) never share a file:
+  // '+' only ever starts an escape.
+  static const char* hex = "0123456789ABCDEF";
+  std::string s;
+  for (const char c : id) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isalnum(u) || c == '.' || c == '_' || c == '-') {
+      s.push_back(c);
+    } else {
+      s += {'+', hex[u >> 4], hex[u & 15]};
+    }
+  }
+  if (s.empty() || s == "." || s == "..") s = "+" + s;  // never a path of its own
+  return s;
+}
+
 // ---------------------------------------------------------------------------- writer
 
 SnapshotWriter::SnapshotWriter(const fs::path& run_dir, SnapshotOptions options)
@@ -92,7 +102,7 @@ SnapshotWriter::~SnapshotWriter() = default;
 
 fs::path SnapshotWriter::write(const maps::LaneGraph& graph, const ForecastScene& scene) {
   const View view = renderer_->view_of(options_.view, graph, scene, options_.extent_m);
-  const std::string file = safe_name(scene.target_id) + "_" + fmt("%.1f", scene.time_s) + ".png";
+  const std::string file = snapshot_file_stem(scene.target_id) + "_" + fmt("%.1f", scene.time_s) + ".png";
   const fs::path path = folder_ / file;
   write_png(renderer_->render(graph, scene, view), path);
   // A rewrite of the same picture replaces its record.

@@ -80,13 +80,29 @@ class Checker {
   std::vector<ManifestProblem> run(SuiteManifest* out) {
     out->path = path_;
     json doc;
+    // JSON keeps only the last of two equal keys: the first would be ignored silently.
+    std::vector<std::set<std::string>> keys;  // of each open object
+    std::vector<std::pair<std::string, bool>> duplicates;  // key, at the top level
+    const json::parser_callback_t cb = [&](int, json::parse_event_t event, json& parsed) {
+      if (event == json::parse_event_t::object_start) keys.emplace_back();
+      if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+      if (event == json::parse_event_t::key && !keys.empty() &&
+          !keys.back().insert(parsed.get<std::string>()).second) {
+        duplicates.emplace_back(parsed.get<std::string>(), keys.size() == 1);
+      }
+      return true;
+    };
     try {
-      doc = json::parse(text_);
+      doc = json::parse(text_, cb);
     } catch (const json::parse_error& e) {
       syntax_error(e);
       return problems_;
     }
     lines_.emplace(text_);
+    for (const auto& [k, top] : duplicates) {
+      add(top ? "/" + internal::pointer_token(k) : "",
+          "key '" + k + "' appears twice in one object (JSON would keep only the last)");
+    }
     if (!doc.is_object()) {
       add("", "a manifest is a JSON object {\"name\": ..., \"scenarios\": [...], ...}, got " +
                   type_name(doc));
@@ -115,10 +131,12 @@ class Checker {
     if (doc.contains("scenarios")) out->scenarios = scenarios(doc["scenarios"]);
     if (doc.contains("seeds")) out->seeds = seeds(doc["seeds"]);
     if (doc.contains("scales")) out->scales = scales(doc["scales"], "/scales");
+    // Bounds that keep every run possible: beyond them each run would fail or never end.
     if (doc.contains("predictors")) out->predictors = predictors(doc["predictors"]);
-    if (doc.contains("end_s")) out->end_s = positive(doc["end_s"], "/end_s");
+    if (doc.contains("end_s")) out->end_s = positive(doc["end_s"], "/end_s", 0.0, kMaxEndS);
     if (doc.contains("predict_every_s")) {
-      out->predict_every_s = positive(doc["predict_every_s"], "/predict_every_s");
+      out->predict_every_s =
+          positive(doc["predict_every_s"], "/predict_every_s", kMinPredictEveryS, kMaxPredictEveryS);
     }
     return problems_;
   }
@@ -240,7 +258,7 @@ class Checker {
     if (!non_empty_list(v, key, "positive demand scales")) return out;
     for (std::size_t i = 0; i < v.size(); ++i) {
       const std::string ptr = key + "/" + std::to_string(i);
-      const auto s = positive(v[i], ptr);
+      const auto s = positive(v[i], ptr, 0.0, kMaxScale);
       if (!s) continue;
       if (std::find(out.begin(), out.end(), *s) != out.end()) {
         add(ptr, "scale " + format_scale(*s) + " appears twice");
@@ -273,7 +291,8 @@ class Checker {
     return out;
   }
 
-  std::optional<double> positive(const json& v, const std::string& ptr) {
+  // A number in (0, hi], or in [lo, hi] when lo > 0.
+  std::optional<double> positive(const json& v, const std::string& ptr, double lo, double hi) {
     if (!v.is_number()) {
       add(ptr, "expected a positive number, got " + type_name(v));
       return std::nullopt;
@@ -281,6 +300,13 @@ class Checker {
     const double d = v.get<double>();
     if (!std::isfinite(d) || d <= 0.0) {
       add(ptr, "expected a positive number, got " + v.dump());
+      return std::nullopt;
+    }
+    if (d < lo || d > hi) {
+      char buf[96];
+      std::snprintf(buf, sizeof(buf), "%s is outside %s%g, %g]", v.dump().c_str(),
+                    lo > 0.0 ? "[" : "(", lo, hi);
+      add(ptr, buf);
       return std::nullopt;
     }
     return d;
@@ -346,9 +372,10 @@ std::vector<double> parse_scale_list(const std::string& text) {
     ++n;
     char* end = nullptr;
     const double v = std::strtod(item.c_str(), &end);
-    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v) || v <= 0.0) {
+    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v) || v <= 0.0 ||
+        v > kMaxScale) {
       throw InputError("--scale: item " + std::to_string(n) + " '" + item +
-                       "' is not a positive number (expected e.g. 0.5,1,2)");
+                       "' is not a number in (0, 100] (expected e.g. 0.5,1,2)");
     }
     if (std::find(out.begin(), out.end(), v) != out.end()) {
       throw InputError("--scale: scale '" + item + "' appears twice");

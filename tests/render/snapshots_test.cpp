@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -112,6 +114,18 @@ TEST(SnapshotWriter, WritesPicturesAndBothIndexes) {
   sc.target_id = "not-here";
   EXPECT_THROW(w.write(g, sc), InputError);
   fs::remove_all(run);
+}
+
+// Issue 11.7: ids that differ only in punctuation shared one file, so pictures were lost and
+// the index linked the wrong vehicle.
+TEST(SnapshotWriter, IdsThatDifferInPunctuationGetTheirOwnFiles) {
+  std::set<std::string> stems;
+  for (const char* id : {"v#1", "v_1", "v:1", "v/1", "v+1", "v 1", "v_231", "", ".", ".."})
+    EXPECT_TRUE(stems.insert(snapshot_file_stem(id)).second) << id;
+  EXPECT_EQ(snapshot_file_stem("veh_0.1-x"), "veh_0.1-x");
+  EXPECT_EQ(snapshot_file_stem("v/6"), "v+2F6");
+  EXPECT_EQ(snapshot_file_stem("v#1"), "v+231");
+  for (const auto& s : stems) EXPECT_EQ(s.find('/'), std::string::npos) << s;
 }
 
 // The background writer makes the same files as the plain one, from scenes handed over by

@@ -175,6 +175,27 @@ TEST(Manifest, TopLevelMustBeAnObjectAndNamesAreChecked) {
   EXPECT_EQ(ps[3].line, 3);
 }
 
+// Issue 11.11: a repeated key kept only its last value; values that pass "positive" but make
+// every run fail or never end are bounded; trailing text after the object is an error.
+TEST(Manifest, DuplicateKeysTrailingGarbageAndAbsurdValuesAreErrors) {
+  const std::string good = kGood;
+  const std::string dup = "{\n  \"end_s\": 5,\n" + good.substr(1);
+  const std::string msg = error_of(dup);
+  EXPECT_NE(msg.find("key 'end_s' appears twice"), std::string::npos) << msg;
+  EXPECT_NE(error_of(good + "\n}garbage"), "");
+  EXPECT_NE(error_of(good + " {}"), "");
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"end_s", "1e308"},
+                                  {"predict_every_s", "1e-300"},
+                                  {"predict_every_s", "1e9"}}) {
+    std::string t = good;
+    const auto at = t.find("\"" + key + "\": ") + key.size() + 4;
+    t.replace(at, t.find_first_of(",\n}", at) - at, value);
+    const std::string m = error_of(t);
+    EXPECT_NE(m.find("is outside"), std::string::npos) << key << "=" << value << ": " << m;
+  }
+  EXPECT_THROW(sc::parse_scale_list("1,1e9"), lgt::InputError);
+}
+
 TEST(Manifest, ScaleList) {
   EXPECT_EQ(sc::parse_scale_list("0.5,1,2"), (std::vector<double>{0.5, 1.0, 2.0}));
   EXPECT_THROW(sc::parse_scale_list("0.5,,2"), lgt::InputError);

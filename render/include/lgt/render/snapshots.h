@@ -28,8 +28,12 @@ struct SnapshotRecord {
   std::string file;  // name inside the snapshots folder
 };
 
-// Owns a renderer (so: one writer per thread). Files: <run_dir>/snapshots/<vehicle>_<t0>.png
-// with t0 printed with one decimal; characters outside [A-Za-z0-9._-] in the id become '_'.
+// A vehicle id as a file name: [A-Za-z0-9._-] kept, every other byte written as +XX (hex),
+// so two ids never give one name ("v#1" -> "v+231", "v_1" stays); "" -> "+".
+std::string snapshot_file_stem(const std::string& id);
+
+// Owns a renderer (so: one writer per thread). Files: <run_dir>/snapshots/<stem>_<t0>.png,
+// the stem of snapshot_file_stem() and t0 printed with one decimal.
 class SnapshotWriter {
  public:
   // Creates <run_dir>/snapshots. Throws lgt::InputError when it cannot, or on a bad size.

@@ -5,10 +5,12 @@
 //     "description": "...",                     // optional, free text
 //     "scenarios": ["default", "my/net.sumocfg"],
 //     "seeds": [1, 2],                          // SUMO seeds, integers >= 0
-//     "scales": [1],                            // optional (default [1]): demand scales > 0
+//     "scales": [1],                            // optional (default [1]): scales in (0, 100]
 //     "predictors": ["lane", "cv"],
-//     "end_s": 120,                             // optional: stop each run after this (s)
-//     "predict_every_s": 1.0                    // optional: seconds between prediction ticks
+//     "end_s": 120,                             // optional: stop each run after this (s),
+//                                               //   at most 1e7
+//     "predict_every_s": 1.0                    // optional: seconds between prediction ticks,
+//                                               //   0.1 to 3600
 //   }
 //
 // A scenario entry that ends in ".sumocfg" or contains '/' is a path relative to the
@@ -22,6 +24,12 @@
 #include <vector>
 
 namespace lgt::scenarios {
+
+// Bounds beyond which every run would fail or never end (`lgt run` has the same).
+inline constexpr double kMaxScale = 100.0;
+inline constexpr double kMaxEndS = 1e7;
+inline constexpr double kMinPredictEveryS = 0.1;
+inline constexpr double kMaxPredictEveryS = 3600.0;
 
 struct ScenarioRef {
   std::string name;     // "default": the .sumocfg file name without extension
