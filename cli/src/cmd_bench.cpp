@@ -123,10 +123,10 @@ void add(CLI::App& app) {
   cmd->add_option("-m,--model", opts->model, "LGT checkpoint (default: the shipped one)");
   cmd->add_option("--scale", opts->scale, "demand scale")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_in(0.0, 100.0, true));
   cmd->add_option("--end", opts->end_s, "simulated seconds per run")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_in(0.0, 1e7, true));
   cmd->add_option("--reps", opts->reps, "repetitions of each (best is kept)")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));

@@ -39,11 +39,11 @@ void add(CLI::App& app) {
   cmd->add_option("new", opts->now, "NEW: run or suite folder of the same kind")->required();
   cmd->add_option("--tolerance", opts->options.tolerance, "relative tolerance, of |BASE|")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_in(0.0, 1e6));
   cmd->add_option("--abs-tolerance", opts->options.abs_tolerance,
                   "absolute tolerance, in the metric's unit (m; MR and shares as fractions; rad)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_in(0.0, 1e6));
   cmd->callback([opts] { exit_code() = compare(*opts); });
 }
 

@@ -49,7 +49,16 @@ void print_summary(const MapArgs& a, const maps::LaneGraph& g, double build_s, d
               build_s, write_s);
 }
 
+// Output paths that can never be written, refused before the network is converted.
+void check_output_file(const std::string& option, const std::string& path) {
+  if (!path.empty() && std::filesystem::is_directory(path)) {
+    throw InputError(option + " " + path + ": is a folder; give a file name");
+  }
+}
+
 int run(const MapArgs& a) {
+  check_output_file("-o", a.out);
+  check_output_file("--png", a.png);
   const auto t0 = std::chrono::steady_clock::now();
   const maps::LaneGraph graph = maps::build_lane_graph(a.net, a.options);
   const double build_s = seconds_since(t0);
@@ -91,7 +100,7 @@ void add(CLI::App& app) {
                   "cut lanes into pieces of at most this many metres (AV2 lane segments are\n"
                   "short); all lanes of one edge get the same number of pieces")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_in(0.1, 1e5));
   cmd->add_option("--points", args->options.centerline_points,
                   "centerline points per segment, evenly spaced by arc length (AV2 uses 10)")
       ->capture_default_str()

@@ -37,11 +37,12 @@ struct RunArgs {
   double min_history_s = 1.0;
   std::string results_dir = "lgt-results";
   std::string out;
+  bool overwrite = false;
   bool save_forecasts = false;
   bool quiet = false;
   bool serial = false;
   std::vector<std::string> drive;
-  int threads = 2;
+  int threads = 1;  // one LibTorch thread: see predictor/README.md, "Threads"
   // Snapshots (pictures of chosen forecasts).
   bool snapshots = false;
   render::SnapshotPolicy snapshot_policy;
@@ -202,10 +203,10 @@ int run(const RunArgs& a) {
               << "; forecasting with the lane-following baseline\n";
   }
 
-  const fs::path dir = a.out.empty()
-                           ? make_run_dir(a.results_dir, scenario, predictor->name(), a.seed)
-                           : fs::path(a.out);
-  fs::create_directories(dir);
+  OutputDir out_dir(a.out.empty() ? make_run_dir(a.results_dir, scenario, predictor->name(), a.seed)
+                                  : fs::path(a.out),
+                    a.overwrite, a.out.empty() ? "-r" : "-o");
+  const fs::path& dir = out_dir.path();
   if (!a.quiet) {
     std::cerr << "lgt run: " << scenario << " (" << sumocfg << "), predictor " << predictor->name()
               << ", seed " << a.seed << ", scale " << a.scale << ", " << graph.size()
@@ -321,6 +322,7 @@ int run(const RunArgs& a) {
     tracks_csv->commit();
   }
   write_file_atomic((dir / "metrics.json").string(), out.dump(2) + "\n");
+  out_dir.commit();
 
   if (!a.quiet) {
     std::cout << "\n"
@@ -365,23 +367,30 @@ void add(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("-m,--model", opts->model, "LGT checkpoint to use instead of the shipped one");
   cmd->add_option("-s,--seed", opts->seed, "SUMO random seed")->capture_default_str();
-  cmd->add_option("--scale", opts->scale, "demand scale (SUMO --scale): 2 = twice the vehicles")
+  cmd->add_option("--scale", opts->scale,
+                  "demand scale (SUMO --scale): 2 = twice the vehicles; at most 100")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_in(0.0, 100.0, true));
   cmd->add_option("--end", opts->end_s,
-                  "stop after this many simulated seconds (default: the "
-                  "scenario's end)");
-  cmd->add_option("--predict-every", opts->predict_every_s, "seconds between prediction ticks")
+                  "stop after this many simulated seconds, > 0 (default: the "
+                  "scenario's end)")
+      ->check(finite_in(0.0, 1e7, true));
+  cmd->add_option("--predict-every", opts->predict_every_s,
+                  "seconds between prediction ticks (0.1 to 3600)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_in(0.1, 3600.0));
   cmd->add_option("--min-history", opts->min_history_s,
-                  "forecast a vehicle once it has been seen this long (s); shorter histories "
-                  "than 5 s are padded")
-      ->capture_default_str();
+                  "forecast a vehicle once it has been seen this long (s, 0..3600); shorter "
+                  "histories than 5 s are padded")
+      ->capture_default_str()
+      ->check(finite_in(0.0, 3600.0));
   cmd->add_option("-r,--results-dir", opts->results_dir,
                   "folder under which each run writes its own folder")
       ->capture_default_str();
-  cmd->add_option("-o,--out", opts->out, "write this run's results exactly here instead");
+  cmd->add_option("-o,--out", opts->out,
+                  "write this run's results exactly here instead (a new or empty folder)");
+  cmd->add_flag("--overwrite", opts->overwrite,
+                "let -o name a folder that holds an earlier run: its run files are removed first");
   cmd->add_flag("--save-forecasts", opts->save_forecasts,
                 "also write forecasts.csv, truth.csv and tracks.csv (docs/formats.md)");
   cmd->add_option("-j,--threads", opts->threads, "CPU threads for the network")
@@ -406,10 +415,11 @@ void add(CLI::App& app) {
   cmd->add_option("--snapshot-every", opts->snapshot_policy.every_s,
                   "pictures of the forecasts of the first tick after every N simulated seconds")
       ->group(snap)
-      ->check(CLI::PositiveNumber);
+      ->check(finite_in(0.0, 1e7, true));
   cmd->add_option("--snapshot-worst", opts->snapshot_policy.worst_k,
-                  "pictures of the K worst forecasts by minFDE6")
-      ->group(snap);
+                  "pictures of the K worst forecasts by minFDE6 (1..100000)")
+      ->group(snap)
+      ->check(CLI::Range(1, 100000));
   cmd->add_flag("--snapshot-misses", opts->snapshot_policy.misses_only,
                 "only forecasts that missed (minFDE6 > 2 m)")
       ->group(snap);

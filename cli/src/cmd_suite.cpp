@@ -227,7 +227,7 @@ void add(CLI::App& app) {
   cmd->add_option("--end", opts->end_s,
                   "stop each run after this many simulated seconds "
                   "(overrides the manifest's end_s)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_in(0.0, 1e7, true));
   cmd->add_option("-o,--out", opts->out,
                   "the suite folder (default: <results-dir>/suite-<name>-<UTC time>)");
   cmd->add_option("-r,--results-dir", opts->results_dir, "where the default suite folder goes")

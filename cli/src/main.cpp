@@ -47,6 +47,12 @@ int main(int argc, char** argv) {
   std::sort(specs.begin(), specs.end(),
             [](const auto& a, const auto& b) { return a.order < b.order; });
   for (const auto& spec : specs) spec.add(app);
+  // No floating-point option takes NaN or inf (CLI11's ranges let both through).
+  for (auto* sub : app.get_subcommands({})) {
+    for (auto* opt : sub->get_options()) {
+      if (opt->get_type_name() == "FLOAT") opt->check(lgt::cli::finite_number());
+    }
+  }
 
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;

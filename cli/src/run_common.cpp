@@ -1,7 +1,11 @@
 #include "run_common.h"
 
 #include <ctime>
+#include <fstream>
+#include <system_error>
 #include <thread>
+
+#include "lgt/maps/error.h"
 
 #include "lgt_git_revision.h"
 
@@ -40,6 +44,55 @@ fs::path make_run_dir(const std::string& results_dir, const std::string& scenari
   for (int i = 2; fs::exists(dir); ++i)
     dir = fs::path(results_dir) / (base + "-" + std::to_string(i));
   return dir;
+}
+
+const std::vector<std::string>& run_folder_entries() {
+  static const std::vector<std::string> entries = {
+      "metrics.json", "graded.csv", "forecasts.csv", "truth.csv", "tracks.csv", "snapshots"};
+  return entries;
+}
+
+OutputDir::OutputDir(const fs::path& dir, bool overwrite, const std::string& option) : dir_(dir) {
+  std::error_code ec;
+  const auto status = fs::status(dir, ec);
+  if (fs::exists(status) && !fs::is_directory(status)) {
+    throw InputError(option + " " + dir.string() + ": exists and is not a folder");
+  }
+  if (fs::is_directory(status) && !fs::is_empty(dir, ec)) {
+    if (!overwrite) {
+      const bool run = fs::exists(dir / "metrics.json");
+      throw InputError(option + " " + dir.string() + ": " +
+                       (run ? "holds an earlier run (metrics.json)" : "is not empty") +
+                       "; pass --overwrite to replace its run files, or choose another folder");
+    }
+    for (const auto& name : run_folder_entries()) {
+      fs::remove_all(dir / name, ec);
+      if (ec) {
+        throw InputError(option + " " + dir.string() + ": cannot remove " + name + " (" +
+                         ec.message() + ")");
+      }
+    }
+  }
+  if (!fs::exists(status)) {
+    created_ = fs::create_directories(dir, ec);
+    if (ec) {
+      throw InputError(option + " " + dir.string() + ": cannot create the folder (" +
+                       ec.message() + ")");
+    }
+  }
+  // Writable now, not after the whole run has been computed.
+  const fs::path probe = dir / ".lgt-write-test";
+  if (!std::ofstream(probe)) {
+    if (created_) fs::remove(dir, ec);
+    throw InputError(option + " " + dir.string() + ": the folder is not writable");
+  }
+  fs::remove(probe, ec);
+}
+
+OutputDir::~OutputDir() {
+  if (committed_ || !created_) return;
+  std::error_code ec;
+  if (fs::is_empty(dir_, ec) && !ec) fs::remove(dir_, ec);
 }
 
 nlohmann::json base_manifest(const std::string& command) {

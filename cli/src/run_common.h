@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace lgt::cli {
 
@@ -21,5 +22,28 @@ std::string utc_stamp(const char* format);
 const char* git_revision();
 // lgt version, git revision, command, UTC start time, host cores.
 nlohmann::json base_manifest(const std::string& command);
+
+// The files and folders a run writes into its folder (what --overwrite clears).
+const std::vector<std::string>& run_folder_entries();
+
+// A run's output folder, made ready before anything is computed. Throws lgt::InputError
+// when `dir` is a file, cannot be created or written, or is a non-empty folder and
+// `overwrite` is false; with `overwrite` the entries of run_folder_entries() are removed
+// first, so no file of an earlier run sits beside the new metrics.json. Unless commit()
+// is called, the destructor removes the folder again when this created it and it is
+// still empty (a failed run leaves no empty folder behind).
+class OutputDir {
+ public:
+  OutputDir(const std::filesystem::path& dir, bool overwrite, const std::string& option = "-o");
+  ~OutputDir();
+  OutputDir(const OutputDir&) = delete;
+  OutputDir& operator=(const OutputDir&) = delete;
+  const std::filesystem::path& path() const { return dir_; }
+  void commit() { committed_ = true; }
+
+ private:
+  std::filesystem::path dir_;
+  bool created_ = false, committed_ = false;
+};
 
 }  // namespace lgt::cli

@@ -14,6 +14,10 @@ namespace lgt {
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   // Unique per process and object, so concurrent writers of one name never share a file.
   static std::atomic<unsigned> counter{0};
+  // A folder of that name: the rename at commit() would fail after all the work is done.
+  if (std::filesystem::is_directory(path_)) {
+    throw InputError(path_ + ": is a folder, cannot write a file of that name");
+  }
   tmp_path_ = path_ + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   out_.open(tmp_path_, std::ios::binary | std::ios::trunc);
   if (!out_) throw InputError(path_ + ": cannot write (temporary file " + tmp_path_ + ")");

@@ -14,10 +14,18 @@ std::string default_model_path() {
 
 std::unique_ptr<Predictor> make_predictor(const std::string& name, const std::string& model_path,
                                           int threads) {
+  // A checkpoint given to a physics baseline would be ignored: say so instead.
+  if (!model_path.empty() && (name == "cv" || name == "lane")) {
+    throw InputError("-m " + model_path + ": predictor '" + name +
+                     "' uses no checkpoint (-m is for -p lgt)");
+  }
   if (name == "cv") return make_constant_velocity();
   if (name == "lane") return make_lane_following();
   if (name == "lgt" || name == "default") {
     const std::string path = model_path.empty() ? default_model_path() : model_path;
+    if (std::filesystem::is_directory(path)) {
+      throw InputError(path + ": is a folder, not an LGT checkpoint file");
+    }
     if (name == "default" && model_path.empty() && !std::filesystem::exists(path)) {
       return make_lane_following();
     }

@@ -132,6 +132,7 @@ std::vector<RunSpec> plan_runs(const SuiteManifest& m) {
   return out;
 }
 
+// --overwrite: the run's folder already holds the suite's stdout.log and stderr.log.
 std::vector<std::string> run_arguments(const SuiteManifest& m, const RunSpec& r,
                                        const std::string& out_dir, int threads) {
   char scale[32];
@@ -141,8 +142,8 @@ std::vector<std::string> run_arguments(const SuiteManifest& m, const RunSpec& r,
                                 "-s",      std::to_string(r.seed),
                                 "--scale", scale,
                                 "-j",      std::to_string(threads),
-                                "-q",      "-o",
-                                out_dir};
+                                "-q",      "--overwrite",
+                                "-o",      out_dir};
   char num[32];
   if (m.end_s) {
     std::snprintf(num, sizeof(num), "%.17g", *m.end_s);

@@ -15,6 +15,24 @@
 namespace lgt::sim {
 namespace {
 
+// SUMO's messages run over several lines ("Error: ...\nQuitting (on error)."): one line,
+// so that the CLI prints one error line.
+std::string one_line(const std::string& text) {
+  std::string out;
+  bool gap = false;
+  for (char c : text) {
+    if (c == '\n' || c == '\r') {
+      gap = !out.empty();
+      continue;
+    }
+    if (gap) out += "; ";
+    gap = false;
+    out.push_back(c);
+  }
+  return out;
+}
+
+
 std::atomic<bool> g_session_alive{false};
 
 constexpr double kPi = 3.14159265358979323846;
@@ -95,7 +113,7 @@ Session::Session(const SessionOptions& options) : options_(options) {
       libsumo::Simulation::load(args);
     } catch (const std::exception& e) {
       const std::string what = options.sumocfg.empty() ? net_file_ : options.sumocfg;
-      throw InputError(what + ": SUMO could not load the scenario: " + e.what() +
+      throw InputError(what + ": SUMO could not load the scenario: " + one_line(e.what()) +
                        " (SUMO's details are on stderr above)");
     }
     end_s_ = options.end_s > 0.0 ? options.end_s : libsumo::Simulation::getEndTime();
@@ -127,7 +145,10 @@ void Session::advance() {
   try {
     libsumo::Simulation::step();
   } catch (const std::exception& e) {
-    throw Error(std::string("SUMO failed to step at t=") + fmt_double(time_s()) + ": " + e.what());
+    // SUMO reads routes while it runs: a bad vehicle later in a file (a departLane beyond
+    // its edge's lanes, an unknown edge) stops it here, and that is bad input.
+    throw InputError((options_.sumocfg.empty() ? net_file_ : options_.sumocfg) +
+                     ": SUMO stopped at t=" + fmt_double(time_s()) + ": " + one_line(e.what()));
   }
   ++step_;
 }

@@ -22,29 +22,61 @@ cli_test(cli_no_command 2 "subcommand" ${LGT})
 cli_test(cli_unknown_option 2 "no-such-option" ${LGT} run --no-such-option)
 cli_test(cli_unknown_command 2 "frobnicate" ${LGT} frobnicate)
 cli_test(cli_run_missing_scenario 2 "x.sumocfg" ${LGT} run /nonexistent/x.sumocfg)
-cli_test(cli_run_unknown_predictor 2 "unknown predictor 'nope'" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p nope -q -o ${OUT}/bad)
+cli_test(cli_run_unknown_predictor 2 "unknown predictor 'nope'" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p nope -q --overwrite -o ${OUT}/bad)
 cli_test(cli_run_bad_scale 2 "scale" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg --scale -1)
-cli_test(cli_run_malformed_cfg 2 "malformed.sumocfg: malformed XML" ${LGT} run ${DATA}/malformed.sumocfg -q -o ${OUT}/malformed)
-cli_test(cli_run_bad_routes 2 "no_such_route" ${LGT} run ${DATA}/bad_routes.sumocfg -q -o ${OUT}/bad_routes)
-cli_test(cli_run_no_vehicles 0 "all +0 " ${LGT} run ${DATA}/no_vehicles.sumocfg -q -o ${OUT}/empty)
+cli_test(cli_run_malformed_cfg 2 "malformed.sumocfg: malformed XML" ${LGT} run ${DATA}/malformed.sumocfg -q --overwrite -o ${OUT}/malformed)
+cli_test(cli_run_bad_routes 2 "no_such_route" ${LGT} run ${DATA}/bad_routes.sumocfg -q --overwrite -o ${OUT}/bad_routes)
+cli_test(cli_run_no_vehicles 0 "all +0 " ${LGT} run ${DATA}/no_vehicles.sumocfg -q --overwrite -o ${OUT}/empty)
 # The table ends with the plausibility rows (modes, most probable, truth) and calibration.
-cli_test(cli_run_ci_small 0 "modes \\(top 6\\).*most probable.*truth.*calibration: ECE.*results: .*ci_small" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lane --save-forecasts -q -o ${OUT}/ci_small)
+cli_test(cli_run_ci_small 0 "modes \\(top 6\\).*most probable.*truth.*calibration: ECE.*results: .*ci_small" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lane --save-forecasts -q --overwrite -o ${OUT}/ci_small)
 # Grading the run's own forecasts and truth from outside gives the run's numbers.
 cli_test(cli_score_roundtrip 0 "roundtrip ok" ${CMAKE_CURRENT_SOURCE_DIR}/score_roundtrip.sh ${LGT} ${OUT}/ci_small)
 set_tests_properties(cli_score_roundtrip PROPERTIES DEPENDS cli_run_ci_small)
 cli_test(cli_score_missing_file 2 "nonexistent.csv" ${LGT} score /nonexistent.csv /nonexistent2.csv)
 cli_test(cli_bench_small 0 "overhead ratio" ${LGT} bench ${SCN}/ci_small/ci_small.sumocfg --end 20 --reps 1 --scale 1)
-cli_test(cli_run_snapshots 0 "snapshots: 3 pictures" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lane --snapshots --snapshot-worst 3 --snapshot-size 256 -q -o ${OUT}/snapshots)
+cli_test(cli_run_snapshots 0 "snapshots: 3 pictures" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lane --snapshots --snapshot-worst 3 --snapshot-size 256 -q --overwrite -o ${OUT}/snapshots)
 cli_test(cli_run_snapshot_bad_view 2 "snapshot-view" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg --snapshots --snapshot-view upside)
 cli_test(cli_map_png 0 "picture +.*lanes.png" ${LGT} map ${SCN}/ci_small/ci_small.net.xml --png ${OUT}/lanes.png --png-size 512)
 # The predictor drives a vehicle: placed steps are reported, its forecasts are not graded.
-cli_test(cli_run_drive 0 "driven by the predictor: 1 vehicle\\(s\\), [1-9][0-9]* placed steps" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --drive veh2 -q -o ${OUT}/drive)
-cli_test(cli_run_drive_unknown_id 0 "vehicle nobody was never forecast" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 30 --drive nobody -q -o ${OUT}/drive_nobody)
-cli_test(cli_run_serial 0 "all +[1-9][0-9]* " ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --serial -q -o ${OUT}/serial)
+cli_test(cli_run_drive 0 "driven by the predictor: 1 vehicle\\(s\\), [1-9][0-9]* placed steps" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --drive veh2 -q --overwrite -o ${OUT}/drive)
+cli_test(cli_run_drive_unknown_id 0 "vehicle nobody was never forecast" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 30 --drive nobody -q --overwrite -o ${OUT}/drive_nobody)
+cli_test(cli_run_serial 0 "all +[1-9][0-9]* " ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --serial -q --overwrite -o ${OUT}/serial)
 # Pictures every N seconds are drawn while the run grades (an OSMesa context per thread:
 # such runs stay on one thread; this once crashed when they did not).
-cli_test(cli_run_snapshot_every 0 "snapshots: [1-9][0-9]* pictures" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lane --end 90 --snapshot-every 20 --snapshot-size 256 -q -o ${OUT}/snapshot_every)
+cli_test(cli_run_snapshot_every 0 "snapshots: [1-9][0-9]* pictures" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lane --end 90 --snapshot-every 20 --snapshot-size 256 -q --overwrite -o ${OUT}/snapshot_every)
 # libgomp reads OMP_WAIT_POLICY before main(): lgt sets PASSIVE earlier still (predictor's
 # .preinit_array), so its OpenMP threads sleep instead of spinning; a user's choice stands.
 cli_test(cli_omp_passive_by_default 0 "OMP_WAIT_POLICY = .PASSIVE." env -u OMP_WAIT_POLICY OMP_DISPLAY_ENV=true ${LGT} --version)
 cli_test(cli_omp_user_policy_kept 0 "OMP_WAIT_POLICY = .ACTIVE." env OMP_WAIT_POLICY=ACTIVE OMP_DISPLAY_ENV=true ${LGT} --version)
+
+# Issue 11: silently wrong results and exit codes, each pinned.
+# 1, 5: huge coordinates, a file without its header, a row twice: exit 2 with file:line.
+cli_test(cli_score_huge_coordinates 2 "score_huge_forecasts.csv:3: coordinate '1e200' is outside" ${LGT} score ${DATA}/score_huge_forecasts.csv ${DATA}/score_truth.csv)
+cli_test(cli_score_no_header 2 "score_no_header_forecasts.csv:1: header column 1 is 's@1.0'" ${LGT} score ${DATA}/score_no_header_forecasts.csv ${DATA}/score_truth.csv)
+cli_test(cli_score_duplicate_forecast 2 "score_dup_forecasts.csv:4: s@1.0 track v1 already has rows from line 2" ${LGT} score ${DATA}/score_dup_forecasts.csv ${DATA}/score_truth.csv)
+# 4: NaN and inf are no tolerance; ranges print readably.
+cli_test(cli_compare_nan_tolerance 2 "'nan' is not a finite number" ${LGT} compare ${DATA}/score_truth.csv ${DATA}/score_truth.csv --tolerance nan)
+cli_test(cli_compare_inf_abs_tolerance 2 "'inf' is not a finite number" ${LGT} compare ${DATA}/score_truth.csv ${DATA}/score_truth.csv --abs-tolerance inf)
+cli_test(cli_run_readable_range 2 "-1 is outside \\(0, 100\\]" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg --scale -1)
+# 8: bounds.
+cli_test(cli_run_scale_huge 2 "1e9 is outside" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg --scale 1e9)
+cli_test(cli_run_end_zero 2 "--end: 0 is outside" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg --end 0)
+cli_test(cli_run_end_negative 2 "--end: -5 is outside" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg --end -5)
+cli_test(cli_run_end_nan 2 "--end: 'nan' is not a finite number" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg --end nan)
+cli_test(cli_run_min_history_negative 2 "--min-history: -5 is outside" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg --min-history -5)
+cli_test(cli_run_snapshot_worst_negative 2 "snapshot-worst" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg --snapshot-worst -1)
+cli_test(cli_run_model_with_cv 2 "predictor 'cv' uses no checkpoint" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv -m ${DATA}/score_truth.csv)
+cli_test(cli_map_tiny_segments 2 "segment-length: 1e-9 is outside" ${LGT} map ${SCN}/ci_small/ci_small.net.xml --segment-length 1e-9)
+# 10: output paths that cannot be written and checkpoints that are folders: bad input.
+cli_test(cli_run_model_is_folder 2 "is a folder, not an LGT checkpoint" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lgt -m ${DATA})
+cli_test(cli_run_out_is_file 2 "exists and is not a folder" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv -q -o ${DATA}/score_truth.csv)
+cli_test(cli_map_out_is_folder 2 "-o .*: is a folder; give a file name" ${LGT} map ${SCN}/ci_small/ci_small.net.xml -o ${DATA})
+# 6, 10: -o reuse and --overwrite; a run SUMO stops after loading leaves no folder.
+add_test(NAME cli_run_folder_reuse_and_failure
+  COMMAND ${CMAKE_COMMAND} -DLGT=${LGT} -DCFG=${SCN}/ci_small/ci_small.sumocfg
+          -DBAD_CFG=${DATA}/late_bad_lane.sumocfg -DOUT=${OUT} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_folder.cmake)
+set_tests_properties(cli_run_folder_reuse_and_failure PROPERTIES ENVIRONMENT "SUMO_HOME=${SUMO_HOME_DIR}"
+                     TIMEOUT 300 LABELS cli)
+# 2: a run with nothing graded has null metrics, and compare never calls it better (exit 3).
+cli_test(cli_compare_empty_run 3 "REGRESSION in n, " ${LGT} compare ${OUT}/empty ${OUT}/empty)
+set_tests_properties(cli_compare_empty_run PROPERTIES DEPENDS cli_run_no_vehicles)

@@ -59,9 +59,9 @@ set_tests_properties(cli_suite_failed_run PROPERTIES ${env} TIMEOUT 120)
 # A user's own scenario, unchanged: an OpenStreetMap extract (with a footway, a railway
 # and a level crossing) through netconvert + randomTrips (data/osm_small/build.sh).
 add_test(NAME cli_run_osm_small
-  COMMAND ${lgt_bin} run ${data}/osm_small/osm_small.sumocfg -p lane -q -o ${work}/osm)
+  COMMAND ${lgt_bin} run ${data}/osm_small/osm_small.sumocfg -p lane -q --overwrite -o ${work}/osm)
 set_tests_properties(cli_run_osm_small PROPERTIES ${env} TIMEOUT 120
   PASS_REGULAR_EXPRESSION "results: ")
 add_test(NAME cli_run_osm_small_exit_zero
-  COMMAND ${lgt_bin} run ${data}/osm_small/osm_small.sumocfg -p cv -q -o ${work}/osm_cv)
+  COMMAND ${lgt_bin} run ${data}/osm_small/osm_small.sumocfg -p cv -q --overwrite -o ${work}/osm_cv)
 set_tests_properties(cli_run_osm_small_exit_zero PROPERTIES ${env} TIMEOUT 120)

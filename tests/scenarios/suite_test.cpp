@@ -58,7 +58,7 @@ TEST(Suite, PlanIsTheFullGridInManifestOrder) {
   const auto args = sc::run_arguments(m, plan[0], "out/x", 1);
   const std::vector<std::string> expect = {"run", "a.sumocfg", "-p",    "lane",  "-s",
                                            "1",   "--scale",   "0.5",   "-j",    "1",
-                                           "-q",  "-o",        "out/x", "--end", "30"};
+                                           "-q",  "--overwrite", "-o", "out/x", "--end", "30"};
   EXPECT_EQ(args, expect);
 }
 

@@ -14,7 +14,8 @@ std::string default_model_path();
 // name: "lgt", "lane", "cv", or "default" (lgt when the shipped weights exist, else lane
 // — a checkout without trained weights still runs end to end).
 // model_path: LGT checkpoint ("" = the shipped one). threads: LibTorch CPU threads.
-// Throws lgt::InputError on an unknown name or an unreadable checkpoint.
+// Throws lgt::InputError on an unknown name, an unreadable checkpoint (or a folder), or a
+// model_path given to cv or lane (which use none).
 std::unique_ptr<Predictor> make_predictor(const std::string& name, const std::string& model_path,
                                           int threads);
 
