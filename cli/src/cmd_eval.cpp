@@ -34,7 +34,7 @@ struct EvalArgs {
   std::string json_out;
   std::size_t max_samples = 0;
   std::size_t every = 1;
-  int threads = 2;
+  int threads = 1;
   bool quiet = false;
 };
 

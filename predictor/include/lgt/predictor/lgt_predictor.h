@@ -12,7 +12,7 @@
 namespace lgt::predictor {
 
 struct LgtPredictorOptions {
-  int threads = 2;      // LibTorch intra-op threads (torch::set_num_threads)
+  int threads = 1;      // LibTorch intra-op threads (torch::set_num_threads); 1: see README
   int max_batch = 512;  // targets per forward pass; larger ticks are split
   // Scene construction at inference; history_steps / lane_points always come from the
   // checkpoint, the rest (radii, counts) from the checkpoint unless overridden here.
