@@ -10,8 +10,8 @@
 #include "lgt/render/context.h"
 #include "lgt/render/png.h"
 #include "lgt/render/run_reader.h"
-#include "lgt/render/snapshots.h"
 #include "lgt/render/scene_renderer.h"
+#include "lgt/render/snapshots.h"
 
 namespace lgt::cli {
 namespace {

@@ -6,7 +6,6 @@
 #include <thread>
 
 #include "lgt/maps/error.h"
-
 #include "lgt_git_revision.h"
 
 namespace lgt::cli {
@@ -47,8 +46,8 @@ fs::path make_run_dir(const std::string& results_dir, const std::string& scenari
 }
 
 const std::vector<std::string>& run_folder_entries() {
-  static const std::vector<std::string> entries = {
-      "metrics.json", "graded.csv", "forecasts.csv", "truth.csv", "tracks.csv", "snapshots"};
+  static const std::vector<std::string> entries = {"metrics.json", "graded.csv", "forecasts.csv",
+                                                   "truth.csv",    "tracks.csv", "snapshots"};
   return entries;
 }
 
@@ -76,8 +75,8 @@ OutputDir::OutputDir(const fs::path& dir, bool overwrite, const std::string& opt
   if (!fs::exists(status)) {
     created_ = fs::create_directories(dir, ec);
     if (ec) {
-      throw InputError(option + " " + dir.string() + ": cannot create the folder (" +
-                       ec.message() + ")");
+      throw InputError(option + " " + dir.string() + ": cannot create the folder (" + ec.message() +
+                       ")");
     }
   }
   // Writable now, not after the whole run has been computed.

@@ -212,8 +212,8 @@ SumoNet parse_sumo_net(const std::string& xml, const std::string& source) {
     edge.function = function.empty() || function == "normal" ? EdgeFunction::kNormal
                     : function == "internal"                 ? EdgeFunction::kInternal
                                                              : EdgeFunction::kOther;
-    const std::string edge_where = "edge '" + edge.id + "' (line " +
-                                   std::to_string(problems.line_of(e)) + ")";
+    const std::string edge_where =
+        "edge '" + edge.id + "' (line " + std::to_string(problems.line_of(e)) + ")";
     if (edge.id.empty()) {
       problems.add("edge at line " + std::to_string(problems.line_of(e)) + ": missing id");
     } else if (const auto [it, fresh] = edge_at.emplace(edge.id, edge_where); !fresh) {

@@ -21,7 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-
 std::string fmt(const char* f, double v) {
   char b[64];
   std::snprintf(b, sizeof b, f, v);
@@ -102,7 +101,8 @@ SnapshotWriter::~SnapshotWriter() = default;
 
 fs::path SnapshotWriter::write(const maps::LaneGraph& graph, const ForecastScene& scene) {
   const View view = renderer_->view_of(options_.view, graph, scene, options_.extent_m);
-  const std::string file = snapshot_file_stem(scene.target_id) + "_" + fmt("%.1f", scene.time_s) + ".png";
+  const std::string file =
+      snapshot_file_stem(scene.target_id) + "_" + fmt("%.1f", scene.time_s) + ".png";
   const fs::path path = folder_ / file;
   write_png(renderer_->render(graph, scene, view), path);
   // A rewrite of the same picture replaces its record.

@@ -81,7 +81,7 @@ class Checker {
     out->path = path_;
     json doc;
     // JSON keeps only the last of two equal keys: the first would be ignored silently.
-    std::vector<std::set<std::string>> keys;  // of each open object
+    std::vector<std::set<std::string>> keys;               // of each open object
     std::vector<std::pair<std::string, bool>> duplicates;  // key, at the top level
     const json::parser_callback_t cb = [&](int, json::parse_event_t event, json& parsed) {
       if (event == json::parse_event_t::object_start) keys.emplace_back();
@@ -135,8 +135,8 @@ class Checker {
     if (doc.contains("predictors")) out->predictors = predictors(doc["predictors"]);
     if (doc.contains("end_s")) out->end_s = positive(doc["end_s"], "/end_s", 0.0, kMaxEndS);
     if (doc.contains("predict_every_s")) {
-      out->predict_every_s =
-          positive(doc["predict_every_s"], "/predict_every_s", kMinPredictEveryS, kMaxPredictEveryS);
+      out->predict_every_s = positive(doc["predict_every_s"], "/predict_every_s", kMinPredictEveryS,
+                                      kMaxPredictEveryS);
     }
     return problems_;
   }

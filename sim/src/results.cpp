@@ -152,10 +152,14 @@ double t0_of(const std::string& scenario_id) {
 nlohmann::json to_json(const MetricSummary& m) {
   // No graded forecast: the means are undefined, written as null, never as a perfect 0.
   const auto mean = [&](double v) { return m.count > 0 ? nlohmann::json(v) : nlohmann::json(); };
-  return {{"count", m.count},       {"b_min_fde6", mean(m.b_min_fde6)},
-          {"min_ade6", mean(m.min_ade6)}, {"min_fde6", mean(m.min_fde6)},
-          {"mr6", mean(m.mr6)},           {"min_ade1", mean(m.min_ade1)},
-          {"min_fde1", mean(m.min_fde1)}, {"mr1", mean(m.mr1)}};
+  return {{"count", m.count},
+          {"b_min_fde6", mean(m.b_min_fde6)},
+          {"min_ade6", mean(m.min_ade6)},
+          {"min_fde6", mean(m.min_fde6)},
+          {"mr6", mean(m.mr6)},
+          {"min_ade1", mean(m.min_ade1)},
+          {"min_fde1", mean(m.min_fde1)},
+          {"mr1", mean(m.mr1)}};
 }
 
 nlohmann::json to_json(const PlausibilitySummary& s) {
@@ -342,8 +346,7 @@ ExternalScoreResult score_files(const std::string& forecasts_csv, const std::str
     std::string line;
     std::size_t n = 0;
     const std::size_t want = 4 + 2 * kHorizonSteps;
-    const auto header =
-        expected_header({"scenario_id", "track_id", "class", "maneuver"}, true);
+    const auto header = expected_header({"scenario_id", "track_id", "class", "maneuver"}, true);
     while (std::getline(in, line)) {
       ++n;
       if (n == 1) {

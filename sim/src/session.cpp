@@ -32,7 +32,6 @@ std::string one_line(const std::string& text) {
   return out;
 }
 
-
 std::atomic<bool> g_session_alive{false};
 
 constexpr double kPi = 3.14159265358979323846;

@@ -447,7 +447,8 @@ TEST(Builder, LengthsAreCheckedAgainstTheShapeAndPieceCountsBounded) {
   for (const char* len : {"1e7", "1e12"}) {
     const std::string m = message_of([&] {
       build_lane_graph_from_string(net(std::string(R"(<edge id="a" from="x" to="y">
-      <lane id="a_0" index="0" speed="10" length=")") + len +
+      <lane id="a_0" index="0" speed="10" length=")") +
+                                       len +
                                        R"(" shape="0,0 10,0"/></edge>
 )"));
     });
