@@ -212,13 +212,14 @@ constexpr int kBezierDegree = 5;  // 6 control points, the first two fixed by th
 // (the last knot holds to the end), so a step's control is continuous in time.
 torch::Tensor knot_interpolation(int64_t knots, int64_t H) {
   auto w = torch::zeros({knots, H});
+  auto wa = w.accessor<float, 2>();  // element writes without a tensor view each
   const double spacing = static_cast<double>(H) / knots;
   for (int64_t t = 0; t < H; ++t) {
     const double u = std::min(t / spacing, static_cast<double>(knots - 1));
     const auto j = static_cast<int64_t>(std::floor(u));
     const double f = u - j;
-    w[j][t] = 1.0 - f;
-    if (f > 0) w[j + 1][t] = f;
+    wa[j][t] = static_cast<float>(1.0 - f);
+    if (f > 0) wa[j + 1][t] = static_cast<float>(f);
   }
   return w;
 }
@@ -226,11 +227,12 @@ torch::Tensor knot_interpolation(int64_t knots, int64_t H) {
 // [H, degree + 1]: Bernstein polynomials at s = (t + 1) / H.
 torch::Tensor bernstein(int64_t H) {
   auto b = torch::zeros({H, kBezierDegree + 1});
+  auto ba = b.accessor<float, 2>();
   for (int64_t t = 0; t < H; ++t) {
     const double s = static_cast<double>(t + 1) / H;
     double binom = 1.0;
     for (int i = 0; i <= kBezierDegree; ++i) {
-      b[t][i] = binom * std::pow(s, i) * std::pow(1.0 - s, kBezierDegree - i);
+      ba[t][i] = static_cast<float>(binom * std::pow(s, i) * std::pow(1.0 - s, kBezierDegree - i));
       binom = binom * (kBezierDegree - i) / (i + 1);
     }
   }
