@@ -2,12 +2,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lane_paths.h"
 #include "lgt/predictor/predictor.h"
 
 namespace lgt::predictor {
 namespace {
 
 using Eigen::Vector2d;
+using internal::Branch;
+using internal::enumerate_branches;
+using internal::Polyline;
 
 const sim::VehicleState* find_vehicle(const sim::SceneSnapshot& s, const std::string& id) {
   for (const auto& v : s.vehicles) {
@@ -39,118 +43,6 @@ class ConstantVelocity final : public Predictor {
     return out;
   }
 };
-
-// A polyline with cumulative arc length, for sampling positions at a distance.
-struct Polyline {
-  std::vector<Vector2d> pts;
-  std::vector<double> s;  // cumulative arc length at each point
-  void append(const std::vector<Vector2d>& more) {
-    for (const auto& p : more) {
-      if (!pts.empty() && (p - pts.back()).norm() < 1e-6) continue;
-      s.push_back(pts.empty() ? 0.0 : s.back() + (p - pts.back()).norm());
-      pts.push_back(p);
-    }
-  }
-  double length() const { return s.empty() ? 0.0 : s.back(); }
-  // The point at arc length d; before the start and beyond the end the first and the last
-  // piece are extended straight.
-  Vector2d at(double d) const {
-    if (pts.size() == 1) return pts.front();
-    if (d <= 0.0) {
-      // Before the known lanes: a vehicle whose centre is still behind the start of its
-      // lane (its front has just entered it) is there.
-      const Vector2d dir = (pts[1] - pts[0]).normalized();
-      return pts.front() + dir * d;
-    }
-    if (d >= s.back()) {
-      // Beyond the known lanes: keep going straight along the last direction.
-      const Vector2d dir = (pts.back() - pts[pts.size() - 2]).normalized();
-      return pts.back() + dir * (d - s.back());
-    }
-    const auto it = std::upper_bound(s.begin(), s.end(), d);
-    const std::size_t i = static_cast<std::size_t>(it - s.begin());
-    const double a = (d - s[i - 1]) / std::max(1e-9, s[i] - s[i - 1]);
-    return pts[i - 1] + a * (pts[i] - pts[i - 1]);
-  }
-  // Arc length of the point of the polyline nearest to p; negative for a point behind the
-  // start (the first piece extended backwards), so that the distance to it stays lateral.
-  double project(const Vector2d& p) const {
-    double best = 1e18, best_s = 0.0;
-    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-      const Vector2d ab = pts[i + 1] - pts[i];
-      const double len2 = std::max(1e-12, ab.squaredNorm());
-      const double a = std::clamp((p - pts[i]).dot(ab) / len2, i == 0 ? -1e9 : 0.0, 1.0);
-      const double d = (pts[i] + a * ab - p).squaredNorm();
-      if (d < best) {
-        best = d;
-        best_s = s[i] + a * std::sqrt(len2);
-      }
-    }
-    return best_s;
-  }
-  // Chaikin's corner cutting, `iterations` times (the end points stay): each corner of a
-  // lane polyline becomes a gentle bend, so a vehicle following it does not swing its
-  // heading at every vertex. Resampled to 10 points per piece, the lane graph's centerlines
-  // are coarser than SUMO's own lane shapes, and their corners, at joins and on rings,
-  // read as 10-20 m/s² jolts at 0.1 s. Each pass moves a corner inwards by at most a
-  // quarter of its shorter piece.
-  Polyline smoothed(int iterations) const {
-    std::vector<Vector2d> p = pts;
-    for (int it = 0; it < iterations && p.size() > 2; ++it) {
-      std::vector<Vector2d> q = {p.front()};
-      for (std::size_t i = 0; i + 1 < p.size(); ++i) {
-        if (i > 0) q.push_back(0.75 * p[i] + 0.25 * p[i + 1]);
-        if (i + 2 < p.size()) q.push_back(0.25 * p[i] + 0.75 * p[i + 1]);
-      }
-      q.push_back(p.back());
-      p = std::move(q);
-    }
-    Polyline out;
-    out.append(p);
-    return out;
-  }
-};
-
-struct Branch {
-  std::vector<maps::SegmentId> segments;
-  double length_m = 0.0;
-  double probability = 1.0;
-};
-
-// Enumerates successor paths from `start` until each covers `needed_m`, splitting the
-// probability equally at every fork; at most `max_branches` (the most probable are kept).
-std::vector<Branch> enumerate_branches(const maps::LaneGraph& g, maps::SegmentId start,
-                                       double needed_m, std::size_t max_branches) {
-  std::vector<Branch> open{{{start}, g.segment(start).length_m, 1.0}};
-  std::vector<Branch> done;
-  while (!open.empty()) {
-    Branch b = std::move(open.back());
-    open.pop_back();
-    const auto& last = g.segment(b.segments.back());
-    if (b.length_m >= needed_m || last.successors.empty() || b.segments.size() > 64) {
-      done.push_back(std::move(b));
-      continue;
-    }
-    const double p = b.probability / static_cast<double>(last.successors.size());
-    for (const auto succ : last.successors) {
-      Branch next = b;
-      next.segments.push_back(succ);
-      next.length_m += g.segment(succ).length_m;
-      next.probability = p;
-      open.push_back(std::move(next));
-    }
-    if (open.size() + done.size() > 4 * max_branches) {
-      // Too many forks for the horizon: keep the most probable open branches.
-      std::sort(open.begin(), open.end(),
-                [](const Branch& a, const Branch& c) { return a.probability > c.probability; });
-      open.resize(std::min(open.size(), max_branches));
-    }
-  }
-  std::stable_sort(done.begin(), done.end(),
-                   [](const Branch& a, const Branch& c) { return a.probability > c.probability; });
-  if (done.size() > max_branches) done.resize(max_branches);
-  return done;
-}
 
 // Speeds along a branch. SUMO's own drivers keep to each lane's speed limit scaled by
 // their speed factor, and netconvert gives turn lanes in junctions limits their curvature
@@ -240,8 +132,6 @@ double blend_weight(double time_s) {
   return 0.5 * (1.0 + std::cos(3.14159265358979323846 * time_s / kBlendS));
 }
 
-constexpr int kSmoothingPasses = 2;  // Polyline::smoothed on every branch
-
 class LaneFollowing final : public Predictor {
  public:
   std::string name() const override { return "lane"; }
@@ -273,18 +163,14 @@ class LaneFollowing final : public Predictor {
     const double start_limit = g.segment(*seg).speed_limit_mps;
     const double factor = start_limit > 0.0 ? std::max(1.0, v.speed_mps / start_limit) : 1.0;
     for (const auto& b : enumerate_branches(g, *seg, needed_m, kModes)) {
-      Polyline line;
-      std::vector<SpeedCap> caps;
-      for (const auto id : b.segments) {
-        const double limit = g.segment(id).speed_limit_mps;
-        caps.push_back({line.length(), limit > 0.0 ? factor * limit : v.speed_mps});
-        line.append(g.segment(id).centerline);
-      }
+      const internal::BranchLine bl = internal::branch_line(g, b);
+      const Polyline& line = bl.line;
       if (line.pts.size() < 2) continue;
-      // Smoothing shortens the path a little at its bends: the lanes' starts move along.
-      const double raw_length = line.length();
-      line = line.smoothed(kSmoothingPasses);
-      for (auto& c : caps) c.start_m *= raw_length > 0.0 ? line.length() / raw_length : 1.0;
+      std::vector<SpeedCap> caps;
+      for (std::size_t i = 0; i < bl.segment_start_m.size(); ++i) {
+        const double limit = bl.speed_limit_mps[i];
+        caps.push_back({bl.segment_start_m[i], limit > 0.0 ? factor * limit : v.speed_mps});
+      }
       const double s0 = line.project(v.center_m);
       caps.front().start_m = std::min(caps.front().start_m, s0);  // s0 < 0: before the lane
       const std::vector<double> along =

@@ -1,0 +1,136 @@
+#include "lane_paths.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lgt::predictor::internal {
+
+using Eigen::Vector2d;
+
+void Polyline::append(const std::vector<Vector2d>& more) {
+  for (const auto& p : more) {
+    if (!pts.empty() && (p - pts.back()).norm() < 1e-6) continue;
+    s.push_back(pts.empty() ? 0.0 : s.back() + (p - pts.back()).norm());
+    pts.push_back(p);
+  }
+}
+
+Vector2d Polyline::at(double d) const {
+  if (pts.size() == 1) return pts.front();
+  if (d <= 0.0) {
+    // Before the known lanes: a vehicle whose centre is still behind the start of its
+    // lane (its front has just entered it) is there.
+    const Vector2d dir = (pts[1] - pts[0]).normalized();
+    return pts.front() + dir * d;
+  }
+  if (d >= s.back()) {
+    // Beyond the known lanes: keep going straight along the last direction.
+    const Vector2d dir = (pts.back() - pts[pts.size() - 2]).normalized();
+    return pts.back() + dir * (d - s.back());
+  }
+  const auto it = std::upper_bound(s.begin(), s.end(), d);
+  const std::size_t i = static_cast<std::size_t>(it - s.begin());
+  const double a = (d - s[i - 1]) / std::max(1e-9, s[i] - s[i - 1]);
+  return pts[i - 1] + a * (pts[i] - pts[i - 1]);
+}
+
+Vector2d Polyline::direction(double d) const {
+  if (pts.size() < 2) return Vector2d(1.0, 0.0);
+  std::size_t i = 1;
+  if (d >= s.back()) {
+    i = pts.size() - 1;
+  } else if (d > 0.0) {
+    i = static_cast<std::size_t>(std::upper_bound(s.begin(), s.end(), d) - s.begin());
+  }
+  const Vector2d dir = pts[i] - pts[i - 1];
+  return dir.norm() > 1e-9 ? Vector2d(dir.normalized()) : Vector2d(1.0, 0.0);
+}
+
+double Polyline::project(const Vector2d& p) const {
+  double best = 1e18, best_s = 0.0;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const Vector2d ab = pts[i + 1] - pts[i];
+    const double len2 = std::max(1e-12, ab.squaredNorm());
+    const double a = std::clamp((p - pts[i]).dot(ab) / len2, i == 0 ? -1e9 : 0.0, 1.0);
+    const double d = (pts[i] + a * ab - p).squaredNorm();
+    if (d < best) {
+      best = d;
+      best_s = s[i] + a * std::sqrt(len2);
+    }
+  }
+  return best_s;
+}
+
+Polyline Polyline::smoothed(int iterations) const {
+  std::vector<Vector2d> p = pts;
+  for (int it = 0; it < iterations && p.size() > 2; ++it) {
+    std::vector<Vector2d> q = {p.front()};
+    for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+      if (i > 0) q.push_back(0.75 * p[i] + 0.25 * p[i + 1]);
+      if (i + 2 < p.size()) q.push_back(0.25 * p[i] + 0.75 * p[i + 1]);
+    }
+    q.push_back(p.back());
+    p = std::move(q);
+  }
+  Polyline out;
+  out.append(p);
+  return out;
+}
+
+std::vector<Branch> enumerate_branches(const maps::LaneGraph& g, maps::SegmentId start,
+                                       double needed_m, std::size_t max_branches) {
+  std::vector<Branch> open{{{start}, g.segment(start).length_m, 1.0}};
+  std::vector<Branch> done;
+  while (!open.empty()) {
+    Branch b = std::move(open.back());
+    open.pop_back();
+    const auto& last = g.segment(b.segments.back());
+    if (b.length_m >= needed_m || last.successors.empty() || b.segments.size() > 64) {
+      done.push_back(std::move(b));
+      continue;
+    }
+    const double p = b.probability / static_cast<double>(last.successors.size());
+    for (const auto succ : last.successors) {
+      Branch next = b;
+      next.segments.push_back(succ);
+      next.length_m += g.segment(succ).length_m;
+      next.probability = p;
+      open.push_back(std::move(next));
+    }
+    if (open.size() + done.size() > 4 * max_branches) {
+      // Too many forks for the horizon: keep the most probable open branches.
+      std::sort(open.begin(), open.end(),
+                [](const Branch& a, const Branch& c) { return a.probability > c.probability; });
+      open.resize(std::min(open.size(), max_branches));
+    }
+  }
+  std::stable_sort(done.begin(), done.end(),
+                   [](const Branch& a, const Branch& c) { return a.probability > c.probability; });
+  if (done.size() > max_branches) done.resize(max_branches);
+  return done;
+}
+
+double BranchLine::limit_at(double s) const {
+  double limit = speed_limit_mps.empty() ? 0.0 : speed_limit_mps.front();
+  for (std::size_t i = 0; i < segment_start_m.size() && segment_start_m[i] <= s; ++i) {
+    limit = speed_limit_mps[i];
+  }
+  return limit;
+}
+
+BranchLine branch_line(const maps::LaneGraph& g, const Branch& b) {
+  BranchLine out;
+  Polyline raw;
+  for (const auto id : b.segments) {
+    out.segment_start_m.push_back(raw.length());
+    out.speed_limit_mps.push_back(std::max(0.0, g.segment(id).speed_limit_mps));
+    raw.append(g.segment(id).centerline);
+  }
+  // Smoothing shortens the path a little at its bends: the lanes' starts move along.
+  out.line = raw.smoothed(kSmoothingPasses);
+  const double ratio = raw.length() > 0.0 ? out.line.length() / raw.length() : 1.0;
+  for (auto& s : out.segment_start_m) s *= ratio;
+  return out;
+}
+
+}  // namespace lgt::predictor::internal

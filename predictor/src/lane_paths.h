@@ -1,0 +1,60 @@
+// Internal: paths along the lane graph, shared by the lane-following baseline and the
+// candidate paths of the LGT lane decoder (features.cpp).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+#include "lgt/maps/lane_graph.h"
+
+namespace lgt::predictor::internal {
+
+// A polyline with cumulative arc length, for sampling positions at a distance.
+struct Polyline {
+  std::vector<Eigen::Vector2d> pts;
+  std::vector<double> s;  // cumulative arc length at each point
+  void append(const std::vector<Eigen::Vector2d>& more);
+  double length() const { return s.empty() ? 0.0 : s.back(); }
+  // The point at arc length d; before the start and beyond the end the first and the last
+  // piece are extended straight.
+  Eigen::Vector2d at(double d) const;
+  // Unit direction at arc length d (of the piece d falls on; the end pieces extended).
+  Eigen::Vector2d direction(double d) const;
+  // Arc length of the point of the polyline nearest to p; negative for a point behind the
+  // start (the first piece extended backwards), so that the distance to it stays lateral.
+  double project(const Eigen::Vector2d& p) const;
+  // Chaikin's corner cutting, `iterations` times (the end points stay): each corner of a
+  // lane polyline becomes a gentle bend, so a vehicle following it does not swing its
+  // heading at every vertex. Resampled to 10 points per piece, the lane graph's centerlines
+  // are coarser than SUMO's own lane shapes, and their corners, at joins and on rings,
+  // read as 10-20 m/s² jolts at 0.1 s. Each pass moves a corner inwards by at most a
+  // quarter of its shorter piece.
+  Polyline smoothed(int iterations) const;
+};
+
+struct Branch {
+  std::vector<maps::SegmentId> segments;
+  double length_m = 0.0;
+  double probability = 1.0;
+};
+
+// Enumerates successor paths from `start` until each covers `needed_m`, splitting the
+// probability equally at every fork; at most `max_branches` (the most probable are kept).
+std::vector<Branch> enumerate_branches(const maps::LaneGraph& g, maps::SegmentId start,
+                                       double needed_m, std::size_t max_branches);
+
+// Corner cutting passes applied to every branch polyline.
+inline constexpr int kSmoothingPasses = 2;
+
+// A branch's centerline, smoothed, with each segment's speed limit from where it starts
+// (arc lengths of the smoothed line).
+struct BranchLine {
+  Polyline line;
+  std::vector<double> segment_start_m;  // one per branch segment, ascending
+  std::vector<double> speed_limit_mps;  // one per branch segment (0 = unknown)
+  double limit_at(double s) const;
+};
+BranchLine branch_line(const maps::LaneGraph& g, const Branch& b);
+
+}  // namespace lgt::predictor::internal
