@@ -34,7 +34,7 @@ struct CollectArgs {
   double min_history_s = 1.0;
   bool skip_existing = false;
   bool quiet = false;
-  predictor::FeatureOptions features;
+  predictor::FeatureOptions features;  // with the lane decoder's candidate paths
 };
 
 // A bare name means the bundled scenarios/<name>/<name>.sumocfg.

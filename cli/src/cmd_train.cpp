@@ -112,6 +112,16 @@ int run(TrainArgs& a) {
   o.features = features;
   o.model.history_steps = features.history_steps;
   o.model.lane_points = features.lane_points;
+  if (o.model.decoder == "lane") {
+    if (features.max_paths <= 0) {
+      throw InputError(
+          "train: --decoder lane needs candidate paths, the shards have none (written before "
+          "dataset format 2): collect them again");
+    }
+    o.model.max_paths = features.max_paths;
+    o.model.path_points = features.path_points;
+    o.model.path_spacing_m = features.path_spacing_m;
+  }
   std::fprintf(stderr, "train: %zu train / %zu val samples loaded in %.1f s\n", train.size(),
                val.size(),
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -180,8 +190,10 @@ void add(CLI::App& app) {
   cmd->add_option("--decoder", o.model.decoder,
                   "what the header emits: kinematic (acceleration + curvature integrated from the\n"
                   "current state, within the kinematic limits), bezier (degree-5 curve from the\n"
-                  "current state), direct (the paper's 60 x 2 coordinates)")
-      ->check(CLI::IsMember({"kinematic", "bezier", "direct"}))
+                  "current state), lane (progress and offset along candidate paths of the lane\n"
+                  "graph, the modes the most probable path x profile candidates), direct (the\n"
+                  "paper's 60 x 2 coordinates)")
+      ->check(CLI::IsMember({"kinematic", "bezier", "lane", "direct"}))
       ->capture_default_str();
   cmd->add_option("--cls-loss", o.loss.cls_loss,
                   "confidence loss: ce (cross-entropy against the best mode) or margin (the "

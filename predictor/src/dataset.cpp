@@ -29,6 +29,7 @@ struct Reader {
   std::size_t size, pos = 0;
   const std::string& path;
   std::size_t base = 0;  // file offset of data[0]
+  std::uint32_t version = kShardVersion;
   void need(std::size_t n, const char* what) const {
     if (size - pos < n) {
       throw InputError("dataset shard " + path + ": truncated (" + what + " at byte " +
@@ -144,6 +145,12 @@ std::string encode_record(const Sample& s) {
     }
   }
   put_array(r, s.future);
+  // Version 2: the lane decoder's candidate paths.
+  put<std::uint32_t>(r, static_cast<std::uint32_t>(f.num_paths));
+  put<std::uint32_t>(r, static_cast<std::uint32_t>(f.num_paths > 0 ? f.path_points : 0));
+  put<float>(r, static_cast<float>(f.path_spacing_m));
+  put_array(r, f.paths);
+  put_array(r, f.path_info);
   return r;
 }
 
@@ -198,6 +205,18 @@ Sample decode_record(Reader& rd) {
     f.lateral[std::size_t(i) * L + j] = m;
   }
   rd.get_array(s.future, std::size_t(horizon) * 2, "future");
+  if (rd.version >= 2) {
+    f.num_paths = static_cast<int>(rd.get<std::uint32_t>("paths"));
+    f.path_points = static_cast<int>(rd.get<std::uint32_t>("paths"));
+    f.path_spacing_m = rd.get<float>("paths");
+    if (f.num_paths > 64 || f.path_points > 4096 || (f.num_paths > 0 && f.path_points < 2)) {
+      throw InputError("dataset shard " + rd.path +
+                       ": corrupted record (implausible path counts at byte " +
+                       std::to_string(rd.base + rd.pos) + ")");
+    }
+    rd.get_array(f.paths, std::size_t(f.num_paths) * f.path_points * kPathFeatures, "paths");
+    rd.get_array(f.path_info, std::size_t(f.num_paths) * kPathInfo, "path info");
+  }
   return s;
 }
 
@@ -215,9 +234,10 @@ ShardInfo parse_header(Reader& rd) {
   rd.pos = sizeof(kMagic);
   ShardInfo info;
   info.version = rd.get<std::uint32_t>("version");
-  if (info.version != kShardVersion) {
+  rd.version = info.version;
+  if (info.version < 1 || info.version > kShardVersion) {
     throw InputError("dataset shard " + rd.path + ": format version " +
-                     std::to_string(info.version) + ", this build reads version " +
+                     std::to_string(info.version) + ", this build reads versions 1 to " +
                      std::to_string(kShardVersion));
   }
   info.header_json = rd.get_string("header");
@@ -295,7 +315,7 @@ std::vector<Sample> read_shard(const std::string& path, ShardInfo* info_out) {
       throw InputError("dataset shard " + path + ": record " + std::to_string(n) +
                        " is corrupted (checksum mismatch at byte " + std::to_string(rd.pos) + ")");
     }
-    Reader sub{rec, len, 0, path, rd.pos};
+    Reader sub{rec, len, 0, path, rd.pos, info.version};
     out.push_back(decode_record(sub));
     if (sub.pos != len) {
       throw InputError("dataset shard " + path + ": record " + std::to_string(n) +

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <optional>
 
+#include "lane_paths.h"
 #include "lgt/maps/error.h"
 
 namespace lgt::predictor {
@@ -83,6 +86,80 @@ void fill_agent(float* out, sim::HistoryView hist, const sim::VehicleState& now,
   }
 }
 
+constexpr int kPathSmoothingPasses = 4;
+
+// The lane decoder's candidate paths: successor paths of the target's lane (the most
+// probable first) and of its left and right neighbours; straight ahead when the target is
+// on no known lane.
+void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::LaneGraph& graph,
+                const Frame& frame, const FeatureOptions& opt) {
+  const int N = opt.path_points;
+  const double step = opt.path_spacing_m;
+  out.path_points = N;
+  out.path_spacing_m = step;
+  std::vector<Eigen::Vector2d> pts(N), tmp(N);
+  const auto add = [&](PathKind kind, const std::function<Eigen::Vector2d(double)>& at,
+                       const std::function<double(double)>& limit, double offset, double prior) {
+    for (int n = 0; n < N; ++n) pts[n] = at(n * step);
+    // Binomial smoothing, the end points fixed: the lane graph's centerlines keep corners of
+    // 10-20 degrees at some joins even after corner cutting, and a mode that follows a
+    // corner turns within one 0.1 s step (an acceleration spike). Four passes spread a
+    // corner over about +-3 m and move a 10 m radius bend inwards by about 0.4 m.
+    for (int pass = 0; pass < kPathSmoothingPasses && N > 2; ++pass) {
+      tmp = pts;
+      for (int n = 1; n + 1 < N; ++n) pts[n] = 0.25 * tmp[n - 1] + 0.5 * tmp[n] + 0.25 * tmp[n + 1];
+    }
+    for (int n = 0; n < N; ++n) {
+      const Eigen::Vector2d p = frame.point(pts[n]);
+      out.paths.push_back(static_cast<float>(p.x()));
+      out.paths.push_back(static_cast<float>(p.y()));
+      out.paths.push_back(static_cast<float>(limit(n * step)));
+    }
+    out.path_info.push_back(static_cast<float>(static_cast<int>(kind)));
+    out.path_info.push_back(static_cast<float>(offset));
+    out.path_info.push_back(static_cast<float>(prior));
+    ++out.num_paths;
+  };
+  const auto seg = graph.size() > 0 && !v.lane_id.empty()
+                       ? graph.locate(v.lane_id, std::max(0.0, v.lane_pos_m - 0.5 * v.length_m))
+                       : std::nullopt;
+  if (seg) {
+    const auto& own = graph.segment(*seg);
+    std::vector<std::pair<PathKind, maps::SegmentId>> starts = {{PathKind::kOwnLane, *seg}};
+    if (own.left) starts.emplace_back(PathKind::kLeftLane, *own.left);
+    if (own.right) starts.emplace_back(PathKind::kRightLane, *own.right);
+    constexpr int kPerNeighbour = 2;
+    const int neighbours = static_cast<int>(starts.size()) - 1;
+    const double reach_m = std::min(N * step, v.speed_mps * 6.0 + 60.0);
+    for (const auto& [kind, start] : starts) {
+      const int room = opt.max_paths - out.num_paths;
+      const int quota = kind == PathKind::kOwnLane
+                            ? std::max(1, opt.max_paths - kPerNeighbour * neighbours)
+                            : kPerNeighbour;
+      if (room <= 0) break;
+      const double needed_m = reach_m + graph.segment(start).length_m;
+      for (const auto& b : internal::enumerate_branches(
+               graph, start, needed_m, static_cast<std::size_t>(std::min(room, quota)))) {
+        const internal::BranchLine bl = internal::branch_line(graph, b);
+        if (bl.line.pts.size() < 2) continue;
+        const double s0 = bl.line.project(v.center_m);
+        const Eigen::Vector2d dir = bl.line.direction(s0);
+        const Eigen::Vector2d rel = v.center_m - bl.line.at(s0);
+        add(
+            kind, [&](double d) { return bl.line.at(s0 + d); },
+            [&](double d) { return bl.limit_at(s0 + d); }, dir.x() * rel.y() - dir.y() * rel.x(),
+            b.probability);
+      }
+    }
+  }
+  if (out.num_paths == 0) {
+    const Eigen::Vector2d dir(std::cos(v.heading_rad), std::sin(v.heading_rad));
+    add(
+        PathKind::kStraight, [&](double d) { return Eigen::Vector2d(v.center_m + d * dir); },
+        [&](double) { return v.speed_mps; }, 0.0, 1.0);
+  }
+}
+
 }  // namespace
 
 void SceneFeatures::validate() const {
@@ -97,6 +174,8 @@ void SceneFeatures::validate() const {
   need(lanes.size(), std::size_t(num_lanes) * lane_points * kLaneFeatures, "lanes");
   need(relations.size(), std::size_t(kRelationKinds) * num_lanes * num_lanes, "relations");
   need(lateral.size(), std::size_t(num_lanes) * num_lanes, "lateral");
+  need(paths.size(), std::size_t(num_paths) * path_points * kPathFeatures, "paths");
+  need(path_info.size(), std::size_t(num_paths) * kPathInfo, "path_info");
 }
 
 int category_of_history(int observed_steps, int history_steps) {
@@ -220,6 +299,7 @@ SceneFeatures build_features(const sim::SceneSnapshot& snapshot, const sim::Hist
       }
     }
   }
+  if (opt.max_paths > 0) fill_paths(out, *target, graph, frame, opt);
   return out;
 }
 

@@ -1,8 +1,10 @@
 // The LGT network (paper section III), its loss and its checkpoint container.
+#include <Eigen/Core>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <sstream>
 
 #include "binary_io.h"
@@ -16,6 +18,44 @@ namespace lgt::predictor::detail {
 using torch::indexing::Slice;
 
 // ---- batching ------------------------------------------------------------------------
+
+namespace {
+
+void collate_paths(const std::vector<const SceneFeatures*>& scenes, const LgtModelOptions& o,
+                   LgtBatch& b) {
+  const int64_t B = static_cast<int64_t>(scenes.size()), N = o.path_points;
+  int64_t M = 1;
+  for (const auto* s : scenes) {
+    if (s->num_paths < 1) {
+      throw InputError(
+          "LGT input: the lane decoder needs candidate paths, the scene has none (dataset "
+          "shards written before format version 2: collect them again)");
+    }
+    if (s->path_points != N || std::abs(s->path_spacing_m - o.path_spacing_m) > 1e-6) {
+      throw InputError("LGT input: scene paths have " + std::to_string(s->path_points) +
+                       " points " + std::to_string(s->path_spacing_m) +
+                       " m apart, the model expects " + std::to_string(N) + " points " +
+                       std::to_string(o.path_spacing_m) + " m apart");
+    }
+    M = std::max<int64_t>(M, std::min<int64_t>(s->num_paths, o.max_paths));
+  }
+  b.paths = torch::zeros({B, M, N, kPathFeatures});
+  b.path_info = torch::zeros({B, M, kPathInfo});
+  b.path_mask = torch::zeros({B, M}, torch::kBool);
+  float* pp = b.paths.data_ptr<float>();
+  float* pi = b.path_info.data_ptr<float>();
+  bool* pm = b.path_mask.data_ptr<bool>();
+  for (int64_t i = 0; i < B; ++i) {
+    const SceneFeatures& s = *scenes[i];
+    const int64_t m = std::min<int64_t>(s.num_paths, M);
+    std::memcpy(pp + i * M * N * kPathFeatures, s.paths.data(),
+                m * N * kPathFeatures * sizeof(float));
+    std::memcpy(pi + i * M * kPathInfo, s.path_info.data(), m * kPathInfo * sizeof(float));
+    for (int64_t k = 0; k < m; ++k) pm[i * M + k] = true;
+  }
+}
+
+}  // namespace
 
 LgtBatch collate(const std::vector<const SceneFeatures*>& scenes, const LgtModelOptions& o) {
   const int64_t B = static_cast<int64_t>(scenes.size());
@@ -66,6 +106,7 @@ LgtBatch collate(const std::vector<const SceneFeatures*>& scenes, const LgtModel
       for (int64_t c = 0; c < nl; ++c) lat[(i * L + r) * L + c] = s.lateral[r * nl + c] + 1;
     }
   }
+  if (o.decoder == "lane") collate_paths(scenes, o, b);
   return b;
 }
 
@@ -224,6 +265,21 @@ torch::Tensor knot_interpolation(int64_t knots, int64_t H) {
   return w;
 }
 
+// Speed after each step from v0 under bounded acceleration knots (tanh-squashed), never
+// below 0; returns the mean speed over each step [.., H].
+torch::Tensor step_speeds(const torch::Tensor& accel_raw, const torch::Tensor& v0,
+                          const LgtModelOptions& o) {
+  const int64_t H = o.horizon_steps;
+  const auto w = knot_interpolation(accel_raw.size(-1), H).to(accel_raw.options());
+  const auto ta = torch::tanh(accel_raw);
+  const auto accel =
+      torch::matmul(torch::where(ta < 0, ta * o.max_decel_mps2, ta * o.max_accel_mps2), w);
+  const auto v_end = (v0 + torch::cumsum(accel * kStepS, -1)).clamp_min(0.0);
+  const auto v_start =
+      torch::cat({v0.expand_as(v_end).slice(-1, 0, 1), v_end.slice(-1, 0, H - 1)}, -1);
+  return 0.5 * (v_start + v_end);
+}
+
 // [H, degree + 1]: Bernstein polynomials at s = (t + 1) / H.
 torch::Tensor bernstein(int64_t H) {
   auto b = torch::zeros({H, kBezierDegree + 1});
@@ -246,14 +302,8 @@ torch::Tensor decode_kinematic(const torch::Tensor& raw, const torch::Tensor& ve
   const auto w = knot_interpolation(n, H).to(raw.options());
   const auto knots = raw.view({B, K, 2, n});
   // Interpolating bounded knot values keeps every step within the same bounds.
-  const auto ta = torch::tanh(knots.select(2, 0));
-  const auto a_knots = torch::where(ta < 0, ta * o.max_decel_mps2, ta * o.max_accel_mps2);
-  const auto accel = torch::matmul(a_knots, w);                          // [B, K, H]
+  const auto v = step_speeds(knots.select(2, 0), velocity.norm(2, -1).view({B, 1, 1}), o);
   const auto steer = torch::matmul(torch::tanh(knots.select(2, 1)), w);  // [B, K, H] in [-1, 1]
-  const auto v0 = velocity.norm(2, -1).view({B, 1, 1});
-  const auto v_end = (v0 + torch::cumsum(accel * kStepS, -1)).clamp_min(0.0);  // no reversing
-  const auto v_start = torch::cat({v0.expand({B, K, 1}), v_end.slice(-1, 0, H - 1)}, -1);
-  const auto v = 0.5 * (v_start + v_end);  // mean speed over each step
   // |kappa| <= max curvature and |v^2 kappa| <= max lateral acceleration.
   const auto kappa_cap = torch::minimum(torch::full_like(v, o.max_curvature_per_m),
                                         o.max_lat_accel_mps2 / (v * v).clamp_min(1e-6));
@@ -278,10 +328,86 @@ torch::Tensor decode_bezier(const torch::Tensor& raw, const torch::Tensor& veloc
   return torch::matmul(bernstein(H).to(raw.options()), control);  // [B, K, H, 2]
 }
 
+// The lane decoder's lateral offset is a function of a progress clock u that advances
+// with the distance driven at low speed and with time at speed: du/dt = min(v / 8 m,
+// 1 / 1.5 s). A stopped vehicle does not slide sideways, a fast one changes lanes over
+// seconds, not metres. The target's own offset fades out over u in [0, 2] (a cosine); the
+// learned offset is a uniform cubic B-spline in u with one control point per unit whose
+// first three (at u = -1, 0, 1) are zero, so offset and heading relative to the path start
+// at 0. Bounded control points bound the offset (a convex combination), its slope and
+// curvature in u, and with du/dt <= 1 / 1.5 s and d2u/dt2 <= a / 8 m the lateral
+// acceleration it adds (see the decoder test).
+constexpr double kLateralUnitM = 8.0;
+constexpr double kLateralUnitS = 1.5;
+constexpr double kFadeUnits = 2.0;
+constexpr int64_t kLateralControls = 5;  // u <= 6 s / 1.5 s = 4, the last control at 6
+
+// Uniform cubic B-spline basis at x (in control spacings from its centre).
+torch::Tensor cubic_bspline(const torch::Tensor& x) {
+  const auto a = x.abs();
+  const auto inner = 2.0 / 3.0 - a * a + 0.5 * a * a * a;
+  const auto outer = (2.0 - a).clamp_min(0.0).pow(3) / 6.0;
+  return torch::where(a < 1.0, inner, outer);
+}
+
+// Values of `table` [B, M, N, 2] at fractional indices idx [B, M, J, H] (linear, clamped to
+// the table) -> [B, M, J, H, 2].
+torch::Tensor lookup(const torch::Tensor& table, const torch::Tensor& idx) {
+  const int64_t N = table.size(2), J = idx.size(2), H = idx.size(3);
+  const auto i0 = idx.floor().clamp(0, N - 2);
+  const auto f = (idx - i0).clamp(0.0, 1.0).unsqueeze(-1);
+  const auto src = table.unsqueeze(2).expand({table.size(0), table.size(1), J, N, 2});
+  const auto at = [&](const torch::Tensor& i) {
+    return src.gather(3, i.to(torch::kLong).unsqueeze(-1).expand({i.size(0), i.size(1), J, H, 2}));
+  };
+  return at(i0) * (1.0 - f) + at(i0 + 1) * f;
+}
+
 }  // namespace
+
+torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
+                          const torch::Tensor& path_info, const torch::Tensor& speed,
+                          const LgtModelOptions& o) {
+  const int64_t B = raw.size(0), M = raw.size(1), J = raw.size(2), n = o.decoder_knots;
+  const int64_t H = o.horizon_steps;
+  const int64_t n_lat = kLateralControls;
+  TORCH_CHECK(raw.dim() == 4 && raw.size(3) == n + n_lat, "lane decoder: raw must be [B, M, J, ",
+              n + n_lat, "]");
+  TORCH_CHECK(paths.dim() == 4 && paths.size(0) == B && paths.size(1) == M &&
+                  paths.size(3) == kPathFeatures,
+              "lane decoder: paths must be [B, M, N, ", kPathFeatures, "]");
+  const auto v = step_speeds(raw.slice(-1, 0, n), speed.view({B, 1, 1, 1}), o);  // [B,M,J,H]
+  const auto s = torch::cumsum(v * kStepS, -1);
+  const auto pos = paths.slice(-1, 0, 2);  // [B,M,N,2]
+  // Unit tangents per point (central differences), for the normal of the offset.
+  const auto ahead = torch::cat({pos.slice(2, 1), pos.slice(2, -1) * 2 - pos.slice(2, -2, -1)}, 2);
+  const auto behind =
+      torch::cat({pos.slice(2, 0, 1) * 2 - pos.slice(2, 1, 2), pos.slice(2, 0, -1)}, 2);
+  const auto tangent_raw = ahead - behind;
+  const auto tangent = tangent_raw / tangent_raw.norm(2, -1, true).clamp_min(1e-6);
+  const auto idx = s / o.path_spacing_m;
+  const auto centre = lookup(pos, idx);  // [B,M,J,H,2]
+  auto dir = lookup(tangent, idx);
+  dir = dir / dir.norm(2, -1, true).clamp_min(1e-6);
+  const auto normal = torch::stack({-dir.select(-1, 1), dir.select(-1, 0)}, -1);
+  // Offset: the target's own, faded out along a cosine, plus the learned one, both over
+  // the progress clock u.
+  const auto u =
+      torch::cumsum(torch::clamp_max(v / kLateralUnitM, 1.0 / kLateralUnitS) * kStepS, -1);
+  const auto fade = torch::where(u < kFadeUnits, 0.5 * (1.0 + torch::cos(M_PI * u / kFadeUnits)),
+                                 torch::zeros_like(u));
+  const auto centres = torch::arange(n_lat, raw.options()) + 2.0;  // control points at 2L ...
+  const auto basis = cubic_bspline(u.unsqueeze(-1) - centres);     // [B,M,J,H,n_lat]
+  const auto control = torch::tanh(raw.slice(-1, n, n + n_lat)) * o.max_lateral_offset_m;
+  const auto learned = (basis * control.unsqueeze(3)).sum(-1);  // [B,M,J,H]
+  const auto d0 = path_info.select(-1, 1).view({B, M, 1, 1});
+  const auto offset = d0 * fade + learned;  // [B,M,J,H]
+  return (centre + offset.unsqueeze(-1) * normal).reshape({B, M * J, H, 2});
+}
 
 int64_t decoder_outputs(const LgtModelOptions& o) {
   if (o.decoder == "kinematic") return 2 * int64_t(o.decoder_knots);
+  if (o.decoder == "lane") return int64_t(o.decoder_knots) + kLateralControls;
   if (o.decoder == "bezier") return 2 * (kBezierDegree - 1);
   return 2 * int64_t(o.horizon_steps);
 }
@@ -292,6 +418,7 @@ torch::Tensor decode_trajectories(const torch::Tensor& raw, const torch::Tensor&
               "decoder: raw values must be [B, K, ", decoder_outputs(o), "]");
   TORCH_CHECK(velocity.dim() == 2 && velocity.size(0) == raw.size(0) && velocity.size(1) == 2,
               "decoder: velocity must be [B, 2]");
+  TORCH_CHECK(o.decoder != "lane", "decoder: the lane decoder needs paths (decode_lane)");
   if (o.decoder == "kinematic") return decode_kinematic(raw, velocity, o);
   if (o.decoder == "bezier") return decode_bezier(raw, velocity, o);
   return raw.view({raw.size(0), raw.size(1), o.horizon_steps, 2}) * o.pos_scale_m;
@@ -308,6 +435,28 @@ torch::nn::ModuleList make_layers(torch::nn::Module& parent, const char* name, i
     list->push_back(TransformerLayer(o.d_model, o.heads, int64_t(o.ffn_mult) * o.d_model));
   }
   return list;
+}
+
+// The path encoder's input: kPathSamples points of each path (x, y, speed limit; evenly
+// spread over its length), the one-hot kind, the target's offset and the fork prior.
+constexpr int64_t kPathSamples = 15;
+constexpr int64_t kPathKinds = 4;
+constexpr int64_t kPathEncoderInputs = kPathSamples * kPathFeatures + kPathKinds + 2;
+
+torch::Tensor path_encoder_input(const LgtBatch& b, const LgtModelOptions& o) {
+  const int64_t N = b.paths.size(2);
+  std::vector<int64_t> pick(kPathSamples);
+  for (int64_t i = 0; i < kPathSamples; ++i) pick[i] = i * (N - 1) / (kPathSamples - 1);
+  const auto sel = b.paths.index_select(2, torch::tensor(pick, torch::kLong));  // [B,M,S,3]
+  const auto scale =
+      torch::tensor({1.0 / o.pos_scale_m, 1.0 / o.pos_scale_m, 1.0 / 30.0}, torch::kFloat);
+  const auto pts = (sel * scale).flatten(2);  // [B,M,S*3]
+  const auto kind =
+      torch::one_hot(b.path_info.select(-1, 0).round().clamp(0, kPathKinds - 1).to(torch::kLong),
+                     kPathKinds)
+          .to(torch::kFloat);
+  const auto rest = b.path_info.slice(-1, 1, 3) * torch::tensor({1.0 / 3.5, 1.0}, torch::kFloat);
+  return torch::cat({pts, kind, rest}, -1);
 }
 
 TransformerLayer layer_at(const torch::nn::ModuleList& list, size_t i) {
@@ -363,7 +512,14 @@ LgtModelImpl::LgtModelImpl(const LgtModelOptions& o) : options(o) {
   l2a = make_layers(*this, "l2a", o.l2a_layers, o);
   a2a = make_layers(*this, "a2a", o.a2a_layers, o);
   header = register_module("header", torch::nn::ModuleList());
-  for (int k = 0; k < o.modes; ++k) header->push_back(Mlp(D, 2 * D, decoder_outputs(o) + 1));
+  if (o.decoder == "lane") {
+    path_encoder = register_module("path_encoder", Mlp(kPathEncoderInputs, D, D));
+    path_context = register_module("path_context", TransformerLayer(D, o.heads, ffn));
+    path_header = register_module("path_header",
+                                  Mlp(2 * D, 2 * D, o.path_profiles * (decoder_outputs(o) + 1)));
+  } else {
+    for (int k = 0; k < o.modes; ++k) header->push_back(Mlp(D, 2 * D, decoder_outputs(o) + 1));
+  }
 }
 
 LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
@@ -412,8 +568,27 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
     a = fuse(layer_at(a2a, i), a, a, a_pos, a_pos, batch.agent_mask, o.a2a_neighbors, local);
   }
 
-  // Header: one MLP per mode on the target agent's feature, then the decoder.
   const auto target = a.select(1, 0);  // [B, D]
+  if (o.decoder == "lane") {
+    // Lane decoder: each candidate path, encoded and attending to the fused agents and
+    // lanes, with the target's feature -> per profile a confidence and the knots.
+    TORCH_CHECK(batch.paths.defined(), "LGT: the lane decoder needs candidate paths");
+    const int64_t M = batch.paths.size(1), J = o.path_profiles, n = decoder_outputs(o);
+    auto p = path_encoder(path_encoder_input(batch, o));  // [B,M,D]
+    const auto ctx = torch::cat({a, l}, 1);
+    const auto ctx_mask = torch::cat({batch.agent_mask, batch.lane_mask}, 1);
+    p = path_context->forward(p, ctx, ctx_mask);
+    const auto y = path_header(torch::cat({p, target.unsqueeze(1).expand({B, M, D})}, -1))
+                       .view({B, M, J, n + 1});
+    const auto speed = batch.agents.select(1, 0).select(1, T - 1).slice(-1, 6, 8).norm(2, -1);
+    LgtOutput out;
+    out.trajectories = decode_lane(y.slice(-1, 0, n), batch.paths, batch.path_info, speed, o);
+    out.mode_valid = batch.path_mask.unsqueeze(2).expand({B, M, J}).reshape({B, M * J});
+    out.confidences =
+        y.select(-1, n).reshape({B, M * J}).masked_fill(out.mode_valid.logical_not(), -1e9);
+    return out;
+  }
+  // Header: one MLP per mode on the target agent's feature, then the decoder.
   std::vector<torch::Tensor> ys;
   for (size_t k = 0; k < header->size(); ++k)
     ys.push_back(header->ptr<MlpImpl>(k)->forward(target));
@@ -423,6 +598,81 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
   return {decode_trajectories(y.slice(-1, 0, n), velocity, o), y.select(-1, n)};
 }
 
+// ---- mode selection --------------------------------------------------------------------
+
+LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o) {
+  if (o.decoder != "lane") return out;
+  const auto traj = out.trajectories.detach().contiguous();
+  const auto prob = torch::softmax(out.confidences.detach(), -1).contiguous();
+  const auto valid = out.mode_valid.contiguous();
+  const int64_t B = traj.size(0), C = traj.size(1), H = traj.size(2);
+  const int64_t K = std::min(k, C);
+  LgtOutput sel;
+  sel.trajectories = torch::zeros({B, K, H, 2});
+  sel.confidences = torch::full({B, K}, -1e9);
+  sel.mode_valid = torch::zeros({B, K}, torch::kBool);
+  const float* tp = traj.data_ptr<float>();
+  const float* pp = prob.data_ptr<float>();
+  const bool* vp = valid.data_ptr<bool>();
+  float* st = sel.trajectories.data_ptr<float>();
+  float* sc = sel.confidences.data_ptr<float>();
+  bool* sv = sel.mode_valid.data_ptr<bool>();
+  const double r2 = o.mode_nms_m * o.mode_nms_m;
+  std::vector<int64_t> order(C), chosen, owner(C);
+  std::vector<double> mass(C);
+  for (int64_t b = 0; b < B; ++b) {
+    const float* pb = pp + b * C;
+    const auto end = [&](int64_t c) {
+      const float* e = tp + ((b * C + c) * H + H - 1) * 2;
+      return Eigen::Vector2d(e[0], e[1]);
+    };
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int64_t x, int64_t y) { return pb[x] > pb[y]; });
+    chosen.clear();
+    std::fill(owner.begin(), owner.end(), -1);
+    // Greedy: a candidate ending near a chosen one is merged into it (its owner).
+    for (const int64_t c : order) {
+      if (!vp[b * C + c]) continue;
+      for (const int64_t q : chosen) {
+        if ((end(c) - end(q)).squaredNorm() < r2) {
+          owner[c] = q;
+          break;
+        }
+      }
+      if (owner[c] < 0 && static_cast<int64_t>(chosen.size()) < K) {
+        owner[c] = c;
+        chosen.push_back(c);
+      }
+    }
+    // Fewer distinct endings than K: the most probable merged ones fill the rest.
+    for (const int64_t c : order) {
+      if (static_cast<int64_t>(chosen.size()) >= K) break;
+      if (vp[b * C + c] && owner[c] >= 0 && owner[c] != c) {
+        owner[c] = c;
+        chosen.push_back(c);
+      }
+    }
+    for (const int64_t q : chosen) mass[q] = 0.0;
+    double total = 0.0;
+    for (int64_t c = 0; c < C; ++c) {
+      if (owner[c] >= 0 && vp[b * C + c]) {
+        mass[owner[c]] += pb[c];
+        total += pb[c];
+      }
+    }
+    for (std::size_t i = 0; i < chosen.size(); ++i) {
+      const int64_t q = chosen[i];
+      std::memcpy(st + (b * K + static_cast<int64_t>(i)) * H * 2, tp + (b * C + q) * H * 2,
+                  H * 2 * sizeof(float));
+      sc[b * K + static_cast<int64_t>(i)] =
+          static_cast<float>(std::log(std::max(1e-12, mass[q] / std::max(1e-12, total))));
+      sv[b * K + static_cast<int64_t>(i)] = true;
+    }
+  }
+  return sel;
+}
+
 // ---- loss ----------------------------------------------------------------------------
 
 LossParts lgt_loss(const LgtOutput& out, const torch::Tensor& gt, const LgtLossOptions& lo) {
@@ -430,8 +680,9 @@ LossParts lgt_loss(const LgtOutput& out, const torch::Tensor& gt, const LgtLossO
   const int64_t B = traj.size(0), K = traj.size(1);
   TORCH_CHECK(gt.dim() == 3 && gt.size(0) == B && gt.size(1) == traj.size(2) && gt.size(2) == 2,
               "loss: ground truth must be [B, T', 2]");
-  const auto fde = (traj.select(2, -1) - gt.select(1, -1).unsqueeze(1)).norm(2, -1);  // [B,K]
-  const auto best = std::get<1>(fde.detach().min(1));                                 // [B]
+  auto fde = (traj.select(2, -1) - gt.select(1, -1).unsqueeze(1)).norm(2, -1).detach();  // [B,K]
+  if (out.mode_valid.defined()) fde = fde.masked_fill(out.mode_valid.logical_not(), 1e18);
+  const auto best = std::get<1>(fde.min(1));  // [B]
   const auto rows = torch::arange(B);
   const auto tb = traj.index({rows, best});  // [B,T',2]
   LossParts p;
@@ -444,7 +695,8 @@ LossParts lgt_loss(const LgtOutput& out, const torch::Tensor& gt, const LgtLossO
     p.cls = torch::nn::functional::cross_entropy(c, best);
   } else {
     const auto cb = c.gather(1, best.unsqueeze(1));  // [B,1]
-    const auto others = torch::ones({B, K}).scatter(1, best.unsqueeze(1), 0.0);
+    auto others = torch::ones({B, K}).scatter(1, best.unsqueeze(1), 0.0);
+    if (out.mode_valid.defined()) others = others * out.mode_valid.to(torch::kFloat);
     const auto margin = torch::relu(c + lo.cls_margin - cb) * others;
     p.cls = K > 1 ? margin.sum() / double(B * (K - 1)) : margin.sum() * 0.0;
   }

@@ -23,9 +23,14 @@ struct LgtBatch {
   torch::Tensor lane_mask;   // [B, L] bool
   torch::Tensor relations;   // [B, 6, L, L] float (M_p, M_s, M_l, M_r, M_pre_spd, M_suc_spd)
   torch::Tensor lateral;     // [B, L, L] int64: LaneMark + 1, 0 = no lateral neighbour
+  // Candidate paths (decoder "lane" only; undefined otherwise).
+  torch::Tensor paths;      // [B, M, N, kPathFeatures] float, raw units
+  torch::Tensor path_info;  // [B, M, kPathInfo] float
+  torch::Tensor path_mask;  // [B, M] bool
   int64_t size() const { return agents.size(0); }
 };
-// Throws lgt::InputError when a scene's T or P differs from the model's.
+// Throws lgt::InputError when a scene's T or P differs from the model's, or when the lane
+// decoder gets a scene without candidate paths or with another path layout.
 LgtBatch collate(const std::vector<const SceneFeatures*>& scenes, const LgtModelOptions& o);
 
 // ---- building blocks -----------------------------------------------------------------
@@ -112,11 +117,29 @@ int64_t decoder_outputs(const LgtModelOptions& o);
 // curvature limits (see predictor/README.md, "Decoders").
 torch::Tensor decode_trajectories(const torch::Tensor& raw, const torch::Tensor& velocity,
                                   const LgtModelOptions& o);
+// Lane decoder: raw [B, M, J, decoder_outputs] (decoder_knots acceleration knots, then
+// the lateral offset's B-spline control points) per path and profile, paths / path_info as
+// in LgtBatch, speed [B] at t = 0 -> [B, M * J, T', 2] positions (target frame). Progress
+// along the path is integrated from the current speed with the kinematic decoder's
+// acceleration limits (never reversing); the offset from the path starts at the target's
+// own (path_info offset) and fades out, plus a learned smooth offset bounded by
+// max_lateral_offset_m; both are functions of the distance driven, so a stopped vehicle
+// does not move sideways (see lgt_model.cpp).
+torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
+                          const torch::Tensor& path_info, const torch::Tensor& speed,
+                          const LgtModelOptions& o);
 
 struct LgtOutput {
   torch::Tensor trajectories;  // [B, K, T', 2] metres, target frame
   torch::Tensor confidences;   // [B, K] (softmax gives probabilities)
+  torch::Tensor mode_valid;    // [B, K] bool; undefined = all valid
 };
+
+// The forecast's `k` modes from the model output: for the lane decoder, the most probable
+// valid candidates, a candidate ending within o.mode_nms_m of a more probable chosen one
+// merged into it (its probability added); other decoders' output unchanged. The result's
+// confidences are log-probabilities (softmax gives the merged, renormalised ones).
+LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o);
 
 struct LgtModelImpl : torch::nn::Module {
   explicit LgtModelImpl(const LgtModelOptions& options);
@@ -129,6 +152,11 @@ struct LgtModelImpl : torch::nn::Module {
   torch::nn::ModuleList lgt{nullptr};  // MapNet / LGT layers
   torch::nn::ModuleList a2l{nullptr}, l2l{nullptr}, l2a{nullptr}, a2a{nullptr};  // FusionNet
   torch::nn::ModuleList header{nullptr};  // one Mlp per mode: decoder_outputs + 1
+  // Lane decoder: path encoder, one attention layer of the paths over the fused agents and
+  // lanes, one header shared by the paths (path_profiles x (1 + 2 knots)).
+  Mlp path_encoder{nullptr};
+  TransformerLayer path_context{nullptr};
+  Mlp path_header{nullptr};
 };
 TORCH_MODULE(LgtModel);
 

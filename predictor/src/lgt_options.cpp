@@ -49,6 +49,15 @@ using nlohmann::json;
   X(max_lat_accel_mps2)       \
   X(max_curvature_per_m)
 
+// Added with the lane decoder; a checkpoint without them has no lane decoder.
+#define LGT_LANE_FIELDS(X) \
+  X(max_paths)             \
+  X(path_points)           \
+  X(path_spacing_m)        \
+  X(path_profiles)         \
+  X(max_lateral_offset_m)  \
+  X(mode_nms_m)
+
 #define LGT_FEATURE_FIELDS(X) \
   X(history_steps)            \
   X(step_s)                   \
@@ -59,6 +68,12 @@ using nlohmann::json;
   X(lane_lookahead_s)         \
   X(lane_lookahead_max_m)     \
   X(lane_points)
+
+// Added with the lane decoder's candidate paths; absent = no paths.
+#define LGT_FEATURE_PATH_FIELDS(X) \
+  X(max_paths)                     \
+  X(path_points)                   \
+  X(path_spacing_m)
 // clang-format on
 
 template <typename T>
@@ -119,9 +134,23 @@ void LgtModelOptions::validate() const {
   if (!(pos_scale_m > 0) || !(vel_scale_mps > 0)) {
     throw InputError("LGT options: pos_scale_m and vel_scale_mps must be > 0");
   }
-  if (decoder != "kinematic" && decoder != "bezier" && decoder != "direct") {
-    throw InputError("LGT options: decoder must be kinematic, bezier or direct, got '" + decoder +
-                     "'");
+  if (decoder != "kinematic" && decoder != "bezier" && decoder != "lane" && decoder != "direct") {
+    throw InputError("LGT options: decoder must be kinematic, bezier, lane or direct, got '" +
+                     decoder + "'");
+  }
+  if (max_paths < 1 || max_paths > 64 || path_points < 2 || path_points > 4096 ||
+      path_profiles < 1 || path_profiles > 64) {
+    throw InputError(
+        "LGT options: max_paths must be in [1, 64], path_points in [2, 4096], path_profiles in "
+        "[1, 64]");
+  }
+  for (double v : {path_spacing_m, max_lateral_offset_m}) {
+    if (!(v > 0) || !std::isfinite(v)) {
+      throw InputError("LGT options: path_spacing_m and max_lateral_offset_m must be finite, > 0");
+    }
+  }
+  if (!(mode_nms_m >= 0) || !std::isfinite(mode_nms_m)) {
+    throw InputError("LGT options: mode_nms_m must be finite and >= 0");
   }
   if (decoder_knots < 2 || decoder_knots > horizon_steps) {
     throw InputError("LGT options: decoder_knots must be in [2, horizon_steps], got " +
@@ -137,6 +166,9 @@ void LgtModelOptions::validate() const {
 FeatureOptions LgtModelOptions::feature_options(FeatureOptions base) const {
   base.history_steps = history_steps;
   base.lane_points = lane_points;
+  base.max_paths = decoder == "lane" ? max_paths : 0;
+  base.path_points = path_points;
+  base.path_spacing_m = path_spacing_m;
   return base;
 }
 
@@ -145,6 +177,7 @@ std::string to_json_string(const LgtModelOptions& o) {
 #define X(f) j[#f] = o.f;
   LGT_MODEL_FIELDS(X)
   LGT_DECODER_FIELDS(X)
+  LGT_LANE_FIELDS(X)
 #undef X
   return j.dump();
 }
@@ -162,6 +195,11 @@ LgtModelOptions model_options_from_json(const std::string& s) {
     LGT_DECODER_FIELDS(X)
 #undef X
   }
+  if (j.contains("max_paths")) {
+#define X(f) read_field(j, #f, o.f, "LGT model options");
+    LGT_LANE_FIELDS(X)
+#undef X
+  }
   o.validate();
   return o;
 }
@@ -170,6 +208,7 @@ std::string to_json_string(const FeatureOptions& o) {
   json j;
 #define X(f) j[#f] = o.f;
   LGT_FEATURE_FIELDS(X)
+  LGT_FEATURE_PATH_FIELDS(X)
 #undef X
   return j.dump();
 }
@@ -180,6 +219,20 @@ FeatureOptions feature_options_from_json(const std::string& s) {
 #define X(f) read_field(j, #f, o.f, "feature options");
   LGT_FEATURE_FIELDS(X)
 #undef X
+  if (j.contains("max_paths")) {
+#define X(f) read_field(j, #f, o.f, "feature options");
+    LGT_FEATURE_PATH_FIELDS(X)
+#undef X
+  } else {
+    o.max_paths = 0;
+  }
+  if (o.max_paths < 0 || o.max_paths > 64 ||
+      (o.max_paths > 0 && (o.path_points < 2 || o.path_points > 4096 || !(o.path_spacing_m > 0) ||
+                           !std::isfinite(o.path_spacing_m)))) {
+    throw InputError(
+        "feature options: max_paths must be in [0, 64], path_points in [2, 4096], "
+        "path_spacing_m finite and > 0");
+  }
   return o;
 }
 

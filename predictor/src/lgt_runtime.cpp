@@ -75,6 +75,9 @@ void to_forecasts(const detail::LgtOutput& out, const std::vector<const SceneFea
   const int64_t K = traj.size(1), H = traj.size(2);
   const float* tp = traj.data_ptr<float>();
   const float* pp = prob.data_ptr<float>();
+  const auto valid = out.mode_valid.defined() ? out.mode_valid.contiguous()
+                                              : torch::ones({traj.size(0), K}, torch::kBool);
+  const bool* vp = valid.data_ptr<bool>();
   for (std::size_t b = 0; b < scenes.size(); ++b) {
     std::vector<int> order(K);
     std::iota(order.begin(), order.end(), 0);
@@ -82,6 +85,7 @@ void to_forecasts(const detail::LgtOutput& out, const std::vector<const SceneFea
                      [&](int x, int y) { return pp[b * K + x] > pp[b * K + y]; });
     Forecast f;
     for (int k : order) {
+      if (!vp[b * K + k]) continue;
       std::vector<Eigen::Vector2d> mode;
       mode.reserve(H);
       const float* m = tp + (b * K + k) * H * 2;
@@ -106,7 +110,9 @@ std::vector<Forecast> LgtForecaster::forecast(const std::vector<const SceneFeatu
     const std::vector<const SceneFeatures*> part(
         scenes.begin() + start, scenes.begin() + std::min(scenes.size(), start + chunk));
     const auto batch = detail::collate(part, impl_->model_options);
-    to_forecasts(impl_->model->forward(batch), part, out);
+    to_forecasts(detail::select_modes(impl_->model->forward(batch), impl_->model_options.modes,
+                                      impl_->model_options),
+                 part, out);
   }
   return out;
 }
@@ -186,17 +192,22 @@ sim::MetricSummary validate(detail::LgtModel& model, const std::vector<const Sam
   for (std::size_t start = 0; start < val.size(); start += 256) {
     const std::vector<const Sample*> part(val.begin() + start,
                                           val.begin() + std::min(val.size(), start + 256));
-    const auto out = model->forward(detail::collate(scenes_of(part), o));
+    const auto out =
+        detail::select_modes(model->forward(detail::collate(scenes_of(part), o)), o.modes, o);
     const auto traj = out.trajectories.contiguous();
     const auto prob = torch::softmax(out.confidences, -1).contiguous();
     const int64_t K = traj.size(1), H = traj.size(2);
+    const auto valid = out.mode_valid.defined() ? out.mode_valid.contiguous()
+                                                : torch::ones({traj.size(0), K}, torch::kBool);
     for (std::size_t b = 0; b < part.size(); ++b) {
-      std::vector<std::vector<Eigen::Vector2d>> modes(K);
-      std::vector<double> p(K);
+      std::vector<std::vector<Eigen::Vector2d>> modes;
+      std::vector<double> p;
       for (int64_t k = 0; k < K; ++k) {
+        if (!valid.data_ptr<bool>()[b * K + k]) continue;
         const float* m = traj.data_ptr<float>() + (b * K + k) * H * 2;
-        for (int64_t t = 0; t < H; ++t) modes[k].emplace_back(m[2 * t], m[2 * t + 1]);
-        p[k] = prob.data_ptr<float>()[b * K + k];
+        modes.emplace_back();
+        for (int64_t t = 0; t < H; ++t) modes.back().emplace_back(m[2 * t], m[2 * t + 1]);
+        p.push_back(prob.data_ptr<float>()[b * K + k]);
       }
       std::vector<Eigen::Vector2d> truth;
       for (int64_t t = 0; t < H; ++t)

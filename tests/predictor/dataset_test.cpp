@@ -47,6 +47,10 @@ TEST_F(Shards, RoundTripIsExact) {
     EXPECT_EQ(out[i].features.relations, in[i].features.relations);
     EXPECT_EQ(out[i].features.lateral, in[i].features.lateral);
     EXPECT_EQ(out[i].features.lane_ids, in[i].features.lane_ids);
+    EXPECT_EQ(out[i].features.num_paths, in[i].features.num_paths);
+    EXPECT_EQ(out[i].features.path_points, in[i].features.path_points);
+    EXPECT_EQ(out[i].features.paths, in[i].features.paths);
+    EXPECT_EQ(out[i].features.path_info, in[i].features.path_info);
     EXPECT_EQ(out[i].future, in[i].future);
     EXPECT_EQ(out[i].meta.vehicle_id, in[i].meta.vehicle_id);
   }

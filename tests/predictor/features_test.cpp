@@ -149,6 +149,52 @@ TEST(Features, AgentsAreInTheTargetFrameAndPadded) {
   EXPECT_NEAR(f.agent(2, 49, 5), 0.1f, 1e-5);  // relative heading
 }
 
+TEST(Features, CandidatePathsFollowTheLanesFromTheTarget) {
+  const auto g = graph();
+  auto sc = scene();
+  // The target on ab_0, its centre at x = 20 (front bumper 2.5 m ahead), 0.3 m left of
+  // the centerline: its paths run through the junction lane and on along bc.
+  for (auto& v : sc.snap.vehicles) {
+    if (v.id != "t") continue;
+    v.center_m = {20.0, 0.3};
+    v.lane_id = "ab_0";
+    v.lane_pos_m = 22.5;
+    v.length_m = 5.0;
+  }
+  const auto f = build_features(sc.snap, sc.history, g, "t");
+  ASSERT_EQ(f.num_paths, 2);  // its own lane, and the left neighbour ab_1 (lane change)
+  ASSERT_EQ(f.path_points, 150);
+  EXPECT_EQ(f.path_info[0], static_cast<float>(PathKind::kOwnLane));
+  EXPECT_EQ(f.path_info[kPathInfo], static_cast<float>(PathKind::kLeftLane));
+  // Offsets from the paths' first points: 0.3 m left of ab_0, 2.9 m right of ab_1.
+  EXPECT_NEAR(f.path_info[1], 0.3, 1e-3);
+  EXPECT_NEAR(f.path_info[kPathInfo + 1], -2.9, 1e-3);
+  EXPECT_FLOAT_EQ(f.path_info[2], 1.0f);  // no fork
+  // Target frame: the own path starts under the target and runs along +x, 2 m per point,
+  // with the lanes' speed limits (the junction lane's 8 m/s from x = 50 to 55).
+  EXPECT_NEAR(f.path(0, 0, 0), 0.0, 1e-3);
+  EXPECT_NEAR(f.path(0, 0, 1), -0.3, 1e-3);
+  EXPECT_NEAR(f.path(0, 10, 0), 20.0, 0.05);
+  EXPECT_NEAR(f.path(0, 10, 1), -0.3, 1e-3);
+  EXPECT_NEAR(f.path(0, 5, 2), 13.89, 1e-3);
+  EXPECT_NEAR(f.path(0, 16, 2), 8.0, 1e-3);  // x = 52
+  EXPECT_NEAR(f.path(1, 10, 1), 2.9, 1e-3);
+  // Beyond the known lanes the paths go straight on.
+  EXPECT_NEAR(f.path(0, 149, 0), 298.0, 0.5);
+  EXPECT_NEAR(f.path(0, 149, 1), -0.3, 1e-3);
+  // Without a lane (an unknown id): one straight path along the heading.
+  for (auto& v : sc.snap.vehicles) v.lane_id = v.id == "t" ? "nowhere_0" : v.lane_id;
+  const auto lost = build_features(sc.snap, sc.history, g, "t");
+  ASSERT_EQ(lost.num_paths, 1);
+  EXPECT_EQ(lost.path_info[0], static_cast<float>(PathKind::kStraight));
+  EXPECT_NEAR(lost.path(0, 3, 0), 6.0, 1e-4);
+  EXPECT_NEAR(lost.path(0, 3, 1), 0.0, 1e-4);
+  // And none when the options ask for none.
+  FeatureOptions none;
+  none.max_paths = 0;
+  EXPECT_EQ(build_features(sc.snap, sc.history, g, "t", none).num_paths, 0);
+}
+
 TEST(Features, RotationIntoTheTargetFrame) {
   // A target heading +y: a neighbour 5 m further along +y is at (5, 0) in its frame.
   const auto g = graph();

@@ -69,10 +69,27 @@ TEST(LgtModel, OutputShapes) {
   const auto b = batch_of(s, o);
   EXPECT_EQ(b.agents.sizes(), torch::IntArrayRef({3, 24, 50, 8}));
   EXPECT_EQ(b.lanes.sizes(), torch::IntArrayRef({3, 24, 10, 8}));
+  // The lane decoder: one candidate per path (4 at most here: two forks of the own lane,
+  // two neighbours) and profile; the second scene has 3 paths, its last 6 slots are padding.
+  EXPECT_EQ(b.paths.sizes(), torch::IntArrayRef({3, 4, 150, kPathFeatures}));
   const auto out = m->forward(b);
-  EXPECT_EQ(out.trajectories.sizes(), torch::IntArrayRef({3, 6, 60, 2}));
-  EXPECT_EQ(out.confidences.sizes(), torch::IntArrayRef({3, 6}));
+  EXPECT_EQ(out.trajectories.sizes(), torch::IntArrayRef({3, 4 * 6, 60, 2}));
+  EXPECT_EQ(out.confidences.sizes(), torch::IntArrayRef({3, 4 * 6}));
   EXPECT_TRUE(torch::isfinite(out.trajectories).all().item<bool>());
+  const auto valid = out.mode_valid.sum(1);
+  EXPECT_EQ(valid[0].item<int64_t>(), 24);
+  EXPECT_EQ(valid[1].item<int64_t>(), 18);
+  EXPECT_EQ(valid[2].item<int64_t>(), 24);
+  const auto sel = detail::select_modes(out, 6, o);
+  EXPECT_EQ(sel.trajectories.sizes(), torch::IntArrayRef({3, 6, 60, 2}));
+  EXPECT_TRUE(sel.mode_valid.all().item<bool>());
+  // The other decoders: one header per mode.
+  auto ok = o;
+  ok.decoder = "kinematic";
+  LgtModel mk(ok);
+  const auto outk = mk->forward(batch_of(s, ok));
+  EXPECT_EQ(outk.trajectories.sizes(), torch::IntArrayRef({3, 6, 60, 2}));
+  EXPECT_EQ(outk.confidences.sizes(), torch::IntArrayRef({3, 6}));
 }
 
 TEST(LgtModel, PaddingDoesNotLeakIntoAScene) {
@@ -81,7 +98,8 @@ TEST(LgtModel, PaddingDoesNotLeakIntoAScene) {
   LgtModel m(o);
   const auto s = scenes();
   const auto alone = run(m, batch_of({s[1]}, o));
-  const auto together = run(m, batch_of(s, o)).select(0, 1).unsqueeze(0);
+  // (The lane decoder's candidates of a scene come first, the batch's padding after them.)
+  const auto together = run(m, batch_of(s, o)).select(0, 1).unsqueeze(0).slice(1, 0, alone.size(1));
   EXPECT_TRUE(torch::allclose(alone, together, 1e-4, 1e-4));
 }
 
@@ -246,6 +264,7 @@ TEST(LgtDecoder, KinematicModesAreDrivableWhateverTheRawValues) {
   // Raw values far outside anything trained (N(0, 10^2)) and speeds from standstill to
   // motorway: the unicycle keeps every mode within the limits.
   LgtModelOptions o;
+  o.decoder = "kinematic";
   torch::manual_seed(3);
   for (double v0 : {0.0, 1.5, 8.0, 33.0}) {
     const auto raw = torch::randn({1, 64, detail::decoder_outputs(o)}) * 10.0;
@@ -303,6 +322,118 @@ TEST(LgtDecoder, BezierModesHaveBoundedJerk) {
   // It starts at the current position with the current velocity (first step within
   // O(dt^2) of v0 * dt).
   EXPECT_NEAR(traj[0][0][0][0].item<double>(), 1.0, 0.6);
+}
+
+// One path [1, 1, 150, 3] in the target frame: straight along +x, or a left arc of
+// `radius` from the origin, moved `offset` m to the right (the target is `offset` m left
+// of it).
+torch::Tensor one_path(double radius, double offset) {
+  auto p = torch::zeros({1, 1, 150, kPathFeatures});
+  auto a = p.accessor<float, 4>();
+  for (int n = 0; n < 150; ++n) {
+    const double d = 2.0 * n;
+    const double x = radius > 0 ? radius * std::sin(d / radius) : d;
+    const double y = radius > 0 ? radius * (1.0 - std::cos(d / radius)) : 0.0;
+    const double nx = radius > 0 ? -std::sin(d / radius) : 0.0;  // left normal
+    const double ny = radius > 0 ? std::cos(d / radius) : 1.0;
+    a[0][0][n][0] = static_cast<float>(x - offset * nx);
+    a[0][0][n][1] = static_cast<float>(y - offset * ny);
+    a[0][0][n][2] = 13.9f;
+  }
+  return p;
+}
+
+TEST(LgtDecoder, LaneModesAreSmoothAndStayNearTheirPathWhateverTheRawValues) {
+  // Raw values far outside anything trained, a straight path the target is 3.5 m off
+  // (a lane change) and a 30 m radius bend: the progress never reverses, the offset from
+  // the path stays within the target's own plus max_lateral_offset_m, the 0.1 s
+  // accelerations stay within the longitudinal limit plus the bounded lateral terms, and a
+  // stopped vehicle does not move at all (the offset follows the distance driven).
+  LgtModelOptions o;
+  torch::manual_seed(6);
+  const int64_t J = 32;
+  const double d0 = 3.5;
+  for (double v0 : {0.0, 8.0, 25.0}) {
+    const auto raw = torch::randn({1, 1, J, detail::decoder_outputs(o)}) * 10.0;
+    const auto speed = torch::tensor({static_cast<float>(v0)});
+    const auto info = torch::tensor({{{1.0f, static_cast<float>(d0), 1.0f}}});
+    const auto traj = detail::decode_lane(raw, one_path(0.0, d0), info, speed, o);
+    ASSERT_EQ(traj.sizes(), torch::IntArrayRef({1, J, 60, 2}));
+    const auto p = torch::cat({torch::zeros({1, J, 1, 2}), traj}, 2).to(torch::kDouble);
+    const auto dx = p.select(-1, 0).diff(1, -1);
+    EXPECT_GE(dx.min().item<double>(), -1e-6) << "v0 " << v0 << ": progress reversed";
+    // The path runs along y = -d0; the offset from it is d0 fading out (cosine over 3 s)
+    // plus the learned B-spline.
+    EXPECT_LE((p.select(-1, 1) + d0).abs().max().item<double>(),
+              d0 + o.max_lateral_offset_m + 1e-3);
+    const auto acc = p.diff(1, 2).diff(1, 2).norm(2, -1) / 0.01;  // m/s^2 at 0.1 s
+    // Lateral: offset_uu (du/dt)^2 + offset_u d2u/dt2, with du/dt <= 1 / 1.5 s,
+    // d2u/dt2 <= a / 8 m, the offset's curvature in u bounded by 4 A + d0 pi^2 / 8 and its
+    // slope by A + d0 pi / 4 (the fade runs over 2 units).
+    const double A = o.max_lateral_offset_m;
+    const double lat = (4.0 * A + d0 * M_PI * M_PI / 8.0) / (1.5 * 1.5) +
+                       (A + d0 * M_PI / 4.0) / 8.0 * o.max_decel_mps2;
+    // The first second difference also carries the step from v0 to the first mean speed.
+    const double bound = std::hypot(o.max_decel_mps2, lat) * 1.05;
+    EXPECT_LE(acc.slice(-1, 1).max().item<double>(), bound) << "v0 " << v0;
+  }
+  {
+    const auto raw = torch::randn({1, 1, J, detail::decoder_outputs(o)}) * 10.0;
+    auto stop = raw.clone();
+    stop.slice(-1, 0, o.decoder_knots).fill_(-50.0);  // full braking from 0: stays at 0
+    const auto info = torch::tensor({{{1.0f, static_cast<float>(d0), 1.0f}}});
+    const auto traj = detail::decode_lane(stop, one_path(0.0, d0), info, torch::tensor({0.0f}), o);
+    EXPECT_LE(traj.abs().max().item<double>(), 1e-5);
+  }
+  // On a bend the modes follow it: every point within the offset bound of the arc.
+  constexpr double R = 30.0;
+  const auto raw = torch::randn({1, 1, J, detail::decoder_outputs(o)}) * 10.0;
+  const auto info = torch::tensor({{{0.0f, 0.0f, 1.0f}}});
+  const auto traj = detail::decode_lane(raw, one_path(R, 0.0), info, torch::tensor({12.0f}), o);
+  const auto r = (traj - torch::tensor({0.0f, static_cast<float>(R)})).norm(2, -1);
+  EXPECT_LE((r - R).abs().max().item<double>(), o.max_lateral_offset_m + 0.05);
+}
+
+TEST(LgtDecoder, ZeroLaneOutputFollowsThePathAtTheCurrentSpeed) {
+  LgtModelOptions o;
+  const auto raw = torch::zeros({1, 1, 1, detail::decoder_outputs(o)});
+  const auto info = torch::tensor({{{0.0f, 0.0f, 1.0f}}});
+  const auto traj = detail::decode_lane(raw, one_path(0.0, 0.0), info, torch::tensor({10.0f}), o);
+  for (int i = 0; i < 60; ++i) {
+    EXPECT_NEAR(traj[0][0][i][0].item<double>(), 1.0 * (i + 1), 1e-3) << i;
+    EXPECT_NEAR(traj[0][0][i][1].item<double>(), 0.0, 1e-5) << i;
+  }
+}
+
+TEST(LgtDecoder, SelectionMergesCandidatesThatEndTogether) {
+  // Five candidates (one padding): 0 and 2 end 1 m apart (merged into the more probable
+  // 0), 1 and 3 elsewhere. Two modes asked: 0 (with 2's probability) and 1; 3 is dropped
+  // and the kept probabilities renormalised.
+  LgtModelOptions o;
+  detail::LgtOutput out;
+  out.trajectories = torch::zeros({1, 5, 60, 2});
+  const float ends[5][2] = {{50, 0}, {30, 10}, {51, 0}, {0, 40}, {50, 0}};
+  for (int c = 0; c < 5; ++c) {
+    out.trajectories[0][c][59][0] = ends[c][0];
+    out.trajectories[0][c][59][1] = ends[c][1];
+  }
+  out.confidences = torch::log(torch::tensor({{0.4f, 0.3f, 0.2f, 0.1f, 1.0f}}));
+  out.mode_valid = torch::tensor({{true, true, true, true, false}});
+  auto sel = detail::select_modes(out, 2, o);
+  auto prob = torch::softmax(sel.confidences, -1);
+  ASSERT_EQ(sel.trajectories.size(1), 2);
+  EXPECT_FLOAT_EQ(sel.trajectories[0][0][59][0].item<float>(), 50.f);
+  EXPECT_FLOAT_EQ(sel.trajectories[0][1][59][1].item<float>(), 10.f);
+  EXPECT_NEAR(prob[0][0].item<double>(), 0.6 / 0.9, 1e-5);
+  EXPECT_NEAR(prob[0][1].item<double>(), 0.3 / 0.9, 1e-5);
+  // Four asked: fewer distinct endings than that, so the merged one comes back with its
+  // own probability; the padding slot never is a mode.
+  sel = detail::select_modes(out, 5, o);
+  prob = torch::softmax(sel.confidences, -1);
+  EXPECT_EQ(sel.mode_valid.sum().item<int64_t>(), 4);
+  EXPECT_NEAR(prob.masked_select(sel.mode_valid).sum().item<double>(), 1.0, 1e-5);
+  EXPECT_NEAR(prob[0][0].item<double>(), 0.4, 1e-5);
+  EXPECT_FALSE(sel.mode_valid[0][4].item<bool>());
 }
 
 TEST(LgtDecoder, OldCheckpointOptionsMeanTheDirectHeader) {

@@ -80,6 +80,24 @@ inline Sample synthetic_sample(unsigned seed, int agents = 12, int cols = 8, int
     }
   }
   constexpr float kRadius = 50.f;
+  // Candidate paths (the lane decoder's): straight on in the own lane, a fork curving left
+  // on the future's radius, and the two neighbour lanes (lane changes).
+  f.path_points = 150;
+  f.path_spacing_m = 2.0;
+  const auto add_path = [&](PathKind kind, float offset, float prior, bool curve, float y) {
+    for (int n = 0; n < f.path_points; ++n) {
+      const float d = 2.f * n;
+      f.paths.push_back(curve ? kRadius * std::sin(d / kRadius) : d);
+      f.paths.push_back(curve ? kRadius * (1.f - std::cos(d / kRadius)) : y);
+      f.paths.push_back(13.9f);
+    }
+    f.path_info.insert(f.path_info.end(), {float(static_cast<int>(kind)), offset, prior});
+    ++f.num_paths;
+  };
+  add_path(PathKind::kOwnLane, 0.f, 0.5f, false, 0.f);
+  add_path(PathKind::kOwnLane, 0.f, 0.5f, true, 0.f);
+  if (rows > 1) add_path(PathKind::kLeftLane, -3.5f, 1.f, false, 3.5f);
+  if (rows > 2) add_path(PathKind::kRightLane, 3.5f, 1.f, false, -3.5f);
   for (int t = 1; t <= 60; ++t) {
     const float d = speed * 0.1f * t;  // distance driven
     s.future.push_back(turn ? kRadius * std::sin(d / kRadius) : d);

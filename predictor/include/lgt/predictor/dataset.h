@@ -37,7 +37,7 @@ struct Sample {
 
 // ---- shards --------------------------------------------------------------------------
 
-inline constexpr std::uint32_t kShardVersion = 1;
+inline constexpr std::uint32_t kShardVersion = 2;  // 2 added the candidate paths; 1 is read
 inline constexpr const char* kShardExtension = ".lgtds";
 
 struct ShardInfo {

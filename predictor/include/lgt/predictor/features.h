@@ -36,6 +36,18 @@ inline constexpr int kAgentFeatures = 8;
 inline constexpr int kLaneFeatures = 8;
 // Relation matrices per scene, in this order: M_p, M_s, M_l, M_r, M_pre_spd, M_suc_spd.
 inline constexpr int kRelationKinds = 6;
+// Per point of a candidate path (the lane decoder's anchors), evenly spaced by arc length
+// from the target's projection onto the path:
+//   0 x, 1 y            position (target frame, m)
+//   2 speed_limit_mps   of the lane under the point (0 beyond the known lanes)
+inline constexpr int kPathFeatures = 3;
+// Per candidate path:
+//   0 kind              0 the target's own lane, 1 its left neighbour's, 2 its right
+//                       neighbour's (lane change), 3 straight ahead (no lane known)
+//   1 offset_m          the target's signed distance from the path's first point (left +)
+//   2 prior             share of the path among the forks of its start lane (1 = no fork)
+inline constexpr int kPathInfo = 3;
+enum class PathKind : int { kOwnLane = 0, kLeftLane = 1, kRightLane = 2, kStraight = 3 };
 
 struct FeatureOptions {
   int history_steps = 50;              // T: 5 s at 10 Hz, the last one is t = 0
@@ -47,6 +59,12 @@ struct FeatureOptions {
   double lane_lookahead_s = 2.0;       // lane query point = position + heading * speed * this ...
   double lane_lookahead_max_m = 40.0;  // ... capped at this distance
   int lane_points = 10;                // centerline points per segment (resampled if needed)
+  // Candidate paths for the lane decoder: successor paths of the target's lane and of its
+  // left and right neighbours, each smoothed and resampled. 0 = none (models with another
+  // decoder: LgtModelOptions::feature_options decides).
+  int max_paths = 10;
+  int path_points = 150;        // points per path ...
+  double path_spacing_m = 2.0;  // ... this far apart (150 x 2 m covers 6 s at 50 m/s)
 };
 
 struct SceneFeatures {
@@ -61,6 +79,11 @@ struct SceneFeatures {
   std::vector<float> relations;                        // [kRelationKinds][L][L], row = query lane
   std::vector<std::int8_t> lateral;       // [L][L]: maps::LaneMark of the border i->j, -1 none
   std::vector<maps::SegmentId> lane_ids;  // the lane subset (graph ids), nearest first
+  int num_paths = 0;                      // M >= 1 when options.max_paths > 0
+  int path_points = 0;                    // N
+  double path_spacing_m = 0.0;
+  std::vector<float> paths;      // [M][N][kPathFeatures]
+  std::vector<float> path_info;  // [M][kPathInfo]
 
   float agent(int a, int t, int f) const {
     return agents[(static_cast<std::size_t>(a) * history_steps + t) * kAgentFeatures + f];
@@ -70,6 +93,9 @@ struct SceneFeatures {
   }
   float relation(int kind, int i, int j) const {
     return relations[(static_cast<std::size_t>(kind) * num_lanes + i) * num_lanes + j];
+  }
+  float path(int m, int n, int f) const {
+    return paths[(static_cast<std::size_t>(m) * path_points + n) * kPathFeatures + f];
   }
   // Throws lgt::Error when the vector sizes disagree with the counts.
   void validate() const;
