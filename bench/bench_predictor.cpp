@@ -106,6 +106,23 @@ Sample synthetic_sample(std::mt19937& rng, int agents = scene_agents(),
       }
     }
   }
+  // The lane decoder's candidate paths, as many as the features allow (the dense case):
+  // straight on in each of the 4 lanes and curving forks, 150 points 2 m apart.
+  f.path_points = 150;
+  f.path_spacing_m = 2.0;
+  for (int m = 0; m < FeatureOptions{}.max_paths; ++m) {
+    const float radius = m < 4 ? 0.f : (m % 2 == 0 ? 1.f : -1.f) * (20.f + 10.f * m);
+    const float y0 = 3.5f * static_cast<float>(m % 4) - 3.5f;
+    for (int n = 0; n < f.path_points; ++n) {
+      const float d = 2.f * n;
+      const float r = std::abs(radius);
+      f.paths.push_back(radius == 0.f ? d : r * std::sin(d / r));
+      f.paths.push_back(radius == 0.f ? y0 : radius * (1.f - std::cos(d / r)));
+      f.paths.push_back(13.9f);
+    }
+    f.path_info.insert(f.path_info.end(), {m < 4 ? 0.f : 1.f, -y0, 0.5f});
+    ++f.num_paths;
+  }
   for (int t = 1; t <= 60; ++t) {
     s.future.push_back(10.f * 0.1f * t);
     s.future.push_back(0.f);
@@ -168,12 +185,14 @@ void BM_LgtPredictTick(benchmark::State& state) {
   lgt::sim::History history(50);
   lgt::sim::SceneSnapshot now;
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> cars;  // position, velocity
+  std::vector<const lgt::maps::LaneSegment*> lanes;               // where each one is
   for (int i = 0; i < n; ++i) {
     const auto& seg = graph.segment(pick(rng));
     const Eigen::Vector2d p = seg.centerline[seg.centerline.size() / 2];
     Eigen::Vector2d d = seg.centerline.back() - seg.centerline.front();
     d = d.norm() > 1e-6 ? d.normalized() : Eigen::Vector2d(1, 0);
     cars.emplace_back(p, 8.0 * d);
+    lanes.push_back(&seg);
   }
   for (int k = 0; k < 50; ++k) {
     lgt::sim::SceneSnapshot s;
@@ -185,6 +204,11 @@ void BM_LgtPredictTick(benchmark::State& state) {
       v.velocity_mps = cars[i].second;
       v.speed_mps = cars[i].second.norm();
       v.heading_rad = std::atan2(cars[i].second.y(), cars[i].second.x());
+      // On its lane (front bumper 2.5 m ahead of the centre): the lane decoder's candidate
+      // paths are built for real.
+      v.lane_id = lanes[i]->sumo_lane;
+      v.lane_pos_m = lanes[i]->start_m + 0.5 * lanes[i]->length_m + 2.5;
+      v.length_m = 5.0;
       s.vehicles.push_back(v);
     }
     history.push(s);
