@@ -5,6 +5,7 @@
 #include <system_error>
 #include <thread>
 
+#include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 #include "lgt_git_revision.h"
 
@@ -57,6 +58,8 @@ OutputDir::OutputDir(const fs::path& dir, bool overwrite, const std::string& opt
   if (fs::exists(status) && !fs::is_directory(status)) {
     throw InputError(option + " " + dir.string() + ": exists and is not a folder");
   }
+  // What a run killed before it could commit (SIGKILL, a second signal) left behind.
+  if (fs::is_directory(status)) remove_stale_temporaries(dir.string(), run_folder_entries());
   if (fs::is_directory(status) && !fs::is_empty(dir, ec)) {
     if (!overwrite) {
       const bool run = fs::exists(dir / "metrics.json");

@@ -28,7 +28,8 @@ const std::vector<std::string>& run_folder_entries();
 
 // A run's output folder, made ready before anything is computed. Throws lgt::InputError
 // when `dir` is a file, cannot be created or written, or is a non-empty folder and
-// `overwrite` is false; with `overwrite` the entries of run_folder_entries() are removed
+// `overwrite` is false (the temporary files of a run killed before it committed do not
+// count: they are removed first); with `overwrite` the entries of run_folder_entries() are removed
 // first, so no file of an earlier run sits beside the new metrics.json. Unless commit()
 // is called, the destructor removes the folder again when this created it and it is
 // still empty (a failed run leaves no empty folder behind).

@@ -1,11 +1,14 @@
 #include "lgt/maps/atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
+#include <system_error>
 
 #include "lgt/maps/error.h"
 
@@ -57,6 +60,47 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   AtomicFile f(path);
   f.stream() << content;
   f.commit();
+}
+
+namespace {
+
+// The writer's pid of "<name>.tmp.<pid>.<n>", or 0 when `file` is not such a name.
+pid_t temporary_owner(const std::string& file, const std::string& name) {
+  const std::string prefix = name + ".tmp.";
+  if (file.size() <= prefix.size() || file.compare(0, prefix.size(), prefix) != 0) return 0;
+  const std::size_t dot = file.find('.', prefix.size());
+  if (dot == std::string::npos || dot == prefix.size() || dot + 1 == file.size()) return 0;
+  const auto digits = [&](std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < to; ++i) {
+      if (file[i] < '0' || file[i] > '9') return false;
+    }
+    return true;
+  };
+  if (!digits(prefix.size(), dot) || !digits(dot + 1, file.size()) || dot - prefix.size() > 9) {
+    return 0;
+  }
+  return static_cast<pid_t>(std::stol(file.substr(prefix.size(), dot - prefix.size())));
+}
+
+bool process_alive(pid_t pid) { return ::kill(pid, 0) == 0 || errno == EPERM; }
+
+}  // namespace
+
+std::size_t remove_stale_temporaries(const std::string& dir,
+                                     const std::vector<std::string>& names) {
+  std::size_t removed = 0;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string file = entry.path().filename().string();
+    for (const auto& name : names) {
+      const pid_t owner = temporary_owner(file, name);
+      if (owner <= 0 || process_alive(owner)) continue;
+      std::error_code rm;
+      if (std::filesystem::remove(entry.path(), rm)) ++removed;
+      break;
+    }
+  }
+  return removed;
 }
 
 }  // namespace lgt

@@ -2,11 +2,15 @@
 #include "lgt/sim/results.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
@@ -115,8 +119,7 @@ TEST(Results, HugeCoordinatesAreRejectedWithFileAndLine) {
   g = make_graded("v1", 3.0, 0.5);
   for (auto& p : g.forecast.modes[1]) p.y() += 5e6;
   write_pair(dir, {g});
-  EXPECT_NE(score_error(dir).find("forecasts.csv:2: unit@3.0 track v1: mode 1"),
-            std::string::npos)
+  EXPECT_NE(score_error(dir).find("forecasts.csv:2: unit@3.0 track v1: mode 1"), std::string::npos)
       << score_error(dir);
 }
 
@@ -124,8 +127,7 @@ TEST(Results, HugeCoordinatesAreRejectedWithFileAndLine) {
 // modes. (Identical modes in one block stay legal: lgt's lane predictor repeats modes.)
 TEST(Results, HeadersAreCheckedAndDuplicateRowsAreAnError) {
   const fs::path dir = fs::temp_directory_path() / "lgt_results_header";
-  const std::vector<GradedForecast> gs = {make_graded("v1", 3.0, 0.5),
-                                          make_graded("v2", 3.0, 1.0)};
+  const std::vector<GradedForecast> gs = {make_graded("v1", 3.0, 0.5), make_graded("v2", 3.0, 1.0)};
   write_pair(dir, gs, [](std::string s) { return s.substr(s.find('\n') + 1); });
   EXPECT_NE(score_error(dir).find("forecasts.csv:1: header column 1 is 'unit@3.0'"),
             std::string::npos)
@@ -135,8 +137,9 @@ TEST(Results, HeadersAreCheckedAndDuplicateRowsAreAnError) {
     return s + s.substr(s.find('\n') + 1, second - s.find('\n') - 1);
   });
   // v1's first row again after v2's rows (lines 2-3 v1, 4-5 v2): a second copy, line 6.
-  EXPECT_NE(score_error(dir).find("forecasts.csv:6: unit@3.0 track v1 already has rows from line 2"),
-            std::string::npos)
+  EXPECT_NE(
+      score_error(dir).find("forecasts.csv:6: unit@3.0 track v1 already has rows from line 2"),
+      std::string::npos)
       << score_error(dir);
   write_pair(dir, gs);
   std::ofstream(dir / "truth.csv") << "scenario_id,track_id,class\n";
@@ -160,6 +163,40 @@ TEST(Results, AnUncommittedAtomicFileLeavesNothingBehind) {
   std::string s;
   std::getline(in, s);
   EXPECT_EQ(s, "whole");
+}
+
+// What an AtomicFile of a killed process leaves ("<name>.tmp.<pid>.<n>") is removed; a
+// live writer's temporary file and anything not named like one of `names` stay.
+TEST(Results, StaleTemporariesOfDeadWritersAreRemoved) {
+  const fs::path dir = fs::temp_directory_path() / "lgt_results_stale";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // A pid that is certainly gone: a child that has exited and been reaped.
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  ASSERT_GT(child, 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  const std::string dead = std::to_string(child);
+  const std::vector<std::string> kept = {"notes.txt.tmp." + dead + ".0", "graded.csv.tmp.x.0",
+                                         "graded.csv.tmp." + dead, "graded.csv"};
+  for (const auto& name : kept) std::ofstream(dir / name) << "x";
+  for (const std::string& name :
+       {"graded.csv.tmp." + dead + ".0", "metrics.json.tmp." + dead + ".3"}) {
+    std::ofstream(dir / name) << "x";
+  }
+  AtomicFile live((dir / "metrics.json").string());  // this process: alive
+  EXPECT_EQ(remove_stale_temporaries(dir.string(), {"graded.csv", "metrics.json"}), 2u);
+  EXPECT_FALSE(fs::exists(dir / ("graded.csv.tmp." + dead + ".0")));
+  EXPECT_FALSE(fs::exists(dir / ("metrics.json.tmp." + dead + ".3")));
+  for (const auto& name : kept) EXPECT_TRUE(fs::exists(dir / name)) << name;
+  std::size_t own = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    own +=
+        e.path().filename().string().rfind("metrics.json.tmp." + std::to_string(getpid()), 0) == 0;
+  }
+  EXPECT_EQ(own, 1u);
+  EXPECT_EQ(remove_stale_temporaries((dir / "missing").string(), {"graded.csv"}), 0u);
 }
 
 TEST(Results, JsonHoldsEveryGroupAndTheUnscorableCounts) {

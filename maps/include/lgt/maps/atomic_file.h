@@ -3,8 +3,10 @@
 // previous file (or nothing) in place, never a half-written one.
 #pragma once
 
+#include <cstddef>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace lgt {
 
@@ -28,5 +30,11 @@ class AtomicFile {
 
 // Convenience: the whole content at once.
 void write_file_atomic(const std::string& path, const std::string& content);
+
+// Removes the temporary files "<dir>/<name>.tmp.<pid>.<n>" that an AtomicFile for
+// "<dir>/<name>" left behind when its process died before commit() (SIGKILL, power loss),
+// for each of `names`. Files of a process that is still running are kept; nothing else is
+// touched. Returns how many files were removed.
+std::size_t remove_stale_temporaries(const std::string& dir, const std::vector<std::string>& names);
 
 }  // namespace lgt
