@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
@@ -185,6 +186,9 @@ bool wants_snapshots(const RunArgs& a) {
 }
 
 int run(const RunArgs& a) {
+  // SIGINT/SIGTERM from here on stop the loop; the run folder is still written in full.
+  const InterruptGuard interrupt("lgt run");
+  stop_with_suite();
   const std::string sumocfg = a.scenario.empty() ? default_scenario() : a.scenario;
   if (!fs::exists(sumocfg)) throw InputError(sumocfg + ": scenario file not found");
   const std::string scenario = scenario_name(sumocfg);
@@ -239,6 +243,7 @@ int run(const RunArgs& a) {
   lo.pipelined = !a.serial;
   lo.drive = a.drive;
   lo.lane_graph = &graph;  // the off-road check of graded forecasts
+  lo.stop = &interrupt.flag();
   lo.on_progress = [&](const sim::LoopProgress& p) {
     char text[160];
     std::snprintf(text, sizeof(text),
@@ -290,6 +295,10 @@ int run(const RunArgs& a) {
                    {"model", a.model},
                    {"predict_every_s", a.predict_every_s},
                    {"min_history_s", a.min_history_s},
+                   {"end_s", a.end_s > 0.0 ? nlohmann::json(a.end_s) : nlohmann::json(nullptr)},
+                   {"interrupted", r.stopped},
+                   {"interrupted_by",
+                    r.stopped ? nlohmann::json(signal_name(interrupt.signal())) : nlohmann::json()},
                    {"steps", r.steps},
                    {"simulated_s", r.sim_time_s},
                    {"forecasts", r.forecasts},
@@ -349,6 +358,13 @@ int run(const RunArgs& a) {
               << (snapshots->folder() / "index.html").string() << "\n";
   }
   std::cout << "results: " << dir.string() << "\n";
+  if (r.stopped) {
+    std::cerr << "lgt run: interrupted by " << signal_name(interrupt.signal())
+              << " at t=" << r.sim_time_s << " s: the run folder holds the "
+              << r.metrics.overall.count()
+              << " forecasts graded until then (\"interrupted\": true in metrics.json)\n";
+    return interrupt.exit_code();
+  }
   return 0;
 }
 
@@ -357,7 +373,9 @@ void add(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "run",
       "Run a SUMO scenario in closed loop: forecast every vehicle each prediction tick, grade\n"
-      "each forecast when its 6 s horizon has elapsed (AV2 metrics), write a run folder.");
+      "each forecast when its 6 s horizon has elapsed (AV2 metrics), write a run folder.\n"
+      "SIGINT/SIGTERM stop the run: the folder is still written with what was graded so far,\n"
+      "marked \"interrupted\": true, and lgt exits 130/143 (a second signal exits at once).");
   cmd->add_option("scenario", opts->scenario,
                   "SUMO .sumocfg to run (default: the bundled scenarios/default)")
       ->check(CLI::ExistingFile);

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 #include "lgt/scenarios/manifest.h"
@@ -36,7 +37,19 @@ struct SuiteArgs {
   std::string out;
   std::string results_dir = "lgt-results";
   double end_s = -1.0;
+  bool resume = false;
 };
+
+// A run folder's metrics.json, or null when it is missing or unreadable.
+json read_metrics(const fs::path& run_dir) {
+  std::ifstream in(run_dir / "metrics.json");
+  if (!in) return nullptr;
+  try {
+    return json::parse(in);
+  } catch (const json::exception&) {
+    return nullptr;
+  }
+}
 
 std::string indent(const std::string& text, const std::string& prefix) {
   std::string out;
@@ -71,6 +84,8 @@ std::string plausibility_line(const std::string& predictor, const json& p) {
 }
 
 int suite(const SuiteArgs& a) {
+  // SIGINT/SIGTERM: no new run starts, the running ones get the signal and are waited for.
+  const InterruptGuard interrupt("lgt suite");
   const fs::path source(LGT_SOURCE_DIR);
   const std::string manifest_path =
       a.manifest.empty() ? (source / "scenarios" / "suites" / "default.json").string() : a.manifest;
@@ -85,6 +100,10 @@ int suite(const SuiteArgs& a) {
   const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(hw);
   const int threads = std::max(1, static_cast<int>(hw) / jobs);
   fs::path dir = a.out;
+  if (a.resume && dir.empty()) throw InputError("--resume needs -o SUITE_DIR, the suite to resume");
+  if (a.resume && !fs::is_directory(dir / "runs")) {
+    throw InputError("--resume -o " + dir.string() + ": no suite folder there (no runs/)");
+  }
   if (dir.empty()) {
     dir = fs::path(a.results_dir) / ("suite-" + m.name + "-" + utc_stamp("%Y%m%d-%H%M%S"));
     for (int i = 2; fs::exists(dir); ++i) {
@@ -94,13 +113,30 @@ int suite(const SuiteArgs& a) {
   }
   const fs::path runs_dir = dir / "runs";
   fs::create_directories(runs_dir);
+  // The summary files of an earlier suite here go first: they are only ever there for a
+  // suite that ran to its end (with what a second signal or SIGKILL left of their writing).
+  const std::vector<std::string> summary_files = {"summary.json", "summary.md", "timing.json",
+                                                  "density.png"};
+  remove_stale_temporaries(dir.string(), summary_files);
+  for (const auto& f : summary_files) fs::remove(dir / f);
 
   const std::vector<sc::RunSpec> plan = sc::plan_runs(m);
   std::vector<sc::Job> job_list;
-  for (const auto& r : plan) {
+  std::vector<std::size_t> to_run;  // plan indices; with --resume the unfinished ones only
+  std::vector<json> kept(plan.size());
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const auto& r = plan[i];
     const fs::path rd = runs_dir / r.id;
+    if (a.resume) {
+      json metrics = read_metrics(rd);
+      if (sc::is_finished_run(metrics, m, r, git_revision())) {
+        kept[i] = std::move(metrics);
+        continue;
+      }
+    }
     fs::remove_all(rd);  // never read a stale metrics.json from an earlier suite
     fs::create_directories(rd);
+    to_run.push_back(i);
     job_list.push_back({sc::run_arguments(m, r, rd.string(), threads), (rd / "stdout.log").string(),
                         (rd / "stderr.log").string()});
   }
@@ -112,28 +148,36 @@ int suite(const SuiteArgs& a) {
             << " x " << n(m.scales.size(), "scale") << " x " << n(m.predictors.size(), "predictor")
             << " = " << n(plan.size(), "run") << ", " << jobs << " at a time -> " << dir.string()
             << "\n";
+  if (a.resume) {
+    std::cerr << "lgt suite: --resume: " << plan.size() - to_run.size() << " of "
+              << n(plan.size(), "run") << " already finished, " << to_run.size() << " to run\n";
+  }
 
   const bool tty = ::isatty(STDERR_FILENO) != 0;
-  std::size_t done = 0, failed = 0;
+  std::size_t done = plan.size() - to_run.size(), failed = 0;
   const std::string started_utc = utc_stamp("%Y-%m-%dT%H:%M:%SZ");
   const auto t0 = std::chrono::steady_clock::now();
-  const auto on_done = [&](std::size_t i, const sc::JobResult& r) {
+  const auto on_done = [&](std::size_t job, const sc::JobResult& r) {
+    const std::size_t i = to_run[job];
     ++done;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (!r.ok()) {
+    // Stopped by the signal passed on to it: not a failure of the run itself.
+    const bool stopped = interrupt.signal() != 0 && !r.ok();
+    if (!r.ok() && !stopped) {
       ++failed;
       std::string why = r.error.empty() ? (r.signal ? "killed by signal " + std::to_string(r.signal)
                                                     : "exit code " + std::to_string(r.exit_code))
                                         : r.error;
       if (tty) std::fprintf(stderr, "\r\033[K");
       std::fprintf(stderr, "FAILED %s (%s); last lines of %s:\n%s", plan[i].id.c_str(), why.c_str(),
-                   job_list[i].stderr_path.c_str(),
-                   indent(sc::tail_of_file(job_list[i].stderr_path, 12), "  | ").c_str());
+                   job_list[job].stderr_path.c_str(),
+                   indent(sc::tail_of_file(job_list[job].stderr_path, 12), "  | ").c_str());
     }
     char line[256];
     std::snprintf(line, sizeof(line), "[%zu/%zu runs done, %zu failed, %.0f s] %s %s (%.1f s)",
-                  done, plan.size(), failed, elapsed, r.ok() ? "ok" : "FAILED", plan[i].id.c_str(),
+                  done, plan.size(), failed, elapsed,
+                  r.ok() ? "ok" : (stopped ? "interrupted" : "FAILED"), plan[i].id.c_str(),
                   r.wall_s);
     if (tty) {
       std::fprintf(stderr, "\r%s\033[K%s", line, done == plan.size() ? "\n" : "");
@@ -142,10 +186,31 @@ int suite(const SuiteArgs& a) {
     }
     std::fflush(stderr);
   };
-  const std::vector<sc::JobResult> results =
-      sc::run_jobs(sc::self_executable(), job_list, jobs, on_done);
+  const std::vector<sc::JobResult> job_results =
+      sc::run_jobs(sc::self_executable(), job_list, jobs, on_done, &interrupt.flag(),
+                   {std::string(kSuitePidVariable) + "=" + std::to_string(::getpid())});
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::size_t finished = plan.size() - to_run.size();
+  for (const auto& r : job_results) finished += r.ok() ? 1 : 0;
+  // A signal after the last run ended stopped nothing: the summary is written as usual.
+  if (interrupt.signal() != 0 && finished < plan.size()) {
+    // No summary of a part of the suite: the finished runs stay, --resume runs the rest.
+    if (tty) std::cerr << "\n";
+    std::cerr << "lgt suite: interrupted by " << signal_name(interrupt.signal()) << ": " << finished
+              << " of " << n(plan.size(), "run") << " finished, no summary written; 'lgt suite "
+              << manifest_path << " --resume -o " << dir.string() << "' runs the rest\n";
+    return interrupt.exit_code();
+  }
+  // Every plan entry's result: the runs kept by --resume count as done with exit 0.
+  std::vector<sc::JobResult> results(plan.size());
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    if (kept[i].is_null()) continue;
+    results[i].exit_code = 0;
+    results[i].started = true;
+    results[i].wall_s = kept[i]["manifest"].value("wall_s", 0.0);
+  }
+  for (std::size_t job = 0; job < to_run.size(); ++job) results[to_run[job]] = job_results[job];
 
   std::vector<sc::RunOutcome> outcomes;
   json timing_runs = json::object();
@@ -156,13 +221,8 @@ int suite(const SuiteArgs& a) {
     o.exit_code = results[i].exit_code;
     if (results[i].ok()) {
       const fs::path mj = runs_dir / plan[i].id / "metrics.json";
-      std::ifstream in(mj);
-      try {
-        o.metrics = json::parse(in);
-        o.ok = o.metrics.contains("overall");
-      } catch (const json::exception&) {
-        o.ok = false;
-      }
+      o.metrics = kept[i].is_null() ? read_metrics(runs_dir / plan[i].id) : kept[i];
+      o.ok = o.metrics.is_object() && o.metrics.contains("overall");
       if (!o.ok) {
         ++failed;
         std::fprintf(stderr, "FAILED %s: exit 0 but no readable %s\n", plan[i].id.c_str(),
@@ -170,7 +230,9 @@ int suite(const SuiteArgs& a) {
       }
     }
     outcomes.push_back(o);
-    timing_runs[plan[i].id] = {{"wall_s", results[i].wall_s}, {"exit_code", results[i].exit_code}};
+    timing_runs[plan[i].id] = {{"wall_s", results[i].wall_s},
+                               {"exit_code", results[i].exit_code},
+                               {"resumed", !kept[i].is_null()}};
     sum_wall += results[i].wall_s;
   }
 
@@ -215,7 +277,10 @@ void add(CLI::App& app) {
       "suite",
       "Run a suite: every scenario x seed x scale x predictor of a manifest, each run in its\n"
       "own process, at most -j at once; writes summary.json (deterministic), summary.md,\n"
-      "timing.json and, with several scales, density.png. Exit 1 when any run failed.");
+      "timing.json and, with several scales, density.png. Exit 1 when any run failed.\n"
+      "SIGINT/SIGTERM: no new run starts, the running ones are stopped (each writes what it\n"
+      "graded, marked interrupted) and waited for; no summary; exit 130/143. --resume -o DIR\n"
+      "then runs only what did not finish.");
   cmd->add_option("manifest", opts->manifest,
                   "suite manifest JSON (default: the bundled scenarios/suites/default.json)")
       ->check(CLI::ExistingFile);
@@ -232,6 +297,9 @@ void add(CLI::App& app) {
                   "the suite folder (default: <results-dir>/suite-<name>-<UTC time>)");
   cmd->add_option("-r,--results-dir", opts->results_dir, "where the default suite folder goes")
       ->capture_default_str();
+  cmd->add_flag("--resume", opts->resume,
+                "continue the suite in -o DIR: keep its finished runs (complete, not "
+                "interrupted, same settings and git revision), run the others again");
   cmd->callback([opts] { exit_code() = suite(*opts); });
 }
 

@@ -1,5 +1,6 @@
 // lgt: SUMO traffic simulation coupled with the Lane Graph Transformer predictor.
-// Exit codes: 0 ok, 2 bad input (file, option, id), 1 internal error.
+// Exit codes: 0 ok, 2 bad input (file, option, id), 1 internal error; 130/143 a run or
+// suite stopped by SIGINT/SIGTERM (interrupt.h).
 #include <malloc.h>
 
 #include <algorithm>
@@ -40,7 +41,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", version);
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 ok, 2 bad input, 1 internal error.\nRun 'lgt <command> --help' for a "
+      "Exit codes: 0 ok, 2 bad input, 1 internal error, 3 regression (compare), 130/143\n"
+      "interrupted by SIGINT/SIGTERM (run, suite).\nRun 'lgt <command> --help' for a "
       "command's options.");
 
   auto& specs = lgt::cli::registry();

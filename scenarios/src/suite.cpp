@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 
 namespace lgt::scenarios {
@@ -154,6 +155,24 @@ std::vector<std::string> run_arguments(const SuiteManifest& m, const RunSpec& r,
     a.insert(a.end(), {"--predict-every", num});
   }
   return a;
+}
+
+bool is_finished_run(const json& metrics, const SuiteManifest& m, const RunSpec& r,
+                     const std::string& git_revision) {
+  if (!metrics.is_object() || !metrics.contains("overall") || !metrics.contains("manifest")) {
+    return false;
+  }
+  const json& man = metrics["manifest"];
+  if (!man.is_object() || man.value("interrupted", true)) return false;
+  const auto same = [&](const char* key, const json& want) {
+    return man.contains(key) && man[key] == want;
+  };
+  const std::string sumocfg = std::filesystem::absolute(r.sumocfg).lexically_normal().string();
+  const json end_s = m.end_s ? json(*m.end_s) : json(nullptr);
+  return same("command", "run") && same("sumocfg", sumocfg) && same("seed", r.seed) &&
+         same("scale", r.scale) && same("predictor", r.predictor) && same("end_s", end_s) &&
+         same("predict_every_s", m.predict_every_s.value_or(1.0)) &&
+         (git_revision.empty() || same("git_revision", git_revision));
 }
 
 json make_summary(const SuiteManifest& m, const std::vector<RunOutcome>& outcomes) {

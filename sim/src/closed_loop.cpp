@@ -49,8 +49,13 @@ class Consumer {
   }
 
   std::int64_t steps_per_tick() const { return steps_per_tick_; }
+  // The snapshots consumed so far and the time of the last one.
+  std::size_t consumed() const { return consumed_; }
+  double last_time_s() const { return last_time_s_; }
 
   void consume(const SceneSnapshot& snap) {
+    ++consumed_;
+    last_time_s_ = snap.time_s;
     if (options_.on_step) options_.on_step(snap);
     result_.collided_vehicles += snap.collided.size();
 
@@ -182,7 +187,8 @@ class Consumer {
   std::unordered_set<std::string> driven_, ever_planned_;
   std::unordered_map<std::string, Plan> plans_;
   std::int64_t steps_per_tick_ = 1, progress_steps_ = 1;
-  std::size_t min_points_ = 1;
+  std::size_t min_points_ = 1, consumed_ = 0;
+  double last_time_s_ = 0.0;
 };
 
 // Bounded hand-over of snapshots from the stepping thread to the worker. Slots are reused,
@@ -297,6 +303,9 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
   const auto next_is_tick = [&] {
     return forecast && (session.step_index() + 1) % steps_per_tick == 0;
   };
+  const auto stop_requested = [&] {
+    return options.stop != nullptr && options.stop->load(std::memory_order_relaxed) != 0;
+  };
   const auto count = [&](const SceneSnapshot& snap, Clock::time_point t) {
     result.step_s += seconds_since(t);
     ++result.steps;
@@ -304,7 +313,7 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
   };
 
   if (!pipelined) {
-    while (!session.finished()) {
+    while (!session.finished() && !stop_requested()) {
       if (!options.drive.empty()) consumer.drive(session);
       const auto t = Clock::now();
       const SceneSnapshot& snap = session.step(next_is_tick());
@@ -317,6 +326,10 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
     std::thread worker([&] {
       try {
         while (SceneSnapshot* s = pipe.pop()) {
+          if (stop_requested()) {  // grade nothing more; the stepper stops as well
+            pipe.release(s);
+            continue;
+          }
           consumer.consume(*s);
           pipe.release(s);
         }
@@ -325,7 +338,7 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
       }
     });
     try {
-      while (!session.finished()) {
+      while (!session.finished() && !stop_requested()) {
         auto t = Clock::now();
         SceneSnapshot* slot = pipe.acquire();
         result.stall_s += seconds_since(t);
@@ -347,7 +360,12 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
     if (auto e = pipe.error()) std::rethrow_exception(e);
   }
   consumer.finish();
-  result.sim_time_s = session.time_s();
+  // A stop that came after the last step changed nothing: the run is complete.
+  const std::size_t stepped = result.steps;
+  result.stopped = stop_requested() && (!session.finished() || consumer.consumed() < stepped);
+  // Stopped, the worker may have left a few stepped snapshots unseen: report what was graded.
+  result.steps = consumer.consumed();
+  result.sim_time_s = result.stopped ? consumer.last_time_s() : session.time_s();
   result.read_s = session.read_s();
   result.wall_s = seconds_since(start);
   result.cpu_s = process_cpu_s() - cpu0;

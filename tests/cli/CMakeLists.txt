@@ -80,3 +80,6 @@ set_tests_properties(cli_run_folder_reuse_and_failure PROPERTIES ENVIRONMENT "SU
 # 2: a run with nothing graded has null metrics, and compare never calls it better (exit 3).
 cli_test(cli_compare_empty_run 3 "REGRESSION in n, " ${LGT} compare ${OUT}/empty ${OUT}/empty)
 set_tests_properties(cli_compare_empty_run PROPERTIES DEPENDS cli_run_no_vehicles)
+# 9: SIGTERM/SIGINT while a run grades: exit 143/130 and a complete folder marked
+# interrupted; after SIGKILL the next run into the folder removes the stale temporaries.
+cli_test(cli_run_interrupted 0 "interrupted runs ok" python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_interrupted.py ${LGT} ${SCN}/default/default.sumocfg ${OUT}/interrupted)

@@ -56,6 +56,14 @@ add_test(NAME cli_suite_failed_run
           -P ${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake)
 set_tests_properties(cli_suite_failed_run PROPERTIES ${env} TIMEOUT 120)
 
+# Issue 11.9: SIGTERM to a suite is forwarded and waited for (no process of its session
+# is left), --resume keeps the finished run; SIGKILL of the suite still stops its run.
+add_test(NAME cli_suite_interrupted
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/suite_interrupted.py ${lgt_bin}
+          ${data}/interrupt_suite.json ${work}/interrupted)
+set_tests_properties(cli_suite_interrupted PROPERTIES ${env} TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "suite interruption ok")
+
 # A user's own scenario, unchanged: an OpenStreetMap extract (with a footway, a railway
 # and a level crossing) through netconvert + randomTrips (data/osm_small/build.sh).
 add_test(NAME cli_run_osm_small

@@ -56,9 +56,9 @@ TEST(Suite, PlanIsTheFullGridInManifestOrder) {
   EXPECT_EQ(plan[2].id, "a-lane-s2-x0.5");
   EXPECT_EQ(plan[15].id, "b-cv-s2-x2");
   const auto args = sc::run_arguments(m, plan[0], "out/x", 1);
-  const std::vector<std::string> expect = {"run", "a.sumocfg", "-p",    "lane",  "-s",
-                                           "1",   "--scale",   "0.5",   "-j",    "1",
-                                           "-q",  "--overwrite", "-o", "out/x", "--end", "30"};
+  const std::vector<std::string> expect = {
+      "run", "a.sumocfg", "-p", "lane",        "-s", "1",     "--scale", "0.5",
+      "-j",  "1",         "-q", "--overwrite", "-o", "out/x", "--end",   "30"};
   EXPECT_EQ(args, expect);
 }
 
@@ -184,4 +184,46 @@ TEST(Suite, PlausibilityPoolsEachShareOverItsOwnCount) {
   EXPECT_NE(md.find("## Plausibility"), std::string::npos) << md;
   EXPECT_NE(md.find("| a | lane | 80 | 40.0% | 20.0% | 0.0% | 50.0% | 0.200 |"), std::string::npos)
       << md;
+}
+
+// --resume keeps a run only when it is complete and made with the suite's settings.
+TEST(Suite, OnlyACompleteRunWithTheSameSettingsCountsAsFinished) {
+  const sc::SuiteManifest m = two_by_two();
+  const sc::RunSpec r = sc::plan_runs(m)[0];
+  json run = metrics(10, 1.0, 0.1);
+  run["manifest"].update({{"command", "run"},
+                          {"sumocfg", std::filesystem::absolute(r.sumocfg).string()},
+                          {"seed", r.seed},
+                          {"scale", r.scale},
+                          {"predictor", r.predictor},
+                          {"end_s", 30.0},
+                          {"predict_every_s", 1.0},
+                          {"interrupted", false},
+                          {"git_revision", "abc"}});
+  EXPECT_TRUE(sc::is_finished_run(run, m, r, "abc"));
+  EXPECT_TRUE(sc::is_finished_run(run, m, r, ""));
+  EXPECT_FALSE(sc::is_finished_run(run, m, r, "def"));  // another binary
+  EXPECT_FALSE(sc::is_finished_run(json(nullptr), m, r, ""));
+  const auto changed = [&](const char* key, const json& value) {
+    json j = run;
+    j["manifest"][key] = value;
+    return sc::is_finished_run(j, m, r, "abc");
+  };
+  const auto without = [&](const char* key) {
+    json j = run;
+    j["manifest"].erase(key);
+    return sc::is_finished_run(j, m, r, "abc");
+  };
+  EXPECT_FALSE(changed("interrupted", true));
+  EXPECT_FALSE(without("interrupted"));  // written by an lgt that did not record it
+  EXPECT_FALSE(without("end_s"));
+  EXPECT_FALSE(changed("seed", r.seed + 1));
+  EXPECT_FALSE(changed("scale", r.scale * 2));
+  EXPECT_FALSE(changed("predictor", "lgt"));
+  EXPECT_FALSE(changed("end_s", nullptr));
+  EXPECT_FALSE(changed("predict_every_s", 0.5));
+  EXPECT_FALSE(changed("sumocfg", "/elsewhere/a.sumocfg"));
+  json no_overall = run;
+  no_overall.erase("overall");
+  EXPECT_FALSE(sc::is_finished_run(no_overall, m, r, "abc"));
 }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -65,6 +66,45 @@ TEST(Session, PipelinedAndSerialLoopsGradeTheSameForecasts) {
   EXPECT_EQ(to_json(serial.metrics).dump(), to_json(piped.metrics).dump());
   EXPECT_EQ(serial.forecasts, piped.forecasts);
   EXPECT_EQ(serial.steps, piped.steps);
+}
+
+// The stop flag (set by lgt run's SIGINT/SIGTERM handler): the loop ends early, every grade
+// it made reached on_graded, and the forecasts still waiting count as run_ended.
+TEST(Session, AStopFlagEndsTheLoopEarlyWithWhatWasGraded) {
+  SessionOptions so;
+  so.sumocfg = scenario("ci_small");
+  so.end_s = 120.0;
+  for (const bool pipelined : {false, true}) {
+    auto p = predictor::make_constant_velocity();
+    Session session(so);
+    std::atomic<int> stop{0};
+    std::size_t seen = 0;
+    LoopOptions lo;
+    lo.pipelined = pipelined;
+    lo.stop = &stop;
+    lo.on_graded = [&](const GradedForecast&) {
+      if (++seen == 5) stop = 15;  // on the worker thread when pipelined
+    };
+    const auto fn = [&](const SceneSnapshot& s, const History& h,
+                        const std::vector<std::string>& targets) {
+      return p->predict({&s, &h, nullptr, targets});
+    };
+    const LoopResult r = run_closed_loop(session, fn, lo);
+    EXPECT_TRUE(r.stopped) << pipelined;
+    EXPECT_GE(r.metrics.overall.count(), 5u);
+    EXPECT_EQ(r.metrics.overall.count(), seen);
+    EXPECT_LT(r.sim_time_s, 60.0) << "stopped long after the flag: " << r.sim_time_s;
+    EXPECT_GT(r.metrics.unscorable[static_cast<int>(Unscorable::kRunEnded)], 0u);
+  }
+  // Set before the start: nothing is stepped, nothing graded.
+  Session session(so);
+  std::atomic<int> stop{2};
+  LoopOptions lo;
+  lo.stop = &stop;
+  const LoopResult r = run_closed_loop(session, {}, lo);
+  EXPECT_TRUE(r.stopped);
+  EXPECT_EQ(r.steps, 0u);
+  EXPECT_EQ(r.metrics.overall.count(), 0u);
 }
 
 TEST(Session, AnErrorOnTheWorkerThreadReachesTheCaller) {

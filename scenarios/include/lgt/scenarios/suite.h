@@ -62,6 +62,14 @@ std::vector<RunSpec> plan_runs(const SuiteManifest& m);
 std::vector<std::string> run_arguments(const SuiteManifest& m, const RunSpec& r,
                                        const std::string& out_dir, int threads);
 
+// Whether a run folder's metrics.json (parsed) is a finished run of `r` that a resumed
+// suite can keep: complete (it has "overall" and is not "interrupted") and made with the
+// same scenario file (its absolute path), seed, scale, predictor, end_s and
+// predict_every_s (the manifest's, else lgt run's default of 1 s), and by the same
+// `git_revision` when that is not empty. Anything else is run again.
+bool is_finished_run(const nlohmann::json& metrics, const SuiteManifest& m, const RunSpec& r,
+                     const std::string& git_revision);
+
 struct RunOutcome {
   RunSpec spec;
   int exit_code = 0;       // of the `lgt run` process; != 0 (or a signal) = failed

@@ -3,6 +3,7 @@
 // callback, so sim/ stays free of LibTorch.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -57,12 +58,21 @@ struct LoopOptions {
   // the lane graph of the network (not owned; null: off-road is not checked).
   PlausibilityLimits plausibility;
   const maps::LaneGraph* lane_graph = nullptr;
+  // Stops the run early once non-zero (a signal handler may set it: a lock-free atomic).
+  // It is read before every SUMO step and, pipelined, before the worker takes the next
+  // snapshot: the loop then steps no more and grades nothing more, forecasts still waiting
+  // for their horizon count as Unscorable::kRunEnded, and LoopResult::stopped is set.
+  // Not owned; null: the loop runs to the session's end.
+  const std::atomic<int>* stop = nullptr;
 };
 
 struct LoopResult {
   RunMetrics metrics;
+  // Steps graded and the simulated time of the last of them (for a stopped pipelined run,
+  // SUMO may have stepped a few more that were not looked at).
   std::size_t steps = 0, forecasts = 0, max_vehicles = 0;
   double sim_time_s = 0.0;
+  bool stopped = false;  // LoopOptions::stop ended the run before the session's end
   // Wall time split: SUMO stepping (step_s includes read_s, reading the states), history,
   // forecasting, scoring. Pipelined, history/predict/score are the worker's times (they
   // overlap the stepping), handoff_s is what the stepping thread spent handing snapshots
@@ -80,7 +90,8 @@ struct LoopResult {
   double cpu_s = 0.0;
 };
 
-// Runs until the session finishes. `forecast` may be empty (bare stepping, for benchmarks).
+// Runs until the session finishes (or LoopOptions::stop). `forecast` may be empty (bare stepping,
+// for benchmarks).
 LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
                            const LoopOptions& options);
 
