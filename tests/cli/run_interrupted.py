@@ -4,7 +4,7 @@
 SIGTERM and SIGINT while the run grades: exit 143 / 130, a complete run folder whose
 metrics.json says "interrupted": true over the forecasts graded so far (graded.csv has
 exactly those rows), and no temporary file left. SIGKILL: no final file at all, and the
-next run into the folder removes the stale temporaries and runs.
+next run into the folder removes the stale temporaries and runs. Two signals: exit at once.
 """
 import glob
 import json
@@ -86,4 +86,17 @@ assert not temporaries(folder), temporaries(folder)
 with open(os.path.join(folder, "metrics.json")) as f:
     assert json.load(f)["manifest"]["interrupted"] is False
 print("SIGKILL: left only %d temporary file(s); the next run removed them" % len(left))
+
+# A second signal exits at once: while 200 pictures wait to be drawn, nothing is finished.
+folder = os.path.join(out, "twice")
+proc = start(folder, "--snapshots", "--snapshot-worst", "200", "--snapshot-size", "512")
+wait_for_grades(proc, folder)
+proc.send_signal(signal.SIGTERM)
+time.sleep(0.05)
+proc.send_signal(signal.SIGTERM)
+proc.communicate(timeout=60)
+assert proc.returncode == 143, proc.returncode
+assert not os.path.exists(os.path.join(folder, "metrics.json"))
+assert not os.path.exists(os.path.join(folder, "graded.csv"))
+print("two signals: exit 143 at once, no final file written")
 print("interrupted runs ok")
