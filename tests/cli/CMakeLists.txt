@@ -83,3 +83,13 @@ set_tests_properties(cli_compare_empty_run PROPERTIES DEPENDS cli_run_no_vehicle
 # 9: SIGTERM/SIGINT while a run grades: exit 143/130 and a complete folder marked
 # interrupted; after SIGKILL the next run into the folder removes the stale temporaries.
 cli_test(cli_run_interrupted 0 "interrupted runs ok" python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_interrupted.py ${LGT} ${SCN}/default/default.sumocfg ${OUT}/interrupted)
+# 14: the same scenario, seed and predictor give the same metrics.json (apart from the clock)
+# and a byte-identical graded.csv: the physics baselines and the shipped LGT weights.
+foreach(p cv lane lgt)
+  add_test(NAME cli_run_deterministic_${p}
+    COMMAND ${CMAKE_COMMAND} -DLGT=${LGT} -DSCENARIO=${SCN}/ci_small/ci_small.sumocfg
+            -DPREDICTOR=${p} -DWORK=${OUT}/deterministic_${p}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism.cmake)
+  set_tests_properties(cli_run_deterministic_${p} PROPERTIES ENVIRONMENT "SUMO_HOME=${SUMO_HOME_DIR}"
+                       TIMEOUT 300 LABELS cli PASS_REGULAR_EXPRESSION "identical: ${p}")
+endforeach()
