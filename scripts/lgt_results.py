@@ -74,7 +74,7 @@ def main(eval_json, ckpt, runs_dir, out_md, out_json, header):
         L.append(f'\n**{s}**\n')
         L += table1([(p, ev['predictors'][p]['by_scenario'][s]) for p in preds])
     if 'lgt' in preds:
-        L.append('\nHow much lower LGT's error is than the better baseline's (negative = LGT is worse):\n')
+        L.append("\nHow much lower LGT's error is than the better baseline's (negative = LGT is worse):\n")
         L.append('| scenario | minFDE6 | b-minFDE6 | minFDE1 vs lane |')
         L.append('|---|---:|---:|---:|')
         for s in ['(all)'] + scen_names:
