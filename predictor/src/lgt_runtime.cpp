@@ -1,10 +1,14 @@
 // LibTorch side of inference (LgtForecaster, the LGT Predictor) and training (train_lgt).
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
@@ -37,6 +41,30 @@ __attribute__((section(".preinit_array"),
 
 namespace lgt::predictor {
 
+// ---- allocator -------------------------------------------------------------------------
+//
+// A forecast tick allocates and frees tensors of hundreds of KB to a few MB. glibc serves
+// blocks above its mmap threshold with fresh mmap()s and returns freed heap tops to the
+// kernel, so every tick paid page faults and zero-filling again: a third of the tick was
+// kernel time (perf), and keeping such blocks in the heap made the 200-vehicle tick
+// 2.9-3.6x faster (results/bench_predictor.md). Done once, before the first forecast or
+// training step, unless the user tunes malloc himself (GLIBC_TUNABLES / MALLOC_*_).
+namespace {
+void keep_tensor_blocks_in_heap() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    const char* tunables = std::getenv("GLIBC_TUNABLES");
+    if ((tunables != nullptr && std::strstr(tunables, "malloc") != nullptr) ||
+        std::getenv("MALLOC_MMAP_THRESHOLD_") != nullptr ||
+        std::getenv("MALLOC_TRIM_THRESHOLD_") != nullptr) {
+      return;
+    }
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's maximum on 64-bit
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  });
+}
+}  // namespace
+
 // ---- inference -----------------------------------------------------------------------
 
 struct LgtForecaster::Impl {
@@ -48,6 +76,7 @@ struct LgtForecaster::Impl {
 
 LgtForecaster::LgtForecaster(const std::string& path, const LgtPredictorOptions& options)
     : impl_(std::make_unique<Impl>()) {
+  keep_tensor_blocks_in_heap();
   if (options.threads > 0) torch::set_num_threads(options.threads);
   auto ck = detail::load_checkpoint(path);
   impl_->model = ck.model;
@@ -269,6 +298,7 @@ std::string best_path(const std::string& path) {
 
 TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
                       const std::vector<Sample>& val) {
+  keep_tensor_blocks_in_heap();
   const auto log = opt.log ? opt.log : [](const std::string& s) { std::cerr << s << std::endl; };
   if (train.empty()) throw InputError("training: no training samples");
   if (opt.checkpoint.empty()) throw InputError("training: no checkpoint path given");
