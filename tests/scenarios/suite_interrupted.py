@@ -22,31 +22,24 @@ shutil.rmtree(work, ignore_errors=True)
 SHORT, LONG = "ci_small-cv-s1-x2", "default-cv-s1-x2"
 
 
-def session_members(sid):
-    """Pids of live processes in session `sid` (zombies included: not yet reaped)."""
-    pids = []
+def proc_stats():
+    """(pid, [state, ppid, pgrp, session, ...]) of every live process."""
     for stat in glob.glob("/proc/[0-9]*/stat"):
         try:
             with open(stat) as f:
                 fields = f.read().rsplit(")", 1)[1].split()
         except OSError:
             continue
-        if int(fields[3]) == sid:  # state ppid pgrp session ...
-            pids.append(int(stat.split("/")[2]))
-    return pids
+        yield int(stat.split("/")[2]), fields
+
+
+def session_members(sid):
+    """Pids of live processes in session `sid` (zombies included: not yet reaped)."""
+    return [pid for pid, fields in proc_stats() if int(fields[3]) == sid]
 
 
 def children_of(pid):
-    out = []
-    for stat in glob.glob("/proc/[0-9]*/stat"):
-        try:
-            with open(stat) as f:
-                fields = f.read().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        if int(fields[1]) == pid:
-            out.append(int(stat.split("/")[2]))
-    return out
+    return [child for child, fields in proc_stats() if int(fields[1]) == pid]
 
 
 def start_suite(folder, *extra):

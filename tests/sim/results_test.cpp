@@ -39,22 +39,25 @@ GradedForecast make_graded(const std::string& vid, double t0, double offset) {
   return g;
 }
 
+// forecasts.csv and truth.csv of `gs` in `dir`, as a run folder holds them.
+void write_forecasts_and_truth(const fs::path& dir, const std::vector<GradedForecast>& gs) {
+  AtomicFile f((dir / "forecasts.csv").string());
+  AtomicFile t((dir / "truth.csv").string());
+  write_forecast_header(f.stream());
+  write_truth_header(t.stream());
+  for (const auto& g : gs) {
+    write_forecast_rows(f.stream(), g.scenario_id, g.forecast);
+    write_truth_row(t.stream(), g);
+  }
+  f.commit();
+  t.commit();
+}
+
 TEST(Results, WrittenForecastsAndTruthScoreBackToTheSameGrades) {
   const fs::path dir = fs::temp_directory_path() / "lgt_results_test";
   fs::create_directories(dir);
   const std::vector<GradedForecast> gs = {make_graded("v1", 3.0, 0.5), make_graded("v2", 4.0, 3.0)};
-  {
-    AtomicFile f((dir / "forecasts.csv").string());
-    AtomicFile t((dir / "truth.csv").string());
-    write_forecast_header(f.stream());
-    write_truth_header(t.stream());
-    for (const auto& g : gs) {
-      write_forecast_rows(f.stream(), g.scenario_id, g.forecast);
-      write_truth_row(t.stream(), g);
-    }
-    f.commit();
-    t.commit();
-  }
+  write_forecasts_and_truth(dir, gs);
   const auto r = score_files((dir / "forecasts.csv").string(), (dir / "truth.csv").string());
   ASSERT_EQ(r.graded.size(), 2u);
   RunMetrics direct;
@@ -266,18 +269,7 @@ TEST(Results, ScoreFilesChecksPlausibilityFromTracksAndTheLaneGraph) {
   const fs::path dir = fs::temp_directory_path() / "lgt_results_plausibility";
   fs::create_directories(dir);
   const std::vector<GradedForecast> gs = {make_graded("v1", 3.0, 0.5), make_graded("v2", 4.0, 3.0)};
-  {
-    AtomicFile f((dir / "forecasts.csv").string());
-    AtomicFile t((dir / "truth.csv").string());
-    write_forecast_header(f.stream());
-    write_truth_header(t.stream());
-    for (const auto& g : gs) {
-      write_forecast_rows(f.stream(), g.scenario_id, g.forecast);
-      write_truth_row(t.stream(), g);
-    }
-    f.commit();
-    t.commit();
-  }
+  write_forecasts_and_truth(dir, gs);
   // The vehicles at t0, one step before the truth's first point (x = 100).
   std::ofstream(dir / "tracks.csv") << "time_s,track_id,class,x,y,heading_rad,length_m,width_m,"
                                        "lane_id\n3.0,v1,truck,99.000,50.000,0.0,7.1,2.4,e_0\n"
