@@ -185,8 +185,8 @@ TEST(Manifest, DuplicateKeysTrailingGarbageAndAbsurdValuesAreErrors) {
   EXPECT_NE(error_of(good + "\n}garbage"), "");
   EXPECT_NE(error_of(good + " {}"), "");
   for (const auto& [key, value] : {std::pair<std::string, std::string>{"end_s", "1e308"},
-                                  {"predict_every_s", "1e-300"},
-                                  {"predict_every_s", "1e9"}}) {
+                                   {"predict_every_s", "1e-300"},
+                                   {"predict_every_s", "1e9"}}) {
     std::string t = good;
     const auto at = t.find("\"" + key + "\": ") + key.size() + 4;
     t.replace(at, t.find_first_of(",\n}", at) - at, value);

@@ -116,7 +116,8 @@ TEST(Metrics, NonFiniteOrAbsurdDistancesAreRejectedNotScoredZero) {
 TEST(Metrics, TheReportedModeIsTheSelectedOne) {
   const Path truth = truth_line();
   for (int far_first = 0; far_first < 2; ++far_first) {
-    const Path a = shifted(truth, far_first ? 900.0 : 3.0), b = shifted(truth, far_first ? 3.0 : 900.0);
+    const Path a = shifted(truth, far_first ? 900.0 : 3.0),
+               b = shifted(truth, far_first ? 3.0 : 900.0);
     const ForecastScore s = score_forecast({a, b}, {0.5, 0.5}, truth);
     ASSERT_GE(s.best_mode, 0);
     EXPECT_EQ(s.best_mode, far_first ? 1 : 0);
