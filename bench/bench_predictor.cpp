@@ -119,8 +119,9 @@ Sample synthetic_sample(std::mt19937& rng, int agents = scene_agents(),
       f.paths.push_back(radius == 0.f ? d : r * std::sin(d / r));
       f.paths.push_back(radius == 0.f ? y0 : radius * (1.f - std::cos(d / r)));
       f.paths.push_back(13.9f);
+      f.paths.push_back(0.f);
     }
-    f.path_info.insert(f.path_info.end(), {m < 4 ? 0.f : 1.f, -y0, 0.5f});
+    f.path_info.insert(f.path_info.end(), {m < 4 ? 0.f : 1.f, -y0, 0.5f, 300.f, 0.f, 300.f, 0.f});
     ++f.num_paths;
   }
   for (int t = 1; t <= 60; ++t) {

@@ -4,9 +4,10 @@ the LGT lane decoder on a dataset (a mode can leave its path by at most 2 m).
 
     scripts/path_coverage.py [--every N] SHARD.lgtds ...
 
-Reads dataset shards of format version 2 (lgt collect) and prints per shard the number of
-samples looked at (every Nth, default 10), the mean number of candidate paths, and the
-share of samples whose endpoint is more than 1, 2 and 4 m from every path.
+Reads dataset shards of format version 3 (lgt collect) and prints per shard the number of
+samples looked at (every Nth, default 10), the mean number of candidate paths, the share
+of samples whose endpoint is more than 1, 2 and 4 m from every path, and how often the
+own-lane path has a red or amber light, or another vehicle, within 50 m ahead.
 """
 import argparse, json, math, struct
 
@@ -16,8 +17,8 @@ def samples(path, every):
     if data[:8] != b'LGTDSHRD':
         raise SystemExit(f'{path}: not an lgt dataset shard')
     version, n = struct.unpack_from('<II', data, 8)
-    if version < 2:
-        raise SystemExit(f'{path}: format version {version} has no candidate paths')
+    if version != 3:
+        raise SystemExit(f'{path}: format version {version}, this script reads version 3')
     head = json.loads(data[16:16 + n])
     pos = 16 + n
     for i in range(head['count']):
@@ -28,16 +29,17 @@ def samples(path, every):
             continue
         p = 4 + struct.unpack_from('<I', rec, 0)[0] + 24  # meta JSON, frame
         A, T, L, P, H = struct.unpack_from('<5i', rec, p)
-        p += 20 + 4 * (A * T * 8 + L * P * 8 + L)
+        p += 20 + 4 * (A * T * 8 + L * P * 11 + L)
         p += 4 + 10 * struct.unpack_from('<I', rec, p)[0]  # relations
         p += 4 + 5 * struct.unpack_from('<I', rec, p)[0]   # lateral marks
         end = struct.unpack_from('<2f', rec, p + 8 * (H - 1))
         p += 8 * H
         M, N = struct.unpack_from('<II', rec, p)
         p += 12
-        pts = struct.unpack_from(f'<{M * N * 3}f', rec, p)
-        yield end, [[(pts[(m * N + k) * 3], pts[(m * N + k) * 3 + 1]) for k in range(N)]
-                    for m in range(M)]
+        pts = struct.unpack_from(f'<{M * N * 4}f', rec, p)
+        info = struct.unpack_from(f'<{M * 7}f', rec, p + 4 * M * N * 4)
+        yield end, [[(pts[(m * N + k) * 4], pts[(m * N + k) * 4 + 1]) for k in range(N)]
+                    for m in range(M)], info[:7]
 
 
 def distance(q, line):
@@ -54,16 +56,19 @@ def main():
     ap.add_argument('--every', type=int, default=10)
     ap.add_argument('shards', nargs='+')
     a = ap.parse_args()
-    print('shard | n | paths per sample | endpoint > 1 m | > 2 m | > 4 m from every path')
+    print('shard | n | paths per sample | endpoint > 1 m | > 2 m | > 4 m from every path'
+          ' | light within 50 m | leader within 50 m')
     for shard in a.shards:
-        d, paths = [], 0
-        for end, lines in samples(shard, a.every):
+        d, paths, light, leader = [], 0, 0, 0
+        for end, lines, own in samples(shard, a.every):
             d.append(min(distance(end, l) for l in lines) if lines else math.inf)
             paths += len(lines)
+            light += own[4] > 0 and own[3] < 50
+            leader += own[5] < 50
         n = max(len(d), 1)
         share = lambda r: sum(x > r for x in d) / n
-        print(f'{shard} | {len(d)} | {paths / n:.2f} | {share(1):.3f} | {share(2):.3f} | {share(4):.3f}')
-
+        print(f'{shard} | {len(d)} | {paths / n:.2f} | {share(1):.3f} | {share(2):.3f} |'
+              f' {share(4):.3f} | {light / n:.3f} | {leader / n:.3f}')
 
 if __name__ == '__main__':
     main()

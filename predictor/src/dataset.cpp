@@ -205,7 +205,7 @@ Sample decode_record(Reader& rd) {
     f.lateral[std::size_t(i) * L + j] = m;
   }
   rd.get_array(s.future, std::size_t(horizon) * 2, "future");
-  if (rd.version >= 2) {
+  {
     f.num_paths = static_cast<int>(rd.get<std::uint32_t>("paths"));
     f.path_points = static_cast<int>(rd.get<std::uint32_t>("paths"));
     f.path_spacing_m = rd.get<float>("paths");
@@ -235,9 +235,15 @@ ShardInfo parse_header(Reader& rd) {
   ShardInfo info;
   info.version = rd.get<std::uint32_t>("version");
   rd.version = info.version;
-  if (info.version < 1 || info.version > kShardVersion) {
+  if (info.version < kShardVersion) {
     throw InputError("dataset shard " + rd.path + ": format version " +
-                     std::to_string(info.version) + ", this build reads versions 1 to " +
+                     std::to_string(info.version) + " has no traffic-light and leader features (" +
+                     "this build reads version " + std::to_string(kShardVersion) +
+                     "): collect it again with lgt collect");
+  }
+  if (info.version > kShardVersion) {
+    throw InputError("dataset shard " + rd.path + ": format version " +
+                     std::to_string(info.version) + ", this build reads version " +
                      std::to_string(kShardVersion));
   }
   info.header_json = rd.get_string("header");
@@ -395,6 +401,7 @@ void SampleCollector::push(const sim::SceneSnapshot& snap) {
   const long tick = std::lround(snap.time_s / options_.sample_period_s);
   if (std::abs(snap.time_s - tick * options_.sample_period_s) > 1e-6 || tick == last_tick_) return;
   last_tick_ = tick;
+  const LaneSignals signals = lane_signals(snap, graph_);
   for (const auto& v : snap.vehicles) {
     if (jumped.count(v.id) != 0) continue;
     if (static_cast<int>(history_.of(v.id).size()) < options_.min_history_steps) continue;
@@ -410,7 +417,7 @@ void SampleCollector::push(const sim::SceneSnapshot& snap) {
     s.meta.speed_mps = v.speed_mps;
     s.meta.length_m = v.length_m;
     s.meta.width_m = v.width_m;
-    s.features = build_features(snap, history_, graph_, v.id, options_.features);
+    s.features = build_features(snap, history_, graph_, v.id, options_.features, &signals);
     s.future.reserve(std::size_t(options_.horizon_steps) * 2);
     pending_.push_back(std::move(s));
   }

@@ -88,18 +88,65 @@ void fill_agent(float* out, sim::HistoryView hist, const sim::VehicleState& now,
 
 constexpr int kPathSmoothingPasses = 4;
 
+// Path feature "stop" of a segment: 1 red, 0.5 amber, 0 otherwise.
+float stop_level(const LaneSignals& signals, maps::SegmentId id) {
+  if (id < 0 || static_cast<std::size_t>(id) >= signals.size()) return 0.0f;
+  switch (static_cast<sim::SignalAspect>(signals[static_cast<std::size_t>(id)])) {
+    case sim::SignalAspect::kRed:
+      return 1.0f;
+    case sim::SignalAspect::kAmber:
+      return 0.5f;
+    default:
+      return 0.0f;
+  }
+}
+
+// The nearest other agent ahead on path m (whose points are already in out.paths): its
+// box centre within half a lane of the path, heading along it. Returns (arc length, speed
+// along the path), or (length, 0) when there is none.
+std::pair<double, double> leader_on(const SceneFeatures& out, int m, double length) {
+  constexpr double kLateralM = 1.6, kMinCos = 0.7;
+  const int N = out.path_points, T = out.history_steps;
+  double best = length, speed = 0.0;
+  for (int a = 1; a < out.num_agents; ++a) {
+    if (out.agent(a, T - 1, 2) < 0.5f) continue;
+    const Eigen::Vector2d p(out.agent(a, T - 1, 0), out.agent(a, T - 1, 1));
+    int nearest = -1;
+    double nearest_d2 = kLateralM * kLateralM;
+    for (int n = 0; n < N; ++n) {
+      const double d2 = (Eigen::Vector2d(out.path(m, n, 0), out.path(m, n, 1)) - p).squaredNorm();
+      if (d2 < nearest_d2) {
+        nearest_d2 = d2;
+        nearest = n;
+      }
+    }
+    if (nearest < 1 || nearest * out.path_spacing_m >= best) continue;
+    const int n1 = std::min(nearest + 1, N - 1), n0 = n1 - 1;
+    Eigen::Vector2d dir(out.path(m, n1, 0) - out.path(m, n0, 0),
+                        out.path(m, n1, 1) - out.path(m, n0, 1));
+    if (dir.norm() < 1e-9) continue;
+    dir.normalize();
+    const double h = out.agent(a, T - 1, 5);
+    if (dir.dot(Eigen::Vector2d(std::cos(h), std::sin(h))) < kMinCos) continue;
+    best = nearest * out.path_spacing_m;
+    speed = dir.dot(Eigen::Vector2d(out.agent(a, T - 1, 6), out.agent(a, T - 1, 7)));
+  }
+  return {best, speed};
+}
+
 // The lane decoder's candidate paths: successor paths of the target's lane (the most
 // probable first) and of its left and right neighbours; straight ahead when the target is
 // on no known lane.
 void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::LaneGraph& graph,
-                const Frame& frame, const FeatureOptions& opt) {
+                const Frame& frame, const FeatureOptions& opt, const LaneSignals* signals) {
   const int N = opt.path_points;
   const double step = opt.path_spacing_m;
   out.path_points = N;
   out.path_spacing_m = step;
   std::vector<Eigen::Vector2d> pts(N), tmp(N);
   const auto add = [&](PathKind kind, const std::function<Eigen::Vector2d(double)>& at,
-                       const std::function<double(double)>& limit, double offset, double prior) {
+                       const std::function<double(double)>& limit,
+                       const std::function<float(double)>& stop, double offset, double prior) {
     for (int n = 0; n < N; ++n) pts[n] = at(n * step);
     // Binomial smoothing, the end points fixed: the lane graph's centerlines keep corners of
     // 10-20 degrees at some joins even after corner cutting, and a mode that follows a
@@ -109,15 +156,29 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
       tmp = pts;
       for (int n = 1; n + 1 < N; ++n) pts[n] = 0.25 * tmp[n - 1] + 0.5 * tmp[n] + 0.25 * tmp[n + 1];
     }
+    const double length = N * step;
+    double stop_m = length;
+    float stop_aspect = 0.0f;
     for (int n = 0; n < N; ++n) {
       const Eigen::Vector2d p = frame.point(pts[n]);
+      const float light = stop(n * step);
       out.paths.push_back(static_cast<float>(p.x()));
       out.paths.push_back(static_cast<float>(p.y()));
       out.paths.push_back(static_cast<float>(limit(n * step)));
+      out.paths.push_back(light);
+      if (light > 0.0f && stop_aspect == 0.0f) {
+        stop_m = n * step;
+        stop_aspect = light;
+      }
     }
+    const auto [leader_m, leader_speed] = leader_on(out, out.num_paths, length);
     out.path_info.push_back(static_cast<float>(static_cast<int>(kind)));
     out.path_info.push_back(static_cast<float>(offset));
     out.path_info.push_back(static_cast<float>(prior));
+    out.path_info.push_back(static_cast<float>(stop_m));
+    out.path_info.push_back(stop_aspect);
+    out.path_info.push_back(static_cast<float>(leader_m));
+    out.path_info.push_back(static_cast<float>(leader_speed));
     ++out.num_paths;
   };
   const auto seg = graph.size() > 0 && !v.lane_id.empty()
@@ -145,10 +206,14 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
         const double s0 = bl.line.project(v.center_m);
         const Eigen::Vector2d dir = bl.line.direction(s0);
         const Eigen::Vector2d rel = v.center_m - bl.line.at(s0);
+        const auto stop = [&](double d) {
+          const int i = bl.segment_at(s0 + d);
+          return i < 0 || signals == nullptr ? 0.0f : stop_level(*signals, b.segments[i]);
+        };
         add(
             kind, [&](double d) { return bl.line.at(s0 + d); },
-            [&](double d) { return bl.limit_at(s0 + d); }, dir.x() * rel.y() - dir.y() * rel.x(),
-            b.probability);
+            [&](double d) { return bl.limit_at(s0 + d); }, stop,
+            dir.x() * rel.y() - dir.y() * rel.x(), b.probability);
       }
     }
   }
@@ -156,7 +221,7 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
     const Eigen::Vector2d dir(std::cos(v.heading_rad), std::sin(v.heading_rad));
     add(
         PathKind::kStraight, [&](double d) { return Eigen::Vector2d(v.center_m + d * dir); },
-        [&](double) { return v.speed_mps; }, 0.0, 1.0);
+        [&](double) { return v.speed_mps; }, [](double) { return 0.0f; }, 0.0, 1.0);
   }
 }
 
@@ -178,6 +243,33 @@ void SceneFeatures::validate() const {
   need(path_info.size(), std::size_t(num_paths) * kPathInfo, "path_info");
 }
 
+LaneSignals lane_signals(const sim::SceneSnapshot& snapshot, const maps::LaneGraph& graph) {
+  LaneSignals out;
+  if (snapshot.signal_lanes == nullptr || snapshot.signal_states.empty()) return out;
+  const auto& lanes = *snapshot.signal_lanes;
+  if (lanes.size() != snapshot.signal_states.size()) {
+    throw Error("lane_signals: " + std::to_string(lanes.size()) + " signal lanes but " +
+                std::to_string(snapshot.signal_states.size()) + " states");
+  }
+  out.assign(graph.size(), static_cast<std::uint8_t>(sim::SignalAspect::kNone));
+  for (std::size_t k = 0; k < lanes.size(); ++k) {
+    const auto aspect = static_cast<std::uint8_t>(sim::signal_aspect(snapshot.signal_states[k]));
+    const auto& pieces = graph.pieces_of(lanes[k]);
+    if (pieces.empty()) continue;
+    const auto mark = [&](maps::SegmentId id) {
+      // An approach lane can carry several links: the most restrictive light wins.
+      auto& slot = out[static_cast<std::size_t>(id)];
+      slot = std::max(slot, aspect);
+    };
+    if (!lanes[k].empty() && lanes[k][0] == ':') {
+      for (const auto id : pieces) mark(id);
+    } else {
+      mark(pieces.back());
+    }
+  }
+  return out;
+}
+
 int category_of_history(int observed_steps, int history_steps) {
   if (observed_steps >= history_steps) return 3;
   if (observed_steps >= 30) return 2;
@@ -197,7 +289,10 @@ Eigen::Vector2d to_world_frame(const SceneFeatures& f, const Eigen::Vector2d& lo
 
 SceneFeatures build_features(const sim::SceneSnapshot& snapshot, const sim::History& history,
                              const maps::LaneGraph& graph, const std::string& target_id,
-                             const FeatureOptions& opt) {
+                             const FeatureOptions& opt, const LaneSignals* given_signals) {
+  LaneSignals own_signals;
+  if (given_signals == nullptr) own_signals = lane_signals(snapshot, graph);
+  const LaneSignals* signals = given_signals != nullptr ? given_signals : &own_signals;
   const sim::VehicleState* target = nullptr;
   for (const auto& v : snapshot.vehicles) {
     if (v.id == target_id) target = &v;
@@ -253,6 +348,9 @@ SceneFeatures build_features(const sim::SceneSnapshot& snapshot, const sim::Hist
   for (int l = 0; l < L; ++l) {
     const auto& seg = graph.segment(subset[l]);
     const auto pts = resample(seg.centerline, P);
+    const auto light = static_cast<std::size_t>(subset[l]) < signals->size()
+                           ? static_cast<sim::SignalAspect>(signals->at(subset[l]))
+                           : sim::SignalAspect::kNone;
     for (int p = 0; p < P && p < static_cast<int>(pts.size()); ++p) {
       const Eigen::Vector2d pos = frame.point(pts[p]);
       Eigen::Vector2d d = p + 1 < static_cast<int>(pts.size()) ? pts[p + 1] - pts[p]
@@ -269,6 +367,7 @@ SceneFeatures build_features(const sim::SceneSnapshot& snapshot, const sim::Hist
       f[5] = seg.is_intersection ? 1.0f : 0.0f;
       f[6] = static_cast<float>(seg.speed_limit_mps);
       f[7] = 1.0f;
+      if (light != sim::SignalAspect::kNone) f[7 + static_cast<int>(light)] = 1.0f;
     }
   }
   out.relations.assign(std::size_t(kRelationKinds) * L * L, 0.0f);
@@ -299,7 +398,7 @@ SceneFeatures build_features(const sim::SceneSnapshot& snapshot, const sim::Hist
       }
     }
   }
-  if (opt.max_paths > 0) fill_paths(out, *target, graph, frame, opt);
+  if (opt.max_paths > 0) fill_paths(out, *target, graph, frame, opt, signals);
   return out;
 }
 

@@ -118,6 +118,15 @@ double BranchLine::limit_at(double s) const {
   return limit;
 }
 
+int BranchLine::segment_at(double s) const {
+  if (segment_start_m.empty() || s > line.length()) return -1;
+  int index = 0;
+  for (std::size_t i = 0; i < segment_start_m.size() && segment_start_m[i] <= s; ++i) {
+    index = static_cast<int>(i);
+  }
+  return index;
+}
+
 BranchLine branch_line(const maps::LaneGraph& g, const Branch& b) {
   BranchLine out;
   Polyline raw;

@@ -54,6 +54,9 @@ struct BranchLine {
   std::vector<double> segment_start_m;  // one per branch segment, ascending
   std::vector<double> speed_limit_mps;  // one per branch segment (0 = unknown)
   double limit_at(double s) const;
+  // Index into the branch's segments of the one under arc length s (0 before the start),
+  // -1 beyond the end of the line.
+  int segment_at(double s) const;
 };
 BranchLine branch_line(const maps::LaneGraph& g, const Branch& b);
 

@@ -441,22 +441,29 @@ torch::nn::ModuleList make_layers(torch::nn::Module& parent, const char* name, i
 // spread over its length), the one-hot kind, the target's offset and the fork prior.
 constexpr int64_t kPathSamples = 15;
 constexpr int64_t kPathKinds = 4;
-constexpr int64_t kPathEncoderInputs = kPathSamples * kPathFeatures + kPathKinds + 2;
+// The rest of path_info (offset, prior, stop distance and light, leader distance and
+// speed) plus the two distances once more as exp(-d / 15 m), sharp where braking matters.
+constexpr int64_t kPathEncoderInputs = kPathSamples * kPathFeatures + kPathKinds + 6 + 2;
 
 torch::Tensor path_encoder_input(const LgtBatch& b, const LgtModelOptions& o) {
   const int64_t N = b.paths.size(2);
   std::vector<int64_t> pick(kPathSamples);
   for (int64_t i = 0; i < kPathSamples; ++i) pick[i] = i * (N - 1) / (kPathSamples - 1);
-  const auto sel = b.paths.index_select(2, torch::tensor(pick, torch::kLong));  // [B,M,S,3]
+  const auto sel = b.paths.index_select(2, torch::tensor(pick, torch::kLong));  // [B,M,S,4]
   const auto scale =
-      torch::tensor({1.0 / o.pos_scale_m, 1.0 / o.pos_scale_m, 1.0 / 30.0}, torch::kFloat);
-  const auto pts = (sel * scale).flatten(2);  // [B,M,S*3]
+      torch::tensor({1.0 / o.pos_scale_m, 1.0 / o.pos_scale_m, 1.0 / 30.0, 1.0}, torch::kFloat);
+  const auto pts = (sel * scale).flatten(2);  // [B,M,S*4]
   const auto kind =
       torch::one_hot(b.path_info.select(-1, 0).round().clamp(0, kPathKinds - 1).to(torch::kLong),
                      kPathKinds)
           .to(torch::kFloat);
-  const auto rest = b.path_info.slice(-1, 1, 3) * torch::tensor({1.0 / 3.5, 1.0}, torch::kFloat);
-  return torch::cat({pts, kind, rest}, -1);
+  const auto rest =
+      b.path_info.slice(-1, 1, kPathInfo) *
+      torch::tensor({1.0 / 3.5, 1.0, 1.0 / 50.0, 1.0, 1.0 / 50.0, 1.0 / 15.0}, torch::kFloat);
+  const auto near = torch::exp(
+      -torch::stack({b.path_info.select(-1, 3), b.path_info.select(-1, 5)}, -1).clamp_min(0) /
+      15.0);
+  return torch::cat({pts, kind, rest, near}, -1);
 }
 
 TransformerLayer layer_at(const torch::nn::ModuleList& list, size_t i) {
@@ -537,7 +544,9 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
   const double ps = 1.0 / o.pos_scale_m, vs = 1.0 / o.vel_scale_mps;
   const auto a_scale =
       torch::tensor({ps, ps, 1.0, 1.0 / 3.0, 1.0 / 5.0, 1.0 / M_PI, vs, vs}, torch::kFloat);
-  const auto l_scale = torch::tensor({ps, ps, 1.0, 1.0, 0.5, 1.0, 1.0 / 30.0, 1.0}, torch::kFloat);
+  const auto l_scale =
+      torch::tensor({ps, ps, 1.0, 1.0, 0.5, 1.0, 1.0 / 30.0, 1.0, 1.0, 1.0, 1.0}, torch::kFloat);
+  static_assert(kLaneFeatures == 11, "l_scale holds one factor per lane feature");
 
   // AgentNet: HTE per agent, then AIN across the agents of a scene.
   const auto a_steps = batch.agents.select(-1, 2) > 0.5;  // padding flag

@@ -158,9 +158,10 @@ class LgtPredictor final : public Predictor {
     }
     std::vector<SceneFeatures> feats;
     feats.reserve(r.targets.size());
+    const LaneSignals signals = lane_signals(*r.snapshot, *r.graph);
     for (const auto& id : r.targets) {
-      feats.push_back(
-          build_features(*r.snapshot, *r.history, *r.graph, id, forecaster_.feature_options()));
+      feats.push_back(build_features(*r.snapshot, *r.history, *r.graph, id,
+                                     forecaster_.feature_options(), &signals));
     }
     std::vector<const SceneFeatures*> ptrs;
     for (const auto& f : feats) ptrs.push_back(&f);

@@ -116,6 +116,7 @@ Session::Session(const SessionOptions& options) : options_(options) {
                        " (SUMO's details are on stderr above)");
     }
     end_s_ = options.end_s > 0.0 ? options.end_s : libsumo::Simulation::getEndTime();
+    read_signal_layout();
     read_state(snapshot_, true);
   } catch (...) {
     if (libsumo::Simulation::isLoaded()) libsumo::Simulation::close();
@@ -227,10 +228,48 @@ void Session::read_state(SceneSnapshot& s, bool lane_positions) {
     }
   }
   static_info_.swap(next_static_info_);
+  read_signals(s);
   s.arrived = libsumo::Simulation::getArrivedIDList();
   s.teleported = libsumo::Simulation::getStartingTeleportIDList();
   s.collided = libsumo::Simulation::getCollidingVehiclesIDList();
   read_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void Session::read_signal_layout() {
+  auto lanes = std::make_shared<std::vector<std::string>>();
+  try {
+    tls_ids_ = libsumo::TrafficLight::getIDList();
+    for (std::size_t t = 0; t < tls_ids_.size(); ++t) {
+      const auto links = libsumo::TrafficLight::getControlledLinks(tls_ids_[t]);
+      for (std::size_t i = 0; i < links.size(); ++i) {
+        // One signal index can control several connections (lane to lane); each gets it.
+        for (const auto& l : links[i]) {
+          lanes->push_back(l.viaLane.empty() ? l.fromLane : l.viaLane);
+          signal_links_.emplace_back(static_cast<int>(t), static_cast<int>(i));
+        }
+      }
+    }
+  } catch (const std::exception& e) {
+    throw InputError((options_.sumocfg.empty() ? net_file_ : options_.sumocfg) +
+                     ": cannot read the traffic lights: " + one_line(e.what()));
+  }
+  signal_lanes_ = std::move(lanes);
+}
+
+void Session::read_signals(SceneSnapshot& s) const {
+  s.signal_lanes = signal_lanes_;
+  s.signal_states.assign(signal_links_.size(), 'O');
+  if (signal_links_.empty()) return;
+  std::vector<std::string> states(tls_ids_.size());
+  for (std::size_t t = 0; t < tls_ids_.size(); ++t) {
+    states[t] = libsumo::TrafficLight::getRedYellowGreenState(tls_ids_[t]);
+  }
+  for (std::size_t k = 0; k < signal_links_.size(); ++k) {
+    const auto& [t, i] = signal_links_[k];
+    const std::string& st = states[static_cast<std::size_t>(t)];
+    if (static_cast<std::size_t>(i) < st.size())
+      s.signal_states[k] = st[static_cast<std::size_t>(i)];
+  }
 }
 
 double Session::distance_to_route_end(const std::string& vehicle_id) const {

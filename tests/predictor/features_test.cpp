@@ -195,6 +195,67 @@ TEST(Features, CandidatePathsFollowTheLanesFromTheTarget) {
   EXPECT_EQ(build_features(sc.snap, sc.history, g, "t", none).num_paths, 0);
 }
 
+TEST(Features, TrafficLightsAndLeadersReachLanesAndPaths) {
+  const auto g = graph();
+  auto sc = scene();
+  for (auto& v : sc.snap.vehicles) {
+    if (v.id != "t") continue;
+    v.center_m = {20.0, 0.3};
+    v.lane_id = "ab_0";
+    v.lane_pos_m = 22.5;
+    v.length_m = 5.0;
+  }
+  // Red on the junction lane ab_0 -> bc_0; amber for ab_1, a link without a junction lane
+  // (its approach lane's last piece carries it).
+  sc.snap.signal_lanes =
+      std::make_shared<const std::vector<std::string>>(std::vector<std::string>{":b_0_0", "ab_1"});
+  sc.snap.signal_states = "ry";
+  const LaneSignals signals = lane_signals(sc.snap, g);
+  ASSERT_EQ(signals.size(), g.size());
+  for (const auto id : g.pieces_of(":b_0_0")) {
+    EXPECT_EQ(signals[id], static_cast<std::uint8_t>(sim::SignalAspect::kRed));
+  }
+  EXPECT_EQ(signals[g.pieces_of("ab_1").back()],
+            static_cast<std::uint8_t>(sim::SignalAspect::kAmber));
+  EXPECT_EQ(signals[g.pieces_of("ab_1").front()],
+            static_cast<std::uint8_t>(sim::SignalAspect::kNone));
+  EXPECT_EQ(signals[g.pieces_of("bc_0").front()],
+            static_cast<std::uint8_t>(sim::SignalAspect::kNone));
+
+  const auto f = build_features(sc.snap, sc.history, g, "t");
+  // Lane features: one-hot green / amber / red in channels 8..10.
+  int red_lanes = 0;
+  for (int l = 0; l < f.num_lanes; ++l) {
+    const bool junction = g.segment(f.lane_ids[l]).sumo_lane == ":b_0_0";
+    EXPECT_EQ(f.lane(l, 0, 10), junction ? 1.0f : 0.0f);
+    EXPECT_EQ(f.lane(l, 0, 8), 0.0f);
+    red_lanes += junction;
+  }
+  EXPECT_EQ(red_lanes, 1);
+  ASSERT_EQ(f.num_paths, 2);
+  // Own path: red from the junction lane on, 30 m ahead (x = 50); nobody ahead in the lane.
+  const float* own = f.path_info.data();
+  EXPECT_NEAR(own[3], 30.0, 2.01);
+  EXPECT_FLOAT_EQ(own[4], 1.0f);
+  EXPECT_FLOAT_EQ(f.path(0, 10, 3), 0.0f);  // x = 40
+  EXPECT_FLOAT_EQ(f.path(0, 16, 3), 1.0f);  // x = 52
+  EXPECT_FLOAT_EQ(f.path(0, 30, 3), 0.0f);  // x = 80, past the junction
+  EXPECT_FLOAT_EQ(own[5], 300.0f);
+  EXPECT_FLOAT_EQ(own[6], 0.0f);
+  // Left path: amber on ab_1's last piece (x from 25), and "late" (x = 30, 3 m/s) leads.
+  const float* left = f.path_info.data() + kPathInfo;
+  EXPECT_NEAR(left[3], 6.0, 2.01);
+  EXPECT_FLOAT_EQ(left[4], 0.5f);
+  EXPECT_NEAR(left[5], 10.0, 2.01);
+  EXPECT_NEAR(left[6], 3.0 * std::cos(0.1), 0.05);
+  // Without signals in the snapshot: no light anywhere.
+  sc.snap.signal_lanes.reset();
+  sc.snap.signal_states.clear();
+  const auto dark = build_features(sc.snap, sc.history, g, "t");
+  EXPECT_FLOAT_EQ(dark.path_info[3], 300.0f);
+  EXPECT_FLOAT_EQ(dark.path_info[4], 0.0f);
+}
+
 TEST(Features, RotationIntoTheTargetFrame) {
   // A target heading +y: a neighbour 5 m further along +y is at (5, 0) in its frame.
   const auto g = graph();

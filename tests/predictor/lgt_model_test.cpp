@@ -68,7 +68,7 @@ TEST(LgtModel, OutputShapes) {
   const auto s = scenes();
   const auto b = batch_of(s, o);
   EXPECT_EQ(b.agents.sizes(), torch::IntArrayRef({3, 24, 50, 8}));
-  EXPECT_EQ(b.lanes.sizes(), torch::IntArrayRef({3, 24, 10, 8}));
+  EXPECT_EQ(b.lanes.sizes(), torch::IntArrayRef({3, 24, 10, kLaneFeatures}));
   // The lane decoder: one candidate per path (4 at most here: two forks of the own lane,
   // two neighbours) and profile; the second scene has 3 paths, its last 6 slots are padding.
   EXPECT_EQ(b.paths.sizes(), torch::IntArrayRef({3, 4, 150, kPathFeatures}));

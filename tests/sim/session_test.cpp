@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "lgt/maps/error.h"
 #include "lgt/predictor/predictor.h"
@@ -204,6 +205,34 @@ TEST(Session, VehiclesComeSortedByIdAndLanePositionsOnlyWhenAsked) {
     seen += s.vehicles.size();
   }
   EXPECT_GT(seen, 100u);
+}
+
+TEST(Session, SnapshotsCarryTheTrafficLightOfEachSignalisedLink) {
+  // ci_small's junction C: one programme of 14 links (42 s green one way, 3 s amber, ...).
+  SessionOptions so;
+  so.sumocfg = scenario("ci_small");
+  so.end_s = 50.0;
+  Session session(so);
+  std::set<char> seen_first;
+  std::set<std::string> lanes;
+  for (int i = 0; i < 480; ++i) {
+    const auto& s = session.step(false);
+    ASSERT_NE(s.signal_lanes, nullptr);
+    ASSERT_EQ(s.signal_lanes->size(), 14u);
+    ASSERT_EQ(s.signal_states.size(), 14u);
+    seen_first.insert(s.signal_states[0]);
+    for (const auto& l : *s.signal_lanes) lanes.insert(l);
+  }
+  // Link 0: red in the first two phases (0-45 s), green in the third.
+  EXPECT_EQ(seen_first, (std::set<char>{'r', 'G'}));
+  // Every link enters one of the junction's internal lanes, each named once.
+  EXPECT_EQ(lanes.size(), 14u);
+  for (const auto& l : lanes) EXPECT_EQ(l.rfind(":C_", 0), 0u) << l;
+  EXPECT_EQ(signal_aspect('r'), SignalAspect::kRed);
+  EXPECT_EQ(signal_aspect('u'), SignalAspect::kRed);
+  EXPECT_EQ(signal_aspect('y'), SignalAspect::kAmber);
+  EXPECT_EQ(signal_aspect('g'), SignalAspect::kGreen);
+  EXPECT_EQ(signal_aspect('O'), SignalAspect::kNone);
 }
 
 TEST(Session, ConstantVelocityOnAStraightRoadAtConstantSpeedScoresNearZero) {

@@ -37,7 +37,9 @@ struct Sample {
 
 // ---- shards --------------------------------------------------------------------------
 
-inline constexpr std::uint32_t kShardVersion = 2;  // 2 added the candidate paths; 1 is read
+// 2 added the candidate paths, 3 the traffic lights (lane and path features) and the
+// leader on each path; older shards are refused (their features do not fit the model).
+inline constexpr std::uint32_t kShardVersion = 3;
 inline constexpr const char* kShardExtension = ".lgtds";
 
 struct ShardInfo {

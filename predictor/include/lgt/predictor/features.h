@@ -33,20 +33,30 @@ inline constexpr int kAgentFeatures = 8;
 //   5 is_intersection   1 for internal junction lanes
 //   6 speed_limit_mps
 //   7 valid             1 (padded lanes are all-zero)
-inline constexpr int kLaneFeatures = 8;
+//   8 green, 9 amber, 10 red
+//                       the traffic light of the link this lane belongs to at t = 0 (one-hot;
+//                       all 0 where no light controls it; see lane_signals)
+inline constexpr int kLaneFeatures = 11;
 // Relation matrices per scene, in this order: M_p, M_s, M_l, M_r, M_pre_spd, M_suc_spd.
 inline constexpr int kRelationKinds = 6;
 // Per point of a candidate path (the lane decoder's anchors), evenly spaced by arc length
 // from the target's projection onto the path:
 //   0 x, 1 y            position (target frame, m)
 //   2 speed_limit_mps   of the lane under the point (0 beyond the known lanes)
-inline constexpr int kPathFeatures = 3;
+//   3 stop              the lane under the point has a red (1) or amber (0.5) light
+inline constexpr int kPathFeatures = 4;
 // Per candidate path:
 //   0 kind              0 the target's own lane, 1 its left neighbour's, 2 its right
 //                       neighbour's (lane change), 3 straight ahead (no lane known)
 //   1 offset_m          the target's signed distance from the path's first point (left +)
 //   2 prior             share of the path among the forks of its start lane (1 = no fork)
-inline constexpr int kPathInfo = 3;
+//   3 stop_m            arc length to the first point with a red or amber light (the path's
+//                       length when there is none) ...
+//   4 stop              ... and that light: 1 red, 0.5 amber, 0 none
+//   5 leader_m          arc length to the nearest other agent on the path ahead, box centre
+//                       to box centre (the path's length when there is none) ...
+//   6 leader_speed_mps  ... and its speed along the path (0 when none)
+inline constexpr int kPathInfo = 7;
 enum class PathKind : int { kOwnLane = 0, kLeftLane = 1, kRightLane = 2, kStraight = 3 };
 
 struct FeatureOptions {
@@ -101,16 +111,25 @@ struct SceneFeatures {
   void validate() const;
 };
 
+// The traffic light of every lane segment at the snapshot's time, indexed by SegmentId
+// (sim::SignalAspect as a number): the pieces of a signalised link's internal lane, or the
+// last piece of its approach lane where the network has no internal lanes; kNone
+// elsewhere. Empty when the snapshot carries no signals. Computed once per snapshot and
+// handed to build_features for each target.
+using LaneSignals = std::vector<std::uint8_t>;
+LaneSignals lane_signals(const sim::SceneSnapshot& snapshot, const maps::LaneGraph& graph);
+
 // 3 for a full history, 2 for >= 3 s, 1 for >= 1 s, 0 below (the paper's "category").
 int category_of_history(int observed_steps, int history_steps);
 
 // Builds the inputs for `target_id`. Its states come from `history` (oldest first, placed
 // by time relative to the snapshot time) plus the snapshot state itself if the history
 // does not end at the snapshot time. Throws lgt::InputError if the target is not in the
-// snapshot.
+// snapshot. `signals` is lane_signals(snapshot, graph), computed here when not given.
 SceneFeatures build_features(const sim::SceneSnapshot& snapshot, const sim::History& history,
                              const maps::LaneGraph& graph, const std::string& target_id,
-                             const FeatureOptions& options = {});
+                             const FeatureOptions& options = {},
+                             const LaneSignals* signals = nullptr);
 
 // Frame helpers.
 Eigen::Vector2d to_target_frame(const SceneFeatures& f, const Eigen::Vector2d& world);

@@ -80,6 +80,13 @@ class Session {
     double length_m = 0.0, width_m = 0.0;
   };
   std::vector<StaticInfo> static_info_, next_static_info_;
+  // Traffic lights (see SceneSnapshot::signal_lanes): for each signalised link, the
+  // programme it belongs to and its index in that programme's state string.
+  void read_signal_layout();
+  void read_signals(SceneSnapshot& out) const;
+  std::vector<std::string> tls_ids_;
+  std::vector<std::pair<int, int>> signal_links_;  // (index into tls_ids_, link index)
+  std::shared_ptr<const std::vector<std::string>> signal_lanes_;
   double end_s_ = -1.0;
   double read_s_ = 0.0;
 };

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -38,7 +39,18 @@ struct SceneSnapshot {
   std::vector<VehicleState> vehicles;
   // What SUMO reported since the previous step (ids).
   std::vector<std::string> arrived, teleported, collided;
+  // Traffic lights: one entry per signalised link. `signal_lanes` (fixed for a session,
+  // shared between snapshots) names the lane each link's signal belongs to: the junction's
+  // internal lane the link enters, or the approach lane in networks without internal
+  // lanes. `signal_states` holds SUMO's state letter of each link at this step (G/g green,
+  // y amber, r red, u red-amber, s green arrow after a stop, o/O off), same order.
+  std::shared_ptr<const std::vector<std::string>> signal_lanes;
+  std::string signal_states;
 };
+
+// How a signal state letter reads to a driver approaching it.
+enum class SignalAspect : std::uint8_t { kNone, kGreen, kAmber, kRed };
+SignalAspect signal_aspect(char sumo_state);
 
 // One past state of a vehicle, sampled each simulation step (plain values: the history is
 // written for every vehicle at every step, so it holds no strings).
