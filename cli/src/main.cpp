@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -79,6 +80,11 @@ int main(int argc, char** argv) {
     std::cerr << "lgt: error: " << e.what() << " (see 'lgt --help')\n";
     return 2;
   } catch (const lgt::InputError& e) {
+    std::cerr << "lgt: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the file system refuses (too long, not a folder, no permission) is the
+    // user's input; the message names it.
     std::cerr << "lgt: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -206,8 +206,10 @@ LaneGraph from_av2_json(const std::string& json_text, const std::string& source)
   json doc;
   try {
     doc = json::parse(json_text);
-  } catch (const json::parse_error& e) {
-    const std::string what = e.what();  // "[json.exception.parse_error.101] parse error ..."
+  } catch (const json::exception& e) {
+    // "[json.exception.parse_error.101] parse error ...", or out_of_range.406 for a number
+    // beyond double ("number overflow parsing '1e999'")
+    const std::string what = e.what();
     throw InputError(source + ": malformed JSON: " + what.substr(what.find(']') + 2));
   }
   const Reader top(source, "map");

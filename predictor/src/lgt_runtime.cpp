@@ -321,13 +321,17 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     model = ck.model;
     meta = ck.meta;
     optimizer_blob = ck.optimizer_blob;
-    const auto st = nlohmann::json::parse(meta.train_state_json);
-    result.epochs_done = st.value("epochs_done", 0);
-    result.elapsed_s = st.value("elapsed_s", 0.0);
-    result.samples_seen = st.value("samples_seen", std::size_t(0));
-    best_fde = st.value("best_val_b_min_fde6", 1e30);
-    for (const auto& e : st.value("history", nlohmann::json::array())) {
-      result.history.push_back(stats_from_json(e));
+    try {
+      const auto st = nlohmann::json::parse(meta.train_state_json);
+      result.epochs_done = st.value("epochs_done", 0);
+      result.elapsed_s = st.value("elapsed_s", 0.0);
+      result.samples_seen = st.value("samples_seen", std::size_t(0));
+      best_fde = st.value("best_val_b_min_fde6", 1e30);
+      for (const auto& e : st.value("history", nlohmann::json::array())) {
+        result.history.push_back(stats_from_json(e));
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError("checkpoint " + opt.checkpoint + ": bad training state: " + e.what());
     }
     if (to_json_string(meta.model) != to_json_string(opt.model)) {
       log("resume: using the model options stored in " + opt.checkpoint);

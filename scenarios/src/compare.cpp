@@ -252,7 +252,7 @@ LoadedResult load_result(const std::string& path) {
   std::ifstream in(file);
   try {
     r.doc = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
     throw InputError(r.file + ": not valid JSON (" + e.what() + ")");
   }
   if (r.doc.is_object() && r.doc.value("format", "") == "lgt-suite-summary/1") {

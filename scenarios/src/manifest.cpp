@@ -97,6 +97,9 @@ class Checker {
     } catch (const json::parse_error& e) {
       syntax_error(e);
       return problems_;
+    } catch (const json::out_of_range& e) {
+      number_overflow(e);
+      return problems_;
     }
     lines_.emplace(text_);
     for (const auto& [k, top] : duplicates) {
@@ -144,6 +147,25 @@ class Checker {
  private:
   void add(const std::string& pointer, const std::string& message) {
     problems_.push_back({lines_ ? lines_->line_of(pointer) : 0, pointer, message});
+  }
+
+  // nlohmann reports a number beyond double ("number overflow parsing '1e999'") without a
+  // position: the number is found in the text instead.
+  void number_overflow(const json::out_of_range& e) {
+    const std::string what = e.what();
+    const auto open = what.find('\''), close = what.rfind('\'');
+    const std::string number =
+        open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
+    const auto at = number.empty() ? std::string::npos : text_.find(number);
+    ManifestProblem p;
+    if (at != std::string::npos) {
+      p.line = internal::position_of(text_, at).line;
+      const std::string key = internal::last_key_before(text_, at);
+      p.key = key.empty() ? "" : "/" + internal::pointer_token(key);
+    }
+    p.message = "number " + (number.empty() ? std::string("") : number + " ") +
+                "is beyond the range of a double";
+    problems_.push_back(p);
   }
 
   void syntax_error(const json::parse_error& e) {

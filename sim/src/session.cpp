@@ -52,9 +52,16 @@ std::string fmt_double(double v) {
 
 }  // namespace
 
+// fs::exists without the exception: a name the file system cannot hold (too long, say)
+// does not exist either.
+bool file_exists(const std::filesystem::path& p) {
+  std::error_code ec;
+  return std::filesystem::exists(p, ec);
+}
+
 std::string net_file_of_sumocfg(const std::string& sumocfg) {
   namespace fs = std::filesystem;
-  if (!fs::exists(sumocfg)) throw InputError(sumocfg + ": scenario file not found");
+  if (!file_exists(sumocfg)) throw InputError(sumocfg + ": scenario file not found");
   pugi::xml_document doc;
   const auto res = doc.load_file(sumocfg.c_str());
   if (!res) {
@@ -67,7 +74,7 @@ std::string net_file_of_sumocfg(const std::string& sumocfg) {
   if (value.empty()) throw InputError(sumocfg + ": <net-file> has no value");
   fs::path p(value);
   if (p.is_relative()) p = fs::path(sumocfg).parent_path() / p;
-  if (!fs::exists(p)) throw InputError(sumocfg + ": net file " + p.string() + " not found");
+  if (!file_exists(p)) throw InputError(sumocfg + ": net file " + p.string() + " not found");
   return p.lexically_normal().string();
 }
 
@@ -83,14 +90,14 @@ Session::Session(const SessionOptions& options) : options_(options) {
       args.insert(args.end(), {"-c", options.sumocfg});
     } else {
       if (options.net_file.empty()) throw InputError("no scenario: give a .sumocfg or a net file");
-      if (!std::filesystem::exists(options.net_file)) {
+      if (!file_exists(options.net_file)) {
         throw InputError(options.net_file + ": net file not found");
       }
       net_file_ = options.net_file;
       args.insert(args.end(), {"-n", options.net_file});
       std::string routes;
       for (const auto& r : options.route_files) {
-        if (!std::filesystem::exists(r)) throw InputError(r + ": route file not found");
+        if (!file_exists(r)) throw InputError(r + ": route file not found");
         routes += (routes.empty() ? "" : ",") + r;
       }
       if (!routes.empty()) args.insert(args.end(), {"-r", routes});

@@ -135,6 +135,10 @@ TEST_F(Av2Json, MalformedFilesThrowInputErrorNamingFileAndId) {
   EXPECT_NE(message_of("{\"lane_segments\": [").find("map.json: malformed JSON"),
             std::string::npos);
   EXPECT_NE(message_of("{}").find("missing key 'lgt'"), std::string::npos);
+  // Found by fuzz_av2_json: a number beyond double made nlohmann throw out_of_range, which
+  // escaped as an internal error.
+  const std::string huge = message_of("{\"lane_segments\": {\"0\": {\"id\": 1e99999}}}");
+  EXPECT_NE(huge.find("map.json: malformed JSON: number overflow"), std::string::npos) << huge;
 
   const LaneGraph g = build_lane_graph(fixture("three_lane_righthand.net.xml"));
   const json good = json::parse(to_av2_json(g));

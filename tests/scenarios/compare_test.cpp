@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 
 #include "lgt/maps/error.h"
 #include "lgt/scenarios/suite.h"
@@ -207,4 +209,18 @@ TEST(Compare, SuitesGatePlausibilityPerGroup) {
   now.doc["scenarios"]["b"]["lane"]["plausibility"]["modes"]["off_road_share"] = 0.5;
   const auto r = sc::compare_results(with(0.1), now, {});
   EXPECT_EQ(r.regressed_metrics(), std::vector<std::string>{"off-road"});
+}
+
+TEST(Compare, AMetricsFileWithANumberBeyondDoubleIsBadInput) {
+  // nlohmann throws out_of_range, not parse_error, for 1e999: it escaped as an internal
+  // error (the same class of bug fuzz_manifest found in the manifest reader).
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "compare_huge";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "metrics.json") << R"({"overall": {"count": 1e99999}})";
+  try {
+    sc::load_result(dir.string());
+    ADD_FAILURE() << "no error";
+  } catch (const lgt::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos) << e.what();
+  }
 }

@@ -104,6 +104,15 @@ TEST(Manifest, SyntaxErrorNamesLineAndKey) {
   EXPECT_NE(msg.find("seeds"), std::string::npos) << msg;
 }
 
+TEST(Manifest, ANumberBeyondDoubleIsAProblemWithItsLine) {
+  // Found by fuzz_manifest: nlohmann's parser throws out_of_range (not parse_error) for
+  // 1e999, which escaped as an internal error.
+  const std::string msg = error_of("{\n  \"name\": \"x\",\n  \"seeds\": [222e99999]\n}");
+  EXPECT_NE(msg.find("suite.json:3:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("222e99999"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("beyond the range"), std::string::npos) << msg;
+}
+
 TEST(Manifest, UnknownKeyNamesKeyLineAndSuggestion) {
   const auto ps = problems(
       "{\n  \"name\": \"x\",\n  \"scenarios\": [\"ci_small\"],\n  \"seed\": [1],\n"

@@ -36,6 +36,25 @@ LoopResult run_with(std::unique_ptr<predictor::Predictor> p, const SessionOption
   return run_closed_loop(session, fn, lo);
 }
 
+TEST(Session, ASumocfgNamingAnImpossiblePathIsBadInput) {
+  // Found by fuzz_sumocfg: a net-file name longer than the file system allows made
+  // std::filesystem throw (an internal error) instead of "not found".
+  const std::string dir = ::testing::TempDir();
+  const std::string cfg = dir + "/long_name.sumocfg";
+  {
+    std::ofstream out(cfg);
+    out << "<configuration><input><net-file value=\"" << std::string(5000, 'n')
+        << ".net.xml\"/></input></configuration>";
+  }
+  try {
+    net_file_of_sumocfg(cfg);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not found"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(net_file_of_sumocfg(std::string(5000, 'c') + ".sumocfg"), InputError);
+}
+
 TEST(Session, ASecondLiveSessionIsRefused) {
   SessionOptions so;
   so.sumocfg = scenario("ci_small");
