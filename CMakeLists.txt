@@ -16,6 +16,23 @@ option(LGT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra)
 
+# Sanitizer build (scripts/sanitize.sh): ASan + UBSan over everything lgt compiles.
+# LGT_FUZZ (scripts/fuzz.sh, clang) adds libFuzzer's coverage and the fuzz/ targets.
+option(LGT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LGT_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies LGT_SANITIZE)" OFF)
+if(LGT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LGT_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(LGT_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(LGT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The version is baked into the binary for the run manifest; the git revision too, but
 # refreshed at every build (cli/CMakeLists.txt), not only when CMake configures.
 
@@ -38,6 +55,9 @@ add_subdirectory(predictor)
 add_subdirectory(render)
 add_subdirectory(scenarios)
 add_subdirectory(cli)
+if(LGT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(LGT_BUILD_TESTS)
   enable_testing()
