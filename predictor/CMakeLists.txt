@@ -1,6 +1,6 @@
 # lgt_predictor: features, dataset shards, the LGT model (LibTorch, behind lgt_model.cpp and
 # lgt_runtime.cpp only), training / evaluation entry points, and the physics baselines.
-# predictor.h exposes sim's snapshot types, and sim links lgt::predictor back: CMake
-# accepts that cycle between two STATIC libraries.
+# predictor.h exposes sim's snapshot types, so predictor links lgt::sim; sim does not
+# know the predictor.
 lgt_library(predictor PUBLIC lgt::maps lgt::sim PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
 target_compile_definitions(lgt_predictor PRIVATE LGT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
