@@ -81,7 +81,7 @@ class SnapshotTaker {
       if (!selector_.wants(f.vehicle_id, f.time_s)) continue;
       if (!vehicles) vehicles = std::make_shared<const std::vector<sim::VehicleState>>(s.vehicles);
       // The modes come back with the grade; only what is gone by then is kept.
-      Kept k{vehicles, {}, f.time_s};
+      Kept k{vehicles, {}, f.time_s, s.signal_lanes, s.signal_states};
       const auto past = h.of(f.vehicle_id);
       k.history.assign(past.begin(), past.end());
       kept_[key(f.vehicle_id, f.time_s)] = std::move(k);
@@ -98,6 +98,8 @@ class SnapshotTaker {
                                              k.history, g.truth, g.forecast.modes,
                                              g.forecast.probabilities, render::to_metrics(g.score));
     scene.title = g.scenario_id;
+    scene.signal_lanes = std::move(k.signal_lanes);
+    scene.signal_states = std::move(k.signal_states);
     for (auto& chosen : selector_.offer(std::move(scene))) writer_.write(std::move(chosen));
   }
   // Draws the worst-k pictures, writes the index and the animation; returns the count.
@@ -126,6 +128,8 @@ class SnapshotTaker {
     std::shared_ptr<const std::vector<sim::VehicleState>> vehicles;  // at t0, shared per tick
     std::vector<sim::HistoryPoint> history;                          // up to t0
     double t0_s = 0.0;
+    std::shared_ptr<const std::vector<std::string>> signal_lanes;  // traffic lights at t0
+    std::string signal_states;
   };
   // Forecasts of vehicles that left the network are never graded: forget them once their
   // horizon is well past (every 10 simulated seconds, a pass over what is kept).

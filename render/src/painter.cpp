@@ -246,6 +246,48 @@ void Painter::arrows(const maps::LaneGraph& graph, const std::vector<maps::Segme
 
 // ---------------------------------------------------------------------------- vehicles
 
+bool Painter::signals(const maps::LaneGraph& graph, const ForecastScene& scene) {
+  if (scene.signal_lanes == nullptr || graph.size() == 0) return false;
+  const auto& lanes = *scene.signal_lanes;
+  const std::size_t n = std::min(lanes.size(), scene.signal_states.size());
+  Eigen::Vector2d vmin, vmax;
+  view_.visible_bounds(vmin, vmax);
+  bool drawn = false;
+  // Green first, red last: where strokes of one approach overlap, red stays visible.
+  for (const auto aspect :
+       {sim::SignalAspect::kGreen, sim::SignalAspect::kAmber, sim::SignalAspect::kRed}) {
+    const Rgba color = aspect == sim::SignalAspect::kRed     ? palette::kSignalRed
+                       : aspect == sim::SignalAspect::kAmber ? palette::kSignalAmber
+                                                             : palette::kSignalGreen;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (sim::signal_aspect(scene.signal_states[k]) != aspect) continue;
+      const auto& pieces = graph.pieces_of(lanes[k]);
+      if (pieces.empty()) continue;
+      const bool junction = !lanes[k].empty() && lanes[k][0] == ':';
+      const LaneSegment& seg = graph.segment(junction ? pieces.front() : pieces.back());
+      const auto& c = seg.centerline;
+      if (c.size() < 2) continue;
+      const Eigen::Vector2d at = junction ? c.front() : c.back();
+      if ((at.array() < vmin.array() - 10.0).any() || (at.array() > vmax.array() + 10.0).any()) {
+        continue;
+      }
+      const std::vector<Vec2> line = px(c);
+      double length_px = 0.0;
+      for (std::size_t i = 1; i < line.size(); ++i) length_px += (line[i] - line[i - 1]).norm();
+      const double stroke_px = std::min(6.0 * view_.px_per_m(), length_px);
+      const auto part =
+          junction ? sub_polyline(line, 0.0, stroke_px)
+                   : sub_polyline(line, std::max(0.0, length_px - 0.5 * stroke_px), length_px);
+      if (part.size() < 2) continue;
+      const double width = m(0.45 * seg.width_m, 2.0);
+      b_.polyline(part, width + m(0.3, 1.0), rgb(0xFFFFFF));
+      b_.polyline(part, width, color);
+      drawn = true;
+    }
+  }
+  return drawn;
+}
+
 void Painter::vehicles(const ForecastScene& scene, bool target_only, bool skip_target) {
   for (const sim::VehicleState& v : scene.vehicles) {
     const bool is_target = !scene.target_id.empty() && v.id == scene.target_id;
@@ -421,6 +463,13 @@ void Painter::panel(const std::vector<Row>& rows, bool bottom, bool right) {
         case 1:
           b_.polyline({{sx0, mid}, {sx1, mid}}, lw, r.color);
           break;
+        case 7: {  // the three traffic light colours side by side
+          const double third = (sx1 - sx0) / 3.0, w = 1.6 * lw;
+          b_.polyline({{sx0, mid}, {sx0 + third, mid}}, w, palette::kSignalRed);
+          b_.polyline({{sx0 + third, mid}, {sx0 + 2 * third, mid}}, w, palette::kSignalAmber);
+          b_.polyline({{sx0 + 2 * third, mid}, {sx1, mid}}, w, palette::kSignalGreen);
+          break;
+        }
         case 2:
           b_.dashed({{sx0, mid}, {sx1, mid}}, lw, swatch / 3.5, swatch / 6.0, r.color);
           break;
@@ -553,7 +602,7 @@ void Painter::map_header(const maps::LaneGraph& graph) {
   panel(rows, false, false);
 }
 
-void Painter::forecast_legend(const ForecastScene& scene) {
+void Painter::forecast_legend(const ForecastScene& scene, bool signals_drawn) {
   std::vector<Row> rows;
   if (!scene.history.empty()) rows.push_back({"history", 1, palette::kHistory, {}, 1});
   if (!scene.truth.empty()) rows.push_back({"ground truth", 1, palette::kTruth, {}, 1});
@@ -573,6 +622,7 @@ void Painter::forecast_legend(const ForecastScene& scene) {
     const auto cls = static_cast<sim::AgentClass>(c);
     rows.push_back({class_name(cls), 3, class_color(cls), palette::kOutline, 1});
   }
+  if (signals_drawn) rows.push_back({"traffic light red / amber / green", 7, {}, {}, 1});
   panel(rows, true, false);
 }
 

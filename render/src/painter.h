@@ -21,6 +21,10 @@ class Painter {
       : b_(batch), font_(font), view_(view) {}
 
   void lanes(const maps::LaneGraph& graph, const Layers& layers);
+  // Each red, amber or green light as a thick stroke along the first 6 m of its junction
+  // lane (the last 3 m of the approach lane in networks without junction lanes). Returns
+  // whether any was drawn.
+  bool signals(const maps::LaneGraph& graph, const ForecastScene& scene);
   void vehicles(const ForecastScene& scene, bool target_only, bool skip_target);
   void trajectories(const ForecastScene& scene, const Layers& layers);
   // The probability at each predicted endpoint drawn by trajectories() (a separate call so
@@ -28,7 +32,7 @@ class Painter {
   void probability_labels();
   void forecast_header(const ForecastScene& scene);
   void map_header(const maps::LaneGraph& graph);
-  void forecast_legend(const ForecastScene& scene);
+  void forecast_legend(const ForecastScene& scene, bool signals_drawn = false);
   void map_legend();
   void scale_bar();
   void north_arrow();
@@ -45,8 +49,8 @@ class Painter {
   // A panel of rows; each row: an optional swatch drawer and a text.
   struct Row {
     std::string text;
-    int kind =
-        0;  // 0 none, 1 solid line, 2 dashed line, 3 box, 4 double line, 5 arrow, 6 lane mark
+    int kind = 0;  // 0 none, 1 solid line, 2 dashed line, 3 box, 4 double line, 5 arrow, 6 lane
+                   // mark, 7 traffic light colours
     Rgba color{}, color2{};
     int size = 1;
   };

@@ -231,6 +231,7 @@ const Image& SceneRenderer::render(const maps::LaneGraph& graph, const ForecastS
   if (!scene_empty(graph, scene)) {
     internal::Painter p(impl_->batch, *impl_->font, view);
     p.lanes(graph, layers);
+    const bool signals = layers.signals && p.signals(graph, scene);
     if (layers.vehicles) p.vehicles(scene, false, /*skip_target=*/layers.trajectories);
     p.trajectories(scene, layers);
     // The north arrow turns with the view: its slanted edges are drawn multisampled. The
@@ -240,7 +241,7 @@ const Image& SceneRenderer::render(const maps::LaneGraph& graph, const ForecastS
     if (layers.trajectories && layers.probability_labels) p.probability_labels();
     const int side = std::min(width(), height());
     if (layers.header && side >= kMinOverlaySizePx) p.forecast_header(scene);
-    if (layers.legend && side >= kMinLegendSizePx) p.forecast_legend(scene);
+    if (layers.legend && side >= kMinLegendSizePx) p.forecast_legend(scene, signals);
     if (layers.scale_bar) p.scale_bar();
   }
   return impl_->draw();

@@ -35,23 +35,6 @@ AgentClass agent_class_from_sumo(const std::string& vclass) {
   return AgentClass::kOther;
 }
 
-SignalAspect signal_aspect(char sumo_state) {
-  switch (sumo_state) {
-    case 'G':
-    case 'g':
-    case 's':
-      return SignalAspect::kGreen;
-    case 'y':
-    case 'Y':
-      return SignalAspect::kAmber;
-    case 'r':
-    case 'u':
-      return SignalAspect::kRed;
-    default:
-      return SignalAspect::kNone;  // o, O (off) and anything unknown
-  }
-}
-
 void History::push(const SceneSnapshot& snapshot) {
   // One hash lookup per vehicle: buffers not touched at this step belong to vehicles that
   // are gone and are dropped after the pass.

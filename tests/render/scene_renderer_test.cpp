@@ -193,6 +193,42 @@ TEST(SceneRenderer, ModesAndProbabilitiesMustAgree) {
 // Golden picture: the demo scene, target view, 256 x 256. Regenerate after an intended
 // change of the drawing with  LGT_UPDATE_GOLDEN=1 ./render_test --gtest_filter=*Golden*
 // and look at tests/render/data/golden_target_256.png before committing it.
+TEST(SceneRenderer, TrafficLightsColourTheirJunctionLanes) {
+  // The demo's approach E0_0 has two junction lanes: straight on (:J_0_0, along y = -4.8)
+  // and right (:J_1_0, the same first 10 m). Red for straight, green for right: the
+  // overlapping start shows red (drawn last); green for :J_2_0 (y = -1.6).
+  SceneRenderer r(512, 512);
+  const auto g = demo_graph();
+  auto sc = demo_scene();
+  sc.vehicles.clear();
+  sc.history.clear();
+  sc.truth.clear();
+  sc.modes.clear();
+  sc.probabilities.clear();
+  sc.target_id.clear();
+  const View view = View::centered({3.0, -3.2}, M_PI / 2, 32.0, 512, 512);  // north up, 16 px/m
+  Layers layers;
+  layers.legend = false;
+  layers.header = false;
+  const Image dark = r.render(g, sc, view, layers);
+  sc.signal_lanes = std::make_shared<const std::vector<std::string>>(
+      std::vector<std::string>{":J_0_0", ":J_1_0", ":J_2_0"});
+  sc.signal_states = "rGg";
+  const Image lit = r.render(g, sc, view, layers);
+  const auto at = [&](const Image& img, double x, double y) {
+    const Eigen::Vector2d p = view.to_pixel({x, y});
+    return img.at(static_cast<int>(p.x()), static_cast<int>(p.y()));
+  };
+  EXPECT_EQ(at(lit, 3.0, -4.8), palette::kSignalRed);
+  EXPECT_EQ(at(lit, 3.0, -1.6), palette::kSignalGreen);
+  EXPECT_NE(at(dark, 3.0, -4.8), palette::kSignalRed);
+  // Beyond 6 m the lanes look as before; with the layer off, nothing is drawn.
+  EXPECT_EQ(at(lit, 9.0, -1.6), at(dark, 9.0, -1.6));
+  layers.signals = false;
+  const Image off = r.render(g, sc, view, layers);
+  EXPECT_EQ(at(off, 3.0, -4.8), at(dark, 3.0, -4.8));
+}
+
 TEST(SceneRenderer, MatchesGoldenImage) {
   const std::filesystem::path golden =
       std::filesystem::path(LGT_TEST_DATA_DIR) / "golden_target_256.png";

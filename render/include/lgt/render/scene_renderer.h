@@ -42,6 +42,12 @@ inline constexpr Rgba kTruth = rgb(0x2E9D3A);
 inline constexpr Rgba kPrediction = rgb(0xD62728);
 inline constexpr Rgba kText = rgb(0x1E2328);
 inline constexpr Rgba kOutline = rgb(0x202428);
+// Traffic lights, drawn along the first metres of each controlled junction lane; darker
+// and lighter than the prediction red and the truth green so that they do not read as
+// trajectories.
+inline constexpr Rgba kSignalRed = rgb(0x9B1414);
+inline constexpr Rgba kSignalAmber = rgb(0xF2A900);
+inline constexpr Rgba kSignalGreen = rgb(0x7BC043);
 }  // namespace palette
 
 inline constexpr const char* kDefaultFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
@@ -65,6 +71,10 @@ struct ForecastScene {
   std::vector<std::vector<Eigen::Vector2d>> modes;  // predicted futures, t0 + 0.1 s ...
   std::vector<double> probabilities;                // one per mode (any scale, >= 0)
   std::optional<ForecastMetrics> metrics;           // absent: "not graded"
+  // Traffic lights at t0, as in sim::SceneSnapshot (lane of each signalised link, SUMO's
+  // state letter); none when signal_lanes is null.
+  std::shared_ptr<const std::vector<std::string>> signal_lanes;
+  std::string signal_states;
 };
 
 enum class ViewKind { kTarget, kScene };
@@ -77,6 +87,7 @@ struct Layers {
   bool centerlines = true;
   bool lane_marks = true;
   bool successor_arrows = false;  // on by default in map pictures only
+  bool signals = true;            // traffic lights, when the scene has them
   bool vehicles = true;
   bool trajectories = true;
   bool probability_labels = true;

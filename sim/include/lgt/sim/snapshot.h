@@ -48,9 +48,25 @@ struct SceneSnapshot {
   std::string signal_states;
 };
 
-// How a signal state letter reads to a driver approaching it.
+// How a signal state letter reads to a driver approaching it (inline: the renderer uses
+// it and links no sim code).
 enum class SignalAspect : std::uint8_t { kNone, kGreen, kAmber, kRed };
-SignalAspect signal_aspect(char sumo_state);
+inline SignalAspect signal_aspect(char sumo_state) {
+  switch (sumo_state) {
+    case 'G':
+    case 'g':
+    case 's':
+      return SignalAspect::kGreen;
+    case 'y':
+    case 'Y':
+      return SignalAspect::kAmber;
+    case 'r':
+    case 'u':
+      return SignalAspect::kRed;
+    default:
+      return SignalAspect::kNone;  // o, O (off) and anything unknown
+  }
+}
 
 // One past state of a vehicle, sampled each simulation step (plain values: the history is
 // written for every vehicle at every step, so it holds no strings).
