@@ -49,6 +49,7 @@ find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
+add_subdirectory(core)
 add_subdirectory(maps)
 add_subdirectory(sim)
 add_subdirectory(predictor)
@@ -58,6 +59,13 @@ add_subdirectory(cli)
 if(LGT_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# cmake --install: the executable (cli/) and its resources below <prefix>/share/lgt, where
+# lgt::core::resource_dir() finds them wherever the prefix is moved.
+install(DIRECTORY scenarios/ DESTINATION share/lgt/scenarios
+        PATTERN "include" EXCLUDE PATTERN "src" EXCLUDE
+        PATTERN "CMakeLists.txt" EXCLUDE PATTERN "README.md" EXCLUDE)
+install(FILES predictor/models/lgt_default.pt DESTINATION share/lgt/predictor/models)
 
 if(LGT_BUILD_TESTS)
   enable_testing()

@@ -4,7 +4,7 @@ target_include_directories(lgt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(lgt PRIVATE lgt::maps lgt::sim lgt::predictor lgt::render lgt::scenarios
   CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(lgt PRIVATE
-  LGT_VERSION="${PROJECT_VERSION}" LGT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  LGT_VERSION="${PROJECT_VERSION}")
 # lgt_git_revision.h: rewritten by every build when HEAD or the tree's cleanliness changed.
 set(lgt_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_custom_target(lgt_git_revision

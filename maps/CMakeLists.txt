@@ -1,1 +1,1 @@
-lgt_library(maps PUBLIC Eigen3::Eigen PRIVATE pugixml::pugixml nlohmann_json::nlohmann_json)
+lgt_library(maps PUBLIC lgt::core Eigen3::Eigen PRIVATE pugixml::pugixml nlohmann_json::nlohmann_json)

@@ -3,4 +3,3 @@
 # predictor.h exposes sim's snapshot types, so predictor links lgt::sim; sim does not
 # know the predictor.
 lgt_library(predictor PUBLIC lgt::maps lgt::sim PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
-target_compile_definitions(lgt_predictor PRIVATE LGT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

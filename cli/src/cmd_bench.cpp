@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "lgt/core/resources.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/builder.h"
 #include "lgt/predictor/factory.h"
@@ -32,10 +33,8 @@ struct BenchArgs {
 
 int bench(const BenchArgs& a) {
   const std::string cfg =
-      a.scenario.empty()
-          ? (fs::path(LGT_SOURCE_DIR) / "scenarios/grid_signalized/grid_signalized.sumocfg")
-                .string()
-          : a.scenario;
+      a.scenario.empty() ? core::resource_path("scenarios/grid_signalized/grid_signalized.sumocfg")
+                         : a.scenario;
   const auto graph = maps::build_lane_graph(sim::net_file_of_sumocfg(cfg));
   auto predictor = predictor::make_predictor(a.predictor, a.model, a.threads);
   sim::SessionOptions so;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "lgt/core/resources.h"
 #include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
 #include "lgt/predictor/dataset.h"
@@ -40,7 +41,7 @@ struct CollectArgs {
 // A bare name means the bundled scenarios/<name>/<name>.sumocfg.
 std::string resolve_scenario(const std::string& s) {
   if (s.size() > 8 && s.rfind(".sumocfg") == s.size() - 8) return s;
-  const fs::path p = fs::path(LGT_SOURCE_DIR) / "scenarios" / s / (s + ".sumocfg");
+  const fs::path p = core::resource_dir() / "scenarios" / s / (s + ".sumocfg");
   if (!fs::exists(p))
     throw InputError("collect: no scenario '" + s + "' (looked for " + p.string() + ")");
   return p.string();

@@ -16,6 +16,7 @@
 
 #include "commands.h"
 #include "interrupt.h"
+#include "lgt/core/resources.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 #include "lgt/scenarios/manifest.h"
@@ -86,11 +87,10 @@ std::string plausibility_line(const std::string& predictor, const json& p) {
 int suite(const SuiteArgs& a) {
   // SIGINT/SIGTERM: no new run starts, the running ones get the signal and are waited for.
   const InterruptGuard interrupt("lgt suite");
-  const fs::path source(LGT_SOURCE_DIR);
   const std::string manifest_path =
-      a.manifest.empty() ? (source / "scenarios" / "suites" / "default.json").string() : a.manifest;
+      a.manifest.empty() ? core::resource_path("scenarios/suites/default.json") : a.manifest;
   sc::ManifestOptions mo;
-  mo.bundled_dir = (source / "scenarios").string();
+  mo.bundled_dir = core::resource_path("scenarios");
   mo.known_predictors = {"lgt", "lane", "cv"};
   sc::SuiteManifest m = sc::load_manifest(manifest_path, mo);
   if (!a.scales.empty()) m.scales = sc::parse_scale_list(a.scales);

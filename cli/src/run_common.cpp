@@ -5,6 +5,7 @@
 #include <system_error>
 #include <thread>
 
+#include "lgt/core/resources.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 #include "lgt_git_revision.h"
@@ -14,9 +15,7 @@ namespace fs = std::filesystem;
 
 const char* git_revision() { return LGT_GIT_REVISION; }
 
-std::string default_scenario() {
-  return (fs::path(LGT_SOURCE_DIR) / "scenarios" / "default" / "default.sumocfg").string();
-}
+std::string default_scenario() { return core::resource_path("scenarios/default/default.sumocfg"); }
 
 std::string scenario_name(const std::string& sumocfg) {
   std::string name = fs::path(sumocfg).filename().string();

@@ -2,15 +2,13 @@
 
 #include <filesystem>
 
+#include "lgt/core/resources.h"
 #include "lgt/maps/error.h"
 #include "lgt/predictor/lgt_predictor.h"
 
 namespace lgt::predictor {
 
-std::string default_model_path() {
-  return (std::filesystem::path(LGT_SOURCE_DIR) / "predictor" / "models" / "lgt_default.pt")
-      .string();
-}
+std::string default_model_path() { return core::resource_path("predictor/models/lgt_default.pt"); }
 
 std::unique_ptr<Predictor> make_predictor(const std::string& name, const std::string& model_path,
                                           int threads) {
