@@ -96,6 +96,6 @@ endforeach()
 # Issue "thin CLI" 4: an installed lgt finds its scenarios and weights in <prefix>/share/lgt,
 # also after the prefix is moved.
 add_test(NAME cli_install_relocatable
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_relocatable.sh ${CMAKE_BINARY_DIR} ${OUT}/install)
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_relocatable.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(cli_install_relocatable PROPERTIES ENVIRONMENT "SUMO_HOME=${SUMO_HOME_DIR}"
                      TIMEOUT 300 LABELS cli PASS_REGULAR_EXPRESSION "relocatable install ok")

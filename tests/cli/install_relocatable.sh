@@ -2,11 +2,13 @@
 # cmake --install gives a relocatable lgt: install to a scratch prefix, move the prefix,
 # and the moved binary runs its bundled default scenario with the shipped LGT weights
 # from the moved share/lgt (not from the source tree).
-#   install_relocatable.sh BUILD_DIR WORK_DIR
+#   install_relocatable.sh BUILD_DIR
+# The prefix lies outside the build tree (a binary inside it may fall back on the source
+# tree, which is what this test must rule out).
 set -euo pipefail
-build="$1" work="$2"
-rm -rf "$work"
-mkdir -p "$work"
+build="$1"
+work="$(mktemp -d "${TMPDIR:-/tmp}/lgt-install.XXXXXX")"
+trap 'rm -rf "$work"' EXIT
 cmake --install "$build" --prefix "$work/first" >/dev/null
 mv "$work/first" "$work/moved"
 lgt="$work/moved/bin/lgt"
