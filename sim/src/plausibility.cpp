@@ -199,7 +199,25 @@ void PlausibilityAccumulator::add(const TrajectoryPlausibility& t) {
   yaw_ += t.yaw ? 1 : 0;
   off_road_checked_ += t.off_road_checked ? 1 : 0;
   off_road_ += t.off_road_checked && t.off_road ? 1 : 0;
-  if (t.wiggle_rad) wiggles_.push_back(*t.wiggle_rad);
+  if (!t.wiggle_rad) return;
+  ++wiggle_n_;
+  wiggle_sum_ += *t.wiggle_rad;
+  if (wiggle_hist_.empty() && wiggles_.size() < kExactWiggles) {
+    wiggles_.push_back(*t.wiggle_rad);
+    return;
+  }
+  if (wiggle_hist_.empty()) {  // switch to the histogram: the exact values move into it
+    wiggle_hist_.assign(kWiggleBins, 0);
+    for (const double w : wiggles_) bin(w);
+    std::vector<double>().swap(wiggles_);
+  }
+  bin(*t.wiggle_rad);
+}
+
+void PlausibilityAccumulator::bin(double wiggle) {
+  constexpr double kPi = 3.14159265358979323846;
+  const double u = std::clamp(wiggle / kPi, 0.0, 1.0) * static_cast<double>(kWiggleBins);
+  ++wiggle_hist_[std::min(kWiggleBins - 1, static_cast<std::size_t>(u))];
 }
 
 PlausibilitySummary PlausibilityAccumulator::summary() const {
@@ -215,11 +233,19 @@ PlausibilitySummary PlausibilityAccumulator::summary() const {
   if (off_road_checked_ > 0) {
     s.off_road = static_cast<double>(off_road_) / static_cast<double>(off_road_checked_);
   }
-  s.wiggle_count = wiggles_.size();
-  if (!wiggles_.empty()) {
-    double sum = 0.0;
-    for (double w : wiggles_) sum += w;
-    s.wiggle_mean_rad = sum / static_cast<double>(wiggles_.size());
+  s.wiggle_count = wiggle_n_;
+  if (wiggle_n_ > 0) s.wiggle_mean_rad = wiggle_sum_ / static_cast<double>(wiggle_n_);
+  if (!wiggle_hist_.empty()) {
+    // Median from the histogram: the centre of the bin holding the middle value.
+    constexpr double kPi = 3.14159265358979323846;
+    const std::size_t middle = (wiggle_n_ + 1) / 2;
+    std::size_t seen = 0, k = 0;
+    for (; k + 1 < kWiggleBins; ++k) {
+      seen += wiggle_hist_[k];
+      if (seen >= middle) break;
+    }
+    s.wiggle_median_rad = (static_cast<double>(k) + 0.5) * kPi / static_cast<double>(kWiggleBins);
+  } else if (!wiggles_.empty()) {
     // Median: the middle value, or the mean of the two middle values.
     std::vector<double> v = wiggles_;
     const std::size_t mid = v.size() / 2;

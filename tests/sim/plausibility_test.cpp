@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "lgt/maps/error.h"
@@ -254,6 +255,27 @@ TEST(Plausibility, AccumulatorSharesAndMedianByHand) {
   EXPECT_EQ(truth.count, 2u);
   EXPECT_EQ(truth.wiggle_count, 1u);
   EXPECT_DOUBLE_EQ(truth.accel_10hz, 0.0);
+}
+
+TEST(Plausibility, ALongRunKeepsAFixedWiggleHistogramAndANearExactMedian) {
+  // A 4-hour soak run grew ~30 MB per simulated hour while every wiggle was kept for the
+  // median. Beyond 65 536 values the accumulator bins them: the mean stays exact, the
+  // median within half a bin (2.4e-5 rad) of the exact one.
+  PlausibilityAccumulator acc;
+  std::vector<double> all;
+  for (long long i = 0; i < 300000; ++i) {
+    TrajectoryPlausibility t;
+    t.wiggle_rad = 0.002 + 0.5 * std::pow(static_cast<double>(i * 7919 % 300000) / 3e5, 3.0);
+    all.push_back(*t.wiggle_rad);
+    acc.add(t);
+  }
+  const auto s = acc.summary();
+  EXPECT_EQ(s.wiggle_count, all.size());
+  double sum = 0.0;
+  for (const double w : all) sum += w;
+  EXPECT_NEAR(*s.wiggle_mean_rad, sum / all.size(), 1e-12);
+  std::nth_element(all.begin(), all.begin() + all.size() / 2, all.end());
+  EXPECT_NEAR(*s.wiggle_median_rad, all[all.size() / 2], 2.5e-5);
 }
 
 TEST(Plausibility, OffRoadShareIsOverTheCheckedTrajectoriesOnly) {

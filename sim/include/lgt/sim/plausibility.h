@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -121,7 +122,17 @@ class PlausibilityAccumulator {
  private:
   std::size_t n_ = 0, accel_10hz_ = 0, accel_2hz_ = 0, yaw_ = 0, off_road_checked_ = 0,
               off_road_ = 0;
-  std::vector<double> wiggles_;  // for the median
+  // Wiggles for the mean (exact) and the median: exact while there are at most
+  // kExactWiggles, then a histogram over [0, pi] of kWiggleBins bins (the median to within
+  // 2.4e-5 rad). A run keeps one value per graded trajectory otherwise: a 4-hour soak run
+  // grew by ~30 MB per simulated hour with a vector of every wiggle.
+  static constexpr std::size_t kExactWiggles = std::size_t(1) << 16;
+  static constexpr std::size_t kWiggleBins = std::size_t(1) << 16;
+  void bin(double wiggle);
+  std::size_t wiggle_n_ = 0;
+  double wiggle_sum_ = 0.0;
+  std::vector<double> wiggles_;
+  std::vector<std::uint32_t> wiggle_hist_;
 };
 
 // A run's plausibility: all graded modes, the most probable mode of each forecast, and the
