@@ -149,11 +149,8 @@ TEST(Features, AgentsAreInTheTargetFrameAndPadded) {
   EXPECT_NEAR(f.agent(2, 49, 5), 0.1f, 1e-5);  // relative heading
 }
 
-TEST(Features, CandidatePathsFollowTheLanesFromTheTarget) {
-  const auto g = graph();
-  auto sc = scene();
-  // The target on ab_0, its centre at x = 20 (front bumper 2.5 m ahead), 0.3 m left of
-  // the centerline: its paths run through the junction lane and on along bc.
+// The target on ab_0 at x = 20, 0.3 m left of its centerline, with its lane position.
+void put_target_on_ab0(Scene& sc) {
   for (auto& v : sc.snap.vehicles) {
     if (v.id != "t") continue;
     v.center_m = {20.0, 0.3};
@@ -161,6 +158,14 @@ TEST(Features, CandidatePathsFollowTheLanesFromTheTarget) {
     v.lane_pos_m = 22.5;
     v.length_m = 5.0;
   }
+}
+
+TEST(Features, CandidatePathsFollowTheLanesFromTheTarget) {
+  const auto g = graph();
+  auto sc = scene();
+  // The target on ab_0, its centre at x = 20 (front bumper 2.5 m ahead), 0.3 m left of
+  // the centerline: its paths run through the junction lane and on along bc.
+  put_target_on_ab0(sc);
   const auto f = build_features(sc.snap, sc.history, g, "t");
   ASSERT_EQ(f.num_paths, 2);  // its own lane, and the left neighbour ab_1 (lane change)
   ASSERT_EQ(f.path_points, 150);
@@ -198,13 +203,7 @@ TEST(Features, CandidatePathsFollowTheLanesFromTheTarget) {
 TEST(Features, TrafficLightsAndLeadersReachLanesAndPaths) {
   const auto g = graph();
   auto sc = scene();
-  for (auto& v : sc.snap.vehicles) {
-    if (v.id != "t") continue;
-    v.center_m = {20.0, 0.3};
-    v.lane_id = "ab_0";
-    v.lane_pos_m = 22.5;
-    v.length_m = 5.0;
-  }
+  put_target_on_ab0(sc);
   // Red on the junction lane ab_0 -> bc_0; amber for ab_1, a link without a junction lane
   // (its approach lane's last piece carries it).
   sc.snap.signal_lanes =
