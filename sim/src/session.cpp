@@ -263,11 +263,12 @@ void Session::read_signal_layout() {
   signal_lanes_ = std::move(lanes);
 }
 
-void Session::read_signals(SceneSnapshot& s) const {
+void Session::read_signals(SceneSnapshot& s) {
   s.signal_lanes = signal_lanes_;
   s.signal_states.assign(signal_links_.size(), 'O');
   if (signal_links_.empty()) return;
-  std::vector<std::string> states(tls_ids_.size());
+  std::vector<std::string>& states = tls_states_;  // kept: read at every step
+  states.resize(tls_ids_.size());
   for (std::size_t t = 0; t < tls_ids_.size(); ++t) {
     states[t] = libsumo::TrafficLight::getRedYellowGreenState(tls_ids_[t]);
   }

@@ -83,8 +83,8 @@ class Session {
   // Traffic lights (see SceneSnapshot::signal_lanes): for each signalised link, the
   // programme it belongs to and its index in that programme's state string.
   void read_signal_layout();
-  void read_signals(SceneSnapshot& out) const;
-  std::vector<std::string> tls_ids_;
+  void read_signals(SceneSnapshot& out);
+  std::vector<std::string> tls_ids_, tls_states_;
   std::vector<std::pair<int, int>> signal_links_;  // (index into tls_ids_, link index)
   std::shared_ptr<const std::vector<std::string>> signal_lanes_;
   double end_s_ = -1.0;
