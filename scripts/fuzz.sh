@@ -2,10 +2,11 @@
 # Builds the libFuzzer targets (fuzz/, clang, ASan + UBSan) and runs each for a fixed time
 # on a corpus seeded from the bundled files.
 #
-#   scripts/fuzz.sh [--seconds N] [--build-only] [TARGET ...]
+#   scripts/fuzz.sh [--seconds N] [--seed S] [--build-only] [TARGET ...]
 #
 # TARGET: net_xml av2_json sumocfg manifest score_csv shard checkpoint (default: all).
-# N: seconds per target (default 60; CI runs 30). The corpus grows in
+# N: seconds per target (default 60; CI runs 30). S: libFuzzer's random seed (default 0 =
+# a new one each run; CI fixes it so that a run can be repeated). The corpus grows in
 # $LGT_FUZZ_DIR/corpus/TARGET (default build-fuzz/, the build scripts/sanitize.sh shares);
 # inputs that crash, leak, hang or exhaust memory land in $LGT_FUZZ_DIR/crashes/TARGET/.
 # Prints one line per target (executions, corpus size, crashes) and exits 1 if any target
@@ -14,13 +15,15 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${LGT_FUZZ_DIR:-$root/build-fuzz}"
 seconds=60
+fuzz_seed=0
 build_only=0
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds="$2"; shift 2 ;;
+    --seed) fuzz_seed="$2"; shift 2 ;;
     --build-only) build_only=1; shift ;;
-    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "fuzz.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
   esac
@@ -100,7 +103,7 @@ for t in "${targets[@]}"; do
   max_len=262144
   case "$t" in shard|checkpoint) max_len=4194304 ;; esac  # the seeds are 1-2 MB
   set +e
-  "$build/fuzz/fuzz_$t" "$corpus" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
+  "$build/fuzz/fuzz_$t" "$corpus" -max_total_time="$seconds" -seed="$fuzz_seed" -timeout=20 -rss_limit_mb=2048 \
     -max_len="$max_len" -artifact_prefix="$crashes/" -print_final_stats=1 >"$log" 2>&1
   rc=$?
   set -e

@@ -315,16 +315,27 @@ void LaneGraph::build_index() {
   if (!lo.allFinite() || !hi.allFinite()) {
     throw MapError("lane graph: a centerline has a non-finite coordinate");
   }
+  // A span no road network has (10 000 km) is a broken file; beyond it the cell counts
+  // below would not fit an integer.
+  constexpr double kMaxSpanM = 1e7;
+  const Point2 span = hi - lo;
+  if (!(span.maxCoeff() <= kMaxSpanM)) {
+    throw InputError("lane graph: the centerlines span " + std::to_string(span.maxCoeff()) +
+                     " m, more than " + std::to_string(static_cast<long>(kMaxSpanM)) +
+                     " m (are the coordinates in metres?)");
+  }
   bounds_lo_ = lo;
   bounds_hi_ = hi;
   grid_origin_ = lo;
-  grid_cell_m_ = std::clamp(options_.max_segment_length_m, 10.0, 100.0);
+  const double seg_m = options_.max_segment_length_m;
+  grid_cell_m_ = std::isfinite(seg_m) ? std::clamp(seg_m, 10.0, 100.0) : 100.0;
+  // Cell counts in double: they are cast to int only once they fit.
   const auto dims = [&](double cell) {
-    return std::pair<long, long>(static_cast<long>((hi.x() - lo.x()) / cell) + 1,
-                                 static_cast<long>((hi.y() - lo.y()) / cell) + 1);
+    return std::pair<double, double>(std::floor(span.x() / cell) + 1.0,
+                                     std::floor(span.y() / cell) + 1.0);
   };
   // Keep the grid at most a few cells per segment so that memory stays linear.
-  const long max_cells = 4 * static_cast<long>(segments_.size()) + 1024;
+  const double max_cells = 4.0 * static_cast<double>(segments_.size()) + 1024.0;
   while (dims(grid_cell_m_).first * dims(grid_cell_m_).second > max_cells) grid_cell_m_ *= 2.0;
   grid_cols_ = static_cast<int>(dims(grid_cell_m_).first);
   grid_rows_ = static_cast<int>(dims(grid_cell_m_).second);

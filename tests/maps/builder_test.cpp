@@ -467,6 +467,20 @@ TEST(Builder, LengthsAreCheckedAgainstTheShapeAndPieceCountsBounded) {
   EXPECT_NE(m.find("segments"), std::string::npos) << m;
 }
 
+// Fuzz finding (CI, net_xml): two short lanes 6e19 m apart overflowed the lane index's
+// cell count (UBSan: float to long). The span is refused by name instead.
+TEST(Builder, CoordinatesSpanningMoreThanAnyRoadNetworkAreRefused) {
+  const std::string m = message_of([] {
+    build_lane_graph_from_string(net(R"(<edge id="a" from="x" to="y">
+      <lane id="a_0" index="0" speed="10" length="10" shape="0,0 10,0"/></edge>
+<edge id="b" from="y" to="z">
+      <lane id="b_0" index="0" speed="10" length="10" shape="5.9e19,0 5.9e19,10"/></edge>
+)"));
+  });
+  EXPECT_NE(m.find("lane graph: the centerlines span"), std::string::npos) << m;
+  EXPECT_NE(m.find("metres"), std::string::npos) << m;
+}
+
 TEST(Builder, ValidatorReportsEveryProblemWithLaneId) {
   LaneGraph g = build_lane_graph(fixture("three_lane_righthand.net.xml"));
   std::vector<LaneSegment> segments = g.segments();
