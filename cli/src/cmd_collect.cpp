@@ -16,7 +16,7 @@
 #include "lgt/maps/error.h"
 #include "lgt/predictor/dataset.h"
 #include "lgt/sim/session.h"
-#include "progress.h"
+#include "lgt/core/progress.h"
 #include "run_common.h"
 
 namespace lgt::cli {
@@ -96,7 +96,7 @@ int run(const CollectArgs& a) {
         co.history_capacity = static_cast<std::size_t>(a.features.history_steps);
         predictor::SampleCollector collector(graph, base, co);
         std::vector<predictor::Sample> samples;
-        Progress progress(!a.quiet);
+        core::Progress progress(!a.quiet);
         while (!session.finished()) {
           const sim::SceneSnapshot& snap = session.step();
           collector.push(snap);

@@ -20,7 +20,7 @@
 #include "lgt/predictor/predictor.h"
 #include "lgt/sim/metrics.h"
 #include "lgt/sim/results.h"
-#include "progress.h"
+#include "lgt/core/progress.h"
 #include "run_common.h"
 
 namespace lgt::cli {
@@ -180,7 +180,7 @@ int run(const EvalArgs& a) {
   for (const auto& name : a.predictors) {
     Scores& sc = results[name];
     const auto t0 = std::chrono::steady_clock::now();
-    Progress progress(!a.quiet);
+    core::Progress progress(!a.quiet);
     if (name == "lgt") {
       predictor::LgtPredictorOptions po;
       po.threads = a.threads;

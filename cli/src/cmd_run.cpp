@@ -7,8 +7,6 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <queue>
-#include <unordered_map>
 
 #include "commands.h"
 #include "interrupt.h"
@@ -16,10 +14,11 @@
 #include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
 #include "lgt/predictor/factory.h"
-#include "lgt/render/snapshots.h"
+#include "lgt/render/snapshot_taker.h"
 #include "lgt/sim/closed_loop.h"
+#include "lgt/sim/observers.h"
 #include "lgt/sim/results.h"
-#include "progress.h"
+#include "lgt/core/progress.h"
 #include "run_common.h"
 
 namespace lgt::cli {
@@ -53,134 +52,22 @@ struct RunArgs {
   std::string animate_format = "gif";
 };
 
-// Adds the time until its end to `total`.
-struct Timer {
-  explicit Timer(double& total) : total_(total) {}
-  ~Timer() {
-    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+render::SnapshotPolicy policy_of(const RunArgs& a) {
+  render::SnapshotPolicy p = a.snapshot_policy;
+  if (!a.animate.empty()) p.vehicle_id = a.animate;
+  // --snapshots alone: the 12 worst forecasts of the run.
+  if (p.every_s <= 0.0 && p.worst_k == 0 && !p.misses_only && p.vehicle_id.empty()) {
+    p.worst_k = 12;
   }
-  double& total_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
+  return p;
+}
 
-// Keeps what the pictures of forecasts the selector may want need and the grade does not
-// bring back (the vehicles of their tick, shared; the target's history) until they are
-// graded, then hands the chosen ones to the background writer. For worst-k it skips grades
-// that cannot make the cut, so the cost stays with the pictures, not with every forecast.
-class SnapshotTaker {
- public:
-  SnapshotTaker(const RunArgs& a, const std::filesystem::path& dir, const maps::LaneGraph& graph)
-      : policy_(policy_of(a)), selector_(policy_), writer_(dir, options_of(a), graph) {}
-
-  void on_forecasts(const std::vector<sim::Forecast>& forecasts, const sim::SceneSnapshot& s,
-                    const sim::History& h) {
-    const Timer t(seconds_);
-    drop_ungraded(s.time_s);
-    std::shared_ptr<const std::vector<sim::VehicleState>> vehicles;
-    for (const auto& f : forecasts) {
-      if (!selector_.wants(f.vehicle_id, f.time_s)) continue;
-      if (!vehicles) vehicles = std::make_shared<const std::vector<sim::VehicleState>>(s.vehicles);
-      // The modes come back with the grade; only what is gone by then is kept.
-      Kept k{vehicles, {}, f.time_s, s.signal_lanes, s.signal_states};
-      const auto past = h.of(f.vehicle_id);
-      k.history.assign(past.begin(), past.end());
-      kept_[key(f.vehicle_id, f.time_s)] = std::move(k);
-    }
-  }
-  void on_graded(const sim::GradedForecast& g) {
-    const Timer t(seconds_);
-    const auto it = kept_.find(key(g.forecast.vehicle_id, g.forecast.time_s));
-    if (it == kept_.end()) return;
-    Kept k = std::move(it->second);
-    kept_.erase(it);
-    if (!could_be_worst(g.score.min_fde6)) return;
-    auto scene = render::make_forecast_scene(g.forecast.vehicle_id, g.forecast.time_s, *k.vehicles,
-                                             k.history, g.truth, g.forecast.modes,
-                                             g.forecast.probabilities, render::to_metrics(g.score));
-    scene.title = g.scenario_id;
-    scene.signal_lanes = std::move(k.signal_lanes);
-    scene.signal_states = std::move(k.signal_states);
-    for (auto& chosen : selector_.offer(std::move(scene))) writer_.write(std::move(chosen));
-  }
-  // Draws the worst-k pictures, writes the index and the animation; returns the count.
-  std::size_t finish(const std::string& title, const RunArgs& a) {
-    const Timer t(seconds_);
-    for (auto& chosen : selector_.finish()) writer_.write(std::move(chosen));
-    const std::filesystem::path out =
-        a.animate.empty() ? "" : writer_.folder() / (a.animate + "." + a.animate_format);
-    const auto done = writer_.finish(title, a.animate, out);
-    if (!a.animate.empty() && !done.animation_written) {
-      std::cerr << "lgt run: note: fewer than two graded forecasts of " << a.animate
-                << ", no animation written\n";
-    }
-    drawing_s_ = done.drawing_s;
-    return done.records.size();
-  }
-  const std::filesystem::path& folder() const { return writer_.folder(); }
-  // Time the run loop spent on snapshots: keeping scenes, handing them over, and at the
-  // end waiting for the last pictures, the index and the animation.
-  double loop_seconds() const { return seconds_; }
-  // The drawing thread's busy time (renderer set-up, pictures, index, animation).
-  double drawing_seconds() const { return drawing_s_; }
-
- private:
-  struct Kept {
-    std::shared_ptr<const std::vector<sim::VehicleState>> vehicles;  // at t0, shared per tick
-    std::vector<sim::HistoryPoint> history;                          // up to t0
-    double t0_s = 0.0;
-    std::shared_ptr<const std::vector<std::string>> signal_lanes;  // traffic lights at t0
-    std::string signal_states;
-  };
-  // Forecasts of vehicles that left the network are never graded: forget them once their
-  // horizon is well past (every 10 simulated seconds, a pass over what is kept).
-  void drop_ungraded(double now_s) {
-    if (now_s < next_sweep_s_) return;
-    next_sweep_s_ = now_s + 10.0;
-    const double horizon_s = sim::kHorizonSteps * sim::kForecastStepS;
-    for (auto it = kept_.begin(); it != kept_.end();) {
-      it = it->second.t0_s < now_s - horizon_s - 2.0 ? kept_.erase(it) : std::next(it);
-    }
-  }
-  // Worst-k keeps the k largest minFDE6 seen so far (a min-heap of their values): a grade
-  // below the smallest of a full heap can never be selected. Misses-only grades qualify
-  // only when they miss, so they are filtered the same way by the selector itself.
-  bool could_be_worst(double min_fde6) {
-    if (policy_.worst_k == 0) return true;
-    if (policy_.misses_only && min_fde6 <= 2.0) return false;
-    if (worst_.size() < policy_.worst_k) {
-      worst_.push(min_fde6);
-      return true;
-    }
-    if (min_fde6 <= worst_.top()) return false;
-    worst_.pop();
-    worst_.push(min_fde6);
-    return true;
-  }
-  static std::string key(const std::string& id, double t) {
-    return id + "@" + std::to_string(std::llround(t * 10.0));
-  }
-  static render::SnapshotPolicy policy_of(const RunArgs& a) {
-    render::SnapshotPolicy p = a.snapshot_policy;
-    if (!a.animate.empty()) p.vehicle_id = a.animate;
-    // --snapshots alone: the 12 worst forecasts of the run.
-    if (p.every_s <= 0.0 && p.worst_k == 0 && !p.misses_only && p.vehicle_id.empty()) {
-      p.worst_k = 12;
-    }
-    return p;
-  }
-  static render::SnapshotOptions options_of(const RunArgs& a) {
-    render::SnapshotOptions o;
-    o.size_px = a.snapshot_size;
-    o.view = a.snapshot_view == "scene" ? render::ViewKind::kScene : render::ViewKind::kTarget;
-    return o;
-  }
-  double seconds_ = 0.0, drawing_s_ = 0.0, next_sweep_s_ = 0.0;
-  render::SnapshotPolicy policy_;
-  render::SnapshotSelector selector_;
-  render::BackgroundSnapshotWriter writer_;
-  std::unordered_map<std::string, Kept> kept_;
-  std::priority_queue<double, std::vector<double>, std::greater<double>> worst_;
-};
+render::SnapshotOptions picture_options_of(const RunArgs& a) {
+  render::SnapshotOptions o;
+  o.size_px = a.snapshot_size;
+  o.view = a.snapshot_view == "scene" ? render::ViewKind::kScene : render::ViewKind::kTarget;
+  return o;
+}
 
 // Any snapshot option asks for snapshots.
 bool wants_snapshots(const RunArgs& a) {
@@ -221,60 +108,25 @@ int run(const RunArgs& a) {
               << " lane segments\n";
   }
 
-  AtomicFile graded_csv((dir / "graded.csv").string());
-  sim::write_graded_header(graded_csv.stream());
-  std::optional<AtomicFile> forecasts_csv, truth_csv, tracks_csv;
-  if (a.save_forecasts) {
-    forecasts_csv.emplace((dir / "forecasts.csv").string());
-    truth_csv.emplace((dir / "truth.csv").string());
-    tracks_csv.emplace((dir / "tracks.csv").string());
-    sim::write_forecast_header(forecasts_csv->stream());
-    sim::write_truth_header(truth_csv->stream());
-    sim::write_tracks_header(tracks_csv->stream());
-  }
-
-  std::optional<SnapshotTaker> snapshots;
-  if (wants_snapshots(a)) snapshots.emplace(a, dir, graph);
+  sim::RunRecorder recorder(dir, scenario, a.save_forecasts);
+  // Pictures are drawn on the snapshot writer's own thread, so snapshots do not keep the
+  // loop serial (an OSMesa context belongs to the thread that made it).
+  std::optional<render::SnapshotTaker> snapshots;
+  if (wants_snapshots(a)) snapshots.emplace(dir, graph, policy_of(a), picture_options_of(a));
 
   sim::Session session(so);
-  Progress progress(!a.quiet);
+  core::Progress progress(!a.quiet);
+  sim::ProgressPrinter progress_printer(progress);
   sim::LoopOptions lo;
   lo.scenario = scenario;
   lo.predict_every_s = a.predict_every_s;
   lo.min_history_s = a.min_history_s;
-  // Pictures are drawn on the snapshot writer's own thread, so snapshots do not keep the
-  // loop serial (an OSMesa context belongs to the thread that made it).
   lo.pipelined = !a.serial;
   lo.drive = a.drive;
   lo.lane_graph = &graph;  // the off-road check of graded forecasts
   lo.stop = &interrupt.flag();
-  lo.on_progress = [&](const sim::LoopProgress& p) {
-    char text[160];
-    std::snprintf(text, sizeof(text),
-                  "t=%.0fs  vehicles %zu  graded %zu  pending %zu  minFDE6 %.2f m", p.time_s,
-                  p.vehicles, p.graded, p.pending, p.running_min_fde6);
-    progress.update(p.end_s > 0 ? std::min(1.0, p.time_s / p.end_s) : -1.0, text);
-  };
-  lo.on_graded = [&](const sim::GradedForecast& g) {
-    sim::write_graded_row(graded_csv.stream(), g);
-    if (truth_csv) sim::write_truth_row(truth_csv->stream(), g);
-    if (snapshots) snapshots->on_graded(g);
-  };
-  if (a.save_forecasts) {
-    lo.on_step = [&](const sim::SceneSnapshot& s) {
-      sim::write_tracks_rows(tracks_csv->stream(), s);
-    };
-  }
-  if (a.save_forecasts || snapshots) {
-    lo.on_forecasts = [&](const std::vector<sim::Forecast>& fs, const sim::SceneSnapshot& s,
-                          const sim::History& h) {
-      if (forecasts_csv) {
-        const std::string id = sim::make_scenario_id(scenario, s.time_s);
-        for (const auto& f : fs) sim::write_forecast_rows(forecasts_csv->stream(), id, f);
-      }
-      if (snapshots) snapshots->on_forecasts(fs, s, h);
-    };
-  }
+  lo.observers = {&recorder, &progress_printer};
+  if (snapshots) lo.observers.push_back(&*snapshots);
   const auto forecast = [&](const sim::SceneSnapshot& s, const sim::History& h,
                             const std::vector<std::string>& targets) {
     return predictor->predict({&s, &h, &graph, targets});
@@ -284,8 +136,16 @@ int run(const RunArgs& a) {
 
   std::size_t pictures = 0;
   if (snapshots) {
-    pictures = snapshots->finish(
-        scenario + " — " + predictor->name() + ", seed " + std::to_string(a.seed), a);
+    const fs::path animation =
+        a.animate.empty() ? "" : snapshots->folder() / (a.animate + "." + a.animate_format);
+    const auto done = snapshots->finish(
+        scenario + " — " + predictor->name() + ", seed " + std::to_string(a.seed), a.animate,
+        animation);
+    if (!a.animate.empty() && !done.animation_written) {
+      std::cerr << "lgt run: note: fewer than two graded forecasts of " << a.animate
+                << ", no animation written\n";
+    }
+    pictures = done.pictures;
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -328,12 +188,7 @@ int run(const RunArgs& a) {
                    {"collided_vehicles", r.collided_vehicles}});
   nlohmann::json out = sim::to_json(r.metrics);
   out["manifest"] = manifest;
-  graded_csv.commit();
-  if (a.save_forecasts) {
-    forecasts_csv->commit();
-    truth_csv->commit();
-    tracks_csv->commit();
-  }
+  recorder.commit();
   write_file_atomic((dir / "metrics.json").string(), out.dump(2) + "\n");
   out_dir.commit();
 

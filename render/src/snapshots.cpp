@@ -15,6 +15,7 @@
 #include "lgt/maps/error.h"
 #include "lgt/render/context.h"
 #include "lgt/render/png.h"
+#include "lgt/sim/metrics.h"
 
 namespace lgt::render {
 namespace {
@@ -354,6 +355,12 @@ std::vector<ForecastScene> SnapshotSelector::offer(ForecastScene scene) {
     std::push_heap(worst_.begin(), worst_.end(), milder);
   }
   return now;
+}
+
+bool SnapshotSelector::may_select(double min_fde6) const {
+  if (policy_.misses_only && !(min_fde6 > sim::kMissThresholdM)) return false;
+  if (policy_.worst_k == 0 || worst_.size() < policy_.worst_k) return true;
+  return min_fde6 > fde_of(worst_.front());
 }
 
 std::vector<ForecastScene> SnapshotSelector::finish() {

@@ -10,10 +10,9 @@
 #include <limits>
 #include <mutex>
 #include <thread>
-#include <unordered_map>
-#include <unordered_set>
 
 #include "lgt/maps/error.h"
+#include "lgt/sim/drive.h"
 
 namespace lgt::sim {
 namespace {
@@ -41,9 +40,9 @@ class Consumer {
         result_(result),
         scorer_(options.scenario, dt,
                 PlausibilityChecker(options.plausibility, options.lane_graph)),
-        history_(options.history_steps) {
+        history_(options.history_steps),
+        driver_(options.drive) {
     steps_per_tick_ = static_cast<std::int64_t>(std::lround(options.predict_every_s / dt));
-    driven_.insert(options.drive.begin(), options.drive.end());
     progress_steps_ = std::max<std::int64_t>(1, std::lround(options.progress_every_s / dt));
     min_points_ = static_cast<std::size_t>(std::lround(options.min_history_s / dt)) + 1;
   }
@@ -56,14 +55,14 @@ class Consumer {
   void consume(const SceneSnapshot& snap) {
     ++consumed_;
     last_time_s_ = snap.time_s;
-    if (options_.on_step) options_.on_step(snap);
+    for (LoopObserver* o : options_.observers) o->on_step(snap);
     result_.collided_vehicles += snap.collided.size();
 
     auto t = Clock::now();
     auto graded = scorer_.observe(snap);
     for (const auto& g : graded) {
       running_.add(g.score);
-      if (options_.on_graded) options_.on_graded(g);
+      for (LoopObserver* o : options_.observers) o->on_graded(g);
     }
     result_.score_s += seconds_since(t);
 
@@ -72,47 +71,24 @@ class Consumer {
     result_.history_s += seconds_since(t);
 
     if (forecast_ && snap.step % steps_per_tick_ == 0) predict(snap);
-    if (options_.on_progress && snap.step % progress_steps_ == 0) {
-      options_.on_progress({snap.time_s, end_s_, snap.vehicles.size(), running_.count(),
-                            scorer_.pending(), running_.summary().min_fde6});
+    if (!options_.observers.empty() && snap.step % progress_steps_ == 0) {
+      const LoopProgress p{snap.time_s,       end_s_,           snap.vehicles.size(),
+                           running_.count(),  scorer_.pending(), running_.summary().min_fde6};
+      for (LoopObserver* o : options_.observers) o->on_progress(p);
     }
   }
 
   void finish() {
     scorer_.finish();
     result_.metrics = scorer_.metrics();
-    for (const auto& id : options_.drive) {
-      if (ever_planned_.count(id) == 0) result_.never_driven.push_back(id);
-    }
+    result_.driven_steps = driver_.counts().placed_steps;
+    result_.drive_refused = driver_.counts().refused;
+    result_.drive_handed_back = driver_.counts().handed_back;
+    result_.never_driven = driver_.never_driven();
   }
 
   // Places the driven vehicles for the coming step along their latest plans.
-  void drive(Session& session) {
-    for (auto it = plans_.begin(); it != plans_.end();) {
-      Plan& plan = it->second;
-      if (plan.next >= plan.centers.size()) {
-        it = plans_.erase(it);
-        continue;
-      }
-      const std::size_t ahead = std::min(plan.centers.size() - 1, plan.next + 10);
-      const double next_second_m = (plan.centers[ahead] - plan.centers[plan.next]).norm();
-      if (session.distance_to_route_end(it->first) < std::max(10.0, 2.0 * next_second_m)) {
-        // A placed vehicle never passes its arrival point: SUMO finishes the trip.
-        ++result_.drive_handed_back;
-        it = plans_.erase(it);
-        continue;
-      }
-      if (session.place(it->first, plan.centers[plan.next], plan.headings[plan.next],
-                        plan.length_m)) {
-        ++plan.next;
-        ++result_.driven_steps;
-        ++it;
-      } else {
-        ++result_.drive_refused;  // gone, or SUMO cannot map it: SUMO drives it again
-        it = plans_.erase(it);
-      }
-    }
-  }
+  void drive(Session& session) { driver_.drive(session); }
 
  private:
   void predict(const SceneSnapshot& snap) {
@@ -128,14 +104,14 @@ class Consumer {
                   std::to_string(targets_.size()) + " targets");
     }
     result_.predict_s += seconds_since(t);
-    if (options_.on_forecasts) options_.on_forecasts(forecasts, snap, history_);
+    driver_.on_forecasts(forecasts, snap, history_);
+    for (LoopObserver* o : options_.observers) o->on_forecasts(forecasts, snap, history_);
     t = Clock::now();
     // Targets and vehicles share the snapshot's order, so one forward walk pairs them.
     std::size_t vi = 0;
     for (std::size_t i = 0; i < targets_.size(); ++i) {
       while (snap.vehicles[vi].id != targets_[i]) ++vi;
-      if (!driven_.empty() && driven_.count(targets_[i]) > 0) {
-        plan(snap.vehicles[vi], forecasts[i]);
+      if (!driver_.empty() && driver_.drives(targets_[i])) {
         scorer_.not_graded(Unscorable::kDriven);  // it would be graded against itself
         continue;
       }
@@ -143,37 +119,6 @@ class Consumer {
     }
     result_.forecasts += targets_.size();
     result_.score_s += seconds_since(t);
-  }
-
-  // The most probable mode of a driven vehicle's latest forecast, one point per step.
-  struct Plan {
-    std::vector<Eigen::Vector2d> centers;
-    std::vector<double> headings;
-    double length_m = 0.0;
-    std::size_t next = 0;
-  };
-  void plan(const VehicleState& v, const Forecast& f) {
-    if (f.modes.empty()) return;
-    std::size_t best = 0;
-    for (std::size_t m = 1; m < f.modes.size() && m < f.probabilities.size(); ++m) {
-      if (f.probabilities[m] > f.probabilities[best]) best = m;
-    }
-    Plan p;
-    p.length_m = v.length_m;
-    p.centers = f.modes[best];
-    // Heading along the motion over the next second of the mode (a chord, so that the
-    // 0.1 s wobble of a forecast does not swing it); a vehicle that (nearly) stands keeps
-    // its heading.
-    double heading = v.heading_rad;
-    const std::size_t n = p.centers.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      const Eigen::Vector2d& from = k == 0 ? v.center_m : p.centers[k - 1];
-      const Eigen::Vector2d d = p.centers[std::min(n - 1, k + 9)] - from;
-      if (d.norm() > 0.5) heading = std::atan2(d.y(), d.x());
-      p.headings.push_back(heading);
-    }
-    plans_[v.id] = std::move(p);
-    ever_planned_.insert(v.id);
   }
 
   const ForecastFn& forecast_;
@@ -184,8 +129,7 @@ class Consumer {
   History history_;
   MetricAccumulator running_;
   std::vector<std::string> targets_;
-  std::unordered_set<std::string> driven_, ever_planned_;
-  std::unordered_map<std::string, Plan> plans_;
+  DriveController driver_;
   std::int64_t steps_per_tick_ = 1, progress_steps_ = 1;
   std::size_t min_points_ = 1, consumed_ = 0;
   double last_time_s_ = 0.0;

@@ -25,3 +25,5 @@ render_cli_bad(size_big 8192 ${ok_args} --size 9000)
 render_cli_bad(vehicle "v1, v2" ${fixture} --vehicle nobody --time 20)
 render_cli_bad(time "20.0, 21.0" ${fixture} --vehicle v1 --time 99)
 render_cli_bad(folder no_such_run ${fixture}/no_such_run --vehicle v1 --time 20)
+
+lgt_test(render_snapshot_taker_test NO_CLI SOURCES snapshot_taker_test.cpp LIBS lgt::render_loop)

@@ -11,6 +11,7 @@
 #include "lgt/maps/error.h"
 #include "lgt/render/demo.h"
 #include "lgt/render/png.h"
+#include "lgt/sim/metrics.h"
 
 namespace lgt::render {
 namespace {
@@ -73,14 +74,33 @@ TEST(SnapshotSelector, WorstKByMinFde) {
   EXPECT_DOUBLE_EQ(worst[1].metrics->min_fde6, 5.0);
 }
 
+TEST(SnapshotSelector, MaySelectPrunesGradesThatCanNeverMakeTheCut) {
+  SnapshotPolicy p;
+  p.worst_k = 2;
+  SnapshotSelector s(p);
+  EXPECT_TRUE(s.may_select(0.1));  // room left
+  s.offer(graded("a", 1.0, 4.0));
+  s.offer(graded("b", 1.0, 6.0));
+  EXPECT_FALSE(s.may_select(4.0));  // no worse than the mildest kept
+  EXPECT_TRUE(s.may_select(4.5));
+  SnapshotPolicy misses;
+  misses.misses_only = true;
+  SnapshotSelector m(misses);
+  EXPECT_FALSE(m.may_select(2.0));  // a miss is strictly above 2 m
+  EXPECT_TRUE(m.may_select(2.01));
+  EXPECT_TRUE(SnapshotSelector(SnapshotPolicy{}).may_select(0.0));
+}
+
 TEST(SnapshotSelector, ToMetricsCopiesTheScoreFields) {
-  struct Score {
-    double min_ade6 = 1, min_fde6 = 2, brier_min_fde6 = 3;
-    bool miss6 = true;
-    double min_ade1 = 4, min_fde1 = 5;
-    bool miss1 = false;
-  };
-  const ForecastMetrics m = to_metrics(Score{});
+  sim::ForecastScore score;
+  score.min_ade6 = 1;
+  score.min_fde6 = 2;
+  score.brier_min_fde6 = 3;
+  score.miss6 = true;
+  score.min_ade1 = 4;
+  score.min_fde1 = 5;
+  score.miss1 = false;
+  const ForecastMetrics m = to_metrics(score);
   EXPECT_EQ(m.min_fde6, 2);
   EXPECT_EQ(m.brier_min_fde6, 3);
   EXPECT_TRUE(m.miss6);

@@ -102,9 +102,15 @@ TEST(Session, AStopFlagEndsTheLoopEarlyWithWhatWasGraded) {
     LoopOptions lo;
     lo.pipelined = pipelined;
     lo.stop = &stop;
-    lo.on_graded = [&](const GradedForecast&) {
-      if (++seen == 5) stop = 15;  // on the worker thread when pipelined
-    };
+    struct StopAfterFive : LoopObserver {
+      std::size_t& seen;
+      std::atomic<int>& stop;
+      StopAfterFive(std::size_t& n, std::atomic<int>& s) : seen(n), stop(s) {}
+      void on_graded(const GradedForecast&) override {
+        if (++seen == 5) stop = 15;  // on the worker thread when pipelined
+      }
+    } stopper(seen, stop);
+    lo.observers = {&stopper};
     const auto fn = [&](const SceneSnapshot& s, const History& h,
                         const std::vector<std::string>& targets) {
       return p->predict({&s, &h, nullptr, targets});
@@ -179,11 +185,17 @@ TEST(Session, ADrivenVehicleFollowsItsForecastAndIsNotGraded) {
   LoopOptions lo;
   lo.drive = {driven, "nobody"};
   std::vector<std::pair<double, double>> track;  // (t, x) of the driven car
-  lo.on_step = [&](const SceneSnapshot& s) {
-    for (const auto& v : s.vehicles) {
-      if (v.id == driven) track.push_back({s.time_s, v.center_m.x()});
+  struct Tracker : LoopObserver {
+    const std::string& id;
+    std::vector<std::pair<double, double>>& track;
+    Tracker(const std::string& i, std::vector<std::pair<double, double>>& t) : id(i), track(t) {}
+    void on_step(const SceneSnapshot& s) override {
+      for (const auto& v : s.vehicles) {
+        if (v.id == id) track.push_back({s.time_s, v.center_m.x()});
+      }
     }
-  };
+  } tracker(driven, track);
+  lo.observers = {&tracker};
   const LoopResult r = run_closed_loop(session, fn, lo);
   EXPECT_FALSE(r.pipelined) << "driving needs the serial loop";
   EXPECT_GT(r.driven_steps, 100u);

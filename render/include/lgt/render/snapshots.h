@@ -162,6 +162,10 @@ class SnapshotSelector {
   // scenes to draw now: this one when it qualifies and worst_k == 0; nothing while worst_k
   // > 0 (the candidate is kept, at most worst_k scenes are held).
   std::vector<ForecastScene> offer(ForecastScene scene);
+  // Cheap check at grade time, before a scene is built: false when a grade with this
+  // minFDE6 can never be selected (misses_only and not a miss; worst_k scenes held and
+  // this one no worse than the mildest of them).
+  bool may_select(double min_fde6) const;
   // The worst_k scenes, worst first (empty when worst_k == 0). Clears the selector.
   std::vector<ForecastScene> finish();
 

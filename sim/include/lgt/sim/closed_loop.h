@@ -10,6 +10,7 @@
 
 #include "lgt/maps/lane_graph.h"
 #include "lgt/sim/forecast.h"
+#include "lgt/sim/loop_observer.h"
 #include "lgt/sim/plausibility.h"
 #include "lgt/sim/scorer.h"
 #include "lgt/sim/session.h"
@@ -22,36 +23,25 @@ using ForecastFn =
     std::function<std::vector<Forecast>(const SceneSnapshot& snapshot, const History& history,
                                         const std::vector<std::string>& targets)>;
 
-struct LoopProgress {
-  double time_s = 0.0, end_s = 0.0;
-  std::size_t vehicles = 0, graded = 0, pending = 0;
-  double running_min_fde6 = 0.0;
-};
-
 struct LoopOptions {
   std::string scenario = "scenario";  // name used in scenario ids
   double predict_every_s = 1.0;       // prediction tick
   double min_history_s = 1.0;         // vehicles seen for less are not forecast yet
   std::size_t history_steps = 50;     // 5 s at 10 Hz
-  double progress_every_s = 1.0;      // simulated seconds between progress callbacks
-  std::function<void(const LoopProgress&)> on_progress;
-  std::function<void(const SceneSnapshot&)> on_step;  // after each step (e.g. tracks.csv)
-  std::function<void(const GradedForecast&)> on_graded;
-  // Called with the forecasts of each tick and the states they were made from.
-  std::function<void(const std::vector<Forecast>&, const SceneSnapshot&, const History&)>
-      on_forecasts;
+  double progress_every_s = 1.0;      // simulated seconds between on_progress calls
+  // Told about every step, grade, tick and progress (loop_observer.h); not owned, called in
+  // this order.
+  std::vector<LoopObserver*> observers;
   // true: SUMO steps on the calling thread while one worker thread keeps the histories,
   // forecasts and grades, a few steps behind (SUMO's state is read straight into a free
   // slot of a small ring the worker drains in order).
-  // The results are the same either way (the worker sees every snapshot in order); every
-  // callback above then runs on the worker thread, one at a time. false: all on the
-  // calling thread.
+  // The results are the same either way (the worker sees every snapshot in order); the
+  // observers are then called on the worker thread. false: all on the calling thread.
   bool pipelined = true;
-  // Vehicles the predictor drives: from each tick to the next, such a vehicle is placed
-  // (libsumo moveToXY) along its most probable forecast mode instead of SUMO's own model,
-  // so the forecasts change the traffic they are graded in. Its own forecasts are not
-  // graded (Unscorable::kDriven). Driving needs each tick's forecasts before SUMO's next
-  // step, so a loop that drives runs serially.
+  // Vehicles the predictor drives (drive.h: placed along their most probable mode from
+  // each tick to the next). Their own forecasts are not graded (Unscorable::kDriven).
+  // Driving needs each tick's forecasts before SUMO's next step, so a loop that drives
+  // runs serially.
   std::vector<std::string> drive;
   std::size_t pipeline_depth = 32;  // snapshots in flight before SUMO waits for the worker
   // The plausibility checks of graded forecasts (plausibility.h); the off-road check needs

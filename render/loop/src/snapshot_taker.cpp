@@ -1,0 +1,83 @@
+#include "lgt/render/snapshot_taker.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace lgt::render {
+namespace {
+
+// Adds the time until its end to `total`.
+struct Timer {
+  explicit Timer(double& total) : total_(total) {}
+  ~Timer() {
+    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  double& total_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+SnapshotTaker::SnapshotTaker(const std::filesystem::path& run_dir, const maps::LaneGraph& graph,
+                             SnapshotPolicy policy, SnapshotOptions options)
+    : selector_(std::move(policy)), writer_(run_dir, options, graph) {}
+
+void SnapshotTaker::on_forecasts(const std::vector<sim::Forecast>& forecasts,
+                                 const sim::SceneSnapshot& s, const sim::History& h) {
+  const Timer t(seconds_);
+  drop_ungraded(s.time_s);
+  std::shared_ptr<const std::vector<sim::VehicleState>> vehicles;
+  for (const auto& f : forecasts) {
+    if (!selector_.wants(f.vehicle_id, f.time_s)) continue;
+    if (!vehicles) vehicles = std::make_shared<const std::vector<sim::VehicleState>>(s.vehicles);
+    // The modes come back with the grade; only what is gone by then is kept.
+    Kept k{vehicles, {}, f.time_s, s.signal_lanes, s.signal_states};
+    const auto past = h.of(f.vehicle_id);
+    k.history.assign(past.begin(), past.end());
+    kept_[key(f.vehicle_id, f.time_s)] = std::move(k);
+  }
+}
+
+void SnapshotTaker::on_graded(const sim::GradedForecast& g) {
+  const Timer t(seconds_);
+  const auto it = kept_.find(key(g.forecast.vehicle_id, g.forecast.time_s));
+  if (it == kept_.end()) return;
+  Kept k = std::move(it->second);
+  kept_.erase(it);
+  // Worst-k: a grade that cannot make the cut costs no scene.
+  if (!selector_.may_select(g.score.min_fde6)) return;
+  auto scene = make_forecast_scene(g.forecast.vehicle_id, g.forecast.time_s, *k.vehicles,
+                                   k.history, g.truth, g.forecast.modes, g.forecast.probabilities,
+                                   to_metrics(g.score));
+  scene.title = g.scenario_id;
+  scene.signal_lanes = std::move(k.signal_lanes);
+  scene.signal_states = std::move(k.signal_states);
+  for (auto& chosen : selector_.offer(std::move(scene))) writer_.write(std::move(chosen));
+}
+
+SnapshotTaker::Finished SnapshotTaker::finish(const std::string& title,
+                                              const std::string& animate_vehicle,
+                                              const std::filesystem::path& animation_out) {
+  const Timer t(seconds_);
+  for (auto& chosen : selector_.finish()) writer_.write(std::move(chosen));
+  const auto done = writer_.finish(title, animate_vehicle, animation_out);
+  drawing_s_ = done.drawing_s;
+  return {done.records.size(), done.animation_written};
+}
+
+// Forecasts of vehicles that left the network are never graded: forget them once their
+// horizon is well past (every 10 simulated seconds, a pass over what is kept).
+void SnapshotTaker::drop_ungraded(double now_s) {
+  if (now_s < next_sweep_s_) return;
+  next_sweep_s_ = now_s + 10.0;
+  const double horizon_s = sim::kHorizonSteps * sim::kForecastStepS;
+  for (auto it = kept_.begin(); it != kept_.end();) {
+    it = it->second.t0_s < now_s - horizon_s - 2.0 ? kept_.erase(it) : std::next(it);
+  }
+}
+
+std::string SnapshotTaker::key(const std::string& id, double t) {
+  return id + "@" + std::to_string(std::llround(t * 10.0));
+}
+
+}  // namespace lgt::render

@@ -1,0 +1,64 @@
+// Vehicles the predictor drives: from each prediction tick to the next, such a vehicle is
+// placed along its most probable forecast mode (libsumo moveToXY) instead of following
+// SUMO's own model, so the forecasts change the traffic they are graded in.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "lgt/sim/forecast.h"
+#include "lgt/sim/loop_observer.h"
+#include "lgt/sim/snapshot.h"
+
+namespace lgt::sim {
+
+class Session;
+
+// The most probable mode of a forecast, one box centre and heading per 0.1 s step. The
+// heading is that of the chord over the next second of the mode (so the 0.1 s wobble of a
+// forecast does not swing it); where the mode (nearly) stands, the last heading is kept,
+// starting from the vehicle's own. No modes: an empty plan.
+struct DrivePlan {
+  std::vector<Eigen::Vector2d> centers;
+  std::vector<double> headings;
+  double length_m = 0.0;
+  std::size_t next = 0;  // the step placed next
+};
+DrivePlan plan_of(const VehicleState& vehicle, const Forecast& forecast);
+
+struct DriveCounts {
+  std::size_t placed_steps = 0;  // steps in which a driven vehicle was placed
+  std::size_t refused = 0;       // placements SUMO refused (SUMO drives it until its next tick)
+  std::size_t handed_back = 0;   // plans dropped on the route's last edge (SUMO ends the trip)
+};
+
+class DriveController : public LoopObserver {
+ public:
+  explicit DriveController(const std::vector<std::string>& vehicle_ids);
+
+  bool empty() const { return ids_.empty(); }
+  bool drives(const std::string& vehicle_id) const { return ids_.count(vehicle_id) > 0; }
+  // Plans every driven vehicle that has a forecast in this tick.
+  void on_forecasts(const std::vector<Forecast>& forecasts, const SceneSnapshot& snapshot,
+                    const History& history) override;
+  // Before each SUMO step: places each planned vehicle at its plan's next point. A vehicle
+  // within max(10 m, the next second's travel) of its route's end is handed back to SUMO
+  // (a placed vehicle never passes its arrival point).
+  void drive(Session& session);
+
+  const DriveCounts& counts() const { return counts_; }
+  // The ids asked for that never got a plan (no such vehicle, or never forecast).
+  std::vector<std::string> never_driven() const;
+
+ private:
+  std::vector<std::string> order_;  // as given, for never_driven()
+  std::unordered_set<std::string> ids_, ever_planned_;
+  std::unordered_map<std::string, DrivePlan> plans_;
+  DriveCounts counts_;
+};
+
+}  // namespace lgt::sim

@@ -1,0 +1,86 @@
+#include "lgt/sim/drive.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lgt/sim/session.h"
+
+namespace lgt::sim {
+
+DrivePlan plan_of(const VehicleState& v, const Forecast& f) {
+  DrivePlan p;
+  p.length_m = v.length_m;
+  if (f.modes.empty()) return p;
+  std::size_t best = 0;
+  for (std::size_t m = 1; m < f.modes.size() && m < f.probabilities.size(); ++m) {
+    if (f.probabilities[m] > f.probabilities[best]) best = m;
+  }
+  p.centers = f.modes[best];
+  double heading = v.heading_rad;
+  const std::size_t n = p.centers.size();
+  p.headings.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector2d& from = k == 0 ? v.center_m : p.centers[k - 1];
+    const Eigen::Vector2d d = p.centers[std::min(n - 1, k + 9)] - from;
+    if (d.norm() > 0.5) heading = std::atan2(d.y(), d.x());
+    p.headings.push_back(heading);
+  }
+  return p;
+}
+
+DriveController::DriveController(const std::vector<std::string>& ids) {
+  for (const auto& id : ids) {
+    if (ids_.insert(id).second) order_.push_back(id);
+  }
+}
+
+void DriveController::on_forecasts(const std::vector<Forecast>& forecasts,
+                                   const SceneSnapshot& snapshot, const History&) {
+  if (ids_.empty()) return;
+  for (const Forecast& f : forecasts) {
+    if (!drives(f.vehicle_id)) continue;
+    const auto v = std::find_if(snapshot.vehicles.begin(), snapshot.vehicles.end(),
+                                [&](const VehicleState& s) { return s.id == f.vehicle_id; });
+    if (v == snapshot.vehicles.end()) continue;
+    DrivePlan p = plan_of(*v, f);
+    if (p.centers.empty()) continue;
+    plans_[f.vehicle_id] = std::move(p);
+    ever_planned_.insert(f.vehicle_id);
+  }
+}
+
+void DriveController::drive(Session& session) {
+  for (auto it = plans_.begin(); it != plans_.end();) {
+    DrivePlan& plan = it->second;
+    if (plan.next >= plan.centers.size()) {
+      it = plans_.erase(it);
+      continue;
+    }
+    const std::size_t ahead = std::min(plan.centers.size() - 1, plan.next + 10);
+    const double next_second_m = (plan.centers[ahead] - plan.centers[plan.next]).norm();
+    if (session.distance_to_route_end(it->first) < std::max(10.0, 2.0 * next_second_m)) {
+      ++counts_.handed_back;
+      it = plans_.erase(it);
+      continue;
+    }
+    if (session.place(it->first, plan.centers[plan.next], plan.headings[plan.next],
+                      plan.length_m)) {
+      ++plan.next;
+      ++counts_.placed_steps;
+      ++it;
+    } else {
+      ++counts_.refused;  // gone, or SUMO cannot map it: SUMO drives it again
+      it = plans_.erase(it);
+    }
+  }
+}
+
+std::vector<std::string> DriveController::never_driven() const {
+  std::vector<std::string> out;
+  for (const auto& id : order_) {
+    if (ever_planned_.count(id) == 0) out.push_back(id);
+  }
+  return out;
+}
+
+}  // namespace lgt::sim

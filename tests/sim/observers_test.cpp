@@ -1,0 +1,153 @@
+// The loop's library observers without a simulation: the drive planner, the CSV recorder
+// and the progress line, on hand-made forecasts and states.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "lgt/sim/drive.h"
+#include "lgt/sim/metrics.h"
+#include "lgt/sim/observers.h"
+
+namespace lgt::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+VehicleState car(const std::string& id, Eigen::Vector2d at, double heading) {
+  VehicleState v;
+  v.id = id;
+  v.center_m = at;
+  v.heading_rad = heading;
+  v.length_m = 4.5;
+  return v;
+}
+
+// Mode m goes along +x at speed (m + 1) m/s, or stands still when speed is 0.
+Forecast forecast_of(const VehicleState& v, std::vector<double> speeds, std::vector<double> p) {
+  Forecast f;
+  f.vehicle_id = v.id;
+  f.time_s = 10.0;
+  for (double s : speeds) {
+    std::vector<Eigen::Vector2d> mode;
+    for (int k = 1; k <= kHorizonSteps; ++k) mode.push_back(v.center_m + Eigen::Vector2d(s * 0.1 * k, 0.0));
+    f.modes.push_back(mode);
+  }
+  f.probabilities = std::move(p);
+  return f;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(DrivePlan, FollowsTheMostProbableModeWithTheHeadingOfItsChord) {
+  const VehicleState v = car("a", {5.0, 2.0}, 1.0);
+  const DrivePlan p = plan_of(v, forecast_of(v, {3.0, 10.0, 1.0}, {0.2, 0.7, 0.1}));
+  ASSERT_EQ(p.centers.size(), static_cast<std::size_t>(kHorizonSteps));
+  EXPECT_NEAR(p.centers.back().x(), 5.0 + 10.0 * 6.0, 1e-9);  // the 0.7 mode
+  EXPECT_DOUBLE_EQ(p.length_m, 4.5);
+  EXPECT_EQ(p.next, 0u);
+  for (double h : p.headings) EXPECT_NEAR(h, 0.0, 1e-12);  // along +x, not the car's 1 rad
+}
+
+TEST(DrivePlan, AStandingModeKeepsTheVehiclesHeadingAndNoModesGiveNoPlan) {
+  const VehicleState v = car("a", {0.0, 0.0}, 0.7);
+  const DrivePlan p = plan_of(v, forecast_of(v, {0.0}, {1.0}));
+  ASSERT_EQ(p.headings.size(), static_cast<std::size_t>(kHorizonSteps));
+  for (double h : p.headings) EXPECT_DOUBLE_EQ(h, 0.7);
+  EXPECT_TRUE(plan_of(v, Forecast{}).centers.empty());
+}
+
+TEST(DriveController, PlansOnlyItsVehiclesAndNamesTheOnesNeverForecast) {
+  DriveController d({"a", "ghost", "a"});
+  EXPECT_FALSE(d.empty());
+  EXPECT_TRUE(d.drives("a"));
+  EXPECT_FALSE(d.drives("b"));
+  SceneSnapshot s;
+  s.vehicles = {car("a", {0, 0}, 0), car("b", {10, 0}, 0)};
+  const History h;
+  d.on_forecasts({forecast_of(s.vehicles[0], {5.0}, {1.0}), forecast_of(s.vehicles[1], {5.0}, {1.0})},
+                 s, h);
+  EXPECT_EQ(d.never_driven(), std::vector<std::string>{"ghost"});  // once, in the given order
+  EXPECT_TRUE(DriveController({}).empty());
+}
+
+TEST(RunRecorder, WritesTheRunFilesOnlyOnCommit) {
+  const fs::path dir = fs::temp_directory_path() / ("lgt_recorder_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  SceneSnapshot s;
+  s.time_s = 10.0;
+  s.vehicles = {car("a", {0, 0}, 0)};
+  const Forecast f = forecast_of(s.vehicles[0], {5.0, 6.0}, {0.6, 0.4});
+  GradedForecast g;
+  g.scenario_id = make_scenario_id("unit", 10.0);
+  g.forecast = f;
+  g.truth = f.modes[0];
+  g.score = score_forecast(f.modes, f.probabilities, g.truth);
+  {
+    RunRecorder r(dir, "unit", /*save_forecasts=*/true);
+    r.on_step(s);
+    r.on_forecasts({f}, s, History{});
+    r.on_graded(g);
+    EXPECT_FALSE(fs::exists(dir / "graded.csv"));
+  }  // destroyed without commit: nothing left, not even temporaries
+  EXPECT_TRUE(fs::is_empty(dir));
+  RunRecorder r(dir, "unit", true);
+  r.on_step(s);
+  r.on_forecasts({f}, s, History{});
+  r.on_graded(g);
+  r.commit();
+  const std::string graded = slurp(dir / "graded.csv");
+  EXPECT_NE(graded.find("unit@10.0"), std::string::npos) << graded;
+  EXPECT_EQ(std::count(graded.begin(), graded.end(), '\n'), 2);  // header + one grade
+  const std::string forecasts = slurp(dir / "forecasts.csv");
+  EXPECT_EQ(std::count(forecasts.begin(), forecasts.end(), '\n'), 3);  // header + a row per mode
+  const std::string tracks = slurp(dir / "tracks.csv");
+  EXPECT_EQ(std::count(tracks.begin(), tracks.end(), '\n'), 2);  // header + the one vehicle
+  const std::string truth = slurp(dir / "truth.csv");
+  EXPECT_NE(truth.find("unit@10.0"), std::string::npos) << truth;
+  fs::remove_all(dir);
+}
+
+TEST(ProgressPrinter, PrintsTimeVehiclesGradesAndTheRunningMinFde) {
+  std::FILE* out = std::tmpfile();
+  ASSERT_NE(out, nullptr);
+  core::Progress progress(true, out, /*tty=*/false, /*line_every_s=*/0.0);
+  ProgressPrinter printer(progress);
+  printer.on_progress({30.0, 60.0, 12, 40, 7, 1.234});
+  printer.on_progress({45.0, 0.0, 3, 41, 2, 2.0});  // no known end: no bar
+  progress.done();
+  std::rewind(out);
+  char buf[512] = {};
+  const std::size_t n = std::fread(buf, 1, sizeof(buf) - 1, out);
+  std::fclose(out);
+  const std::string text(buf, n);
+  EXPECT_NE(text.find("[############............]  50% t=30s  vehicles 12  graded 40  pending 7  "
+                      "minFDE6 1.23 m\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\nt=45s  vehicles 3  graded 41  pending 2  minFDE6 2.00 m\n"),
+            std::string::npos)
+      << text;
+}
+
+TEST(ProgressPrinter, ADisabledProgressPrintsNothing) {
+  std::FILE* out = std::tmpfile();
+  core::Progress progress(false, out, false, 0.0);
+  ProgressPrinter(progress).on_progress({1.0, 2.0, 1, 1, 1, 1.0});
+  EXPECT_EQ(std::ftell(out), 0);
+  std::fclose(out);
+}
+
+}  // namespace
+}  // namespace lgt::sim
