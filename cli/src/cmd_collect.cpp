@@ -11,12 +11,12 @@
 #include <vector>
 
 #include "commands.h"
+#include "lgt/core/progress.h"
 #include "lgt/core/resources.h"
 #include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
 #include "lgt/predictor/dataset.h"
 #include "lgt/sim/session.h"
-#include "lgt/core/progress.h"
 #include "run_common.h"
 
 namespace lgt::cli {

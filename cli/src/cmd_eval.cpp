@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "lgt/core/progress.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
@@ -20,7 +21,6 @@
 #include "lgt/predictor/predictor.h"
 #include "lgt/sim/metrics.h"
 #include "lgt/sim/results.h"
-#include "lgt/core/progress.h"
 #include "run_common.h"
 
 namespace lgt::cli {

@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "interrupt.h"
+#include "lgt/core/progress.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
@@ -18,7 +19,6 @@
 #include "lgt/sim/closed_loop.h"
 #include "lgt/sim/observers.h"
 #include "lgt/sim/results.h"
-#include "lgt/core/progress.h"
 #include "run_common.h"
 
 namespace lgt::cli {
@@ -138,9 +138,9 @@ int run(const RunArgs& a) {
   if (snapshots) {
     const fs::path animation =
         a.animate.empty() ? "" : snapshots->folder() / (a.animate + "." + a.animate_format);
-    const auto done = snapshots->finish(
-        scenario + " — " + predictor->name() + ", seed " + std::to_string(a.seed), a.animate,
-        animation);
+    const auto done =
+        snapshots->finish(scenario + " — " + predictor->name() + ", seed " + std::to_string(a.seed),
+                          a.animate, animation);
     if (!a.animate.empty() && !done.animation_written) {
       std::cerr << "lgt run: note: fewer than two graded forecasts of " << a.animate
                 << ", no animation written\n";

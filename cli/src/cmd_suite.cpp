@@ -1,14 +1,10 @@
 // lgt suite: scenarios x seeds x scales x predictors from a manifest, every run its own
-// `lgt run` process (libsumo holds one simulation per process), at most -j at once; then
-// summary.json (deterministic), summary.md, timing.json and, for density sweeps, density.png.
+// `lgt run` process, at most -j at once (scenarios::run_suite), then the overall table.
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -17,11 +13,9 @@
 #include "commands.h"
 #include "interrupt.h"
 #include "lgt/core/resources.h"
-#include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 #include "lgt/scenarios/manifest.h"
-#include "lgt/scenarios/process_pool.h"
-#include "lgt/scenarios/suite.h"
+#include "lgt/scenarios/run_suite.h"
 #include "run_common.h"
 
 namespace lgt::cli {
@@ -40,28 +34,6 @@ struct SuiteArgs {
   double end_s = -1.0;
   bool resume = false;
 };
-
-// A run folder's metrics.json, or null when it is missing or unreadable.
-json read_metrics(const fs::path& run_dir) {
-  std::ifstream in(run_dir / "metrics.json");
-  if (!in) return nullptr;
-  try {
-    return json::parse(in);
-  } catch (const json::exception&) {
-    return nullptr;
-  }
-}
-
-std::string indent(const std::string& text, const std::string& prefix) {
-  std::string out;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const std::size_t j = std::min(text.find('\n', i), text.size());
-    out += prefix + text.substr(i, j - i) + "\n";
-    i = j + 1;
-  }
-  return out;
-}
 
 // "  plausibility lane: acc@0.1s 25.6% (truth 18.1%), ..." from a summary group's entries.
 std::string plausibility_line(const std::string& predictor, const json& p) {
@@ -84,6 +56,61 @@ std::string plausibility_line(const std::string& predictor, const json& p) {
   return line + "\n";
 }
 
+std::string runs(std::size_t k) { return std::to_string(k) + (k == 1 ? " run" : " runs"); }
+
+// The suite's lines on stderr: the plan, then one line per finished run (redrawn in place
+// on a terminal) and the end of the stderr of each failed one.
+class SuitePrinter : public sc::SuiteListener {
+ public:
+  SuitePrinter(const sc::SuiteRunOptions& o, std::string manifest_path)
+      : o_(o), manifest_path_(std::move(manifest_path)), tty_(::isatty(STDERR_FILENO) != 0) {}
+  bool tty() const { return tty_; }
+
+  void on_plan(const std::vector<sc::RunSpec>& plan, std::size_t kept) override {
+    const auto n = [](std::size_t k, const char* what) {
+      return std::to_string(k) + " " + what + (k == 1 ? "" : "s");
+    };
+    const auto& m = o_.manifest;
+    std::cerr << "lgt suite: " << m.name << " (" << manifest_path_
+              << "): " << n(m.scenarios.size(), "scenario") << " x " << n(m.seeds.size(), "seed")
+              << " x " << n(m.scales.size(), "scale") << " x "
+              << n(m.predictors.size(), "predictor") << " = " << runs(plan.size()) << ", "
+              << o_.jobs << " at a time -> " << o_.dir.string() << "\n";
+    if (o_.resume) {
+      std::cerr << "lgt suite: --resume: " << kept << " of " << runs(plan.size())
+                << " already finished, " << plan.size() - kept << " to run\n";
+    }
+  }
+  void on_run_end(const sc::SuiteRunEnd& e) override {
+    const char* id = e.spec->id.c_str();
+    if (!e.why.empty()) {
+      if (tty_) std::fprintf(stderr, "\r\033[K");
+      std::fprintf(stderr, "FAILED %s (%s); last lines of %s:\n%s", id, e.why.c_str(),
+                   e.stderr_path.c_str(), e.stderr_tail.c_str());
+    }
+    char line[256];
+    std::snprintf(line, sizeof(line), "[%zu/%zu runs done, %zu failed, %.0f s] %s %s (%.1f s)",
+                  e.done, e.total, e.failed, e.elapsed_s,
+                  e.result.ok() ? "ok" : (e.stopped ? "interrupted" : "FAILED"), id,
+                  e.result.wall_s);
+    if (tty_) {
+      std::fprintf(stderr, "\r%s\033[K%s", line, e.done == e.total ? "\n" : "");
+    } else {
+      std::fprintf(stderr, "%s\n", line);
+    }
+    std::fflush(stderr);
+  }
+  void on_unreadable(const sc::RunSpec& spec, const fs::path& file) override {
+    std::fprintf(stderr, "FAILED %s: exit 0 but no readable %s\n", spec.id.c_str(),
+                 file.string().c_str());
+  }
+
+ private:
+  const sc::SuiteRunOptions& o_;
+  std::string manifest_path_;
+  bool tty_;
+};
+
 int suite(const SuiteArgs& a) {
   // SIGINT/SIGTERM: no new run starts, the running ones get the signal and are waited for.
   const InterruptGuard interrupt("lgt suite");
@@ -97,165 +124,44 @@ int suite(const SuiteArgs& a) {
   if (a.end_s > 0.0) m.end_s = a.end_s;
 
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(hw);
-  const int threads = std::max(1, static_cast<int>(hw) / jobs);
-  fs::path dir = a.out;
-  if (a.resume && dir.empty()) throw InputError("--resume needs -o SUITE_DIR, the suite to resume");
-  if (a.resume && !fs::is_directory(dir / "runs")) {
-    throw InputError("--resume -o " + dir.string() + ": no suite folder there (no runs/)");
+  sc::SuiteRunOptions so;
+  so.manifest = std::move(m);
+  so.manifest_path = manifest_path;
+  so.resume = a.resume;
+  so.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(hw);
+  so.threads_per_run = std::max(1, static_cast<int>(hw) / so.jobs);
+  so.executable = sc::self_executable();
+  so.environment = {std::string(kSuitePidVariable) + "=" + std::to_string(::getpid())};
+  so.stop = &interrupt.flag();
+  so.git_revision = git_revision();
+  so.lgt_version = LGT_VERSION;
+  so.started_utc = utc_stamp("%Y-%m-%dT%H:%M:%SZ");
+  so.dir = a.out;
+  if (a.resume && so.dir.empty()) {
+    throw InputError("--resume needs -o SUITE_DIR, the suite to resume");
   }
-  if (dir.empty()) {
-    dir = fs::path(a.results_dir) / ("suite-" + m.name + "-" + utc_stamp("%Y%m%d-%H%M%S"));
-    for (int i = 2; fs::exists(dir); ++i) {
-      dir = fs::path(a.results_dir) /
-            ("suite-" + m.name + "-" + utc_stamp("%Y%m%d-%H%M%S") + "-" + std::to_string(i));
+  if (so.dir.empty()) {
+    const std::string name = "suite-" + so.manifest.name + "-" + utc_stamp("%Y%m%d-%H%M%S");
+    so.dir = fs::path(a.results_dir) / name;
+    for (int i = 2; fs::exists(so.dir); ++i) {
+      so.dir = fs::path(a.results_dir) / (name + "-" + std::to_string(i));
     }
   }
-  const fs::path runs_dir = dir / "runs";
-  fs::create_directories(runs_dir);
-  // The summary files of an earlier suite here go first: they are only ever there for a
-  // suite that ran to its end (with what a second signal or SIGKILL left of their writing).
-  const std::vector<std::string> summary_files = {"summary.json", "summary.md", "timing.json",
-                                                  "density.png"};
-  remove_stale_temporaries(dir.string(), summary_files);
-  for (const auto& f : summary_files) fs::remove(dir / f);
-
-  const std::vector<sc::RunSpec> plan = sc::plan_runs(m);
-  std::vector<sc::Job> job_list;
-  std::vector<std::size_t> to_run;  // plan indices; with --resume the unfinished ones only
-  std::vector<json> kept(plan.size());
-  for (std::size_t i = 0; i < plan.size(); ++i) {
-    const auto& r = plan[i];
-    const fs::path rd = runs_dir / r.id;
-    if (a.resume) {
-      json metrics = read_metrics(rd);
-      if (sc::is_finished_run(metrics, m, r, git_revision())) {
-        kept[i] = std::move(metrics);
-        continue;
-      }
-    }
-    fs::remove_all(rd);  // never read a stale metrics.json from an earlier suite
-    fs::create_directories(rd);
-    to_run.push_back(i);
-    job_list.push_back({sc::run_arguments(m, r, rd.string(), threads), (rd / "stdout.log").string(),
-                        (rd / "stderr.log").string()});
-  }
-  const auto n = [](std::size_t k, const char* what) {
-    return std::to_string(k) + " " + what + (k == 1 ? "" : "s");
-  };
-  std::cerr << "lgt suite: " << m.name << " (" << manifest_path
-            << "): " << n(m.scenarios.size(), "scenario") << " x " << n(m.seeds.size(), "seed")
-            << " x " << n(m.scales.size(), "scale") << " x " << n(m.predictors.size(), "predictor")
-            << " = " << n(plan.size(), "run") << ", " << jobs << " at a time -> " << dir.string()
-            << "\n";
-  if (a.resume) {
-    std::cerr << "lgt suite: --resume: " << plan.size() - to_run.size() << " of "
-              << n(plan.size(), "run") << " already finished, " << to_run.size() << " to run\n";
-  }
-
-  const bool tty = ::isatty(STDERR_FILENO) != 0;
-  std::size_t done = plan.size() - to_run.size(), failed = 0;
-  const std::string started_utc = utc_stamp("%Y-%m-%dT%H:%M:%SZ");
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto on_done = [&](std::size_t job, const sc::JobResult& r) {
-    const std::size_t i = to_run[job];
-    ++done;
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    // Stopped by the signal passed on to it: not a failure of the run itself.
-    const bool stopped = interrupt.signal() != 0 && !r.ok();
-    if (!r.ok() && !stopped) {
-      ++failed;
-      std::string why = r.error.empty() ? (r.signal ? "killed by signal " + std::to_string(r.signal)
-                                                    : "exit code " + std::to_string(r.exit_code))
-                                        : r.error;
-      if (tty) std::fprintf(stderr, "\r\033[K");
-      std::fprintf(stderr, "FAILED %s (%s); last lines of %s:\n%s", plan[i].id.c_str(), why.c_str(),
-                   job_list[job].stderr_path.c_str(),
-                   indent(sc::tail_of_file(job_list[job].stderr_path, 12), "  | ").c_str());
-    }
-    char line[256];
-    std::snprintf(line, sizeof(line), "[%zu/%zu runs done, %zu failed, %.0f s] %s %s (%.1f s)",
-                  done, plan.size(), failed, elapsed,
-                  r.ok() ? "ok" : (stopped ? "interrupted" : "FAILED"), plan[i].id.c_str(),
-                  r.wall_s);
-    if (tty) {
-      std::fprintf(stderr, "\r%s\033[K%s", line, done == plan.size() ? "\n" : "");
-    } else {
-      std::fprintf(stderr, "%s\n", line);
-    }
-    std::fflush(stderr);
-  };
-  const std::vector<sc::JobResult> job_results =
-      sc::run_jobs(sc::self_executable(), job_list, jobs, on_done, &interrupt.flag(),
-                   {std::string(kSuitePidVariable) + "=" + std::to_string(::getpid())});
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::size_t finished = plan.size() - to_run.size();
-  for (const auto& r : job_results) finished += r.ok() ? 1 : 0;
-  // A signal after the last run ended stopped nothing: the summary is written as usual.
-  if (interrupt.signal() != 0 && finished < plan.size()) {
-    // No summary of a part of the suite: the finished runs stay, --resume runs the rest.
-    if (tty) std::cerr << "\n";
-    std::cerr << "lgt suite: interrupted by " << signal_name(interrupt.signal()) << ": " << finished
-              << " of " << n(plan.size(), "run") << " finished, no summary written; 'lgt suite "
-              << manifest_path << " --resume -o " << dir.string() << "' runs the rest\n";
+  SuitePrinter printer(so, manifest_path);
+  const sc::SuiteReport report = sc::run_suite(so, &printer);
+  const fs::path& dir = so.dir;
+  if (report.interrupted) {
+    if (printer.tty()) std::cerr << "\n";
+    std::cerr << "lgt suite: interrupted by " << signal_name(interrupt.signal()) << ": "
+              << report.finished << " of " << runs(report.plan.size())
+              << " finished, no summary written; 'lgt suite " << manifest_path << " --resume -o "
+              << dir.string() << "' runs the rest\n";
     return interrupt.exit_code();
   }
-  // Every plan entry's result: the runs kept by --resume count as done with exit 0.
-  std::vector<sc::JobResult> results(plan.size());
-  for (std::size_t i = 0; i < plan.size(); ++i) {
-    if (kept[i].is_null()) continue;
-    results[i].exit_code = 0;
-    results[i].started = true;
-    results[i].wall_s = kept[i]["manifest"].value("wall_s", 0.0);
-  }
-  for (std::size_t job = 0; job < to_run.size(); ++job) results[to_run[job]] = job_results[job];
-
-  std::vector<sc::RunOutcome> outcomes;
-  json timing_runs = json::object();
-  double sum_wall = 0.0;
-  for (std::size_t i = 0; i < plan.size(); ++i) {
-    sc::RunOutcome o;
-    o.spec = plan[i];
-    o.exit_code = results[i].exit_code;
-    if (results[i].ok()) {
-      const fs::path mj = runs_dir / plan[i].id / "metrics.json";
-      o.metrics = kept[i].is_null() ? read_metrics(runs_dir / plan[i].id) : kept[i];
-      o.ok = o.metrics.is_object() && o.metrics.contains("overall");
-      if (!o.ok) {
-        ++failed;
-        std::fprintf(stderr, "FAILED %s: exit 0 but no readable %s\n", plan[i].id.c_str(),
-                     mj.string().c_str());
-      }
-    }
-    outcomes.push_back(o);
-    timing_runs[plan[i].id] = {{"wall_s", results[i].wall_s},
-                               {"exit_code", results[i].exit_code},
-                               {"resumed", !kept[i].is_null()}};
-    sum_wall += results[i].wall_s;
-  }
-
-  const json summary = sc::make_summary(m, outcomes);
-  write_file_atomic((dir / "summary.json").string(), summary.dump(2) + "\n");
-  write_file_atomic((dir / "summary.md").string(), sc::summary_markdown(summary));
-  if (m.scales.size() > 1) sc::write_density_plot(summary, (dir / "density.png").string());
-  const json timing = {{"started_utc", started_utc},
-                       {"manifest", fs::absolute(manifest_path).lexically_normal().string()},
-                       {"lgt_version", LGT_VERSION},
-                       {"git_revision", git_revision()},
-                       {"jobs", jobs},
-                       {"threads_per_run", threads},
-                       {"hardware_threads", hw},
-                       {"runs_total", plan.size()},
-                       {"runs_failed", failed},
-                       {"wall_s", wall_s},
-                       {"sum_run_wall_s", sum_wall},
-                       {"runs", timing_runs}};
-  write_file_atomic((dir / "timing.json").string(), timing.dump(2) + "\n");
+  const json& summary = report.summary;
 
   char buf[256];
-  for (const auto& p : m.predictors) {
+  for (const auto& p : so.manifest.predictors) {
     const json& g = summary["overall"][p];
     const auto v = [&](const char* k) { return g[k].is_number() ? g[k].get<double>() : NAN; };
     std::snprintf(buf, sizeof(buf),
@@ -266,9 +172,9 @@ int suite(const SuiteArgs& a) {
     std::cout << buf << plausibility_line(p, g.value("plausibility", json::object()));
   }
   std::snprintf(buf, sizeof(buf), "%zu runs in %.1f s wall (%d at a time), %zu failed\n",
-                plan.size(), wall_s, jobs, failed);
+                report.plan.size(), report.wall_s, so.jobs, report.failed);
   std::cout << buf << "results: " << dir.string() << "/summary.md\n";
-  return failed > 0 ? 1 : 0;
+  return report.failed > 0 ? 1 : 0;
 }
 
 void add(CLI::App& app) {

@@ -72,8 +72,9 @@ class Consumer {
 
     if (forecast_ && snap.step % steps_per_tick_ == 0) predict(snap);
     if (!options_.observers.empty() && snap.step % progress_steps_ == 0) {
-      const LoopProgress p{snap.time_s,       end_s_,           snap.vehicles.size(),
-                           running_.count(),  scorer_.pending(), running_.summary().min_fde6};
+      const LoopProgress p{snap.time_s,          end_s_,
+                           snap.vehicles.size(), running_.count(),
+                           scorer_.pending(),    running_.summary().min_fde6};
       for (LoopObserver* o : options_.observers) o->on_progress(p);
     }
   }

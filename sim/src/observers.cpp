@@ -46,8 +46,9 @@ void RunRecorder::commit() {
 
 std::string ProgressPrinter::text_of(const LoopProgress& p) {
   char text[160];
-  std::snprintf(text, sizeof(text), "t=%.0fs  vehicles %zu  graded %zu  pending %zu  minFDE6 %.2f m",
-                p.time_s, p.vehicles, p.graded, p.pending, p.running_min_fde6);
+  std::snprintf(text, sizeof(text),
+                "t=%.0fs  vehicles %zu  graded %zu  pending %zu  minFDE6 %.2f m", p.time_s,
+                p.vehicles, p.graded, p.pending, p.running_min_fde6);
   return text;
 }
 

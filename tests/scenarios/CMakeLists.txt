@@ -7,6 +7,9 @@ lgt_test(scenarios_unit_test NO_CLI
 if(NOT TARGET lgt)
   return()
 endif()
+# run_suite with the real binary (each run an lgt process).
+lgt_test(scenarios_run_suite_test SOURCES run_suite_test.cpp LIBS lgt::scenarios)
+
 set(lgt_bin $<TARGET_FILE:lgt>)
 set(work ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)

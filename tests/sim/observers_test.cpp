@@ -1,5 +1,7 @@
 // The loop's library observers without a simulation: the drive planner, the CSV recorder
 // and the progress line, on hand-made forecasts and states.
+#include "lgt/sim/observers.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -12,7 +14,6 @@
 
 #include "lgt/sim/drive.h"
 #include "lgt/sim/metrics.h"
-#include "lgt/sim/observers.h"
 
 namespace lgt::sim {
 namespace {
@@ -35,7 +36,8 @@ Forecast forecast_of(const VehicleState& v, std::vector<double> speeds, std::vec
   f.time_s = 10.0;
   for (double s : speeds) {
     std::vector<Eigen::Vector2d> mode;
-    for (int k = 1; k <= kHorizonSteps; ++k) mode.push_back(v.center_m + Eigen::Vector2d(s * 0.1 * k, 0.0));
+    for (int k = 1; k <= kHorizonSteps; ++k)
+      mode.push_back(v.center_m + Eigen::Vector2d(s * 0.1 * k, 0.0));
     f.modes.push_back(mode);
   }
   f.probabilities = std::move(p);
@@ -75,8 +77,8 @@ TEST(DriveController, PlansOnlyItsVehiclesAndNamesTheOnesNeverForecast) {
   SceneSnapshot s;
   s.vehicles = {car("a", {0, 0}, 0), car("b", {10, 0}, 0)};
   const History h;
-  d.on_forecasts({forecast_of(s.vehicles[0], {5.0}, {1.0}), forecast_of(s.vehicles[1], {5.0}, {1.0})},
-                 s, h);
+  d.on_forecasts(
+      {forecast_of(s.vehicles[0], {5.0}, {1.0}), forecast_of(s.vehicles[1], {5.0}, {1.0})}, s, h);
   EXPECT_EQ(d.never_driven(), std::vector<std::string>{"ghost"});  // once, in the given order
   EXPECT_TRUE(DriveController({}).empty());
 }
