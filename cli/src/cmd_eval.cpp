@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 struct EvalArgs {
   std::vector<std::string> data{"data/lgt/test"};
   std::string model;  // "" = shipped
-  std::vector<std::string> predictors{"lgt", "lane", "cv"};
+  std::vector<std::string> predictors = predictor::predictor_names();
   std::string json_out;
   std::size_t max_samples = 0;
   std::size_t every = 1;

@@ -163,29 +163,12 @@ int run(const RunArgs& a) {
                    {"interrupted", r.stopped},
                    {"interrupted_by",
                     r.stopped ? nlohmann::json(signal_name(interrupt.signal())) : nlohmann::json()},
-                   {"steps", r.steps},
-                   {"simulated_s", r.sim_time_s},
-                   {"forecasts", r.forecasts},
-                   {"max_vehicles", r.max_vehicles},
                    {"snapshots", pictures},
                    {"wall_s", wall_s},
-                   {"timing_s",
-                    {{"sumo_step", r.step_s},
-                     {"read_states", r.read_s},
-                     {"history", r.history_s},
-                     {"predict", r.predict_s},
-                     {"score", r.score_s},
-                     {"handoff", r.handoff_s},
-                     {"stall", r.stall_s},
-                     {"cpu", r.cpu_s},
-                     {"snapshots_loop", snapshots ? snapshots->loop_seconds() : 0.0},
-                     {"snapshots_drawing", snapshots ? snapshots->drawing_seconds() : 0.0}}},
-                   {"pipelined", r.pipelined},
-                   {"drive", a.drive},
-                   {"driven_steps", r.driven_steps},
-                   {"drive_refused", r.drive_refused},
-                   {"drive_handed_back", r.drive_handed_back},
-                   {"collided_vehicles", r.collided_vehicles}});
+                   {"drive", a.drive}});
+  manifest.update(sim::to_json(r));
+  manifest["timing_s"]["snapshots_loop"] = snapshots ? snapshots->loop_seconds() : 0.0;
+  manifest["timing_s"]["snapshots_drawing"] = snapshots ? snapshots->drawing_seconds() : 0.0;
   nlohmann::json out = sim::to_json(r.metrics);
   out["manifest"] = manifest;
   recorder.commit();

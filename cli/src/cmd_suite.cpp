@@ -14,6 +14,7 @@
 #include "interrupt.h"
 #include "lgt/core/resources.h"
 #include "lgt/maps/error.h"
+#include "lgt/predictor/factory.h"
 #include "lgt/scenarios/manifest.h"
 #include "lgt/scenarios/run_suite.h"
 #include "run_common.h"
@@ -118,7 +119,7 @@ int suite(const SuiteArgs& a) {
       a.manifest.empty() ? core::resource_path("scenarios/suites/default.json") : a.manifest;
   sc::ManifestOptions mo;
   mo.bundled_dir = core::resource_path("scenarios");
-  mo.known_predictors = {"lgt", "lane", "cv"};
+  mo.known_predictors = predictor::predictor_names();
   sc::SuiteManifest m = sc::load_manifest(manifest_path, mo);
   if (!a.scales.empty()) m.scales = sc::parse_scale_list(a.scales);
   if (a.end_s > 0.0) m.end_s = a.end_s;

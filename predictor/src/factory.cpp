@@ -10,6 +10,11 @@ namespace lgt::predictor {
 
 std::string default_model_path() { return core::resource_path("predictor/models/lgt_default.pt"); }
 
+const std::vector<std::string>& predictor_names() {
+  static const std::vector<std::string> names = {"lgt", "lane", "cv"};
+  return names;
+}
+
 std::unique_ptr<Predictor> make_predictor(const std::string& name, const std::string& model_path,
                                           int threads) {
   // A checkpoint given to a physics baseline would be ignored: say so instead.

@@ -317,6 +317,27 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
   return result;
 }
 
+nlohmann::json to_json(const LoopResult& r) {
+  return {{"steps", r.steps},
+          {"simulated_s", r.sim_time_s},
+          {"forecasts", r.forecasts},
+          {"max_vehicles", r.max_vehicles},
+          {"timing_s",
+           {{"sumo_step", r.step_s},
+            {"read_states", r.read_s},
+            {"history", r.history_s},
+            {"predict", r.predict_s},
+            {"score", r.score_s},
+            {"handoff", r.handoff_s},
+            {"stall", r.stall_s},
+            {"cpu", r.cpu_s}}},
+          {"pipelined", r.pipelined},
+          {"driven_steps", r.driven_steps},
+          {"drive_refused", r.drive_refused},
+          {"drive_handed_back", r.drive_handed_back},
+          {"collided_vehicles", r.collided_vehicles}};
+}
+
 OverheadReport measure_overhead(SessionOptions so, const ForecastFn& forecast,
                                 const LoopOptions& options, int reps,
                                 const std::function<void(int, const OverheadReport&)>& on_rep) {

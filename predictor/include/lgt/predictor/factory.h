@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "lgt/predictor/predictor.h"
 
@@ -11,7 +12,10 @@ namespace lgt::predictor {
 // The shipped LGT weights (predictor/models/lgt_default.pt in the source tree).
 std::string default_model_path();
 
-// name: "lgt", "lane", "cv", or "default" (lgt when the shipped weights exist, else lane
+// The predictors by name: "lgt", "lane", "cv" (the order tables list them in).
+const std::vector<std::string>& predictor_names();
+
+// name: one of predictor_names(), or "default" (lgt when the shipped weights exist, else lane
 // — a checkout without trained weights still runs end to end).
 // model_path: LGT checkpoint ("" = the shipped one). threads: LibTorch CPU threads.
 // Throws lgt::InputError on an unknown name, an unreadable checkpoint (or a folder), or a

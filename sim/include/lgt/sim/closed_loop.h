@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,12 @@ struct LoopResult {
   // Process CPU time (all threads) over the run.
   double cpu_s = 0.0;
 };
+
+// What a run folder's manifest records of the loop (metrics.json "manifest"): steps,
+// simulated_s, forecasts, max_vehicles, pipelined, the drive counts, collided_vehicles and
+// timing_s {sumo_step, read_states, history, predict, score, handoff, stall, cpu}. The
+// metrics themselves are to_json(result.metrics) (results.h).
+nlohmann::json to_json(const LoopResult& result);
 
 // Runs until the session finishes (or LoopOptions::stop). `forecast` may be empty (bare stepping,
 // for benchmarks).
