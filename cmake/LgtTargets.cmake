@@ -35,3 +35,15 @@ function(lgt_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "SUMO_HOME=${SUMO_HOME_DIR}" LABELS "${ARG_LABELS}")
 endfunction()
+
+# lgt_cli_test(NAME CODE PATTERN CMD...): the one way a test runs a program: passes when CMD
+# exits with exactly CODE and its stdout + stderr match the regex PATTERN
+# (cmake/ExpectExit.cmake: also no sign of a crash, and an error line for codes 1 and 2).
+# SUMO_HOME is set, TIMEOUT 300 (set_tests_properties afterwards to change either).
+function(lgt_cli_test name code pattern cmd)
+  list(JOIN ARGN "|" args)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DCMD=${cmd} "-DARGS=${args}" -DEXPECT_CODE=${code}
+            "-DEXPECT_OUTPUT=${pattern}" -P ${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "SUMO_HOME=${SUMO_HOME_DIR}" TIMEOUT 300)
+endfunction()

@@ -1,18 +1,13 @@
 # The CLI itself, with real arguments: exit codes, one-line errors, outputs.
-# cli_test(NAME CODE PATTERN CMD...) passes when CMD exits with CODE and its output matches
-# the regex PATTERN (cmake/ExpectExit.cmake: also no crash, and an error line for 1 and 2).
+# cli_test(NAME CODE PATTERN CMD...): lgt_cli_test (cmake/LgtTargets.cmake), labelled cli.
 set(LGT $<TARGET_FILE:lgt>)
 set(SCN ${PROJECT_SOURCE_DIR}/scenarios)
 set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
 
 function(cli_test name code pattern cmd)
-  list(JOIN ARGN "|" args)
-  add_test(NAME ${name}
-    COMMAND ${CMAKE_COMMAND} -DCMD=${cmd} "-DARGS=${args}" -DEXPECT_CODE=${code}
-            "-DEXPECT_OUTPUT=${pattern}" -P ${PROJECT_SOURCE_DIR}/cmake/ExpectExit.cmake)
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "SUMO_HOME=${SUMO_HOME_DIR}" TIMEOUT 300
-                                          LABELS cli)
+  lgt_cli_test(${name} ${code} "${pattern}" ${cmd} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS cli)
 endfunction()
 
 cli_test(cli_help 0 "Exit codes" ${LGT} --help)
@@ -86,16 +81,11 @@ cli_test(cli_run_interrupted 0 "interrupted runs ok" python3 ${CMAKE_CURRENT_SOU
 # 14: the same scenario, seed and predictor give the same metrics.json (apart from the clock)
 # and a byte-identical graded.csv: the physics baselines and the shipped LGT weights.
 foreach(p cv lane lgt)
-  add_test(NAME cli_run_deterministic_${p}
-    COMMAND ${CMAKE_COMMAND} -DLGT=${LGT} -DSCENARIO=${SCN}/ci_small/ci_small.sumocfg
-            -DPREDICTOR=${p} -DWORK=${OUT}/deterministic_${p}
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism.cmake)
-  set_tests_properties(cli_run_deterministic_${p} PROPERTIES ENVIRONMENT "SUMO_HOME=${SUMO_HOME_DIR}"
-                       TIMEOUT 300 LABELS cli PASS_REGULAR_EXPRESSION "identical: ${p}")
+  cli_test(cli_run_deterministic_${p} 0 "identical: ${p}" ${CMAKE_COMMAND} -DLGT=${LGT}
+           -DSCENARIO=${SCN}/ci_small/ci_small.sumocfg -DPREDICTOR=${p}
+           -DWORK=${OUT}/deterministic_${p} -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism.cmake)
 endforeach()
 # Issue "thin CLI" 4: an installed lgt finds its scenarios and weights in <prefix>/share/lgt,
 # also after the prefix is moved.
-add_test(NAME cli_install_relocatable
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_relocatable.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(cli_install_relocatable PROPERTIES ENVIRONMENT "SUMO_HOME=${SUMO_HOME_DIR}"
-                     TIMEOUT 300 LABELS cli PASS_REGULAR_EXPRESSION "relocatable install ok")
+cli_test(cli_install_relocatable 0 "relocatable install ok"
+         ${CMAKE_CURRENT_SOURCE_DIR}/install_relocatable.sh ${CMAKE_BINARY_DIR})

@@ -13,11 +13,7 @@ add_test(NAME render_cli_scene_view
   COMMAND lgt render ${fixture} --vehicle v1 --time 20.0 --view scene -o ${CMAKE_CURRENT_BINARY_DIR}/cli_v1_scene.png)
 # A bad-input case: exit code 2 and a message that contains `expect`.
 function(render_cli_bad name expect)
-  list(JOIN ARGN " " args)
-  set(cmd "\"$<TARGET_FILE:lgt>\" render ${args}")
-  add_test(NAME render_cli_bad_${name}
-    COMMAND sh -c "${cmd} > out_${name}.txt 2>&1; code=$?; cat out_${name}.txt; grep -q -- '${expect}' out_${name}.txt && test $code -eq 2"
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  lgt_cli_test(render_cli_bad_${name} 2 "${expect}" $<TARGET_FILE:lgt> render ${ARGN})
 endfunction()
 set(ok_args ${fixture} --vehicle v1 --time 20 -o ${CMAKE_CURRENT_BINARY_DIR}/cli_bad.png)
 render_cli_bad(size_0 8192 ${ok_args} --size 0)

@@ -21,10 +21,9 @@ set(env ENVIRONMENT SUMO_HOME=${SUMO_HOME_DIR})
 add_test(NAME cli_suite_ci
   COMMAND ${lgt_bin} suite ${PROJECT_SOURCE_DIR}/scenarios/suites/ci.json -j 2 -o ${work}/ci)
 set_tests_properties(cli_suite_ci PROPERTIES ${env} FIXTURES_SETUP ci_suite TIMEOUT 300)
-add_test(NAME cli_suite_ci_matches_golden
-  COMMAND ${lgt_bin} compare ${golden} ${work}/ci --tolerance 0.001 --abs-tolerance 0.001)
-set_tests_properties(cli_suite_ci_matches_golden PROPERTIES ${env} FIXTURES_REQUIRED ci_suite
-  PASS_REGULAR_EXPRESSION "no regression")
+lgt_cli_test(cli_suite_ci_matches_golden 0 "no regression"
+  ${lgt_bin} compare ${golden} ${work}/ci --tolerance 0.001 --abs-tolerance 0.001)
+set_tests_properties(cli_suite_ci_matches_golden PROPERTIES FIXTURES_REQUIRED ci_suite)
 
 # lgt compare: identical inputs exit 0; a planted regression exits 3 naming the metric;
 # a suite against a run, or a missing folder, is bad input (exit 2).
@@ -61,18 +60,15 @@ set_tests_properties(cli_suite_failed_run PROPERTIES ${env} TIMEOUT 120)
 
 # Issue 11.9: SIGTERM to a suite is forwarded and waited for (no process of its session
 # is left), --resume keeps the finished run; SIGKILL of the suite still stops its run.
-add_test(NAME cli_suite_interrupted
-  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/suite_interrupted.py ${lgt_bin}
-          ${data}/interrupt_suite.json ${work}/interrupted)
-set_tests_properties(cli_suite_interrupted PROPERTIES ${env} TIMEOUT 600
-  PASS_REGULAR_EXPRESSION "suite interruption ok")
+lgt_cli_test(cli_suite_interrupted 0 "suite interruption ok"
+  python3 ${CMAKE_CURRENT_SOURCE_DIR}/suite_interrupted.py ${lgt_bin}
+  ${data}/interrupt_suite.json ${work}/interrupted)
+set_tests_properties(cli_suite_interrupted PROPERTIES TIMEOUT 600)
 
 # A user's own scenario, unchanged: an OpenStreetMap extract (with a footway, a railway
 # and a level crossing) through netconvert + randomTrips (data/osm_small/build.sh).
-add_test(NAME cli_run_osm_small
-  COMMAND ${lgt_bin} run ${data}/osm_small/osm_small.sumocfg -p lane -q --overwrite -o ${work}/osm)
-set_tests_properties(cli_run_osm_small PROPERTIES ${env} TIMEOUT 120
-  PASS_REGULAR_EXPRESSION "results: ")
-add_test(NAME cli_run_osm_small_exit_zero
-  COMMAND ${lgt_bin} run ${data}/osm_small/osm_small.sumocfg -p cv -q --overwrite -o ${work}/osm_cv)
-set_tests_properties(cli_run_osm_small_exit_zero PROPERTIES ${env} TIMEOUT 120)
+foreach(p lane cv)
+  lgt_cli_test(cli_run_osm_small_${p} 0 "all +[1-9][0-9]* .*results: "
+    ${lgt_bin} run ${data}/osm_small/osm_small.sumocfg -p ${p} -q --overwrite -o ${work}/osm_${p})
+  set_tests_properties(cli_run_osm_small_${p} PROPERTIES TIMEOUT 120)
+endforeach()

@@ -6,11 +6,12 @@ set(builder ${PROJECT_SOURCE_DIR}/scripts/real_scenarios.sh)
 set(expect ${CMAKE_COMMAND} -DCMD=${builder})
 
 # real_scenarios.sh builds a RiLSA network from sumo-tools that `lgt collect` takes; SKIPPED
-# (exit 77), not passed, when sumo-tools is not installed.
+# (exit 77), not passed, when sumo-tools is not installed. The exit code decides (the
+# script stops at its first failed check); ExpectExit cannot pass a skip code through.
 add_test(NAME scripts_real_scenarios
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/real_scenarios_test.sh $<TARGET_FILE:lgt> ${builder})
 set_tests_properties(scripts_real_scenarios PROPERTIES ENVIRONMENT "SUMO_HOME=${SUMO_HOME_DIR}"
-  SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "real scenarios ok" TIMEOUT 300 LABELS scripts)
+  SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS scripts)
 
 # Bad input: one error line and exit 2, before anything is built.
 add_test(NAME scripts_real_scenarios_no_tools
