@@ -350,12 +350,14 @@ std::vector<std::string> find_shards(const std::string& file_or_dir) {
     throw InputError(file_or_dir + ": no such dataset shard or directory");
   }
   for (const auto& e : fs::recursive_directory_iterator(file_or_dir)) {
-    if (e.is_regular_file() && e.path().extension() == kShardExtension)
+    if (e.is_regular_file() && e.path().extension() == kShardExtension) {
       out.push_back(e.path().string());
+    }
   }
   std::sort(out.begin(), out.end());
-  if (out.empty())
+  if (out.empty()) {
     throw InputError(file_or_dir + ": no *" + std::string(kShardExtension) + " shards");
+  }
   return out;
 }
 
@@ -452,10 +454,11 @@ ReconstructedScene reconstruct_scene(const Sample& s) {
   const auto state = [&](int a, int t) {
     sim::VehicleState v;
     v.id = a == 0 ? s.meta.vehicle_id : "n" + std::to_string(a);
-    v.cls = static_cast<sim::AgentClass>(static_cast<int>(f.agent(a, t, 4)));
-    v.center_m = to_world_frame(f, Eigen::Vector2d(f.agent(a, t, 0), f.agent(a, t, 1)));
-    v.heading_rad = f.agent(a, t, 5) + f.heading_rad;
-    v.velocity_mps = rot(f.agent(a, t, 6), f.agent(a, t, 7));
+    v.cls = static_cast<sim::AgentClass>(static_cast<int>(f.agent(a, t, AgentFeature::kType)));
+    v.center_m = to_world_frame(
+        f, Eigen::Vector2d(f.agent(a, t, AgentFeature::kX), f.agent(a, t, AgentFeature::kY)));
+    v.heading_rad = f.agent(a, t, AgentFeature::kHeading) + f.heading_rad;
+    v.velocity_mps = rot(f.agent(a, t, AgentFeature::kVx), f.agent(a, t, AgentFeature::kVy));
     v.speed_mps = v.velocity_mps.norm();
     return v;
   };
@@ -464,7 +467,7 @@ ReconstructedScene reconstruct_scene(const Sample& s) {
     snap.time_s = s.meta.time_s - (T - 1 - t) * step;
     snap.step = t;
     for (int a = 0; a < f.num_agents; ++a) {
-      if (f.agent(a, t, 2) < 0.5f) continue;
+      if (f.agent(a, t, AgentFeature::kObserved) < 0.5f) continue;
       auto v = state(a, t);
       if (a == 0) {
         v.cls = s.meta.cls;

@@ -24,8 +24,9 @@ std::vector<maps::Point2> resample(const std::vector<maps::Point2>& line, int n)
   if (static_cast<int>(line.size()) == n || line.empty()) return line;
   if (line.size() == 1) return std::vector<maps::Point2>(n, line[0]);
   std::vector<double> cum(line.size(), 0.0);
-  for (std::size_t i = 1; i < line.size(); ++i)
+  for (std::size_t i = 1; i < line.size(); ++i) {
     cum[i] = cum[i - 1] + (line[i] - line[i - 1]).norm();
+  }
   std::vector<maps::Point2> out;
   out.reserve(n);
   std::size_t seg = 1;
@@ -34,7 +35,7 @@ std::vector<maps::Point2> resample(const std::vector<maps::Point2>& line, int n)
     while (seg + 1 < line.size() && cum[seg] < s) ++seg;
     const double len = cum[seg] - cum[seg - 1];
     const double u = len > 1e-9 ? std::clamp((s - cum[seg - 1]) / len, 0.0, 1.0) : 0.0;
-    out.push_back(line[seg - 1] + u * (line[seg] - line[seg - 1]));
+    out.emplace_back(line[seg - 1] + u * (line[seg] - line[seg - 1]));
   }
   return out;
 }
@@ -75,14 +76,14 @@ void fill_agent(float* out, sim::HistoryView hist, const sim::VehicleState& now,
     if (p == nullptr) continue;  // padded step: zeros
     const Eigen::Vector2d pos = frame.point(p->center_m);
     const Eigen::Vector2d vel = frame.vector(p->velocity_mps);
-    f[0] = static_cast<float>(pos.x());
-    f[1] = static_cast<float>(pos.y());
-    f[2] = 1.0f;
-    f[3] = category;
-    f[4] = type;
-    f[5] = static_cast<float>(wrap_angle(p->heading_rad - frame.heading));
-    f[6] = static_cast<float>(vel.x());
-    f[7] = static_cast<float>(vel.y());
+    f[AgentFeature::kX] = static_cast<float>(pos.x());
+    f[AgentFeature::kY] = static_cast<float>(pos.y());
+    f[AgentFeature::kObserved] = 1.0f;
+    f[AgentFeature::kCategory] = category;
+    f[AgentFeature::kType] = type;
+    f[AgentFeature::kHeading] = static_cast<float>(wrap_angle(p->heading_rad - frame.heading));
+    f[AgentFeature::kVx] = static_cast<float>(vel.x());
+    f[AgentFeature::kVy] = static_cast<float>(vel.y());
   }
 }
 
@@ -109,12 +110,15 @@ std::pair<double, double> leader_on(const SceneFeatures& out, int m, double leng
   const int N = out.path_points, T = out.history_steps;
   double best = length, speed = 0.0;
   for (int a = 1; a < out.num_agents; ++a) {
-    if (out.agent(a, T - 1, 2) < 0.5f) continue;
-    const Eigen::Vector2d p(out.agent(a, T - 1, 0), out.agent(a, T - 1, 1));
+    if (out.agent(a, T - 1, AgentFeature::kObserved) < 0.5f) continue;
+    const Eigen::Vector2d p(out.agent(a, T - 1, AgentFeature::kX),
+                            out.agent(a, T - 1, AgentFeature::kY));
     int nearest = -1;
     double nearest_d2 = kLateralM * kLateralM;
     for (int n = 0; n < N; ++n) {
-      const double d2 = (Eigen::Vector2d(out.path(m, n, 0), out.path(m, n, 1)) - p).squaredNorm();
+      const double d2 =
+          (Eigen::Vector2d(out.path(m, n, PathFeature::kX), out.path(m, n, PathFeature::kY)) - p)
+              .squaredNorm();
       if (d2 < nearest_d2) {
         nearest_d2 = d2;
         nearest = n;
@@ -122,14 +126,15 @@ std::pair<double, double> leader_on(const SceneFeatures& out, int m, double leng
     }
     if (nearest < 1 || nearest * out.path_spacing_m >= best) continue;
     const int n1 = std::min(nearest + 1, N - 1), n0 = n1 - 1;
-    Eigen::Vector2d dir(out.path(m, n1, 0) - out.path(m, n0, 0),
-                        out.path(m, n1, 1) - out.path(m, n0, 1));
+    Eigen::Vector2d dir(out.path(m, n1, PathFeature::kX) - out.path(m, n0, PathFeature::kX),
+                        out.path(m, n1, PathFeature::kY) - out.path(m, n0, PathFeature::kY));
     if (dir.norm() < 1e-9) continue;
     dir.normalize();
-    const double h = out.agent(a, T - 1, 5);
+    const double h = out.agent(a, T - 1, AgentFeature::kHeading);
     if (dir.dot(Eigen::Vector2d(std::cos(h), std::sin(h))) < kMinCos) continue;
     best = nearest * out.path_spacing_m;
-    speed = dir.dot(Eigen::Vector2d(out.agent(a, T - 1, 6), out.agent(a, T - 1, 7)));
+    speed = dir.dot(Eigen::Vector2d(out.agent(a, T - 1, AgentFeature::kVx),
+                                    out.agent(a, T - 1, AgentFeature::kVy)));
   }
   return {best, speed};
 }
@@ -359,15 +364,18 @@ SceneFeatures build_features(const sim::SceneSnapshot& snapshot, const sim::Hist
       if (d.norm() > 1e-9) d.normalize();
       const Eigen::Vector2d dl = frame.vector(d);
       float* f = out.lanes.data() + (std::size_t(l) * P + p) * kLaneFeatures;
-      f[0] = static_cast<float>(pos.x());
-      f[1] = static_cast<float>(pos.y());
-      f[2] = static_cast<float>(dl.x());
-      f[3] = static_cast<float>(dl.y());
-      f[4] = static_cast<float>(static_cast<int>(seg.type));
-      f[5] = seg.is_intersection ? 1.0f : 0.0f;
-      f[6] = static_cast<float>(seg.speed_limit_mps);
-      f[7] = 1.0f;
-      if (light != sim::SignalAspect::kNone) f[7 + static_cast<int>(light)] = 1.0f;
+      f[LaneFeature::kX] = static_cast<float>(pos.x());
+      f[LaneFeature::kY] = static_cast<float>(pos.y());
+      f[LaneFeature::kDx] = static_cast<float>(dl.x());
+      f[LaneFeature::kDy] = static_cast<float>(dl.y());
+      f[LaneFeature::kLaneType] = static_cast<float>(static_cast<int>(seg.type));
+      f[LaneFeature::kIsIntersection] = seg.is_intersection ? 1.0f : 0.0f;
+      f[LaneFeature::kSpeedLimit] = static_cast<float>(seg.speed_limit_mps);
+      f[LaneFeature::kValid] = 1.0f;
+      // SignalAspect kGreen, kAmber, kRed are 1, 2, 3: the channels kGreen, kAmber, kRed.
+      if (light != sim::SignalAspect::kNone) {
+        f[LaneFeature::kGreen - 1 + static_cast<int>(light)] = 1.0f;
+      }
     }
   }
   out.relations.assign(std::size_t(kRelationKinds) * L * L, 0.0f);

@@ -378,7 +378,7 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
               "lane decoder: paths must be [B, M, N, ", kPathFeatures, "]");
   const auto v = step_speeds(raw.slice(-1, 0, n), speed.view({B, 1, 1, 1}), o);  // [B,M,J,H]
   const auto s = torch::cumsum(v * kStepS, -1);
-  const auto pos = paths.slice(-1, 0, 2);  // [B,M,N,2]
+  const auto pos = paths.slice(-1, PathFeature::kX, PathFeature::kY + 1);  // [B,M,N,2]
   // Unit tangents per point (central differences), for the normal of the offset.
   const auto ahead = torch::cat({pos.slice(2, 1), pos.slice(2, -1) * 2 - pos.slice(2, -2, -1)}, 2);
   const auto behind =
@@ -400,7 +400,7 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
   const auto basis = cubic_bspline(u.unsqueeze(-1) - centres);     // [B,M,J,H,n_lat]
   const auto control = torch::tanh(raw.slice(-1, n, n + n_lat)) * o.max_lateral_offset_m;
   const auto learned = (basis * control.unsqueeze(3)).sum(-1);  // [B,M,J,H]
-  const auto d0 = path_info.select(-1, 1).view({B, M, 1, 1});
+  const auto d0 = path_info.select(-1, PathInfo::kOffset).view({B, M, 1, 1});
   const auto offset = d0 * fade + learned;  // [B,M,J,H]
   return (centre + offset.unsqueeze(-1) * normal).reshape({B, M * J, H, 2});
 }
@@ -454,15 +454,18 @@ torch::Tensor path_encoder_input(const LgtBatch& b, const LgtModelOptions& o) {
       torch::tensor({1.0 / o.pos_scale_m, 1.0 / o.pos_scale_m, 1.0 / 30.0, 1.0}, torch::kFloat);
   const auto pts = (sel * scale).flatten(2);  // [B,M,S*4]
   const auto kind =
-      torch::one_hot(b.path_info.select(-1, 0).round().clamp(0, kPathKinds - 1).to(torch::kLong),
-                     kPathKinds)
+      torch::one_hot(
+          b.path_info.select(-1, PathInfo::kKind).round().clamp(0, kPathKinds - 1).to(torch::kLong),
+          kPathKinds)
           .to(torch::kFloat);
   const auto rest =
-      b.path_info.slice(-1, 1, kPathInfo) *
+      b.path_info.slice(-1, PathInfo::kOffset, kPathInfo) *
       torch::tensor({1.0 / 3.5, 1.0, 1.0 / 50.0, 1.0, 1.0 / 50.0, 1.0 / 15.0}, torch::kFloat);
-  const auto near = torch::exp(
-      -torch::stack({b.path_info.select(-1, 3), b.path_info.select(-1, 5)}, -1).clamp_min(0) /
-      15.0);
+  const auto near = torch::exp(-torch::stack({b.path_info.select(-1, PathInfo::kStopM),
+                                              b.path_info.select(-1, PathInfo::kLeaderM)},
+                                             -1)
+                                    .clamp_min(0) /
+                               15.0);
   return torch::cat({pts, kind, rest, near}, -1);
 }
 
@@ -549,21 +552,23 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
   static_assert(kLaneFeatures == 11, "l_scale holds one factor per lane feature");
 
   // AgentNet: HTE per agent, then AIN across the agents of a scene.
-  const auto a_steps = batch.agents.select(-1, 2) > 0.5;  // padding flag
+  const auto a_steps = batch.agents.select(-1, AgentFeature::kObserved) > 0.5;
   auto a = encode_valid(hte, batch.agents * a_scale, a_steps, batch.agent_mask, D);
   for (size_t i = 0; i < ain->size(); ++i) a = layer_at(ain, i)->forward(a, {}, batch.agent_mask);
 
   // MapNet: Nodes Encoder per lane segment, then LGT layers with the shared B / D terms.
-  const auto l_steps = batch.lanes.select(-1, 7) > 0.5;
+  const auto l_steps = batch.lanes.select(-1, LaneFeature::kValid) > 0.5;
   auto l = encode_valid(ne, batch.lanes * l_scale, l_steps, batch.lane_mask, D);
   const LgtBias bias = relation_bias->forward(batch.relations, batch.lateral);
   for (size_t i = 0; i < lgt->size(); ++i)
     l = layer_at(lgt, i)->forward(l, {}, batch.lane_mask, &bias);
 
   // FusionNet: A2L, L2L (LGT), L2A, A2A.
-  const auto a_pos = batch.agents.select(2, T - 1).slice(-1, 0, 2);  // t = 0
+  const auto a_pos =
+      batch.agents.select(2, T - 1).slice(-1, AgentFeature::kX, AgentFeature::kY + 1);  // t = 0
   const auto lv = l_steps.to(torch::kFloat).unsqueeze(-1);
-  const auto l_pos = (batch.lanes.slice(-1, 0, 2) * lv).sum(2) / lv.sum(2).clamp_min(1.0);
+  const auto l_pos = (batch.lanes.slice(-1, LaneFeature::kX, LaneFeature::kY + 1) * lv).sum(2) /
+                     lv.sum(2).clamp_min(1.0);
   const bool local = o.use_local_attention;
   for (size_t i = 0; i < a2l->size(); ++i) {
     l = fuse(layer_at(a2l, i), l, a, l_pos, a_pos, batch.agent_mask, o.a2l_neighbors, local);
@@ -589,7 +594,10 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
     p = path_context->forward(p, ctx, ctx_mask);
     const auto y = path_header(torch::cat({p, target.unsqueeze(1).expand({B, M, D})}, -1))
                        .view({B, M, J, n + 1});
-    const auto speed = batch.agents.select(1, 0).select(1, T - 1).slice(-1, 6, 8).norm(2, -1);
+    const auto speed = batch.agents.select(1, 0)
+                           .select(1, T - 1)
+                           .slice(-1, AgentFeature::kVx, AgentFeature::kVy + 1)
+                           .norm(2, -1);
     LgtOutput out;
     out.trajectories = decode_lane(y.slice(-1, 0, n), batch.paths, batch.path_info, speed, o);
     out.mode_valid = batch.path_mask.unsqueeze(2).expand({B, M, J}).reshape({B, M * J});
@@ -603,8 +611,9 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
     ys.push_back(header->ptr<MlpImpl>(k)->forward(target));
   const auto y = torch::stack(ys, 1);  // [B, K, n + 1]
   const int64_t n = decoder_outputs(o);
-  const auto velocity = batch.agents.select(1, 0).select(1, T - 1).slice(-1, 6, 8);  // [B, 2]
-  return {decode_trajectories(y.slice(-1, 0, n), velocity, o), y.select(-1, n)};
+  const auto velocity = batch.agents.select(1, 0).select(1, T - 1).slice(
+      -1, AgentFeature::kVx, AgentFeature::kVy + 1);  // [B, 2]
+  return {decode_trajectories(y.slice(-1, 0, n), velocity, o), y.select(-1, n), {}};
 }
 
 // ---- mode selection --------------------------------------------------------------------

@@ -23,7 +23,7 @@ Rgba over(Rgba c, double a, Rgba under) {
 }
 
 Rgba with_alpha(Rgba c, double a) {
-  c.a = static_cast<std::uint8_t>(std::clamp(a, 0.0, 1.0) * 255.0 + 0.5);
+  c.a = static_cast<std::uint8_t>(std::lround(std::clamp(a, 0.0, 1.0) * 255.0));
   return c;
 }
 
@@ -146,8 +146,9 @@ void Painter::lanes(const maps::LaneGraph& graph, const Layers& layers) {
     std::vector<Vec2>& pts = junctions[junction_of(seg.sumo_lane)];
     for (const auto& p : outline(seg, 0.3)) pts.push_back(px(p));
   }
-  for (const auto& [name, pts] : junctions)
+  for (const auto& [name, pts] : junctions) {
     b_.convex_polygon(convex_hull(pts), palette::kJunctionArea);
+  }
 
   // Surfaces: junction lanes first, so that the roads' straight ends lie on top of them.
   const double extend = 0.25 * s;  // closes hairline gaps between consecutive pieces
@@ -433,7 +434,7 @@ void Painter::panel(const std::vector<Row>& rows, bool bottom, bool right) {
   double w = 0, h = 0;
   std::vector<double> row_h;
   for (const Row& r : rows) {
-    any_swatch |= r.kind != 0;
+    any_swatch |= r.swatch != Swatch::kNone;
     w = std::max(w, static_cast<double>(font_.text_width(r.text, r.size)));
     const double rh = std::round((font_.ascent(r.size) + font_.descent(r.size)) * 1.25);
     row_h.push_back(rh);
@@ -451,7 +452,7 @@ void Painter::panel(const std::vector<Row>& rows, bool bottom, bool right) {
                {x0, y0},
                {x0 + w + 2 * pad, y0}},
               1.0, frame);
-  taken_.push_back({x0, y0, x0 + w + 2 * pad, y0 + h + 2 * pad});
+  taken_.emplace_back(x0, y0, x0 + w + 2 * pad, y0 + h + 2 * pad);
   double y = y0 + pad;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
@@ -459,21 +460,21 @@ void Painter::panel(const std::vector<Row>& rows, bool bottom, bool right) {
     double tx = x0 + pad;
     if (any_swatch) {
       const double sx0 = tx, sx1 = tx + swatch, lw = std::max(2.0, font_.pixel_height(0) / 6.0);
-      switch (r.kind) {
-        case 1:
+      switch (r.swatch) {
+        case Swatch::kLine:
           b_.polyline({{sx0, mid}, {sx1, mid}}, lw, r.color);
           break;
-        case 7: {  // the three traffic light colours side by side
+        case Swatch::kSignals: {
           const double third = (sx1 - sx0) / 3.0, w = 1.6 * lw;
           b_.polyline({{sx0, mid}, {sx0 + third, mid}}, w, palette::kSignalRed);
           b_.polyline({{sx0 + third, mid}, {sx0 + 2 * third, mid}}, w, palette::kSignalAmber);
           b_.polyline({{sx0 + 2 * third, mid}, {sx1, mid}}, w, palette::kSignalGreen);
           break;
         }
-        case 2:
+        case Swatch::kDashed:
           b_.dashed({{sx0, mid}, {sx1, mid}}, lw, swatch / 3.5, swatch / 6.0, r.color);
           break;
-        case 3: {
+        case Swatch::kBox: {
           const double bh = row_h[i] * 0.55, bw = swatch * 0.6;
           const double cx = (sx0 + sx1) / 2;
           b_.rect(cx - bw / 2, mid - bh / 2, cx + bw / 2, mid + bh / 2, r.color);
@@ -488,47 +489,47 @@ void Painter::panel(const std::vector<Row>& rows, bool bottom, bool right) {
           }
           break;
         }
-        case 4: {  // a lane-mark sample on a strip of road: color2 = road, style in color.a
+        case Swatch::kLaneMark: {
           const double bh = row_h[i] * 0.7;
           b_.rect(sx0, mid - bh / 2, sx1, mid + bh / 2, r.color2);
-          const Rgba c{r.color.r, r.color.g, r.color.b, 255};
+          const Rgba& c = r.color;
           const double lw2 = std::max(1.5, lw * 0.75);
-          switch (r.color.a) {
-            case 1:
+          switch (r.mark) {
+            case MarkSample::kDashed:
               b_.dashed({{sx0, mid}, {sx1, mid}}, lw2, swatch / 4, swatch / 5, c);
               break;
-            case 2:
+            case MarkSample::kSolid:
               b_.polyline({{sx0, mid}, {sx1, mid}}, lw2, c);
               break;
-            case 3:
+            case MarkSample::kDashedSolid:
               b_.dashed({{sx0, mid - lw2}, {sx1, mid - lw2}}, lw2, swatch / 4, swatch / 5, c);
               b_.polyline({{sx0, mid + lw2}, {sx1, mid + lw2}}, lw2, c);
               break;
-            case 4:
+            case MarkSample::kDouble:
               b_.polyline({{sx0, mid - lw2}, {sx1, mid - lw2}}, lw2, c);
               b_.polyline({{sx0, mid + lw2}, {sx1, mid + lw2}}, lw2, c);
               break;
-            default:
+            case MarkSample::kEdge:
               b_.polyline({{sx0, mid + bh / 2 - lw2 / 2}, {sx1, mid + bh / 2 - lw2 / 2}}, lw2 * 1.3,
                           c);
               break;
           }
           break;
         }
-        case 5: {
+        case Swatch::kArrow: {
           const double head = swatch * 0.35;
           b_.polyline({{sx0, mid}, {sx1 - head * 0.7, mid}}, std::max(1.2, lw * 0.6), r.color);
           b_.arrowhead({sx1, mid}, {1, 0}, head, head * 0.42, r.color);
           break;
         }
-        default:
+        case Swatch::kNone:
           break;
       }
       tx += swatch + pad;
     }
     const double base = mid + (font_.ascent(r.size) - font_.descent(r.size)) / 2;
     font_.draw(b_, r.text, static_cast<float>(tx), static_cast<float>(base), r.size,
-               r.color.a > 6 && r.kind == 0 ? r.color : palette::kText);
+               r.color.a > 6 && r.swatch == Swatch::kNone ? r.color : palette::kText);
     y += row_h[i];
   }
 }
@@ -546,25 +547,25 @@ void Painter::forecast_header(const ForecastScene& scene) {
     first += "   ";
   }
   first += "t0 = " + fmt("%.1f s", scene.time_s);
-  rows.push_back({first, 0, palette::kText, {}, 0});
+  rows.push_back({first, Swatch::kNone, palette::kText, {}, 0});
   if (scene.metrics) {
     const ForecastMetrics& mt = *scene.metrics;
     rows.push_back({"minADE6 " + fmt("%.2f m", mt.min_ade6) + "   minFDE6 " +
                         fmt("%.2f m", mt.min_fde6) + (mt.miss6 ? "   miss" : "   hit"),
-                    0,
+                    Swatch::kNone,
                     mt.miss6 ? rgb(0xB3261E) : palette::kText,
                     {},
                     0});
     rows.push_back({"brier-minFDE6 " + fmt("%.2f m", mt.brier_min_fde6) + "   minFDE1 " +
                         fmt("%.2f m", mt.min_fde1),
-                    0,
+                    Swatch::kNone,
                     palette::kText,
                     {},
                     1});
   } else if (!scene.modes.empty()) {
-    rows.push_back({"not graded", 0, rgb(0x5F6368), {}, 1});
+    rows.push_back({"not graded", Swatch::kNone, rgb(0x5F6368), {}, 1});
   }
-  if (!scene.title.empty()) rows.push_back({scene.title, 0, rgb(0x5F6368), {}, 1});
+  if (!scene.title.empty()) rows.push_back({scene.title, Swatch::kNone, rgb(0x5F6368), {}, 1});
   panel(rows, false, false);
 }
 
@@ -588,14 +589,14 @@ void Painter::map_header(const maps::LaneGraph& graph) {
   std::vector<Row> rows;
   rows.push_back({"lane graph: " + std::to_string(graph.size()) + " segments, " +
                       std::to_string(junction) + " in junctions",
-                  0,
+                  Swatch::kNone,
                   palette::kText,
                   {},
                   0});
   rows.push_back({std::to_string(lanes.size()) + " SUMO lanes   " + fmt("%.0f", hi.x() - lo.x()) +
                       " m x " + fmt("%.0f m", hi.y() - lo.y()) +
                       (graph.lefthand() ? "   left-hand traffic" : ""),
-                  0,
+                  Swatch::kNone,
                   rgb(0x5F6368),
                   {},
                   1});
@@ -604,13 +605,13 @@ void Painter::map_header(const maps::LaneGraph& graph) {
 
 void Painter::forecast_legend(const ForecastScene& scene, bool signals_drawn) {
   std::vector<Row> rows;
-  if (!scene.history.empty()) rows.push_back({"history", 1, palette::kHistory, {}, 1});
-  if (!scene.truth.empty()) rows.push_back({"ground truth", 1, palette::kTruth, {}, 1});
+  if (!scene.history.empty()) rows.push_back({"history", Swatch::kLine, palette::kHistory, {}, 1});
+  if (!scene.truth.empty()) rows.push_back({"ground truth", Swatch::kLine, palette::kTruth, {}, 1});
   if (!scene.modes.empty()) {
     rows.push_back(
         {std::to_string(scene.modes.size()) +
              (scene.modes.size() == 1 ? " prediction" : " predictions (opacity: probability)"),
-         2,
+         Swatch::kDashed,
          palette::kPrediction,
          {},
          1});
@@ -620,22 +621,26 @@ void Painter::forecast_legend(const ForecastScene& scene, bool signals_drawn) {
   for (int c = 0; c < sim::kNumAgentClasses; ++c) {
     if (!seen[c]) continue;
     const auto cls = static_cast<sim::AgentClass>(c);
-    rows.push_back({class_name(cls), 3, class_color(cls), palette::kOutline, 1});
+    rows.push_back({class_name(cls), Swatch::kBox, class_color(cls), palette::kOutline, 1});
   }
-  if (signals_drawn) rows.push_back({"traffic light red / amber / green", 7, {}, {}, 1});
+  if (signals_drawn) {
+    rows.push_back({"traffic light red / amber / green", Swatch::kSignals, {}, {}, 1});
+  }
   panel(rows, true, false);
 }
 
 void Painter::map_legend() {
-  auto mark = [](std::uint8_t style, Rgba c) { return Rgba{c.r, c.g, c.b, style}; };
+  const auto mark = [](const char* text, MarkSample sample, Rgba c) {
+    return Row{text, Swatch::kLaneMark, c, palette::kRoad, 1, sample};
+  };
   std::vector<Row> rows = {
-      {"lane change allowed", 4, mark(1, palette::kLaneMark), palette::kRoad, 1},
-      {"no lane change", 4, mark(2, palette::kLaneMark), palette::kRoad, 1},
-      {"one way (dashed side may cross)", 4, mark(3, palette::kLaneMark), palette::kRoad, 1},
-      {"opposite direction", 4, mark(4, palette::kOppositeMark), palette::kRoad, 1},
-      {"road edge", 4, mark(5, palette::kRoadEdge), palette::kRoad, 1},
-      {"junction", 3, palette::kJunctionLane, palette::kJunctionArea, 1},
-      {"successor", 5, palette::kArrow, {}, 1},
+      mark("lane change allowed", MarkSample::kDashed, palette::kLaneMark),
+      mark("no lane change", MarkSample::kSolid, palette::kLaneMark),
+      mark("one way (dashed side may cross)", MarkSample::kDashedSolid, palette::kLaneMark),
+      mark("opposite direction", MarkSample::kDouble, palette::kOppositeMark),
+      mark("road edge", MarkSample::kEdge, palette::kRoadEdge),
+      {"junction", Swatch::kBox, palette::kJunctionLane, palette::kJunctionArea, 1},
+      {"successor", Swatch::kArrow, palette::kArrow, {}, 1},
   };
   panel(rows, true, false);
 }
@@ -672,7 +677,7 @@ void Painter::north_arrow() {
   b_.triangle(c + dir * (0.8 * r), c + n * (0.32 * r), c - n * (0.32 * r), palette::kText);
   b_.triangle(c - dir * (0.8 * r), c + n * (0.32 * r), c - n * (0.32 * r), rgb(0xB0B5BB));
   const float tw = font_.text_width("N", 1);
-  taken_.push_back({c.x() - r - tw - 6.0, c.y() - r, c.x() + r, c.y() + r});  // labels keep off
+  taken_.emplace_back(c.x() - r - tw - 6.0, c.y() - r, c.x() + r, c.y() + r);  // labels keep off
   font_.draw(b_, "N", static_cast<float>(c.x() - r - tw - 4),
              static_cast<float>(c.y() + font_.ascent(1) / 2), 1, palette::kText);
 }

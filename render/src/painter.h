@@ -47,12 +47,24 @@ class Painter {
   // dropped (no free place).
   bool label(const std::string& text, const Vec2& anchor, double gap, Rgba color, int size);
   // A panel of rows; each row: an optional swatch drawer and a text.
+  // What a legend row draws before its text.
+  enum class Swatch : std::uint8_t {
+    kNone,      // text only, in `color` when it is opaque enough
+    kLine,      // a solid line in `color`
+    kDashed,    // a dashed line in `color`
+    kBox,       // a box in `color`, outlined in `color2` when that is not transparent
+    kLaneMark,  // a lane-mark sample (`mark`) in `color` on a strip of road in `color2`
+    kArrow,     // an arrow in `color`
+    kSignals,   // the three traffic-light colours side by side
+  };
+  // The lane-mark samples of the map legend.
+  enum class MarkSample : std::uint8_t { kDashed, kSolid, kDashedSolid, kDouble, kEdge };
   struct Row {
     std::string text;
-    int kind = 0;  // 0 none, 1 solid line, 2 dashed line, 3 box, 4 double line, 5 arrow, 6 lane
-                   // mark, 7 traffic light colours
+    Swatch swatch = Swatch::kNone;
     Rgba color{}, color2{};
     int size = 1;
+    MarkSample mark = MarkSample::kEdge;  // for Swatch::kLaneMark
   };
   void panel(const std::vector<Row>& rows, bool bottom, bool right);
 

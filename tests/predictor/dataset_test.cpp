@@ -137,9 +137,10 @@ TEST(Collector, SamplesOncePerSecondWithTheFullFuture) {
     EXPECT_NEAR(s.future[2 * 59 + 1], 0.0, 1e-5);
   }
   EXPECT_EQ(out[0].meta.time_s, 1.0);
-  EXPECT_EQ(out[0].features.agent(0, 49, 3), 1.0f);  // 11 observed steps -> category 1
-  EXPECT_EQ(c.dropped(), 4u);                        // "b": the samples started at 1, 2, 3 and 4 s
-  EXPECT_EQ(c.pending(), 6u);                        // "a" at 7 .. 12 s
+  EXPECT_EQ(out[0].features.agent(0, 49, AgentFeature::kCategory),
+            1.0f);             // 11 observed steps -> category 1
+  EXPECT_EQ(c.dropped(), 4u);  // "b": the samples started at 1, 2, 3 and 4 s
+  EXPECT_EQ(c.pending(), 6u);  // "a" at 7 .. 12 s
 }
 
 }  // namespace

@@ -131,22 +131,22 @@ TEST(Features, AgentsAreInTheTargetFrameAndPadded) {
   ASSERT_EQ(f.num_agents, 3);
   ASSERT_EQ(f.history_steps, 50);
   // Target at t = 0 is the origin, heading 0, velocity along +x.
-  EXPECT_FLOAT_EQ(f.agent(0, 49, 0), 0.0f);
-  EXPECT_FLOAT_EQ(f.agent(0, 49, 1), 0.0f);
-  EXPECT_FLOAT_EQ(f.agent(0, 49, 2), 1.0f);
-  EXPECT_FLOAT_EQ(f.agent(0, 49, 3), 3.0f);  // full history
-  EXPECT_NEAR(f.agent(0, 49, 6), 10.0f, 1e-4);
+  EXPECT_FLOAT_EQ(f.agent(0, 49, AgentFeature::kX), 0.0f);
+  EXPECT_FLOAT_EQ(f.agent(0, 49, AgentFeature::kY), 0.0f);
+  EXPECT_FLOAT_EQ(f.agent(0, 49, AgentFeature::kObserved), 1.0f);
+  EXPECT_FLOAT_EQ(f.agent(0, 49, AgentFeature::kCategory), 3.0f);  // full history
+  EXPECT_NEAR(f.agent(0, 49, AgentFeature::kVx), 10.0f, 1e-4);
   // 1 m per step: the oldest kept step (49 steps back) is 49 m behind.
-  EXPECT_NEAR(f.agent(0, 0, 0), -49.0f, 1e-4);
+  EXPECT_NEAR(f.agent(0, 0, AgentFeature::kX), -49.0f, 1e-4);
   // Nearest neighbour first: "o" (16.8 m away) then "late" (39 m).
-  EXPECT_NEAR(f.agent(1, 49, 0), 52.2f - 69.0f, 1e-3);
-  EXPECT_NEAR(f.agent(1, 49, 1), 3.2f, 1e-4);
+  EXPECT_NEAR(f.agent(1, 49, AgentFeature::kX), 52.2f - 69.0f, 1e-3);
+  EXPECT_NEAR(f.agent(1, 49, AgentFeature::kY), 3.2f, 1e-4);
   // "late" was seen for 5 steps: earlier steps are padding (all zero), category 0.
-  EXPECT_FLOAT_EQ(f.agent(2, 44, 2), 0.0f);
-  EXPECT_FLOAT_EQ(f.agent(2, 44, 0), 0.0f);
-  EXPECT_FLOAT_EQ(f.agent(2, 45, 2), 1.0f);
-  EXPECT_FLOAT_EQ(f.agent(2, 49, 3), 0.0f);
-  EXPECT_NEAR(f.agent(2, 49, 5), 0.1f, 1e-5);  // relative heading
+  EXPECT_FLOAT_EQ(f.agent(2, 44, AgentFeature::kObserved), 0.0f);
+  EXPECT_FLOAT_EQ(f.agent(2, 44, AgentFeature::kX), 0.0f);
+  EXPECT_FLOAT_EQ(f.agent(2, 45, AgentFeature::kObserved), 1.0f);
+  EXPECT_FLOAT_EQ(f.agent(2, 49, AgentFeature::kCategory), 0.0f);
+  EXPECT_NEAR(f.agent(2, 49, AgentFeature::kHeading), 0.1f, 1e-5);  // relative heading
 }
 
 // The target on ab_0 at x = 20, 0.3 m left of its centerline, with its lane position.
@@ -169,31 +169,31 @@ TEST(Features, CandidatePathsFollowTheLanesFromTheTarget) {
   const auto f = build_features(sc.snap, sc.history, g, "t");
   ASSERT_EQ(f.num_paths, 2);  // its own lane, and the left neighbour ab_1 (lane change)
   ASSERT_EQ(f.path_points, 150);
-  EXPECT_EQ(f.path_info[0], static_cast<float>(PathKind::kOwnLane));
+  EXPECT_EQ(f.path_info[PathInfo::kKind], static_cast<float>(PathKind::kOwnLane));
   EXPECT_EQ(f.path_info[kPathInfo], static_cast<float>(PathKind::kLeftLane));
   // Offsets from the paths' first points: 0.3 m left of ab_0, 2.9 m right of ab_1.
-  EXPECT_NEAR(f.path_info[1], 0.3, 1e-3);
-  EXPECT_NEAR(f.path_info[kPathInfo + 1], -2.9, 1e-3);
-  EXPECT_FLOAT_EQ(f.path_info[2], 1.0f);  // no fork
+  EXPECT_NEAR(f.path_info[PathInfo::kOffset], 0.3, 1e-3);
+  EXPECT_NEAR(f.path_info[kPathInfo + PathInfo::kOffset], -2.9, 1e-3);
+  EXPECT_FLOAT_EQ(f.path_info[PathInfo::kPrior], 1.0f);  // no fork
   // Target frame: the own path starts under the target and runs along +x, 2 m per point,
   // with the lanes' speed limits (the junction lane's 8 m/s from x = 50 to 55).
-  EXPECT_NEAR(f.path(0, 0, 0), 0.0, 1e-3);
-  EXPECT_NEAR(f.path(0, 0, 1), -0.3, 1e-3);
-  EXPECT_NEAR(f.path(0, 10, 0), 20.0, 0.05);
-  EXPECT_NEAR(f.path(0, 10, 1), -0.3, 1e-3);
-  EXPECT_NEAR(f.path(0, 5, 2), 13.89, 1e-3);
-  EXPECT_NEAR(f.path(0, 16, 2), 8.0, 1e-3);  // x = 52
-  EXPECT_NEAR(f.path(1, 10, 1), 2.9, 1e-3);
+  EXPECT_NEAR(f.path(0, 0, PathFeature::kX), 0.0, 1e-3);
+  EXPECT_NEAR(f.path(0, 0, PathFeature::kY), -0.3, 1e-3);
+  EXPECT_NEAR(f.path(0, 10, PathFeature::kX), 20.0, 0.05);
+  EXPECT_NEAR(f.path(0, 10, PathFeature::kY), -0.3, 1e-3);
+  EXPECT_NEAR(f.path(0, 5, PathFeature::kSpeedLimit), 13.89, 1e-3);
+  EXPECT_NEAR(f.path(0, 16, PathFeature::kSpeedLimit), 8.0, 1e-3);  // x = 52
+  EXPECT_NEAR(f.path(1, 10, PathFeature::kY), 2.9, 1e-3);
   // Beyond the known lanes the paths go straight on.
-  EXPECT_NEAR(f.path(0, 149, 0), 298.0, 0.5);
-  EXPECT_NEAR(f.path(0, 149, 1), -0.3, 1e-3);
+  EXPECT_NEAR(f.path(0, 149, PathFeature::kX), 298.0, 0.5);
+  EXPECT_NEAR(f.path(0, 149, PathFeature::kY), -0.3, 1e-3);
   // Without a lane (an unknown id): one straight path along the heading.
   for (auto& v : sc.snap.vehicles) v.lane_id = v.id == "t" ? "nowhere_0" : v.lane_id;
   const auto lost = build_features(sc.snap, sc.history, g, "t");
   ASSERT_EQ(lost.num_paths, 1);
-  EXPECT_EQ(lost.path_info[0], static_cast<float>(PathKind::kStraight));
-  EXPECT_NEAR(lost.path(0, 3, 0), 6.0, 1e-4);
-  EXPECT_NEAR(lost.path(0, 3, 1), 0.0, 1e-4);
+  EXPECT_EQ(lost.path_info[PathInfo::kKind], static_cast<float>(PathKind::kStraight));
+  EXPECT_NEAR(lost.path(0, 3, PathFeature::kX), 6.0, 1e-4);
+  EXPECT_NEAR(lost.path(0, 3, PathFeature::kY), 0.0, 1e-4);
   // And none when the options ask for none.
   FeatureOptions none;
   none.max_paths = 0;
@@ -226,8 +226,8 @@ TEST(Features, TrafficLightsAndLeadersReachLanesAndPaths) {
   int red_lanes = 0;
   for (int l = 0; l < f.num_lanes; ++l) {
     const bool junction = g.segment(f.lane_ids[l]).sumo_lane == ":b_0_0";
-    EXPECT_EQ(f.lane(l, 0, 10), junction ? 1.0f : 0.0f);
-    EXPECT_EQ(f.lane(l, 0, 8), 0.0f);
+    EXPECT_EQ(f.lane(l, 0, LaneFeature::kRed), junction ? 1.0f : 0.0f);
+    EXPECT_EQ(f.lane(l, 0, LaneFeature::kGreen), 0.0f);
     red_lanes += junction;
   }
   EXPECT_EQ(red_lanes, 1);
@@ -236,9 +236,9 @@ TEST(Features, TrafficLightsAndLeadersReachLanesAndPaths) {
   const float* own = f.path_info.data();
   EXPECT_NEAR(own[3], 30.0, 2.01);
   EXPECT_FLOAT_EQ(own[4], 1.0f);
-  EXPECT_FLOAT_EQ(f.path(0, 10, 3), 0.0f);  // x = 40
-  EXPECT_FLOAT_EQ(f.path(0, 16, 3), 1.0f);  // x = 52
-  EXPECT_FLOAT_EQ(f.path(0, 30, 3), 0.0f);  // x = 80, past the junction
+  EXPECT_FLOAT_EQ(f.path(0, 10, PathFeature::kStop), 0.0f);  // x = 40
+  EXPECT_FLOAT_EQ(f.path(0, 16, PathFeature::kStop), 1.0f);  // x = 52
+  EXPECT_FLOAT_EQ(f.path(0, 30, PathFeature::kStop), 0.0f);  // x = 80, past the junction
   EXPECT_FLOAT_EQ(own[5], 300.0f);
   EXPECT_FLOAT_EQ(own[6], 0.0f);
   // Left path: amber on ab_1's last piece (x from 25), and "late" (x = 30, 3 m/s) leads.
@@ -251,8 +251,8 @@ TEST(Features, TrafficLightsAndLeadersReachLanesAndPaths) {
   sc.snap.signal_lanes.reset();
   sc.snap.signal_states.clear();
   const auto dark = build_features(sc.snap, sc.history, g, "t");
-  EXPECT_FLOAT_EQ(dark.path_info[3], 300.0f);
-  EXPECT_FLOAT_EQ(dark.path_info[4], 0.0f);
+  EXPECT_FLOAT_EQ(dark.path_info[PathInfo::kStopM], 300.0f);
+  EXPECT_FLOAT_EQ(dark.path_info[PathInfo::kStop], 0.0f);
 }
 
 TEST(Features, RotationIntoTheTargetFrame) {
@@ -265,19 +265,19 @@ TEST(Features, RotationIntoTheTargetFrame) {
   h.push(snap);
   const auto f = build_features(snap, h, g, "t");
   ASSERT_EQ(f.num_agents, 2);
-  EXPECT_NEAR(f.agent(1, 49, 0), 5.0, 1e-5);
-  EXPECT_NEAR(f.agent(1, 49, 1), 0.0, 1e-5);
-  EXPECT_NEAR(f.agent(0, 49, 6), 4.0, 1e-5);  // velocity along its own x
-  EXPECT_NEAR(f.agent(0, 49, 7), 0.0, 1e-5);
+  EXPECT_NEAR(f.agent(1, 49, AgentFeature::kX), 5.0, 1e-5);
+  EXPECT_NEAR(f.agent(1, 49, AgentFeature::kY), 0.0, 1e-5);
+  EXPECT_NEAR(f.agent(0, 49, AgentFeature::kVx), 4.0, 1e-5);  // velocity along its own x
+  EXPECT_NEAR(f.agent(0, 49, AgentFeature::kVy), 0.0, 1e-5);
   // Padding: only one observed step, the rest zero, category 0.
-  EXPECT_FLOAT_EQ(f.agent(0, 48, 2), 0.0f);
-  EXPECT_FLOAT_EQ(f.agent(0, 49, 3), 0.0f);
+  EXPECT_FLOAT_EQ(f.agent(0, 48, AgentFeature::kObserved), 0.0f);
+  EXPECT_FLOAT_EQ(f.agent(0, 49, AgentFeature::kCategory), 0.0f);
   // Lane points too: lane ab_0 runs along +x in world = -y in the target frame.
   bool found = false;
   for (int l = 0; l < f.num_lanes; ++l) {
     if (g.segment(f.lane_ids[l]).sumo_lane == "ab_0") {
       found = true;
-      EXPECT_NEAR(f.lane(l, 0, 3), -1.0, 1e-5);  // direction dy in the target frame
+      EXPECT_NEAR(f.lane(l, 0, LaneFeature::kDy), -1.0, 1e-5);  // direction dy in the target frame
     }
   }
   EXPECT_TRUE(found);

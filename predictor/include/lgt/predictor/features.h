@@ -18,6 +18,7 @@
 
 namespace lgt::predictor {
 
+// The features of each kind are named by the index enums below (AgentFeature::kVx, ...).
 // Per history step of one agent, the paper's P_i^t:
 //   0 x, 1 y            position (target frame, m)
 //   2 padding           1 = observed at this step, 0 = absent (then all features are 0)
@@ -26,6 +27,10 @@ namespace lgt::predictor {
 //   5 heading           relative to the target's heading at t = 0, wrapped to (-pi, pi]
 //   6 vx, 7 vy          velocity (target frame, m/s)
 inline constexpr int kAgentFeatures = 8;
+struct AgentFeature {
+  enum : int { kX, kY, kObserved, kCategory, kType, kHeading, kVx, kVy, kCount };
+};
+static_assert(AgentFeature::kCount == kAgentFeatures);
 // Per centerline point of one lane segment:
 //   0 x, 1 y            position (target frame, m)
 //   2 dx, 3 dy          unit direction of the centerline at this point (target frame)
@@ -37,6 +42,23 @@ inline constexpr int kAgentFeatures = 8;
 //                       the traffic light of the link this lane belongs to at t = 0 (one-hot;
 //                       all 0 where no light controls it; see lane_signals)
 inline constexpr int kLaneFeatures = 11;
+struct LaneFeature {
+  enum : int {
+    kX,
+    kY,
+    kDx,
+    kDy,
+    kLaneType,
+    kIsIntersection,
+    kSpeedLimit,
+    kValid,
+    kGreen,
+    kAmber,
+    kRed,
+    kCount
+  };
+};
+static_assert(LaneFeature::kCount == kLaneFeatures);
 // Relation matrices per scene, in this order: M_p, M_s, M_l, M_r, M_pre_spd, M_suc_spd.
 inline constexpr int kRelationKinds = 6;
 // Per point of a candidate path (the lane decoder's anchors), evenly spaced by arc length
@@ -45,6 +67,10 @@ inline constexpr int kRelationKinds = 6;
 //   2 speed_limit_mps   of the lane under the point (0 beyond the known lanes)
 //   3 stop              the lane under the point has a red (1) or amber (0.5) light
 inline constexpr int kPathFeatures = 4;
+struct PathFeature {
+  enum : int { kX, kY, kSpeedLimit, kStop, kCount };
+};
+static_assert(PathFeature::kCount == kPathFeatures);
 // Per candidate path:
 //   0 kind              0 the target's own lane, 1 its left neighbour's, 2 its right
 //                       neighbour's (lane change), 3 straight ahead (no lane known)
@@ -57,6 +83,10 @@ inline constexpr int kPathFeatures = 4;
 //                       to box centre (the path's length when there is none) ...
 //   6 leader_speed_mps  ... and its speed along the path (0 when none)
 inline constexpr int kPathInfo = 7;
+struct PathInfo {
+  enum : int { kKind, kOffset, kPrior, kStopM, kStop, kLeaderM, kLeaderSpeed, kCount };
+};
+static_assert(PathInfo::kCount == kPathInfo);
 enum class PathKind : int { kOwnLane = 0, kLeftLane = 1, kRightLane = 2, kStraight = 3 };
 
 struct FeatureOptions {
