@@ -15,6 +15,12 @@ option(LGT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LGT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra)
+# CI builds with LGT_WERROR=ON (scripts/build.sh reads it from the environment): a new
+# warning fails the build there, not only in a log nobody reads.
+option(LGT_WERROR "Treat compiler warnings as errors" OFF)
+if(LGT_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 # Sanitizer build (scripts/sanitize.sh): ASan + UBSan over everything lgt compiles.
 # LGT_FUZZ (scripts/fuzz.sh, clang) adds libFuzzer's coverage and the fuzz/ targets.

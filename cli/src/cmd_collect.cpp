@@ -42,8 +42,9 @@ struct CollectArgs {
 std::string resolve_scenario(const std::string& s) {
   if (s.size() > 8 && s.rfind(".sumocfg") == s.size() - 8) return s;
   const fs::path p = core::resource_dir() / "scenarios" / s / (s + ".sumocfg");
-  if (!fs::exists(p))
+  if (!fs::exists(p)) {
     throw InputError("collect: no scenario '" + s + "' (looked for " + p.string() + ")");
+  }
   return p.string();
 }
 

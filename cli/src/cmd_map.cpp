@@ -67,8 +67,9 @@ int run(const MapArgs& a) {
     const std::filesystem::path parent = std::filesystem::path(a.out).parent_path();
     std::error_code ec;
     if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-    if (ec)
+    if (ec) {
       throw InputError(a.out + ": cannot create folder " + parent.string() + ": " + ec.message());
+    }
     maps::write_av2_json(graph, a.out);
   }
   const double write_s = seconds_since(t1);

@@ -82,8 +82,9 @@ int run(TrainArgs& a) {
   auto& o = a.options;
   if (!a.data.empty()) {
     if (a.train.empty()) a.train.push_back((fs::path(a.data) / "train").string());
-    if (a.val.empty() && fs::exists(fs::path(a.data) / "val"))
+    if (a.val.empty() && fs::exists(fs::path(a.data) / "val")) {
       a.val.push_back((fs::path(a.data) / "val").string());
+    }
   }
   if (a.train.empty()) throw InputError("train: give --data or --train");
   if (o.checkpoint.empty()) throw InputError("train: give -o/--out (the checkpoint)");

@@ -41,8 +41,9 @@ inline CLI::Validator finite_in(double lo, double hi, bool lo_open = false) {
         char* end = nullptr;
         const double v = std::strtod(in.c_str(), &end);
         if (in.empty() || end != in.c_str() + in.size()) return "'" + in + "' is not a number";
-        if (!std::isfinite(v))
+        if (!std::isfinite(v)) {
           return "'" + in + "' is not a finite number (allowed: " + range + ")";
+        }
         if (v < lo || v > hi || (lo_open && v == lo)) return in + " is outside " + range;
         return {};
       },

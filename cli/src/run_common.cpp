@@ -40,8 +40,9 @@ fs::path make_run_dir(const std::string& results_dir, const std::string& scenari
   const std::string base =
       scenario + "-" + predictor + "-s" + std::to_string(seed) + "-" + utc_stamp("%Y%m%d-%H%M%S");
   fs::path dir = fs::path(results_dir) / base;
-  for (int i = 2; fs::exists(dir); ++i)
+  for (int i = 2; fs::exists(dir); ++i) {
     dir = fs::path(results_dir) / (base + "-" + std::to_string(i));
+  }
   return dir;
 }
 

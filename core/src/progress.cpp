@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace lgt::core {
 
@@ -21,7 +22,7 @@ void Progress::update(double fraction, const std::string& text) {
   std::string bar;
   if (fraction >= 0.0) {
     const int width = 24;
-    const int filled = static_cast<int>(std::min(1.0, fraction) * width + 0.5);
+    const int filled = static_cast<int>(std::lround(std::min(1.0, fraction) * width));
     bar = "[" + std::string(filled, '#') + std::string(width - filled, '.') + "] ";
     char pct[16];
     std::snprintf(pct, sizeof(pct), "%3.0f%% ", std::min(1.0, fraction) * 100.0);

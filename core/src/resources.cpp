@@ -30,7 +30,7 @@ fs::path find() {
   }
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  const fs::path installed = ec ? fs::path() : exe.parent_path().parent_path() / "share" / "lgt";
+  fs::path installed = ec ? fs::path() : exe.parent_path().parent_path() / "share" / "lgt";
   if (!installed.empty() && is_dir(installed / "scenarios")) return installed;
   if (!ec && inside(exe, LGT_BINARY_DIR) && is_dir(LGT_SOURCE_DIR)) return fs::path(LGT_SOURCE_DIR);
   throw InputError("lgt's bundled scenarios and weights are not found: looked in " +

@@ -60,7 +60,7 @@ std::vector<Point2> resample(const std::vector<Point2>& shape, const std::vector
     while (j + 2 < cum.size() && cum[j + 1] < s) ++j;
     const double span = cum[j + 1] - cum[j];
     const double t = span > 0.0 ? std::clamp((s - cum[j]) / span, 0.0, 1.0) : 0.0;
-    out.push_back(shape[j] + t * (shape[j + 1] - shape[j]));
+    out.emplace_back(shape[j] + t * (shape[j + 1] - shape[j]));
   }
   return out;
 }

@@ -152,8 +152,9 @@ SumoLane parse_lane(const pugi::xml_node& node, const std::string& edge_id, Prob
     // SUMO lets `length` differ from the geometry (a custom edge length), but not by orders
     // of magnitude: 1e7 would cut a short lane into 333k pieces, 1e12 overflow the count.
     double shape_m = 0.0;
-    for (std::size_t i = 1; i < lane.shape.size(); ++i)
+    for (std::size_t i = 1; i < lane.shape.size(); ++i) {
       shape_m += (lane.shape[i] - lane.shape[i - 1]).norm();
+    }
     const double limit_m = 10.0 * shape_m + kLengthSlackM;
     if (!std::isfinite(shape_m) || lane.length_m > limit_m) {
       char buf[160];

@@ -66,8 +66,8 @@ Polyline Polyline::smoothed(int iterations) const {
   for (int it = 0; it < iterations && p.size() > 2; ++it) {
     std::vector<Vector2d> q = {p.front()};
     for (std::size_t i = 0; i + 1 < p.size(); ++i) {
-      if (i > 0) q.push_back(0.75 * p[i] + 0.25 * p[i + 1]);
-      if (i + 2 < p.size()) q.push_back(0.25 * p[i] + 0.75 * p[i + 1]);
+      if (i > 0) q.emplace_back(0.75 * p[i] + 0.25 * p[i + 1]);
+      if (i + 2 < p.size()) q.emplace_back(0.25 * p[i] + 0.75 * p[i + 1]);
     }
     q.push_back(p.back());
     p = std::move(q);

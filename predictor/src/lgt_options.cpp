@@ -100,9 +100,10 @@ json parse(const std::string& s, const char* what) {
 
 void LgtModelOptions::validate() const {
   const auto positive = [](int v, const char* name) {
-    if (v <= 0)
+    if (v <= 0) {
       throw InputError(std::string("LGT options: ") + name + " must be > 0, got " +
                        std::to_string(v));
+    }
   };
   positive(d_model, "d_model");
   positive(heads, "heads");

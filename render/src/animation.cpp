@@ -60,8 +60,9 @@ void encode_animation(const std::vector<fs::path>& frames, const fs::path& out,
                 "' not found on PATH; animations need ffmpeg (Debian package ffmpeg)");
   }
   std::string tmpl = (fs::temp_directory_path() / "lgt-anim-XXXXXX").string();
-  if (::mkdtemp(tmpl.data()) == nullptr)
+  if (::mkdtemp(tmpl.data()) == nullptr) {
     throw Error("render: cannot create a temporary folder for frames");
+  }
   TempDir tmp{tmpl};
   for (std::size_t i = 0; i < frames.size(); ++i) {
     char name[32];

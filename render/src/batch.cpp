@@ -63,8 +63,8 @@ std::vector<Vec2> simplify(const std::vector<Vec2>& pts, double tolerance) {
     }
     if (at != 0) {
       keep[at] = 1;
-      spans.push_back({a, at});
-      spans.push_back({at, b});
+      spans.emplace_back(a, at);
+      spans.emplace_back(at, b);
     }
   }
   std::vector<Vec2> out;
@@ -83,8 +83,9 @@ std::vector<Vec2> offset_polyline(const std::vector<Vec2>& pts, double offset) {
     return out;
   }
   std::vector<Vec2> normals(n - 1);
-  for (std::size_t i = 0; i + 1 < n; ++i)
+  for (std::size_t i = 0; i + 1 < n; ++i) {
     normals[i] = normal_of((pts[i + 1] - pts[i]).normalized());
+  }
   for (std::size_t i = 0; i < n; ++i) {
     Vec2 m;
     double scale = 1.0;
@@ -197,8 +198,9 @@ void Batch::polyline(const std::vector<Vec2>& raw, double width, Rgba color, dou
   }
   const std::vector<Vec2> left = offset_polyline(pts, 0.5 * width);
   const std::vector<Vec2> right = offset_polyline(pts, -0.5 * width);
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
     quad(left[i], right[i], right[i + 1], left[i + 1], color);
+  }
 }
 
 void Batch::dashed(const std::vector<Vec2>& raw, double width, double dash_px, double gap_px,

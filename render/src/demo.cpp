@@ -15,15 +15,15 @@ std::vector<Point2> resample(const std::vector<Point2>& ctrl, int n) {
   for (int i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) / (n - 1);
     if (ctrl.size() == 2) {
-      out.push_back((1 - t) * ctrl[0] + t * ctrl[1]);
+      out.emplace_back((1 - t) * ctrl[0] + t * ctrl[1]);
     } else {
-      out.push_back((1 - t) * (1 - t) * ctrl[0] + 2 * (1 - t) * t * ctrl[1] + t * t * ctrl[2]);
+      out.emplace_back((1 - t) * (1 - t) * ctrl[0] + 2 * (1 - t) * t * ctrl[1] + t * t * ctrl[2]);
     }
   }
   return out;
 }
 
-LaneSegment seg(int id, const char* lane, int piece, std::vector<Point2> ctrl,
+LaneSegment seg(int id, const char* lane, int piece, const std::vector<Point2>& ctrl,
                 bool junction = false) {
   LaneSegment s;
   s.id = id;
@@ -32,8 +32,9 @@ LaneSegment seg(int id, const char* lane, int piece, std::vector<Point2> ctrl,
   s.is_intersection = junction;
   s.centerline = resample(ctrl, 10);
   s.width_m = 3.2;
-  for (std::size_t i = 1; i < s.centerline.size(); ++i)
+  for (std::size_t i = 1; i < s.centerline.size(); ++i) {
     s.length_m += (s.centerline[i] - s.centerline[i - 1]).norm();
+  }
   return s;
 }
 
@@ -85,8 +86,8 @@ ForecastScene demo_scene() {
   sc.title = "demo@12.0";
   sc.time_s = 12.0;
   sc.target_id = "veh0";
-  auto vehicle = [](const char* id, sim::AgentClass cls, Point2 c, double heading, double len,
-                    double wid) {
+  auto vehicle = [](const char* id, sim::AgentClass cls, const Point2& c, double heading,
+                    double len, double wid) {
     sim::VehicleState v;
     v.id = id;
     v.cls = cls;
@@ -103,8 +104,8 @@ ForecastScene demo_scene() {
   sc.vehicles.push_back(vehicle("veh2", sim::AgentClass::kBus, {-8, 1.6}, M_PI, 12.0, 2.55));
   sc.vehicles.push_back(vehicle("veh3", sim::AgentClass::kBicycle, {12, -40}, -M_PI / 2, 1.8, 0.7));
   sc.vehicles.push_back(vehicle("veh4", sim::AgentClass::kCar, {30, -4.8}, 0.0, 4.4, 1.8));
-  for (int i = 0; i <= 49; ++i) sc.history.push_back({-45.0 + 25.0 * i / 49.0, -1.6});
-  for (int i = 1; i <= 60; ++i) sc.truth.push_back({-20.0 + 1.0 * i, -1.6});
+  for (int i = 0; i <= 49; ++i) sc.history.emplace_back(-45.0 + 25.0 * i / 49.0, -1.6);
+  for (int i = 1; i <= 60; ++i) sc.truth.emplace_back(-20.0 + 1.0 * i, -1.6);
   auto mode = [](auto f) {
     std::vector<Point2> m;
     for (int i = 1; i <= 60; ++i) m.push_back(f(i * 0.1));

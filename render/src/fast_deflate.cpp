@@ -83,8 +83,9 @@ Code distance_code(std::size_t distance) {
     std::uint64_t x, y;
     std::memcpy(&x, a + n, 8);
     std::memcpy(&y, b + n, 8);
-    if (const std::uint64_t diff = x ^ y; diff != 0)
+    if (const std::uint64_t diff = x ^ y; diff != 0) {
       return n + static_cast<std::size_t>(__builtin_ctzll(diff) >> 3);  // little-endian
+    }
   }
   while (n < max && a[n] == b[n]) ++n;
   return n;

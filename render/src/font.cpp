@@ -70,10 +70,11 @@ FontAtlas::FontAtlas(const std::string& ttf_path, const std::vector<float>& pixe
     stbtt_PackEnd(&pc);
     if (ok) break;
     if (attempt == 7) throw Error("render: glyph atlas too small for the requested text sizes");
-    if (pack_h < width_)
+    if (pack_h < width_) {
       pack_h *= 2;
-    else
+    } else {
       width_ *= 2;
+    }
   }
   height_ = pack_h + kWhiteRows;
   std::fill(pixels_.begin() + static_cast<std::ptrdiff_t>(width_) * pack_h, pixels_.end(), 255);

@@ -24,6 +24,7 @@
 namespace lgt::render::internal {
 
 struct GlApi {
+// NOLINTNEXTLINE(bugprone-macro-parentheses): `name` is an identifier, not an expression.
 #define LGT_GL_MEMBER(name) decltype(&::name) name = nullptr;
   LGT_GL_FUNCTIONS(LGT_GL_MEMBER)
 #undef LGT_GL_MEMBER

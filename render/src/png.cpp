@@ -156,8 +156,9 @@ Image read_png(const std::filesystem::path& path) {
   image.height = static_cast<int>(png_get_image_height(png, info));
   image.rgba.resize(static_cast<std::size_t>(image.width) * image.height * 4);
   rows.resize(image.height);
-  for (int y = 0; y < image.height; ++y)
+  for (int y = 0; y < image.height; ++y) {
     rows[y] = &image.rgba[static_cast<std::size_t>(y) * image.width * 4];
+  }
   png_read_image(png, rows.data());
   png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);

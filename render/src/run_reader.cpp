@@ -46,8 +46,9 @@ double number(std::string_view s, const std::string& where) {
 }
 
 std::ifstream open(const fs::path& p) {
-  if (!fs::exists(p))
+  if (!fs::exists(p)) {
     throw InputError(p.string() + ": file not found (was the run made with --save-forecasts?)");
+  }
   std::ifstream in(p);
   if (!in) throw InputError(p.string() + ": cannot open");
   return in;
@@ -68,8 +69,9 @@ std::vector<Eigen::Vector2d> xy_columns(const std::vector<std::string_view>& col
     throw InputError(where + ": odd number of coordinate columns");
   }
   std::vector<Eigen::Vector2d> pts;
-  for (std::size_t i = first; i + 1 < cols.size(); i += 2)
+  for (std::size_t i = first; i + 1 < cols.size(); i += 2) {
     pts.emplace_back(number(cols[i], where), number(cols[i + 1], where));
+  }
   return pts;
 }
 
@@ -120,8 +122,9 @@ RecordedForecast load_recorded_forecast(const fs::path& run_dir, const std::stri
     }
     fs::path net = (*m)["net_file"].get<std::string>();
     if (net.is_relative()) net = run_dir / net;
-    if (!fs::exists(net))
+    if (!fs::exists(net)) {
       throw InputError(p.string() + ": manifest.net_file " + net.string() + " not found");
+    }
     rec.net_file = net;
   }
 

@@ -123,14 +123,16 @@ struct SceneRenderer::Impl {
         using S = internal::Batch::State;
         const auto& run = runs[i];
         if (i == batch.overlay_run()) context.resolve();  // same projection and viewport
-        if (run.state == S::kTextured)
+        if (run.state == S::kTextured) {
           gl.glEnable(GL_TEXTURE_2D);
-        else
+        } else {
           gl.glDisable(GL_TEXTURE_2D);
-        if (run.state == S::kOpaque)
+        }
+        if (run.state == S::kOpaque) {
           gl.glDisable(GL_BLEND);
-        else
+        } else {
           gl.glEnable(GL_BLEND);
+        }
         gl.glDrawArrays(GL_TRIANGLES, static_cast<GLint>(run.first),
                         static_cast<GLsizei>(run.count));
       }

@@ -64,7 +64,7 @@ double fde_of(const ForecastScene& s) { return s.metrics ? s.metrics->min_fde6 :
 
 fs::path make_snapshot_folder(const fs::path& run_dir, int size_px) {
   check_image_size(size_px, size_px);
-  const fs::path folder = run_dir / "snapshots";
+  fs::path folder = run_dir / "snapshots";
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec) throw InputError(folder.string() + ": cannot create snapshot folder: " + ec.message());
@@ -104,16 +104,17 @@ fs::path SnapshotWriter::write(const maps::LaneGraph& graph, const ForecastScene
   const View view = renderer_->view_of(options_.view, graph, scene, options_.extent_m);
   const std::string file =
       snapshot_file_stem(scene.target_id) + "_" + fmt("%.1f", scene.time_s) + ".png";
-  const fs::path path = folder_ / file;
+  fs::path path = folder_ / file;
   write_png(renderer_->render(graph, scene, view), path);
   // A rewrite of the same picture replaces its record.
   auto it = std::find_if(records_.begin(), records_.end(),
                          [&](const SnapshotRecord& r) { return r.file == file; });
   SnapshotRecord rec{scene.target_id, scene.time_s, scene.metrics, file};
-  if (it != records_.end())
+  if (it != records_.end()) {
     *it = rec;
-  else
+  } else {
     records_.push_back(rec);
+  }
   return path;
 }
 
@@ -235,8 +236,9 @@ struct BackgroundSnapshotWriter::Shared {
       }
       if (drained) {  // title and animation were set by finish() before `finishing`
         writer.write_index(title);
-        if (!animate_vehicle.empty())
+        if (!animate_vehicle.empty()) {
           result.animation_written = writer.write_animation(animate_vehicle, animation_out);
+        }
         result.records = writer.records();
       }
     } catch (...) {

@@ -116,8 +116,9 @@ class Comparer {
 
 std::vector<std::string> names_of(const json& list, const char* key = nullptr) {
   std::vector<std::string> out;
-  for (const auto& x : list)
+  for (const auto& x : list) {
     out.push_back(key ? x.at(key).get<std::string>() : x.get<std::string>());
+  }
   return out;
 }
 
@@ -268,8 +269,8 @@ LoadedResult load_result(const std::string& path) {
 std::vector<std::string> CompareReport::regressed_metrics() const {
   std::vector<std::string> out;
   std::vector<std::string> order = {"failed runs", "n"};
-  for (const auto& m : suite_metrics()) order.push_back(m.label);
-  for (const auto& m : plausibility_metrics()) order.push_back(m.label);
+  for (const auto& m : suite_metrics()) order.emplace_back(m.label);
+  for (const auto& m : plausibility_metrics()) order.emplace_back(m.label);
   for (const auto& label : order) {
     for (const auto& r : rows) {
       if (r.metric == label && r.verdict == Verdict::kWorse) {

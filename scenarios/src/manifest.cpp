@@ -202,7 +202,7 @@ class Checker {
       add("/name", "expected a string, got " + type_name(v));
       return {};
     }
-    const std::string s = v.get<std::string>();
+    std::string s = v.get<std::string>();
     const bool ok = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
       return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
     });

@@ -75,8 +75,9 @@ struct Pool {
     const double n = m.value("count", 0.0);
     if (n <= 0.0) return;
     count += n;
-    for (std::size_t i = 0; i < sums.size(); ++i)
+    for (std::size_t i = 0; i < sums.size(); ++i) {
       sums[i] += n * m.at(suite_metrics()[i].key).get<double>();
+    }
     const json p = o.metrics.value("plausibility", json::object());
     for (std::size_t i = 0; i < plausibility.size(); ++i) {
       plausibility[i].add(p.value(plausibility_entries()[i], json()));
@@ -85,8 +86,9 @@ struct Pool {
 
   json to_json() const {
     json j = {{"runs", runs}, {"failed", failed}, {"count", static_cast<long long>(count)}};
-    for (std::size_t i = 0; i < sums.size(); ++i)
+    for (std::size_t i = 0; i < sums.size(); ++i) {
       j[suite_metrics()[i].key] = rounded(sums[i], count);
+    }
     for (std::size_t i = 0; i < plausibility.size(); ++i) {
       j["plausibility"][plausibility_entries()[i]] = plausibility[i].to_json();
     }
@@ -187,8 +189,9 @@ json make_summary(const SuiteManifest& m, const std::vector<RunOutcome>& outcome
                 {"end_s", m.end_s ? json(*m.end_s) : json(nullptr)},
                 {"predict_every_s", m.predict_every_s ? json(*m.predict_every_s) : json(nullptr)}};
   suite["scenarios"] = json::array();
-  for (const auto& s : m.scenarios)
+  for (const auto& s : m.scenarios) {
     suite["scenarios"].push_back({{"name", s.name}, {"entry", s.entry}});
+  }
   suite["scales"] = json::array();
   for (double s : m.scales) suite["scales"].push_back(s);
 

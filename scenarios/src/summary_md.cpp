@@ -18,8 +18,9 @@ std::string cell(const json& v) {
 
 std::string count_cell(const json& group) {
   std::string s = std::to_string(group.value("count", 0LL));
-  if (group.value("failed", 0) > 0)
+  if (group.value("failed", 0) > 0) {
     s += " (" + std::to_string(group.value("failed", 0)) + " failed)";
+  }
   return s;
 }
 
@@ -98,16 +99,18 @@ std::string summary_markdown(const json& s) {
   const json& suite = s.at("suite");
   std::vector<std::string> predictors = suite.at("predictors").get<std::vector<std::string>>();
   std::vector<std::string> scenarios;
-  for (const auto& sc : suite.at("scenarios"))
+  for (const auto& sc : suite.at("scenarios")) {
     scenarios.push_back(sc.at("name").get<std::string>());
+  }
   std::vector<std::string> scales;
   for (const auto& x : suite.at("scales")) scales.push_back(format_scale(x.get<double>()));
 
   const std::size_t runs = s.at("runs").size();
   const std::size_t failed = s.at("failed_runs").size();
   os << "# Suite `" << suite.at("name").get<std::string>() << "`\n\n";
-  if (!suite.value("description", "").empty())
+  if (!suite.value("description", "").empty()) {
     os << suite["description"].get<std::string>() << "\n\n";
+  }
   const auto n = [](std::size_t k, const char* what) {
     return std::to_string(k) + " " + what + (k == 1 ? "" : "s");
   };

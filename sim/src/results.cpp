@@ -59,7 +59,7 @@ double parse_coordinate(const std::string& s, const std::string& where) {
 std::vector<Eigen::Vector2d> parse_points(const std::vector<std::string>& cols, std::size_t first,
                                           const std::string& where) {
   std::vector<Eigen::Vector2d> pts(kHorizonSteps);
-  for (int t = 0; t < kHorizonSteps; ++t) {
+  for (std::size_t t = 0; t < pts.size(); ++t) {
     pts[t] = {parse_coordinate(cols[first + 2 * t], where),
               parse_coordinate(cols[first + 2 * t + 1], where)};
   }

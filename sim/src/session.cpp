@@ -275,8 +275,9 @@ void Session::read_signals(SceneSnapshot& s) {
   for (std::size_t k = 0; k < signal_links_.size(); ++k) {
     const auto& [t, i] = signal_links_[k];
     const std::string& st = states[static_cast<std::size_t>(t)];
-    if (static_cast<std::size_t>(i) < st.size())
+    if (static_cast<std::size_t>(i) < st.size()) {
       s.signal_states[k] = st[static_cast<std::size_t>(i)];
+    }
   }
 }
 

@@ -151,7 +151,9 @@ TEST_F(Training, OverfitsARealNetworkAndItsModesAreDrivable) {
       const auto m = over(v);
       for (int c = 0; c < 3; ++c) modes_over[c] += m[c];
       ++modes;
-      if (k == 0) EXPECT_FALSE(v.off_road) << "sample " << i << ": most probable mode off-road";
+      if (k == 0) {
+        EXPECT_FALSE(v.off_road) << "sample " << i << ": most probable mode off-road";
+      }
     }
   }
   const char* names[3] = {"acceleration at 0.1 s", "acceleration at 0.5 s", "yaw"};

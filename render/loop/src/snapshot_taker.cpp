@@ -20,7 +20,7 @@ struct Timer {
 
 SnapshotTaker::SnapshotTaker(const std::filesystem::path& run_dir, const maps::LaneGraph& graph,
                              SnapshotPolicy policy, SnapshotOptions options)
-    : selector_(std::move(policy)), writer_(run_dir, options, graph) {}
+    : selector_(std::move(policy)), writer_(run_dir, std::move(options), graph) {}
 
 void SnapshotTaker::on_forecasts(const std::vector<sim::Forecast>& forecasts,
                                  const sim::SceneSnapshot& s, const sim::History& h) {
