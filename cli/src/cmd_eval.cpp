@@ -36,6 +36,7 @@ struct EvalArgs {
   std::size_t every = 1;
   int threads = 1;
   bool quiet = false;
+  double mode_nms_m = -1.0;  // < 0: the checkpoint's
 };
 
 nlohmann::json summary_json(const sim::MetricSummary& m) {
@@ -184,6 +185,7 @@ int run(const EvalArgs& a) {
     if (name == "lgt") {
       predictor::LgtPredictorOptions po;
       po.threads = a.threads;
+      po.mode_nms_m = a.mode_nms_m;
       predictor::LgtForecaster fc(model, po);
       const std::size_t batch = 256;
       for (std::size_t start = 0; start < samples.size(); start += batch) {
@@ -218,8 +220,9 @@ int run(const EvalArgs& a) {
         req.targets = {s.meta.vehicle_id};
         const auto out = p->predict(req);
         sc.add(s, out.at(0).modes, out.at(0).probabilities, scene.truth_world, *net.checker);
-        if (i % 500 == 0)
+        if (i % 500 == 0) {
           progress.update(double(i) / samples.size(), name + " " + std::to_string(i) + " samples");
+        }
       }
     }
     progress.done();
@@ -296,6 +299,10 @@ void add(CLI::App& app) {
   cmd->add_option("--every", a->every, "use every n-th sample of each shard (an even subsample)")
       ->capture_default_str();
   cmd->add_option("-j,--threads", a->threads, "LibTorch CPU threads")->capture_default_str();
+  cmd->add_option("--mode-nms", a->mode_nms_m,
+                  "lane decoder: merge candidates whose endings are closer than this (m, "
+                  "0..50; default: the checkpoint's)")
+      ->check(finite_in(0.0, 50.0));
   cmd->add_flag("-q,--quiet", a->quiet, "no progress line");
   cmd->callback([a] { exit_code() = run(*a); });
 }

@@ -82,6 +82,10 @@ LgtForecaster::LgtForecaster(const std::string& path, const LgtPredictorOptions&
   impl_->model = ck.model;
   impl_->model->eval();
   impl_->model_options = ck.meta.model;
+  if (options.mode_nms_m >= 0.0) {
+    if (!std::isfinite(options.mode_nms_m)) throw InputError("mode NMS radius must be finite");
+    impl_->model_options.mode_nms_m = options.mode_nms_m;
+  }
   impl_->features = options.override_feature_options
                         ? ck.meta.model.feature_options(options.features)
                         : ck.meta.model.feature_options(ck.meta.features);

@@ -18,6 +18,9 @@ struct LgtPredictorOptions {
   // checkpoint, the rest (radii, counts) from the checkpoint unless overridden here.
   bool override_feature_options = false;
   FeatureOptions features;
+  // The lane decoder's merge radius of mode endings (LgtModelOptions::mode_nms_m); < 0:
+  // the checkpoint's. An inference choice: `lgt eval --mode-nms` tunes it on validation.
+  double mode_nms_m = -1.0;
 };
 
 // Batched forward passes on prebuilt features (used by the predictor and by `lgt eval`).
