@@ -8,8 +8,8 @@
 # so the recipe can be stopped at any point and run again. Held out whole for test:
 # rw_bs3d (Braunschweig city centre, OpenStreetMap) and rw_ramp (a motorway on-ramp);
 # rw_cross is left out of training too (its junction and flows are one of bs3d's).
-# Environment: LGT (the binary, default build/cli/lgt), TRAIN_MINUTES (budget per call,
-# default 78), EPOCHS (default 12).
+# Environment: LGT (the binary, default build/cli/lgt), TRAIN_MINUTES (the total
+# training budget: a rerun resumes up to it; default 130), EPOCHS (default 12).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 work="${1:-data/lgt-recipe}"
@@ -47,7 +47,7 @@ echo "recipe: 3/4 training -> $run/lgt.pt" >&2
 resume=()
 [ -f "$run/lgt.pt" ] && resume=(--resume)
 "$lgt" train --data "$data" -o "$run/lgt.pt" "${resume[@]}" --decoder lane --cls-loss ce \
-  --epochs "${EPOCHS:-12}" --max-minutes "${TRAIN_MINUTES:-78}" --keep-fraction 0.3 \
+  --epochs "${EPOCHS:-12}" --max-minutes "${TRAIN_MINUTES:-130}" --keep-fraction 0.3 \
   --max-per-shard 10000 --max-val-samples 3000 --seed 1 -j 1 --log-every 100
 
 echo "recipe: 4/4 evaluation on $test_nets -> $run/eval.json" >&2
