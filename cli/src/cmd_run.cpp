@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 
 #include "commands.h"
 #include "interrupt.h"
@@ -42,6 +43,8 @@ struct RunArgs {
   bool quiet = false;
   bool serial = false;
   std::vector<std::string> drive;
+  double drive_share = 0.0;
+  std::vector<std::string> drive_classes, drive_from;
   int threads = 1;  // one LibTorch thread: see predictor/README.md, "Threads"
   // Snapshots (pictures of chosen forecasts).
   bool snapshots = false;
@@ -67,6 +70,40 @@ render::SnapshotOptions picture_options_of(const RunArgs& a) {
   o.size_px = a.snapshot_size;
   o.view = a.snapshot_view == "scene" ? render::ViewKind::kScene : render::ViewKind::kTarget;
   return o;
+}
+
+// --drive, --drive-share, --drive-class, --drive-from as a selection; the classes and
+// edges are checked against the class names and the network (lgt::InputError).
+sim::DriveSelection drive_selection_of(const RunArgs& a, const maps::LaneGraph& graph,
+                                       const std::string& net) {
+  sim::DriveSelection d;
+  d.ids = a.drive;
+  d.seed = static_cast<std::uint64_t>(a.seed);
+  d.share = a.drive_share;
+  for (const auto& name : a.drive_classes) {
+    sim::AgentClass c;
+    if (!sim::agent_class_from_string(name, &c)) {
+      throw InputError("--drive-class: unknown class '" + name +
+                       "' (car, bus, truck, motorcycle, bicycle, other)");
+    }
+    d.classes.push_back(c);
+  }
+  if (!a.drive_from.empty()) {
+    std::set<std::string> edges;
+    for (const auto& s : graph.segments()) {
+      const auto underscore = s.sumo_lane.rfind('_');
+      edges.insert(s.sumo_lane.substr(0, underscore));
+    }
+    for (const auto& e : a.drive_from) {
+      if (edges.count(e) == 0) {
+        throw InputError("--drive-from: " + net + " has no edge '" + e + "' with a drivable lane");
+      }
+    }
+    d.from_edges = a.drive_from;
+  }
+  // A class or edge filter alone selects every vehicle it lets through.
+  if (d.share <= 0.0 && (!d.classes.empty() || !d.from_edges.empty())) d.share = 1.0;
+  return d;
 }
 
 // Any snapshot option asks for snapshots.
@@ -122,7 +159,7 @@ int run(const RunArgs& a) {
   lo.predict_every_s = a.predict_every_s;
   lo.min_history_s = a.min_history_s;
   lo.pipelined = !a.serial;
-  lo.drive = a.drive;
+  lo.drive = drive_selection_of(a, graph, net);
   lo.lane_graph = &graph;  // the off-road check of graded forecasts
   lo.stop = &interrupt.flag();
   lo.observers = {&recorder, &progress_printer};
@@ -165,7 +202,11 @@ int run(const RunArgs& a) {
                     r.stopped ? nlohmann::json(signal_name(interrupt.signal())) : nlohmann::json()},
                    {"snapshots", pictures},
                    {"wall_s", wall_s},
-                   {"drive", a.drive}});
+                   {"drive", a.drive},
+                   {"drive_share", lo.drive.share},
+                   {"drive_classes", a.drive_classes},
+                   {"drive_from", a.drive_from},
+                   {"driven", r.driven}});
   manifest.update(sim::to_json(r));
   manifest["timing_s"]["snapshots_loop"] = snapshots ? snapshots->loop_seconds() : 0.0;
   manifest["timing_s"]["snapshots_drawing"] = snapshots ? snapshots->drawing_seconds() : 0.0;
@@ -184,8 +225,8 @@ int run(const RunArgs& a) {
     std::cout.unsetf(std::ios::fixed);
   }
   sim::print_metric_table(std::cout, r.metrics);
-  if (!a.drive.empty()) {
-    std::cout << "driven by the predictor: " << a.drive.size() << " vehicle(s), " << r.driven_steps
+  if (!lo.drive.empty()) {
+    std::cout << "driven by the predictor: " << r.driven.size() << " vehicle(s), " << r.driven_steps
               << " placed steps, " << r.drive_refused << " placements refused by SUMO, "
               << r.drive_handed_back << " hand-backs to SUMO on a route's last edge; "
               << r.collided_vehicles << " vehicles in collisions (SUMO removes them)\n";
@@ -261,6 +302,19 @@ void add(CLI::App& app) {
                   "let the predictor drive these vehicles (ids, comma-separated or repeated): "
                   "each is moved along its most probable mode until the next tick, so the "
                   "forecasts change the traffic; their own forecasts are not graded")
+      ->delimiter(',');
+  cmd->add_option("--drive-share", opts->drive_share,
+                  "let the predictor drive this share of the vehicles (0..1), drawn per vehicle "
+                  "on its first step from a hash of --seed and its id (reproducible; recorded "
+                  "in metrics.json as \"driven\")")
+      ->check(finite_in(0.0, 1.0));
+  cmd->add_option("--drive-class", opts->drive_classes,
+                  "only vehicles of these classes count for --drive-share (car, bus, truck, "
+                  "motorcycle, bicycle, other; alone: all of them are driven)")
+      ->delimiter(',');
+  cmd->add_option("--drive-from", opts->drive_from,
+                  "only vehicles first seen on these SUMO edges count for --drive-share "
+                  "(alone: all of them are driven)")
       ->delimiter(',');
   cmd->add_flag("--serial", opts->serial,
                 "grade and forecast on the stepping thread instead of a worker thread that "

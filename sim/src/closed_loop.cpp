@@ -55,6 +55,7 @@ class Consumer {
   void consume(const SceneSnapshot& snap) {
     ++consumed_;
     last_time_s_ = snap.time_s;
+    driver_.on_step(snap);
     for (LoopObserver* o : options_.observers) o->on_step(snap);
     result_.collided_vehicles += snap.collided.size();
 
@@ -86,6 +87,7 @@ class Consumer {
     result_.drive_refused = driver_.counts().refused;
     result_.drive_handed_back = driver_.counts().handed_back;
     result_.never_driven = driver_.never_driven();
+    result_.driven = driver_.selected();
   }
 
   // Places the driven vehicles for the coming step along their latest plans.
@@ -335,6 +337,7 @@ nlohmann::json to_json(const LoopResult& r) {
           {"driven_steps", r.driven_steps},
           {"drive_refused", r.drive_refused},
           {"drive_handed_back", r.drive_handed_back},
+          {"driven_vehicles", r.driven.size()},
           {"collided_vehicles", r.collided_vehicles}};
 }
 

@@ -28,9 +28,39 @@ DrivePlan plan_of(const VehicleState& v, const Forecast& f) {
   return p;
 }
 
-DriveController::DriveController(const std::vector<std::string>& ids) {
-  for (const auto& id : ids) {
+double drive_draw(std::uint64_t seed, const std::string& id) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
+  for (const char c : id) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  std::uint64_t z = h ^ (seed + 0x9E3779B97F4A7C15ull);  // splitmix64's finaliser
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+DriveController::DriveController(const std::vector<std::string>& ids)
+    : DriveController(DriveSelection{ids, 0.0, 0, {}, {}}) {}
+
+DriveController::DriveController(DriveSelection selection) : selection_(std::move(selection)) {
+  for (const auto& id : selection_.ids) {
     if (ids_.insert(id).second) order_.push_back(id);
+  }
+  listed_ = order_.size();
+  edges_.insert(selection_.from_edges.begin(), selection_.from_edges.end());
+}
+
+void DriveController::on_step(const SceneSnapshot& snapshot) {
+  if (selection_.share <= 0.0) return;
+  const auto& classes = selection_.classes;
+  for (const VehicleState& v : snapshot.vehicles) {
+    if (!seen_.insert(v.id).second) continue;
+    if (!classes.empty() && std::find(classes.begin(), classes.end(), v.cls) == classes.end()) {
+      continue;
+    }
+    if (!edges_.empty() && edges_.count(v.road_id) == 0) continue;
+    if (drive_draw(selection_.seed, v.id) < selection_.share && ids_.insert(v.id).second) {
+      order_.push_back(v.id);
+    }
   }
 }
 
@@ -77,7 +107,8 @@ void DriveController::drive(Session& session) {
 
 std::vector<std::string> DriveController::never_driven() const {
   std::vector<std::string> out;
-  for (const auto& id : order_) {
+  for (std::size_t i = 0; i < listed_; ++i) {
+    const std::string& id = order_[i];
     if (ever_planned_.count(id) == 0) out.push_back(id);
   }
   return out;

@@ -35,6 +35,10 @@ cli_test(cli_map_png 0 "picture +.*lanes.png" ${LGT} map ${SCN}/ci_small/ci_smal
 # The predictor drives a vehicle: placed steps are reported, its forecasts are not graded.
 cli_test(cli_run_drive 0 "driven by the predictor: 1 vehicle\\(s\\), [1-9][0-9]* placed steps" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --drive veh2 -q --overwrite -o ${OUT}/drive)
 cli_test(cli_run_drive_unknown_id 0 "vehicle nobody was never forecast" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 30 --drive nobody -q --overwrite -o ${OUT}/drive_nobody)
+# Issue 13.1: a seeded share of the vehicles drives; unknown classes and edges are bad input.
+cli_test(cli_run_drive_share 0 "driven by the predictor: [1-9][0-9]* vehicle\\(s\\), [1-9][0-9]* placed steps" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --drive-share 0.3 -q --overwrite -o ${OUT}/drive_share)
+cli_test(cli_run_drive_class_unknown 2 "--drive-class: unknown class 'plane'" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 10 --drive-class car,plane -q --overwrite -o ${OUT}/drive_bad)
+cli_test(cli_run_drive_from_unknown 2 "has no edge 'nowhere' with a drivable lane" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 10 --drive-from nowhere -q --overwrite -o ${OUT}/drive_bad2)
 cli_test(cli_run_serial 0 "all +[1-9][0-9]* " ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --serial -q --overwrite -o ${OUT}/serial)
 # Pictures every N seconds are drawn while the run grades (an OSMesa context per thread:
 # such runs stay on one thread; this once crashed when they did not).

@@ -80,7 +80,42 @@ TEST(DriveController, PlansOnlyItsVehiclesAndNamesTheOnesNeverForecast) {
   d.on_forecasts(
       {forecast_of(s.vehicles[0], {5.0}, {1.0}), forecast_of(s.vehicles[1], {5.0}, {1.0})}, s, h);
   EXPECT_EQ(d.never_driven(), std::vector<std::string>{"ghost"});  // once, in the given order
-  EXPECT_TRUE(DriveController({}).empty());
+  EXPECT_TRUE(DriveController(std::vector<std::string>{}).empty());
+}
+
+// Issue 13.1: a seeded share of the departures, optionally of some classes or edges only.
+TEST(DriveController, AShareIsDrawnOncePerVehicleFromTheSeedAndItsId) {
+  SceneSnapshot s;
+  for (int i = 0; i < 2000; ++i) {
+    VehicleState v = car("v" + std::to_string(i), {0, 0}, 0);
+    v.cls = i % 4 == 0 ? AgentClass::kTruck : AgentClass::kCar;
+    v.road_id = i % 2 == 0 ? "north" : "south";
+    s.vehicles.push_back(v);
+  }
+  const auto selected = [&](DriveSelection sel) {
+    DriveController d(std::move(sel));
+    d.on_step(s);
+    d.on_step(s);  // seen before: not drawn again
+    return d.selected();
+  };
+  const auto a = selected({{}, 0.3, 1, {}, {}});
+  EXPECT_GT(a.size(), 520u);  // 600 expected, binomial sd 20
+  EXPECT_LT(a.size(), 680u);
+  EXPECT_EQ(selected({{}, 0.3, 1, {}, {}}), a) << "the same seed gives the same vehicles";
+  EXPECT_NE(selected({{}, 0.3, 2, {}, {}}), a);
+  for (const auto& id : a) EXPECT_LT(drive_draw(1, id), 0.3);
+  // Filters: trucks only (every 4th), north only (every 2nd); listed ids come first.
+  const auto trucks = selected({{"v1"}, 1.0, 1, {AgentClass::kTruck}, {}});
+  EXPECT_EQ(trucks.size(), 1u + 500u);
+  EXPECT_EQ(trucks.front(), "v1");
+  const auto north = selected({{}, 1.0, 1, {}, {"north"}});
+  EXPECT_EQ(north.size(), 1000u);
+  EXPECT_TRUE(DriveSelection{}.empty());
+  EXPECT_FALSE((DriveSelection{{}, 0.1, 0, {}, {}}).empty());
+  const double u = drive_draw(7, "veh3");
+  EXPECT_GE(u, 0.0);
+  EXPECT_LT(u, 1.0);
+  EXPECT_EQ(u, drive_draw(7, "veh3"));
 }
 
 TEST(RunRecorder, WritesTheRunFilesOnlyOnCommit) {

@@ -183,7 +183,7 @@ TEST(Session, ADrivenVehicleFollowsItsForecastAndIsNotGraded) {
     return out;
   };
   LoopOptions lo;
-  lo.drive = {driven, "nobody"};
+  lo.drive.ids = {driven, "nobody"};
   std::vector<std::pair<double, double>> track;  // (t, x) of the driven car
   struct Tracker : LoopObserver {
     const std::string& id;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lgt/maps/lane_graph.h"
+#include "lgt/sim/drive.h"
 #include "lgt/sim/forecast.h"
 #include "lgt/sim/loop_observer.h"
 #include "lgt/sim/plausibility.h"
@@ -39,11 +40,11 @@ struct LoopOptions {
   // The results are the same either way (the worker sees every snapshot in order); the
   // observers are then called on the worker thread. false: all on the calling thread.
   bool pipelined = true;
-  // Vehicles the predictor drives (drive.h: placed along their most probable mode from
-  // each tick to the next). Their own forecasts are not graded (Unscorable::kDriven).
-  // Driving needs each tick's forecasts before SUMO's next step, so a loop that drives
-  // runs serially.
-  std::vector<std::string> drive;
+  // Vehicles the predictor drives (drive.h: by id or by a seeded share of the departures;
+  // placed along their most probable mode from each tick to the next). Their own
+  // forecasts are not graded (Unscorable::kDriven). Driving needs each tick's forecasts
+  // before SUMO's next step, so a loop that drives runs serially.
+  DriveSelection drive;
   std::size_t pipeline_depth = 32;  // snapshots in flight before SUMO waits for the worker
   // The plausibility checks of graded forecasts (plausibility.h); the off-road check needs
   // the lane graph of the network (not owned; null: off-road is not checked).
@@ -75,7 +76,8 @@ struct LoopResult {
   // left to SUMO until its next forecast) and plans dropped because the vehicle reached the
   // last edge of its route (SUMO finishes the trip: a placed vehicle never arrives).
   std::size_t driven_steps = 0, drive_refused = 0, drive_handed_back = 0;
-  std::vector<std::string> never_driven;  // ids in LoopOptions::drive never forecast
+  std::vector<std::string> never_driven;  // ids in LoopOptions::drive.ids never forecast
+  std::vector<std::string> driven;        // every vehicle selected to be driven
   std::size_t collided_vehicles = 0;      // vehicles SUMO reported in collisions (removed)
   // Process CPU time (all threads) over the run.
   double cpu_s = 0.0;

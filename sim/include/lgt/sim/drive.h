@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -30,6 +31,22 @@ struct DrivePlan {
 };
 DrivePlan plan_of(const VehicleState& vehicle, const Forecast& forecast);
 
+// Which vehicles the predictor drives. A vehicle is driven when its id is listed, or when
+// `share` > 0 and it passes the draw: on its first step, a hash of (seed, id) falls below
+// `share` (the same seed and ids give the same vehicles, whatever else the run does),
+// counting only vehicles of `classes` departing on `from_edges` when those are given
+// (empty: any).
+struct DriveSelection {
+  std::vector<std::string> ids;
+  double share = 0.0;  // [0, 1]
+  std::uint64_t seed = 0;
+  std::vector<AgentClass> classes;
+  std::vector<std::string> from_edges;  // SUMO edge ids (the road of the first step)
+  bool empty() const { return ids.empty() && share <= 0.0; }
+};
+// The draw of one vehicle: uniform in [0, 1), from a fixed hash (FNV-1a, splitmix64).
+double drive_draw(std::uint64_t seed, const std::string& vehicle_id);
+
 struct DriveCounts {
   std::size_t placed_steps = 0;  // steps in which a driven vehicle was placed
   std::size_t refused = 0;       // placements SUMO refused (SUMO drives it until its next tick)
@@ -39,9 +56,15 @@ struct DriveCounts {
 class DriveController : public LoopObserver {
  public:
   explicit DriveController(const std::vector<std::string>& vehicle_ids);
+  explicit DriveController(DriveSelection selection);
 
-  bool empty() const { return ids_.empty(); }
+  bool empty() const { return selection_.empty(); }
   bool drives(const std::string& vehicle_id) const { return ids_.count(vehicle_id) > 0; }
+  // Draws the vehicles seen for the first time (a share selection); call on every step
+  // before the step's forecasts.
+  void on_step(const SceneSnapshot& snapshot) override;
+  // Every vehicle selected so far, in the order selected (listed ids first).
+  const std::vector<std::string>& selected() const { return order_; }
   // Plans every driven vehicle that has a forecast in this tick.
   void on_forecasts(const std::vector<Forecast>& forecasts, const SceneSnapshot& snapshot,
                     const History& history) override;
@@ -51,12 +74,14 @@ class DriveController : public LoopObserver {
   void drive(Session& session);
 
   const DriveCounts& counts() const { return counts_; }
-  // The ids asked for that never got a plan (no such vehicle, or never forecast).
+  // The ids listed that never got a plan (no such vehicle, or never forecast).
   std::vector<std::string> never_driven() const;
 
  private:
-  std::vector<std::string> order_;  // as given, for never_driven()
-  std::unordered_set<std::string> ids_, ever_planned_;
+  DriveSelection selection_;
+  std::vector<std::string> order_;  // listed, then drawn
+  std::size_t listed_ = 0;          // the first listed_ of order_ were listed by id
+  std::unordered_set<std::string> ids_, ever_planned_, seen_, edges_;
   std::unordered_map<std::string, DrivePlan> plans_;
   DriveCounts counts_;
 };
