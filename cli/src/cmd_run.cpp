@@ -229,7 +229,9 @@ int run(const RunArgs& a) {
     std::cout << "driven by the predictor: " << r.driven.size() << " vehicle(s), " << r.driven_steps
               << " placed steps, " << r.drive_refused << " placements refused by SUMO, "
               << r.drive_handed_back << " hand-backs to SUMO on a route's last edge; "
-              << r.collided_vehicles << " vehicles in collisions (SUMO removes them)\n";
+              << r.drive_overlaps << " box overlaps with other vehicles ("
+              << r.drive_overlapping_vehicles << " driven vehicles); " << r.collided_vehicles
+              << " vehicles in collisions (SUMO removes them)\n";
     for (const auto& id : r.never_driven) {
       std::cerr << "lgt run: note: vehicle " << id
                 << " was never forecast, so it was never driven (no such id, or it did not "

@@ -86,6 +86,8 @@ class Consumer {
     result_.driven_steps = driver_.counts().placed_steps;
     result_.drive_refused = driver_.counts().refused;
     result_.drive_handed_back = driver_.counts().handed_back;
+    result_.drive_overlaps = driver_.counts().overlaps;
+    result_.drive_overlapping_vehicles = driver_.counts().overlapping_vehicles;
     result_.never_driven = driver_.never_driven();
     result_.driven = driver_.selected();
   }
@@ -338,6 +340,8 @@ nlohmann::json to_json(const LoopResult& r) {
           {"drive_refused", r.drive_refused},
           {"drive_handed_back", r.drive_handed_back},
           {"driven_vehicles", r.driven.size()},
+          {"drive_overlaps", r.drive_overlaps},
+          {"drive_overlapping_vehicles", r.drive_overlapping_vehicles},
           {"collided_vehicles", r.collided_vehicles}};
 }
 

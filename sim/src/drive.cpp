@@ -49,7 +49,54 @@ DriveController::DriveController(DriveSelection selection) : selection_(std::mov
   edges_.insert(selection_.from_edges.begin(), selection_.from_edges.end());
 }
 
+bool boxes_overlap(const VehicleState& a, const VehicleState& b) {
+  const auto axes = [](const VehicleState& v) {
+    const Eigen::Vector2d u(std::cos(v.heading_rad), std::sin(v.heading_rad));
+    return std::pair<Eigen::Vector2d, Eigen::Vector2d>(u, Eigen::Vector2d(-u.y(), u.x()));
+  };
+  const auto [au, av] = axes(a);
+  const auto [bu, bv] = axes(b);
+  const Eigen::Vector2d d = b.center_m - a.center_m;
+  // Half extent of a box along an axis n: |u.n| L/2 + |v.n| W/2.
+  const auto half = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v, double l, double w,
+                       const Eigen::Vector2d& n) {
+    return std::abs(u.dot(n)) * l / 2 + std::abs(v.dot(n)) * w / 2;
+  };
+  for (const Eigen::Vector2d& n : {au, av, bu, bv}) {
+    if (std::abs(d.dot(n)) >
+        half(au, av, a.length_m, a.width_m, n) + half(bu, bv, b.length_m, b.width_m, n)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 void DriveController::on_step(const SceneSnapshot& snapshot) {
+  if (!plans_.empty()) {
+    // Contacts of the driven vehicles: a pair counts on its first step of contact.
+    next_contact_.clear();
+    for (const VehicleState& d : snapshot.vehicles) {
+      if (plans_.count(d.id) == 0) continue;  // only while placed (SUMO drives it otherwise)
+      const double reach = d.length_m + d.width_m;
+      for (const VehicleState& o : snapshot.vehicles) {
+        if (&o == &d || (plans_.count(o.id) > 0 && o.id < d.id)) continue;  // a placed pair once
+        const double r = reach + o.length_m + o.width_m;
+        if ((o.center_m - d.center_m).squaredNorm() > r * r / 4 || !boxes_overlap(d, o)) {
+          continue;
+        }
+        std::string key = d.id + "|" + o.id;
+        if (contact_.count(key) == 0) {
+          ++counts_.overlaps;
+          if (overlapped_.insert(d.id).second) ++counts_.overlapping_vehicles;
+          if (plans_.count(o.id) > 0 && overlapped_.insert(o.id).second) {
+            ++counts_.overlapping_vehicles;
+          }
+        }
+        next_contact_.insert(std::move(key));
+      }
+    }
+    contact_.swap(next_contact_);
+  }
   if (selection_.share <= 0.0) return;
   const auto& classes = selection_.classes;
   for (const VehicleState& v : snapshot.vehicles) {

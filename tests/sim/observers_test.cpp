@@ -118,6 +118,45 @@ TEST(DriveController, AShareIsDrawnOncePerVehicleFromTheSeedAndItsId) {
   EXPECT_EQ(u, drive_draw(7, "veh3"));
 }
 
+TEST(BoxesOverlap, SeparatingAxesOfTwoRectangles) {
+  VehicleState a = car("a", {0, 0}, 0.0), b = car("b", {4.0, 0}, 0.0);  // 4.5 x 1.8 each
+  EXPECT_TRUE(boxes_overlap(a, b));                                     // 4.0 < 4.5 end to end
+  b.center_m = {4.6, 0};
+  EXPECT_FALSE(boxes_overlap(a, b));  // a 0.1 m gap
+  b.center_m = {0, 1.7};
+  EXPECT_TRUE(boxes_overlap(a, b));  // side by side, 1.7 < 1.8
+  b.center_m = {0, 3.2};
+  EXPECT_FALSE(boxes_overlap(a, b));  // the next lane
+  // Rotated 90 degrees: b's half length along a's lateral axis is 2.25 + 0.9 = 3.15.
+  b.heading_rad = M_PI / 2;
+  b.center_m = {0, 3.0};
+  EXPECT_TRUE(boxes_overlap(a, b));
+  b.center_m = {0, 3.2};
+  EXPECT_FALSE(boxes_overlap(a, b));
+  // Corner to corner at 45 degrees: only the rotated axes separate them.
+  b.heading_rad = M_PI / 4;
+  b.center_m = {3.9, 2.6};
+  EXPECT_FALSE(boxes_overlap(a, b));
+}
+
+TEST(DriveController, CountsEachContactOfAPlacedVehicleOnce) {
+  DriveController d({"a"});
+  SceneSnapshot touching;
+  touching.vehicles = {car("a", {0, 0}, 0), car("b", {4.0, 0}, 0)};
+  SceneSnapshot apart = touching;
+  apart.vehicles[1].center_m = {20.0, 0};
+  d.on_step(touching);  // no plan yet: SUMO drives it, nothing is counted
+  EXPECT_EQ(d.counts().overlaps, 0u);
+  d.on_forecasts({forecast_of(touching.vehicles[0], {5.0}, {1.0})}, touching, History{});
+  d.on_step(touching);
+  d.on_step(touching);  // still in contact: the same overlap
+  EXPECT_EQ(d.counts().overlaps, 1u);
+  d.on_step(apart);
+  d.on_step(touching);  // in contact again
+  EXPECT_EQ(d.counts().overlaps, 2u);
+  EXPECT_EQ(d.counts().overlapping_vehicles, 1u);
+}
+
 TEST(RunRecorder, WritesTheRunFilesOnlyOnCommit) {
   const fs::path dir = fs::temp_directory_path() / ("lgt_recorder_" + std::to_string(::getpid()));
   fs::remove_all(dir);

@@ -215,6 +215,42 @@ TEST(Session, ADrivenVehicleFollowsItsForecastAndIsNotGraded) {
   EXPECT_EQ(r.collided_vehicles, 0u);
 }
 
+// Issue 13.2: placed along its forecast, a vehicle ignores car following. Planned at 30 m/s
+// on the straight road where SUMO's cars keep 20, 200 m apart, the driven car runs into
+// the one ahead after about 20 s. On one lane SUMO's own check sees it and removes the car
+// hit within that step (so no box overlap is ever observed there); the box overlap counts
+// what SUMO's check does not see (other lanes, junctions; DriveController tests).
+TEST(Session, ADrivenVehicleThatRunsIntoTheOneAheadIsACollision) {
+  SessionOptions so;
+  so.sumocfg = scenario("straight_road");
+  so.end_s = 60.0;
+  Session session(so);
+  auto cv = predictor::make_constant_velocity();
+  const std::string driven = "cv.2";
+  const auto fn = [&](const SceneSnapshot& s, const History& h,
+                      const std::vector<std::string>& targets) {
+    auto out = cv->predict({&s, &h, nullptr, targets});
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      if (targets[i] != driven) continue;
+      for (const auto& x : s.vehicles) {
+        if (x.id != driven) continue;
+        for (auto& mode : out[i].modes) {
+          for (int k = 0; k < kHorizonSteps; ++k) {
+            const Eigen::Vector2d dir(std::cos(x.heading_rad), std::sin(x.heading_rad));
+            mode[k] = x.center_m + 30.0 * dir * 0.1 * (k + 1);  // 30 m/s, SUMO's cars 20
+          }
+        }
+      }
+    }
+    return out;
+  };
+  LoopOptions lo;
+  lo.drive.ids = {driven};
+  const LoopResult r = run_closed_loop(session, fn, lo);
+  EXPECT_GT(r.driven_steps, 50u);
+  EXPECT_GE(r.collided_vehicles + r.drive_overlaps, 1u);
+}
+
 TEST(Session, VehiclesComeSortedByIdAndLanePositionsOnlyWhenAsked) {
   // Session::read_state reuses class and size from the previous step by walking both id
   // lists in order; SUMO lists vehicles sorted by id. Should that change, the reads stay

@@ -76,6 +76,9 @@ struct LoopResult {
   // left to SUMO until its next forecast) and plans dropped because the vehicle reached the
   // last edge of its route (SUMO finishes the trip: a placed vehicle never arrives).
   std::size_t driven_steps = 0, drive_refused = 0, drive_handed_back = 0;
+  // Box overlaps of placed vehicles with others (DriveCounts::overlaps) and the placed
+  // vehicles in at least one: contacts SUMO's same-lane check does not see.
+  std::size_t drive_overlaps = 0, drive_overlapping_vehicles = 0;
   std::vector<std::string> never_driven;  // ids in LoopOptions::drive.ids never forecast
   std::vector<std::string> driven;        // every vehicle selected to be driven
   std::size_t collided_vehicles = 0;      // vehicles SUMO reported in collisions (removed)

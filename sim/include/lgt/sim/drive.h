@@ -51,7 +51,17 @@ struct DriveCounts {
   std::size_t placed_steps = 0;  // steps in which a driven vehicle was placed
   std::size_t refused = 0;       // placements SUMO refused (SUMO drives it until its next tick)
   std::size_t handed_back = 0;   // plans dropped on the route's last edge (SUMO ends the trip)
+  // Box overlaps of a placed vehicle (one with a plan) with any other vehicle (placing
+  // ignores car following, so it can drive into others): `overlaps` counts each pair's
+  // first step of contact (a pair that stays in contact counts once; apart and in contact
+  // again counts again), `overlapping_vehicles` the driven vehicles in at least one.
+  std::size_t overlaps = 0;
+  std::size_t overlapping_vehicles = 0;
 };
+
+// Whether two vehicles' boxes (centre, heading, length x width) overlap: the separating
+// axis test over the four edge directions. Touching counts as overlap.
+bool boxes_overlap(const VehicleState& a, const VehicleState& b);
 
 class DriveController : public LoopObserver {
  public:
@@ -60,8 +70,8 @@ class DriveController : public LoopObserver {
 
   bool empty() const { return selection_.empty(); }
   bool drives(const std::string& vehicle_id) const { return ids_.count(vehicle_id) > 0; }
-  // Draws the vehicles seen for the first time (a share selection); call on every step
-  // before the step's forecasts.
+  // Draws the vehicles seen for the first time (a share selection) and counts the box
+  // overlaps of the driven ones; call on every step before the step's forecasts.
   void on_step(const SceneSnapshot& snapshot) override;
   // Every vehicle selected so far, in the order selected (listed ids first).
   const std::vector<std::string>& selected() const { return order_; }
@@ -84,6 +94,8 @@ class DriveController : public LoopObserver {
   std::unordered_set<std::string> ids_, ever_planned_, seen_, edges_;
   std::unordered_map<std::string, DrivePlan> plans_;
   DriveCounts counts_;
+  std::unordered_set<std::string> contact_, overlapped_;  // pairs "a|b" in contact; drivers
+  std::unordered_set<std::string> next_contact_;
 };
 
 }  // namespace lgt::sim
