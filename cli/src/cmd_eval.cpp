@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "lgt/core/metric_keys.h"
 #include "lgt/core/progress.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/builder.h"
@@ -40,10 +41,15 @@ struct EvalArgs {
 };
 
 nlohmann::json summary_json(const sim::MetricSummary& m) {
-  return {{"count", m.count},       {"b_min_fde6", m.b_min_fde6},
-          {"min_ade6", m.min_ade6}, {"min_fde6", m.min_fde6},
-          {"mr6", m.mr6},           {"min_ade1", m.min_ade1},
-          {"min_fde1", m.min_fde1}, {"mr1", m.mr1}};
+  namespace k = core::metric;
+  return {{"count", m.count},
+          {k::kBMinFde6.key, m.b_min_fde6},
+          {k::kMinAde6.key, m.min_ade6},
+          {k::kMinFde6.key, m.min_fde6},
+          {k::kMr6.key, m.mr6},
+          {k::kMinAde1.key, m.min_ade1},
+          {k::kMinFde1.key, m.min_fde1},
+          {k::kMr1.key, m.mr1}};
 }
 
 // Lane graphs by network file, each built once, with a plausibility checker on each. The

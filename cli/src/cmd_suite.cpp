@@ -162,14 +162,15 @@ int suite(const SuiteArgs& a) {
   const json& summary = report.summary;
 
   char buf[256];
+  namespace k = core::metric;
   for (const auto& p : so.manifest.predictors) {
     const json& g = summary["overall"][p];
     const auto v = [&](const char* k) { return g[k].is_number() ? g[k].get<double>() : NAN; };
     std::snprintf(buf, sizeof(buf),
                   "overall %-6s n %6lld  minADE6 %.3f  minFDE6 %.3f  MR6 %.3f  "
                   "b-minFDE6 %.3f  minFDE1 %.3f\n",
-                  p.c_str(), g["count"].get<long long>(), v("min_ade6"), v("min_fde6"), v("mr6"),
-                  v("b_min_fde6"), v("min_fde1"));
+                  p.c_str(), g["count"].get<long long>(), v(k::kMinAde6.key), v(k::kMinFde6.key),
+                  v(k::kMr6.key), v(k::kBMinFde6.key), v(k::kMinFde1.key));
     std::cout << buf << plausibility_line(p, g.value("plausibility", json::object()));
   }
   std::snprintf(buf, sizeof(buf), "%zu runs in %.1f s wall (%d at a time), %zu failed\n",

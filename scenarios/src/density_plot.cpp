@@ -16,7 +16,7 @@ void write_density_plot(const nlohmann::json& summary, const std::string& png_pa
   charts[0].y_label = "minFDE6 (m)";
   charts[1].title = "MR6 vs demand scale";
   charts[1].y_label = "MR6";
-  const char* keys[2] = {"min_fde6", "mr6"};
+  const char* keys[2] = {core::metric::kMinFde6.key, core::metric::kMr6.key};
   for (int c = 0; c < 2; ++c) {
     charts[c].x_label = "demand scale";
     charts[c].log_x = true;

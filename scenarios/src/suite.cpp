@@ -99,9 +99,8 @@ struct Pool {
 }  // namespace
 
 const std::vector<MetricInfo>& suite_metrics() {
-  static const std::vector<MetricInfo> m = {
-      {"b_min_fde6", "b-minFDE6"}, {"min_ade6", "minADE6"}, {"min_fde6", "minFDE6"}, {"mr6", "MR6"},
-      {"min_ade1", "minADE1"},     {"min_fde1", "minFDE1"}, {"mr1", "MR1"}};
+  static const std::vector<MetricInfo> m(core::metric::kForecast.begin(),
+                                         core::metric::kForecast.end());
   return m;
 }
 

@@ -139,10 +139,8 @@ std::string summary_markdown(const json& s) {
   plausibility_table(os, predictors, rows);
 
   if (scales.size() > 1) {
-    const std::vector<MetricInfo> sweep = {{"min_fde6", "minFDE6"},
-                                           {"mr6", "MR6"},
-                                           {"min_ade6", "minADE6"},
-                                           {"b_min_fde6", "b-minFDE6"}};
+    namespace k = core::metric;
+    const std::vector<MetricInfo> sweep = {k::kMinFde6, k::kMr6, k::kMinAde6, k::kBMinFde6};
     os << "\n## Metric versus density\n\nDemand scale (SUMO `--scale`): 2 = twice the vehicles "
           "of the scenario's demand.\n\n![minFDE6 and MR6 versus scale](density.png)\n\n"
           "### overall\n\n";

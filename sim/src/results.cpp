@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "lgt/core/metric_keys.h"
 #include "lgt/maps/error.h"
 
 namespace lgt::sim {
@@ -152,14 +153,15 @@ double t0_of(const std::string& scenario_id) {
 nlohmann::json to_json(const MetricSummary& m) {
   // No graded forecast: the means are undefined, written as null, never as a perfect 0.
   const auto mean = [&](double v) { return m.count > 0 ? nlohmann::json(v) : nlohmann::json(); };
+  namespace k = core::metric;
   return {{"count", m.count},
-          {"b_min_fde6", mean(m.b_min_fde6)},
-          {"min_ade6", mean(m.min_ade6)},
-          {"min_fde6", mean(m.min_fde6)},
-          {"mr6", mean(m.mr6)},
-          {"min_ade1", mean(m.min_ade1)},
-          {"min_fde1", mean(m.min_fde1)},
-          {"mr1", mean(m.mr1)}};
+          {k::kBMinFde6.key, mean(m.b_min_fde6)},
+          {k::kMinAde6.key, mean(m.min_ade6)},
+          {k::kMinFde6.key, mean(m.min_fde6)},
+          {k::kMr6.key, mean(m.mr6)},
+          {k::kMinAde1.key, mean(m.min_ade1)},
+          {k::kMinFde1.key, mean(m.min_fde1)},
+          {k::kMr1.key, mean(m.mr1)}};
 }
 
 nlohmann::json to_json(const PlausibilitySummary& s) {

@@ -26,15 +26,13 @@
 #include <string>
 #include <vector>
 
+#include "lgt/core/metric_keys.h"
 #include "lgt/scenarios/manifest.h"
 
 namespace lgt::scenarios {
 
 // The metrics of metrics.json / summary groups, lower is better for all of them.
-struct MetricInfo {
-  const char* key;    // "min_fde6"
-  const char* label;  // "minFDE6"
-};
+using MetricInfo = core::MetricKey;
 const std::vector<MetricInfo>&
 suite_metrics();  // b-minFDE6, minADE6, minFDE6, MR6, minADE1, minFDE1, MR1
 // The plausibility figures of a plausibility entry (metrics.json / summary groups), lower
