@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 
 #include "lgt/maps/error.h"
@@ -156,6 +157,26 @@ TEST(Session, AnErrorOnTheWorkerThreadReachesTheCaller) {
   EXPECT_EQ(calls, 3);
 }
 
+// Constant velocity for every vehicle but `driven`, whose modes all follow `at(v, t)`: its
+// position t seconds after the state v (what the tests below plan it to do).
+ForecastFn planning(predictor::Predictor& cv, const std::string& driven,
+                    std::function<Eigen::Vector2d(const VehicleState&, double)> at) {
+  return [&cv, driven, at](const SceneSnapshot& s, const History& h,
+                           const std::vector<std::string>& targets) {
+    auto out = cv.predict({&s, &h, nullptr, targets});
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      if (targets[i] != driven) continue;
+      for (const auto& v : s.vehicles) {
+        if (v.id != driven) continue;
+        for (auto& mode : out[i].modes) {
+          for (int k = 0; k < kHorizonSteps; ++k) mode[k] = at(v, 0.1 * (k + 1));
+        }
+      }
+    }
+    return out;
+  };
+}
+
 TEST(Session, ADrivenVehicleFollowsItsForecastAndIsNotGraded) {
   // On the straight road SUMO would keep every car at 20 m/s; the "predictor" here plans
   // the driven car at half its speed, so its track shows who drives it.
@@ -165,23 +186,9 @@ TEST(Session, ADrivenVehicleFollowsItsForecastAndIsNotGraded) {
   Session session(so);
   auto cv = predictor::make_constant_velocity();
   const std::string driven = "cv.1";
-  const auto fn = [&](const SceneSnapshot& s, const History& h,
-                      const std::vector<std::string>& targets) {
-    auto out = cv->predict({&s, &h, nullptr, targets});
-    for (std::size_t i = 0; i < targets.size(); ++i) {
-      if (targets[i] != driven) continue;
-      const VehicleState* v = nullptr;
-      for (const auto& x : s.vehicles) {
-        if (x.id == driven) v = &x;
-      }
-      for (auto& mode : out[i].modes) {
-        for (int k = 0; k < kHorizonSteps; ++k) {
-          mode[k] = v->center_m + 0.5 * v->velocity_mps * 0.1 * (k + 1);
-        }
-      }
-    }
-    return out;
-  };
+  const auto fn = planning(*cv, driven, [](const VehicleState& v, double t) {
+    return Eigen::Vector2d(v.center_m + 0.5 * v.velocity_mps * t);
+  });
   LoopOptions lo;
   lo.drive.ids = {driven, "nobody"};
   std::vector<std::pair<double, double>> track;  // (t, x) of the driven car
@@ -227,23 +234,10 @@ TEST(Session, ADrivenVehicleThatRunsIntoTheOneAheadIsACollision) {
   Session session(so);
   auto cv = predictor::make_constant_velocity();
   const std::string driven = "cv.2";
-  const auto fn = [&](const SceneSnapshot& s, const History& h,
-                      const std::vector<std::string>& targets) {
-    auto out = cv->predict({&s, &h, nullptr, targets});
-    for (std::size_t i = 0; i < targets.size(); ++i) {
-      if (targets[i] != driven) continue;
-      for (const auto& x : s.vehicles) {
-        if (x.id != driven) continue;
-        for (auto& mode : out[i].modes) {
-          for (int k = 0; k < kHorizonSteps; ++k) {
-            const Eigen::Vector2d dir(std::cos(x.heading_rad), std::sin(x.heading_rad));
-            mode[k] = x.center_m + 30.0 * dir * 0.1 * (k + 1);  // 30 m/s, SUMO's cars 20
-          }
-        }
-      }
-    }
-    return out;
-  };
+  const auto fn = planning(*cv, driven, [](const VehicleState& v, double t) {
+    const Eigen::Vector2d dir(std::cos(v.heading_rad), std::sin(v.heading_rad));
+    return Eigen::Vector2d(v.center_m + 30.0 * dir * t);  // 30 m/s, SUMO's cars 20
+  });
   LoopOptions lo;
   lo.drive.ids = {driven};
   const LoopResult r = run_closed_loop(session, fn, lo);
