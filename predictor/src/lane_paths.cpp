@@ -77,8 +77,47 @@ Polyline Polyline::smoothed(int iterations) const {
   return out;
 }
 
+namespace {
+
+std::size_t shared_prefix(const Branch& a, const Branch& b) {
+  std::size_t n = 0;
+  while (n < a.segments.size() && n < b.segments.size() && a.segments[n] == b.segments[n]) ++n;
+  return n;
+}
+
+// The branches reordered for variety: the most probable first, then each time the one that
+// parts from every branch taken so far the earliest (the shortest prefix shared with the
+// nearest taken one), the more probable on a tie. Every way out of the first fork comes
+// before a second variant of any of them, however many forks lie behind it: ranking by
+// probability alone dropped the straight way through a cluster of junctions (a third split
+// again at each of three forks) for a U-turn before it.
+std::vector<Branch> by_variety(std::vector<Branch> all, std::size_t keep) {
+  std::stable_sort(all.begin(), all.end(),
+                   [](const Branch& a, const Branch& c) { return a.probability > c.probability; });
+  std::vector<Branch> out;
+  std::vector<std::size_t> nearest(all.size(), 0);  // longest prefix shared with a taken one
+  std::vector<char> taken(all.size(), 0);
+  while (out.size() < std::min(keep, all.size())) {
+    std::size_t pick = all.size();
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (!taken[i] && (pick == all.size() || nearest[i] < nearest[pick])) pick = i;
+    }
+    taken[pick] = 1;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (!taken[i]) nearest[i] = std::max(nearest[i], shared_prefix(all[i], all[pick]));
+    }
+    out.push_back(std::move(all[pick]));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<Branch> enumerate_branches(const maps::LaneGraph& g, maps::SegmentId start,
                                        double needed_m, std::size_t max_branches) {
+  // A bound on the work in dense networks (every fork within reach multiplies the
+  // branches); far more than are kept, so the choice below sees the variety.
+  const std::size_t max_open = std::max<std::size_t>(64, 8 * max_branches);
   std::vector<Branch> open{{{start}, g.segment(start).length_m, 1.0}};
   std::vector<Branch> done;
   while (!open.empty()) {
@@ -97,17 +136,9 @@ std::vector<Branch> enumerate_branches(const maps::LaneGraph& g, maps::SegmentId
       next.probability = p;
       open.push_back(std::move(next));
     }
-    if (open.size() + done.size() > 4 * max_branches) {
-      // Too many forks for the horizon: keep the most probable open branches.
-      std::sort(open.begin(), open.end(),
-                [](const Branch& a, const Branch& c) { return a.probability > c.probability; });
-      open.resize(std::min(open.size(), max_branches));
-    }
+    if (open.size() > max_open) open = by_variety(std::move(open), max_open / 2);
   }
-  std::stable_sort(done.begin(), done.end(),
-                   [](const Branch& a, const Branch& c) { return a.probability > c.probability; });
-  if (done.size() > max_branches) done.resize(max_branches);
-  return done;
+  return by_variety(std::move(done), max_branches);
 }
 
 double BranchLine::limit_at(double s) const {

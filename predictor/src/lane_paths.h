@@ -40,7 +40,9 @@ struct Branch {
 };
 
 // Enumerates successor paths from `start` until each covers `needed_m`, splitting the
-// probability equally at every fork; at most `max_branches` (the most probable are kept).
+// probability equally at every fork; at most `max_branches`: the most probable, then those
+// that part earliest from the ones kept (every way out of the first fork before a second
+// variant of any), in that order.
 std::vector<Branch> enumerate_branches(const maps::LaneGraph& g, maps::SegmentId start,
                                        double needed_m, std::size_t max_branches);
 

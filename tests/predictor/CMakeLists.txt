@@ -6,4 +6,6 @@ target_include_directories(predictor_model_test PRIVATE ${PROJECT_SOURCE_DIR}/pr
 lgt_test(predictor_training_test NO_CLI SOURCES training_test.cpp
   LIBS lgt::predictor lgt::sim LABELS predictor)
 lgt_test(predictor_features_test NO_CLI SOURCES features_test.cpp dataset_test.cpp
-  LIBS lgt::predictor lgt::sim lgt::maps LABELS predictor)
+  lane_paths_test.cpp LIBS lgt::predictor lgt::sim lgt::maps LABELS predictor)
+# lane_paths_test reads the internal lane_paths.h (torch-free).
+target_include_directories(predictor_features_test PRIVATE ${PROJECT_SOURCE_DIR}/predictor/src)
