@@ -1,6 +1,7 @@
 // lgt eval: open-loop metrics of LGT and the physics baselines on held-out dataset shards.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -37,7 +38,8 @@ struct EvalArgs {
   std::size_t every = 1;
   int threads = 1;
   bool quiet = false;
-  double mode_nms_m = -1.0;  // < 0: the checkpoint's
+  double mode_nms_m = -1.0;       // < 0: the checkpoint's
+  double mode_path_min_p = -1.0;  // < 0: the checkpoint's
 };
 
 nlohmann::json summary_json(const sim::MetricSummary& m) {
@@ -79,9 +81,29 @@ class Networks {
   std::map<std::string, Network> networks_;  // nodes stay put: checkers point at graphs
 };
 
+// The manoeuvre of a sample, from its true future alone (a shard records no lanes along
+// the future): the heading at the end, taken over the last metre travelled, against the
+// heading at t0 (+x of the target frame); a turn beyond 45 degrees either way, as the
+// scorer's closed-loop classes; "stationary" when the vehicle moves less than 1 m.
+std::string turn_class(const predictor::Sample& s) {
+  const int h = s.horizon_steps();
+  if (h < 2) return "stationary";
+  const Eigen::Vector2d end(s.future[2 * (h - 1)], s.future[2 * (h - 1) + 1]);
+  for (int k = h - 2; k >= -1; --k) {
+    const Eigen::Vector2d p =
+        k < 0 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(s.future[2 * k], s.future[2 * k + 1]);
+    const Eigen::Vector2d d = end - p;
+    if (d.norm() < 1.0) continue;
+    constexpr double kTurnRad = 45.0 * 3.14159265358979323846 / 180.0;
+    const double turn = std::atan2(d.y(), d.x());
+    return turn > kTurnRad ? "turn_left" : turn < -kTurnRad ? "turn_right" : "straight";
+  }
+  return "stationary";
+}
+
 struct Scores {
   sim::MetricAccumulator overall;
-  std::map<std::string, sim::MetricAccumulator> by_scenario, by_class;
+  std::map<std::string, sim::MetricAccumulator> by_scenario, by_class, by_turn;
   sim::RunPlausibility plausibility;
   std::map<std::string, sim::RunPlausibility> plausibility_by_scenario;
   sim::CalibrationAccumulator calibration;
@@ -95,6 +117,7 @@ struct Scores {
     overall.add(sc);
     by_scenario[s.meta.scenario].add(sc);
     by_class[sim::to_string(s.meta.cls)].add(sc);
+    by_turn[turn_class(s)].add(sc);
     const auto p =
         sim::check_forecast(checker, s.features.origin_m, modes, probabilities, truth, s.meta.cls);
     plausibility.add(p);
@@ -192,6 +215,7 @@ int run(const EvalArgs& a) {
       predictor::LgtPredictorOptions po;
       po.threads = a.threads;
       po.mode_nms_m = a.mode_nms_m;
+      po.mode_path_min_p = a.mode_path_min_p;
       predictor::LgtForecaster fc(model, po);
       const std::size_t batch = 256;
       for (std::size_t start = 0; start < samples.size(); start += batch) {
@@ -252,6 +276,16 @@ int run(const EvalArgs& a) {
                   m.min_fde6, m.min_fde1, m.mr6);
     }
   }
+  std::printf(
+      "\nby manoeuvre, from the true future's heading change (> 45 degrees = a turn; "
+      "minFDE6 / b-minFDE6 / minFDE1 / MR6 / MR1):\n");
+  for (const auto& name : a.predictors) {
+    for (const auto& [turn, acc] : results[name].by_turn) {
+      const auto m = acc.summary();
+      std::printf("  %-6s %-12s n=%6zu  %.3f / %.3f / %.3f / %.3f / %.3f\n", name.c_str(),
+                  turn.c_str(), m.count, m.min_fde6, m.b_min_fde6, m.min_fde1, m.mr6, m.mr1);
+    }
+  }
   print_plausibility(a.predictors, results);
   print_calibration(a.predictors, results);
   if (!a.json_out.empty()) {
@@ -267,6 +301,7 @@ int run(const EvalArgs& a) {
       pj["overall"] = summary_json(r.overall.summary());
       for (const auto& [k, v] : r.by_scenario) pj["by_scenario"][k] = summary_json(v.summary());
       for (const auto& [k, v] : r.by_class) pj["by_class"][k] = summary_json(v.summary());
+      for (const auto& [k, v] : r.by_turn) pj["by_maneuver"][k] = summary_json(v.summary());
       pj["plausibility"] = sim::plausibility_json(r.plausibility, {}, true);
       for (const auto& [k, v] : r.plausibility_by_scenario) {
         auto e = sim::plausibility_json(v, {}, true);
@@ -291,8 +326,9 @@ void add(CLI::App& app) {
       "eval",
       "Open-loop metrics on held-out dataset shards (lgt collect) for LGT and the physics\n"
       "baselines, in the paper's Table I columns (b-minFDE6, minADE6, minFDE6, MR6, minADE1,\n"
-      "minFDE1, MR1; Argoverse 2 definitions, miss = minFDE > 2 m), overall, by scenario and\n"
-      "by vehicle class. Baselines see the scene rebuilt from the sample (target lane, speed,\n"
+      "minFDE1, MR1; Argoverse 2 definitions, miss = minFDE > 2 m), overall, by scenario, by\n"
+      "vehicle class and by manoeuvre (turn_left / turn_right / straight / stationary, from\n"
+      "the true future's heading change). Baselines see the scene rebuilt from the sample (target lane, speed,\n"
       "histories) and the scenario's lane graph.");
   cmd->add_option("data", a->data, "shards or folders (default data/lgt/test)")
       ->capture_default_str();
@@ -309,6 +345,11 @@ void add(CLI::App& app) {
                   "lane decoder: merge candidates whose endings are closer than this (m, "
                   "0..50; default: the checkpoint's)")
       ->check(finite_in(0.0, 50.0));
+  cmd->add_option("--mode-paths", a->mode_path_min_p,
+                  "lane decoder: a path with at least this probability gets its best "
+                  "candidate among the modes before any path gets a second (0..2; above 1 = "
+                  "by probability only; default: the checkpoint's)")
+      ->check(finite_in(0.0, 2.0));
   cmd->add_flag("-q,--quiet", a->quiet, "no progress line");
   cmd->callback([a] { exit_code() = run(*a); });
 }

@@ -638,6 +638,9 @@ LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o
   const double r2 = o.mode_nms_m * o.mode_nms_m;
   std::vector<int64_t> order(C), chosen, owner(C);
   std::vector<double> mass(C);
+  const int64_t J = std::max<int64_t>(1, o.path_profiles);
+  std::vector<double> path_mass(static_cast<std::size_t>((C + J - 1) / J));
+  std::vector<char> path_seen(path_mass.size());
   for (int64_t b = 0; b < B; ++b) {
     const float* pb = pp + b * C;
     const auto end = [&](int64_t c) {
@@ -649,6 +652,26 @@ LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o
                      [&](int64_t x, int64_t y) { return pb[x] > pb[y]; });
     chosen.clear();
     std::fill(owner.begin(), owner.end(), -1);
+    // Paths first: the most probable candidate of every path that carries at least
+    // mode_path_min_p of the probability goes ahead of every other candidate, so a likely
+    // turn is not crowded out by speed variants of the most likely path (candidate c is
+    // profile c % J of path c / J).
+    if (o.mode_path_min_p <= 1.0) {
+      std::fill(path_mass.begin(), path_mass.end(), 0.0);
+      std::fill(path_seen.begin(), path_seen.end(), char{0});
+      for (int64_t c = 0; c < C; ++c) {
+        if (vp[b * C + c]) path_mass[static_cast<std::size_t>(c / J)] += pb[c];
+      }
+      std::vector<int64_t>::iterator split = order.begin();
+      for (auto it = order.begin(); it != order.end(); ++it) {
+        const auto m = static_cast<std::size_t>(*it / J);
+        if (!path_seen[m] && vp[b * C + *it] && path_mass[m] >= o.mode_path_min_p) {
+          path_seen[m] = 1;
+          std::rotate(split, it, it + 1);  // keeps both groups in probability order
+          ++split;
+        }
+      }
+    }
     // Greedy: a candidate ending near a chosen one is merged into it (its owner).
     for (const int64_t c : order) {
       if (!vp[b * C + c]) continue;

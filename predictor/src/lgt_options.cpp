@@ -153,6 +153,9 @@ void LgtModelOptions::validate() const {
   if (!(mode_nms_m >= 0) || !std::isfinite(mode_nms_m)) {
     throw InputError("LGT options: mode_nms_m must be finite and >= 0");
   }
+  if (!(mode_path_min_p >= 0) || !std::isfinite(mode_path_min_p)) {
+    throw InputError("LGT options: mode_path_min_p must be finite and >= 0");
+  }
   if (decoder_knots < 2 || decoder_knots > horizon_steps) {
     throw InputError("LGT options: decoder_knots must be in [2, horizon_steps], got " +
                      std::to_string(decoder_knots));
@@ -179,6 +182,7 @@ std::string to_json_string(const LgtModelOptions& o) {
   LGT_MODEL_FIELDS(X)
   LGT_DECODER_FIELDS(X)
   LGT_LANE_FIELDS(X)
+  X(mode_path_min_p)
 #undef X
   return j.dump();
 }
@@ -200,6 +204,11 @@ LgtModelOptions model_options_from_json(const std::string& s) {
 #define X(f) read_field(j, #f, o.f, "LGT model options");
     LGT_LANE_FIELDS(X)
 #undef X
+    // An inference choice added after the first lane-decoder checkpoints; theirs = the
+    // default.
+    if (j.contains("mode_path_min_p")) {
+      read_field(j, "mode_path_min_p", o.mode_path_min_p, "LGT model options");
+    }
   }
   o.validate();
   return o;

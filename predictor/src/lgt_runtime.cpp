@@ -83,8 +83,12 @@ LgtForecaster::LgtForecaster(const std::string& path, const LgtPredictorOptions&
   impl_->model->eval();
   impl_->model_options = ck.meta.model;
   if (options.mode_nms_m >= 0.0) {
-    if (!std::isfinite(options.mode_nms_m)) throw InputError("mode NMS radius must be finite");
     impl_->model_options.mode_nms_m = options.mode_nms_m;
+    impl_->model_options.validate();  // the checkpoint's own checks (finite, >= 0)
+  }
+  if (options.mode_path_min_p >= 0.0) {
+    impl_->model_options.mode_path_min_p = options.mode_path_min_p;
+    impl_->model_options.validate();
   }
   impl_->features = options.override_feature_options
                         ? ck.meta.model.feature_options(options.features)

@@ -436,6 +436,44 @@ TEST(LgtDecoder, SelectionMergesCandidatesThatEndTogether) {
   EXPECT_FALSE(sel.mode_valid[0][4].item<bool>());
 }
 
+TEST(LgtDecoder, SelectionTakesEachLikelyPathBeforeASecondProfileOfAny) {
+  // Three paths of two profiles each (candidate c = profile c % 2 of path c / 2), all
+  // ending apart. Path probabilities 0.7, 0.25, 0.05.
+  LgtModelOptions o;
+  o.path_profiles = 2;
+  detail::LgtOutput out;
+  out.trajectories = torch::zeros({1, 6, 60, 2});
+  for (int c = 0; c < 6; ++c) out.trajectories[0][c][59][0] = 20.0f * static_cast<float>(c);
+  out.confidences = torch::log(torch::tensor({{0.4f, 0.3f, 0.2f, 0.05f, 0.04f, 0.01f}}));
+  out.mode_valid = torch::ones({1, 6}, torch::kBool);
+  const auto ends = [&](double min_p) {
+    o.mode_path_min_p = min_p;
+    const auto sel = detail::select_modes(out, 3, o);
+    std::vector<int> e;
+    for (int k = 0; k < 3; ++k) e.push_back(sel.trajectories[0][k][59][0].item<int>() / 20);
+    return e;
+  };
+  EXPECT_EQ(ends(0.02), (std::vector<int>{0, 2, 4}));  // the best profile of every path
+  EXPECT_EQ(ends(0.1), (std::vector<int>{0, 2, 1}));   // path 2 (0.05) below the threshold
+  EXPECT_EQ(ends(1.5), (std::vector<int>{0, 1, 2}));   // by probability only
+  // The probabilities of the chosen ones are still the model's, renormalised.
+  o.mode_path_min_p = 0.02;
+  const auto p = torch::softmax(detail::select_modes(out, 3, o).confidences, -1);
+  EXPECT_NEAR(p[0][1].item<double>(), 0.2 / 0.64, 1e-5);
+}
+
+TEST(LgtDecoder, ThePathsFirstThresholdIsSavedAndDefaultsForOlderCheckpoints) {
+  LgtModelOptions o;
+  o.mode_path_min_p = 0.3;
+  auto j = nlohmann::json::parse(to_json_string(o));
+  EXPECT_DOUBLE_EQ(model_options_from_json(j.dump()).mode_path_min_p, 0.3);
+  j.erase("mode_path_min_p");  // a checkpoint written before the option
+  EXPECT_DOUBLE_EQ(model_options_from_json(j.dump()).mode_path_min_p,
+                   LgtModelOptions{}.mode_path_min_p);
+  j["mode_path_min_p"] = -1.0;
+  EXPECT_THROW(model_options_from_json(j.dump()), InputError);
+}
+
 TEST(LgtDecoder, OldCheckpointOptionsMeanTheDirectHeader) {
   auto j = nlohmann::json::parse(to_json_string(LgtModelOptions{}));
   for (const char* f : {"decoder", "decoder_knots", "max_accel_mps2", "max_decel_mps2",

@@ -63,6 +63,9 @@ struct LgtModelOptions {
   double max_lateral_offset_m = 2.0;  // "lane": learned offset from the path, |d| limit
   double mode_nms_m = 2.0;            // "lane": candidates ending closer than this to a
                                       // more probable one are merged into it
+  double mode_path_min_p = 0.02;      // "lane": a path with at least this probability gets
+                                      // its best candidate among the modes before any
+                                      // second candidate of a path; > 1: by probability only
   // Fixed input scaling (inputs are raw metres / m/s).
   double pos_scale_m = 50.0;
   double vel_scale_mps = 20.0;

@@ -21,6 +21,9 @@ struct LgtPredictorOptions {
   // The lane decoder's merge radius of mode endings (LgtModelOptions::mode_nms_m); < 0:
   // the checkpoint's. An inference choice: `lgt eval --mode-nms` tunes it on validation.
   double mode_nms_m = -1.0;
+  // The lane decoder's paths-first threshold (LgtModelOptions::mode_path_min_p); < 0: the
+  // checkpoint's (`lgt eval --mode-paths` tunes it on validation).
+  double mode_path_min_p = -1.0;
 };
 
 // Batched forward passes on prebuilt features (used by the predictor and by `lgt eval`).
