@@ -160,6 +160,9 @@ void add(CLI::App& app) {
   cmd->add_option("-o,--out", o.checkpoint, "checkpoint to write (and to --resume from)")
       ->required();
   cmd->add_flag("--resume", o.resume, "continue from --out (weights, optimizer, epoch, clock)");
+  cmd->add_option("--init", o.init,
+                  "fine-tune: start from this checkpoint's weights and model options (a fresh "
+                  "optimizer, epoch count and clock), e.g. the shipped one on your own network");
   cmd->add_option("--epochs", o.epochs, "epochs in total (a resumed run counts the earlier ones)")
       ->capture_default_str();
   cmd->add_option("--max-minutes", o.max_minutes, "training time budget; 0 = none")
@@ -202,6 +205,11 @@ void add(CLI::App& app) {
       ->check(CLI::IsMember({"ce", "margin"}))
       ->capture_default_str();
   cmd->add_option("--margin", o.loss.cls_margin, "epsilon of the max-margin classification loss")
+      ->capture_default_str();
+  cmd->add_option("--turn-weight", o.loss.turn_weight,
+                  "a sample whose true future turns by more than 45 degrees counts this many "
+                  "times (regression, goal and ce terms)")
+      ->check(finite_in(0.01, 100.0))
       ->capture_default_str();
   cmd->add_flag("--no-rpe-bias", a->no_rpe_bias, "ablation: LGT without B (plain QK^T)");
   cmd->add_flag("--no-spd", a->no_spd, "ablation: LGT without D_inter / D_outer");

@@ -726,14 +726,28 @@ LossParts lgt_loss(const LgtOutput& out, const torch::Tensor& gt, const LgtLossO
   const auto best = std::get<1>(fde.min(1));  // [B]
   const auto rows = torch::arange(B);
   const auto tb = traj.index({rows, best});  // [B,T',2]
+  // Per-sample weights (turn_weight for a future that turns), normalised to mean 1.
+  auto w = torch::ones({B});
+  if (lo.turn_weight != 1.0) {
+    const int64_t H = gt.size(1);
+    const auto end = gt.select(1, -1);
+    auto d = end - gt.select(1, std::max<int64_t>(0, H - 11));  // the last second
+    const auto slow = (d.norm(2, -1) < 0.5).unsqueeze(-1);
+    d = torch::where(slow, end, d);  // slow at the end: the whole future's direction
+    const auto turn = torch::atan2(d.select(-1, 1), d.select(-1, 0)).abs() > 0.25 * M_PI;
+    const auto moved = end.norm(2, -1) > 1.0;
+    w = torch::where(turn.logical_and(moved), torch::full({B}, lo.turn_weight), w);
+    w = w / w.mean();
+  }
+  const auto wmean = [&](const torch::Tensor& per_sample) { return (per_sample * w).mean(); };
   LossParts p;
-  p.reg = torch::smooth_l1_loss(tb, gt, torch::Reduction::None).sum(-1).mean();
-  p.goal = torch::smooth_l1_loss(tb.select(1, -1), gt.select(1, -1), torch::Reduction::None)
-               .sum(-1)
-               .mean();
+  p.reg = wmean(torch::smooth_l1_loss(tb, gt, torch::Reduction::None).sum(-1).mean(-1));
+  p.goal = wmean(
+      torch::smooth_l1_loss(tb.select(1, -1), gt.select(1, -1), torch::Reduction::None).sum(-1));
   const auto& c = out.confidences;
   if (lo.cls_loss == "ce") {
-    p.cls = torch::nn::functional::cross_entropy(c, best);
+    namespace F = torch::nn::functional;
+    p.cls = wmean(F::cross_entropy(c, best, F::CrossEntropyFuncOptions().reduction(torch::kNone)));
   } else {
     const auto cb = c.gather(1, best.unsqueeze(1));  // [B,1]
     auto others = torch::ones({B, K}).scatter(1, best.unsqueeze(1), 0.0);

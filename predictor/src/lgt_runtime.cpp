@@ -324,6 +324,12 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
   TrainResult result;
   double best_fde = 1e30;
   std::string optimizer_blob;
+  if (opt.resume && !opt.init.empty()) {
+    throw InputError("training: --resume continues --out; it cannot start from --init too");
+  }
+  if (!(opt.loss.turn_weight > 0) || !std::isfinite(opt.loss.turn_weight)) {
+    throw InputError("training: turn_weight must be finite and > 0");
+  }
   if (opt.resume) {
     auto ck = detail::load_checkpoint(opt.checkpoint);
     model = ck.model;
@@ -346,6 +352,15 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     }
     log("resume: " + opt.checkpoint + " after epoch " + std::to_string(result.epochs_done) + ", " +
         std::to_string(result.elapsed_s / 60.0) + " min trained");
+  } else if (!opt.init.empty()) {
+    auto ck = detail::load_checkpoint(opt.init);
+    model = ck.model;
+    meta.model = ck.meta.model;
+    meta.features = ck.meta.model.feature_options(opt.features);
+    if (to_json_string(meta.model) != to_json_string(opt.model)) {
+      log("init: using the model options stored in " + opt.init);
+    }
+    log("init: starting from the weights of " + opt.init);
   } else {
     opt.model.validate();
     model = detail::LgtModel(opt.model);

@@ -199,6 +199,39 @@ TEST(LgtLoss, CrossEntropyAgainstTheBestMode) {
   EXPECT_NEAR(l.cls.item<double>(), -std::log(std::exp(-0.5) / z), 1e-5);
 }
 
+TEST(LgtLoss, ATurningSampleCountsTurnWeightTimes) {
+  // Sample 0 drives straight on (+x), sample 1 turns left (+y at the end); one mode each,
+  // 1 m off the truth in y, so every term is positive.
+  const auto truth = [](bool turns) {
+    auto g = torch::zeros({60, 2});
+    for (int k = 0; k < 60; ++k) {
+      const double t = 0.1 * (k + 1);
+      g[k][0] = turns ? std::min(t, 3.0) * 5.0 : t * 5.0;
+      g[k][1] = turns ? std::max(0.0, t - 3.0) * 5.0 : 0.0;
+    }
+    return g;
+  };
+  const auto gt = torch::stack({truth(false), truth(true)});
+  detail::LgtOutput out;
+  out.trajectories = (gt + torch::tensor({0.0f, 1.0f})).unsqueeze(1);
+  out.trajectories.index_put_({1, 0, torch::indexing::Slice(), 1},
+                              out.trajectories.index({1, 0, torch::indexing::Slice(), 1}) * 2.0);
+  out.confidences = torch::zeros({2, 1});
+  const auto alone = [&](int i) {
+    detail::LgtOutput o1;
+    o1.trajectories = out.trajectories.slice(0, i, i + 1);
+    o1.confidences = out.confidences.slice(0, i, i + 1);
+    return detail::lgt_loss(o1, gt.slice(0, i, i + 1), {}).total.item<double>();
+  };
+  LgtLossOptions lo;
+  lo.turn_weight = 3.0;
+  const double weighted = detail::lgt_loss(out, gt, lo).total.item<double>();
+  EXPECT_NEAR(weighted, (alone(0) + 3.0 * alone(1)) / 4.0, 1e-5);
+  EXPECT_GT(alone(1), alone(0));  // (so the weighting shows)
+  EXPECT_NEAR(detail::lgt_loss(out, gt, {}).total.item<double>(), (alone(0) + alone(1)) / 2.0,
+              1e-5);
+}
+
 // What "drivable" means for a decoded mode (positions [K, H, 2] from the origin, heading
 // +x, speed v0 at t = 0), checked on the points alone: no step goes backwards, the mean
 // speed of consecutive steps changes by at most the acceleration limits, and the heading

@@ -96,6 +96,29 @@ TEST_F(Training, ResumeContinuesAndTheBudgetStops) {
   EXPECT_THROW(train_lgt(o, data, data), InputError);
 }
 
+TEST_F(Training, InitStartsFromTheWeightsWithAFreshClock) {
+  const auto data = tiny_set();
+  auto o = tiny_options((dir_ / "base.pt").string());
+  o.epochs = 20;
+  const auto base = train_lgt(o, data, data);
+  auto f = tiny_options((dir_ / "tuned.pt").string());
+  f.init = o.checkpoint;
+  f.epochs = 1;
+  f.model.d_model = 64;  // ignored: the model options come from the checkpoint
+  const auto tuned = train_lgt(f, data, data);
+  EXPECT_EQ(tuned.epochs_done, 1);
+  ASSERT_EQ(tuned.history.size(), 1u);
+  // Its first epoch starts where the base run ended, far below a fresh first epoch.
+  EXPECT_LT(tuned.history[0].train_loss, 0.7 * base.history[0].train_loss)
+      << base.history[0].train_loss << " -> " << tuned.history[0].train_loss;
+  EXPECT_EQ(LgtForecaster(f.checkpoint).model_options().d_model, 32);
+  f.resume = true;  // both at once: which one would be meant?
+  EXPECT_THROW(train_lgt(f, data, data), InputError);
+  f.resume = false;
+  f.init = (dir_ / "none.pt").string();
+  EXPECT_THROW(train_lgt(f, data, data), InputError);
+}
+
 // A tiny dataset from a real network (an OpenStreetMap extract with randomTrips demand,
 // simulated by libsumo) is overfit, and what the overfit model forecasts is as drivable as
 // SUMO's own futures by lgt's plausibility check: the share of modes over the acceleration

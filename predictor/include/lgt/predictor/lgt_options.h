@@ -87,6 +87,10 @@ struct LgtLossOptions {
   std::string cls_loss = "ce";
   double cls_margin = 0.2;  // epsilon of the max-margin term
   double reg_weight = 1.0, cls_weight = 1.0, goal_weight = 1.0;
+  // A sample whose true future turns by more than 45 degrees (its direction over the last
+  // second against +x of the target frame) counts this many times in the regression, goal
+  // and "ce" terms.
+  double turn_weight = 1.0;
 };
 
 std::string to_json_string(const LgtModelOptions& o);

@@ -13,6 +13,9 @@ namespace lgt::predictor {
 struct TrainOptions {
   std::string checkpoint;  // written (atomically) after every epoch; read by resume
   bool resume = false;     // continue from `checkpoint` (weights, optimizer, epoch, clock)
+  // Not resuming: start from this checkpoint's weights and model options (fine-tuning),
+  // with a fresh optimizer, epoch count and clock. "" = random initialisation.
+  std::string init;
   int epochs = 30;
   double max_minutes = 0.0;  // > 0: save and stop cleanly once this much training time is used
   int batch_size = 64;
