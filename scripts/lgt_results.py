@@ -86,6 +86,13 @@ def main(eval_json, ckpt, runs_dir, out_md, out_json, header):
                      f"{gain(lg['b_min_fde6'], min(b['b_min_fde6'] for b in base))} | "
                      f"{gain(lg['min_fde1'], get('lane')['min_fde1']) if 'lane' in preds else '-'} |")
 
+    turns = [t for t in ['straight', 'turn_left', 'turn_right', 'stationary']
+             if t in ev['predictors'][preds[0]].get('by_maneuver', {})]
+    if turns:
+        L.append('\n**By manoeuvre** (from the true future alone: the direction of its last metre against the heading at t0, '
+                 'a turn beyond 45 degrees; shards record no lanes along the future)\n')
+        L += table1([(f'{t} · {p}', ev['predictors'][p]['by_maneuver'][t])
+                     for t in turns for p in preds if t in ev['predictors'][p].get('by_maneuver', {})])
     L.append('\n### Plausibility (open loop; definitions in docs/formats.md)\n')
     rows = []
     for p in preds:
