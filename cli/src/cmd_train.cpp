@@ -1,5 +1,6 @@
 // lgt train: train the LGT model on dataset shards written by `lgt collect`.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "lgt/maps/error.h"
 #include "lgt/predictor/dataset.h"
 #include "lgt/predictor/lgt_options.h"
@@ -49,11 +51,13 @@ bool keep(const predictor::Sample& s, double fraction) {
 // no cap): one busy network or dense run does not outweigh the others.
 std::vector<predictor::Sample> load(const std::vector<std::string>& paths, const char* what,
                                     predictor::FeatureOptions* features, std::size_t max_samples,
-                                    double fraction, std::size_t per_shard = 0) {
+                                    double fraction, std::size_t per_shard,
+                                    const std::atomic<int>& stop) {
   std::vector<predictor::Sample> out;
   bool first = true;
   for (const auto& p : paths) {
     for (const auto& shard : predictor::find_shards(p)) {
+      if (stop.load() != 0) return out;  // a signal: the caller stops
       predictor::ShardInfo info;
       auto samples = predictor::read_shard(shard, &info);
       const std::string fo = predictor::to_json_string(info.features);
@@ -91,13 +95,15 @@ int run(TrainArgs& a) {
   if (a.no_rpe_bias) o.model.use_rpe_bias = false;
   if (a.no_spd) o.model.use_spd = false;
   if (a.no_local) o.model.use_local_attention = false;
+  InterruptGuard guard("lgt train");
+  o.stop = &guard.flag();
   const auto t0 = std::chrono::steady_clock::now();
   predictor::FeatureOptions features;
   if (!(a.keep_fraction > 0.0) || a.keep_fraction > 1.0) {
     throw InputError("train: --keep-fraction must be in (0, 1]");
   }
-  const auto train =
-      load(a.train, "train", &features, a.max_train_samples, a.keep_fraction, a.max_per_shard);
+  const auto train = load(a.train, "train", &features, a.max_train_samples, a.keep_fraction,
+                          a.max_per_shard, guard.flag());
   predictor::FeatureOptions val_features = features;
   // Validation uses a --max-val-samples subset: keep about twice that, spread evenly over
   // the shards, instead of holding every validation sample in memory.
@@ -106,7 +112,12 @@ int run(TrainArgs& a) {
   const std::size_t val_cap =
       val_shards == 0 ? 0 : std::max<std::size_t>(1, 2 * o.max_val_samples / val_shards);
   const auto val = a.val.empty() ? std::vector<predictor::Sample>{}
-                                 : load(a.val, "val", &val_features, 0, 1.0, val_cap);
+                                 : load(a.val, "val", &val_features, 0, 1.0, val_cap, guard.flag());
+  if (guard.signal() != 0) {
+    std::fprintf(stderr, "lgt train: %s while loading: nothing trained, %s untouched\n",
+                 signal_name(guard.signal()), o.checkpoint.c_str());
+    return guard.exit_code();
+  }
   if (predictor::to_json_string(val_features) != predictor::to_json_string(features)) {
     throw InputError("train: validation shards were built with other feature options");
   }
@@ -131,8 +142,11 @@ int run(TrainArgs& a) {
   const auto r = predictor::train_lgt(o, train, val);
   std::printf("lgt train: %d epochs, %.1f min training, %zu samples seen, %.0f samples/s%s -> %s\n",
               r.epochs_done, r.elapsed_s / 60.0, r.samples_seen, r.samples_per_s,
-              r.stopped_by_time ? " (stopped by --max-minutes)" : "", o.checkpoint.c_str());
-  if (!r.history.empty()) {
+              r.stopped_by_time ? " (stopped by --max-minutes)"
+              : r.interrupted   ? " (interrupted; --resume continues)"
+                                : "",
+              o.checkpoint.c_str());
+  if (!r.history.empty() && r.history.back().val_count > 0) {
     const auto& e = r.history.back();
     std::printf(
         "  last epoch: val minADE6 %.3f minFDE6 %.3f MR6 %.3f minADE1 %.3f minFDE1 %.3f MR1 %.3f "
@@ -140,7 +154,7 @@ int run(TrainArgs& a) {
         e.val_min_ade6, e.val_min_fde6, e.val_mr6, e.val_min_ade1, e.val_min_fde1, e.val_mr1,
         e.val_count);
   }
-  return 0;
+  return r.interrupted ? guard.exit_code() : 0;
 }
 
 void add(CLI::App& app) {
@@ -153,7 +167,8 @@ void add(CLI::App& app) {
       "smooth-L1 on the best mode + confidence loss (--cls-loss) + goal. Validation metrics and "
       "an\n"
       "atomic checkpoint after every epoch (plus <out>.best.pt on a new best val minFDE6);\n"
-      "--resume continues a run from its checkpoint; --max-minutes saves and stops cleanly.");
+      "--resume continues a run from its checkpoint; --max-minutes, SIGINT and SIGTERM save and\n"
+      "stop cleanly (a signal: the epoch so far, without validation; exit 130 / 143).");
   cmd->add_option("-d,--data", a->data, "dataset folder holding train/ and val/");
   cmd->add_option("--train", a->train, "training shards or folders (instead of <data>/train)");
   cmd->add_option("--val", a->val, "validation shards or folders (instead of <data>/val)");

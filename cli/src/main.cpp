@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(
       "Exit codes: 0 ok, 2 bad input, 1 internal error, 3 regression (compare), 130/143\n"
-      "interrupted by SIGINT/SIGTERM (run, suite).\nRun 'lgt <command> --help' for a "
+      "interrupted by SIGINT/SIGTERM (run, suite, train).\nRun 'lgt <command> --help' for a "
       "command's options.");
 
   auto& specs = lgt::cli::registry();

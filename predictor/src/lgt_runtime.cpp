@@ -388,7 +388,8 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
   const int horizon = model->options.horizon_steps;
   bool out_of_time = budget_s > 0 && result.elapsed_s >= budget_s;
 
-  while (!out_of_time && result.epochs_done < opt.epochs) {
+  const auto stop_asked = [&] { return opt.stop != nullptr && opt.stop->load() != 0; };
+  while (!out_of_time && !result.interrupted && result.epochs_done < opt.epochs) {
     const int epoch = result.epochs_done + 1;
     std::vector<std::size_t> perm(n);
     std::iota(perm.begin(), perm.end(), 0);
@@ -400,6 +401,10 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     auto last_log = Clock::now();
     std::size_t seen_since_log = 0;
     for (std::size_t b = 0; b < nb; ++b) {
+      if (stop_asked()) {
+        result.interrupted = true;
+        break;
+      }
       const double progress =
           std::max((epoch - 1 + double(b) / nb) / opt.epochs,
                    budget_s > 0 ? (result.elapsed_s + epoch_train_s) / budget_s : 0.0);
@@ -450,6 +455,7 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
         break;
       }
     }
+    if (result.interrupted && seen == 0) break;  // nothing new to save
     result.elapsed_s += epoch_train_s;
     result.samples_seen += seen;
     EpochStats st;
@@ -461,7 +467,7 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     st.train_goal = sum_goal / std::max<std::size_t>(seen, 1);
     st.samples_per_s = seen / std::max(epoch_train_s, 1e-9);
     st.elapsed_s = result.elapsed_s;
-    if (!val_set.empty()) {
+    if (!val_set.empty() && !result.interrupted) {  // interrupted: save first, at once
       const auto m = validate(model, val_set);
       st.val_count = m.count;
       st.val_b_min_fde6 = m.b_min_fde6;
@@ -488,6 +494,7 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     state["samples_per_s"] = result.samples_per_s;
     state["best_val_b_min_fde6"] = best_fde;
     state["stopped_by_time"] = out_of_time;
+    state["interrupted"] = result.interrupted;
     state["train_samples"] = n;
     state["val_samples"] = val_set.size();
     state["batch_size"] = opt.batch_size;
@@ -510,7 +517,10 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
                   "MR6 %.3f minFDE1 %.3f | %.0f samples/s, trained %.1f min%s -> %s",
                   epoch, st.train_loss, st.val_count, st.val_b_min_fde6, st.val_min_ade6,
                   st.val_min_fde6, st.val_mr6, st.val_min_fde1, st.samples_per_s,
-                  result.elapsed_s / 60.0, out_of_time ? " (time budget reached)" : "",
+                  result.elapsed_s / 60.0,
+                  out_of_time          ? " (time budget reached)"
+                  : result.interrupted ? " (interrupted: no validation; --resume continues)"
+                                       : "",
                   opt.checkpoint.c_str());
     log(line);
   }

@@ -82,6 +82,8 @@ set_tests_properties(cli_compare_empty_run PROPERTIES DEPENDS cli_run_no_vehicle
 # 9: SIGTERM/SIGINT while a run grades: exit 143/130 and a complete folder marked
 # interrupted; after SIGKILL the next run into the folder removes the stale temporaries.
 cli_test(cli_run_interrupted 0 "interrupted runs ok" python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_interrupted.py ${LGT} ${SCN}/default/default.sumocfg ${OUT}/interrupted)
+# SIGTERM while lgt train trains: the epoch so far is saved, exit 143, --resume accepts it.
+cli_test(cli_train_interrupted 0 "interrupted training ok" python3 ${CMAKE_CURRENT_SOURCE_DIR}/train_interrupted.py ${LGT} ${SCN}/ci_small/ci_small.sumocfg ${OUT}/train_interrupted)
 # 14: the same scenario, seed and predictor give the same metrics.json (apart from the clock)
 # and a byte-identical graded.csv: the physics baselines and the shipped LGT weights.
 foreach(p cv lane lgt)

@@ -1,6 +1,7 @@
 // Training the LGT model on dataset shards (Adam, smooth-L1 + confidence + goal loss).
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -30,6 +31,9 @@ struct TrainOptions {
   LgtLossOptions loss;
   FeatureOptions features;  // how the shards were built; recorded in the checkpoint
   std::function<void(const std::string&)> log;  // progress lines; default: stderr
+  // Polled before every batch; non-zero (a signal number): the epoch so far is saved to
+  // `checkpoint` without validation (--resume continues) and train_lgt returns.
+  const std::atomic<int>* stop = nullptr;
 };
 
 struct EpochStats {
@@ -46,6 +50,7 @@ struct EpochStats {
 struct TrainResult {
   int epochs_done = 0;
   bool stopped_by_time = false;
+  bool interrupted = false;  // TrainOptions::stop was set
   double elapsed_s = 0.0;
   std::size_t samples_seen = 0;
   double samples_per_s = 0.0;
