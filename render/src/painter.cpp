@@ -310,6 +310,14 @@ void Painter::vehicles(const ForecastScene& scene, bool target_only, bool skip_t
       return px(Eigen::Vector2d(v.center_m + fl * len * d + fw * wid * n));
     };
     const std::vector<Vec2> box = {at(0.5, 0.5), at(-0.5, 0.5), at(-0.5, -0.5), at(0.5, -0.5)};
+    const bool driven =
+        std::find(scene.driven_ids.begin(), scene.driven_ids.end(), v.id) != scene.driven_ids.end();
+    if (driven) {  // a thick ring: the predictor, not SUMO, moves this one
+      std::vector<Vec2> closed = box;
+      closed.push_back(box[0]);
+      closed.push_back(box[1]);
+      b_.polyline(closed, m(0.9, 4.0), palette::kDriven);
+    }
     if (is_target) {  // a soft halo sets the target apart from its neighbours
       const double halo = m(0.6, 3.0);
       std::vector<Vec2> closed = box;
@@ -622,6 +630,14 @@ void Painter::forecast_legend(const ForecastScene& scene, bool signals_drawn) {
     if (!seen[c]) continue;
     const auto cls = static_cast<sim::AgentClass>(c);
     rows.push_back({class_name(cls), Swatch::kBox, class_color(cls), palette::kOutline, 1});
+  }
+  bool any_driven = false;
+  for (const auto& v : scene.vehicles) {
+    any_driven = any_driven || std::find(scene.driven_ids.begin(), scene.driven_ids.end(), v.id) !=
+                                   scene.driven_ids.end();
+  }
+  if (any_driven) {
+    rows.push_back({"driven by the predictor", Swatch::kBox, rgb(0xFFFFFF), palette::kDriven, 1});
   }
   if (signals_drawn) {
     rows.push_back({"traffic light red / amber / green", Swatch::kSignals, {}, {}, 1});

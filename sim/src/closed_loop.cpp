@@ -109,6 +109,9 @@ class Consumer {
                   std::to_string(targets_.size()) + " targets");
     }
     result_.predict_s += seconds_since(t);
+    if (!driver_.empty()) {
+      for (auto& f : forecasts) f.driven = driver_.drives(f.vehicle_id);
+    }
     driver_.on_forecasts(forecasts, snap, history_);
     for (LoopObserver* o : options_.observers) o->on_forecasts(forecasts, snap, history_);
     t = Clock::now();

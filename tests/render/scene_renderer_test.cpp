@@ -60,6 +60,37 @@ TEST(SceneRenderer, VehicleBoxHasItsClassColourAtItsPosition) {
   EXPECT_EQ(img.at(256, 256), class_color(sim::AgentClass::kCar));
 }
 
+TEST(SceneRenderer, ADrivenVehicleIsRingedInTheDrivenColour) {
+  SceneRenderer r(512, 512);
+  const auto g = demo_graph();
+  auto sc = demo_scene();
+  ASSERT_GE(sc.vehicles.size(), 2u);
+  const View view = r.view_of(ViewKind::kScene, g, sc, 120.0);
+  const auto ringed = [&](const sim::VehicleState& v, const Image& img) {
+    // Pixels of the driven colour within 4 m of the box centre.
+    const Eigen::Vector2d c = view.to_pixel(v.center_m);
+    const int reach = static_cast<int>(std::ceil(4.0 * view.px_per_m()));
+    std::size_t n = 0;
+    for (int y = std::max(0, int(c.y()) - reach); y < std::min(img.height, int(c.y()) + reach);
+         ++y) {
+      for (int x = std::max(0, int(c.x()) - reach); x < std::min(img.width, int(c.x()) + reach);
+           ++x) {
+        n += channel_diff(img.at(x, y), palette::kDriven) < 8 ? 1 : 0;
+      }
+    }
+    return n;
+  };
+  const Image plain = r.render(g, sc, view, nothing_but_vehicles());
+  for (const auto& v : sc.vehicles) EXPECT_EQ(ringed(v, plain), 0u) << v.id;
+  const sim::VehicleState& driven = sc.vehicles[1];
+  sc.driven_ids = {driven.id};
+  const Image img = r.render(g, sc, view, nothing_but_vehicles());
+  EXPECT_GT(ringed(driven, img), 20u);
+  // The box keeps its class colour inside the ring.
+  const Eigen::Vector2d p = view.to_pixel(driven.center_m);
+  EXPECT_EQ(img.at(static_cast<int>(p.x()), static_cast<int>(p.y())), class_color(driven.cls));
+}
+
 TEST(SceneRenderer, EmptySceneIsBackgroundOnly) {
   SceneRenderer r(200, 120);
   const maps::LaneGraph empty;

@@ -201,6 +201,12 @@ TEST(Session, ADrivenVehicleFollowsItsForecastAndIsNotGraded) {
         if (v.id == id) track.push_back({s.time_s, v.center_m.x()});
       }
     }
+    // Observers see which forecasts drive (the snapshots ring those vehicles).
+    void on_forecasts(const std::vector<Forecast>& forecasts, const SceneSnapshot&,
+                      const History&) override {
+      for (const auto& f : forecasts) (f.driven == (f.vehicle_id == id) ? agree : disagree)++;
+    }
+    int agree = 0, disagree = 0;
   } tracker(driven, track);
   lo.observers = {&tracker};
   const LoopResult r = run_closed_loop(session, fn, lo);
@@ -220,6 +226,8 @@ TEST(Session, ADrivenVehicleFollowsItsForecastAndIsNotGraded) {
   }
   EXPECT_GT(slow, 3 * fast) << slow << " slow vs " << fast << " fast seconds";
   EXPECT_EQ(r.collided_vehicles, 0u);
+  EXPECT_GT(tracker.agree, 50);
+  EXPECT_EQ(tracker.disagree, 0);
 }
 
 // Issue 13.2: placed along its forecast, a vehicle ignores car following. Planned at 30 m/s

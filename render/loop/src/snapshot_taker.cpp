@@ -27,11 +27,18 @@ void SnapshotTaker::on_forecasts(const std::vector<sim::Forecast>& forecasts,
   const Timer t(seconds_);
   drop_ungraded(s.time_s);
   std::shared_ptr<const std::vector<sim::VehicleState>> vehicles;
+  std::shared_ptr<std::vector<std::string>> driven;
   for (const auto& f : forecasts) {
     if (!selector_.wants(f.vehicle_id, f.time_s)) continue;
-    if (!vehicles) vehicles = std::make_shared<const std::vector<sim::VehicleState>>(s.vehicles);
+    if (!vehicles) {
+      vehicles = std::make_shared<const std::vector<sim::VehicleState>>(s.vehicles);
+      driven = std::make_shared<std::vector<std::string>>();
+      for (const auto& d : forecasts) {
+        if (d.driven) driven->push_back(d.vehicle_id);
+      }
+    }
     // The modes come back with the grade; only what is gone by then is kept.
-    Kept k{vehicles, {}, f.time_s, s.signal_lanes, s.signal_states};
+    Kept k{vehicles, {}, f.time_s, s.signal_lanes, s.signal_states, driven};
     const auto past = h.of(f.vehicle_id);
     k.history.assign(past.begin(), past.end());
     kept_[key(f.vehicle_id, f.time_s)] = std::move(k);
@@ -52,6 +59,7 @@ void SnapshotTaker::on_graded(const sim::GradedForecast& g) {
   scene.title = g.scenario_id;
   scene.signal_lanes = std::move(k.signal_lanes);
   scene.signal_states = std::move(k.signal_states);
+  if (k.driven) scene.driven_ids = *k.driven;
   for (auto& chosen : selector_.offer(std::move(scene))) writer_.write(std::move(chosen));
 }
 

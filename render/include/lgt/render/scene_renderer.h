@@ -42,6 +42,7 @@ inline constexpr Rgba kTruth = rgb(0x2E9D3A);
 inline constexpr Rgba kPrediction = rgb(0xD62728);
 inline constexpr Rgba kText = rgb(0x1E2328);
 inline constexpr Rgba kOutline = rgb(0x202428);
+inline constexpr Rgba kDriven = rgb(0x00695C);  // ring of a vehicle the predictor drives
 // Traffic lights, drawn along the first metres of each controlled junction lane; darker
 // and lighter than the prediction red and the truth green so that they do not read as
 // trajectories.
@@ -71,6 +72,8 @@ struct ForecastScene {
   std::vector<std::vector<Eigen::Vector2d>> modes;  // predicted futures, t0 + 0.1 s ...
   std::vector<double> probabilities;                // one per mode (any scale, >= 0)
   std::optional<ForecastMetrics> metrics;           // absent: "not graded"
+  // Vehicles the predictor drives (lgt run --drive*): outlined in palette::kDriven.
+  std::vector<std::string> driven_ids;
   // Traffic lights at t0, as in sim::SceneSnapshot (lane of each signalised link, SUMO's
   // state letter); none when signal_lanes is null.
   std::shared_ptr<const std::vector<std::string>> signal_lanes;

@@ -17,6 +17,9 @@ struct Forecast {
   double time_s = 0.0;  // t0, the time of the last observed state
   std::vector<std::vector<Eigen::Vector2d>> modes;
   std::vector<double> probabilities;
+  // Set by the closed loop: this vehicle is driven along the forecast (lgt run --drive*)
+  // and the forecast is not graded. Predictors leave it false.
+  bool driven = false;
 };
 
 }  // namespace lgt::sim

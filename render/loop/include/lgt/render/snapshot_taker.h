@@ -53,6 +53,7 @@ class SnapshotTaker : public sim::LoopObserver {
     double t0_s = 0.0;
     std::shared_ptr<const std::vector<std::string>> signal_lanes;  // traffic lights at t0
     std::string signal_states;
+    std::shared_ptr<const std::vector<std::string>> driven;  // driven vehicles at t0, per tick
   };
   void drop_ungraded(double now_s);
   static std::string key(const std::string& id, double t);
