@@ -17,6 +17,7 @@
 #include "lgt/maps/error.h"
 #include "lgt/predictor/factory.h"
 #include "lgt/render/snapshot_taker.h"
+#include "lgt/scenarios/report.h"
 #include "lgt/sim/closed_loop.h"
 #include "lgt/sim/observers.h"
 #include "lgt/sim/results.h"
@@ -215,6 +216,14 @@ int run(const RunArgs& a) {
   recorder.commit();
   write_file_atomic((dir / "metrics.json").string(), out.dump(2) + "\n");
   out_dir.commit();
+  // The page is a view of the files above: if it fails, the run's results still stand.
+  bool report = false;
+  try {
+    scenarios::write_run_report(dir);
+    report = true;
+  } catch (const std::exception& e) {
+    std::cerr << "lgt run: note: no report.html: " << e.what() << "\n";
+  }
 
   if (!a.quiet) {
     std::cout << "\n"
@@ -242,6 +251,7 @@ int run(const RunArgs& a) {
     std::cout << "snapshots: " << pictures << " pictures, index "
               << (snapshots->folder() / "index.html").string() << "\n";
   }
+  if (report) std::cout << "report: " << (dir / "report.html").string() << "\n";
   std::cout << "results: " << dir.string() << "\n";
   if (r.stopped) {
     std::cerr << "lgt run: interrupted by " << signal_name(interrupt.signal())

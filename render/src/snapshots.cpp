@@ -8,6 +8,7 @@
 #include <deque>
 #include <exception>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
@@ -171,6 +172,20 @@ void SnapshotWriter::write_index(const std::string& title) const {
       << metric(r, 2) << " |\n";
   }
   write_file_atomic((folder_ / "index.md").string(), m.str());
+
+  // The same list for programs (the run's report.html reads it).
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& r : rows) {
+    nlohmann::json e = {{"file", r.file}, {"vehicle_id", r.vehicle_id}, {"t0_s", r.time_s}};
+    if (r.metrics) {
+      e["min_ade6"] = r.metrics->min_ade6;
+      e["min_fde6"] = r.metrics->min_fde6;
+      e["miss6"] = r.metrics->miss6;
+    }
+    j.push_back(std::move(e));
+  }
+  write_file_atomic((folder_ / "index.json").string(),
+                    nlohmann::json{{"title", title}, {"pictures", j}}.dump(1) + "\n");
 }
 
 bool SnapshotWriter::write_animation(const std::string& vehicle_id, const fs::path& out,

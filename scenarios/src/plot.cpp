@@ -173,11 +173,11 @@ void draw_chart(Canvas& cv, int ox, int oy, int w, int h, const LineChart& c) {
     const std::string l = tick_label(y);
     cv.text(x0 - 9 - Canvas::text_width(l), py - Canvas::text_height() / 2, l, kBlack);
   }
-  for (double x : xticks) {
-    const int px = fx(x);
-    cv.line(px, y0, px, y1, kGrid);
+  for (std::size_t i = 0; i < xticks.size(); ++i) {
+    const int px = fx(xticks[i]);
+    if (!c.bars) cv.line(px, y0, px, y1, kGrid);
     cv.line(px, y1, px, y1 + 5, kBlack);
-    const std::string l = tick_label(x);
+    const std::string l = i < c.x_tick_labels.size() ? c.x_tick_labels[i] : tick_label(xticks[i]);
     cv.text(px - Canvas::text_width(l) / 2, y1 + 10, l, kBlack);
   }
   cv.line(x0, y0, x0, y1, kBlack, 1);
@@ -188,8 +188,22 @@ void draw_chart(Canvas& cv, int ox, int oy, int w, int h, const LineChart& c) {
   cv.text(x0 + (x1 - x0 - Canvas::text_width(c.x_label)) / 2, y1 + 34, c.x_label, kGrey);
   cv.text(ox + 8, y0 + (y1 - y0 + Canvas::text_width(c.y_label)) / 2, c.y_label, kGrey, 2, true);
 
+  // Bars: the series side by side within 70 % of the distance between two ticks.
+  const int slot = xticks.size() > 1 ? std::abs(fx(xticks[1]) - fx(xticks[0])) : (x1 - x0) / 2;
+  const int bar_w =
+      std::max(2, static_cast<int>(0.7 * slot / std::max<std::size_t>(1, c.series.size())));
+  for (std::size_t k = 0; c.bars && k < c.series.size(); ++k) {
+    const Rgb col = kPalette[k % (sizeof(kPalette) / sizeof(kPalette[0]))];
+    const auto& s = c.series[k];
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (!std::isfinite(s.y[i])) continue;
+      const int left_px =
+          fx(s.x[i]) - static_cast<int>(c.series.size()) * bar_w / 2 + static_cast<int>(k) * bar_w;
+      cv.rect(left_px + 1, fy(s.y[i]), left_px + bar_w - 1, y1 - 1, col);
+    }
+  }
   // Series: polyline + markers, then the legend in the top-left corner of the plot area.
-  for (std::size_t k = 0; k < c.series.size(); ++k) {
+  for (std::size_t k = 0; !c.bars && k < c.series.size(); ++k) {
     const Rgb col = kPalette[k % (sizeof(kPalette) / sizeof(kPalette[0]))];
     const auto& s = c.series[k];
     int px = 0, py = 0;

@@ -84,6 +84,12 @@ set_tests_properties(cli_compare_empty_run PROPERTIES DEPENDS cli_run_no_vehicle
 cli_test(cli_run_interrupted 0 "interrupted runs ok" python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_interrupted.py ${LGT} ${SCN}/default/default.sumocfg ${OUT}/interrupted)
 # SIGTERM while lgt train trains: the epoch so far is saved, exit 143, --resume accepts it.
 cli_test(cli_train_interrupted 0 "interrupted training ok" python3 ${CMAKE_CURRENT_SOURCE_DIR}/train_interrupted.py ${LGT} ${SCN}/ci_small/ci_small.sumocfg ${OUT}/train_interrupted)
+# Issue 14.3: a run's report.html renders in headless Chromium with every image loaded.
+# (The script's own exit code: 0 passed, 77 skipped without chromium, else failed.)
+add_test(NAME cli_run_report COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py ${LGT}
+         ${SCN}/ci_small/ci_small.sumocfg ${OUT}/report)
+set_tests_properties(cli_run_report PROPERTIES SKIP_RETURN_CODE 77 LABELS cli
+                     ENVIRONMENT "SUMO_HOME=${SUMO_HOME_DIR}")
 # 14: the same scenario, seed and predictor give the same metrics.json (apart from the clock)
 # and a byte-identical graded.csv: the physics baselines and the shipped LGT weights.
 foreach(p cv lane lgt)

@@ -44,8 +44,8 @@ class SnapshotWriter {
   // scene.vehicles for the target view (else lgt::InputError).
   std::filesystem::path write(const maps::LaneGraph& graph, const ForecastScene& scene);
 
-  // Writes index.html and index.md (atomically) listing every picture written so far, in
-  // time order: picture, vehicle, t0, minADE6, minFDE6, MR. Call at the end of the run (or
+  // Writes index.html, index.md and index.json (atomically) listing every picture written
+  // so far, in time order: picture, vehicle, t0, minADE6, minFDE6, MR. Call at the end of the run (or
   // whenever; it is rewritten each time).
   void write_index(const std::string& title = "lgt forecast snapshots") const;
 

@@ -18,6 +18,10 @@ struct LineChart {
   std::vector<Series> series;
   bool log_x = false;           // x positions by log(x) (scales 0.5, 1, 2 equally spaced)
   std::vector<double> x_ticks;  // empty: chosen automatically
+  // Labels of the x ticks (same length as x_ticks; empty: the numbers), e.g. categories.
+  std::vector<std::string> x_tick_labels;
+  // Bars instead of lines: each series' value at x is a bar, the series side by side.
+  bool bars = false;
 };
 
 // Draws the charts side by side, each panel_width x panel_height pixels, and writes an

@@ -1,0 +1,399 @@
+#include "lgt/scenarios/report.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "lgt/core/metric_keys.h"
+#include "lgt/maps/atomic_file.h"
+#include "lgt/maps/error.h"
+#include "lgt/scenarios/plot.h"
+
+namespace lgt::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string esc(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), f, v);
+  return buf;
+}
+
+// A metric value as printed: "-" when absent or null (nothing graded).
+std::string value(const json& j, const char* key, bool share) {
+  if (!j.is_object() || !j.contains(key) || !j.at(key).is_number()) return "-";
+  const double v = j.at(key).get<double>();
+  return share ? fmt("%.3f", v) : fmt("%.2f", v);
+}
+
+json read_json(const fs::path& p) {
+  std::ifstream f(p);
+  if (!f) throw InputError(p.string() + ": cannot read (is this a run folder of lgt run?)");
+  try {
+    return json::parse(f);
+  } catch (const json::exception& e) {
+    throw InputError(p.string() + ": malformed JSON: " + e.what());
+  }
+}
+
+// The columns of graded.csv the report needs, per row.
+struct GradedRow {
+  double t0_s = 0.0;
+  double min_fde6 = 0.0, min_fde1 = 0.0;
+  bool miss6 = false;
+};
+
+std::vector<GradedRow> read_graded(const fs::path& p) {
+  std::vector<GradedRow> out;
+  std::ifstream f(p);
+  if (!f) return out;
+  std::string line;
+  if (!std::getline(f, line)) return out;
+  const auto split = [](const std::string& s) {
+    std::vector<std::string> v;
+    std::stringstream ss(s);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) v.push_back(cell);
+    return v;
+  };
+  const auto header = split(line);
+  const auto col = [&](const char* name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) {
+      throw InputError(p.string() + ":1: no column '" + name + "' in the header");
+    }
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t id = col("scenario_id"), track = col("track_id"), fde6 = col("min_fde6"),
+                    fde1 = col("min_fde1"), miss6 = col("miss6");
+  std::size_t n = 1;
+  while (std::getline(f, line)) {
+    ++n;
+    if (line.empty()) continue;
+    const auto cells = split(line);
+    if (cells.size() < header.size()) {
+      throw InputError(p.string() + ":" + std::to_string(n) + ": " + std::to_string(cells.size()) +
+                       " fields, the header has " + std::to_string(header.size()));
+    }
+    // A track id holding commas widens the row: the columns after it shift.
+    const std::size_t shift = cells.size() - header.size();
+    const auto at = [&](std::size_t c) { return cells[c > track ? c + shift : c]; };
+    try {
+      GradedRow r;
+      const std::string sid = at(id);
+      r.t0_s = std::stod(sid.substr(sid.rfind('@') + 1));
+      r.min_fde6 = std::stod(at(fde6));
+      r.min_fde1 = std::stod(at(fde1));
+      r.miss6 = at(miss6) == "1";
+      out.push_back(r);
+    } catch (const std::exception&) {
+      throw InputError(p.string() + ":" + std::to_string(n) + ": not a graded row: " + line);
+    }
+  }
+  return out;
+}
+
+LineChart chart(const char* title, const char* x_label, const char* y_label) {
+  LineChart c;
+  c.title = title;
+  c.x_label = x_label;
+  c.y_label = y_label;
+  return c;
+}
+
+// Charts go to a temporary name first: a reader never sees half a PNG.
+void write_chart(const fs::path& path, const std::vector<LineChart>& charts) {
+  const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  write_line_charts_png(tmp.string(), charts, 620, 400);
+  fs::rename(tmp, path);
+}
+
+// minFDE6 and minFDE1 of the forecasts made in each time bin (about 30 bins over the run).
+LineChart over_time(const std::vector<GradedRow>& rows) {
+  LineChart c = chart("error of the forecasts made at t0", "t0 (s, simulated)", "metres");
+  if (rows.empty()) return c;
+  double t_max = 0.0;
+  for (const auto& r : rows) t_max = std::max(t_max, r.t0_s);
+  const double bin = std::max(10.0, std::ceil(t_max / 30.0 / 10.0) * 10.0);
+  std::map<long, std::array<double, 3>> sums;  // bin -> (fde6, fde1, n)
+  for (const auto& r : rows) {
+    auto& s = sums[static_cast<long>(r.t0_s / bin)];
+    s[0] += r.min_fde6;
+    s[1] += r.min_fde1;
+    s[2] += 1.0;
+  }
+  Series f6{"minFDE6", {}, {}}, f1{"minFDE1", {}, {}};
+  for (const auto& [b, s] : sums) {
+    const double x = (static_cast<double>(b) + 0.5) * bin;
+    f6.x.push_back(x);
+    f6.y.push_back(s[0] / s[2]);
+    f1.x.push_back(x);
+    f1.y.push_back(s[1] / s[2]);
+  }
+  const double last = f6.x.back();
+  c.series = {f6, f1};
+  const double step = std::max(bin, std::ceil(t_max / 6.0 / bin) * bin);
+  for (double x = 0.0;; x += step) {
+    c.x_ticks.push_back(x);
+    if (x >= last) break;  // the ticks span every point
+  }
+  return c;
+}
+
+LineChart by_maneuver(const json& metrics, std::vector<std::string>* names) {
+  LineChart c = chart("by manoeuvre", "", "metres");
+  c.bars = true;
+  Series f6{"minFDE6", {}, {}}, b6{"b-minFDE6", {}, {}}, f1{"minFDE1", {}, {}};
+  double x = 0.0;
+  const json groups = metrics.value("by_maneuver", json::object());
+  for (const auto& [name, m] : groups.items()) {
+    if (!m.value("min_fde6", json()).is_number()) continue;
+    names->push_back(name);
+    f6.x.push_back(x);
+    f6.y.push_back(m["min_fde6"].get<double>());
+    b6.x.push_back(x);
+    b6.y.push_back(m.value("b_min_fde6", 0.0));
+    f1.x.push_back(x);
+    f1.y.push_back(m.value("min_fde1", 0.0));
+    c.x_ticks.push_back(x);
+    // Short labels: the chart's font is a 5x7 bitmap.
+    static const std::map<std::string, std::string> kShort = {{"keep_lane", "keep"},
+                                                              {"lane_change", "lane chg"},
+                                                              {"junction_straight", "junction"},
+                                                              {"turn_left", "turn left"},
+                                                              {"turn_right", "turn rt"}};
+    const auto it = kShort.find(name);
+    c.x_tick_labels.push_back(it == kShort.end() ? name : it->second);
+    x += 1.0;
+  }
+  c.series = {f6, b6, f1};
+  return c;
+}
+
+LineChart calibration(const json& metrics) {
+  LineChart c = chart("calibration of the modes", "predicted probability", "how often the best");
+  Series got{"observed", {}, {}}, ideal{"ideal", {0.0, 1.0}, {0.0, 1.0}};
+  const json bins = metrics.value("calibration", json::object()).value("bins", json::array());
+  for (const auto& b : bins) {
+    if (b.value("count", 0) <= 0) continue;
+    got.x.push_back(b.value("mean_p", 0.0));
+    got.y.push_back(b.value("best_freq", 0.0));
+  }
+  c.series = {got, ideal};
+  c.x_ticks = {0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
+  return c;
+}
+
+void metric_rows(std::ostringstream& h, const std::string& label, const json& m) {
+  h << "<tr><td>" << esc(label) << "</td><td>" << m.value("count", 0) << "</td>";
+  for (const auto& k : core::metric::kForecast) {
+    h << "<td>" << value(m, k.key, std::string(k.unit).empty()) << "</td>";
+  }
+  h << "</tr>\n";
+}
+
+void plausibility_row(std::ostringstream& h, const char* label, const json& p) {
+  const auto pct = [&](const char* key) {
+    return p.contains(key) && p[key].is_number() ? fmt("%.1f %%", 100.0 * p[key].get<double>())
+                                                 : std::string("-");
+  };
+  h << "<tr><td>" << label << "</td><td>" << p.value("count", 0) << "</td><td>"
+    << pct("accel_share_10hz") << "</td><td>" << pct("accel_share_2hz") << "</td><td>"
+    << pct("yaw_share") << "</td><td>" << pct("off_road_share") << "</td><td>"
+    << value(p, "wiggle_mean_rad", true) << " / " << value(p, "wiggle_median_rad", true)
+    << "</td></tr>\n";
+}
+
+const char* kStyle =
+    "body{font-family:'DejaVu Sans',sans-serif;margin:1.5em 2em;color:#1e2328;max-width:1400px}"
+    "h1{margin-bottom:.2em}.meta{color:#5f6368;font-size:.9em}"
+    ".cards{display:flex;gap:1em;margin:1em 0}.card{border:1px solid #ddd;border-radius:6px;"
+    "padding:.6em 1em}.card b{display:block;font-size:1.6em}"
+    "table{border-collapse:collapse;margin:.5em 0 1.5em}td,th{padding:3px 10px;border-bottom:"
+    "1px solid #e3e3e3;text-align:right}td:first-child,th:first-child{text-align:left}"
+    "tr.group td{font-weight:bold;background:#f6f6f4}img.chart{max-width:100%;margin:.3em 0}"
+    ".gallery{display:flex;flex-wrap:wrap;gap:10px}figure{margin:0;width:256px}"
+    "figure img{width:256px;height:256px;object-fit:contain;border:1px solid #ddd}"
+    "figcaption{font-size:.8em}.miss{color:#b3261e;font-weight:bold}";
+
+// Filters the gallery by text and misses; marks <body data-images="loaded/total"> once the
+// page has loaded (how a headless test tells that every picture was found).
+const char* kScript =
+    "function filt(){var q=document.getElementById('q').value.toLowerCase();"
+    "var m=document.getElementById('m').checked;var n=0;"
+    "document.querySelectorAll('figure').forEach(function(f){"
+    "var ok=f.dataset.key.indexOf(q)>=0&&(!m||f.dataset.miss==='1');"
+    "f.style.display=ok?'':'none';n+=ok?1:0;});"
+    "document.getElementById('shown').textContent=n;}"
+    "window.addEventListener('load',function(){var im=document.images,k=0;"
+    "for(var i=0;i<im.length;i++){if(im[i].complete&&im[i].naturalWidth>0)k++;}"
+    "document.body.setAttribute('data-images',k+'/'+im.length);});";
+
+}  // namespace
+
+void write_run_report(const fs::path& run_dir) {
+  const json metrics = read_json(run_dir / "metrics.json");
+  if (!metrics.is_object() || !metrics.contains("overall")) {
+    throw InputError((run_dir / "metrics.json").string() +
+                     ": no \"overall\" metrics (not a run folder of lgt run?)");
+  }
+  const json man = metrics.value("manifest", json::object());
+  const auto graded = read_graded(run_dir / "graded.csv");
+  const fs::path charts = run_dir / "report";
+  fs::create_directories(charts);
+
+  std::vector<std::string> maneuvers;
+  const LineChart mnv = by_maneuver(metrics, &maneuvers);
+  if (!graded.empty()) write_chart(charts / "over_time.png", {over_time(graded)});
+  if (!maneuvers.empty()) write_chart(charts / "by_maneuver.png", {mnv});
+  const bool calibrated = metrics.contains("calibration");
+  if (calibrated) write_chart(charts / "calibration.png", {calibration(metrics)});
+
+  const std::string scenario = man.value("scenario", std::string("run"));
+  const std::string predictor = man.value("predictor", std::string("?"));
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << esc(scenario) << " - "
+    << esc(predictor) << "</title><style>" << kStyle << "</style><script>" << kScript
+    << "</script></head><body>\n";
+  h << "<h1>" << esc(scenario) << " &mdash; " << esc(predictor) << "</h1>\n<p class=\"meta\">";
+  const auto meta = [&](const char* label, const char* key) {
+    if (!man.contains(key) || man[key].is_null()) return;
+    const json& v = man[key];
+    if (v.is_string() && v.get<std::string>().empty()) return;
+    const std::string text = v.is_string()         ? v.get<std::string>()
+                             : v.is_number_float() ? fmt("%.1f", v.get<double>())
+                                                   : v.dump();
+    h << label << ": " << esc(text) << " &middot; ";
+  };
+  meta("seed", "seed");
+  meta("scale", "scale");
+  meta("simulated s", "simulated_s");
+  meta("wall s", "wall_s");
+  meta("forecasts", "forecasts");
+  meta("model", "model");
+  meta("started (UTC)", "started_utc");
+  meta("lgt", "git_revision");
+  h << "<br>" << esc(man.value("command", std::string())) << "</p>\n";
+  if (man.value("interrupted", false)) {
+    h << "<p class=\"miss\">Interrupted: the numbers cover what was graded before the "
+         "signal.</p>\n";
+  }
+
+  const json& all = metrics["overall"];
+  h << "<div class=\"cards\">";
+  for (const auto& k : {core::metric::kMinFde6, core::metric::kBMinFde6, core::metric::kMr6,
+                        core::metric::kMinFde1}) {
+    h << "<div class=\"card\">" << k.label << "<b>" << value(all, k.key, !*k.unit) << "</b>"
+      << (*k.unit ? k.unit : "") << "</div>";
+  }
+  h << "<div class=\"card\">graded<b>" << all.value("count", 0) << "</b>forecasts</div></div>\n";
+
+  h << "<h2>Forecast metrics</h2>\n<table><tr><th></th><th>count</th>";
+  for (const auto& k : core::metric::kForecast) h << "<th>" << k.label << "</th>";
+  h << "</tr>\n";
+  metric_rows(h, "all", all);
+  for (const char* group : {"by_class", "by_maneuver"}) {
+    const json g = metrics.value(group, json::object());
+    if (g.empty()) continue;
+    h << "<tr class=\"group\"><td colspan=\"9\">"
+      << (std::string(group) == "by_class" ? "by class" : "by manoeuvre") << "</td></tr>\n";
+    for (const auto& [name, m] : g.items()) metric_rows(h, name, m);
+  }
+  h << "</table>\n<p class=\"meta\">Argoverse 2 definitions (docs/formats.md); a miss is a "
+       "minFDE over 2 m.</p>\n";
+  const json un = metrics.value("unscorable", json::object());
+  if (!un.empty()) {
+    h << "<h3>Not graded</h3>\n<table><tr><th>cause</th><th>forecasts</th></tr>\n";
+    for (const auto& [cause, n] : un.items()) {
+      h << "<tr><td>" << esc(cause) << "</td><td>" << n.dump() << "</td></tr>\n";
+    }
+    h << "</table>\n";
+  }
+
+  h << "<h2>Charts</h2>\n";
+  if (!graded.empty()) {
+    h << "<img class=\"chart\" src=\"report/over_time.png\" alt=\"error over time\">\n";
+  }
+  if (!maneuvers.empty()) {
+    h << "<img class=\"chart\" src=\"report/by_maneuver.png\" alt=\"error by manoeuvre\">\n";
+  }
+  if (calibrated) {
+    h << "<img class=\"chart\" src=\"report/calibration.png\" alt=\"calibration\">\n";
+  }
+
+  const json pl = metrics.value("plausibility", json::object());
+  if (pl.contains("modes")) {
+    h << "<h2>Plausibility</h2>\n<table><tr><th></th><th>count</th><th>acc &gt; 10 m/s&sup2; "
+         "@0.1 s</th><th>@0.5 s</th><th>yaw</th><th>off-road</th><th>wiggle mean / median "
+         "(rad)</th></tr>\n";
+    plausibility_row(h, "modes (top 6)", pl["modes"]);
+    if (pl.contains("top_mode")) plausibility_row(h, "most probable", pl["top_mode"]);
+    if (pl.contains("truth")) plausibility_row(h, "truth (SUMO)", pl["truth"]);
+    h << "</table>\n";
+  }
+
+  const fs::path index = run_dir / "snapshots" / "index.json";
+  if (fs::exists(index)) {
+    const json pics = read_json(index).value("pictures", json::array());
+    h << "<h2>Snapshots</h2>\n<p><input id=\"q\" placeholder=\"vehicle or t0\" "
+         "oninput=\"filt()\"> <label><input id=\"m\" type=\"checkbox\" onchange=\"filt()\"> "
+         "misses only</label> &middot; <span id=\"shown\">"
+      << pics.size() << "</span> of " << pics.size() << " shown</p>\n<div class=\"gallery\">\n";
+    for (const auto& p : pics) {
+      const std::string file = "snapshots/" + p.value("file", std::string());
+      const std::string id = p.value("vehicle_id", std::string());
+      const double t0 = p.value("t0_s", 0.0);
+      const bool miss = p.value("miss6", false);
+      std::string key = id + " " + fmt("%.1f", t0);
+      std::transform(key.begin(), key.end(), key.begin(),
+                     [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+      h << "<figure data-key=\"" << esc(key) << "\" data-miss=\"" << (miss ? 1 : 0)
+        << "\"><a href=\"" << esc(file) << "\"><img src=\"" << esc(file) << "\" alt=\"" << esc(id)
+        << "\"></a><figcaption>" << esc(id) << " at " << fmt("%.1f", t0) << " s";
+      if (p.contains("min_fde6")) {
+        h << ": minFDE6 " << fmt("%.2f", p["min_fde6"].get<double>()) << " m"
+          << (miss ? " <span class=\"miss\">miss</span>" : "");
+      }
+      h << "</figcaption></figure>\n";
+    }
+    h << "</div>\n";
+  }
+  h << "</body></html>\n";
+  write_file_atomic((run_dir / "report.html").string(), h.str());
+}
+
+}  // namespace lgt::scenarios
