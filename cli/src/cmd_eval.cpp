@@ -88,10 +88,14 @@ class Networks {
 std::string turn_class(const predictor::Sample& s) {
   const int h = s.horizon_steps();
   if (h < 2) return "stationary";
-  const Eigen::Vector2d end(s.future[2 * (h - 1)], s.future[2 * (h - 1) + 1]);
+  const auto point = [&](int k) {  // the future's k-th point (k = -1: the origin, t0)
+    if (k < 0) return Eigen::Vector2d(Eigen::Vector2d::Zero());
+    const auto i = 2 * static_cast<std::size_t>(k);
+    return Eigen::Vector2d(s.future[i], s.future[i + 1]);
+  };
+  const Eigen::Vector2d end = point(h - 1);
   for (int k = h - 2; k >= -1; --k) {
-    const Eigen::Vector2d p =
-        k < 0 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(s.future[2 * k], s.future[2 * k + 1]);
+    const Eigen::Vector2d p = point(k);
     const Eigen::Vector2d d = end - p;
     if (d.norm() < 1.0) continue;
     constexpr double kTurnRad = 45.0 * 3.14159265358979323846 / 180.0;

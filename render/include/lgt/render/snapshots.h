@@ -45,8 +45,8 @@ class SnapshotWriter {
   std::filesystem::path write(const maps::LaneGraph& graph, const ForecastScene& scene);
 
   // Writes index.html, index.md and index.json (atomically) listing every picture written
-  // so far, in time order: picture, vehicle, t0, minADE6, minFDE6, MR. Call at the end of the run (or
-  // whenever; it is rewritten each time).
+  // so far, in time order: picture, vehicle, t0, minADE6, minFDE6, MR. Call at the end of the run
+  // (or whenever; it is rewritten each time).
   void write_index(const std::string& title = "lgt forecast snapshots") const;
 
   // One vehicle's pictures in time order as an animation (see encode_animation); returns
