@@ -484,7 +484,7 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     result.samples_per_s = result.samples_seen / std::max(result.elapsed_s, 1e-9);
     // The best checkpoint is chosen by brier-minFDE6 (AV2's ranking metric): it asks for
     // good modes and a confident, right probability on the best one.
-    const bool improved = !val_set.empty() && st.val_b_min_fde6 < best_fde;
+    const bool improved = !val_set.empty() && !result.interrupted && st.val_b_min_fde6 < best_fde;
     if (improved) best_fde = st.val_b_min_fde6;
 
     nlohmann::json state;

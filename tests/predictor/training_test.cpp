@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <atomic>
 #include <filesystem>
 
 #include "lgt/maps/builder.h"
@@ -117,6 +118,37 @@ TEST_F(Training, InitStartsFromTheWeightsWithAFreshClock) {
   f.resume = false;
   f.init = (dir_ / "none.pt").string();
   EXPECT_THROW(train_lgt(f, data, data), InputError);
+}
+
+TEST_F(Training, AStopSavesTheEpochSoFarWithoutValidationOrANewBest) {
+  const auto data = tiny_set();
+  auto o = tiny_options((dir_ / "stopped.pt").string());
+  o.batch_size = 2;  // 4 batches an epoch
+  o.log_every = 1;
+  std::atomic<int> stop{0};
+  o.stop = &stop;
+  int batches = 0;
+  o.log = [&](const std::string& line) {
+    if (line.rfind("epoch 1 batch", 0) == 0 && ++batches == 2) stop = 15;  // a SIGTERM
+  };
+  const auto r = train_lgt(o, data, data);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.epochs_done, 1);
+  EXPECT_EQ(r.samples_seen, 4u);  // two batches of two
+  ASSERT_EQ(r.history.size(), 1u);
+  EXPECT_EQ(r.history[0].val_count, 0u);  // no validation: the save comes at once
+  EXPECT_TRUE(fs::exists(o.checkpoint));
+  // A partial epoch is not a best: nothing was measured.
+  EXPECT_FALSE(fs::exists(dir_ / "stopped.best.pt"));
+  // --resume continues from it and validates the next epoch.
+  stop = 0;
+  o.resume = true;
+  o.epochs = 2;
+  const auto next = train_lgt(o, data, data);
+  EXPECT_FALSE(next.interrupted);
+  EXPECT_EQ(next.epochs_done, 2);
+  EXPECT_GT(next.history.back().val_count, 0u);
+  EXPECT_TRUE(fs::exists(dir_ / "stopped.best.pt"));
 }
 
 // A tiny dataset from a real network (an OpenStreetMap extract with randomTrips demand,
