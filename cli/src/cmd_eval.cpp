@@ -332,9 +332,8 @@ void add(CLI::App& app) {
       "baselines, in the paper's Table I columns (b-minFDE6, minADE6, minFDE6, MR6, minADE1,\n"
       "minFDE1, MR1; Argoverse 2 definitions, miss = minFDE > 2 m), overall, by scenario, by\n"
       "vehicle class and by manoeuvre (turn_left / turn_right / straight / stationary, from\n"
-      "the true future's heading change). Baselines see the scene rebuilt from the sample (target "
-      "lane, speed,\n"
-      "histories) and the scenario's lane graph.");
+      "the true future's heading change). Baselines see the scene rebuilt from the sample\n"
+      "(target lane, speed, histories) and the scenario's lane graph.");
   cmd->add_option("data", a->data, "shards or folders (default data/lgt/test)")
       ->capture_default_str();
   cmd->add_option("-m,--model", a->model, "LGT checkpoint (default: the shipped one)");

@@ -2,7 +2,7 @@
 """train_interrupted.py LGT SUMOCFG OUT: `lgt train` stopped by SIGTERM.
 
 The run saves what it trained (no validation, at once), exits 143, and `--resume` accepts
-the checkpoint it left. A tiny dataset is collected first (the scenario's first 60 s).
+the checkpoint it left; `lgt eval` grades the shards with it (by manoeuvre too). A tiny dataset is collected first (the scenario's first 60 s).
 """
 import os
 import shutil
@@ -44,4 +44,15 @@ r = subprocess.run(train + ["--resume", "--epochs", "100000", "--max-minutes", "
                    capture_output=True, text=True, timeout=300)
 assert r.returncode == 0, (r.returncode, r.stderr[-2000:])
 assert "resume: " in r.stderr, r.stderr[-2000:]
+# The shards evaluate (open loop), by manoeuvre too, with the checkpoint left behind.
+ev = os.path.join(out, "eval.json")
+r = subprocess.run([lgt, "eval", os.path.join(data, "train"), "-m", ckpt, "-p", "lgt,lane,cv",
+                    "-q", "--json", ev], capture_output=True, text=True, timeout=300)
+assert r.returncode == 0, (r.returncode, r.stderr[-2000:])
+assert "by manoeuvre" in r.stdout, r.stdout
+import json
+report = json.load(open(ev))
+for name in ("lgt", "lane", "cv"):
+    by = report["predictors"][name]["by_maneuver"]
+    assert sum(v["count"] for v in by.values()) == report["manifest"]["samples"], by
 print("interrupted training ok")
