@@ -79,11 +79,12 @@ void DriveController::on_step(const SceneSnapshot& snapshot) {
       if (plans_.count(d.id) == 0) continue;  // only while placed (SUMO drives it otherwise)
       const double reach = d.length_m + d.width_m;
       for (const VehicleState& o : snapshot.vehicles) {
-        if (&o == &d || (plans_.count(o.id) > 0 && o.id < d.id)) continue;  // a placed pair once
+        if (&o == &d) continue;
+        // Distance first: the placed-pair lookup and the box test only for close pairs.
         const double r = reach + o.length_m + o.width_m;
-        if ((o.center_m - d.center_m).squaredNorm() > r * r / 4 || !boxes_overlap(d, o)) {
-          continue;
-        }
+        if ((o.center_m - d.center_m).squaredNorm() > r * r / 4) continue;
+        if (plans_.count(o.id) > 0 && o.id < d.id) continue;  // a placed pair once
+        if (!boxes_overlap(d, o)) continue;
         std::string key = d.id + "|" + o.id;
         if (contact_.count(key) == 0) {
           ++counts_.overlaps;
