@@ -84,9 +84,9 @@ Town make_town() {
   std::uniform_int_distribution<std::size_t> pick(0, n - 1);
   for (int v = 0; v < 150; ++v) {
     const LaneSegment& s = segs[pick(rng)];
-    lgt::sim::VehicleState st;
+    lgt::core::VehicleState st;
     st.id = "veh" + std::to_string(v);
-    st.cls = static_cast<lgt::sim::AgentClass>(v % 7 == 0 ? 2 : v % 11 == 0 ? 1 : 0);
+    st.cls = static_cast<lgt::core::AgentClass>(v % 7 == 0 ? 2 : v % 11 == 0 ? 1 : 0);
     st.center_m = s.centerline[4];
     const Point2 d = s.centerline[9] - s.centerline[0];
     st.heading_rad = std::atan2(d.y(), d.x());
@@ -106,7 +106,7 @@ Town make_town() {
     t.scene.modes.push_back(m);
     t.scene.probabilities.push_back(0.3 / (k + 1));
   }
-  t.scene.metrics = ForecastMetrics{0.8, 1.6, 2.1, false, 1.0, 2.2, true};
+  t.scene.metrics = lgt::core::ForecastScore{0.8, 1.6, 2.1, false, 1.0, 2.2, true, 0.3, 0};
   t.graph = lgt::maps::LaneGraph(std::move(segs), {}, false);
   return t;
 }

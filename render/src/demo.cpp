@@ -86,9 +86,9 @@ ForecastScene demo_scene() {
   sc.title = "demo@12.0";
   sc.time_s = 12.0;
   sc.target_id = "veh0";
-  auto vehicle = [](const char* id, sim::AgentClass cls, const Point2& c, double heading,
+  auto vehicle = [](const char* id, core::AgentClass cls, const Point2& c, double heading,
                     double len, double wid) {
-    sim::VehicleState v;
+    core::VehicleState v;
     v.id = id;
     v.cls = cls;
     v.center_m = c;
@@ -99,11 +99,12 @@ ForecastScene demo_scene() {
     v.velocity_mps = 10.0 * Point2(std::cos(heading), std::sin(heading));
     return v;
   };
-  sc.vehicles.push_back(vehicle("veh0", sim::AgentClass::kCar, {-20, -1.6}, 0.0, 4.6, 1.9));
-  sc.vehicles.push_back(vehicle("veh1", sim::AgentClass::kTruck, {-38, -4.8}, 0.0, 9.0, 2.5));
-  sc.vehicles.push_back(vehicle("veh2", sim::AgentClass::kBus, {-8, 1.6}, M_PI, 12.0, 2.55));
-  sc.vehicles.push_back(vehicle("veh3", sim::AgentClass::kBicycle, {12, -40}, -M_PI / 2, 1.8, 0.7));
-  sc.vehicles.push_back(vehicle("veh4", sim::AgentClass::kCar, {30, -4.8}, 0.0, 4.4, 1.8));
+  sc.vehicles.push_back(vehicle("veh0", core::AgentClass::kCar, {-20, -1.6}, 0.0, 4.6, 1.9));
+  sc.vehicles.push_back(vehicle("veh1", core::AgentClass::kTruck, {-38, -4.8}, 0.0, 9.0, 2.5));
+  sc.vehicles.push_back(vehicle("veh2", core::AgentClass::kBus, {-8, 1.6}, M_PI, 12.0, 2.55));
+  sc.vehicles.push_back(
+      vehicle("veh3", core::AgentClass::kBicycle, {12, -40}, -M_PI / 2, 1.8, 0.7));
+  sc.vehicles.push_back(vehicle("veh4", core::AgentClass::kCar, {30, -4.8}, 0.0, 4.4, 1.8));
   for (int i = 0; i <= 49; ++i) sc.history.emplace_back(-45.0 + 25.0 * i / 49.0, -1.6);
   for (int i = 1; i <= 60; ++i) sc.truth.emplace_back(-20.0 + 1.0 * i, -1.6);
   auto mode = [](auto f) {
@@ -123,7 +124,8 @@ ForecastScene demo_scene() {
   }));
   sc.modes.push_back(mode([](double t) { return Point2(-20 + 4.0 * t, -1.6); }));
   sc.probabilities = {0.41, 0.22, 0.14, 0.11, 0.08, 0.04};
-  sc.metrics = ForecastMetrics{0.62, 1.15, 1.15 + 0.59 * 0.59, false, 0.62, 1.15, false};
+  sc.metrics =
+      core::ForecastScore{0.62, 1.15, 1.15 + 0.59 * 0.59, false, 0.62, 1.15, false, 0.41, 0};
   return sc;
 }
 

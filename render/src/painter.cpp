@@ -256,12 +256,12 @@ bool Painter::signals(const maps::LaneGraph& graph, const ForecastScene& scene) 
   bool drawn = false;
   // Green first, red last: where strokes of one approach overlap, red stays visible.
   for (const auto aspect :
-       {sim::SignalAspect::kGreen, sim::SignalAspect::kAmber, sim::SignalAspect::kRed}) {
-    const Rgba color = aspect == sim::SignalAspect::kRed     ? palette::kSignalRed
-                       : aspect == sim::SignalAspect::kAmber ? palette::kSignalAmber
+       {core::SignalAspect::kGreen, core::SignalAspect::kAmber, core::SignalAspect::kRed}) {
+    const Rgba color = aspect == core::SignalAspect::kRed     ? palette::kSignalRed
+                       : aspect == core::SignalAspect::kAmber ? palette::kSignalAmber
                                                              : palette::kSignalGreen;
     for (std::size_t k = 0; k < n; ++k) {
-      if (sim::signal_aspect(scene.signal_states[k]) != aspect) continue;
+      if (core::signal_aspect(scene.signal_states[k]) != aspect) continue;
       const auto& pieces = graph.pieces_of(lanes[k]);
       if (pieces.empty()) continue;
       const bool junction = !lanes[k].empty() && lanes[k][0] == ':';
@@ -290,7 +290,7 @@ bool Painter::signals(const maps::LaneGraph& graph, const ForecastScene& scene) 
 }
 
 void Painter::vehicles(const ForecastScene& scene, bool target_only, bool skip_target) {
-  for (const sim::VehicleState& v : scene.vehicles) {
+  for (const core::VehicleState& v : scene.vehicles) {
     const bool is_target = !scene.target_id.empty() && v.id == scene.target_id;
     if ((target_only && !is_target) || (skip_target && is_target)) continue;
     // Boxes keep a minimum on-screen size so that far views still show every vehicle.
@@ -342,7 +342,7 @@ void Painter::vehicles(const ForecastScene& scene, bool target_only, bool skip_t
 
 void Painter::trajectories(const ForecastScene& scene, const Layers& layers) {
   if (!layers.trajectories) return;
-  const sim::VehicleState* target = nullptr;
+  const core::VehicleState* target = nullptr;
   for (const auto& v : scene.vehicles) {
     if (v.id == scene.target_id) target = &v;
   }
@@ -545,7 +545,7 @@ void Painter::panel(const std::vector<Row>& rows, bool bottom, bool right) {
 void Painter::forecast_header(const ForecastScene& scene) {
   std::vector<Row> rows;
   std::string first;
-  const sim::VehicleState* target = nullptr;
+  const core::VehicleState* target = nullptr;
   for (const auto& v : scene.vehicles) {
     if (v.id == scene.target_id) target = &v;
   }
@@ -557,7 +557,7 @@ void Painter::forecast_header(const ForecastScene& scene) {
   first += "t0 = " + fmt("%.1f s", scene.time_s);
   rows.push_back({first, Swatch::kNone, palette::kText, {}, 0});
   if (scene.metrics) {
-    const ForecastMetrics& mt = *scene.metrics;
+    const core::ForecastScore& mt = *scene.metrics;
     rows.push_back({"minADE6 " + fmt("%.2f m", mt.min_ade6) + "   minFDE6 " +
                         fmt("%.2f m", mt.min_fde6) + (mt.miss6 ? "   miss" : "   hit"),
                     Swatch::kNone,
@@ -624,11 +624,11 @@ void Painter::forecast_legend(const ForecastScene& scene, bool signals_drawn) {
          {},
          1});
   }
-  bool seen[sim::kNumAgentClasses] = {};
+  bool seen[core::kNumAgentClasses] = {};
   for (const auto& v : scene.vehicles) seen[static_cast<int>(v.cls)] = true;
-  for (int c = 0; c < sim::kNumAgentClasses; ++c) {
+  for (int c = 0; c < core::kNumAgentClasses; ++c) {
     if (!seen[c]) continue;
-    const auto cls = static_cast<sim::AgentClass>(c);
+    const auto cls = static_cast<core::AgentClass>(c);
     rows.push_back({class_name(cls), Swatch::kBox, class_color(cls), palette::kOutline, 1});
   }
   bool any_driven = false;

@@ -16,37 +16,37 @@
 
 namespace lgt::render {
 
-Rgba class_color(sim::AgentClass c) {
+Rgba class_color(core::AgentClass c) {
   switch (c) {
-    case sim::AgentClass::kCar:
+    case core::AgentClass::kCar:
       return rgb(0xF28E2B);  // orange
-    case sim::AgentClass::kBus:
+    case core::AgentClass::kBus:
       return rgb(0x9C5FB5);  // purple
-    case sim::AgentClass::kTruck:
+    case core::AgentClass::kTruck:
       return rgb(0x8C6239);  // brown
-    case sim::AgentClass::kMotorcycle:
+    case core::AgentClass::kMotorcycle:
       return rgb(0xE377C2);  // pink
-    case sim::AgentClass::kBicycle:
+    case core::AgentClass::kBicycle:
       return rgb(0x17BECF);  // cyan
-    case sim::AgentClass::kOther:
+    case core::AgentClass::kOther:
       return rgb(0x8C8C8C);  // grey
   }
   return rgb(0x8C8C8C);
 }
 
-const char* class_name(sim::AgentClass c) {
+const char* class_name(core::AgentClass c) {
   switch (c) {
-    case sim::AgentClass::kCar:
+    case core::AgentClass::kCar:
       return "car";
-    case sim::AgentClass::kBus:
+    case core::AgentClass::kBus:
       return "bus";
-    case sim::AgentClass::kTruck:
+    case core::AgentClass::kTruck:
       return "truck";
-    case sim::AgentClass::kMotorcycle:
+    case core::AgentClass::kMotorcycle:
       return "motorcycle";
-    case sim::AgentClass::kBicycle:
+    case core::AgentClass::kBicycle:
       return "bicycle";
-    case sim::AgentClass::kOther:
+    case core::AgentClass::kOther:
       return "other";
   }
   return "other";

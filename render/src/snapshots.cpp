@@ -12,11 +12,11 @@
 #include <sstream>
 #include <thread>
 
+#include "lgt/core/html.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 #include "lgt/render/context.h"
 #include "lgt/render/png.h"
-#include "lgt/sim/metrics.h"
 
 namespace lgt::render {
 namespace {
@@ -29,28 +29,7 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        o += "&amp;";
-        break;
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      default:
-        o += c;
-    }
-  }
-  return o;
-}
+using core::html_escape;
 
 std::string md_escape(const std::string& s) {
   std::string o;
@@ -375,7 +354,7 @@ std::vector<ForecastScene> SnapshotSelector::offer(ForecastScene scene) {
 }
 
 bool SnapshotSelector::may_select(double min_fde6) const {
-  if (policy_.misses_only && !(min_fde6 > sim::kMissThresholdM)) return false;
+  if (policy_.misses_only && !(min_fde6 > core::kMissThresholdM)) return false;
   if (policy_.worst_k == 0 || worst_.size() < policy_.worst_k) return true;
   return min_fde6 > fde_of(worst_.front());
 }

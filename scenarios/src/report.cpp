@@ -13,7 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "lgt/core/html.h"
 #include "lgt/core/metric_keys.h"
+#include "lgt/core/run_files.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 #include "lgt/scenarios/plot.h"
@@ -24,28 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string esc(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+using core::html_escape;
 
 std::string fmt(const char* f, double v) {
   char buf[64];
@@ -70,61 +51,10 @@ json read_json(const fs::path& p) {
   }
 }
 
-// The columns of graded.csv the report needs, per row.
-struct GradedRow {
-  double t0_s = 0.0;
-  double min_fde6 = 0.0, min_fde1 = 0.0;
-  bool miss6 = false;
-};
-
-std::vector<GradedRow> read_graded(const fs::path& p) {
-  std::vector<GradedRow> out;
-  std::ifstream f(p);
-  if (!f) return out;
-  std::string line;
-  if (!std::getline(f, line)) return out;
-  const auto split = [](const std::string& s) {
-    std::vector<std::string> v;
-    std::stringstream ss(s);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) v.push_back(cell);
-    return v;
-  };
-  const auto header = split(line);
-  const auto col = [&](const char* name) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) {
-      throw InputError(p.string() + ":1: no column '" + name + "' in the header");
-    }
-    return static_cast<std::size_t>(it - header.begin());
-  };
-  const std::size_t id = col("scenario_id"), track = col("track_id"), fde6 = col("min_fde6"),
-                    fde1 = col("min_fde1"), miss6 = col("miss6");
-  std::size_t n = 1;
-  while (std::getline(f, line)) {
-    ++n;
-    if (line.empty()) continue;
-    const auto cells = split(line);
-    if (cells.size() < header.size()) {
-      throw InputError(p.string() + ":" + std::to_string(n) + ": " + std::to_string(cells.size()) +
-                       " fields, the header has " + std::to_string(header.size()));
-    }
-    // A track id holding commas widens the row: the columns after it shift.
-    const std::size_t shift = cells.size() - header.size();
-    const auto at = [&](std::size_t c) { return cells[c > track ? c + shift : c]; };
-    try {
-      GradedRow r;
-      const std::string sid = at(id);
-      r.t0_s = std::stod(sid.substr(sid.rfind('@') + 1));
-      r.min_fde6 = std::stod(at(fde6));
-      r.min_fde1 = std::stod(at(fde1));
-      r.miss6 = at(miss6) == "1";
-      out.push_back(r);
-    } catch (const std::exception&) {
-      throw InputError(p.string() + ":" + std::to_string(n) + ": not a graded row: " + line);
-    }
-  }
-  return out;
+// graded.csv's rows; none when the run graded nothing (the file may then be absent).
+std::vector<core::GradedRow> read_graded(const fs::path& p) {
+  if (!fs::exists(p)) return {};
+  return core::read_graded_csv(p);
 }
 
 LineChart chart(const char* title, const char* x_label, const char* y_label) {
@@ -143,7 +73,7 @@ void write_chart(const fs::path& path, const std::vector<LineChart>& charts) {
 }
 
 // minFDE6 and minFDE1 of the forecasts made in each time bin (about 30 bins over the run).
-LineChart over_time(const std::vector<GradedRow>& rows) {
+LineChart over_time(const std::vector<core::GradedRow>& rows) {
   LineChart c = chart("error of the forecasts made at t0", "t0 (s, simulated)", "metres");
   if (rows.empty()) return c;
   double t_max = 0.0;
@@ -152,8 +82,8 @@ LineChart over_time(const std::vector<GradedRow>& rows) {
   std::map<long, std::array<double, 3>> sums;  // bin -> (fde6, fde1, n)
   for (const auto& r : rows) {
     auto& s = sums[static_cast<long>(r.t0_s / bin)];
-    s[0] += r.min_fde6;
-    s[1] += r.min_fde1;
+    s[0] += r.score.min_fde6;
+    s[1] += r.score.min_fde1;
     s[2] += 1.0;
   }
   Series f6{"minFDE6", {}, {}}, f1{"minFDE1", {}, {}};
@@ -219,7 +149,7 @@ LineChart calibration(const json& metrics) {
 }
 
 void metric_rows(std::ostringstream& h, const std::string& label, const json& m) {
-  h << "<tr><td>" << esc(label) << "</td><td>" << m.value("count", 0) << "</td>";
+  h << "<tr><td>" << html_escape(label) << "</td><td>" << m.value("count", 0) << "</td>";
   for (const auto& k : core::metric::kForecast) {
     h << "<td>" << value(m, k.key, std::string(k.unit).empty()) << "</td>";
   }
@@ -286,10 +216,11 @@ void write_run_report(const fs::path& run_dir) {
   const std::string scenario = man.value("scenario", std::string("run"));
   const std::string predictor = man.value("predictor", std::string("?"));
   std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << esc(scenario) << " - "
-    << esc(predictor) << "</title><style>" << kStyle << "</style><script>" << kScript
-    << "</script></head><body>\n";
-  h << "<h1>" << esc(scenario) << " &mdash; " << esc(predictor) << "</h1>\n<p class=\"meta\">";
+  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << html_escape(scenario)
+    << " - " << html_escape(predictor) << "</title><style>" << kStyle << "</style><script>"
+    << kScript << "</script></head><body>\n";
+  h << "<h1>" << html_escape(scenario) << " &mdash; " << html_escape(predictor)
+    << "</h1>\n<p class=\"meta\">";
   const auto meta = [&](const char* label, const char* key) {
     if (!man.contains(key) || man[key].is_null()) return;
     const json& v = man[key];
@@ -297,7 +228,7 @@ void write_run_report(const fs::path& run_dir) {
     const std::string text = v.is_string()         ? v.get<std::string>()
                              : v.is_number_float() ? fmt("%.1f", v.get<double>())
                                                    : v.dump();
-    h << label << ": " << esc(text) << " &middot; ";
+    h << label << ": " << html_escape(text) << " &middot; ";
   };
   meta("seed", "seed");
   meta("scale", "scale");
@@ -307,7 +238,7 @@ void write_run_report(const fs::path& run_dir) {
   meta("model", "model");
   meta("started (UTC)", "started_utc");
   meta("lgt", "git_revision");
-  h << "<br>" << esc(man.value("command", std::string())) << "</p>\n";
+  h << "<br>" << html_escape(man.value("command", std::string())) << "</p>\n";
   if (man.value("interrupted", false)) {
     h << "<p class=\"miss\">Interrupted: the numbers cover what was graded before the "
          "signal.</p>\n";
@@ -339,7 +270,7 @@ void write_run_report(const fs::path& run_dir) {
   if (!un.empty()) {
     h << "<h3>Not graded</h3>\n<table><tr><th>cause</th><th>forecasts</th></tr>\n";
     for (const auto& [cause, n] : un.items()) {
-      h << "<tr><td>" << esc(cause) << "</td><td>" << n.dump() << "</td></tr>\n";
+      h << "<tr><td>" << html_escape(cause) << "</td><td>" << n.dump() << "</td></tr>\n";
     }
     h << "</table>\n";
   }
@@ -381,9 +312,10 @@ void write_run_report(const fs::path& run_dir) {
       std::string key = id + " " + fmt("%.1f", t0);
       std::transform(key.begin(), key.end(), key.begin(),
                      [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-      h << "<figure data-key=\"" << esc(key) << "\" data-miss=\"" << (miss ? 1 : 0)
-        << "\"><a href=\"" << esc(file) << "\"><img src=\"" << esc(file) << "\" alt=\"" << esc(id)
-        << "\"></a><figcaption>" << esc(id) << " at " << fmt("%.1f", t0) << " s";
+      h << "<figure data-key=\"" << html_escape(key) << "\" data-miss=\"" << (miss ? 1 : 0)
+        << "\"><a href=\"" << html_escape(file) << "\"><img src=\"" << html_escape(file)
+        << "\" alt=\"" << html_escape(id) << "\"></a><figcaption>" << html_escape(id) << " at "
+        << fmt("%.1f", t0) << " s";
       if (p.contains("min_fde6")) {
         h << ": minFDE6 " << fmt("%.2f", p["min_fde6"].get<double>()) << " m"
           << (miss ? " <span class=\"miss\">miss</span>" : "");

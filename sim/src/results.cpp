@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "lgt/core/metric_keys.h"
+#include "lgt/core/run_files.h"
 #include "lgt/maps/error.h"
 
 namespace lgt::sim {
@@ -21,80 +22,26 @@ void put(std::ostream& os, double v) {
   os << buf;
 }
 
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : line) {
-    if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else if (c != '\r') {
-      cur.push_back(c);
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-
-double parse_double(const std::string& s, const std::string& where) {
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) {
-    throw InputError(where + ": '" + s + "' is not a number");
-  }
-  return v;
-}
-
 // A coordinate beyond this (10,000 km) is not a position in any SUMO network: distances
 // between such points lose every digit or overflow.
 constexpr double kMaxCoordinateM = 1e7;
 
-double parse_coordinate(const std::string& s, const std::string& where) {
-  const double v = parse_double(s, where);
+double parse_coordinate(std::string_view s, const std::string& where) {
+  const double v = core::csv_number(s, where);
   if (std::abs(v) > kMaxCoordinateM) {
-    throw InputError(where + ": coordinate '" + s + "' is outside -1e7..1e7 m");
+    throw InputError(where + ": coordinate '" + std::string(s) + "' is outside -1e7..1e7 m");
   }
   return v;
 }
 
-std::vector<Eigen::Vector2d> parse_points(const std::vector<std::string>& cols, std::size_t first,
-                                          const std::string& where) {
+std::vector<Eigen::Vector2d> parse_points(const std::vector<std::string_view>& cols,
+                                          std::size_t first, const std::string& where) {
   std::vector<Eigen::Vector2d> pts(kHorizonSteps);
   for (std::size_t t = 0; t < pts.size(); ++t) {
     pts[t] = {parse_coordinate(cols[first + 2 * t], where),
               parse_coordinate(cols[first + 2 * t + 1], where)};
   }
   return pts;
-}
-
-// The header a reader expects: `leading` columns, then x_1,y_1,...,x_60,y_60 when `with_xy`.
-std::vector<std::string> expected_header(std::vector<std::string> leading, bool with_xy) {
-  if (with_xy) {
-    for (int t = 1; t <= kHorizonSteps; ++t) {
-      leading.push_back("x_" + std::to_string(t));
-      leading.push_back("y_" + std::to_string(t));
-    }
-  }
-  return leading;
-}
-
-// Line 1 must be the header: a file without one would silently lose its first row.
-// `prefix_only`: the file may have further columns after the expected ones.
-void check_header(const std::string& line, const std::vector<std::string>& want,
-                  const std::string& file, bool prefix_only = false) {
-  const auto cols = split_csv(line);
-  for (std::size_t i = 0; i < want.size(); ++i) {
-    if (i >= cols.size() || cols[i] != want[i]) {
-      throw InputError(file + ":1: header column " + std::to_string(i + 1) + " is '" +
-                       (i < cols.size() ? cols[i] : std::string()) + "', expected '" + want[i] +
-                       "' (the first line must be the header " + want[0] + "," + want[1] +
-                       ",...; docs/formats.md)");
-    }
-  }
-  if (!prefix_only && cols.size() != want.size()) {
-    throw InputError(file + ":1: header has " + std::to_string(cols.size()) +
-                     " columns, expected " + std::to_string(want.size()));
-  }
 }
 
 // "12.3" of "<scenario>@12.3" (tracks.csv writes its times the same way).
@@ -110,42 +57,29 @@ std::map<ForecastKey, Eigen::Vector2d> read_origins(const std::string& tracks_cs
                                                     const std::vector<ForecastKey>& wanted) {
   std::map<std::pair<std::string, std::string>, std::vector<std::string>> by_time;  // t0, id
   for (const auto& key : wanted) by_time[{t0_text_of(key.first), key.second}].push_back(key.first);
-  std::ifstream in(tracks_csv);
-  if (!in) throw InputError(tracks_csv + ": cannot open tracks file");
+  // Only the positions are needed: time_s,track_id,class,x,y and anything after them.
+  const auto& all = core::tracks_columns();
+  core::CsvReader in(tracks_csv, {all.begin(), all.begin() + 5}, core::CsvReader::Header::kPrefix,
+                     "cannot open tracks file");
   std::map<ForecastKey, Eigen::Vector2d> out;
-  std::string line;
-  std::size_t n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (n == 1) {
-      check_header(line, {"time_s", "track_id", "class", "x", "y"}, tracks_csv, true);
-      continue;
-    }
-    if (line.empty()) continue;
-    const std::string where = tracks_csv + ":" + std::to_string(n);
-    const auto cols = split_csv(line);
+  while (in.next()) {
+    const auto& cols = in.fields();
     if (cols.size() < 5) {
-      throw InputError(where + ": expected time_s,track_id,class,x,y,..., found " +
+      throw InputError(in.where() + ": expected time_s,track_id,class,x,y,..., found " +
                        std::to_string(cols.size()) + " columns");
     }
-    const auto it = by_time.find({cols[0], cols[1]});
+    const auto it = by_time.find({std::string(cols[0]), std::string(cols[1])});
     if (it == by_time.end()) continue;
+    const std::string where = in.where();
     const Eigen::Vector2d p(parse_coordinate(cols[3], where), parse_coordinate(cols[4], where));
-    for (const auto& scenario_id : it->second) out[{scenario_id, cols[1]}] = p;
+    for (const auto& scenario_id : it->second) out[{scenario_id, std::string(cols[1])}] = p;
   }
-  if (n == 0) throw InputError(tracks_csv + ": empty file (no header)");
   for (const auto& key : wanted) {
     if (out.count(key) == 0) {
       throw InputError(tracks_csv + ": no state of track " + key.second + " at t0 of " + key.first);
     }
   }
   return out;
-}
-
-double t0_of(const std::string& scenario_id) {
-  const auto at = scenario_id.rfind('@');
-  if (at == std::string::npos) return 0.0;
-  return std::strtod(scenario_id.c_str() + at + 1, nullptr);
 }
 
 }  // namespace
@@ -248,10 +182,7 @@ nlohmann::json to_json(const RunMetrics& m) {
   return j;
 }
 
-void write_graded_header(std::ostream& os) {
-  os << "scenario_id,track_id,class,maneuver,min_ade6,min_fde6,miss6,brier_min_fde6,min_ade1,"
-        "min_fde1,miss1,p_best\n";
-}
+void write_graded_header(std::ostream& os) { os << core::csv_header_line(core::graded_columns()); }
 
 void write_graded_row(std::ostream& os, const GradedForecast& g) {
   const auto& s = g.score;
@@ -271,11 +202,6 @@ void write_graded_row(std::ostream& os, const GradedForecast& g) {
   os << '\n';
 }
 
-static void write_xy_header(std::ostream& os) {
-  for (int t = 1; t <= kHorizonSteps; ++t) os << ",x_" << t << ",y_" << t;
-  os << '\n';
-}
-
 static void write_xy(std::ostream& os, const std::vector<Eigen::Vector2d>& pts) {
   for (const auto& p : pts) {
     os << ',';
@@ -287,8 +213,7 @@ static void write_xy(std::ostream& os, const std::vector<Eigen::Vector2d>& pts) 
 }
 
 void write_forecast_header(std::ostream& os) {
-  os << "scenario_id,track_id,probability";
-  write_xy_header(os);
+  os << core::csv_header_line(core::forecast_columns());
 }
 
 void write_forecast_rows(std::ostream& os, const std::string& scenario_id, const Forecast& f) {
@@ -300,10 +225,7 @@ void write_forecast_rows(std::ostream& os, const std::string& scenario_id, const
   }
 }
 
-void write_truth_header(std::ostream& os) {
-  os << "scenario_id,track_id,class,maneuver";
-  write_xy_header(os);
-}
+void write_truth_header(std::ostream& os) { os << core::csv_header_line(core::truth_columns()); }
 
 void write_truth_row(std::ostream& os, const GradedForecast& g) {
   os << g.scenario_id << ',' << g.forecast.vehicle_id << ',' << to_string(g.cls) << ','
@@ -311,9 +233,7 @@ void write_truth_row(std::ostream& os, const GradedForecast& g) {
   write_xy(os, g.truth);
 }
 
-void write_tracks_header(std::ostream& os) {
-  os << "time_s,track_id,class,x,y,heading_rad,length_m,width_m,lane_id\n";
-}
+void write_tracks_header(std::ostream& os) { os << core::csv_header_line(core::tracks_columns()); }
 
 void write_tracks_rows(std::ostream& os, const SceneSnapshot& s) {
   char t[32];
@@ -343,70 +263,44 @@ ExternalScoreResult score_files(const std::string& forecasts_csv, const std::str
   };
   std::map<std::pair<std::string, std::string>, Truth> truth;
   {
-    std::ifstream in(truth_csv);
-    if (!in) throw InputError(truth_csv + ": cannot open truth file");
-    std::string line;
-    std::size_t n = 0;
-    const std::size_t want = 4 + 2 * kHorizonSteps;
-    const auto header = expected_header({"scenario_id", "track_id", "class", "maneuver"}, true);
-    while (std::getline(in, line)) {
-      ++n;
-      if (n == 1) {
-        check_header(line, header, truth_csv);
-        continue;
-      }
-      if (line.empty()) continue;
-      const std::string where = truth_csv + ":" + std::to_string(n);
-      const auto cols = split_csv(line);
-      if (cols.size() != want) {
-        throw InputError(where + ": expected " + std::to_string(want) + " columns, found " +
-                         std::to_string(cols.size()));
-      }
+    core::CsvReader in(truth_csv, core::truth_columns(), core::CsvReader::Header::kExact,
+                       "cannot open truth file");
+    while (in.next()) {
+      in.expect_fields(core::truth_columns().size());
+      const auto& cols = in.fields();
+      const std::string where = in.where();
       Truth t;
       if (!agent_class_from_string(cols[2], &t.cls)) {
-        throw InputError(where + ": unknown class '" + cols[2] + "'");
+        throw InputError(where + ": unknown class '" + std::string(cols[2]) + "'");
       }
-      if (!maneuver_from_string(cols[3], &t.maneuver)) {
-        throw InputError(where + ": unknown maneuver '" + cols[3] + "'");
+      if (!maneuver_from_string(std::string(cols[3]), &t.maneuver)) {
+        throw InputError(where + ": unknown maneuver '" + std::string(cols[3]) + "'");
       }
       t.pts = parse_points(cols, 4, where);
-      if (!truth.emplace(std::make_pair(cols[0], cols[1]), std::move(t)).second) {
-        throw InputError(where + ": duplicate truth for " + cols[0] + " track " + cols[1]);
+      ForecastKey key{std::string(cols[0]), std::string(cols[1])};
+      if (!truth.emplace(key, std::move(t)).second) {
+        throw InputError(where + ": duplicate truth for " + key.first + " track " + key.second);
       }
     }
-    if (n == 0) throw InputError(truth_csv + ": empty file (no header)");
   }
 
   std::map<std::pair<std::string, std::string>, Forecast> forecasts;
   std::map<ForecastKey, std::vector<std::size_t>> mode_lines;  // each mode's line
   {
-    std::ifstream in(forecasts_csv);
-    if (!in) throw InputError(forecasts_csv + ": cannot open forecasts file");
-    std::string line;
-    std::size_t n = 0;
-    const std::size_t want = 3 + 2 * kHorizonSteps;
-    const auto header = expected_header({"scenario_id", "track_id", "probability"}, true);
+    core::CsvReader in(forecasts_csv, core::forecast_columns(), core::CsvReader::Header::kExact,
+                       "cannot open forecasts file");
     ForecastKey last_key;
-    while (std::getline(in, line)) {
-      ++n;
-      if (n == 1) {
-        check_header(line, header, forecasts_csv);
-        continue;
-      }
-      if (line.empty()) continue;
-      const std::string where = forecasts_csv + ":" + std::to_string(n);
-      const auto cols = split_csv(line);
-      if (cols.size() != want) {
-        throw InputError(where + ": expected " + std::to_string(want) + " columns, found " +
-                         std::to_string(cols.size()));
-      }
+    while (in.next()) {
+      in.expect_fields(core::forecast_columns().size());
+      const auto& cols = in.fields();
+      const std::string where = in.where();
       // A forecast's rows come together: the same forecast again after another one is a
       // second copy (a file concatenated twice, a rerun appended), never more modes.
       // (Identical rows within one block are allowed: a predictor may repeat a mode.)
-      const ForecastKey key{cols[0], cols[1]};
+      ForecastKey key{std::string(cols[0]), std::string(cols[1])};
       if (key != last_key) {
         if (const auto seen = mode_lines.find(key); seen != mode_lines.end()) {
-          throw InputError(where + ": " + cols[0] + " track " + cols[1] +
+          throw InputError(where + ": " + key.first + " track " + key.second +
                            " already has rows from line " + std::to_string(seen->second.front()) +
                            " (a duplicate forecast: each forecast's rows come together)");
         }
@@ -414,15 +308,15 @@ ExternalScoreResult score_files(const std::string& forecasts_csv, const std::str
       }
       auto& lines = mode_lines[key];
       auto& f = forecasts[key];
-      f.vehicle_id = cols[1];
-      f.time_s = t0_of(cols[0]);
-      const double p = parse_double(cols[2], where);
+      f.vehicle_id = key.second;
+      const double t0 = core::scenario_time(key.first);
+      f.time_s = std::isfinite(t0) ? t0 : 0.0;
+      const double p = core::csv_number(cols[2], where);
       if (p < 0.0) throw InputError(where + ": negative probability");
-      lines.push_back(n);
+      lines.push_back(in.line_number());
       f.probabilities.push_back(p);
       f.modes.push_back(parse_points(cols, 3, where));
     }
-    if (n == 0) throw InputError(forecasts_csv + ": empty file (no header)");
   }
 
   std::map<ForecastKey, Eigen::Vector2d> origins;

@@ -47,16 +47,6 @@ bool maneuver_from_string(const std::string& s, Maneuver* out) {
   return false;
 }
 
-bool agent_class_from_string(const std::string& s, AgentClass* out) {
-  for (int i = 0; i < kNumAgentClasses; ++i) {
-    if (s == to_string(static_cast<AgentClass>(i))) {
-      *out = static_cast<AgentClass>(i);
-      return true;
-    }
-  }
-  return false;
-}
-
 const char* to_string(Unscorable u) {
   switch (u) {
     case Unscorable::kLeftNetwork:

@@ -4,37 +4,6 @@
 
 namespace lgt::sim {
 
-const char* to_string(AgentClass c) {
-  switch (c) {
-    case AgentClass::kCar:
-      return "car";
-    case AgentClass::kBus:
-      return "bus";
-    case AgentClass::kTruck:
-      return "truck";
-    case AgentClass::kMotorcycle:
-      return "motorcycle";
-    case AgentClass::kBicycle:
-      return "bicycle";
-    case AgentClass::kOther:
-      return "other";
-  }
-  return "other";
-}
-
-AgentClass agent_class_from_sumo(const std::string& vclass) {
-  if (vclass == "passenger" || vclass == "private" || vclass == "taxi" || vclass == "evehicle" ||
-      vclass == "emergency" || vclass == "authority" || vclass == "army" || vclass == "vip" ||
-      vclass == "custom1" || vclass == "custom2") {
-    return AgentClass::kCar;
-  }
-  if (vclass == "bus" || vclass == "coach") return AgentClass::kBus;
-  if (vclass == "truck" || vclass == "trailer" || vclass == "delivery") return AgentClass::kTruck;
-  if (vclass == "motorcycle" || vclass == "moped") return AgentClass::kMotorcycle;
-  if (vclass == "bicycle") return AgentClass::kBicycle;
-  return AgentClass::kOther;
-}
-
 void History::push(const SceneSnapshot& snapshot) {
   // One hash lookup per vehicle: buffers not touched at this step belong to vehicles that
   // are gone and are dropped after the pass.

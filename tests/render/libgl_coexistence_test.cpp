@@ -17,7 +17,7 @@ TEST(LibGlCoexistence, RendersEvenWithLibGlLoadedFirst) {
   Layers layers;
   layers.header = layers.legend = false;
   const Image img = r.render(g, sc, view, layers);
-  EXPECT_EQ(img.at(64, 64), class_color(sim::AgentClass::kCar));
+  EXPECT_EQ(img.at(64, 64), class_color(core::AgentClass::kCar));
 }
 
 }  // namespace

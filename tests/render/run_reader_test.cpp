@@ -32,7 +32,7 @@ class RunFolder : public ::testing::Test {
     put("forecasts.csv", hdr + "\n" + "demo@1.0,a,0.7" + xy(0, 0) + "\n" + "demo@1.0,a,0.3" +
                              xy(0, 3) + "\n" + "demo@1.0,b,1.0" + xy(50, 0) + "\n" +
                              "demo@2.0,a,1.0" + xy(1, 0) + "\n");
-    put("truth.csv", "scenario_id,track_id,class,maneuver" + hdr.substr(33) + "\n" +
+    put("truth.csv", "scenario_id,track_id,class,maneuver" + hdr.substr(32) + "\n" +
                          "demo@1.0,a,car,keep_lane" + xy(0, 0.5) + "\n");
     put("graded.csv",
         "scenario_id,track_id,class,maneuver,min_ade6,min_fde6,miss6,brier_min_fde6,min_ade1,min_"
@@ -110,6 +110,18 @@ TEST_F(RunFolder, MissingFolderOrFileIsNamed) {
             std::string::npos);
   fs::remove(dir_ / "tracks.csv");
   EXPECT_NE(error_of("a", 1.0).find("tracks.csv"), std::string::npos);
+}
+
+TEST_F(RunFolder, MalformedRowsAndHeadersAreNamedByFileAndLine) {
+  put("tracks.csv", "time_s,track_id,class,x,y\n0.0,a,car,1,2\n");
+  EXPECT_NE(error_of("a", 1.0).find("tracks.csv:1: header column 6"), std::string::npos)
+      << error_of("a", 1.0);
+  put("graded.csv",
+      "scenario_id,track_id,class,maneuver,min_ade6,min_fde6,miss6,brier_min_fde6,min_ade1,min_"
+      "fde1,miss1,p_best\n"
+      "demo@1.0,a,car,keep_lane,0.5,half,0,0.59,0.5,0.5,0,0.7\n");
+  EXPECT_NE(error_of("a", 1.0).find("graded.csv:2: 'half' is not a number"), std::string::npos)
+      << error_of("a", 1.0);
 }
 
 TEST_F(RunFolder, MissingNetFileIsNamed) {

@@ -57,7 +57,7 @@ TEST(SceneRenderer, VehicleBoxHasItsClassColourAtItsPosition) {
   // With everything drawn, the target box lies on top of its own trajectories.
   const View view = r.view_of(ViewKind::kTarget, g, sc, 120.0);
   const Image img = r.render(g, sc, view);
-  EXPECT_EQ(img.at(256, 256), class_color(sim::AgentClass::kCar));
+  EXPECT_EQ(img.at(256, 256), class_color(core::AgentClass::kCar));
 }
 
 TEST(SceneRenderer, ADrivenVehicleIsRingedInTheDrivenColour) {
@@ -66,7 +66,7 @@ TEST(SceneRenderer, ADrivenVehicleIsRingedInTheDrivenColour) {
   auto sc = demo_scene();
   ASSERT_GE(sc.vehicles.size(), 2u);
   const View view = r.view_of(ViewKind::kScene, g, sc, 120.0);
-  const auto ringed = [&](const sim::VehicleState& v, const Image& img) {
+  const auto ringed = [&](const core::VehicleState& v, const Image& img) {
     // Pixels of the driven colour within 4 m of the box centre.
     const Eigen::Vector2d c = view.to_pixel(v.center_m);
     const int reach = static_cast<int>(std::ceil(4.0 * view.px_per_m()));
@@ -82,7 +82,7 @@ TEST(SceneRenderer, ADrivenVehicleIsRingedInTheDrivenColour) {
   };
   const Image plain = r.render(g, sc, view, nothing_but_vehicles());
   for (const auto& v : sc.vehicles) EXPECT_EQ(ringed(v, plain), 0u) << v.id;
-  const sim::VehicleState& driven = sc.vehicles[1];
+  const core::VehicleState& driven = sc.vehicles[1];
   sc.driven_ids = {driven.id};
   const Image img = r.render(g, sc, view, nothing_but_vehicles());
   EXPECT_GT(ringed(driven, img), 20u);
@@ -105,16 +105,16 @@ TEST(SceneRenderer, ImageIsNotUpsideDownOrMirrored) {
   SceneRenderer r(200, 200);
   const maps::LaneGraph empty;
   ForecastScene sc;
-  sim::VehicleState v;
+  core::VehicleState v;
   v.id = "north";
-  v.cls = sim::AgentClass::kBus;
+  v.cls = core::AgentClass::kBus;
   v.center_m = {30.0, 30.0};  // north-east of the centre
   sc.vehicles.push_back(v);
   const View view = View::centered({0.0, 0.0}, M_PI / 2.0, 100.0, 200, 200);  // north up, 2 px/m
   const Image img = r.render(empty, sc, view, nothing_but_vehicles());
   EXPECT_GT(count_not(img, palette::kBackground, 0, 100), 0u);
   EXPECT_EQ(count_not(img, palette::kBackground, 100, 200), 0u);
-  EXPECT_EQ(img.at(160, 40), class_color(sim::AgentClass::kBus));  // right half, top half
+  EXPECT_EQ(img.at(160, 40), class_color(core::AgentClass::kBus));  // right half, top half
   EXPECT_EQ(img.at(40, 40), palette::kBackground);
 }
 
@@ -123,24 +123,24 @@ TEST(SceneRenderer, TargetViewPutsTheHeadingUp) {
   const maps::LaneGraph empty;
   ForecastScene sc;
   sc.target_id = "t";
-  sim::VehicleState t;
+  core::VehicleState t;
   t.id = "t";
   t.center_m = {100.0, 50.0};
   t.heading_rad = M_PI;  // driving west
-  sim::VehicleState ahead = t;
+  core::VehicleState ahead = t;
   ahead.id = "ahead";
-  ahead.cls = sim::AgentClass::kTruck;
+  ahead.cls = core::AgentClass::kTruck;
   ahead.center_m = {85.0, 50.0};  // 15 m west: ahead of the target
-  sim::VehicleState left = t;
+  core::VehicleState left = t;
   left.id = "left";
-  left.cls = sim::AgentClass::kBicycle;
+  left.cls = core::AgentClass::kBicycle;
   left.center_m = {100.0, 40.0};  // 10 m south: on the target's left when it drives west
   sc.vehicles = {t, ahead, left};
   const View view = r.view_of(ViewKind::kTarget, empty, sc, 50.0);  // 4 px/m
   const Image img = r.render(empty, sc, view, nothing_but_vehicles());
-  EXPECT_EQ(img.at(100, 100), class_color(sim::AgentClass::kCar));
-  EXPECT_EQ(img.at(100, 40), class_color(sim::AgentClass::kTruck));
-  EXPECT_EQ(img.at(60, 100), class_color(sim::AgentClass::kBicycle));
+  EXPECT_EQ(img.at(100, 100), class_color(core::AgentClass::kCar));
+  EXPECT_EQ(img.at(100, 40), class_color(core::AgentClass::kTruck));
+  EXPECT_EQ(img.at(60, 100), class_color(core::AgentClass::kBicycle));
 }
 
 TEST(SceneRenderer, TextIsDrawn) {

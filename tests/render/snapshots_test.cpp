@@ -11,7 +11,6 @@
 #include "lgt/maps/error.h"
 #include "lgt/render/demo.h"
 #include "lgt/render/png.h"
-#include "lgt/sim/metrics.h"
 
 namespace lgt::render {
 namespace {
@@ -22,7 +21,7 @@ ForecastScene graded(const std::string& id, double t0, double fde) {
   ForecastScene s;
   s.target_id = id;
   s.time_s = t0;
-  ForecastMetrics m;
+  core::ForecastScore m;
   m.min_fde6 = fde;
   m.miss6 = fde > 2.0;
   s.metrics = m;
@@ -89,23 +88,6 @@ TEST(SnapshotSelector, MaySelectPrunesGradesThatCanNeverMakeTheCut) {
   EXPECT_FALSE(m.may_select(2.0));  // a miss is strictly above 2 m
   EXPECT_TRUE(m.may_select(2.01));
   EXPECT_TRUE(SnapshotSelector(SnapshotPolicy{}).may_select(0.0));
-}
-
-TEST(SnapshotSelector, ToMetricsCopiesTheScoreFields) {
-  sim::ForecastScore score;
-  score.min_ade6 = 1;
-  score.min_fde6 = 2;
-  score.brier_min_fde6 = 3;
-  score.miss6 = true;
-  score.min_ade1 = 4;
-  score.min_fde1 = 5;
-  score.miss1 = false;
-  const ForecastMetrics m = to_metrics(score);
-  EXPECT_EQ(m.min_fde6, 2);
-  EXPECT_EQ(m.brier_min_fde6, 3);
-  EXPECT_TRUE(m.miss6);
-  EXPECT_EQ(m.min_fde1, 5);
-  EXPECT_FALSE(m.miss1);
 }
 
 TEST(SnapshotWriter, WritesPicturesAndBothIndexes) {

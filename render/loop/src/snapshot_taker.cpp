@@ -55,7 +55,7 @@ void SnapshotTaker::on_graded(const sim::GradedForecast& g) {
   if (!selector_.may_select(g.score.min_fde6)) return;
   auto scene =
       make_forecast_scene(g.forecast.vehicle_id, g.forecast.time_s, *k.vehicles, k.history, g.truth,
-                          g.forecast.modes, g.forecast.probabilities, to_metrics(g.score));
+                          g.forecast.modes, g.forecast.probabilities, g.score);
   scene.title = g.scenario_id;
   scene.signal_lanes = std::move(k.signal_lanes);
   scene.signal_states = std::move(k.signal_states);

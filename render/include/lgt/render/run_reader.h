@@ -24,7 +24,4 @@ struct RecordedForecast {
 RecordedForecast load_recorded_forecast(const std::filesystem::path& run_dir,
                                         const std::string& vehicle_id, double time_s);
 
-// AgentClass from the class names the results files use (car, bus, ...); kOther if unknown.
-sim::AgentClass agent_class_from_name(const std::string& name);
-
 }  // namespace lgt::render

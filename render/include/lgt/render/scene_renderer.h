@@ -16,17 +16,18 @@
 #include <string>
 #include <vector>
 
+#include "lgt/core/forecast.h"
+#include "lgt/core/scene.h"
 #include "lgt/maps/lane_graph.h"
 #include "lgt/render/context.h"
 #include "lgt/render/image.h"
 #include "lgt/render/view.h"
-#include "lgt/sim/snapshot.h"
 
 namespace lgt::render {
 
 // ---- palette (fixed; documented in render/README.md) ----
-Rgba class_color(sim::AgentClass c);  // car orange, bus purple, truck brown, ...
-const char* class_name(sim::AgentClass c);
+Rgba class_color(core::AgentClass c);  // car orange, bus purple, truck brown, ...
+const char* class_name(core::AgentClass c);
 namespace palette {
 inline constexpr Rgba kBackground = rgb(0xF4F4F1);
 inline constexpr Rgba kRoad = rgb(0xBDC2CA);
@@ -53,28 +54,20 @@ inline constexpr Rgba kSignalGreen = rgb(0x7BC043);
 
 inline constexpr const char* kDefaultFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
-// The grade of the forecast (mirrors sim::ForecastScore; graded.csv columns).
-struct ForecastMetrics {
-  double min_ade6 = 0.0, min_fde6 = 0.0, brier_min_fde6 = 0.0;
-  bool miss6 = false;
-  double min_ade1 = 0.0, min_fde1 = 0.0;
-  bool miss1 = false;
-};
-
 // Everything one forecast picture shows. World frame, metres, box centres.
 struct ForecastScene {
   std::string title;      // e.g. the scenario id "<scenario>@<t0>"; may be empty
   double time_s = 0.0;    // t0
   std::string target_id;  // the forecast vehicle; empty: no target (a plain traffic picture)
-  std::vector<sim::VehicleState> vehicles;          // every vehicle at t0 (the target among them)
+  std::vector<core::VehicleState> vehicles;         // every vehicle at t0 (the target among them)
   std::vector<Eigen::Vector2d> history;             // target centres, oldest first, ending at t0
   std::vector<Eigen::Vector2d> truth;               // t0 + 0.1 s ... (empty: unknown)
   std::vector<std::vector<Eigen::Vector2d>> modes;  // predicted futures, t0 + 0.1 s ...
   std::vector<double> probabilities;                // one per mode (any scale, >= 0)
-  std::optional<ForecastMetrics> metrics;           // absent: "not graded"
+  std::optional<core::ForecastScore> metrics;       // absent: "not graded"
   // Vehicles the predictor drives (lgt run --drive*): outlined in palette::kDriven.
   std::vector<std::string> driven_ids;
-  // Traffic lights at t0, as in sim::SceneSnapshot (lane of each signalised link, SUMO's
+  // Traffic lights at t0, as in core::SceneSnapshot (lane of each signalised link, SUMO's
   // state letter); none when signal_lanes is null.
   std::shared_ptr<const std::vector<std::string>> signal_lanes;
   std::string signal_states;

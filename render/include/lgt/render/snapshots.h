@@ -24,7 +24,7 @@ struct SnapshotOptions {
 struct SnapshotRecord {
   std::string vehicle_id;
   double time_s = 0.0;
-  std::optional<ForecastMetrics> metrics;
+  std::optional<core::ForecastScore> metrics;
   std::string file;  // name inside the snapshots folder
 };
 
@@ -111,12 +111,12 @@ class BackgroundSnapshotWriter {
 // probabilities, and its grade (absent if not graded).
 template <class HistoryPoints>
 ForecastScene make_forecast_scene(const std::string& target_id, double t0_s,
-                                  std::vector<sim::VehicleState> vehicles,
-                                  const HistoryPoints& history,  // any range of sim::HistoryPoint
+                                  std::vector<core::VehicleState> vehicles,
+                                  const HistoryPoints& history,  // any range of core::HistoryPoint
                                   std::vector<Eigen::Vector2d> truth,
                                   std::vector<std::vector<Eigen::Vector2d>> modes,
                                   std::vector<double> probabilities,
-                                  std::optional<ForecastMetrics> metrics) {
+                                  std::optional<core::ForecastScore> metrics) {
   ForecastScene s;
   s.target_id = target_id;
   s.time_s = t0_s;
@@ -127,12 +127,6 @@ ForecastScene make_forecast_scene(const std::string& target_id, double t0_s,
   s.probabilities = std::move(probabilities);
   s.metrics = metrics;
   return s;
-}
-
-// ForecastMetrics from sim::ForecastScore (or anything with the same member names).
-template <class Score>
-ForecastMetrics to_metrics(const Score& s) {
-  return {s.min_ade6, s.min_fde6, s.brier_min_fde6, s.miss6, s.min_ade1, s.min_fde1, s.miss1};
 }
 
 // Which graded forecasts get a picture. All set criteria must hold:

@@ -6,9 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "lgt/core/forecast.h"
+
 namespace lgt::sim {
 
-inline constexpr double kMissThresholdM = 2.0;  // a miss is minFDE strictly above 2 m
+using core::kMissThresholdM;                    // a miss is minFDE strictly above 2 m
 inline constexpr std::size_t kGradedModes = 6;  // K of the AV2 metrics
 // A forecast point farther than this from its truth point (1000 km) is not a forecast in
 // the truth's frame: grading it would give an infinite or meaningless mean.
@@ -18,15 +20,7 @@ inline constexpr double kMaxDisplacementM = 1e6;
 // first. The modes the metrics grade.
 std::vector<int> ranked_modes(const std::vector<double>& probabilities, std::size_t k);
 
-// The grade of one forecast against its truth.
-struct ForecastScore {
-  double min_ade6 = 0.0, min_fde6 = 0.0, brier_min_fde6 = 0.0;
-  bool miss6 = false;
-  double min_ade1 = 0.0, min_fde1 = 0.0;
-  bool miss1 = false;
-  double p_best = 0.0;  // renormalised probability of the min-FDE mode among the top 6
-  int best_mode = -1;   // index (into the input modes) of the min-FDE mode
-};
+using core::ForecastScore;  // the grade of one forecast against its truth
 
 // AV2 conventions: keep the top-K modes by probability (ties: lower index first),
 // renormalise their probabilities to sum to 1, pick the mode with the smallest final

@@ -28,7 +28,6 @@ enum class Maneuver : std::uint8_t {
 inline constexpr int kNumManeuvers = 5;
 const char* to_string(Maneuver m);
 bool maneuver_from_string(const std::string& s, Maneuver* out);
-bool agent_class_from_string(const std::string& s, AgentClass* out);
 
 // Why a forecast could not be graded.
 // kDriven: the predictor drove the vehicle (LoopOptions::drive), so its own forecasts would

@@ -1,0 +1,82 @@
+// The CSV files of a run folder (docs/formats.md) in one place: their columns, the one way
+// they are split and their numbers parsed, a reader that checks the header and names
+// file:line in every error, and graded.csv read back into its value type. sim writes and
+// scores these files, render draws from them, scenarios reports them.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lgt/core/forecast.h"
+#include "lgt/core/scene.h"
+
+namespace lgt::core {
+
+// Columns, in file order. forecasts.csv and truth.csv end in x_1,y_1,...,x_60,y_60.
+const std::vector<std::string>& graded_columns();    // scenario_id,track_id,class,maneuver,...
+const std::vector<std::string>& forecast_columns();  // scenario_id,track_id,probability,x_1,...
+const std::vector<std::string>& truth_columns();     // scenario_id,track_id,class,maneuver,x_1,...
+const std::vector<std::string>& tracks_columns();    // time_s,track_id,class,x,y,...,lane_id
+// The header line of a file: its columns joined by commas, with the newline.
+std::string csv_header_line(const std::vector<std::string>& columns);
+
+// lgt's CSV has no quoting: SUMO ids hold no commas, quotes or blanks. Fields are views
+// into `line`; a trailing '\r' is dropped.
+void split_csv(std::string_view line, std::vector<std::string_view>& fields);
+// A finite number, all of `text`; else InputError "<where>: '<text>' is not a number".
+double csv_number(std::string_view text, const std::string& where);
+// t0 of a scenario id "<scenario>@<t0>", or NaN when it has none.
+double scenario_time(std::string_view scenario_id);
+
+// Reads a CSV file row by row after checking its header (line 1: a file without one would
+// silently lose its first row). Every error is an InputError naming file:line.
+class CsvReader {
+ public:
+  enum class Header {
+    kExact,   // exactly the expected columns
+    kPrefix,  // the expected columns first, any after them
+    kNamed,   // every expected column somewhere (column(name) finds it)
+  };
+  // `missing` is said after "<file>: " when the file does not exist (default "cannot open").
+  CsvReader(std::filesystem::path file, const std::vector<std::string>& columns,
+            Header match = Header::kExact, const std::string& missing = "cannot open");
+  // The next non-empty line; false at the end. fields() splits it on first use, so a
+  // caller that filters on line() does not pay for splitting what it skips.
+  bool next();
+  const std::string& line() const { return line_; }
+  const std::vector<std::string_view>& fields();
+  std::size_t line_number() const { return line_number_; }
+  std::string where() const;  // "<file>:<line>"
+  // The index of a column of the header (kNamed readers; the others know their order).
+  std::size_t column(const std::string& name) const;
+  std::size_t header_size() const { return header_.size(); }
+  double number(std::size_t field);
+  // Throws unless the row has exactly `n` fields.
+  void expect_fields(std::size_t n);
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  std::filesystem::path file_;
+  std::ifstream in_;
+  std::string line_;
+  std::vector<std::string> header_;
+  std::vector<std::string_view> fields_;
+  bool split_ = false;
+  std::size_t line_number_ = 0;
+};
+
+// One row of graded.csv.
+struct GradedRow {
+  std::string scenario_id, track_id;
+  AgentClass cls = AgentClass::kOther;
+  std::string maneuver;
+  double t0_s = 0.0;    // from the scenario id
+  ForecastScore score;  // best_mode is not in the file: -1
+};
+// Every row of a graded.csv, in file order.
+std::vector<GradedRow> read_graded_csv(const std::filesystem::path& file);
+
+}  // namespace lgt::core
