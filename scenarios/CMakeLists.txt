@@ -1,3 +1,3 @@
 # lgt_scenarios: suite manifests, the process pool `lgt suite` runs on, suite summaries,
-# result comparison and the density plot (libpng).
-lgt_library(scenarios PUBLIC lgt::maps nlohmann_json::nlohmann_json PRIVATE PNG::PNG)
+# result comparison, run reports and their charts (drawn on render's CPU canvas).
+lgt_library(scenarios PUBLIC lgt::maps nlohmann_json::nlohmann_json PRIVATE lgt::render)

@@ -113,4 +113,35 @@ float FontAtlas::draw(Batch& batch, const std::string& text, float x, float y, i
   return px;
 }
 
+void FontAtlas::rasterize(const std::string& text, int size,
+                          const std::function<void(int, int, float)>& plot) const {
+  float px = 0.0f;
+  float py = std::round(ascent(size));  // the baseline, the line's top at v = 0
+  for (unsigned char ch : text) {
+    const int i =
+        (ch >= kFirstChar && ch < kFirstChar + kNumChars) ? ch - kFirstChar : '?' - kFirstChar;
+    stbtt_aligned_quad q;
+    stbtt_GetPackedQuad(baked_->chars[size].data(), width_, height_, i, &px, &py, &q, 0);
+    if (ch == ' ' || q.x1 <= q.x0 || q.y1 <= q.y0) continue;
+    // Each covered pixel samples the (2x2 oversampled) atlas bilinearly at its centre.
+    for (int v = static_cast<int>(std::floor(q.y0)); v < static_cast<int>(std::ceil(q.y1)); ++v) {
+      for (int u = static_cast<int>(std::floor(q.x0)); u < static_cast<int>(std::ceil(q.x1)); ++u) {
+        const float fu = (u + 0.5f - q.x0) / (q.x1 - q.x0), fv = (v + 0.5f - q.y0) / (q.y1 - q.y0);
+        if (fu < 0.0f || fu > 1.0f || fv < 0.0f || fv > 1.0f) continue;
+        const float ax = (q.s0 + fu * (q.s1 - q.s0)) * width_ - 0.5f;
+        const float ay = (q.t0 + fv * (q.t1 - q.t0)) * height_ - 0.5f;
+        const int x0 = static_cast<int>(std::floor(ax)), y0 = static_cast<int>(std::floor(ay));
+        const float wx = ax - x0, wy = ay - y0;
+        const auto at = [&](int x, int y) {
+          if (x < 0 || y < 0 || x >= width_ || y >= height_) return 0.0f;
+          return pixels_[static_cast<std::size_t>(y) * width_ + x] / 255.0f;
+        };
+        const float c = (1 - wy) * ((1 - wx) * at(x0, y0) + wx * at(x0 + 1, y0)) +
+                        wy * ((1 - wx) * at(x0, y0 + 1) + wx * at(x0 + 1, y0 + 1));
+        if (c > 0.0f) plot(u, v, c);
+      }
+    }
+  }
+}
+
 }  // namespace lgt::render::internal

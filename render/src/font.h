@@ -2,6 +2,7 @@
 // drawn with bilinear filtering), plus a white corner that untextured shapes sample.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,10 @@ class FontAtlas {
   float descent(int size) const;  // pixels below the baseline (positive)
   // Draws the text with its baseline starting at (x, y), y down. Returns the end x.
   float draw(Batch& batch, const std::string& text, float x, float y, int size, Rgba color) const;
+  // The same glyphs on the CPU: calls plot(u, v, coverage in 0..1) for every pixel the text
+  // covers, in text-local pixels (u right from the start, v down from the top of the line).
+  void rasterize(const std::string& text, int size,
+                 const std::function<void(int u, int v, float coverage)>& plot) const;
 
  private:
   struct Baked;

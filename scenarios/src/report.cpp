@@ -1,7 +1,5 @@
 #include "lgt/scenarios/report.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -67,9 +65,7 @@ LineChart chart(const char* title, const char* x_label, const char* y_label) {
 
 // Charts go to a temporary name first: a reader never sees half a PNG.
 void write_chart(const fs::path& path, const std::vector<LineChart>& charts) {
-  const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
-  write_line_charts_png(tmp.string(), charts, 620, 400);
-  fs::rename(tmp, path);
+  write_line_charts_png(path.string(), charts, 620, 400);  // atomic
 }
 
 // minFDE6 and minFDE1 of the forecasts made in each time bin (about 30 bins over the run).

@@ -1,5 +1,5 @@
 lgt_test(render_test
-  SOURCES scene_renderer_test.cpp png_test.cpp run_reader_test.cpp snapshots_test.cpp
+  SOURCES scene_renderer_test.cpp png_test.cpp run_reader_test.cpp snapshots_test.cpp canvas_test.cpp
   LIBS lgt::render)
 
 # Linked with libGL first (kept even if unused): the situation inside the lgt executable.

@@ -1,8 +1,8 @@
 # scenarios/ tests: manifests, summaries and comparison through the public headers, then
 # `lgt suite` / `lgt compare` / `lgt run` on real scenarios.
 lgt_test(scenarios_unit_test NO_CLI
-  SOURCES manifest_test.cpp suite_test.cpp compare_test.cpp
-  LIBS lgt::scenarios)
+  SOURCES manifest_test.cpp suite_test.cpp compare_test.cpp plot_test.cpp
+  LIBS lgt::scenarios lgt::render)
 
 if(NOT TARGET lgt)
   return()

@@ -1,6 +1,6 @@
-// A small self-contained line-chart rasteriser (libpng, a built-in 5x7 bitmap font): axes,
-// ticks with labels, one polyline with markers per series, a legend. For suite plots;
-// nothing here needs a display or OpenGL.
+// Line and bar charts for suite and run reports: axes, ticks with labels, one polyline with
+// markers (or bars) per series, a legend. Drawn on the CPU into render's Canvas and written
+// by render's PNG writer (atomic); nothing here needs a display, OpenGL or OSMesa.
 #pragma once
 
 #include <string>
@@ -25,7 +25,7 @@ struct LineChart {
 };
 
 // Draws the charts side by side, each panel_width x panel_height pixels, and writes an
-// RGB PNG. Throws lgt::Error when the file cannot be written.
+// RGB PNG atomically. Throws lgt::InputError when the file cannot be written.
 void write_line_charts_png(const std::string& path, const std::vector<LineChart>& charts,
                            int panel_width = 520, int panel_height = 380);
 
