@@ -1,8 +1,6 @@
 // lgt train: train the LGT model on dataset shards written by `lgt collect`.
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -30,58 +28,6 @@ struct TrainArgs {
   predictor::TrainOptions options;
 };
 
-// Deterministic per-sample subsampling (the same samples on every run and resume).
-bool keep(const predictor::Sample& s, double fraction) {
-  if (fraction >= 1.0) return true;
-  const std::string key = s.meta.scenario + "|" + std::to_string(s.meta.seed) + "|" +
-                          std::to_string(s.meta.scale) + "|" + std::to_string(s.meta.time_s) + "|" +
-                          s.meta.vehicle_id;
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : key) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  h ^= h >> 33;
-  h *= 0xff51afd7ed558ccdull;
-  h ^= h >> 33;
-  return static_cast<double>(h >> 11) / 9007199254740992.0 < fraction;
-}
-
-// A shard keeps `fraction` of its samples, or fewer so that about `per_shard` remain (0 =
-// no cap): one busy network or dense run does not outweigh the others.
-std::vector<predictor::Sample> load(const std::vector<std::string>& paths, const char* what,
-                                    predictor::FeatureOptions* features, std::size_t max_samples,
-                                    double fraction, std::size_t per_shard,
-                                    const std::atomic<int>& stop) {
-  std::vector<predictor::Sample> out;
-  bool first = true;
-  for (const auto& p : paths) {
-    for (const auto& shard : predictor::find_shards(p)) {
-      if (stop.load() != 0) return out;  // a signal: the caller stops
-      predictor::ShardInfo info;
-      auto samples = predictor::read_shard(shard, &info);
-      const std::string fo = predictor::to_json_string(info.features);
-      if (first && features != nullptr) *features = info.features;
-      if (features != nullptr && fo != predictor::to_json_string(*features)) {
-        throw InputError(shard + ": built with other feature options than the first shard (" + fo +
-                         ")");
-      }
-      first = false;
-      double f = fraction;
-      if (per_shard > 0 && !samples.empty()) {
-        f = std::min(f, static_cast<double>(per_shard) / static_cast<double>(samples.size()));
-      }
-      for (auto& s : samples) {
-        if (max_samples > 0 && out.size() >= max_samples) break;
-        if (keep(s, f)) out.push_back(std::move(s));
-      }
-      std::fprintf(stderr, "train: %s %s: %zu samples (total %zu)\n", what, shard.c_str(),
-                   samples.size(), out.size());
-    }
-  }
-  return out;
-}
-
 int run(TrainArgs& a) {
   auto& o = a.options;
   if (!a.data.empty()) {
@@ -99,11 +45,12 @@ int run(TrainArgs& a) {
   o.stop = &guard.flag();
   const auto t0 = std::chrono::steady_clock::now();
   predictor::FeatureOptions features;
-  if (!(a.keep_fraction > 0.0) || a.keep_fraction > 1.0) {
-    throw InputError("train: --keep-fraction must be in (0, 1]");
-  }
-  const auto train = load(a.train, "train", &features, a.max_train_samples, a.keep_fraction,
-                          a.max_per_shard, guard.flag());
+  predictor::ShardLoadOptions lo;
+  lo.max_samples = a.max_train_samples;
+  lo.fraction = a.keep_fraction;
+  lo.per_shard = a.max_per_shard;
+  lo.stop = &guard.flag();
+  const auto train = predictor::load_shards(a.train, lo, &features);
   predictor::FeatureOptions val_features = features;
   // Validation uses a --max-val-samples subset: keep about twice that, spread evenly over
   // the shards, instead of holding every validation sample in memory.
@@ -111,8 +58,12 @@ int run(TrainArgs& a) {
   for (const auto& p : a.val) val_shards += predictor::find_shards(p).size();
   const std::size_t val_cap =
       val_shards == 0 ? 0 : std::max<std::size_t>(1, 2 * o.max_val_samples / val_shards);
+  predictor::ShardLoadOptions vo;
+  vo.per_shard = val_cap;
+  vo.what = "val";
+  vo.stop = &guard.flag();
   const auto val = a.val.empty() ? std::vector<predictor::Sample>{}
-                                 : load(a.val, "val", &val_features, 0, 1.0, val_cap, guard.flag());
+                                 : predictor::load_shards(a.val, vo, &val_features);
   if (guard.signal() != 0) {
     std::fprintf(stderr, "lgt train: %s while loading: nothing trained, %s untouched\n",
                  signal_name(guard.signal()), o.checkpoint.c_str());

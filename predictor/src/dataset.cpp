@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -487,6 +489,56 @@ ReconstructedScene reconstruct_scene(const Sample& s) {
     if (t == T - 1) out.snapshot = std::move(snap);
   }
   out.truth_world = truth_world(s);
+  return out;
+}
+
+bool keep_sample(const Sample& s, double fraction) {
+  if (fraction >= 1.0) return true;
+  const std::string key = s.meta.scenario + "|" + std::to_string(s.meta.seed) + "|" +
+                          std::to_string(s.meta.scale) + "|" + std::to_string(s.meta.time_s) + "|" +
+                          s.meta.vehicle_id;
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a, then a murmur finaliser
+  for (unsigned char c : key) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdull;
+  h ^= h >> 33;
+  return static_cast<double>(h >> 11) / 9007199254740992.0 < fraction;
+}
+
+std::vector<Sample> load_shards(const std::vector<std::string>& paths, const ShardLoadOptions& o,
+                                FeatureOptions* features) {
+  if (!(o.fraction > 0.0) || o.fraction > 1.0) {
+    throw InputError("train: --keep-fraction must be in (0, 1]");
+  }
+  std::vector<Sample> out;
+  bool first = true;
+  for (const auto& p : paths) {
+    for (const auto& shard : find_shards(p)) {
+      if (o.stop != nullptr && o.stop->load() != 0) return out;  // a signal: the caller stops
+      ShardInfo info;
+      auto samples = read_shard(shard, &info);
+      const std::string fo = to_json_string(info.features);
+      if (first && features != nullptr) *features = info.features;
+      if (features != nullptr && fo != to_json_string(*features)) {
+        throw InputError(shard + ": built with other feature options than the first shard (" + fo +
+                         ")");
+      }
+      first = false;
+      double f = o.fraction;
+      if (o.per_shard > 0 && !samples.empty()) {
+        f = std::min(f, static_cast<double>(o.per_shard) / static_cast<double>(samples.size()));
+      }
+      for (auto& s : samples) {
+        if (o.max_samples > 0 && out.size() >= o.max_samples) break;
+        if (keep_sample(s, f)) out.push_back(std::move(s));
+      }
+      std::fprintf(stderr, "train: %s %s: %zu samples (total %zu)\n", o.what, shard.c_str(),
+                   samples.size(), out.size());
+    }
+  }
   return out;
 }
 

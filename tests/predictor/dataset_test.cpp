@@ -10,6 +10,7 @@
 
 #include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
+#include "lgt/predictor/evaluate.h"
 #include "synthetic.h"
 
 namespace lgt::predictor {
@@ -94,6 +95,45 @@ TEST_F(Shards, BrokenShardsGiveAClearInputError) {
 
 // The collector: one sample per vehicle per second once 6 s of future are known; a vehicle
 // that leaves before that is dropped and counted.
+TEST_F(Shards, LoadKeepsTheSameFractionOfEachShardEveryTimeAndCapsPerShard) {
+  std::vector<Sample> a, b;
+  for (unsigned i = 0; i < 200; ++i) a.push_back(test::synthetic_sample(i, 2, 2, 1));
+  for (unsigned i = 200; i < 260; ++i) b.push_back(test::synthetic_sample(i, 2, 2, 1));
+  write_shard(path("a.lgtds"), a, FeatureOptions{}, "train");
+  write_shard(path("b.lgtds"), b, FeatureOptions{}, "train");
+  ShardLoadOptions o;
+  o.fraction = 0.5;
+  FeatureOptions features;
+  const auto half = load_shards({dir_.string()}, o, &features);
+  EXPECT_GT(half.size(), 90u);  // about 130 of 260 by the per-sample draw
+  EXPECT_LT(half.size(), 170u);
+  const auto again = load_shards({dir_.string()}, o, nullptr);
+  ASSERT_EQ(again.size(), half.size());
+  for (std::size_t i = 0; i < half.size(); ++i) {
+    EXPECT_EQ(again[i].meta.vehicle_id, half[i].meta.vehicle_id);
+    EXPECT_TRUE(keep_sample(half[i], 0.5));
+  }
+  o.fraction = 1.0;
+  o.per_shard = 30;  // 200 -> about 30, 60 -> about 30
+  const auto capped = load_shards({dir_.string()}, o, nullptr);
+  EXPECT_GT(capped.size(), 35u);
+  EXPECT_LT(capped.size(), 90u);
+  o.per_shard = 0;
+  o.max_samples = 7;
+  EXPECT_EQ(load_shards({dir_.string()}, o, nullptr).size(), 7u);
+  o.fraction = 0.0;
+  EXPECT_THROW(load_shards({dir_.string()}, o, nullptr), InputError);
+}
+
+TEST(Evaluate, TheManoeuvreComesFromTheTruthsLastMetre) {
+  EXPECT_EQ(maneuver_of(test::synthetic_sample(1)), "straight");
+  Sample left = test::synthetic_sample(1, 12, 8, 3, 10.f, true);
+  EXPECT_EQ(maneuver_of(left), "turn_left");
+  for (std::size_t i = 1; i < left.future.size(); i += 2) left.future[i] = -left.future[i];
+  EXPECT_EQ(maneuver_of(left), "turn_right");
+  EXPECT_EQ(maneuver_of(test::synthetic_sample(1, 12, 8, 3, 0.01f)), "stationary");
+}
+
 TEST(Collector, SamplesOncePerSecondWithTheFullFuture) {
   const std::string net = R"(<?xml version="1.0" encoding="UTF-8"?>
 <net version="1.9">

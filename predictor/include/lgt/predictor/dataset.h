@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -61,6 +62,25 @@ ShardInfo read_shard_info(const std::string& path);
 // A shard file, or every *.lgtds file below a directory (sorted). Throws InputError if
 // nothing is found.
 std::vector<std::string> find_shards(const std::string& file_or_dir);
+
+// Reading shards for training: a shard keeps `fraction` of its samples (chosen by a hash
+// of each sample's scenario, seed, scale, t0 and vehicle: the same samples on every run and
+// resume), or fewer so that about `per_shard` remain (0 = no cap; one busy network or dense
+// run does not outweigh the others), at most `max_samples` in all (0 = no cap).
+struct ShardLoadOptions {
+  std::size_t max_samples = 0;
+  double fraction = 1.0;  // (0, 1]
+  std::size_t per_shard = 0;
+  const char* what = "train";              // in the progress lines on stderr
+  const std::atomic<int>* stop = nullptr;  // non-zero: return what was read so far
+};
+// The shards below each path, read with `options`; `features` receives the first shard's
+// feature options and every further shard must match them. Throws lgt::InputError on a
+// bad fraction, an unreadable shard or mismatched feature options.
+std::vector<Sample> load_shards(const std::vector<std::string>& paths,
+                                const ShardLoadOptions& options, FeatureOptions* features);
+// Whether the deterministic per-sample draw keeps `s` at `fraction`.
+bool keep_sample(const Sample& s, double fraction);
 
 // ---- collection ----------------------------------------------------------------------
 

@@ -1,0 +1,66 @@
+// Open-loop evaluation (`lgt eval`): LGT and the baselines on dataset shards, graded as the
+// closed loop grades (AV2 metrics, plausibility, calibration), overall and by scenario,
+// class and manoeuvre.
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "lgt/predictor/dataset.h"
+#include "lgt/sim/calibration.h"
+#include "lgt/sim/metrics.h"
+#include "lgt/sim/plausibility.h"
+
+namespace lgt::predictor {
+
+struct EvalOptions {
+  std::vector<std::string> data;        // shards or folders of shards
+  std::string model;                    // LGT checkpoint; "" = the shipped one
+  std::vector<std::string> predictors;  // lgt, lane, cv (predictor_names())
+  std::size_t max_samples = 0;          // 0 = all
+  std::size_t every = 1;                // every n-th sample of each shard
+  int threads = 1;                      // LibTorch threads
+  double mode_nms_m = -1.0;             // < 0: the checkpoint's
+  double mode_path_min_p = -1.0;        // < 0: the checkpoint's
+  bool progress = true;                 // a progress line on stderr
+};
+
+// What one predictor scored.
+struct EvalScores {
+  sim::MetricAccumulator overall;
+  std::map<std::string, sim::MetricAccumulator> by_scenario, by_class, by_maneuver;
+  sim::RunPlausibility plausibility;
+  std::map<std::string, sim::RunPlausibility> plausibility_by_scenario;
+  sim::CalibrationAccumulator calibration;
+  double seconds = 0.0;
+};
+
+struct EvalReport {
+  std::size_t samples = 0;
+  std::string model;                    // the checkpoint used
+  std::vector<std::string> predictors;  // in the order asked for
+  std::map<std::string, EvalScores> scores;
+};
+
+// The manoeuvre of a sample from its true future alone (a shard records no lanes along the
+// future): the heading over the future's last metre against the heading at t0, a turn
+// beyond 45 degrees either way ("turn_left", "turn_right"), else "straight"; "stationary"
+// when the vehicle moves less than 1 m.
+std::string maneuver_of(const Sample& s);
+
+// Reads the shards and grades every predictor on the same samples. Throws lgt::InputError
+// for unreadable shards, no samples, an unknown predictor or a bad checkpoint.
+EvalReport evaluate_open_loop(const EvalOptions& options);
+
+// {"predictors": {name: {"overall", "by_scenario", "by_class", "by_maneuver",
+// "plausibility", "plausibility_by_scenario", "calibration", "seconds"}}} (docs/formats.md).
+nlohmann::json to_json(const EvalReport& report);
+// The tables `lgt eval` prints: Table I columns, by scenario, by manoeuvre, plausibility,
+// calibration. `data` names where the samples came from.
+void print_eval_report(std::ostream& os, const EvalReport& report, const std::string& data);
+
+}  // namespace lgt::predictor

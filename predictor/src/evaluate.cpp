@@ -1,0 +1,289 @@
+#include "lgt/predictor/evaluate.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "lgt/core/error.h"
+#include "lgt/core/progress.h"
+#include "lgt/maps/builder.h"
+#include "lgt/predictor/factory.h"
+#include "lgt/predictor/lgt_predictor.h"
+#include "lgt/predictor/predictor.h"
+#include "lgt/sim/results.h"
+
+namespace lgt::predictor {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Lane graphs by network file, each built once, with a plausibility checker on each. The
+// baselines need the graph; for the off-road check a network file that is gone only means
+// that check is skipped (noted once).
+class Networks {
+ public:
+  struct Network {
+    std::optional<maps::LaneGraph> graph;
+    std::optional<sim::PlausibilityChecker> checker;
+  };
+  const Network& find(const std::string& net_file, bool graph_required) {
+    auto it = networks_.find(net_file);
+    if (it != networks_.end() && (it->second.graph || !graph_required)) return it->second;
+    Network& n = networks_[net_file];
+    if (graph_required || fs::exists(net_file)) {
+      n.graph = maps::build_lane_graph(net_file);
+    } else {
+      std::fprintf(stderr, "lgt eval: note: %s is gone; no off-road check for its samples\n",
+                   net_file.c_str());
+    }
+    n.checker.emplace(sim::PlausibilityLimits{}, n.graph ? &*n.graph : nullptr);
+    return n;
+  }
+
+ private:
+  std::map<std::string, Network> networks_;  // nodes stay put: checkers point at graphs
+};
+
+// Grades one forecast of a sample: AV2 metrics, plausibility from the sample's t0 position
+// (off-road when the checker has the lane graph), calibration.
+void add(EvalScores& r, const Sample& s, const std::vector<std::vector<Eigen::Vector2d>>& modes,
+         const std::vector<double>& probabilities, const std::vector<Eigen::Vector2d>& truth,
+         const sim::PlausibilityChecker& checker) {
+  const sim::ForecastScore sc = sim::score_forecast(modes, probabilities, truth);
+  r.overall.add(sc);
+  r.by_scenario[s.meta.scenario].add(sc);
+  r.by_class[sim::to_string(s.meta.cls)].add(sc);
+  r.by_maneuver[maneuver_of(s)].add(sc);
+  const auto p =
+      sim::check_forecast(checker, s.features.origin_m, modes, probabilities, truth, s.meta.cls);
+  r.plausibility.add(p);
+  r.plausibility_by_scenario[s.meta.scenario].add(p);
+  r.calibration.add(probabilities, sc.best_mode);
+}
+
+void grade_lgt(EvalScores& r, const std::vector<Sample>& samples, const EvalOptions& o,
+               const std::string& model, Networks& networks, core::Progress& progress) {
+  LgtPredictorOptions po;
+  po.threads = o.threads;
+  po.mode_nms_m = o.mode_nms_m;
+  po.mode_path_min_p = o.mode_path_min_p;
+  LgtForecaster fc(model, po);
+  constexpr std::size_t kBatch = 256;
+  for (std::size_t start = 0; start < samples.size(); start += kBatch) {
+    std::vector<const SceneFeatures*> scenes;
+    const std::size_t end = std::min(samples.size(), start + kBatch);
+    for (std::size_t i = start; i < end; ++i) scenes.push_back(&samples[i].features);
+    const auto out = fc.forecast(scenes);
+    for (std::size_t i = start; i < end; ++i) {
+      const auto& f = out[i - start];
+      add(r, samples[i], f.modes, f.probabilities, truth_world(samples[i]),
+          *networks.find(samples[i].meta.net_file, false).checker);
+    }
+    progress.update(double(end) / samples.size(), "lgt " + std::to_string(end) + " samples");
+  }
+}
+
+// A baseline sees the scene rebuilt from the sample and the scenario's lane graph.
+void grade_baseline(EvalScores& r, const std::string& name, const std::vector<Sample>& samples,
+                    Networks& networks, core::Progress& progress) {
+  std::unique_ptr<Predictor> p;
+  if (name == "cv") {
+    p = make_constant_velocity();
+  } else if (name == "lane") {
+    p = make_lane_following();
+  } else {
+    throw InputError("eval: unknown predictor '" + name + "' (choose lgt, lane, cv)");
+  }
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const auto& s = samples[i];
+    const auto& net = networks.find(s.meta.net_file, true);
+    const auto scene = reconstruct_scene(s);
+    PredictionRequest req;
+    req.snapshot = &scene.snapshot;
+    req.history = &scene.history;
+    req.graph = &*net.graph;
+    req.targets = {s.meta.vehicle_id};
+    const auto out = p->predict(req);
+    add(r, s, out.at(0).modes, out.at(0).probabilities, scene.truth_world, *net.checker);
+    if (i % 500 == 0) {
+      progress.update(double(i) / samples.size(), name + " " + std::to_string(i) + " samples");
+    }
+  }
+}
+
+// printf into a stream.
+void say(std::ostream& os, const char* format, ...) __attribute__((format(printf, 2, 3)));
+void say(std::ostream& os, const char* format, ...) {
+  char buf[512];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(buf, sizeof(buf), format, args);
+  va_end(args);
+  os << buf;
+}
+
+void print_plausibility_row(std::ostream& os, const std::string& name,
+                            const sim::PlausibilitySummary& s) {
+  const auto pct = [](std::optional<double> v) {
+    char buf[16] = "-";
+    if (v) std::snprintf(buf, sizeof(buf), "%.1f%%", 100.0 * *v);
+    return std::string(buf);
+  };
+  const auto rad = [](std::optional<double> v) {
+    char buf[16] = "-";
+    if (v) std::snprintf(buf, sizeof(buf), "%.3f", *v);
+    return std::string(buf);
+  };
+  say(os, "| %-10s | %8zu | %8s | %8s | %6s | %8s | %11s | %6s |\n", name.c_str(), s.count,
+      pct(s.accel_10hz).c_str(), pct(s.accel_2hz).c_str(), pct(s.yaw).c_str(),
+      pct(s.off_road).c_str(), rad(s.wiggle_mean_rad).c_str(), rad(s.wiggle_median_rad).c_str());
+}
+
+}  // namespace
+
+std::string maneuver_of(const Sample& s) {
+  const int h = s.horizon_steps();
+  if (h < 2) return "stationary";
+  const auto point = [&](int k) {  // the future's k-th point (k = -1: the origin, t0)
+    if (k < 0) return Eigen::Vector2d(Eigen::Vector2d::Zero());
+    const auto i = 2 * static_cast<std::size_t>(k);
+    return Eigen::Vector2d(s.future[i], s.future[i + 1]);
+  };
+  const Eigen::Vector2d end = point(h - 1);
+  for (int k = h - 2; k >= -1; --k) {
+    const Eigen::Vector2d d = end - point(k);
+    if (d.norm() < 1.0) continue;
+    constexpr double kTurnRad = 45.0 * M_PI / 180.0;
+    const double turn = std::atan2(d.y(), d.x());
+    return turn > kTurnRad ? "turn_left" : turn < -kTurnRad ? "turn_right" : "straight";
+  }
+  return "stationary";
+}
+
+EvalReport evaluate_open_loop(const EvalOptions& o) {
+  std::vector<Sample> samples;
+  for (const auto& d : o.data) {
+    for (const auto& shard : find_shards(d)) {
+      auto part = read_shard(shard);
+      for (std::size_t i = 0; i < part.size(); i += std::max<std::size_t>(1, o.every)) {
+        if (o.max_samples > 0 && samples.size() >= o.max_samples) break;
+        samples.push_back(std::move(part[i]));
+      }
+    }
+  }
+  if (samples.empty()) throw InputError("eval: the shards hold no samples");
+  EvalReport report;
+  report.samples = samples.size();
+  report.model = o.model.empty() ? default_model_path() : o.model;
+  report.predictors = o.predictors;
+  Networks networks;
+  for (const auto& name : o.predictors) {
+    EvalScores& r = report.scores[name];
+    const auto t0 = std::chrono::steady_clock::now();
+    core::Progress progress(o.progress);
+    if (name == "lgt") {
+      grade_lgt(r, samples, o, report.model, networks, progress);
+    } else {
+      grade_baseline(r, name, samples, networks, progress);
+    }
+    progress.done();
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return report;
+}
+
+nlohmann::json to_json(const EvalReport& report) {
+  nlohmann::json j;
+  for (const auto& name : report.predictors) {
+    const auto& r = report.scores.at(name);
+    nlohmann::json pj;
+    pj["overall"] = sim::to_json(r.overall.summary());
+    for (const auto& [k, v] : r.by_scenario) pj["by_scenario"][k] = sim::to_json(v.summary());
+    for (const auto& [k, v] : r.by_class) pj["by_class"][k] = sim::to_json(v.summary());
+    for (const auto& [k, v] : r.by_maneuver) pj["by_maneuver"][k] = sim::to_json(v.summary());
+    pj["plausibility"] = sim::plausibility_json(r.plausibility, {}, true);
+    for (const auto& [k, v] : r.plausibility_by_scenario) {
+      auto e = sim::plausibility_json(v, {}, true);
+      e.erase("limits");
+      pj["plausibility_by_scenario"][k] = e;
+    }
+    pj["calibration"] = sim::to_json(r.calibration.summary());
+    pj["seconds"] = r.seconds;
+    j["predictors"][name] = pj;
+  }
+  return j;
+}
+
+void print_eval_report(std::ostream& os, const EvalReport& report, const std::string& data) {
+  const auto& names = report.predictors;
+  say(os, "lgt eval: %zu held-out samples (%s), model %s\n", report.samples, data.c_str(),
+      report.model.c_str());
+  os << "| predictor  |  samples | b-minFDE6 | minADE6 | minFDE6 |   MR6 | minADE1 | minFDE1 |   "
+        "MR1 |\n"
+        "|------------|---------:|----------:|--------:|--------:|------:|--------:|--------:|---"
+        "---:|\n";
+  for (const auto& name : names) {
+    const auto m = report.scores.at(name).overall.summary();
+    say(os, "| %-10s | %8zu | %9.3f | %7.3f | %7.3f | %5.3f | %7.3f | %7.3f | %5.3f |\n",
+        name.c_str(), m.count, m.b_min_fde6, m.min_ade6, m.min_fde6, m.mr6, m.min_ade1, m.min_fde1,
+        m.mr1);
+  }
+  os << "\nby scenario (minFDE6 / minFDE1 / MR6):\n";
+  for (const auto& name : names) {
+    for (const auto& [scn, acc] : report.scores.at(name).by_scenario) {
+      const auto m = acc.summary();
+      say(os, "  %-6s %-20s n=%6zu  %.3f / %.3f / %.3f\n", name.c_str(), scn.c_str(), m.count,
+          m.min_fde6, m.min_fde1, m.mr6);
+    }
+  }
+  os << "\nby manoeuvre, from the true future's heading change (> 45 degrees = a turn; "
+        "minFDE6 / b-minFDE6 / minFDE1 / MR6 / MR1):\n";
+  for (const auto& name : names) {
+    for (const auto& [turn, acc] : report.scores.at(name).by_maneuver) {
+      const auto m = acc.summary();
+      say(os, "  %-6s %-12s n=%6zu  %.3f / %.3f / %.3f / %.3f / %.3f\n", name.c_str(), turn.c_str(),
+          m.count, m.min_fde6, m.b_min_fde6, m.min_fde1, m.mr6, m.mr1);
+    }
+  }
+  // All graded modes and the most probable mode of each predictor, then the truth of the
+  // same samples (the same for every predictor: printed once).
+  os << "\nplausibility (share of trajectories over a limit, docs/formats.md; all = the graded "
+        "modes, top = the most probable; truth = the samples' real futures):\n"
+        "| trajectory |    count | acc@0.1s | acc@0.5s |    yaw | off-road | wiggle mean | "
+        "median |\n"
+        "|------------|---------:|---------:|---------:|-------:|---------:|------------:|------"
+        "-:|\n";
+  for (const auto& name : names) {
+    const auto& p = report.scores.at(name).plausibility;
+    print_plausibility_row(os, name + " all", p.modes.summary());
+    print_plausibility_row(os, name + " top", p.top_mode.summary());
+  }
+  if (!names.empty()) {
+    print_plausibility_row(os, "truth",
+                           report.scores.at(names.front()).plausibility.truth.summary());
+  }
+  // ECE and the reliability bins (mean p -> fraction best, count) of each predictor.
+  os << "\ncalibration (the graded modes binned by probability: mean p -> fraction that is the "
+        "min-FDE mode, count):\n";
+  for (const auto& name : names) {
+    const auto c = report.scores.at(name).calibration.summary();
+    say(os, "  %-6s ECE %.3f; most probable mode: mean p %.3f, best %.3f of the time (ECE %.3f)\n",
+        name.c_str(), c.ece, c.top_mean_p, c.top_best_freq, c.top_ece);
+    std::string bins;
+    for (int b = 0; b < sim::kCalibrationBins; ++b) {
+      if (c.bins[b].count == 0) continue;
+      char buf[64];
+      std::snprintf(buf, sizeof(buf), "%s%.2f->%.2f (%zu)", bins.empty() ? "" : " | ",
+                    c.bins[b].mean_p, c.bins[b].best_freq, c.bins[b].count);
+      bins += buf;
+    }
+    os << "         " << bins << "\n";
+  }
+}
+
+}  // namespace lgt::predictor
