@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "lgt/core/error.h"
 #include "lgt/scenarios/compare.h"
 
 namespace lgt::cli {
@@ -21,7 +22,7 @@ int compare(const CompareArgs& a) {
   const sc::LoadedResult now = sc::load_result(a.now);
   const sc::CompareReport report = sc::compare_results(base, now, a.options);
   std::cout << sc::format_report(report, a.options, base.file, now.file);
-  return report.regression() ? 3 : 0;
+  return to_int(report.regression() ? ExitCode::kRegression : ExitCode::kOk);
 }
 
 void add(CLI::App& app) {

@@ -8,6 +8,8 @@
 
 #include <atomic>
 
+#include "lgt/core/error.h"
+
 namespace lgt::cli {
 
 // Owns the SIGINT and SIGTERM handlers for its lifetime and restores the earlier ones
@@ -24,7 +26,7 @@ class InterruptGuard {
   // 0, or the number of the first signal received (for LoopOptions::stop and run_jobs).
   const std::atomic<int>& flag() const;
   int signal() const { return flag().load(); }
-  int exit_code() const { return 128 + signal(); }
+  int exit_code() const { return interrupted_exit_code(signal()); }
 };
 
 // "SIGINT", "SIGTERM", else "signal N" (N up to 99).

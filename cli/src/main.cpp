@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     }
     if (!known) {
       std::cerr << "lgt: error: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
-      return 2;
+      return lgt::to_int(lgt::ExitCode::kBadInput);
     }
   }
   try {
@@ -78,18 +78,18 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --version and the like
     std::cerr << "lgt: error: " << e.what() << " (see 'lgt --help')\n";
-    return 2;
+    return lgt::to_int(lgt::ExitCode::kBadInput);
   } catch (const lgt::InputError& e) {
     std::cerr << "lgt: error: " << e.what() << "\n";
-    return 2;
+    return lgt::to_int(lgt::ExitCode::kBadInput);
   } catch (const std::filesystem::filesystem_error& e) {
     // A path the file system refuses (too long, not a folder, no permission) is the
     // user's input; the message names it.
     std::cerr << "lgt: error: " << e.what() << "\n";
-    return 2;
+    return lgt::to_int(lgt::ExitCode::kBadInput);
   } catch (const std::exception& e) {
     std::cerr << "lgt: internal error: " << e.what() << "\n";
-    return 1;
+    return lgt::to_int(lgt::ExitCode::kInternal);
   }
   return lgt::cli::exit_code();
 }

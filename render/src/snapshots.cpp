@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "lgt/core/html.h"
+#include "lgt/core/metric_keys.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 #include "lgt/render/context.h"
@@ -157,8 +158,8 @@ void SnapshotWriter::write_index(const std::string& title) const {
   for (const auto& r : rows) {
     nlohmann::json e = {{"file", r.file}, {"vehicle_id", r.vehicle_id}, {"t0_s", r.time_s}};
     if (r.metrics) {
-      e["min_ade6"] = r.metrics->min_ade6;
-      e["min_fde6"] = r.metrics->min_fde6;
+      e[core::metric::kMinAde6.key] = r.metrics->min_ade6;
+      e[core::metric::kMinFde6.key] = r.metrics->min_fde6;
       e["miss6"] = r.metrics->miss6;
     }
     j.push_back(std::move(e));

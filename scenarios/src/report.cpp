@@ -82,7 +82,7 @@ LineChart over_time(const std::vector<core::GradedRow>& rows) {
     s[1] += r.score.min_fde1;
     s[2] += 1.0;
   }
-  Series f6{"minFDE6", {}, {}}, f1{"minFDE1", {}, {}};
+  Series f6{core::metric::kMinFde6.label, {}, {}}, f1{core::metric::kMinFde1.label, {}, {}};
   for (const auto& [b, s] : sums) {
     const double x = (static_cast<double>(b) + 0.5) * bin;
     f6.x.push_back(x);
@@ -103,18 +103,20 @@ LineChart over_time(const std::vector<core::GradedRow>& rows) {
 LineChart by_maneuver(const json& metrics, std::vector<std::string>* names) {
   LineChart c = chart("by manoeuvre", "", "metres");
   c.bars = true;
-  Series f6{"minFDE6", {}, {}}, b6{"b-minFDE6", {}, {}}, f1{"minFDE1", {}, {}};
+  namespace k = core::metric;
+  Series f6{k::kMinFde6.label, {}, {}}, b6{k::kBMinFde6.label, {}, {}},
+      f1{k::kMinFde1.label, {}, {}};
   double x = 0.0;
   const json groups = metrics.value("by_maneuver", json::object());
   for (const auto& [name, m] : groups.items()) {
-    if (!m.value("min_fde6", json()).is_number()) continue;
+    if (!m.value(k::kMinFde6.key, json()).is_number()) continue;
     names->push_back(name);
     f6.x.push_back(x);
-    f6.y.push_back(m["min_fde6"].get<double>());
+    f6.y.push_back(m[k::kMinFde6.key].get<double>());
     b6.x.push_back(x);
-    b6.y.push_back(m.value("b_min_fde6", 0.0));
+    b6.y.push_back(m.value(k::kBMinFde6.key, 0.0));
     f1.x.push_back(x);
-    f1.y.push_back(m.value("min_fde1", 0.0));
+    f1.y.push_back(m.value(k::kMinFde1.key, 0.0));
     c.x_ticks.push_back(x);
     // Short labels: the chart's font is a 5x7 bitmap.
     static const std::map<std::string, std::string> kShort = {{"keep_lane", "keep"},
@@ -312,8 +314,9 @@ void write_run_report(const fs::path& run_dir) {
         << "\"><a href=\"" << html_escape(file) << "\"><img src=\"" << html_escape(file)
         << "\" alt=\"" << html_escape(id) << "\"></a><figcaption>" << html_escape(id) << " at "
         << fmt("%.1f", t0) << " s";
-      if (p.contains("min_fde6")) {
-        h << ": minFDE6 " << fmt("%.2f", p["min_fde6"].get<double>()) << " m"
+      if (p.contains(core::metric::kMinFde6.key)) {
+        h << ": " << core::metric::kMinFde6.label << " "
+          << fmt("%.2f", p[core::metric::kMinFde6.key].get<double>()) << " m"
           << (miss ? " <span class=\"miss\">miss</span>" : "");
       }
       h << "</figcaption></figure>\n";

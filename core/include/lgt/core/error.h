@@ -18,4 +18,16 @@ class InputError : public Error {
   using Error::Error;
 };
 
+// What `lgt` exits with (every command; `lgt --help` lists them).
+enum class ExitCode : int {
+  kOk = 0,
+  kInternal = 1,    // an lgt::Error or any other exception: a bug
+  kBadInput = 2,    // an lgt::InputError, a bad option, a path the file system refuses
+  kRegression = 3,  // lgt compare: NEW is worse than BASE
+};
+inline constexpr int to_int(ExitCode c) { return static_cast<int>(c); }
+// A run, suite or training stopped by a signal exits 128 + its number (130 SIGINT, 143
+// SIGTERM), as a shell reports it.
+inline constexpr int interrupted_exit_code(int signal) { return 128 + signal; }
+
 }  // namespace lgt
