@@ -44,6 +44,7 @@ struct RunArgs {
   bool quiet = false;
   bool serial = false;
   std::vector<std::string> drive;
+  std::string drive_mode = "replay";
   double drive_share = 0.0;
   std::vector<std::string> drive_classes, drive_from;
   int threads = 1;  // one LibTorch thread: see predictor/README.md, "Threads"
@@ -78,6 +79,7 @@ render::SnapshotOptions picture_options_of(const RunArgs& a) {
 sim::DriveSelection drive_selection_of(const RunArgs& a, const maps::LaneGraph& graph,
                                        const std::string& net) {
   sim::DriveSelection d;
+  sim::drive_mode_from_string(a.drive_mode, &d.mode);  // CLI11 checked the name
   d.ids = a.drive;
   d.seed = static_cast<std::uint64_t>(a.seed);
   d.share = a.drive_share;
@@ -235,10 +237,18 @@ int run(const RunArgs& a) {
   }
   sim::print_metric_table(std::cout, r.metrics);
   if (!lo.drive.empty()) {
-    std::cout << "driven by the predictor: " << r.driven.size() << " vehicle(s), " << r.driven_steps
-              << " placed steps, " << r.drive_refused << " placements refused by SUMO, "
-              << r.drive_handed_back << " hand-backs to SUMO on a route's last edge; "
-              << r.drive_overlaps << " box overlaps with other vehicles ("
+    const bool follow = lo.drive.mode == sim::DriveMode::kFollow;
+    std::cout << "driven by the predictor (" << sim::to_string(lo.drive.mode)
+              << "): " << r.driven.size() << " vehicle(s), " << r.driven_steps
+              << (follow ? " steps at the planned speed, " : " placed steps, ") << r.drive_refused
+              << (follow ? " refused by SUMO, " : " placements refused by SUMO, ");
+    if (follow) {
+      std::cout << r.drive_lane_changes << " lane changes asked, " << r.drive_off_route
+                << " modes off the route (route kept); ";
+    } else {
+      std::cout << r.drive_handed_back << " hand-backs to SUMO on a route's last edge; ";
+    }
+    std::cout << r.drive_overlaps << " box overlaps with other vehicles ("
               << r.drive_overlapping_vehicles << " driven vehicles); " << r.collided_vehicles
               << " vehicles in collisions (SUMO removes them)\n";
     for (const auto& id : r.never_driven) {
@@ -315,6 +325,12 @@ void add(CLI::App& app) {
                   "each is moved along its most probable mode until the next tick, so the "
                   "forecasts change the traffic; their own forecasts are not graded")
       ->delimiter(',');
+  cmd->add_option("--drive-mode", opts->drive_mode,
+                  "how driven vehicles follow their most probable mode: replay (placed on its "
+                  "points, ignoring car following: they can drive into others) or follow (its "
+                  "speed and lane asked of SUMO, which keeps its safe speed and the route)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"replay", "follow"}));
   cmd->add_option("--drive-share", opts->drive_share,
                   "let the predictor drive this share of the vehicles (0..1), drawn per vehicle "
                   "on its first step from a hash of --seed and its id (reproducible; recorded "

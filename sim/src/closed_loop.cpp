@@ -86,10 +86,13 @@ class Consumer {
     result_.driven_steps = driver_.counts().placed_steps;
     result_.drive_refused = driver_.counts().refused;
     result_.drive_handed_back = driver_.counts().handed_back;
+    result_.drive_lane_changes = driver_.counts().lane_changes;
+    result_.drive_off_route = driver_.counts().off_route;
     result_.drive_overlaps = driver_.counts().overlaps;
     result_.drive_overlapping_vehicles = driver_.counts().overlapping_vehicles;
     result_.never_driven = driver_.never_driven();
     result_.driven = driver_.selected();
+    result_.drive_mode = options_.drive.mode;
   }
 
   // Places the driven vehicles for the coming step along their latest plans.
@@ -342,6 +345,9 @@ nlohmann::json to_json(const LoopResult& r) {
           {"driven_steps", r.driven_steps},
           {"drive_refused", r.drive_refused},
           {"drive_handed_back", r.drive_handed_back},
+          {"drive_mode", to_string(r.drive_mode)},
+          {"drive_lane_changes", r.drive_lane_changes},
+          {"drive_off_route", r.drive_off_route},
           {"driven_vehicles", r.driven.size()},
           {"drive_overlaps", r.drive_overlaps},
           {"drive_overlapping_vehicles", r.drive_overlapping_vehicles},

@@ -9,6 +9,7 @@ namespace lgt::sim {
 
 DrivePlan plan_of(const VehicleState& v, const Forecast& f) {
   DrivePlan p;
+  p.start = v.center_m;
   p.length_m = v.length_m;
   if (f.modes.empty()) return p;
   std::size_t best = 0;
@@ -28,6 +29,18 @@ DrivePlan plan_of(const VehicleState& v, const Forecast& f) {
   return p;
 }
 
+const char* to_string(DriveMode m) { return m == DriveMode::kFollow ? "follow" : "replay"; }
+
+bool drive_mode_from_string(const std::string& s, DriveMode* out) {
+  for (const DriveMode m : {DriveMode::kReplay, DriveMode::kFollow}) {
+    if (s == to_string(m)) {
+      *out = m;
+      return true;
+    }
+  }
+  return false;
+}
+
 double drive_draw(std::uint64_t seed, const std::string& id) {
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a
   for (const char c : id) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
@@ -39,7 +52,7 @@ double drive_draw(std::uint64_t seed, const std::string& id) {
 }
 
 DriveController::DriveController(const std::vector<std::string>& ids)
-    : DriveController(DriveSelection{ids, 0.0, 0, {}, {}}) {}
+    : DriveController(DriveSelection{ids, 0.0, 0, {}, {}, DriveMode::kReplay}) {}
 
 DriveController::DriveController(DriveSelection selection) : selection_(std::move(selection)) {
   for (const auto& id : selection_.ids) {
@@ -77,6 +90,7 @@ void DriveController::on_step(const SceneSnapshot& snapshot) {
     next_contact_.clear();
     for (const VehicleState& d : snapshot.vehicles) {
       if (plans_.count(d.id) == 0) continue;  // only while placed (SUMO drives it otherwise)
+      where_[d.id] = {d.road_id, d.lane_index};
       const double reach = d.length_m + d.width_m;
       for (const VehicleState& o : snapshot.vehicles) {
         if (&o == &d) continue;
@@ -128,6 +142,10 @@ void DriveController::on_forecasts(const std::vector<Forecast>& forecasts,
 }
 
 void DriveController::drive(Session& session) {
+  if (selection_.mode == DriveMode::kFollow) {
+    follow(session);
+    return;
+  }
   for (auto it = plans_.begin(); it != plans_.end();) {
     DrivePlan& plan = it->second;
     if (plan.next >= plan.centers.size()) {
@@ -150,6 +168,50 @@ void DriveController::drive(Session& session) {
       ++counts_.refused;  // gone, or SUMO cannot map it: SUMO drives it again
       it = plans_.erase(it);
     }
+  }
+}
+
+void DriveController::follow(Session& session) {
+  for (auto it = plans_.begin(); it != plans_.end();) {
+    const std::string& id = it->first;
+    DrivePlan& plan = it->second;
+    if (plan.next >= plan.centers.size()) {  // no newer forecast: SUMO drives it again
+      session.set_speed(id, -1.0);
+      where_.erase(id);
+      it = plans_.erase(it);
+      continue;
+    }
+    const Eigen::Vector2d& from = plan.next == 0 ? plan.start : plan.centers[plan.next - 1];
+    const double speed = (plan.centers[plan.next] - from).norm() / kForecastStepS;
+    if (!session.set_speed(id, speed)) {
+      ++counts_.refused;  // gone
+      where_.erase(id);
+      it = plans_.erase(it);
+      continue;
+    }
+    if (plan.next % 10 == 0) {
+      // Once a second: where the mode is a second ahead. Another lane of this edge: a lane
+      // change; an edge the route does not reach: counted, SUMO's route stays.
+      const auto target = session.road_position(
+          id, plan.centers[std::min(plan.centers.size() - 1, plan.next + 10)]);
+      const auto w = where_.find(id);
+      if (!target.edge.empty() && target.edge[0] != ':' && w != where_.end()) {
+        if (target.edge == w->second.road) {
+          if (target.lane_index != w->second.lane_index &&
+              session.change_lane(id, target.lane_index, 1.0)) {
+            ++counts_.lane_changes;
+          }
+        } else {
+          const auto ahead = session.route_ahead(id);
+          if (std::find(ahead.begin(), ahead.end(), target.edge) == ahead.end()) {
+            ++counts_.off_route;
+          }
+        }
+      }
+    }
+    ++plan.next;
+    ++counts_.placed_steps;
+    ++it;
   }
 }
 

@@ -311,4 +311,45 @@ bool Session::place(const std::string& vehicle_id, const Eigen::Vector2d& center
   }
 }
 
+bool Session::set_speed(const std::string& vehicle_id, double speed_mps) {
+  try {
+    libsumo::Vehicle::setSpeed(vehicle_id, speed_mps < 0.0 ? -1.0 : speed_mps);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+bool Session::change_lane(const std::string& vehicle_id, int lane_index, double duration_s) {
+  try {
+    libsumo::Vehicle::changeLane(vehicle_id, lane_index, duration_s);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+Session::RoadPosition Session::road_position(const std::string& vehicle_id,
+                                             const Eigen::Vector2d& p) const {
+  try {
+    const std::string vclass = libsumo::Vehicle::getVehicleClass(vehicle_id);
+    const libsumo::TraCIRoadPosition r =
+        libsumo::Simulation::convertRoad(p.x(), p.y(), false, vclass);
+    return {r.edgeID, r.laneIndex};
+  } catch (const std::exception&) {
+    return {};
+  }
+}
+
+std::vector<std::string> Session::route_ahead(const std::string& vehicle_id) const {
+  try {
+    const int index = libsumo::Vehicle::getRouteIndex(vehicle_id);
+    const auto route = libsumo::Vehicle::getRoute(vehicle_id);
+    if (index < 0 || static_cast<std::size_t>(index) >= route.size()) return {};
+    return {route.begin() + index, route.end()};
+  } catch (const std::exception&) {
+    return {};
+  }
+}
+
 }  // namespace lgt::sim

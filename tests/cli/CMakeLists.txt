@@ -33,10 +33,14 @@ cli_test(cli_run_snapshots 0 "snapshots: 3 pictures" ${LGT} run ${SCN}/ci_small/
 cli_test(cli_run_snapshot_bad_view 2 "snapshot-view" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg --snapshots --snapshot-view upside)
 cli_test(cli_map_png 0 "picture +.*lanes.png" ${LGT} map ${SCN}/ci_small/ci_small.net.xml --png ${OUT}/lanes.png --png-size 512)
 # The predictor drives a vehicle: placed steps are reported, its forecasts are not graded.
-cli_test(cli_run_drive 0 "driven by the predictor: 1 vehicle\\(s\\), [1-9][0-9]* placed steps" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --drive veh2 -q --overwrite -o ${OUT}/drive)
+cli_test(cli_run_drive 0 "driven by the predictor \\(replay\\): 1 vehicle\\(s\\), [1-9][0-9]* placed steps" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --drive veh2 -q --overwrite -o ${OUT}/drive)
 cli_test(cli_run_drive_unknown_id 0 "vehicle nobody was never forecast" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 30 --drive nobody -q --overwrite -o ${OUT}/drive_nobody)
 # Issue 13.1: a seeded share of the vehicles drives; unknown classes and edges are bad input.
-cli_test(cli_run_drive_share 0 "driven by the predictor: [1-9][0-9]* vehicle\\(s\\), [1-9][0-9]* placed steps" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --drive-share 0.3 -q --overwrite -o ${OUT}/drive_share)
+cli_test(cli_run_drive_share 0 "driven by the predictor \\(replay\\): [1-9][0-9]* vehicle\\(s\\), [1-9][0-9]* placed steps" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --drive-share 0.3 -q --overwrite -o ${OUT}/drive_share)
+# Follow mode: the planned speeds go through SUMO's safe speed, so a fifth of the cars
+# driven by constant velocity through ci_small's junction collide with nobody.
+cli_test(cli_run_drive_follow 0 "driven by the predictor \\(follow\\): [1-9][0-9]* vehicle\\(s\\), [1-9][0-9]* steps at the planned speed, .* 0 box overlaps with other vehicles \\(0 driven vehicles\\); 0 vehicles in collisions" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 120 --drive-share 0.2 --drive-mode follow -q --overwrite -o ${OUT}/drive_follow)
+cli_test(cli_run_drive_mode_unknown 2 "--drive-mode: steer not in" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 10 --drive-mode steer -q --overwrite -o ${OUT}/drive_bad3)
 cli_test(cli_run_drive_class_unknown 2 "--drive-class: unknown class 'plane'" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 10 --drive-class car,plane -q --overwrite -o ${OUT}/drive_bad)
 cli_test(cli_run_drive_from_unknown 2 "has no edge 'nowhere' with a drivable lane" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 10 --drive-from nowhere -q --overwrite -o ${OUT}/drive_bad2)
 cli_test(cli_run_serial 0 "all +[1-9][0-9]* " ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --serial -q --overwrite -o ${OUT}/serial)

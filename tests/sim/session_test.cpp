@@ -253,6 +253,65 @@ TEST(Session, ADrivenVehicleThatRunsIntoTheOneAheadIsACollision) {
   EXPECT_GE(r.collided_vehicles + r.drive_overlaps, 1u);
 }
 
+// Issue 13.2, follow mode: the same 30 m/s plan is asked of SUMO as a speed, which SUMO's
+// safe speed caps, so the driven car closes up on the one ahead and stays behind it.
+TEST(Session, AFollowedVehicleDoesNotRunIntoTheOneAhead) {
+  SessionOptions so;
+  so.sumocfg = scenario("straight_road");
+  so.end_s = 60.0;
+  Session session(so);
+  auto cv = predictor::make_constant_velocity();
+  const std::string driven = "cv.2";
+  const auto fn = planning(*cv, driven, [](const VehicleState& v, double t) {
+    const Eigen::Vector2d dir(std::cos(v.heading_rad), std::sin(v.heading_rad));
+    return Eigen::Vector2d(v.center_m + 30.0 * dir * t);
+  });
+  LoopOptions lo;
+  lo.drive.mode = DriveMode::kFollow;
+  lo.drive.ids = {driven};
+  const LoopResult r = run_closed_loop(session, fn, lo);
+  EXPECT_EQ(r.drive_mode, DriveMode::kFollow);
+  EXPECT_GT(r.driven_steps, 50u);
+  EXPECT_EQ(r.drive_refused, 0u);
+  EXPECT_EQ(r.collided_vehicles, 0u);
+  EXPECT_EQ(r.drive_overlaps, 0u);
+  EXPECT_EQ(r.drive_off_route, 0u);  // one road: the mode never leaves the route
+}
+
+// Follow mode drives by the plan's speed: planned at half its speed, the car is slow.
+TEST(Session, AFollowedVehicleTakesThePlannedSpeed) {
+  SessionOptions so;
+  so.sumocfg = scenario("straight_road");
+  so.end_s = 40.0;
+  Session session(so);
+  auto cv = predictor::make_constant_velocity();
+  const std::string driven = "cv.1";
+  const auto fn = planning(*cv, driven, [](const VehicleState& v, double t) {
+    return Eigen::Vector2d(v.center_m + 0.5 * v.velocity_mps * t);
+  });
+  LoopOptions lo;
+  lo.drive.mode = DriveMode::kFollow;
+  lo.drive.ids = {driven};
+  struct Speeds : LoopObserver {
+    std::string id;
+    std::vector<double> v;
+    void on_step(const SceneSnapshot& s) override {
+      for (const auto& x : s.vehicles) {
+        if (x.id == id) v.push_back(x.speed_mps);
+      }
+    }
+  } speeds;
+  speeds.id = driven;
+  lo.observers = {&speeds};
+  const LoopResult r = run_closed_loop(session, fn, lo);
+  EXPECT_GT(r.driven_steps, 100u);
+  ASSERT_GT(speeds.v.size(), 200u);
+  // Each forecast halves the speed it starts from: after a few seconds the car crawls.
+  const double late = speeds.v[speeds.v.size() - 1];
+  EXPECT_LT(late, 5.0) << "SUMO's own cars keep 20 m/s";
+  EXPECT_EQ(r.collided_vehicles, 0u);
+}
+
 TEST(Session, VehiclesComeSortedByIdAndLanePositionsOnlyWhenAsked) {
   // Session::read_state reuses class and size from the previous step by walking both id
   // lists in order; SUMO lists vehicles sorted by id. Should that change, the reads stay

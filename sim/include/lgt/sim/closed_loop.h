@@ -76,6 +76,9 @@ struct LoopResult {
   // left to SUMO until its next forecast) and plans dropped because the vehicle reached the
   // last edge of its route (SUMO finishes the trip: a placed vehicle never arrives).
   std::size_t driven_steps = 0, drive_refused = 0, drive_handed_back = 0;
+  // Follow mode (DriveCounts): lane changes asked of SUMO, modes heading off the route.
+  std::size_t drive_lane_changes = 0, drive_off_route = 0;
+  DriveMode drive_mode = DriveMode::kReplay;
   // Box overlaps of placed vehicles with others (DriveCounts::overlaps) and the placed
   // vehicles in at least one: contacts SUMO's same-lane check does not see.
   std::size_t drive_overlaps = 0, drive_overlapping_vehicles = 0;

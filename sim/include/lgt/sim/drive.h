@@ -1,6 +1,12 @@
-// Vehicles the predictor drives: from each prediction tick to the next, such a vehicle is
-// placed along its most probable forecast mode (libsumo moveToXY) instead of following
-// SUMO's own model, so the forecasts change the traffic they are graded in.
+// Vehicles the predictor drives, so the forecasts change the traffic they are graded in.
+// From each prediction tick to the next, such a vehicle follows its most probable forecast
+// mode in one of two ways (DriveMode):
+//  - replay: placed on the mode's points (libsumo moveToXY), ignoring car following, so it
+//    can drive into others (box overlaps are counted);
+//  - follow: the mode's speed profile is asked of SUMO (setSpeed, capped by SUMO's safe
+//    speed: it still brakes for the vehicle ahead and red lights) and the mode's lane is
+//    asked for by a lane change; SUMO keeps the vehicle on its route, and a mode heading
+//    for an edge off that route is counted, not followed.
 #pragma once
 
 #include <Eigen/Core>
@@ -24,6 +30,7 @@ class Session;
 // forecast does not swing it); where the mode (nearly) stands, the last heading is kept,
 // starting from the vehicle's own. No modes: an empty plan.
 struct DrivePlan {
+  Eigen::Vector2d start = Eigen::Vector2d::Zero();  // the vehicle's centre at t0
   std::vector<Eigen::Vector2d> centers;
   std::vector<double> headings;
   double length_m = 0.0;
@@ -36,21 +43,31 @@ DrivePlan plan_of(const VehicleState& vehicle, const Forecast& forecast);
 // `share` (the same seed and ids give the same vehicles, whatever else the run does),
 // counting only vehicles of `classes` departing on `from_edges` when those are given
 // (empty: any).
+enum class DriveMode : std::uint8_t { kReplay, kFollow };
+const char* to_string(DriveMode m);  // "replay", "follow"
+bool drive_mode_from_string(const std::string& s, DriveMode* out);
+
 struct DriveSelection {
   std::vector<std::string> ids;
   double share = 0.0;  // [0, 1]
   std::uint64_t seed = 0;
   std::vector<AgentClass> classes;
   std::vector<std::string> from_edges;  // SUMO edge ids (the road of the first step)
+  DriveMode mode = DriveMode::kReplay;  // how the selected vehicles are driven
   bool empty() const { return ids.empty() && share <= 0.0; }
 };
 // The draw of one vehicle: uniform in [0, 1), from a fixed hash (FNV-1a, splitmix64).
 double drive_draw(std::uint64_t seed, const std::string& vehicle_id);
 
 struct DriveCounts {
-  std::size_t placed_steps = 0;  // steps in which a driven vehicle was placed
+  std::size_t placed_steps = 0;  // steps in which a driven vehicle was placed / given a speed
   std::size_t refused = 0;       // placements SUMO refused (SUMO drives it until its next tick)
-  std::size_t handed_back = 0;   // plans dropped on the route's last edge (SUMO ends the trip)
+  std::size_t handed_back = 0;   // replay: plans dropped on the route's last edge (SUMO ends it)
+  // Follow mode, checked once a second of each plan against the mode's point a second
+  // ahead: lane changes asked of SUMO, and modes heading for an edge off the route (SUMO's
+  // route kept: the predictor does not reroute).
+  std::size_t lane_changes = 0;
+  std::size_t off_route = 0;
   // Box overlaps of a placed vehicle (one with a plan) with any other vehicle (placing
   // ignores car following, so it can drive into others): `overlaps` counts each pair's
   // first step of contact (a pair that stays in contact counts once; apart and in contact
@@ -78,9 +95,11 @@ class DriveController : public LoopObserver {
   // Plans every driven vehicle that has a forecast in this tick.
   void on_forecasts(const std::vector<Forecast>& forecasts, const SceneSnapshot& snapshot,
                     const History& history) override;
-  // Before each SUMO step: places each planned vehicle at its plan's next point. A vehicle
-  // within max(10 m, the next second's travel) of its route's end is handed back to SUMO
-  // (a placed vehicle never passes its arrival point).
+  // Before each SUMO step. Replay: places each planned vehicle at its plan's next point; a
+  // vehicle within max(10 m, the next second's travel) of its route's end is handed back to
+  // SUMO (a placed vehicle never passes its arrival point). Follow: sets each planned
+  // vehicle's speed to its plan's next step (and once a second asks for the plan's lane);
+  // a plan that ends gives the vehicle back to SUMO.
   void drive(Session& session);
 
   const DriveCounts& counts() const { return counts_; }
@@ -88,11 +107,18 @@ class DriveController : public LoopObserver {
   std::vector<std::string> never_driven() const;
 
  private:
+  void follow(Session& session);
+
   DriveSelection selection_;
   std::vector<std::string> order_;  // listed, then drawn
   std::size_t listed_ = 0;          // the first listed_ of order_ were listed by id
   std::unordered_set<std::string> ids_, ever_planned_, seen_, edges_;
   std::unordered_map<std::string, DrivePlan> plans_;
+  struct Where {
+    std::string road;
+    int lane_index = 0;
+  };
+  std::unordered_map<std::string, Where> where_;  // planned vehicles at the last step
   DriveCounts counts_;
   std::unordered_set<std::string> contact_, overlapped_;  // pairs "a|b" in contact; drivers
   std::unordered_set<std::string> next_contact_;

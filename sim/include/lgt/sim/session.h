@@ -61,6 +61,24 @@ class Session {
   // vehicles. Returns false when SUMO refuses (e.g. the vehicle has left).
   bool place(const std::string& vehicle_id, const Eigen::Vector2d& center_m, double heading_rad,
              double length_m);
+  // Follow mode: the vehicle is asked to drive at `speed_mps` (libsumo setSpeed, which
+  // holds until changed). SUMO's safe speed still caps it: it brakes for the vehicle ahead,
+  // red lights and curves as its driver model would. A negative speed gives the vehicle
+  // back to SUMO. Returns false when SUMO refuses (e.g. the vehicle has left).
+  bool set_speed(const std::string& vehicle_id, double speed_mps);
+  // Follow mode: asks for a change to lane `lane_index` of the current edge, held for
+  // `duration_s` (libsumo changeLane: SUMO's lane-change model waits for a safe gap).
+  bool change_lane(const std::string& vehicle_id, int lane_index, double duration_s);
+  // Where a point lies on the road network for this vehicle's class: the nearest lane's
+  // edge and lane index (libsumo convertRoad); edge "" when SUMO finds none.
+  struct RoadPosition {
+    std::string edge;
+    int lane_index = -1;
+  };
+  RoadPosition road_position(const std::string& vehicle_id, const Eigen::Vector2d& p) const;
+  // The edges still ahead of the vehicle on its route, the current one first (empty for a
+  // vehicle SUMO does not know).
+  std::vector<std::string> route_ahead(const std::string& vehicle_id) const;
   // Metres to the end of the vehicle's last route edge once it drives on that edge,
   // infinity before (a placed vehicle never passes its arrival point, so the caller hands
   // it back to SUMO near there to finish the trip).
