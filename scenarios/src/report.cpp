@@ -132,6 +132,25 @@ LineChart by_maneuver(const json& metrics, std::vector<std::string>* names) {
   return c;
 }
 
+// Error against the horizon (metrics.json by_horizon): how the error grows over the 6 s,
+// for the best of six modes and for the most probable one.
+LineChart horizon(const json& by_horizon) {
+  LineChart c = chart("error vs horizon", "horizon (s)", "metres");
+  namespace k = core::metric;
+  const std::vector<double> t = by_horizon.value("t_s", std::vector<double>{});
+  c.x_ticks = t;
+  for (const auto* m : {&k::kMinAde6, &k::kMinFde6, &k::kMinAde1, &k::kMinFde1}) {
+    Series s{m->label, {}, {}};
+    const json v = by_horizon.value(m->key, json::array());
+    for (std::size_t i = 0; i < t.size() && i < v.size(); ++i) {
+      s.x.push_back(t[i]);
+      s.y.push_back(v[i].is_number() ? v[i].get<double>() : NAN);
+    }
+    c.series.push_back(std::move(s));
+  }
+  return c;
+}
+
 LineChart calibration(const json& metrics) {
   LineChart c = chart("calibration of the modes", "predicted probability", "how often the best");
   Series got{"observed", {}, {}}, ideal{"ideal", {0.0, 1.0}, {0.0, 1.0}};
@@ -206,6 +225,8 @@ void write_run_report(const fs::path& run_dir) {
 
   std::vector<std::string> maneuvers;
   const LineChart mnv = by_maneuver(metrics, &maneuvers);
+  const bool horizons = metrics.contains("by_horizon");
+  if (horizons) write_chart(charts / "horizon.png", {horizon(metrics["by_horizon"])});
   if (!graded.empty()) write_chart(charts / "over_time.png", {over_time(graded)});
   if (!maneuvers.empty()) write_chart(charts / "by_maneuver.png", {mnv});
   const bool calibrated = metrics.contains("calibration");
@@ -274,6 +295,9 @@ void write_run_report(const fs::path& run_dir) {
   }
 
   h << "<h2>Charts</h2>\n";
+  if (horizons) {
+    h << "<img class=\"chart\" src=\"report/horizon.png\" alt=\"error vs horizon\">\n";
+  }
   if (!graded.empty()) {
     h << "<img class=\"chart\" src=\"report/over_time.png\" alt=\"error over time\">\n";
   }

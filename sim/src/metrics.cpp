@@ -12,7 +12,10 @@ namespace {
 
 struct ModeErrors {
   double ade = 0.0, fde = 0.0;
+  std::array<float, kHorizonSeconds> ade_at{}, fde_at{};  // at 1, 2, ... s; NaN past the end
 };
+
+constexpr std::size_t kStepsPerSecond = 10;  // 1 s / kForecastStepS
 
 // Throws for a distance that is not finite or beyond kMaxDisplacementM: such a number
 // would never win the best-mode search (inf) or would swamp every mean it enters.
@@ -29,6 +32,14 @@ ModeErrors errors_of(const std::vector<Eigen::Vector2d>& mode,
       throw InputError(buf);
     }
     e.ade += d;
+    if ((t + 1) % kStepsPerSecond == 0 && (t + 1) / kStepsPerSecond <= kHorizonSeconds) {
+      const std::size_t s = (t + 1) / kStepsPerSecond - 1;
+      e.fde_at[s] = static_cast<float>(d);
+      e.ade_at[s] = static_cast<float>(e.ade / static_cast<double>(t + 1));
+    }
+  }
+  for (std::size_t s = truth.size() / kStepsPerSecond; s < kHorizonSeconds; ++s) {
+    e.ade_at[s] = e.fde_at[s] = NAN;
   }
   e.ade /= static_cast<double>(truth.size());
   e.fde = (mode.back() - truth.back()).norm();
@@ -83,6 +94,8 @@ ForecastScore score_forecast(const std::vector<std::vector<Eigen::Vector2d>>& mo
   s.min_fde6 = errors[best].fde;
   s.min_ade6 = errors[best].ade;
   s.best_mode = order[best];
+  s.ade6_at = errors[best].ade_at;
+  s.fde6_at = errors[best].fde_at;
   // Zero total mass: every kept mode is equally likely.
   s.p_best = mass > 0.0 ? probabilities[order[best]] / mass : 1.0 / static_cast<double>(k6);
   s.miss6 = s.min_fde6 > kMissThresholdM;
@@ -91,6 +104,8 @@ ForecastScore score_forecast(const std::vector<std::vector<Eigen::Vector2d>>& mo
   const ModeErrors& top = errors[0];
   s.min_ade1 = top.ade;
   s.min_fde1 = top.fde;
+  s.ade1_at = top.ade_at;
+  s.fde1_at = top.fde_at;
   s.miss1 = s.min_fde1 > kMissThresholdM;
   return s;
 }
@@ -104,6 +119,30 @@ void MetricAccumulator::add(const ForecastScore& s) {
   ade1_ += s.min_ade1;
   fde1_ += s.min_fde1;
   mr1_ += s.miss1 ? 1.0 : 0.0;
+}
+
+void HorizonAccumulator::add(const ForecastScore& s) {
+  for (int k = 0; k < kHorizonSeconds; ++k) {
+    if (!std::isfinite(s.fde6_at[k])) continue;
+    ++n_[k];
+    sums_[0][k] += s.ade6_at[k];
+    sums_[1][k] += s.fde6_at[k];
+    sums_[2][k] += s.ade1_at[k];
+    sums_[3][k] += s.fde1_at[k];
+  }
+}
+
+HorizonSummary HorizonAccumulator::summary() const {
+  HorizonSummary h;
+  for (int k = 0; k < kHorizonSeconds; ++k) {
+    h.count[k] = n_[k];
+    const double n = static_cast<double>(n_[k]);
+    h.min_ade6[k] = n_[k] ? sums_[0][k] / n : NAN;
+    h.min_fde6[k] = n_[k] ? sums_[1][k] / n : NAN;
+    h.min_ade1[k] = n_[k] ? sums_[2][k] / n : NAN;
+    h.min_fde1[k] = n_[k] ? sums_[3][k] / n : NAN;
+  }
+  return h;
 }
 
 MetricSummary MetricAccumulator::summary() const {

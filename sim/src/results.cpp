@@ -98,6 +98,23 @@ nlohmann::json to_json(const MetricSummary& m) {
           {k::kMr1.key, mean(m.mr1)}};
 }
 
+nlohmann::json to_json(const HorizonSummary& h) {
+  const auto series = [](const std::array<double, kHorizonSeconds>& v) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const double x : v) a.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json());
+    return a;
+  };
+  nlohmann::json t = nlohmann::json::array();
+  for (int i = 1; i <= kHorizonSeconds; ++i) t.push_back(i);
+  namespace k = core::metric;
+  return {{"t_s", t},
+          {"count", h.count},
+          {k::kMinAde6.key, series(h.min_ade6)},
+          {k::kMinFde6.key, series(h.min_fde6)},
+          {k::kMinAde1.key, series(h.min_ade1)},
+          {k::kMinFde1.key, series(h.min_fde1)}};
+}
+
 nlohmann::json to_json(const PlausibilitySummary& s) {
   const auto opt = [](const std::optional<double>& v) {
     return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
@@ -160,6 +177,7 @@ nlohmann::json to_json(const CalibrationSummary& c) {
 nlohmann::json to_json(const RunMetrics& m) {
   nlohmann::json j;
   j["overall"] = to_json(m.overall.summary());
+  if (m.overall.count() > 0) j["by_horizon"] = to_json(m.by_horizon.summary());
   j["by_class"] = nlohmann::json::object();
   for (int c = 0; c < kNumAgentClasses; ++c) {
     if (m.by_class[c].count() > 0) {

@@ -65,6 +65,7 @@ const char* to_string(Unscorable u) {
 
 void RunMetrics::add(const GradedForecast& g) {
   overall.add(g.score);
+  by_horizon.add(g.score);
   by_class[static_cast<int>(g.cls)].add(g.score);
   by_maneuver[static_cast<int>(g.maneuver)].add(g.score);
   if (!g.plausibility.modes.empty()) plausibility.add(g.plausibility);

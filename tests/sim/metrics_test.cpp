@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "lgt/maps/error.h"
@@ -125,6 +126,41 @@ TEST(Metrics, TheReportedModeIsTheSelectedOne) {
     EXPECT_DOUBLE_EQ(s.min_ade6, 3.0);
     EXPECT_TRUE(s.miss6);
   }
+}
+
+TEST(Metrics, ErrorAgainstTheHorizonIsTakenAtEverySecond) {
+  const Path truth = truth_line();
+  Path drift = truth;  // 0.1 m further off the truth every step
+  for (int t = 0; t < kHorizon; ++t) drift[t].y() += 0.1 * (t + 1);
+  // The most probable mode drifts; the min-FDE mode is 0.5 m off all along.
+  const ForecastScore s = score_forecast({drift, shifted(truth, 0.5)}, {0.7, 0.3}, truth);
+  ASSERT_EQ(s.best_mode, 1);
+  for (int k = 0; k < kHorizonSeconds; ++k) {
+    const int steps = 10 * (k + 1);
+    EXPECT_NEAR(s.fde6_at[k], 0.5, 1e-6) << k;
+    EXPECT_NEAR(s.ade6_at[k], 0.5, 1e-6) << k;
+    EXPECT_NEAR(s.fde1_at[k], 0.1 * steps, 1e-5) << k;
+    EXPECT_NEAR(s.ade1_at[k], 0.1 * (steps + 1) / 2.0, 1e-5) << k;
+  }
+  EXPECT_NEAR(s.fde1_at[5], s.min_fde1, 1e-5);  // 6 s is the final step
+  EXPECT_NEAR(s.ade1_at[5], s.min_ade1, 1e-5);
+
+  // A truth of 2.5 s: seconds 3 to 6 are not known, and the means leave them out.
+  const Path short_truth(truth.begin(), truth.begin() + 25);
+  const ForecastScore t =
+      score_forecast({Path(drift.begin(), drift.begin() + 25)}, {1.0}, short_truth);
+  EXPECT_NEAR(t.fde6_at[1], 2.0, 1e-5);
+  EXPECT_TRUE(std::isnan(t.fde6_at[2]));
+  EXPECT_TRUE(std::isnan(t.ade1_at[5]));
+  HorizonAccumulator acc;
+  acc.add(s);
+  acc.add(t);
+  const HorizonSummary h = acc.summary();
+  EXPECT_EQ(h.count[1], 2u);
+  EXPECT_EQ(h.count[2], 1u);
+  EXPECT_NEAR(h.min_fde6[1], (0.5 + 2.0) / 2.0, 1e-5);
+  EXPECT_NEAR(h.min_fde6[2], 0.5, 1e-5);
+  EXPECT_TRUE(std::isnan(HorizonAccumulator().summary().min_ade1[0]));
 }
 
 TEST(Metrics, AccumulatorAveragesInTableColumns) {

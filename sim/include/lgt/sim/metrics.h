@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -49,6 +50,25 @@ class MetricAccumulator {
  private:
   std::size_t n_ = 0;
   double b6_ = 0, ade6_ = 0, fde6_ = 0, mr6_ = 0, ade1_ = 0, fde1_ = 0, mr1_ = 0;
+};
+
+using core::kHorizonSeconds;
+
+// Error against the horizon (ForecastScore::*_at): means at 1, 2, ..., 6 s over the
+// forecasts whose truth reaches that far (count); NaN where none does.
+struct HorizonSummary {
+  std::array<std::size_t, kHorizonSeconds> count{};
+  std::array<double, kHorizonSeconds> min_ade6{}, min_fde6{}, min_ade1{}, min_fde1{};
+};
+
+class HorizonAccumulator {
+ public:
+  void add(const ForecastScore& s);
+  HorizonSummary summary() const;
+
+ private:
+  std::array<std::size_t, kHorizonSeconds> n_{};
+  std::array<std::array<double, kHorizonSeconds>, 4> sums_{};  // ade6, fde6, ade1, fde1
 };
 
 }  // namespace lgt::sim

@@ -12,6 +12,9 @@ namespace lgt::sim {
 
 // {"count", "b_min_fde6", "min_ade6", ...} of one summary.
 nlohmann::json to_json(const MetricSummary& m);
+// {"t_s": [1, ..., 6], "count": [...], "min_ade6": [...], "min_fde6", "min_ade1",
+//  "min_fde1"}: error against the horizon, null where no truth reaches that far.
+nlohmann::json to_json(const HorizonSummary& h);
 // {"count", "accel_share_10hz", "accel_share_2hz", "yaw_share", "off_road_count",
 //  "off_road_share", "wiggle_count", "wiggle_mean_rad", "wiggle_median_rad"}; null where
 // there is nothing to share over.

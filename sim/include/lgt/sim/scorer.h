@@ -53,6 +53,7 @@ struct GradedForecast {
 // (both over the whole run).
 struct RunMetrics {
   MetricAccumulator overall;
+  HorizonAccumulator by_horizon;  // all graded forecasts, error at 1 ... 6 s
   std::array<MetricAccumulator, kNumAgentClasses> by_class;
   std::array<MetricAccumulator, kNumManeuvers> by_maneuver;
   std::array<std::size_t, kNumUnscorable> unscorable{};
