@@ -54,8 +54,9 @@ void Canvas::line(int x0, int y0, int x1, int y1, Rgba c, int radius, int dash) 
   const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
   int err = dx + dy;
   for (int n = 0;; ++n) {
-    if (dash <= 0 || (n / dash) % 2 == 0)
+    if (dash <= 0 || (n / dash) % 2 == 0) {
       rect(x0 - radius, y0 - radius, x0 + radius, y0 + radius, c);
+    }
     if (x0 == x1 && y0 == y1) break;
     const int e2 = 2 * err;
     if (e2 >= dy) {

@@ -259,7 +259,7 @@ bool Painter::signals(const maps::LaneGraph& graph, const ForecastScene& scene) 
        {core::SignalAspect::kGreen, core::SignalAspect::kAmber, core::SignalAspect::kRed}) {
     const Rgba color = aspect == core::SignalAspect::kRed     ? palette::kSignalRed
                        : aspect == core::SignalAspect::kAmber ? palette::kSignalAmber
-                                                             : palette::kSignalGreen;
+                                                              : palette::kSignalGreen;
     for (std::size_t k = 0; k < n; ++k) {
       if (core::signal_aspect(scene.signal_states[k]) != aspect) continue;
       const auto& pieces = graph.pieces_of(lanes[k]);

@@ -14,8 +14,8 @@ namespace {
 
 using render::Canvas;
 using Rgb = render::Rgba;
-constexpr Rgb kWhite = render::rgb(0xFFFFFF), kBlack = render::rgb(0x141414),
-              kGrid = render::rgb(0xE1E1E1), kGrey = render::rgb(0x6E6E6E);
+constexpr Rgb kBlack = render::rgb(0x141414), kGrid = render::rgb(0xE1E1E1),
+              kGrey = render::rgb(0x6E6E6E);
 // Colour-blind-safe palette (Okabe-Ito).
 constexpr Rgb kPalette[] = {render::rgb(0x0072B2), render::rgb(0xE69F00), render::rgb(0x009E73),
                             render::rgb(0xCC79A7), render::rgb(0x56B4E9), render::rgb(0xD55E00),

@@ -53,9 +53,8 @@ void SnapshotTaker::on_graded(const sim::GradedForecast& g) {
   kept_.erase(it);
   // Worst-k: a grade that cannot make the cut costs no scene.
   if (!selector_.may_select(g.score.min_fde6)) return;
-  auto scene =
-      make_forecast_scene(g.forecast.vehicle_id, g.forecast.time_s, *k.vehicles, k.history, g.truth,
-                          g.forecast.modes, g.forecast.probabilities, g.score);
+  auto scene = make_forecast_scene(g.forecast.vehicle_id, g.forecast.time_s, *k.vehicles, k.history,
+                                   g.truth, g.forecast.modes, g.forecast.probabilities, g.score);
   scene.title = g.scenario_id;
   scene.signal_lanes = std::move(k.signal_lanes);
   scene.signal_states = std::move(k.signal_states);
