@@ -9,7 +9,10 @@
 # rw_bs3d (Braunschweig city centre, OpenStreetMap) and rw_ramp (a motorway on-ramp);
 # rw_cross is left out of training too (its junction and flows are one of bs3d's).
 # Environment: LGT (the binary, default build/cli/lgt), TRAIN_MINUTES (the total
-# training budget: a rerun resumes up to it; default 130), EPOCHS (default 12).
+# training budget: a rerun resumes up to it; default 130), EPOCHS (default 12),
+# FINETUNE_MINUTES (a second stage from the first stage's best weights at a lower rate,
+# 5 epochs of the same data; default 80, 0 = none: the shipped weights had it, the two
+# stages take about 3.6 h, over the 2.5 h the issue allows).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 work="${1:-data/lgt-recipe}"
@@ -50,6 +53,18 @@ resume=()
   --epochs "${EPOCHS:-12}" --max-minutes "${TRAIN_MINUTES:-130}" --keep-fraction 0.3 \
   --max-per-shard 10000 --max-val-samples 3000 --seed 1 -j 1 --log-every 100
 
+best="$run/lgt.best.pt"
+if [ "${FINETUNE_MINUTES:-80}" != 0 ]; then
+  echo "recipe: 3b/4 fine-tuning from $best -> $run/ft.pt" >&2
+  start=(--init "$best")
+  [ -f "$run/ft.pt" ] && start=(--resume)  # continues the fine-tuning, not the first stage
+  "$lgt" train --data "$data" -o "$run/ft.pt" "${start[@]}" --epochs 5 \
+    --max-minutes "${FINETUNE_MINUTES:-80}" --lr 2e-4 --lr-final 3e-5 --lr-decay-at 0.6 \
+    --keep-fraction 0.3 --max-per-shard 10000 --max-val-samples 3000 --seed 2 -j 1 \
+    --log-every 200
+  best="$run/ft.best.pt"
+fi
+
 echo "recipe: 4/4 evaluation on $test_nets -> $run/eval.json" >&2
-"$lgt" eval "$data/test" -m "$run/lgt.best.pt" --every 5 --json "$run/eval.json"
-echo "recipe: done; ship with: cp $run/lgt.best.pt predictor/models/lgt_default.pt" >&2
+"$lgt" eval "$data/test" -m "$best" --every 5 --json "$run/eval.json"
+echo "recipe: done; ship with: cp $best predictor/models/lgt_default.pt" >&2
