@@ -177,6 +177,14 @@ ForecastFn planning(predictor::Predictor& cv, const std::string& driven,
   };
 }
 
+// Plans for the driven car: on at half its speed, or at 30 m/s (SUMO's cars keep 20).
+Eigen::Vector2d half_speed(const VehicleState& v, double t) {
+  return v.center_m + 0.5 * v.velocity_mps * t;
+}
+Eigen::Vector2d at_30_mps(const VehicleState& v, double t) {
+  return v.center_m + 30.0 * t * Eigen::Vector2d(std::cos(v.heading_rad), std::sin(v.heading_rad));
+}
+
 TEST(Session, ADrivenVehicleFollowsItsForecastAndIsNotGraded) {
   // On the straight road SUMO would keep every car at 20 m/s; the "predictor" here plans
   // the driven car at half its speed, so its track shows who drives it.
@@ -186,9 +194,7 @@ TEST(Session, ADrivenVehicleFollowsItsForecastAndIsNotGraded) {
   Session session(so);
   auto cv = predictor::make_constant_velocity();
   const std::string driven = "cv.1";
-  const auto fn = planning(*cv, driven, [](const VehicleState& v, double t) {
-    return Eigen::Vector2d(v.center_m + 0.5 * v.velocity_mps * t);
-  });
+  const auto fn = planning(*cv, driven, half_speed);
   LoopOptions lo;
   lo.drive.ids = {driven, "nobody"};
   std::vector<std::pair<double, double>> track;  // (t, x) of the driven car
@@ -242,10 +248,7 @@ TEST(Session, ADrivenVehicleThatRunsIntoTheOneAheadIsACollision) {
   Session session(so);
   auto cv = predictor::make_constant_velocity();
   const std::string driven = "cv.2";
-  const auto fn = planning(*cv, driven, [](const VehicleState& v, double t) {
-    const Eigen::Vector2d dir(std::cos(v.heading_rad), std::sin(v.heading_rad));
-    return Eigen::Vector2d(v.center_m + 30.0 * dir * t);  // 30 m/s, SUMO's cars 20
-  });
+  const auto fn = planning(*cv, driven, at_30_mps);
   LoopOptions lo;
   lo.drive.ids = {driven};
   const LoopResult r = run_closed_loop(session, fn, lo);
@@ -262,10 +265,7 @@ TEST(Session, AFollowedVehicleDoesNotRunIntoTheOneAhead) {
   Session session(so);
   auto cv = predictor::make_constant_velocity();
   const std::string driven = "cv.2";
-  const auto fn = planning(*cv, driven, [](const VehicleState& v, double t) {
-    const Eigen::Vector2d dir(std::cos(v.heading_rad), std::sin(v.heading_rad));
-    return Eigen::Vector2d(v.center_m + 30.0 * dir * t);
-  });
+  const auto fn = planning(*cv, driven, at_30_mps);
   LoopOptions lo;
   lo.drive.mode = DriveMode::kFollow;
   lo.drive.ids = {driven};
@@ -286,9 +286,7 @@ TEST(Session, AFollowedVehicleTakesThePlannedSpeed) {
   Session session(so);
   auto cv = predictor::make_constant_velocity();
   const std::string driven = "cv.1";
-  const auto fn = planning(*cv, driven, [](const VehicleState& v, double t) {
-    return Eigen::Vector2d(v.center_m + 0.5 * v.velocity_mps * t);
-  });
+  const auto fn = planning(*cv, driven, half_speed);
   LoopOptions lo;
   lo.drive.mode = DriveMode::kFollow;
   lo.drive.ids = {driven};
