@@ -2,8 +2,8 @@
 # The code checks CI runs (after scripts/test.sh has built build/):
 #   1. clang-format --dry-run -Werror on every C++ file in git (.clang-format);
 #   2. clang-tidy with the repository's .clang-tidy, every warning an error, on every
-#      source file of the libraries and the CLI except the two that include LibTorch
-#      (predictor/src/lgt_model.cpp, lgt_runtime.cpp: ~1 min each, over CI's budget).
+#      source file of the libraries and the CLI (the two that include LibTorch,
+#      predictor/src/lgt_model.cpp and lgt_runtime.cpp, take 1-2 min each: they go first).
 #
 #   scripts/lint.sh [--format-only] [FILE ...]   (files: check only these)
 # Exits 1 on a finding, printing each one.
@@ -40,8 +40,10 @@ for f in "${files[@]}"; do
     scenarios/src/*.cpp|predictor/src/*.cpp|cli/src/*.cpp) ;;
     *) continue ;;
   esac
-  case "$f" in predictor/src/lgt_model.cpp|predictor/src/lgt_runtime.cpp) continue ;; esac
-  tidy+=("$f")
+  case "$f" in
+    predictor/src/lgt_model.cpp|predictor/src/lgt_runtime.cpp) tidy=("$f" "${tidy[@]}") ;;
+    *) tidy+=("$f") ;;
+  esac
 done
 log="$(mktemp)"
 trap 'rm -f "$log"' EXIT

@@ -179,8 +179,9 @@ SequenceEncoderImpl::SequenceEncoderImpl(int64_t steps_, int64_t features_, int6
   input = register_module("input", Mlp(patch * features, d_model, d_model));
   position = register_parameter("position", torch::randn({tokens, d_model}) * 0.02);
   layers = register_module("layers", torch::nn::ModuleList());
-  for (int64_t i = 0; i < n_layers; ++i)
+  for (int64_t i = 0; i < n_layers; ++i) {
     layers->push_back(TransformerLayer(d_model, heads, ffn_hidden));
+  }
   aggregator = register_module("aggregator", Mlp(tokens * d_model, d_model, d_model));
 }
 
@@ -408,7 +409,7 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
 int64_t decoder_outputs(const LgtModelOptions& o) {
   if (o.decoder == "kinematic") return 2 * int64_t(o.decoder_knots);
   if (o.decoder == "lane") return int64_t(o.decoder_knots) + kLateralControls;
-  if (o.decoder == "bezier") return 2 * (kBezierDegree - 1);
+  if (o.decoder == "bezier") return int64_t{2} * (kBezierDegree - 1);
   return 2 * int64_t(o.horizon_steps);
 }
 
@@ -560,8 +561,9 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
   const auto l_steps = batch.lanes.select(-1, LaneFeature::kValid) > 0.5;
   auto l = encode_valid(ne, batch.lanes * l_scale, l_steps, batch.lane_mask, D);
   const LgtBias bias = relation_bias->forward(batch.relations, batch.lateral);
-  for (size_t i = 0; i < lgt->size(); ++i)
+  for (size_t i = 0; i < lgt->size(); ++i) {
     l = layer_at(lgt, i)->forward(l, {}, batch.lane_mask, &bias);
+  }
 
   // FusionNet: A2L, L2L (LGT), L2A, A2A.
   const auto a_pos =
@@ -573,8 +575,9 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
   for (size_t i = 0; i < a2l->size(); ++i) {
     l = fuse(layer_at(a2l, i), l, a, l_pos, a_pos, batch.agent_mask, o.a2l_neighbors, local);
   }
-  for (size_t i = 0; i < l2l->size(); ++i)
+  for (size_t i = 0; i < l2l->size(); ++i) {
     l = layer_at(l2l, i)->forward(l, {}, batch.lane_mask, &bias);
+  }
   for (size_t i = 0; i < l2a->size(); ++i) {
     a = fuse(layer_at(l2a, i), a, l, a_pos, l_pos, batch.lane_mask, o.l2a_neighbors, local);
   }
@@ -607,8 +610,9 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
   }
   // Header: one MLP per mode on the target agent's feature, then the decoder.
   std::vector<torch::Tensor> ys;
-  for (size_t k = 0; k < header->size(); ++k)
+  for (size_t k = 0; k < header->size(); ++k) {
     ys.push_back(header->ptr<MlpImpl>(k)->forward(target));
+  }
   const auto y = torch::stack(ys, 1);  // [B, K, n + 1]
   const int64_t n = decoder_outputs(o);
   const auto velocity = batch.agents.select(1, 0).select(1, T - 1).slice(

@@ -248,8 +248,9 @@ sim::MetricSummary validate(detail::LgtModel& model, const std::vector<const Sam
         p.push_back(prob.data_ptr<float>()[b * K + k]);
       }
       std::vector<Eigen::Vector2d> truth;
-      for (int64_t t = 0; t < H; ++t)
+      for (int64_t t = 0; t < H; ++t) {
         truth.emplace_back(part[b]->future[2 * t], part[b]->future[2 * t + 1]);
+      }
       acc.add(sim::score_forecast(modes, p, truth));
     }
   }
@@ -311,8 +312,9 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
   const auto log = opt.log ? opt.log : [](const std::string& s) { std::cerr << s << std::endl; };
   if (train.empty()) throw InputError("training: no training samples");
   if (opt.checkpoint.empty()) throw InputError("training: no checkpoint path given");
-  if (opt.batch_size <= 0 || opt.epochs <= 0)
+  if (opt.batch_size <= 0 || opt.epochs <= 0) {
     throw InputError("training: batch size and epochs must be > 0");
+  }
   if (opt.loss.cls_loss != "ce" && opt.loss.cls_loss != "margin") {
     throw InputError("training: cls_loss must be ce or margin, got '" + opt.loss.cls_loss + "'");
   }
@@ -426,9 +428,10 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
       torch::nn::utils::clip_grad_norm_(model->parameters(), 5.0);
       adam.step();
       const double l = loss.total.item<double>();
-      if (!std::isfinite(l))
+      if (!std::isfinite(l)) {
         throw Error("training: loss became " + std::to_string(l) + " at epoch " +
                     std::to_string(epoch));
+      }
       const double bs = static_cast<double>(batch.size());
       sum_loss += l * bs;
       sum_reg += loss.reg.item<double>() * bs;
