@@ -6,17 +6,13 @@
 #include <filesystem>
 #include <memory>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "commands.h"
-#include "lgt/core/progress.h"
 #include "lgt/core/resources.h"
-#include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
 #include "lgt/predictor/dataset.h"
-#include "lgt/sim/session.h"
 #include "run_common.h"
 
 namespace lgt::cli {
@@ -78,46 +74,29 @@ int run(const CollectArgs& a) {
         fs::create_directories(dir, ec);
         if (ec) throw InputError("collect: cannot create " + dir.string() + ": " + ec.message());
 
-        sim::SessionOptions so;
-        so.sumocfg = cfg;
-        so.seed = seed;
-        so.demand_scale = scale;
-        so.end_s = a.end_s;
-        sim::Session session(so);
-        const maps::LaneGraph graph = maps::build_lane_graph(session.net_file());
-        predictor::SampleMeta base;
-        base.scenario = name;
-        base.net_file = session.net_file();
-        base.seed = seed;
-        base.scale = scale;
-        predictor::CollectorOptions co;
-        co.features = a.features;
-        co.sample_period_s = a.period_s;
-        co.min_history_steps = std::max(1, static_cast<int>(std::lround(a.min_history_s / 0.1)));
-        co.history_capacity = static_cast<std::size_t>(a.features.history_steps);
-        predictor::SampleCollector collector(graph, base, co);
-        std::vector<predictor::Sample> samples;
-        core::Progress progress(!a.quiet);
-        while (!session.finished()) {
-          const sim::SceneSnapshot& snap = session.step();
-          collector.push(snap);
-          for (auto& s : collector.take_completed()) samples.push_back(std::move(s));
-          char line[256];
-          std::snprintf(line, sizeof(line),
-                        "%s s%d x%s [%s]: t=%.0f s, %zu vehicles, %zu samples, %zu dropped",
-                        name.c_str(), seed, scale_tag(scale).c_str(), sp.c_str(), snap.time_s,
-                        snap.vehicles.size(), samples.size(), collector.dropped());
-          progress.update(a.end_s > 0 ? std::min(1.0, snap.time_s / a.end_s) : -1.0, line);
-        }
-        progress.done();
+        predictor::CollectRunOptions co;
+        co.sumocfg = cfg;
+        co.scenario = name;
+        co.seed = seed;
+        co.scale = scale;
+        co.end_s = a.end_s;
+        co.collector.features = a.features;
+        co.collector.sample_period_s = a.period_s;
+        co.collector.min_history_steps =
+            std::max(1, static_cast<int>(std::lround(a.min_history_s / 0.1)));
+        co.collector.history_capacity = static_cast<std::size_t>(a.features.history_steps);
+        co.label = sp;
+        co.progress = !a.quiet;
+        const predictor::CollectRunResult run = predictor::collect_run(co);
+        const auto& samples = run.samples;
         predictor::write_shard(shard.string(), samples, a.features, sp);
         total += samples.size();
-        total_dropped += collector.dropped();
+        total_dropped += run.dropped;
         std::fprintf(
             stderr,
             "collect: %s: %zu samples (%zu dropped: vehicle left / teleported before 6 s), %.0f s "
             "elapsed\n",
-            shard.string().c_str(), samples.size(), collector.dropped(),
+            shard.string().c_str(), samples.size(), run.dropped,
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
       }
     }

@@ -11,9 +11,12 @@
 #include <nlohmann/json.hpp>
 
 #include "binary_io.h"
+#include "lgt/core/progress.h"
 #include "lgt/maps/atomic_file.h"
+#include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
 #include "lgt/predictor/lgt_options.h"
+#include "lgt/sim/session.h"
 
 namespace lgt::predictor {
 namespace {
@@ -540,6 +543,40 @@ std::vector<Sample> load_shards(const std::vector<std::string>& paths, const Sha
     }
   }
   return out;
+}
+
+CollectRunResult collect_run(const CollectRunOptions& o) {
+  sim::SessionOptions so;
+  so.sumocfg = o.sumocfg;
+  so.seed = o.seed;
+  so.demand_scale = o.scale;
+  so.end_s = o.end_s;
+  sim::Session session(so);
+  const maps::LaneGraph graph = maps::build_lane_graph(session.net_file());
+  SampleMeta base;
+  base.scenario = o.scenario;
+  base.net_file = session.net_file();
+  base.seed = o.seed;
+  base.scale = o.scale;
+  SampleCollector collector(graph, base, o.collector);
+  CollectRunResult r;
+  core::Progress progress(o.progress);
+  char scale[32];
+  std::snprintf(scale, sizeof(scale), "%g", o.scale);
+  while (!session.finished()) {
+    const sim::SceneSnapshot& snap = session.step();
+    collector.push(snap);
+    for (auto& s : collector.take_completed()) r.samples.push_back(std::move(s));
+    char line[256];
+    std::snprintf(line, sizeof(line),
+                  "%s s%d x%s [%s]: t=%.0f s, %zu vehicles, %zu samples, %zu dropped",
+                  o.scenario.c_str(), o.seed, scale, o.label.c_str(), snap.time_s,
+                  snap.vehicles.size(), r.samples.size(), collector.dropped());
+    progress.update(o.end_s > 0 ? std::min(1.0, snap.time_s / o.end_s) : -1.0, line);
+  }
+  progress.done();
+  r.dropped = collector.dropped();
+  return r;
 }
 
 }  // namespace lgt::predictor

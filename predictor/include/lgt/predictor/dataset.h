@@ -114,6 +114,25 @@ class SampleCollector {
   std::size_t dropped_ = 0, emitted_ = 0;
 };
 
+// One SUMO run of a scenario, sampled by a SampleCollector (what `lgt collect` does per
+// shard): the run's samples, in completion order, and the count dropped.
+struct CollectRunOptions {
+  std::string sumocfg;
+  std::string scenario;  // SampleMeta::scenario
+  int seed = 1;
+  double scale = 1.0;
+  double end_s = -1.0;  // < 0: the scenario's end
+  CollectorOptions collector;
+  std::string label;     // in the progress line, e.g. "train"
+  bool progress = true;  // a progress line on stderr
+};
+struct CollectRunResult {
+  std::vector<Sample> samples;
+  std::size_t dropped = 0;
+};
+// Throws lgt::InputError for a scenario SUMO or the lane graph builder refuses.
+CollectRunResult collect_run(const CollectRunOptions& options);
+
 // ---- baselines on shards ---------------------------------------------------------------
 
 // The world-frame scene a sample came from, as far as the sample records it: the target
