@@ -25,11 +25,12 @@ std::string scenario(const std::string& name) {
 }
 
 LoopResult run_with(std::unique_ptr<predictor::Predictor> p, const SessionOptions& so,
-                    bool pipelined = true) {
+                    bool pipelined = true, const DriveSelection& drive = {}) {
   Session session(so);
   LoopOptions lo;
   lo.scenario = "test";
   lo.pipelined = pipelined;
+  lo.drive = drive;
   const auto fn = [&](const SceneSnapshot& s, const History& h,
                       const std::vector<std::string>& targets) {
     return p->predict({&s, &h, nullptr, targets});
@@ -73,6 +74,29 @@ TEST(Session, TheSameSeedTwiceGivesIdenticalMetrics) {
   ASSERT_GT(a.metrics.overall.count(), 10u);
   EXPECT_EQ(to_json(a.metrics).dump(), to_json(b.metrics).dump());
   EXPECT_EQ(a.forecasts, b.forecasts);
+}
+
+// Issue 13.6: the same seed and selection drive the same vehicles the same way, in both
+// drive modes.
+TEST(Session, TheSameSeedAndSelectionTwiceGiveIdenticalDrivenRuns) {
+  SessionOptions so;
+  so.sumocfg = scenario("ci_small");
+  so.end_s = 90.0;
+  so.seed = 3;
+  for (const DriveMode mode : {DriveMode::kReplay, DriveMode::kFollow}) {
+    DriveSelection d;
+    d.share = 0.3;
+    d.seed = 3;
+    d.mode = mode;
+    const auto a = run_with(predictor::make_constant_velocity(), so, true, d);
+    const auto b = run_with(predictor::make_constant_velocity(), so, true, d);
+    ASSERT_GT(a.driven.size(), 2u) << to_string(mode);
+    ASSERT_GT(a.driven_steps, 100u) << to_string(mode);
+    EXPECT_EQ(a.driven, b.driven) << to_string(mode);
+    EXPECT_EQ(a.driven_steps, b.driven_steps) << to_string(mode);
+    EXPECT_EQ(a.collided_vehicles, b.collided_vehicles) << to_string(mode);
+    EXPECT_EQ(to_json(a.metrics).dump(), to_json(b.metrics).dump()) << to_string(mode);
+  }
 }
 
 TEST(Session, PipelinedAndSerialLoopsGradeTheSameForecasts) {
