@@ -175,7 +175,13 @@ int suite(const SuiteArgs& a) {
   }
   std::snprintf(buf, sizeof(buf), "%zu runs in %.1f s wall (%d at a time), %zu failed\n",
                 report.plan.size(), report.wall_s, so.jobs, report.failed);
-  std::cout << buf << "results: " << dir.string() << "/summary.md\n";
+  std::cout << buf;
+  if (report.report_error.empty()) {
+    std::cout << "report: " << (dir / "report.html").string() << "\n";
+  } else {
+    std::cerr << "lgt suite: note: no report.html: " << report.report_error << "\n";
+  }
+  std::cout << "results: " << dir.string() << "/summary.md\n";
   return report.failed > 0 ? 1 : 0;
 }
 

@@ -16,6 +16,7 @@
 #include "lgt/core/run_files.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
+#include "lgt/scenarios/compare.h"
 #include "lgt/scenarios/plot.h"
 
 namespace lgt::scenarios {
@@ -349,6 +350,119 @@ void write_run_report(const fs::path& run_dir) {
   }
   h << "</body></html>\n";
   write_file_atomic((run_dir / "report.html").string(), h.str());
+}
+
+void write_suite_report(const fs::path& suite_dir, const fs::path& baseline) {
+  const json summary = read_json(suite_dir / "summary.json");
+  if (!summary.is_object() || !summary.contains("overall") || !summary.contains("suite")) {
+    throw InputError((suite_dir / "summary.json").string() +
+                     ": no \"suite\" and \"overall\" (not a suite folder of lgt suite?)");
+  }
+  const json suite = summary["suite"];
+  std::vector<std::string> predictors;
+  for (const auto& p : suite.value("predictors", json::array())) {
+    predictors.push_back(p.get<std::string>());
+  }
+  const json scenarios = summary.value("scenarios", json::object());
+  const fs::path charts = suite_dir / "report";
+  fs::create_directories(charts);
+
+  // minFDE6 by scenario, a bar per predictor.
+  LineChart bars = chart("minFDE6 by scenario", "", "metres");
+  bars.bars = true;
+  double x = 0.0;
+  for (const auto& [name, by_pred] : scenarios.items()) {
+    bars.x_ticks.push_back(x);
+    bars.x_tick_labels.push_back(name.size() > 14 ? name.substr(0, 13) + "." : name);
+    x += 1.0;
+  }
+  for (const auto& p : predictors) {
+    Series s{p, {}, {}};
+    double xi = 0.0;
+    for (const auto& [name, by_pred] : scenarios.items()) {
+      const json m = by_pred.value(p, json::object());
+      s.x.push_back(xi);
+      s.y.push_back(m.contains(core::metric::kMinFde6.key) &&
+                            m[core::metric::kMinFde6.key].is_number()
+                        ? m[core::metric::kMinFde6.key].get<double>()
+                        : NAN);
+      xi += 1.0;
+    }
+    bars.series.push_back(std::move(s));
+  }
+  const bool have_bars = !bars.x_ticks.empty() && !predictors.empty();
+  if (have_bars) write_chart(charts / "by_scenario.png", {bars});
+
+  const std::string name = suite.value("name", std::string("suite"));
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>suite " << html_escape(name)
+    << "</title><style>" << kStyle << "</style><script>" << kScript
+    << "</script></head><body>\n<h1>suite " << html_escape(name) << "</h1>\n<p class=\"meta\">"
+    << html_escape(suite.value("description", std::string())) << "<br>";
+  const json runs = summary.value("runs", json::array());
+  const json failed = summary.value("failed_runs", json::array());
+  h << runs.size() << " runs &middot; " << scenarios.size() << " scenarios &middot; seeds "
+    << html_escape(suite.value("seeds", json::array()).dump()) << " &middot; scales "
+    << html_escape(suite.value("scales", json::array()).dump()) << " &middot; predictors "
+    << html_escape(suite.value("predictors", json::array()).dump()) << "</p>\n";
+  if (!failed.empty()) {
+    h << "<p class=\"miss\">" << failed.size() << " failed: " << html_escape(failed.dump())
+      << "</p>\n";
+  }
+
+  const auto header = [&](const char* first) {
+    h << "<table><tr><th>" << first << "</th><th>count</th>";
+    for (const auto& k : core::metric::kForecast) h << "<th>" << k.label << "</th>";
+    h << "</tr>\n";
+  };
+  h << "<h2>Forecast metrics</h2>\n";
+  header("predictor");
+  for (const auto& p : predictors) metric_rows(h, p, summary["overall"].value(p, json::object()));
+  h << "</table>\n<h2>By scenario</h2>\n";
+  header("scenario / predictor");
+  for (const auto& [scn, by_pred] : scenarios.items()) {
+    h << "<tr class=\"group\"><td colspan=\"" << 2 + core::metric::kForecast.size() << "\">"
+      << html_escape(scn) << "</td></tr>\n";
+    for (const auto& p : predictors) metric_rows(h, "  " + p, by_pred.value(p, json::object()));
+  }
+  h << "</table>\n<h2>Charts</h2>\n";
+  if (have_bars) {
+    h << "<img class=\"chart\" src=\"report/by_scenario.png\" alt=\"minFDE6 by scenario\">\n";
+  }
+  if (fs::exists(suite_dir / "density.png")) {
+    h << "<img class=\"chart\" src=\"density.png\" alt=\"metrics vs demand scale\">\n";
+  }
+
+  if (!baseline.empty()) {
+    const LoadedResult base = load_result(baseline.string());
+    const LoadedResult now = load_result(suite_dir.string());
+    const CompareOptions options;
+    const CompareReport cmp = compare_results(base, now, options);
+    h << "<h2>Against " << html_escape(baseline.string()) << "</h2>\n<p class=\""
+      << (cmp.regression() ? "miss\">regression" : "meta\">no regression") << " (tolerance "
+      << fmt("%.0f %%", 100.0 * options.tolerance) << ", " << fmt("%.2f", options.abs_tolerance)
+      << " absolute)</p>\n<pre>" << html_escape(format_report(cmp, options, base.file, now.file))
+      << "</pre>\n";
+  }
+
+  h << "<h2>Runs</h2>\n<table><tr><th>run</th><th>status</th><th>forecasts</th><th>"
+    << core::metric::kMinFde6.label << "</th><th>" << core::metric::kMr6.label << "</th></tr>\n";
+  for (const auto& r : runs) {
+    const std::string id = r.value("id", std::string());
+    const fs::path page = fs::path("runs") / id / "report.html";
+    h << "<tr><td>";
+    if (fs::exists(suite_dir / page)) {
+      h << "<a href=\"" << html_escape(page.string()) << "\">" << html_escape(id) << "</a>";
+    } else {
+      h << html_escape(id);
+    }
+    const json o = r.value("overall", json::object());
+    h << "</td><td>" << html_escape(r.value("status", std::string())) << "</td><td>"
+      << r.value("forecasts", 0) << "</td><td>" << value(o, core::metric::kMinFde6.key, false)
+      << "</td><td>" << value(o, core::metric::kMr6.key, true) << "</td></tr>\n";
+  }
+  h << "</table>\n</body></html>\n";
+  write_file_atomic((suite_dir / "report.html").string(), h.str());
 }
 
 }  // namespace lgt::scenarios

@@ -6,6 +6,7 @@
 
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
+#include "lgt/scenarios/report.h"
 
 namespace lgt::scenarios {
 namespace {
@@ -50,7 +51,7 @@ SuiteReport run_suite(const SuiteRunOptions& o, SuiteListener* listener) {
   // The summary files of an earlier suite here go first: they are only ever there for a
   // suite that ran to its end (with what a second signal or SIGKILL left of their writing).
   const std::vector<std::string> summary_files = {"summary.json", "summary.md", "timing.json",
-                                                  "density.png"};
+                                                  "density.png", "report.html"};
   remove_stale_temporaries(dir.string(), summary_files);
   for (const auto& f : summary_files) fs::remove(dir / f);
 
@@ -161,6 +162,11 @@ SuiteReport run_suite(const SuiteRunOptions& o, SuiteListener* listener) {
                        {"sum_run_wall_s", sum_wall},
                        {"runs", timing_runs}};
   write_file_atomic((dir / "timing.json").string(), timing.dump(2) + "\n");
+  try {  // a view of the files above: if it fails, the suite's results still stand
+    write_suite_report(dir);
+  } catch (const std::exception& e) {
+    report.report_error = e.what();
+  }
   return report;
 }
 

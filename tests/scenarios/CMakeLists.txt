@@ -24,6 +24,9 @@ set_tests_properties(cli_suite_ci PROPERTIES ${env} FIXTURES_SETUP ci_suite TIME
 lgt_cli_test(cli_suite_ci_matches_golden 0 "no regression"
   ${lgt_bin} compare ${golden} ${work}/ci --tolerance 0.001 --abs-tolerance 0.001)
 set_tests_properties(cli_suite_ci_matches_golden PROPERTIES FIXTURES_REQUIRED ci_suite)
+lgt_cli_test(cli_suite_report 0 "suite report ok" ${CMAKE_COMMAND} -DLGT=${lgt_bin}
+  -DSUITE=${work}/ci -DGOLDEN=${golden} -P ${CMAKE_CURRENT_SOURCE_DIR}/suite_report.cmake)
+set_tests_properties(cli_suite_report PROPERTIES FIXTURES_REQUIRED ci_suite)
 
 # lgt compare: identical inputs exit 0; a planted regression exits 3 naming the metric;
 # a suite against a run, or a missing folder, is bad input (exit 2).

@@ -1,6 +1,7 @@
-// report.html: one self-contained page per run folder (lgt run writes it; lgt report
-// rewrites it): the metric tables, charts drawn into PNG beside the page (minFDE6 over
-// simulated time, errors by manoeuvre, calibration) and the snapshot gallery with a filter.
+// report.html: one self-contained page per run folder and per suite folder (lgt run and
+// lgt suite write it; lgt report rewrites it). A run's: the metric tables, charts drawn into PNG
+// beside the page (minFDE6 over simulated time, errors by manoeuvre, calibration) and the snapshot
+// gallery with a filter.
 #pragma once
 
 #include <filesystem>
@@ -12,5 +13,13 @@ namespace lgt::scenarios {
 // Throws lgt::InputError naming the file for a missing or malformed metrics.json or a
 // graded.csv whose header lacks a needed column (file:line for a bad row).
 void write_run_report(const std::filesystem::path& run_dir);
+
+// The same for a suite folder of lgt suite: reads <suite_dir>/summary.json (required) and
+// writes <suite_dir>/report.html and report/*.png: the overall table per predictor, the
+// per-scenario table and a chart of minFDE6 by scenario, the density plot when the suite
+// swept scales, every run with a link to its own report.html, the failed runs, and with
+// `baseline` (a suite folder or summary.json) lgt compare's table against it.
+void write_suite_report(const std::filesystem::path& suite_dir,
+                        const std::filesystem::path& baseline = {});
 
 }  // namespace lgt::scenarios

@@ -66,6 +66,8 @@ struct SuiteReport {
   bool interrupted = false;
   double wall_s = 0.0;
   nlohmann::json summary;  // summary.json's content
+  // Why report.html could not be written ("" when it was): the summary stands either way.
+  std::string report_error;
 };
 
 // Runs the suite into options.dir. Throws lgt::InputError for a resume without a suite
