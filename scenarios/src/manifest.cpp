@@ -20,8 +20,9 @@ namespace fs = std::filesystem;
 using internal::JsonLineIndex;
 using nlohmann::json;
 
-const std::vector<std::string> kKeys = {"name",   "description", "scenarios", "seeds",
-                                        "scales", "predictors",  "end_s",     "predict_every_s"};
+const std::vector<std::string> kKeys = {
+    "name",       "description", "scenarios",       "seeds",       "scales",
+    "predictors", "end_s",       "predict_every_s", "drive_share", "drive_mode"};
 const std::vector<std::string> kRequired = {"name", "scenarios", "seeds", "predictors"};
 
 std::string type_name(const json& v) {
@@ -140,6 +141,17 @@ class Checker {
     if (doc.contains("predict_every_s")) {
       out->predict_every_s = positive(doc["predict_every_s"], "/predict_every_s", kMinPredictEveryS,
                                       kMaxPredictEveryS);
+    }
+    if (doc.contains("drive_share")) {
+      out->drive_share = positive(doc["drive_share"], "/drive_share", 0.0, 1.0);
+    }
+    if (doc.contains("drive_mode")) {
+      const json& v = doc["drive_mode"];
+      if (!v.is_string() || (v != "replay" && v != "follow")) {
+        add("/drive_mode", "expected \"replay\" or \"follow\", got " + v.dump());
+      } else {
+        out->drive_mode = v.get<std::string>();
+      }
     }
     return problems_;
   }

@@ -155,6 +155,11 @@ std::vector<std::string> run_arguments(const SuiteManifest& m, const RunSpec& r,
     std::snprintf(num, sizeof(num), "%.17g", *m.predict_every_s);
     a.insert(a.end(), {"--predict-every", num});
   }
+  if (m.drive_share) {
+    std::snprintf(num, sizeof(num), "%.17g", *m.drive_share);
+    a.insert(a.end(), {"--drive-share", num});
+  }
+  if (m.drive_mode) a.insert(a.end(), {"--drive-mode", *m.drive_mode});
   return a;
 }
 
@@ -173,6 +178,10 @@ bool is_finished_run(const json& metrics, const SuiteManifest& m, const RunSpec&
   return same("command", "run") && same("sumocfg", sumocfg) && same("seed", r.seed) &&
          same("scale", r.scale) && same("predictor", r.predictor) && same("end_s", end_s) &&
          same("predict_every_s", m.predict_every_s.value_or(1.0)) &&
+         // A run manifest without drive settings drove nothing, in replay mode.
+         man.value("drive_share", 0.0) == m.drive_share.value_or(0.0) &&
+         (!m.drive_share ||
+          man.value("drive_mode", std::string("replay")) == m.drive_mode.value_or("replay")) &&
          (git_revision.empty() || same("git_revision", git_revision));
 }
 
@@ -187,6 +196,9 @@ json make_summary(const SuiteManifest& m, const std::vector<RunOutcome>& outcome
                 {"predictors", m.predictors},
                 {"end_s", m.end_s ? json(*m.end_s) : json(nullptr)},
                 {"predict_every_s", m.predict_every_s ? json(*m.predict_every_s) : json(nullptr)}};
+  // Drive settings only when given: suites without them keep their summary as it was.
+  if (m.drive_share) suite["drive_share"] = *m.drive_share;
+  if (m.drive_mode) suite["drive_mode"] = *m.drive_mode;
   suite["scenarios"] = json::array();
   for (const auto& s : m.scenarios) {
     suite["scenarios"].push_back({{"name", s.name}, {"entry", s.entry}});

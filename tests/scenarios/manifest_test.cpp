@@ -9,6 +9,7 @@
 #include <string>
 
 #include "lgt/maps/error.h"
+#include "lgt/scenarios/suite.h"
 
 namespace sc = lgt::scenarios;
 namespace fs = std::filesystem;
@@ -214,4 +215,41 @@ TEST(Manifest, ScaleList) {
   EXPECT_THROW(sc::parse_scale_list("1,"), lgt::InputError);
   EXPECT_EQ(sc::format_scale(0.5), "0.5");
   EXPECT_EQ(sc::format_scale(2.0), "2");
+}
+
+// Issue 13.5: a suite can have the predictor drive a share of the traffic; each run gets
+// the drive options, and a bad mode or share is a problem on its line.
+TEST(Manifest, DriveSettingsReachEveryRun) {
+  const std::string text = R"({
+  "name": "driven",
+  "scenarios": ["ci_small"],
+  "seeds": [1],
+  "predictors": ["cv"],
+  "drive_share": 0.2,
+  "drive_mode": "follow"
+})";
+  const sc::SuiteManifest m = sc::parse_manifest(text, "suite.json", options());
+  ASSERT_TRUE(m.drive_share.has_value());
+  EXPECT_DOUBLE_EQ(*m.drive_share, 0.2);
+  EXPECT_EQ(m.drive_mode.value_or(""), "follow");
+  const auto args = sc::run_arguments(m, sc::plan_runs(m).at(0), "out/x", 1);
+  const auto has = [&](const std::string& flag, const std::string& value) {
+    for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+      if (args[i] == flag && args[i + 1] == value) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(has("--drive-mode", "follow"));
+  EXPECT_TRUE(has("--drive-share", "0.20000000000000001"));
+
+  std::string bad = text;
+  bad.replace(bad.find("\"follow\""), 8, "\"steer\"");
+  bad.replace(bad.find("0.2,"), 3, "1.5");
+  const auto ps = problems(bad);
+  ASSERT_EQ(ps.size(), 2u);
+  EXPECT_EQ(ps[0].key, "/drive_share");
+  EXPECT_EQ(ps[0].line, 6);
+  EXPECT_EQ(ps[1].key, "/drive_mode");
+  EXPECT_EQ(ps[1].line, 7);
+  EXPECT_NE(ps[1].message.find("\"steer\""), std::string::npos) << ps[1].message;
 }

@@ -226,4 +226,16 @@ TEST(Suite, OnlyACompleteRunWithTheSameSettingsCountsAsFinished) {
   json no_overall = run;
   no_overall.erase("overall");
   EXPECT_FALSE(sc::is_finished_run(no_overall, m, r, "abc"));
+  // Drive settings: a suite that drives keeps only runs that drove the same way.
+  sc::SuiteManifest driven = m;
+  driven.drive_share = 0.2;
+  driven.drive_mode = "follow";
+  EXPECT_FALSE(sc::is_finished_run(run, driven, r, "abc"));
+  json d = run;
+  d["manifest"]["drive_share"] = 0.2;
+  d["manifest"]["drive_mode"] = "follow";
+  EXPECT_TRUE(sc::is_finished_run(d, driven, r, "abc"));
+  d["manifest"]["drive_mode"] = "replay";
+  EXPECT_FALSE(sc::is_finished_run(d, driven, r, "abc"));
+  EXPECT_FALSE(sc::is_finished_run(d, m, r, "abc"));  // it drove; the suite does not
 }

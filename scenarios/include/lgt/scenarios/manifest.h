@@ -9,8 +9,12 @@
 //     "predictors": ["lane", "cv"],
 //     "end_s": 120,                             // optional: stop each run after this (s),
 //                                               //   at most 1e7
-//     "predict_every_s": 1.0                    // optional: seconds between prediction ticks,
+//     "predict_every_s": 1.0,                   // optional: seconds between prediction ticks,
 //                                               //   0.1 to 3600
+//     "drive_share": 0.2,                       // optional: the predictor drives this share
+//                                               //   of the vehicles, (0, 1] (lgt run
+//                                               --drive-share)
+//     "drive_mode": "follow"                    // optional: "replay" (default) or "follow"
 //   }
 //
 // A scenario entry that ends in ".sumocfg" or contains '/' is a path relative to the
@@ -47,6 +51,8 @@ struct SuiteManifest {
   std::vector<std::string> predictors;
   std::optional<double> end_s;
   std::optional<double> predict_every_s;
+  std::optional<double> drive_share;
+  std::optional<std::string> drive_mode;  // "replay" or "follow"
 };
 
 struct ManifestOptions {
