@@ -260,46 +260,37 @@ TEST(Session, ADrivenVehicleFollowsItsForecastAndIsNotGraded) {
   EXPECT_EQ(tracker.disagree, 0);
 }
 
-// Issue 13.2: placed along its forecast, a vehicle ignores car following. Planned at 30 m/s
-// on the straight road where SUMO's cars keep 20, 200 m apart, the driven car runs into
-// the one ahead after about 20 s. On one lane SUMO's own check sees it and removes the car
-// hit within that step (so no box overlap is ever observed there); the box overlap counts
-// what SUMO's check does not see (other lanes, junctions; DriveController tests).
-TEST(Session, ADrivenVehicleThatRunsIntoTheOneAheadIsACollision) {
-  SessionOptions so;
-  so.sumocfg = scenario("straight_road");
-  so.end_s = 60.0;
-  Session session(so);
-  auto cv = predictor::make_constant_velocity();
-  const std::string driven = "cv.2";
-  const auto fn = planning(*cv, driven, at_30_mps);
-  LoopOptions lo;
-  lo.drive.ids = {driven};
-  const LoopResult r = run_closed_loop(session, fn, lo);
-  EXPECT_GT(r.driven_steps, 50u);
-  EXPECT_GE(r.collided_vehicles + r.drive_overlaps, 1u);
-}
-
-// Issue 13.2, follow mode: the same 30 m/s plan is asked of SUMO as a speed, which SUMO's
-// safe speed caps, so the driven car closes up on the one ahead and stays behind it.
-TEST(Session, AFollowedVehicleDoesNotRunIntoTheOneAhead) {
-  SessionOptions so;
-  so.sumocfg = scenario("straight_road");
-  so.end_s = 60.0;
-  Session session(so);
-  auto cv = predictor::make_constant_velocity();
-  const std::string driven = "cv.2";
-  const auto fn = planning(*cv, driven, at_30_mps);
-  LoopOptions lo;
-  lo.drive.mode = DriveMode::kFollow;
-  lo.drive.ids = {driven};
-  const LoopResult r = run_closed_loop(session, fn, lo);
-  EXPECT_EQ(r.drive_mode, DriveMode::kFollow);
-  EXPECT_GT(r.driven_steps, 50u);
-  EXPECT_EQ(r.drive_refused, 0u);
-  EXPECT_EQ(r.collided_vehicles, 0u);
-  EXPECT_EQ(r.drive_overlaps, 0u);
-  EXPECT_EQ(r.drive_off_route, 0u);  // one road: the mode never leaves the route
+// Issue 13.2: the driven car planned at 30 m/s on the straight road where SUMO's cars keep
+// 20, 200 m apart. Replay places it along the plan, ignoring car following: it runs into
+// the one ahead after about 20 s (on one lane SUMO's own check sees it and removes the car
+// hit within that step, so no box overlap is observed there; the box overlap counts what
+// SUMO's check does not see: other lanes, junctions; DriveController tests). Follow asks
+// SUMO for the plan's speed, which SUMO's safe speed caps: the car closes up and stays
+// behind.
+TEST(Session, AVehicleDrivenTooFastCollidesInReplayButNotInFollow) {
+  for (const DriveMode mode : {DriveMode::kReplay, DriveMode::kFollow}) {
+    SessionOptions so;
+    so.sumocfg = scenario("straight_road");
+    so.end_s = 60.0;
+    Session session(so);
+    auto cv = predictor::make_constant_velocity();
+    const std::string driven = "cv.2";
+    const auto fn = planning(*cv, driven, at_30_mps);
+    LoopOptions lo;
+    lo.drive.mode = mode;
+    lo.drive.ids = {driven};
+    const LoopResult r = run_closed_loop(session, fn, lo);
+    EXPECT_EQ(r.drive_mode, mode);
+    EXPECT_GT(r.driven_steps, 50u) << to_string(mode);
+    if (mode == DriveMode::kReplay) {
+      EXPECT_GE(r.collided_vehicles + r.drive_overlaps, 1u);
+    } else {
+      EXPECT_EQ(r.drive_refused, 0u);
+      EXPECT_EQ(r.collided_vehicles, 0u);
+      EXPECT_EQ(r.drive_overlaps, 0u);
+      EXPECT_EQ(r.drive_off_route, 0u);  // one road: the mode never leaves the route
+    }
+  }
 }
 
 // Follow mode drives by the plan's speed: planned at half its speed, the car is slow.
