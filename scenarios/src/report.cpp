@@ -358,7 +358,7 @@ void write_suite_report(const fs::path& suite_dir, const fs::path& baseline) {
     throw InputError((suite_dir / "summary.json").string() +
                      ": no \"suite\" and \"overall\" (not a suite folder of lgt suite?)");
   }
-  const json suite = summary["suite"];
+  const json& suite = summary["suite"];
   std::vector<std::string> predictors;
   for (const auto& p : suite.value("predictors", json::array())) {
     predictors.push_back(p.get<std::string>());
