@@ -27,6 +27,11 @@ set_tests_properties(cli_suite_ci_matches_golden PROPERTIES FIXTURES_REQUIRED ci
 lgt_cli_test(cli_suite_report 0 "suite report ok" ${CMAKE_COMMAND} -DLGT=${lgt_bin}
   -DSUITE=${work}/ci -DGOLDEN=${golden} -P ${CMAKE_CURRENT_SOURCE_DIR}/suite_report.cmake)
 set_tests_properties(cli_suite_report PROPERTIES FIXTURES_REQUIRED ci_suite)
+# The same page in headless Chromium (exit 77 = skipped without chromium).
+add_test(NAME cli_suite_report_chromium
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/suite_report_test.py ${work}/ci)
+set_tests_properties(cli_suite_report_chromium PROPERTIES FIXTURES_REQUIRED ci_suite
+                     SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # lgt compare: identical inputs exit 0; a planted regression exits 3 naming the metric;
 # a suite against a run, or a missing folder, is bad input (exit 2).
