@@ -1,6 +1,7 @@
 // lgt run: a scenario end to end — SUMO steps, the predictor forecasts every vehicle on
 // each tick, the scorer grades online, the results land in a run folder.
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -251,6 +252,20 @@ int run(const RunArgs& a) {
     std::cout << r.drive_overlaps << " box overlaps with other vehicles ("
               << r.drive_overlapping_vehicles << " driven vehicles); " << r.collided_vehicles
               << " vehicles in collisions (SUMO removes them)\n";
+    const auto motion = [](const char* who, const sim::MotionSummary& m) {
+      const auto pct = [&](std::size_t n) {
+        return m.steps ? 100.0 * static_cast<double>(n) / static_cast<double>(m.steps) : 0.0;
+      };
+      char buf[256];
+      std::snprintf(buf, sizeof(buf),
+                    "%s %.1f km, %zu collisions (%.2f per km), |accel| > 10 m/s2 in %.2f %% of "
+                    "steps, braking > 4.5 m/s2 in %.2f %%, standing %.1f %%",
+                    who, m.km, m.collisions, m.collisions_per_km(), pct(m.accel_over),
+                    pct(m.decel_over), pct(m.standstill));
+      return std::string(buf);
+    };
+    std::cout << "driving: " << motion("driven", r.drive_realism.driven) << "; "
+              << motion("SUMO's", r.drive_realism.sumo) << "\n";
     for (const auto& id : r.never_driven) {
       std::cerr << "lgt run: note: vehicle " << id
                 << " was never forecast, so it was never driven (no such id, or it did not "

@@ -93,6 +93,7 @@ class Consumer {
     result_.never_driven = driver_.never_driven();
     result_.driven = driver_.selected();
     result_.drive_mode = options_.drive.mode;
+    result_.drive_realism = driver_.realism();
   }
 
   // Places the driven vehicles for the coming step along their latest plans.
@@ -327,7 +328,41 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
   return result;
 }
 
+namespace {
+
+nlohmann::json to_json(const MotionSummary& m) {
+  const auto share = [&](std::size_t n) {
+    return m.steps > 0 ? nlohmann::json(static_cast<double>(n) / static_cast<double>(m.steps))
+                       : nlohmann::json();
+  };
+  return {
+      {"steps", m.steps},
+      {"km", m.km},
+      {"collisions", m.collisions},
+      {"collisions_per_km", m.km > 0.0 ? nlohmann::json(m.collisions_per_km()) : nlohmann::json()},
+      {"accel_share", share(m.accel_over)},
+      {"hard_brake_share", share(m.decel_over)},
+      {"standstill_share", share(m.standstill)}};
+}
+
+nlohmann::json loop_fields(const LoopResult& r);
+
+}  // namespace
+
 nlohmann::json to_json(const LoopResult& r) {
+  nlohmann::json j = loop_fields(r);
+  if (!r.driven.empty()) {
+    j["drive_realism"] = {{"driven", to_json(r.drive_realism.driven)},
+                          {"sumo", to_json(r.drive_realism.sumo)},
+                          {"accel_limit_mps2", r.drive_realism.accel_limit_mps2},
+                          {"hard_brake_mps2", kHardBrakeMps2}};
+  }
+  return j;
+}
+
+namespace {
+
+nlohmann::json loop_fields(const LoopResult& r) {
   return {{"steps", r.steps},
           {"simulated_s", r.sim_time_s},
           {"forecasts", r.forecasts},
@@ -353,6 +388,8 @@ nlohmann::json to_json(const LoopResult& r) {
           {"drive_overlapping_vehicles", r.drive_overlapping_vehicles},
           {"collided_vehicles", r.collided_vehicles}};
 }
+
+}  // namespace
 
 OverheadReport measure_overhead(SessionOptions so, const ForecastFn& forecast,
                                 const LoopOptions& options, int reps,

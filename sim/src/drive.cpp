@@ -84,7 +84,34 @@ bool boxes_overlap(const VehicleState& a, const VehicleState& b) {
   return true;
 }
 
+void DriveController::measure(const SceneSnapshot& s) {
+  for (const std::string& id : s.teleported) last_.erase(id);  // a jump, not motion
+  for (const std::string& id : s.collided) {
+    const auto it = last_.find(id);
+    if (it != last_.end()) ++(it->second.driven ? realism_.driven : realism_.sumo).collisions;
+  }
+  std::unordered_map<std::string, Last> now;
+  now.reserve(s.vehicles.size());
+  for (const VehicleState& v : s.vehicles) {
+    const bool driven = plans_.count(v.id) > 0;
+    const auto it = last_.find(v.id);
+    if (it != last_.end() && s.time_s > it->second.time) {
+      MotionSummary& m = (driven && it->second.driven) ? realism_.driven : realism_.sumo;
+      const double dt = s.time_s - it->second.time;
+      const double accel = (v.speed_mps - it->second.speed) / dt;
+      ++m.steps;
+      m.km += (v.center_m - it->second.center).norm() / 1000.0;
+      if (std::abs(accel) > realism_.accel_limit_mps2) ++m.accel_over;
+      if (accel < -kHardBrakeMps2) ++m.decel_over;
+      if (v.speed_mps < 0.1) ++m.standstill;
+    }
+    now[v.id] = {v.center_m, v.speed_mps, s.time_s, driven};
+  }
+  last_.swap(now);
+}
+
 void DriveController::on_step(const SceneSnapshot& snapshot) {
+  if (!selection_.empty()) measure(snapshot);
   if (!plans_.empty()) {
     // Contacts of the driven vehicles: a pair counts on its first step of contact.
     next_contact_.clear();

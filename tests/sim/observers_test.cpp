@@ -157,6 +157,43 @@ TEST(DriveController, CountsEachContactOfAPlacedVehicleOnce) {
   EXPECT_EQ(d.counts().overlapping_vehicles, 1u);
 }
 
+// Issue 13.3 (the part measured so far): how driven vehicles move against SUMO's own, on
+// hand-made steps with known distances, accelerations and one collision.
+TEST(DriveController, SummarisesTheMotionOfDrivenAndSumoVehicles) {
+  DriveController d({"a"});
+  const auto step = [](double t, double ax, double a_speed, bool with_b) {
+    SceneSnapshot s;
+    s.time_s = t;
+    s.vehicles = {car("a", {ax, 0}, 0)};
+    s.vehicles[0].speed_mps = a_speed;
+    if (with_b) {
+      s.vehicles.push_back(car("b", {10.0 * t, 5.0}, 0));
+      s.vehicles[1].speed_mps = 10.0;
+    }
+    return s;
+  };
+  const SceneSnapshot s0 = step(0.0, 0.0, 0.0, true);
+  d.on_step(s0);
+  d.on_forecasts({forecast_of(s0.vehicles[0], {5.0}, {1.0})}, s0, History{});
+  d.on_step(step(0.1, 2.0, 2.0, true));  // a planned now, SUMO drove it in the step before
+  d.on_step(step(0.2, 4.0, 0.0, true));  // a driven: -20 m/s², standing
+  SceneSnapshot s3 = step(0.3, 6.0, 2.0, false);
+  s3.collided = {"b"};
+  d.on_step(s3);  // a driven: +20 m/s²; b hit (SUMO removed it)
+  const DriveRealism& r = d.realism();
+  EXPECT_EQ(r.driven.steps, 2u);
+  EXPECT_NEAR(r.driven.km, 0.004, 1e-12);
+  EXPECT_EQ(r.driven.accel_over, 2u);
+  EXPECT_EQ(r.driven.decel_over, 1u);
+  EXPECT_EQ(r.driven.standstill, 1u);
+  EXPECT_EQ(r.driven.collisions, 0u);
+  EXPECT_EQ(r.sumo.steps, 3u);  // b twice, a's step before its plan
+  EXPECT_NEAR(r.sumo.km, 0.004, 1e-12);
+  EXPECT_EQ(r.sumo.accel_over, 1u);
+  EXPECT_EQ(r.sumo.collisions, 1u);
+  EXPECT_NEAR(r.sumo.collisions_per_km(), 250.0, 1e-9);
+}
+
 TEST(RunRecorder, WritesTheRunFilesOnlyOnCommit) {
   const fs::path dir = fs::temp_directory_path() / ("lgt_recorder_" + std::to_string(::getpid()));
   fs::remove_all(dir);

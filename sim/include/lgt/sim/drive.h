@@ -76,6 +76,25 @@ struct DriveCounts {
   std::size_t overlapping_vehicles = 0;
 };
 
+// How the vehicles moved, step to step, from their states in consecutive snapshots: for
+// the driven vehicles while the predictor drives them, and for the vehicles SUMO drives in
+// the same run (the reference: same network, same traffic). A step counts when the vehicle
+// is in both snapshots and did not teleport.
+struct MotionSummary {
+  std::size_t steps = 0;
+  double km = 0.0;             // distance travelled by the box centre
+  std::size_t collisions = 0;  // vehicles of the group SUMO reported in a collision
+  std::size_t accel_over = 0;  // steps with |speed change| / dt above the limit
+  std::size_t decel_over = 0;  // steps braking harder than kHardBrakeMps2
+  std::size_t standstill = 0;  // steps below 0.1 m/s
+  double collisions_per_km() const { return km > 0.0 ? static_cast<double>(collisions) / km : 0.0; }
+};
+inline constexpr double kHardBrakeMps2 = 4.5;  // a hard brake, as nuPlan's comfort limits
+struct DriveRealism {
+  MotionSummary driven, sumo;
+  double accel_limit_mps2 = 10.0;  // PlausibilityLimits::max_accel_mps2
+};
+
 // Whether two vehicles' boxes (centre, heading, length x width) overlap: the separating
 // axis test over the four edge directions. Touching counts as overlap.
 bool boxes_overlap(const VehicleState& a, const VehicleState& b);
@@ -103,6 +122,7 @@ class DriveController : public LoopObserver {
   void drive(Session& session);
 
   const DriveCounts& counts() const { return counts_; }
+  const DriveRealism& realism() const { return realism_; }
   // The ids listed that never got a plan (no such vehicle, or never forecast).
   std::vector<std::string> never_driven() const;
 
@@ -122,6 +142,15 @@ class DriveController : public LoopObserver {
   DriveCounts counts_;
   std::unordered_set<std::string> contact_, overlapped_;  // pairs "a|b" in contact; drivers
   std::unordered_set<std::string> next_contact_;
+  // The previous step's state of every vehicle (motion summaries).
+  struct Last {
+    Eigen::Vector2d center = Eigen::Vector2d::Zero();
+    double speed = 0.0, time = 0.0;
+    bool driven = false;
+  };
+  std::unordered_map<std::string, Last> last_;
+  DriveRealism realism_;
+  void measure(const SceneSnapshot& snapshot);
 };
 
 }  // namespace lgt::sim
