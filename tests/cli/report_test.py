@@ -7,10 +7,12 @@ loads (the page marks <body data-images="loaded/total">), and a screenshot is no
 Exit 77 (skipped) when chromium is not installed.
 """
 import os
-import re
 import shutil
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import headless_page  # noqa: E402
 
 lgt, cfg, out = sys.argv[1:4]
 shutil.rmtree(out, ignore_errors=True)
@@ -31,22 +33,6 @@ bad = subprocess.run([lgt, "report", os.path.join(out, "snapshots")], capture_ou
                      text=True)
 assert bad.returncode == 2 and "metrics.json" in bad.stderr, (bad.returncode, bad.stderr)
 
-browser = shutil.which("chromium")
-if browser is None:
-    print("chromium is not installed: the page was not opened (apt-get install chromium)")
-    sys.exit(77)
-flags = ["--headless", "--no-sandbox", "--disable-gpu", "--allow-file-access-from-files",
-         "--virtual-time-budget=10000"]
-url = "file://" + os.path.abspath(page)
-dom = subprocess.run([browser, *flags, "--dump-dom", url], capture_output=True, text=True,
-                     timeout=120).stdout
-m = re.search(r'data-images="(\d+)/(\d+)"', dom)
-assert m, "the page's load handler did not run:\n" + dom[:500]
-loaded, total = int(m.group(1)), int(m.group(2))
-assert total >= 4 and loaded == total, (loaded, total)
-shot = os.path.join(out, "report_screenshot.png")
-subprocess.run([browser, *flags, "--window-size=1300,2000", "--screenshot=" + shot, url],
-               capture_output=True, timeout=120)
-size = os.path.getsize(shot)
-assert size > 30000, size  # a blank page compresses to a few kB
+loaded, total, size, _ = headless_page.open_page(page, 4,
+                                                os.path.join(out, "report_screenshot.png"))
 print("report ok: %d of %d images loaded, screenshot %d bytes" % (loaded, total, size))
