@@ -259,9 +259,9 @@ int run(const RunArgs& a) {
       char buf[256];
       std::snprintf(buf, sizeof(buf),
                     "%s %.1f km, %zu collisions (%.2f per km), |accel| > 10 m/s2 in %.2f %% of "
-                    "steps, braking > 4.5 m/s2 in %.2f %%, standing %.1f %%",
+                    "steps, braking > 4.5 m/s2 in %.2f %%, standing %.1f %%, off-road %.2f %%",
                     who, m.km, m.collisions, m.collisions_per_km(), pct(m.accel_over),
-                    pct(m.decel_over), pct(m.standstill));
+                    pct(m.decel_over), pct(m.standstill), pct(m.off_road));
       return std::string(buf);
     };
     std::cout << "driving: " << motion("driven", r.drive_realism.driven) << "; "

@@ -45,6 +45,7 @@ class Consumer {
     steps_per_tick_ = static_cast<std::int64_t>(std::lround(options.predict_every_s / dt));
     progress_steps_ = std::max<std::int64_t>(1, std::lround(options.progress_every_s / dt));
     min_points_ = static_cast<std::size_t>(std::lround(options.min_history_s / dt)) + 1;
+    driver_.set_lane_graph(options.lane_graph);
   }
 
   std::int64_t steps_per_tick() const { return steps_per_tick_; }
@@ -342,7 +343,8 @@ nlohmann::json to_json(const MotionSummary& m) {
       {"collisions_per_km", m.km > 0.0 ? nlohmann::json(m.collisions_per_km()) : nlohmann::json()},
       {"accel_share", share(m.accel_over)},
       {"hard_brake_share", share(m.decel_over)},
-      {"standstill_share", share(m.standstill)}};
+      {"standstill_share", share(m.standstill)},
+      {"off_road_share", share(m.off_road)}};
 }
 
 nlohmann::json loop_fields(const LoopResult& r);
@@ -355,7 +357,8 @@ nlohmann::json to_json(const LoopResult& r) {
     j["drive_realism"] = {{"driven", to_json(r.drive_realism.driven)},
                           {"sumo", to_json(r.drive_realism.sumo)},
                           {"accel_limit_mps2", r.drive_realism.accel_limit_mps2},
-                          {"hard_brake_mps2", kHardBrakeMps2}};
+                          {"hard_brake_mps2", kHardBrakeMps2},
+                          {"off_road_checked", r.drive_realism.off_road_checked}};
   }
   return j;
 }

@@ -84,6 +84,12 @@ bool boxes_overlap(const VehicleState& a, const VehicleState& b) {
   return true;
 }
 
+void DriveController::set_lane_graph(const maps::LaneGraph* graph) {
+  road_.reset();
+  if (graph != nullptr && graph->size() > 0) road_.emplace(PlausibilityLimits{}, graph);
+  realism_.off_road_checked = road_.has_value();
+}
+
 void DriveController::measure(const SceneSnapshot& s) {
   for (const std::string& id : s.teleported) last_.erase(id);  // a jump, not motion
   for (const std::string& id : s.collided) {
@@ -95,6 +101,7 @@ void DriveController::measure(const SceneSnapshot& s) {
   for (const VehicleState& v : s.vehicles) {
     const bool driven = plans_.count(v.id) > 0;
     const auto it = last_.find(v.id);
+    maps::SegmentId lane = it != last_.end() ? it->second.lane : -1;
     if (it != last_.end() && s.time_s > it->second.time) {
       MotionSummary& m = (driven && it->second.driven) ? realism_.driven : realism_.sumo;
       const double dt = s.time_s - it->second.time;
@@ -104,8 +111,9 @@ void DriveController::measure(const SceneSnapshot& s) {
       if (std::abs(accel) > realism_.accel_limit_mps2) ++m.accel_over;
       if (accel < -kHardBrakeMps2) ++m.decel_over;
       if (v.speed_mps < 0.1) ++m.standstill;
+      if (road_ && !road_->on_road(v.center_m, &lane)) ++m.off_road;
     }
-    now[v.id] = {v.center_m, v.speed_mps, s.time_s, driven};
+    now[v.id] = {v.center_m, v.speed_mps, s.time_s, driven, lane};
   }
   last_.swap(now);
 }

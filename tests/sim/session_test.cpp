@@ -10,6 +10,7 @@
 #include <functional>
 #include <set>
 
+#include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
 #include "lgt/predictor/predictor.h"
 #include "lgt/sim/closed_loop.h"
@@ -279,8 +280,17 @@ TEST(Session, AVehicleDrivenTooFastCollidesInReplayButNotInFollow) {
     LoopOptions lo;
     lo.drive.mode = mode;
     lo.drive.ids = {driven};
+    const maps::LaneGraph graph = maps::build_lane_graph(session.net_file());
+    lo.lane_graph = &graph;
     const LoopResult r = run_closed_loop(session, fn, lo);
     EXPECT_EQ(r.drive_mode, mode);
+    // On one straight road every box centre stays on the lane, driven or not.
+    const DriveRealism& m = r.drive_realism;
+    EXPECT_TRUE(m.off_road_checked);
+    EXPECT_GT(m.driven.steps, 50u);
+    EXPECT_GT(m.sumo.steps, 50u);
+    EXPECT_EQ(m.driven.off_road, 0u);
+    EXPECT_EQ(m.sumo.off_road, 0u);
     EXPECT_GT(r.driven_steps, 50u) << to_string(mode);
     if (mode == DriveMode::kReplay) {
       EXPECT_GE(r.collided_vehicles + r.drive_overlaps, 1u);

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -19,6 +20,7 @@
 
 #include "lgt/sim/forecast.h"
 #include "lgt/sim/loop_observer.h"
+#include "lgt/sim/plausibility.h"
 #include "lgt/sim/snapshot.h"
 
 namespace lgt::sim {
@@ -87,12 +89,14 @@ struct MotionSummary {
   std::size_t accel_over = 0;  // steps with |speed change| / dt above the limit
   std::size_t decel_over = 0;  // steps braking harder than kHardBrakeMps2
   std::size_t standstill = 0;  // steps below 0.1 m/s
+  std::size_t off_road = 0;    // steps ending off every lane (with a lane graph)
   double collisions_per_km() const { return km > 0.0 ? static_cast<double>(collisions) / km : 0.0; }
 };
 inline constexpr double kHardBrakeMps2 = 4.5;  // a hard brake, as nuPlan's comfort limits
 struct DriveRealism {
   MotionSummary driven, sumo;
   double accel_limit_mps2 = 10.0;  // PlausibilityLimits::max_accel_mps2
+  bool off_road_checked = false;   // a lane graph was given (set_lane_graph)
 };
 
 // Whether two vehicles' boxes (centre, heading, length x width) overlap: the separating
@@ -123,6 +127,8 @@ class DriveController : public LoopObserver {
 
   const DriveCounts& counts() const { return counts_; }
   const DriveRealism& realism() const { return realism_; }
+  // The graph the off-road check of the motion summaries uses (not owned; null: none).
+  void set_lane_graph(const maps::LaneGraph* graph);
   // The ids listed that never got a plan (no such vehicle, or never forecast).
   std::vector<std::string> never_driven() const;
 
@@ -147,7 +153,9 @@ class DriveController : public LoopObserver {
     Eigen::Vector2d center = Eigen::Vector2d::Zero();
     double speed = 0.0, time = 0.0;
     bool driven = false;
+    maps::SegmentId lane = -1;  // the on-road check's hint (-1: none yet)
   };
+  std::optional<PlausibilityChecker> road_;
   std::unordered_map<std::string, Last> last_;
   DriveRealism realism_;
   void measure(const SceneSnapshot& snapshot);
