@@ -96,26 +96,32 @@ void DriveController::measure(const SceneSnapshot& s) {
     const auto it = last_.find(id);
     if (it != last_.end()) ++(it->second.driven ? realism_.driven : realism_.sumo).collisions;
   }
-  std::unordered_map<std::string, Last> now;
-  now.reserve(s.vehicles.size());
+  // Updated in place (a vehicle's entry lives as long as the vehicle): no allocation per
+  // step but for vehicles that appear.
   for (const VehicleState& v : s.vehicles) {
     const bool driven = plans_.count(v.id) > 0;
-    const auto it = last_.find(v.id);
-    maps::SegmentId lane = it != last_.end() ? it->second.lane : -1;
-    if (it != last_.end() && s.time_s > it->second.time) {
-      MotionSummary& m = (driven && it->second.driven) ? realism_.driven : realism_.sumo;
-      const double dt = s.time_s - it->second.time;
-      const double accel = (v.speed_mps - it->second.speed) / dt;
+    auto [it, appeared] = last_.try_emplace(v.id);
+    Last& last = it->second;
+    if (!appeared && s.time_s > last.time) {
+      MotionSummary& m = (driven && last.driven) ? realism_.driven : realism_.sumo;
+      const double dt = s.time_s - last.time;
+      const double accel = (v.speed_mps - last.speed) / dt;
       ++m.steps;
-      m.km += (v.center_m - it->second.center).norm() / 1000.0;
+      m.km += (v.center_m - last.center).norm() / 1000.0;
       if (std::abs(accel) > realism_.accel_limit_mps2) ++m.accel_over;
       if (accel < -kHardBrakeMps2) ++m.decel_over;
       if (v.speed_mps < 0.1) ++m.standstill;
-      if (road_ && !road_->on_road(v.center_m, &lane)) ++m.off_road;
+      if (road_ && !road_->on_road(v.center_m, &last.lane)) ++m.off_road;
     }
-    now[v.id] = {v.center_m, v.speed_mps, s.time_s, driven, lane};
+    last.center = v.center_m;
+    last.speed = v.speed_mps;
+    last.time = s.time_s;
+    last.driven = driven;
   }
-  last_.swap(now);
+  // Vehicles not in this snapshot have left.
+  for (auto it = last_.begin(); it != last_.end();) {
+    it = it->second.time == s.time_s ? std::next(it) : last_.erase(it);
+  }
 }
 
 void DriveController::on_step(const SceneSnapshot& snapshot) {
