@@ -18,6 +18,7 @@
 #include "lgt/scenarios/manifest.h"
 #include "lgt/scenarios/run_suite.h"
 #include "run_common.h"
+#include "slurm_args.h"
 
 namespace lgt::cli {
 namespace {
@@ -34,6 +35,7 @@ struct SuiteArgs {
   std::string results_dir = "lgt-results";
   double end_s = -1.0;
   bool resume = false;
+  SlurmArgs slurm;
 };
 
 // "  plausibility lane: acc@0.1s 25.6% (truth 18.1%), ..." from a summary group's entries.
@@ -76,7 +78,9 @@ class SuitePrinter : public sc::SuiteListener {
               << "): " << n(m.scenarios.size(), "scenario") << " x " << n(m.seeds.size(), "seed")
               << " x " << n(m.scales.size(), "scale") << " x "
               << n(m.predictors.size(), "predictor") << " = " << runs(plan.size()) << ", "
-              << o_.jobs << " at a time -> " << o_.dir.string() << "\n";
+              << (o_.slurm ? "as one Slurm array job" : "") << (o_.slurm && o_.jobs > 0 ? ", " : "")
+              << (o_.slurm && o_.jobs <= 0 ? "" : std::to_string(o_.jobs) + " at a time") << " -> "
+              << o_.dir.string() << "\n";
     if (o_.resume) {
       std::cerr << "lgt suite: --resume: " << kept << " of " << runs(plan.size())
                 << " already finished, " << plan.size() - kept << " to run\n";
@@ -112,7 +116,7 @@ class SuitePrinter : public sc::SuiteListener {
   bool tty_;
 };
 
-int suite(const SuiteArgs& a) {
+int suite(const SuiteArgs& a, const CLI::App& cmd) {
   // SIGINT/SIGTERM: no new run starts, the running ones get the signal and are waited for.
   const InterruptGuard interrupt("lgt suite");
   const std::string manifest_path =
@@ -129,10 +133,19 @@ int suite(const SuiteArgs& a) {
   so.manifest = std::move(m);
   so.manifest_path = manifest_path;
   so.resume = a.resume;
-  so.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(hw);
-  so.threads_per_run = std::max(1, static_cast<int>(hw) / so.jobs);
+  so.slurm = slurm_options(cmd, a.slurm);
   so.executable = sc::self_executable();
-  so.environment = {std::string(kSuitePidVariable) + "=" + std::to_string(::getpid())};
+  if (so.slurm) {  // -j: the array's concurrency limit, none by default
+    so.jobs = a.jobs;
+    so.threads_per_run = so.slurm->cpus_per_task;
+    print_queue_changes(*so.slurm, "lgt suite");
+  } else {
+    so.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(hw);
+    so.threads_per_run = std::max(1, static_cast<int>(hw) / so.jobs);
+    // Each run stops when this process dies (stop_with_suite); not for Slurm tasks, whose
+    // parent is the job's shell.
+    so.environment = {std::string(kSuitePidVariable) + "=" + std::to_string(::getpid())};
+  }
   so.stop = &interrupt.flag();
   so.git_revision = git_revision();
   so.lgt_version = LGT_VERSION;
@@ -151,6 +164,13 @@ int suite(const SuiteArgs& a) {
   SuitePrinter printer(so, manifest_path);
   const sc::SuiteReport report = sc::run_suite(so, &printer);
   const fs::path& dir = so.dir;
+  if (report.dry_run) {
+    std::cout << "job script: " << report.slurm_script << "\nsubmit it with: sbatch "
+              << sc::shell_quote(report.slurm_script) << "\nwhen it has ended: lgt suite "
+              << sc::shell_quote(manifest_path) << " --resume -o " << sc::shell_quote(dir.string())
+              << " (keeps the finished runs, writes the summary)\n";
+    return 0;
+  }
   if (report.interrupted) {
     if (printer.tty()) std::cerr << "\n";
     std::cerr << "lgt suite: interrupted by " << signal_name(interrupt.signal()) << ": "
@@ -173,8 +193,10 @@ int suite(const SuiteArgs& a) {
                   v(k::kMr6.key), v(k::kBMinFde6.key), v(k::kMinFde1.key));
     std::cout << buf << plausibility_line(p, g.value("plausibility", json::object()));
   }
-  std::snprintf(buf, sizeof(buf), "%zu runs in %.1f s wall (%d at a time), %zu failed\n",
-                report.plan.size(), report.wall_s, so.jobs, report.failed);
+  const std::string at_once =
+      so.jobs > 0 ? std::to_string(so.jobs) + " at a time" : "Slurm array, no limit";
+  std::snprintf(buf, sizeof(buf), "%zu runs in %.1f s wall (%s), %zu failed\n", report.plan.size(),
+                report.wall_s, at_once.c_str(), report.failed);
   std::cout << buf;
   if (report.report_error.empty()) {
     std::cout << "report: " << (dir / "report.html").string() << "\n";
@@ -194,11 +216,14 @@ void add(CLI::App& app) {
       "timing.json and, with several scales, density.png. Exit 1 when any run failed.\n"
       "SIGINT/SIGTERM: no new run starts, the running ones are stopped (each writes what it\n"
       "graded, marked interrupted) and waited for; no summary; exit 130/143. --resume -o DIR\n"
-      "then runs only what did not finish.");
+      "then runs only what did not finish. --backend slurm: the runs as one sbatch array job\n"
+      "on a Slurm cluster, merged the same way (docs/cluster.md).");
   cmd->add_option("manifest", opts->manifest,
                   "suite manifest JSON (default: the bundled scenarios/suites/default.json)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("-j,--jobs", opts->jobs, "runs at once (default: the number of CPU threads)")
+  cmd->add_option("-j,--jobs", opts->jobs,
+                  "runs at once (default: the number of CPU threads; with --backend slurm: "
+                  "the array's limit, default none)")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--scale", opts->scales,
                   "comma-separated demand scales, e.g. 0.5,1,2 (overrides the manifest's): a "
@@ -214,7 +239,8 @@ void add(CLI::App& app) {
   cmd->add_flag("--resume", opts->resume,
                 "continue the suite in -o DIR: keep its finished runs (complete, not "
                 "interrupted, same settings and git revision), run the others again");
-  cmd->callback([opts] { exit_code() = suite(*opts); });
+  add_slurm_options(*cmd, opts->slurm);
+  cmd->callback([opts, cmd] { exit_code() = suite(*opts, *cmd); });
 }
 
 LGT_REGISTER_COMMAND(30, add);

@@ -46,7 +46,8 @@ SuiteReport run_suite(const SuiteRunOptions& o, SuiteListener* listener) {
   if (o.resume && !fs::is_directory(dir / "runs")) {
     throw InputError("--resume -o " + dir.string() + ": no suite folder there (no runs/)");
   }
-  const fs::path runs_dir = dir / "runs";
+  // Slurm tasks may start in another folder (or on another node): absolute paths there.
+  const fs::path runs_dir = (o.slurm ? fs::absolute(dir).lexically_normal() : dir) / "runs";
   fs::create_directories(runs_dir);
   // The summary files of an earlier suite here go first: they are only ever there for a
   // suite that ran to its end (with what a second signal or SIGKILL left of their writing).
@@ -101,8 +102,22 @@ SuiteReport run_suite(const SuiteRunOptions& o, SuiteListener* listener) {
     e.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     tell.on_run_end(e);
   };
-  const std::vector<JobResult> job_results =
-      run_jobs(o.executable, jobs, o.jobs, on_done, o.stop, o.environment);
+  std::vector<JobResult> job_results;
+  if (o.slurm) {
+    SlurmOptions so = *o.slurm;
+    if (so.work_dir.empty()) so.work_dir = (dir / "slurm").string();
+    if (so.job_name.empty() || so.job_name == SlurmOptions{}.job_name) {
+      so.job_name = "lgt-suite-" + m.name;
+    }
+    report.slurm_script = slurm_script_path(so);
+    job_results = run_jobs_slurm(o.executable, jobs, o.jobs, on_done, o.stop, o.environment, so);
+    if (so.dry_run && !jobs.empty()) {
+      report.dry_run = true;
+      return report;
+    }
+  } else {
+    job_results = run_jobs(o.executable, jobs, o.jobs, on_done, o.stop, o.environment);
+  }
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report.finished = report.kept;
   for (const auto& r : job_results) report.finished += r.ok() ? 1 : 0;

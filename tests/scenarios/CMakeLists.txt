@@ -1,7 +1,7 @@
 # scenarios/ tests: manifests, summaries and comparison through the public headers, then
 # `lgt suite` / `lgt compare` / `lgt run` on real scenarios.
 lgt_test(scenarios_unit_test NO_CLI
-  SOURCES manifest_test.cpp suite_test.cpp compare_test.cpp plot_test.cpp
+  SOURCES manifest_test.cpp suite_test.cpp compare_test.cpp plot_test.cpp slurm_script_test.cpp
   LIBS lgt::scenarios lgt::render)
 
 if(NOT TARGET lgt)
@@ -72,6 +72,14 @@ lgt_cli_test(cli_suite_interrupted 0 "suite interruption ok"
   python3 ${CMAKE_CURRENT_SOURCE_DIR}/suite_interrupted.py ${lgt_bin}
   ${data}/interrupt_suite.json ${work}/interrupted)
 set_tests_properties(cli_suite_interrupted PROPERTIES TIMEOUT 600)
+
+# Issue 15: --backend slurm on a single-node cluster started and stopped by the test
+# (scripts/slurm_local.sh; exit 77 = skipped without slurm-wlm/munge or root).
+add_test(NAME cli_suite_slurm_backend
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm_backend.py ${lgt_bin} ${PROJECT_SOURCE_DIR}
+          ${work}/slurm)
+set_tests_properties(cli_suite_slurm_backend PROPERTIES ${env} SKIP_RETURN_CODE 77 TIMEOUT 600
+                     RESOURCE_LOCK slurm_cluster)
 
 # A user's own scenario, unchanged: an OpenStreetMap extract (with a footway, a railway
 # and a level crossing) through netconvert + randomTrips (data/osm_small/build.sh).

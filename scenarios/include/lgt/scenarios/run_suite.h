@@ -1,17 +1,20 @@
 // Running a suite: every run of a manifest as its own `lgt run` process (libsumo holds one
-// simulation per process), at most `jobs` at once, then the suite folder's summary.json
-// (deterministic), summary.md, timing.json and, for density sweeps, density.png.
+// simulation per process), at most `jobs` at once, here or as one Slurm array job, then the suite
+// folder's summary.json (deterministic), summary.md, timing.json and, for density sweeps,
+// density.png.
 #pragma once
 
 #include <atomic>
 #include <cstddef>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "lgt/scenarios/manifest.h"
 #include "lgt/scenarios/process_pool.h"
+#include "lgt/scenarios/slurm.h"
 #include "lgt/scenarios/suite.h"
 
 namespace lgt::scenarios {
@@ -31,6 +34,10 @@ struct SuiteRunOptions {
   const std::atomic<int>* stop = nullptr;
   std::string git_revision, lgt_version;  // of this binary, for resume checks and timing
   std::string started_utc;                // recorded in timing.json
+  // Run on Slurm instead of locally (slurm.h): one array job, `jobs` its concurrency limit
+  // (<= 0: none); work_dir defaults to <dir>/slurm, job_name to lgt-suite-<name>. With
+  // dry_run, only the job script is written (SuiteReport::slurm_script).
+  std::optional<SlurmOptions> slurm;
 };
 
 // One run that ended (or could not start).
@@ -68,6 +75,8 @@ struct SuiteReport {
   nlohmann::json summary;  // summary.json's content
   // Why report.html could not be written ("" when it was): the summary stands either way.
   std::string report_error;
+  std::string slurm_script;  // the Slurm backend's job script ("" locally)
+  bool dry_run = false;      // the Slurm job was only written, nothing ran
 };
 
 // Runs the suite into options.dir. Throws lgt::InputError for a resume without a suite
