@@ -13,6 +13,7 @@
 #include "lgt/predictor/dataset.h"
 #include "lgt/predictor/lgt_options.h"
 #include "lgt/predictor/train.h"
+#include "train_launcher.h"
 
 namespace lgt::cli {
 namespace {
@@ -25,8 +26,37 @@ struct TrainArgs {
   double keep_fraction = 1.0;
   std::size_t max_per_shard = 0;  // 0 = no cap
   bool no_rpe_bias = false, no_spd = false, no_local = false;
+  int launch_ranks = 0;  // --ranks: start this many local ranks (train_launcher.h)
   predictor::TrainOptions options;
 };
+
+// A data-parallel rank's share of the training shards: shard i (in the order of --train,
+// each folder sorted) goes to rank i % world size. Only rank 0 validates.
+void take_share(TrainArgs& a) {
+  const auto& d = a.options.distributed;
+  if (d.rank < 0 || d.rank >= d.world_size) {
+    throw InputError("train: rank " + std::to_string(d.rank) + " is not in world size " +
+                     std::to_string(d.world_size));
+  }
+  if (d.world_size <= 1) return;
+  std::vector<std::string> files, mine;
+  for (const auto& p : a.train) {
+    for (auto& f : predictor::find_shards(p)) files.push_back(std::move(f));
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (static_cast<int>(i % static_cast<std::size_t>(d.world_size)) == d.rank) {
+      mine.push_back(files[i]);
+    }
+  }
+  if (mine.empty()) {
+    throw InputError("train: " + std::to_string(files.size()) + " training shards for " +
+                     std::to_string(d.world_size) + " ranks: every rank needs one at least");
+  }
+  std::fprintf(stderr, "train: rank %d of %d: %zu of %zu training shards\n", d.rank, d.world_size,
+               mine.size(), files.size());
+  a.train = std::move(mine);
+  if (d.rank != 0) a.val.clear();
+}
 
 int run(TrainArgs& a) {
   auto& o = a.options;
@@ -41,6 +71,8 @@ int run(TrainArgs& a) {
   if (a.no_rpe_bias) o.model.use_rpe_bias = false;
   if (a.no_spd) o.model.use_spd = false;
   if (a.no_local) o.model.use_local_attention = false;
+  if (a.launch_ranks > 0) return launch_local_ranks(a.launch_ranks, o.checkpoint);
+  take_share(a);
   InterruptGuard guard("lgt train");
   o.stop = &guard.flag();
   const auto t0 = std::chrono::steady_clock::now();
@@ -104,6 +136,18 @@ int run(TrainArgs& a) {
         "(n=%zu)\n",
         e.val_min_ade6, e.val_min_fde6, e.val_mr6, e.val_min_ade1, e.val_min_fde1, e.val_mr1,
         e.val_count);
+  }
+  std::fprintf(stderr, "train: rank %d: parameter hash %016llx\n", o.distributed.rank,
+               static_cast<unsigned long long>(r.parameter_hash));
+  if (o.distributed.world_size > 1) {
+    if (o.distributed.rank == 0) {
+      std::printf(
+          "  data-parallel: %d ranks; all-reduce %zu calls, %.1f MB each, %.1f s in all (%.0f%% "
+          "of training)\n",
+          o.distributed.world_size, r.allreduce_calls,
+          r.allreduce_calls ? r.allreduce_bytes / 1e6 / r.allreduce_calls : 0.0, r.allreduce_s,
+          100.0 * r.allreduce_s / std::max(r.elapsed_s, 1e-9));
+    }
   }
   return r.interrupted ? guard.exit_code() : 0;
 }
@@ -180,6 +224,25 @@ void add(CLI::App& app) {
   cmd->add_flag("--no-rpe-bias", a->no_rpe_bias, "ablation: LGT without B (plain QK^T)");
   cmd->add_flag("--no-spd", a->no_spd, "ablation: LGT without D_inter / D_outer");
   cmd->add_flag("--no-local-attention", a->no_local, "ablation: global attention in A2L, L2A, A2A");
+  auto& d = o.distributed;
+  const auto group = "Data-parallel (docs/cluster.md)";
+  cmd->add_option("--world-size", d.world_size,
+                  "ranks of a data-parallel training (c10d, Gloo): each trains on its share of "
+                  "the shards, gradients are averaged every step, rank 0 validates and saves")
+      ->check(CLI::Range(1, 4096))
+      ->capture_default_str()
+      ->group(group);
+  cmd->add_option("--rank", d.rank, "this process's rank, 0 .. world size - 1")
+      ->capture_default_str()
+      ->group(group);
+  cmd->add_option("--master", d.master, "rank 0's HOST:PORT, where the ranks meet")
+      ->capture_default_str()
+      ->group(group);
+  cmd->add_option("--ranks", a->launch_ranks,
+                  "start this many ranks here (each with this command line, -j threads each), "
+                  "on a free loopback port; rank 0 prints, rank r logs to <out>.rank<r>.log")
+      ->check(CLI::Range(2, 64))
+      ->group(group);
   cmd->callback([a] { exit_code() = run(*a); });
 }
 

@@ -20,6 +20,11 @@
 #include "lgt/sim/metrics.h"
 #include "lgt_model_impl.h"
 
+// c10d's Gloo process group (Debian's libtorch is built with it; its headers need gloo's,
+// from libgloo-dev). USE_C10D_GLOO is set for this file only (predictor/CMakeLists.txt).
+#include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
+#include <torch/csrc/distributed/c10d/TCPStore.hpp>
+
 // ---- OpenMP wait policy ----------------------------------------------------------------
 //
 // Debian's LibTorch runs on libgomp, whose idle threads spin; with another process busy on
@@ -304,12 +309,130 @@ std::string best_path(const std::string& path) {
                                                             : path + ".best";
 }
 
+// The ranks of a data-parallel training (DistributedOptions); inactive for world size 1.
+class DataParallel {
+ public:
+  explicit DataParallel(const DistributedOptions& d) : world_(d.world_size), rank_(d.rank) {
+    if (d.world_size < 1 || d.rank < 0 || d.rank >= d.world_size) {
+      throw InputError("training: rank " + std::to_string(d.rank) + " is not in world size " +
+                       std::to_string(d.world_size));
+    }
+    if (world_ == 1) return;
+    const auto colon = d.master.rfind(':');
+    const std::string host = colon == std::string::npos ? d.master : d.master.substr(0, colon);
+    const int port = colon == std::string::npos ? 0 : std::atoi(d.master.c_str() + colon + 1);
+    if (host.empty() || port <= 0 || port > 65535) {
+      throw InputError("training: --master must be HOST:PORT, got '" + d.master + "'");
+    }
+    const auto timeout =
+        std::chrono::milliseconds(static_cast<int64_t>(std::max(1.0, d.timeout_s) * 1000.0));
+    try {
+      c10d::TCPStoreOptions so;
+      so.port = static_cast<std::uint16_t>(port);
+      so.isServer = rank_ == 0;
+      so.numWorkers = static_cast<std::size_t>(world_);
+      so.timeout = timeout;
+      auto store = c10::make_intrusive<c10d::TCPStore>(host, so);
+      auto po = c10d::ProcessGroupGloo::Options::create(timeout);
+      // Loopback stays loopback; otherwise the interface GLOO_SOCKET_IFNAME names, else the
+      // one this host's name resolves to.
+      const char* ifname = std::getenv("GLOO_SOCKET_IFNAME");
+      if (ifname != nullptr && *ifname != '\0') {
+        po->devices.push_back(c10d::ProcessGroupGloo::createDeviceForInterface(ifname));
+      } else if (host == "127.0.0.1" || host == "localhost") {
+        po->devices.push_back(c10d::ProcessGroupGloo::createDeviceForHostname("127.0.0.1"));
+      } else {
+        po->devices.push_back(c10d::ProcessGroupGloo::createDefaultDevice());
+      }
+      po->threads = 1;
+      group_ = c10::make_intrusive<c10d::ProcessGroupGloo>(store, rank_, world_, po);
+    } catch (const std::exception& e) {
+      throw InputError("training: rank " + std::to_string(rank_) + " of " + std::to_string(world_) +
+                       " could not join " + d.master + ": " + first_line(e.what()));
+    }
+  }
+  bool active() const { return world_ > 1; }
+  int rank() const { return rank_; }
+
+  // Every rank gets rank 0's parameters and buffers.
+  void broadcast(detail::LgtModel& model) {
+    if (!active()) return;
+    c10::NoGradGuard no_grad;
+    std::vector<torch::Tensor> all;
+    for (auto& p : model->parameters()) all.push_back(p);
+    for (auto& b : model->buffers()) all.push_back(b);
+    for (auto& t : all) {
+      std::vector<torch::Tensor> one{t};
+      group_->broadcast(one)->wait();
+    }
+  }
+
+  // The smallest value over the ranks.
+  int64_t min(int64_t v) {
+    if (!active()) return v;
+    std::vector<torch::Tensor> t{torch::tensor({v}, torch::kInt64)};
+    c10d::AllreduceOptions o;
+    o.reduceOp = c10d::ReduceOp::MIN;
+    group_->allreduce(t, o)->wait();
+    return t[0].item<int64_t>();
+  }
+
+  // Averages the gradients over the ranks and sums `extra` (one all-reduce of one buffer).
+  void average_gradients(detail::LgtModel& model, std::vector<double>& extra, TrainResult& result) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<torch::Tensor> grads;
+    for (auto& p : model->parameters()) {
+      if (!p.grad().defined()) p.mutable_grad() = torch::zeros_like(p);
+      grads.push_back(p.grad().reshape({-1}));
+    }
+    grads.push_back(torch::tensor(std::vector<float>(extra.begin(), extra.end())));
+    std::vector<torch::Tensor> flat{torch::cat(grads)};
+    group_->allreduce(flat)->wait();
+    const auto f = flat[0];
+    int64_t at = 0;
+    for (auto& p : model->parameters()) {
+      const int64_t n = p.numel();
+      p.mutable_grad().copy_(f.slice(0, at, at + n).view_as(p) / static_cast<float>(world_));
+      at += n;
+    }
+    for (std::size_t i = 0; i < extra.size(); ++i) extra[i] = f[at + int64_t(i)].item<double>();
+    result.allreduce_calls += 1;
+    result.allreduce_bytes += static_cast<std::size_t>(f.numel()) * sizeof(float);
+    result.allreduce_s +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+ private:
+  static std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+  int world_ = 1, rank_ = 0;
+  c10::intrusive_ptr<c10d::ProcessGroupGloo> group_;
+};
+
+// FNV-1a over every parameter's bytes, in order.
+std::uint64_t parameter_hash(detail::LgtModel& model) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto& p : model->parameters()) {
+    const auto c = p.detach().contiguous();
+    const auto* bytes = static_cast<const unsigned char*>(c.data_ptr());
+    for (std::size_t i = 0; i < static_cast<std::size_t>(c.nbytes()); ++i) {
+      h = (h ^ bytes[i]) * 1099511628211ull;
+    }
+  }
+  return h;
+}
+
 }  // namespace
 
 TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
                       const std::vector<Sample>& val) {
   keep_tensor_blocks_in_heap();
-  const auto log = opt.log ? opt.log : [](const std::string& s) { std::cerr << s << std::endl; };
+  DataParallel dp(opt.distributed);
+  // Rank 0 speaks for a data-parallel run; the others only when asked (resume, init).
+  const auto log_any =
+      opt.log ? opt.log : [](const std::string& s) { std::cerr << s << std::endl; };
+  const auto log = [&](const std::string& s) {
+    if (dp.rank() == 0) log_any(s);
+  };
   if (train.empty()) throw InputError("training: no training samples");
   if (opt.checkpoint.empty()) throw InputError("training: no checkpoint path given");
   if (opt.batch_size <= 0 || opt.epochs <= 0) {
@@ -370,6 +493,7 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     meta.features = opt.model.feature_options(opt.features);
   }
   model->train();
+  dp.broadcast(model);  // a no-op for one rank; every rank starts from rank 0's weights
   torch::optim::Adam adam(model->parameters(), torch::optim::AdamOptions(opt.lr));
   if (!optimizer_blob.empty()) detail::load_optimizer_state(opt.checkpoint, optimizer_blob, adam);
 
@@ -384,8 +508,11 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     for (auto i : idx) val_set.push_back(&val[i]);
   }
 
+  if (dp.rank() != 0) val_set.clear();  // rank 0 validates
   const std::size_t n = train.size();
-  const std::size_t nb = (n + opt.batch_size - 1) / opt.batch_size;
+  // Data-parallel: every rank takes the same number of steps, the smallest share's.
+  const std::size_t nb = static_cast<std::size_t>(
+      dp.min(static_cast<int64_t>((n + opt.batch_size - 1) / opt.batch_size)));
   const double budget_s = opt.max_minutes > 0 ? opt.max_minutes * 60.0 : 0.0;
   const int horizon = model->options.horizon_steps;
   bool out_of_time = budget_s > 0 && result.elapsed_s >= budget_s;
@@ -403,7 +530,7 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     auto last_log = Clock::now();
     std::size_t seen_since_log = 0;
     for (std::size_t b = 0; b < nb; ++b) {
-      if (stop_asked()) {
+      if (!dp.active() && stop_asked()) {  // ranks stop together, after an agreed step
         result.interrupted = true;
         break;
       }
@@ -425,21 +552,50 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
       const auto loss = detail::lgt_loss(out, gt, opt.loss);
       adam.zero_grad();
       loss.total.backward();
+      double l = loss.total.item<double>();
+      const double bs = static_cast<double>(batch.size());
+      double step_reg = loss.reg.item<double>() * bs, step_cls = loss.cls.item<double>() * bs,
+             step_goal = loss.goal.item<double>() * bs, step_n = bs;
+      bool stop_after = false;
+      if (dp.active()) {
+        // One buffer: the gradients, then what the ranks must agree on. Rank 0's clock
+        // decides the time budget and the learning rate of every rank.
+        const double step_s =
+            epoch_train_s + std::chrono::duration<double>(Clock::now() - t0).count();
+        std::vector<double> extra = {
+            stop_asked() ? 1.0 : 0.0,
+            dp.rank() == 0 && budget_s > 0 && result.elapsed_s + step_s >= budget_s ? 1.0 : 0.0,
+            dp.rank() == 0 ? step_s : 0.0,
+            l * bs,
+            step_reg,
+            step_cls,
+            step_goal,
+            bs};
+        dp.average_gradients(model, extra, result);
+        stop_after = extra[0] > 0 || extra[1] > 0;
+        if (extra[1] > 0) out_of_time = true;
+        if (extra[0] > 0) result.interrupted = true;
+        l = extra[3] / extra[7];
+        step_reg = extra[4];
+        step_cls = extra[5];
+        step_goal = extra[6];
+        step_n = extra[7];
+        epoch_train_s = extra[2];
+      }
       torch::nn::utils::clip_grad_norm_(model->parameters(), 5.0);
       adam.step();
-      const double l = loss.total.item<double>();
       if (!std::isfinite(l)) {
         throw Error("training: loss became " + std::to_string(l) + " at epoch " +
                     std::to_string(epoch));
       }
-      const double bs = static_cast<double>(batch.size());
-      sum_loss += l * bs;
-      sum_reg += loss.reg.item<double>() * bs;
-      sum_cls += loss.cls.item<double>() * bs;
-      sum_goal += loss.goal.item<double>() * bs;
-      seen += batch.size();
-      seen_since_log += batch.size();
-      epoch_train_s += std::chrono::duration<double>(Clock::now() - t0).count();
+      sum_loss += l * step_n;
+      sum_reg += step_reg;
+      sum_cls += step_cls;
+      sum_goal += step_goal;
+      seen += static_cast<std::size_t>(step_n);
+      seen_since_log += static_cast<std::size_t>(step_n);
+      if (!dp.active()) epoch_train_s += std::chrono::duration<double>(Clock::now() - t0).count();
+      if (stop_after) break;
       if (opt.log_every > 0 && ((b + 1) % opt.log_every == 0 || b + 1 == nb)) {
         const double dt = std::chrono::duration<double>(Clock::now() - last_log).count();
         char line[320];
@@ -511,9 +667,12 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     nlohmann::json hist = nlohmann::json::array();
     for (const auto& e : result.history) hist.push_back(stats_json(e));
     state["history"] = hist;
+    state["world_size"] = opt.distributed.world_size;
     meta.train_state_json = state.dump();
-    detail::save_checkpoint(opt.checkpoint, model, &adam, meta);
-    if (improved) detail::save_checkpoint(best_path(opt.checkpoint), model, nullptr, meta);
+    if (dp.rank() == 0) {
+      detail::save_checkpoint(opt.checkpoint, model, &adam, meta);
+      if (improved) detail::save_checkpoint(best_path(opt.checkpoint), model, nullptr, meta);
+    }
     char line[320];
     std::snprintf(line, sizeof(line),
                   "epoch %d done: loss %.4f val(n=%zu) b-minFDE6 %.3f minADE6 %.3f minFDE6 %.3f "
@@ -528,6 +687,7 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     log(line);
   }
   result.stopped_by_time = out_of_time;
+  result.parameter_hash = parameter_hash(model);
   return result;
 }
 

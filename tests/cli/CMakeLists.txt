@@ -88,6 +88,9 @@ set_tests_properties(cli_compare_empty_run PROPERTIES DEPENDS cli_run_no_vehicle
 cli_test(cli_run_interrupted 0 "interrupted runs ok" python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_interrupted.py ${LGT} ${SCN}/default/default.sumocfg ${OUT}/interrupted)
 # SIGTERM while lgt train trains: the epoch so far is saved, exit 143, --resume accepts it.
 cli_test(cli_train_interrupted 0 "interrupted training ok" python3 ${CMAKE_CURRENT_SOURCE_DIR}/train_interrupted.py ${LGT} ${SCN}/ci_small/ci_small.sumocfg ${OUT}/train_interrupted)
+# Issue 15: data-parallel training over Gloo on loopback (2 ranks = one process on equal
+# shards, identical weights on different ones, resume in one process, SIGTERM).
+cli_test(cli_train_data_parallel 0 "data-parallel training ok" python3 ${CMAKE_CURRENT_SOURCE_DIR}/train_data_parallel.py ${LGT} ${SCN}/ci_small/ci_small.sumocfg ${OUT}/train_data_parallel)
 # Issue 14.3: a run's report.html renders in headless Chromium with every image loaded.
 # (The script's own exit code: 0 passed, 77 skipped without chromium, else failed.)
 add_test(NAME cli_run_report COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py ${LGT}

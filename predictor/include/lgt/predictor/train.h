@@ -2,6 +2,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -10,6 +11,19 @@
 #include "lgt/predictor/lgt_options.h"
 
 namespace lgt::predictor {
+
+// Data-parallel training over LibTorch's c10d with the Gloo process group: every rank runs
+// train_lgt on its own share of the samples; the gradients are averaged over the ranks
+// after every step (one all-reduce), rank 0 validates and writes the checkpoints. All
+// ranks agree on the steps of an epoch (the smallest share's), on the learning rate
+// (rank 0's clock) and on stopping (any rank's signal, rank 0's time budget). World size 1
+// is today's single-process training, unchanged. Docs: docs/cluster.md.
+struct DistributedOptions {
+  int world_size = 1;
+  int rank = 0;
+  std::string master = "127.0.0.1:29500";  // rank 0's host:port (the rendezvous store)
+  double timeout_s = 1800.0;               // rendezvous and collective time-out
+};
 
 struct TrainOptions {
   std::string checkpoint;  // written (atomically) after every epoch; read by resume
@@ -34,6 +48,7 @@ struct TrainOptions {
   // Polled before every batch; non-zero (a signal number): the epoch so far is saved to
   // `checkpoint` without validation (--resume continues) and train_lgt returns.
   const std::atomic<int>* stop = nullptr;
+  DistributedOptions distributed;
 };
 
 struct EpochStats {
@@ -55,6 +70,11 @@ struct TrainResult {
   std::size_t samples_seen = 0;
   double samples_per_s = 0.0;
   std::vector<EpochStats> history;
+  // FNV-1a of every parameter's bytes at the end (equal on all ranks of a data-parallel
+  // run), and for those the all-reduce calls and bytes and the wall time spent in them.
+  std::uint64_t parameter_hash = 0;
+  std::size_t allreduce_calls = 0, allreduce_bytes = 0;
+  double allreduce_s = 0.0;
 };
 
 // Throws lgt::InputError for bad options, empty data or a bad checkpoint to resume.
