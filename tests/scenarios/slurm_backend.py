@@ -8,10 +8,12 @@ Exit 77 (skipped) when slurm-wlm or munge is not installed or we are not root.
 Checks: a suite through Slurm gives the same summary.json as the local backend; a failing
 run is listed with its stderr; SIGTERM to a Slurm suite cancels the pending task, stops the
 running one (exit 143, nothing left in the queue) and --resume finishes it; lgt collect
-through Slurm writes byte-identical shards; --dry-run only writes the job script."""
+through Slurm writes byte-identical shards; scripts/slurm_train.sbatch trains with 2
+ranks to identical weights; --dry-run only writes the job script."""
 import filecmp
 import os
 import pathlib
+import re
 import shutil
 import signal
 import subprocess
@@ -112,6 +114,23 @@ try:
     for s in shards:
         check(filecmp.cmp(work / "collect_local" / s, work / "collect_slurm" / s, shallow=False),
               f"shard {s} identical")
+
+    # scripts/slurm_train.sbatch: a 2-rank data-parallel training as one srun step.
+    train_args = ["--train", work / "collect_local" / "train", work / "collect_local" / "val",
+                  "--val",
+                  work / "collect_local" / "val", "--epochs", "1", "--batch", "16",
+                  "--d-model", "16", "--log-every", "0", "--max-val-samples", "50"]
+    p = subprocess.run(["sbatch", "--wait", "--ntasks=2", "--ntasks-per-node=2",
+                        "--cpus-per-task=1", f"--output={work}/train-%j.log",
+                        src / "scripts" / "slurm_train.sbatch",
+                        *map(str, train_args), "-o", str(work / "train" / "lgt.pt")],
+                       env=dict(env, LGT=lgt), capture_output=True, text=True, timeout=300)
+    logs = "".join(f.read_text() for f in work.glob("train-*.log"))
+    ranks = set(re.findall(r"train: rank (\d): parameter hash ([0-9a-f]+)", logs))
+    check(p.returncode == 0 and len(ranks) == 2 and len({h for _, h in ranks}) == 1
+          and (work / "train" / "lgt.pt").exists(),
+          f"slurm_train.sbatch: 2 ranks, identical weights, a checkpoint ({p.returncode}: "
+          f"{p.stderr[-300:]}{logs[-800:]})")
 
     code, out, err = lgt_cmd("suite", manifest, "--backend", "slurm", "--dry-run", "--partition",
                              "local", "--sbatch-arg=--comment=lgt-test", "-o", work / "dry")
