@@ -527,6 +527,9 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
     double sum_loss = 0, sum_reg = 0, sum_cls = 0, sum_goal = 0;
     std::size_t seen = 0;
     double epoch_train_s = 0.0, lr = opt.lr;
+    // Data-parallel: rank 0's own clock of this epoch (every step in full, all-reduce
+    // included); every rank's epoch_train_s is its value as of the last all-reduce.
+    double rank0_clock_s = 0.0;
     auto last_log = Clock::now();
     std::size_t seen_since_log = 0;
     for (std::size_t b = 0; b < nb; ++b) {
@@ -561,7 +564,7 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
         // One buffer: the gradients, then what the ranks must agree on. Rank 0's clock
         // decides the time budget and the learning rate of every rank.
         const double step_s =
-            epoch_train_s + std::chrono::duration<double>(Clock::now() - t0).count();
+            rank0_clock_s + std::chrono::duration<double>(Clock::now() - t0).count();
         std::vector<double> extra = {
             stop_asked() ? 1.0 : 0.0,
             dp.rank() == 0 && budget_s > 0 && result.elapsed_s + step_s >= budget_s ? 1.0 : 0.0,
@@ -594,7 +597,9 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
       sum_goal += step_goal;
       seen += static_cast<std::size_t>(step_n);
       seen_since_log += static_cast<std::size_t>(step_n);
-      if (!dp.active()) epoch_train_s += std::chrono::duration<double>(Clock::now() - t0).count();
+      const double full_step_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (!dp.active()) epoch_train_s += full_step_s;
+      rank0_clock_s += full_step_s;
       if (stop_after) break;
       if (opt.log_every > 0 && ((b + 1) % opt.log_every == 0 || b + 1 == nb)) {
         const double dt = std::chrono::duration<double>(Clock::now() - last_log).count();
