@@ -197,7 +197,9 @@ int run(const RunArgs& a) {
                    {"seed", a.seed},
                    {"scale", a.scale},
                    {"predictor", predictor->name()},
-                   {"model", a.model},
+                   {"model", a.predictor.rfind("torchscript:", 0) == 0
+                                 ? fs::absolute(a.predictor.substr(12)).lexically_normal().string()
+                                 : a.model},
                    {"predict_every_s", a.predict_every_s},
                    {"min_history_s", a.min_history_s},
                    {"end_s", a.end_s > 0.0 ? nlohmann::json(a.end_s) : nlohmann::json(nullptr)},
@@ -301,7 +303,8 @@ void add(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("-p,--predictor", opts->predictor,
                   "lgt (the shipped LGT network), lane (lane-graph following), cv (constant "
-                  "velocity); 'default' = lgt when its weights are present")
+                  "velocity), torchscript:FILE.pt (your own model exported from Python, "
+                  "docs/plugins.md); 'default' = lgt when its weights are present")
       ->capture_default_str();
   cmd->add_option("-m,--model", opts->model, "LGT checkpoint to use instead of the shipped one");
   cmd->add_option("-s,--seed", opts->seed, "SUMO random seed")->capture_default_str();

@@ -22,6 +22,19 @@ std::unique_ptr<Predictor> make_predictor(const std::string& name, const std::st
     throw InputError("-m " + model_path + ": predictor '" + name +
                      "' uses no checkpoint (-m is for -p lgt)");
   }
+  const std::string ts = "torchscript:";
+  if (name.rfind(ts, 0) == 0) {
+    const std::string path = name.substr(ts.size());
+    if (!model_path.empty()) {
+      throw InputError("-m " + model_path + ": -p " + name + " names its module itself");
+    }
+    if (path.empty()) throw InputError("-p torchscript:FILE: no file given");
+    if (std::filesystem::is_directory(path)) {
+      throw InputError(path + ": is a folder, not a TorchScript module file");
+    }
+    if (!std::filesystem::exists(path)) throw InputError(path + ": TorchScript module not found");
+    return make_torchscript_predictor(path, threads);
+  }
   if (name == "cv") return make_constant_velocity();
   if (name == "lane") return make_lane_following();
   if (name == "lgt" || name == "default") {
@@ -37,7 +50,8 @@ std::unique_ptr<Predictor> make_predictor(const std::string& name, const std::st
     options.threads = threads;
     return make_lgt_predictor(path, options);
   }
-  throw InputError("unknown predictor '" + name + "' (choose lgt, lane or cv)");
+  throw InputError("unknown predictor '" + name +
+                   "' (choose lgt, lane, cv or torchscript:FILE.pt)");
 }
 
 }  // namespace lgt::predictor

@@ -91,6 +91,13 @@ cli_test(cli_train_interrupted 0 "interrupted training ok" python3 ${CMAKE_CURRE
 # Issue 15: data-parallel training over Gloo on loopback (2 ranks = one process on equal
 # shards, identical weights on different ones, resume in one process, SIGTERM).
 cli_test(cli_train_data_parallel 0 "data-parallel training ok" python3 ${CMAKE_CURRENT_SOURCE_DIR}/train_data_parallel.py ${LGT} ${SCN}/ci_small/ci_small.sumocfg ${OUT}/train_data_parallel)
+# Issue 14.1: -p torchscript:FILE with modules exported from Python (exit 77 = skipped
+# without python3-torch): a scripted cv = the built-in cv, a traced 3-mode module, and
+# contract violations as exit 2.
+add_test(NAME cli_run_torchscript COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/torchscript_test.py
+         ${LGT} ${SCN}/ci_small/ci_small.sumocfg ${OUT}/torchscript)
+set_tests_properties(cli_run_torchscript PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 300
+                     ENVIRONMENT "SUMO_HOME=${SUMO_HOME_DIR}")
 # Issue 14.3: a run's report.html renders in headless Chromium with every image loaded.
 # (The script's own exit code: 0 passed, 77 skipped without chromium, else failed.)
 add_test(NAME cli_run_report COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py ${LGT}

@@ -15,8 +15,9 @@ std::string default_model_path();
 // The predictors by name: "lgt", "lane", "cv" (the order tables list them in).
 const std::vector<std::string>& predictor_names();
 
-// name: one of predictor_names(), or "default" (lgt when the shipped weights exist, else lane
-// — a checkout without trained weights still runs end to end).
+// name: one of predictor_names(), "default" (lgt when the shipped weights exist, else lane
+// — a checkout without trained weights still runs end to end), or "torchscript:FILE" (a
+// module exported from Python, docs/plugins.md).
 // model_path: LGT checkpoint ("" = the shipped one). threads: LibTorch CPU threads.
 // Throws lgt::InputError on an unknown name, an unreadable checkpoint (or a folder), or a
 // model_path given to cv or lane (which use none).

@@ -53,4 +53,14 @@ class LgtForecaster {
 std::unique_ptr<Predictor> make_lgt_predictor(const std::string& checkpoint_path,
                                               const LgtPredictorOptions& options = {});
 
+// A TorchScript module exported from Python (torch.jit.script / trace) as a predictor,
+// called once per tick (in chunks of 512 targets) with the batch LGT itself gets: a
+// Dict[str, Tensor] of the same features (agents, agent_mask, lanes, lane_mask, relations,
+// lateral, paths, path_info, path_mask, origin, heading), returning (trajectories
+// [B, K, 60, 2] in each target's frame, scores [B, K] as logits). Contract:
+// docs/plugins.md. Throws lgt::InputError when the file is not a TorchScript module, and
+// from predict() when its output breaks the contract (which tensor, which shape).
+std::unique_ptr<Predictor> make_torchscript_predictor(const std::string& module_path,
+                                                      int threads = 1);
+
 }  // namespace lgt::predictor

@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""torchscript_test.py LGT SUMOCFG OUT: `lgt run -p torchscript:FILE` with modules
+exported here from Python (Debian's python3-torch; exit 77 = skipped without it).
+
+1. A scripted constant-velocity module reproduces the built-in cv baseline's metrics (to
+   float32 rounding).
+2. A traced three-mode module (0.8x, 1x, 1.2x the speed) is graded with its modes: its
+   minFDE6 is at most cv's (one of its modes is cv's), its minFDE1 is cv's (the 1x mode has
+   the highest score).
+3. Contract violations are one error line and exit 2: the wrong output shape (naming the
+   tensor and the expected shape), non-finite values, a file that is no module.
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import warnings
+
+try:
+    import torch
+except ImportError:
+    print("skipped: python3-torch is not installed")
+    sys.exit(77)
+from typing import Dict, Tuple
+
+warnings.filterwarnings("ignore", category=torch.jit.TracerWarning)
+
+lgt, cfg, out = sys.argv[1:4]
+shutil.rmtree(out, ignore_errors=True)
+os.makedirs(out)
+
+
+class ConstantVelocity(torch.nn.Module):
+    def forward(self, batch: Dict[str, torch.Tensor]) -> Tuple[torch.Tensor, torch.Tensor]:
+        agents = batch["agents"]
+        v = agents[:, 0, -1, 6:8]
+        t = torch.arange(1, 61, dtype=agents.dtype) * 0.1
+        return v[:, None, None, :] * t[None, None, :, None], torch.zeros(agents.shape[0], 1)
+
+
+class ThreeSpeeds(torch.nn.Module):
+    def forward(self, batch: Dict[str, torch.Tensor]) -> Tuple[torch.Tensor, torch.Tensor]:
+        agents = batch["agents"]
+        v = agents[:, 0, -1, 6:8]
+        t = torch.arange(1, 61, dtype=agents.dtype) * 0.1
+        f = torch.tensor([0.8, 1.0, 1.2])
+        traj = v[:, None, None, :] * f[None, :, None, None] * t[None, None, :, None]
+        return traj, torch.tensor([[0.0, 1.0, 0.0]]).expand(agents.shape[0], 3)
+
+
+class WrongShape(torch.nn.Module):
+    def forward(self, batch: Dict[str, torch.Tensor]) -> Tuple[torch.Tensor, torch.Tensor]:
+        b = batch["agents"].shape[0]
+        return torch.zeros(b, 60, 2), torch.zeros(b, 1)
+
+
+class NotFinite(torch.nn.Module):
+    def forward(self, batch: Dict[str, torch.Tensor]) -> Tuple[torch.Tensor, torch.Tensor]:
+        b = batch["agents"].shape[0]
+        return torch.full((b, 1, 60, 2), float("nan")), torch.zeros(b, 1)
+
+
+torch.jit.script(ConstantVelocity()).save(os.path.join(out, "cv.pt"))
+example = {"agents": torch.zeros(2, 16, 50, 8)}
+torch.jit.trace(ThreeSpeeds(), (example,), strict=False).save(os.path.join(out, "three.pt"))
+torch.jit.script(WrongShape()).save(os.path.join(out, "wrong.pt"))
+torch.jit.script(NotFinite()).save(os.path.join(out, "nan.pt"))
+with open(os.path.join(out, "text.pt"), "w") as f:
+    f.write("not a module\n")
+
+
+def run(predictor, name, expect=0):
+    p = subprocess.run([lgt, "run", cfg, "-p", predictor, "--end", "60", "-q", "-o",
+                        os.path.join(out, name)], capture_output=True, text=True, timeout=300)
+    assert p.returncode == expect, (predictor, p.returncode, p.stderr[-2000:])
+    if expect != 0:
+        return p.stderr
+    with open(os.path.join(out, name, "metrics.json")) as f:
+        return json.load(f)
+
+
+cv = run("cv", "cv")
+ts = run("torchscript:" + os.path.join(out, "cv.pt"), "ts_cv")
+assert ts["manifest"]["predictor"] == "torchscript", ts["manifest"]["predictor"]
+assert ts["overall"]["count"] == cv["overall"]["count"] > 0
+for k, v in cv["overall"].items():
+    if isinstance(v, float):
+        assert abs(ts["overall"][k] - v) < 1e-5, (k, ts["overall"][k], v)
+print("ok: scripted cv = built-in cv (%d forecasts, minFDE6 %.6f vs %.6f)"
+      % (cv["overall"]["count"], ts["overall"]["min_fde6"], cv["overall"]["min_fde6"]))
+
+three = run("torchscript:" + os.path.join(out, "three.pt"), "ts_three")
+assert three["overall"]["count"] == cv["overall"]["count"]
+assert three["overall"]["min_fde6"] < cv["overall"]["min_fde6"] - 0.01, (three["overall"], cv)
+assert abs(three["overall"]["min_fde1"] - cv["overall"]["min_fde1"]) < 1e-5
+print("ok: traced 3-mode module graded with its modes (minFDE6 %.3f < cv %.3f)"
+      % (three["overall"]["min_fde6"], cv["overall"]["min_fde6"]))
+
+err = run("torchscript:" + os.path.join(out, "wrong.pt"), "ts_wrong", expect=2)
+assert "trajectories have shape [" in err and "expected [B, K, 60, 2]" in err, err
+assert len(err.strip().splitlines()) == 1, err
+err = run("torchscript:" + os.path.join(out, "nan.pt"), "ts_nan", expect=2)
+assert "not all finite" in err, err
+err = run("torchscript:" + os.path.join(out, "text.pt"), "ts_text", expect=2)
+assert "not a TorchScript module" in err, err
+err = run("torchscript:" + os.path.join(out, "missing.pt"), "ts_missing", expect=2)
+assert "TorchScript module not found" in err, err
+assert not os.path.exists(os.path.join(out, "ts_wrong")), "a failed run leaves no folder"
+print("torchscript predictors ok")
