@@ -55,7 +55,8 @@ void add(CLI::App& app) {
   cmd->add_option("data", a->eval.data, "shards or folders (default data/lgt/test)")
       ->capture_default_str();
   cmd->add_option("-m,--model", a->eval.model, "LGT checkpoint (default: the shipped one)");
-  cmd->add_option("-p,--predictors", a->eval.predictors, "which to evaluate")
+  cmd->add_option("-p,--predictors", a->eval.predictors,
+                  "which to evaluate (lgt, lane, cv, torchscript:FILE.pt; docs/plugins.md)")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--json", a->json_out, "also write the metrics as JSON (atomically)");

@@ -88,6 +88,26 @@ void grade_lgt(EvalScores& r, const std::vector<Sample>& samples, const EvalOpti
   }
 }
 
+// A TorchScript module (-p torchscript:FILE) gets each sample's own features, as LGT does.
+void grade_torchscript(EvalScores& r, const std::string& name, const std::vector<Sample>& samples,
+                       const EvalOptions& o, Networks& networks, core::Progress& progress) {
+  TorchScriptForecaster fc(name.substr(name.find(':') + 1), o.threads);
+  constexpr std::size_t kBatch = 256;
+  for (std::size_t start = 0; start < samples.size(); start += kBatch) {
+    std::vector<const SceneFeatures*> scenes;
+    const std::size_t end = std::min(samples.size(), start + kBatch);
+    for (std::size_t i = start; i < end; ++i) scenes.push_back(&samples[i].features);
+    const auto out = fc.forecast(scenes);
+    for (std::size_t i = start; i < end; ++i) {
+      const auto& f = out[i - start];
+      add(r, samples[i], f.modes, f.probabilities, truth_world(samples[i]),
+          *networks.find(samples[i].meta.net_file, false).checker);
+    }
+    progress.update(double(end) / samples.size(),
+                    "torchscript " + std::to_string(end) + " samples");
+  }
+}
+
 // A baseline sees the scene rebuilt from the sample and the scenario's lane graph.
 void grade_baseline(EvalScores& r, const std::string& name, const std::vector<Sample>& samples,
                     Networks& networks, core::Progress& progress) {
@@ -97,7 +117,8 @@ void grade_baseline(EvalScores& r, const std::string& name, const std::vector<Sa
   } else if (name == "lane") {
     p = make_lane_following();
   } else {
-    throw InputError("eval: unknown predictor '" + name + "' (choose lgt, lane, cv)");
+    throw InputError("eval: unknown predictor '" + name +
+                     "' (choose lgt, lane, cv or torchscript:FILE.pt)");
   }
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const auto& s = samples[i];
@@ -188,6 +209,10 @@ EvalReport evaluate_open_loop(const EvalOptions& o) {
     core::Progress progress(o.progress);
     if (name == "lgt") {
       grade_lgt(r, samples, o, report.model, networks, progress);
+    } else if (name.rfind("torchscript:", 0) == 0) {
+      const std::string path = name.substr(12);
+      if (!fs::is_regular_file(path)) throw InputError(path + ": TorchScript module not found");
+      grade_torchscript(r, name, samples, o, networks, progress);
     } else {
       grade_baseline(r, name, samples, networks, progress);
     }

@@ -214,27 +214,144 @@ std::string first_line(const std::string& s) {
   return nl == std::string::npos ? s : s.substr(0, nl);
 }
 
+}  // namespace
+
+struct TorchScriptForecaster::Impl {
+  std::string path;
+  torch::jit::script::Module module;
+  FeatureOptions features;
+  LgtModelOptions model;  // for collate(): the inputs LGT gets, with its candidate paths
+
+  [[noreturn]] void contract(const std::string& what) const {
+    throw InputError(path + ": forward(): " + what + " (docs/plugins.md)");
+  }
+  void forward(const std::vector<const SceneFeatures*>& part, std::vector<Forecast>& out);
+};
+
+TorchScriptForecaster::TorchScriptForecaster(const std::string& path, int threads)
+    : impl_(std::make_unique<Impl>()) {
+  keep_tensor_blocks_in_heap();
+  if (threads > 0) torch::set_num_threads(threads);
+  impl_->path = path;
+  try {
+    impl_->module = torch::jit::load(path);
+  } catch (const std::exception& e) {
+    throw InputError(path + ": not a TorchScript module (torch.jit.save): " + first_line(e.what()));
+  }
+  impl_->module.eval();
+  if (!impl_->module.find_method("forward")) {
+    throw InputError(path + ": the module has no forward()");
+  }
+  const FeatureOptions& f = impl_->features;
+  LgtModelOptions& m = impl_->model;
+  m.decoder = "lane";
+  m.history_steps = f.history_steps;
+  m.lane_points = f.lane_points;
+  m.max_paths = f.max_paths;
+  m.path_points = f.path_points;
+  m.path_spacing_m = f.path_spacing_m;
+}
+
+TorchScriptForecaster::~TorchScriptForecaster() = default;
+
+const FeatureOptions& TorchScriptForecaster::feature_options() const { return impl_->features; }
+
+std::vector<Forecast> TorchScriptForecaster::forecast(
+    const std::vector<const SceneFeatures*>& scenes) {
+  constexpr std::size_t kChunk = 512;
+  std::vector<Forecast> out;
+  out.reserve(scenes.size());
+  c10::InferenceMode guard;
+  for (std::size_t start = 0; start < scenes.size(); start += kChunk) {
+    const std::vector<const SceneFeatures*> part(
+        scenes.begin() + start, scenes.begin() + std::min(scenes.size(), start + kChunk));
+    impl_->forward(part, out);
+  }
+  return out;
+}
+
+void TorchScriptForecaster::Impl::forward(const std::vector<const SceneFeatures*>& part,
+                                          std::vector<Forecast>& out) {
+  const auto b = detail::collate(part, model);
+  const int64_t B = b.size();
+  auto origin = torch::empty({B, 2}, torch::kFloat64);
+  auto heading = torch::empty({B}, torch::kFloat64);
+  for (int64_t i = 0; i < B; ++i) {
+    origin[i][0] = part[i]->origin_m.x();
+    origin[i][1] = part[i]->origin_m.y();
+    heading[i] = part[i]->heading_rad;
+  }
+  c10::Dict<std::string, torch::Tensor> batch;
+  batch.insert("agents", b.agents);
+  batch.insert("agent_mask", b.agent_mask);
+  batch.insert("lanes", b.lanes);
+  batch.insert("lane_mask", b.lane_mask);
+  batch.insert("relations", b.relations);
+  batch.insert("lateral", b.lateral);
+  batch.insert("paths", b.paths);
+  batch.insert("path_info", b.path_info);
+  batch.insert("path_mask", b.path_mask);
+  batch.insert("origin", origin);
+  batch.insert("heading", heading);
+  c10::IValue result;
+  try {
+    result = module.forward({batch});
+  } catch (const std::exception& e) {
+    contract("raised " + first_line(e.what()));
+  }
+  if (!result.isTuple() || result.toTupleRef().elements().size() != 2 ||
+      !result.toTupleRef().elements()[0].isTensor() ||
+      !result.toTupleRef().elements()[1].isTensor()) {
+    contract("expected a tuple (trajectories, scores) of two tensors, got " + result.tagKind());
+  }
+  const auto& el = result.toTupleRef().elements();
+  auto traj = el[0].toTensor();
+  auto scores = el[1].toTensor();
+  const std::string want =
+      "expected [B, K, 60, 2] floating point with B = " + std::to_string(B) + " and 1 <= K";
+  if (traj.dim() != 4 || traj.size(0) != B || traj.size(1) < 1 ||
+      traj.size(2) != sim::kHorizonSteps || traj.size(3) != 2 || !traj.is_floating_point()) {
+    contract("trajectories have shape " + shape_of(traj) + ", " + want);
+  }
+  const int64_t K = traj.size(1);
+  if (scores.dim() != 2 || scores.size(0) != B || scores.size(1) != K ||
+      !scores.is_floating_point()) {
+    contract("scores have shape " + shape_of(scores) + ", expected [B, K] = [" + std::to_string(B) +
+             ", " + std::to_string(K) + "] floating point");
+  }
+  traj = traj.to(torch::kFloat32).contiguous();
+  const auto prob = torch::softmax(scores.to(torch::kFloat64), -1).contiguous();
+  if (!torch::isfinite(traj).all().item<bool>() || !torch::isfinite(prob).all().item<bool>()) {
+    contract("trajectories or scores are not all finite");
+  }
+  const float* tp = traj.data_ptr<float>();
+  const double* pp = prob.data_ptr<double>();
+  for (int64_t i = 0; i < B; ++i) {
+    std::vector<int64_t> order(K);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int64_t x, int64_t y) { return pp[i * K + x] > pp[i * K + y]; });
+    if (order.size() > 6) order.resize(6);  // AV2 grades K <= 6: the most probable ones
+    Forecast f;
+    for (const int64_t k : order) {
+      std::vector<Eigen::Vector2d> mode;
+      mode.reserve(sim::kHorizonSteps);
+      const float* m = tp + (i * K + k) * sim::kHorizonSteps * 2;
+      for (int t = 0; t < sim::kHorizonSteps; ++t) {
+        mode.push_back(to_world_frame(*part[i], Eigen::Vector2d(m[2 * t], m[2 * t + 1])));
+      }
+      f.modes.push_back(std::move(mode));
+      f.probabilities.push_back(pp[i * K + k]);
+    }
+    out.push_back(std::move(f));
+  }
+}
+
+namespace {
+
 class TorchScriptPredictor final : public Predictor {
  public:
-  TorchScriptPredictor(const std::string& path, int threads) : path_(path) {
-    keep_tensor_blocks_in_heap();
-    if (threads > 0) torch::set_num_threads(threads);
-    try {
-      module_ = torch::jit::load(path);
-    } catch (const std::exception& e) {
-      throw InputError(path +
-                       ": not a TorchScript module (torch.jit.save): " + first_line(e.what()));
-    }
-    module_.eval();
-    if (!module_.find_method("forward")) throw InputError(path + ": the module has no forward()");
-    // The inputs LGT gets, with its candidate paths.
-    model_.decoder = "lane";
-    model_.history_steps = features_.history_steps;
-    model_.lane_points = features_.lane_points;
-    model_.max_paths = features_.max_paths;
-    model_.path_points = features_.path_points;
-    model_.path_spacing_m = features_.path_spacing_m;
-  }
+  TorchScriptPredictor(const std::string& path, int threads) : forecaster_(path, threads) {}
   std::string name() const override { return "torchscript"; }
 
   std::vector<Forecast> predict(const PredictionRequest& r) override {
@@ -245,18 +362,12 @@ class TorchScriptPredictor final : public Predictor {
     feats.reserve(r.targets.size());
     const LaneSignals signals = lane_signals(*r.snapshot, *r.graph);
     for (const auto& id : r.targets) {
-      feats.push_back(build_features(*r.snapshot, *r.history, *r.graph, id, features_, &signals));
+      feats.push_back(build_features(*r.snapshot, *r.history, *r.graph, id,
+                                     forecaster_.feature_options(), &signals));
     }
-    std::vector<Forecast> out;
-    out.reserve(feats.size());
-    c10::InferenceMode guard;
-    for (std::size_t start = 0; start < feats.size(); start += kChunk) {
-      std::vector<const SceneFeatures*> part;
-      for (std::size_t i = start; i < std::min(feats.size(), start + kChunk); ++i) {
-        part.push_back(&feats[i]);
-      }
-      forward(part, out);
-    }
+    std::vector<const SceneFeatures*> ptrs;
+    for (const auto& f : feats) ptrs.push_back(&f);
+    auto out = forecaster_.forecast(ptrs);
     for (std::size_t i = 0; i < out.size(); ++i) {
       out[i].vehicle_id = r.targets[i];
       out[i].time_s = r.snapshot->time_s;
@@ -265,92 +376,7 @@ class TorchScriptPredictor final : public Predictor {
   }
 
  private:
-  static constexpr std::size_t kChunk = 512;
-
-  [[noreturn]] void contract(const std::string& what) const {
-    throw InputError(path_ + ": forward(): " + what + " (docs/plugins.md)");
-  }
-
-  void forward(const std::vector<const SceneFeatures*>& part, std::vector<Forecast>& out) {
-    const auto b = detail::collate(part, model_);
-    const int64_t B = b.size();
-    auto origin = torch::empty({B, 2}, torch::kFloat64);
-    auto heading = torch::empty({B}, torch::kFloat64);
-    for (int64_t i = 0; i < B; ++i) {
-      origin[i][0] = part[i]->origin_m.x();
-      origin[i][1] = part[i]->origin_m.y();
-      heading[i] = part[i]->heading_rad;
-    }
-    c10::Dict<std::string, torch::Tensor> batch;
-    batch.insert("agents", b.agents);
-    batch.insert("agent_mask", b.agent_mask);
-    batch.insert("lanes", b.lanes);
-    batch.insert("lane_mask", b.lane_mask);
-    batch.insert("relations", b.relations);
-    batch.insert("lateral", b.lateral);
-    batch.insert("paths", b.paths);
-    batch.insert("path_info", b.path_info);
-    batch.insert("path_mask", b.path_mask);
-    batch.insert("origin", origin);
-    batch.insert("heading", heading);
-    c10::IValue result;
-    try {
-      result = module_.forward({batch});
-    } catch (const std::exception& e) {
-      contract("raised " + first_line(e.what()));
-    }
-    if (!result.isTuple() || result.toTupleRef().elements().size() != 2 ||
-        !result.toTupleRef().elements()[0].isTensor() ||
-        !result.toTupleRef().elements()[1].isTensor()) {
-      contract("expected a tuple (trajectories, scores) of two tensors, got " + result.tagKind());
-    }
-    const auto& el = result.toTupleRef().elements();
-    auto traj = el[0].toTensor();
-    auto scores = el[1].toTensor();
-    const std::string want =
-        "expected [B, K, 60, 2] floating point with B = " + std::to_string(B) + " and 1 <= K";
-    if (traj.dim() != 4 || traj.size(0) != B || traj.size(1) < 1 ||
-        traj.size(2) != sim::kHorizonSteps || traj.size(3) != 2 || !traj.is_floating_point()) {
-      contract("trajectories have shape " + shape_of(traj) + ", " + want);
-    }
-    const int64_t K = traj.size(1);
-    if (scores.dim() != 2 || scores.size(0) != B || scores.size(1) != K ||
-        !scores.is_floating_point()) {
-      contract("scores have shape " + shape_of(scores) + ", expected [B, K] = [" +
-               std::to_string(B) + ", " + std::to_string(K) + "] floating point");
-    }
-    traj = traj.to(torch::kFloat32).contiguous();
-    const auto prob = torch::softmax(scores.to(torch::kFloat64), -1).contiguous();
-    if (!torch::isfinite(traj).all().item<bool>() || !torch::isfinite(prob).all().item<bool>()) {
-      contract("trajectories or scores are not all finite");
-    }
-    const float* tp = traj.data_ptr<float>();
-    const double* pp = prob.data_ptr<double>();
-    for (int64_t i = 0; i < B; ++i) {
-      std::vector<int64_t> order(K);
-      std::iota(order.begin(), order.end(), 0);
-      std::stable_sort(order.begin(), order.end(),
-                       [&](int64_t x, int64_t y) { return pp[i * K + x] > pp[i * K + y]; });
-      if (order.size() > 6) order.resize(6);  // AV2 grades K <= 6: the most probable ones
-      Forecast f;
-      for (const int64_t k : order) {
-        std::vector<Eigen::Vector2d> mode;
-        mode.reserve(sim::kHorizonSteps);
-        const float* m = tp + (i * K + k) * sim::kHorizonSteps * 2;
-        for (int t = 0; t < sim::kHorizonSteps; ++t) {
-          mode.push_back(to_world_frame(*part[i], Eigen::Vector2d(m[2 * t], m[2 * t + 1])));
-        }
-        f.modes.push_back(std::move(mode));
-        f.probabilities.push_back(pp[i * K + k]);
-      }
-      out.push_back(std::move(f));
-    }
-  }
-
-  std::string path_;
-  torch::jit::script::Module module_;
-  FeatureOptions features_;
-  LgtModelOptions model_;
+  TorchScriptForecaster forecaster_;
 };
 
 }  // namespace

@@ -4,10 +4,11 @@ exported here from Python (Debian's python3-torch; exit 77 = skipped without it)
 
 1. A scripted constant-velocity module reproduces the built-in cv baseline's metrics (to
    float32 rounding).
-2. A traced three-mode module (0.8x, 1x, 1.2x the speed) is graded with its modes: its
+2. `lgt eval -p torchscript:FILE` grades it on shards like the built-in cv.
+3. A traced three-mode module (0.8x, 1x, 1.2x the speed) is graded with its modes: its
    minFDE6 is at most cv's (one of its modes is cv's), its minFDE1 is cv's (the 1x mode has
    the highest score).
-3. Contract violations are one error line and exit 2: the wrong output shape (naming the
+4. Contract violations are one error line and exit 2: the wrong output shape (naming the
    tensor and the expected shape), non-finite values, a file that is no module.
 """
 import json
@@ -96,6 +97,21 @@ assert three["overall"]["min_fde6"] < cv["overall"]["min_fde6"] - 0.01, (three["
 assert abs(three["overall"]["min_fde1"] - cv["overall"]["min_fde1"]) < 1e-5
 print("ok: traced 3-mode module graded with its modes (minFDE6 %.3f < cv %.3f)"
       % (three["overall"]["min_fde6"], cv["overall"]["min_fde6"]))
+
+# lgt eval: the module on shards (each sample's own features), next to the built-in cv.
+data = os.path.join(out, "data")
+subprocess.run([lgt, "collect", cfg, "--end", "45", "-q", "-o", data, "--test", ""], check=True,
+               stdout=subprocess.DEVNULL)
+ev = os.path.join(out, "eval.json")
+p = subprocess.run([lgt, "eval", os.path.join(data, "train"), "-q", "--json", ev, "-p",
+                    "cv,torchscript:" + os.path.join(out, "cv.pt")], capture_output=True,
+                   text=True, timeout=300)
+assert p.returncode == 0, p.stderr[-2000:]
+with open(ev) as f:
+    preds = json.load(f)["predictors"]
+a, b = preds["cv"]["overall"], preds["torchscript:" + os.path.join(out, "cv.pt")]["overall"]
+assert a["count"] == b["count"] > 0 and abs(a["min_fde6"] - b["min_fde6"]) < 1e-5, (a, b)
+print("ok: lgt eval -p torchscript:cv.pt = cv on %d samples" % a["count"])
 
 err = run("torchscript:" + os.path.join(out, "wrong.pt"), "ts_wrong", expect=2)
 assert "trajectories have shape [" in err and "expected [B, K, 60, 2]" in err, err

@@ -63,4 +63,20 @@ std::unique_ptr<Predictor> make_lgt_predictor(const std::string& checkpoint_path
 std::unique_ptr<Predictor> make_torchscript_predictor(const std::string& module_path,
                                                       int threads = 1);
 
+// The module's forward passes on prebuilt features (the predictor above, `lgt eval`):
+// world-frame forecasts, the six most probable modes sorted by softmax(scores).
+class TorchScriptForecaster {
+ public:
+  TorchScriptForecaster(const std::string& module_path, int threads = 1);
+  ~TorchScriptForecaster();
+  TorchScriptForecaster(const TorchScriptForecaster&) = delete;
+  TorchScriptForecaster& operator=(const TorchScriptForecaster&) = delete;
+  const FeatureOptions& feature_options() const;  // what build_features() should use
+  std::vector<Forecast> forecast(const std::vector<const SceneFeatures*>& scenes);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 }  // namespace lgt::predictor
