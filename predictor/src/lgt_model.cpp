@@ -11,6 +11,7 @@
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 #include "lgt/maps/lane_graph.h"
+#include "lgt/predictor/batch.h"
 #include "lgt_model_impl.h"
 
 namespace lgt::predictor::detail {
@@ -21,92 +22,36 @@ using torch::indexing::Slice;
 
 namespace {
 
-void collate_paths(const std::vector<const SceneFeatures*>& scenes, const LgtModelOptions& o,
-                   LgtBatch& b) {
-  const int64_t B = static_cast<int64_t>(scenes.size()), N = o.path_points;
-  int64_t M = 1;
-  for (const auto* s : scenes) {
-    if (s->num_paths < 1) {
-      throw InputError(
-          "LGT input: the lane decoder needs candidate paths, the scene has none (dataset "
-          "shards written before format version 2: collect them again)");
-    }
-    if (s->path_points != N || std::abs(s->path_spacing_m - o.path_spacing_m) > 1e-6) {
-      throw InputError("LGT input: scene paths have " + std::to_string(s->path_points) +
-                       " points " + std::to_string(s->path_spacing_m) +
-                       " m apart, the model expects " + std::to_string(N) + " points " +
-                       std::to_string(o.path_spacing_m) + " m apart");
-    }
-    M = std::max<int64_t>(M, std::min<int64_t>(s->num_paths, o.max_paths));
-  }
-  b.paths = torch::zeros({B, M, N, kPathFeatures});
-  b.path_info = torch::zeros({B, M, kPathInfo});
-  b.path_mask = torch::zeros({B, M}, torch::kBool);
-  float* pp = b.paths.data_ptr<float>();
-  float* pi = b.path_info.data_ptr<float>();
-  bool* pm = b.path_mask.data_ptr<bool>();
-  for (int64_t i = 0; i < B; ++i) {
-    const SceneFeatures& s = *scenes[i];
-    const int64_t m = std::min<int64_t>(s.num_paths, M);
-    std::memcpy(pp + i * M * N * kPathFeatures, s.paths.data(),
-                m * N * kPathFeatures * sizeof(float));
-    std::memcpy(pi + i * M * kPathInfo, s.path_info.data(), m * kPathInfo * sizeof(float));
-    for (int64_t k = 0; k < m; ++k) pm[i * M + k] = true;
-  }
+// A flat array as a tensor that owns a copy.
+template <typename T>
+torch::Tensor tensor_of(std::vector<T>& v, std::vector<int64_t> shape, torch::ScalarType type) {
+  return torch::from_blob(v.data(), shape, type).clone();
 }
 
 }  // namespace
 
 LgtBatch collate(const std::vector<const SceneFeatures*>& scenes, const LgtModelOptions& o) {
-  const int64_t B = static_cast<int64_t>(scenes.size());
-  if (B == 0) throw Error("collate: empty batch");
-  int64_t A = 1, L = 1;
-  const int64_t T = o.history_steps, P = o.lane_points;
-  for (const auto* s : scenes) {
-    s->validate();
-    if (s->history_steps != T) {
-      throw InputError("LGT input: scene has " + std::to_string(s->history_steps) +
-                       " history steps, the model expects " + std::to_string(T));
-    }
-    if (s->num_lanes > 0 && s->lane_points != P) {
-      throw InputError("LGT input: scene has " + std::to_string(s->lane_points) +
-                       " points per lane, the model expects " + std::to_string(P));
-    }
-    A = std::max<int64_t>(A, s->num_agents);
-    L = std::max<int64_t>(L, s->num_lanes);
+  BatchLayout layout;
+  layout.history_steps = o.history_steps;
+  layout.lane_points = o.lane_points;
+  if (o.decoder == "lane") {
+    layout.max_paths = o.max_paths;
+    layout.path_points = o.path_points;
+    layout.path_spacing_m = o.path_spacing_m;
   }
+  FlatBatch f = flatten_batch(scenes, layout);
   LgtBatch b;
-  b.agents = torch::zeros({B, A, T, kAgentFeatures});
-  b.agent_mask = torch::zeros({B, A}, torch::kBool);
-  b.lanes = torch::zeros({B, L, P, kLaneFeatures});
-  b.lane_mask = torch::zeros({B, L}, torch::kBool);
-  b.relations = torch::zeros({B, kRelationKinds, L, L});
-  b.lateral = torch::zeros({B, L, L}, torch::kLong);
-  float* ag = b.agents.data_ptr<float>();
-  bool* am = b.agent_mask.data_ptr<bool>();
-  float* ln = b.lanes.data_ptr<float>();
-  bool* lm = b.lane_mask.data_ptr<bool>();
-  float* rel = b.relations.data_ptr<float>();
-  int64_t* lat = b.lateral.data_ptr<int64_t>();
-  for (int64_t i = 0; i < B; ++i) {
-    const SceneFeatures& s = *scenes[i];
-    std::memcpy(ag + i * A * T * kAgentFeatures, s.agents.data(), s.agents.size() * sizeof(float));
-    for (int a = 0; a < s.num_agents; ++a) am[i * A + a] = true;
-    const int64_t nl = s.num_lanes;
-    if (nl == 0) continue;
-    std::memcpy(ln + i * L * P * kLaneFeatures, s.lanes.data(), s.lanes.size() * sizeof(float));
-    for (int64_t l = 0; l < nl; ++l) lm[i * L + l] = true;
-    for (int k = 0; k < kRelationKinds; ++k) {
-      for (int64_t r = 0; r < nl; ++r) {
-        std::memcpy(rel + ((i * kRelationKinds + k) * L + r) * L,
-                    s.relations.data() + (k * nl + r) * nl, nl * sizeof(float));
-      }
-    }
-    for (int64_t r = 0; r < nl; ++r) {
-      for (int64_t c = 0; c < nl; ++c) lat[(i * L + r) * L + c] = s.lateral[r * nl + c] + 1;
-    }
+  b.agents = tensor_of(f.agents, {f.B, f.A, f.T, kAgentFeatures}, torch::kFloat32);
+  b.agent_mask = tensor_of(f.agent_mask, {f.B, f.A}, torch::kUInt8).to(torch::kBool);
+  b.lanes = tensor_of(f.lanes, {f.B, f.L, f.P, kLaneFeatures}, torch::kFloat32);
+  b.lane_mask = tensor_of(f.lane_mask, {f.B, f.L}, torch::kUInt8).to(torch::kBool);
+  b.relations = tensor_of(f.relations, {f.B, kRelationKinds, f.L, f.L}, torch::kFloat32);
+  b.lateral = tensor_of(f.lateral, {f.B, f.L, f.L}, torch::kInt64);
+  if (layout.max_paths > 0) {
+    b.paths = tensor_of(f.paths, {f.B, f.M, f.N, kPathFeatures}, torch::kFloat32);
+    b.path_info = tensor_of(f.path_info, {f.B, f.M, kPathInfo}, torch::kFloat32);
+    b.path_mask = tensor_of(f.path_mask, {f.B, f.M}, torch::kUInt8).to(torch::kBool);
   }
-  if (o.decoder == "lane") collate_paths(scenes, o, b);
   return b;
 }
 
