@@ -55,6 +55,9 @@ find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
+# liblgt_torch.so (predictor/) goes to build/lib; every program built here finds it there
+# through its run path (installed ones beside the executable: torch_backend.h).
+set(CMAKE_BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
 add_subdirectory(core)
 add_subdirectory(maps)
 add_subdirectory(sim)

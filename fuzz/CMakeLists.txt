@@ -15,4 +15,5 @@ lgt_fuzzer(sumocfg lgt::sim)
 lgt_fuzzer(manifest lgt::scenarios)
 lgt_fuzzer(score_csv lgt::sim)
 lgt_fuzzer(shard lgt::predictor)
-lgt_fuzzer(checkpoint lgt::predictor)
+# The checkpoint reader is LibTorch's side (liblgt_torch.so, loaded by torch_backend()).
+lgt_fuzzer(checkpoint lgt::torch lgt::predictor)

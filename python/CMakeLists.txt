@@ -1,7 +1,6 @@
 # The Python package `lgt` (pybind11 from Debian's pybind11-dev): build/python/lgt holds
 # the compiled _lgt module and __init__.py, so PYTHONPATH=build/python makes `import lgt`
-# work. It uses none of the LibTorch predictors (lgt_runtime.cpp is for executables only);
-# LibTorch's own CMake config still makes it a needed library (`import lgt`: 0.5 s).
+# work. It loads LibTorch only when asked for a network (liblgt_torch.so, torch_backend.h).
 # Debian's own Python (its numpy, pytest and torch), not whatever python3 comes first on
 # PATH (a pyenv shim, say).
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)

@@ -3,7 +3,7 @@
 #   1. clang-format --dry-run -Werror on every C++ file in git (.clang-format);
 #   2. clang-tidy with the repository's .clang-tidy, every warning an error, on every
 #      source file of the libraries and the CLI (the two that include LibTorch,
-#      predictor/src/lgt_model.cpp and lgt_runtime.cpp, take 1-2 min each: they go first).
+#      predictor/torch/lgt_model.cpp and lgt_runtime.cpp, take 1-2 min each: they go first).
 #
 #   scripts/lint.sh [--format-only] [FILE ...]   (files: check only these)
 # Exits 1 on a finding, printing each one.
@@ -41,7 +41,7 @@ for f in "${files[@]}"; do
     *) continue ;;
   esac
   case "$f" in
-    predictor/src/lgt_model.cpp|predictor/src/lgt_runtime.cpp) tidy=("$f" "${tidy[@]}") ;;
+    predictor/torch/lgt_model.cpp|predictor/torch/lgt_runtime.cpp) tidy=("$f" "${tidy[@]}") ;;
     *) tidy+=("$f") ;;
   esac
 done

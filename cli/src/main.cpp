@@ -12,7 +12,10 @@
 
 #include "commands.h"
 #include "lgt/maps/error.h"
+#include "lgt/predictor/omp_policy.h"
 #include "run_common.h"
+
+LGT_PASSIVE_OMP_WAIT_POLICY()
 
 namespace lgt::cli {
 int& exit_code() {

@@ -24,6 +24,12 @@ cli_test(cli_run_bad_routes 2 "no_such_route" ${LGT} run ${DATA}/bad_routes.sumo
 cli_test(cli_run_no_vehicles 0 "all +0 " ${LGT} run ${DATA}/no_vehicles.sumocfg -q --overwrite -o ${OUT}/empty)
 # The table ends with the plausibility rows (modes, most probable, truth) and calibration.
 cli_test(cli_run_ci_small 0 "modes \\(top 6\\).*most probable.*truth.*calibration: ECE.*results: .*ci_small" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lane --save-forecasts -q --overwrite -o ${OUT}/ci_small)
+# liblgt_torch.so (LibTorch) is loaded only when a network is needed: cv runs without it,
+# and -p lgt says which library it could not load.
+cli_test(cli_run_cv_without_torch 0 "all +[1-9].*results: " ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 20 -q --overwrite -o ${OUT}/no_torch)
+cli_test(cli_run_lgt_torch_missing 2 "LGT_TORCH_LIBRARY=/nonexistent/liblgt_torch.so: cannot load" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lgt --end 20 -q --overwrite -o ${OUT}/torch_missing)
+set_tests_properties(cli_run_cv_without_torch cli_run_lgt_torch_missing PROPERTIES
+  ENVIRONMENT "SUMO_HOME=${SUMO_HOME_DIR};LGT_TORCH_LIBRARY=/nonexistent/liblgt_torch.so")
 # Grading the run's own forecasts and truth from outside gives the run's numbers.
 cli_test(cli_score_roundtrip 0 "roundtrip ok" ${CMAKE_CURRENT_SOURCE_DIR}/score_roundtrip.sh ${LGT} ${OUT}/ci_small)
 set_tests_properties(cli_score_roundtrip PROPERTIES DEPENDS cli_run_ci_small)

@@ -1,4 +1,5 @@
-// LibTorch side of inference (LgtForecaster, the LGT Predictor) and training (train_lgt).
+// liblgt_torch.so (torch_backend.h): LibTorch inference (the LGT predictor, TorchScript
+// modules) and training, behind the TorchBackend the torch-free part of lgt loads.
 #include <malloc.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 
 #include "lgt/maps/error.h"
 #include "lgt/predictor/lgt_predictor.h"
+#include "lgt/predictor/torch_backend.h"
 #include "lgt/predictor/train.h"
 #include "lgt/sim/metrics.h"
 #include "lgt_model_impl.h"
@@ -26,25 +28,6 @@
 
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
-
-// ---- OpenMP wait policy ----------------------------------------------------------------
-//
-// Debian's LibTorch runs on libgomp, whose idle threads spin; with another process busy on
-// one of two cores, a spinning thread steals the core its partner needs (a 200-vehicle
-// forecast tick measured 12x slower). libgomp reads OMP_WAIT_POLICY once, in its own
-// constructor, before main() and before any constructor of ours. An executable's
-// .preinit_array runs earlier still (after relocation, before every library initialiser),
-// so every program that links this translation unit (everything that can run LGT) gets
-// passive waiting unless the user chose a policy. Executables only: a shared object that
-// linked this file would have its .preinit_array rejected by the linker.
-namespace {
-void passive_omp_wait_policy(int, char**, char**) {
-  setenv("OMP_WAIT_POLICY", "PASSIVE", /*overwrite=*/0);
-}
-}  // namespace
-__attribute__((section(".preinit_array"),
-               used)) static void (*const lgt_preinit_omp)(int, char**,
-                                                           char**) = &passive_omp_wait_policy;
 
 namespace lgt::predictor {
 
@@ -74,40 +57,42 @@ void keep_tensor_blocks_in_heap() {
 
 // ---- inference -----------------------------------------------------------------------
 
-struct LgtForecaster::Impl {
-  detail::LgtModel model{nullptr};
-  LgtModelOptions model_options;
-  FeatureOptions features;
-  LgtPredictorOptions options;
+// LgtForecaster's LibTorch side.
+class TorchLgtForecaster final : public ForecasterBackend {
+ public:
+  TorchLgtForecaster(const std::string& path, const LgtPredictorOptions& options);
+  const LgtModelOptions& model_options() const override { return model_options_; }
+  const FeatureOptions& feature_options() const override { return features_; }
+  std::vector<Forecast> forecast(const std::vector<const SceneFeatures*>& scenes) override;
+
+ private:
+  detail::LgtModel model_{nullptr};
+  LgtModelOptions model_options_;
+  FeatureOptions features_;
+  LgtPredictorOptions options_;
 };
 
-LgtForecaster::LgtForecaster(const std::string& path, const LgtPredictorOptions& options)
-    : impl_(std::make_unique<Impl>()) {
+TorchLgtForecaster::TorchLgtForecaster(const std::string& path,
+                                       const LgtPredictorOptions& options) {
   keep_tensor_blocks_in_heap();
   if (options.threads > 0) torch::set_num_threads(options.threads);
   auto ck = detail::load_checkpoint(path);
-  impl_->model = ck.model;
-  impl_->model->eval();
-  impl_->model_options = ck.meta.model;
+  model_ = ck.model;
+  model_->eval();
+  model_options_ = ck.meta.model;
   if (options.mode_nms_m >= 0.0) {
-    impl_->model_options.mode_nms_m = options.mode_nms_m;
-    impl_->model_options.validate();  // the checkpoint's own checks (finite, >= 0)
+    model_options_.mode_nms_m = options.mode_nms_m;
+    model_options_.validate();  // the checkpoint's own checks (finite, >= 0)
   }
   if (options.mode_path_min_p >= 0.0) {
-    impl_->model_options.mode_path_min_p = options.mode_path_min_p;
-    impl_->model_options.validate();
+    model_options_.mode_path_min_p = options.mode_path_min_p;
+    model_options_.validate();
   }
-  impl_->features = options.override_feature_options
-                        ? ck.meta.model.feature_options(options.features)
-                        : ck.meta.model.feature_options(ck.meta.features);
-  impl_->options = options;
-  if (impl_->options.max_batch <= 0) impl_->options.max_batch = 512;
+  features_ = options.override_feature_options ? ck.meta.model.feature_options(options.features)
+                                               : ck.meta.model.feature_options(ck.meta.features);
+  options_ = options;
+  if (options_.max_batch <= 0) options_.max_batch = 512;
 }
-
-LgtForecaster::~LgtForecaster() = default;
-
-const LgtModelOptions& LgtForecaster::model_options() const { return impl_->model_options; }
-const FeatureOptions& LgtForecaster::feature_options() const { return impl_->features; }
 
 namespace {
 
@@ -145,17 +130,17 @@ void to_forecasts(const detail::LgtOutput& out, const std::vector<const SceneFea
 
 }  // namespace
 
-std::vector<Forecast> LgtForecaster::forecast(const std::vector<const SceneFeatures*>& scenes) {
+std::vector<Forecast> TorchLgtForecaster::forecast(
+    const std::vector<const SceneFeatures*>& scenes) {
   std::vector<Forecast> out;
   out.reserve(scenes.size());
   c10::InferenceMode guard;
-  const std::size_t chunk = static_cast<std::size_t>(impl_->options.max_batch);
+  const std::size_t chunk = static_cast<std::size_t>(options_.max_batch);
   for (std::size_t start = 0; start < scenes.size(); start += chunk) {
     const std::vector<const SceneFeatures*> part(
         scenes.begin() + start, scenes.begin() + std::min(scenes.size(), start + chunk));
-    const auto batch = detail::collate(part, impl_->model_options);
-    to_forecasts(detail::select_modes(impl_->model->forward(batch), impl_->model_options.modes,
-                                      impl_->model_options),
+    const auto batch = detail::collate(part, model_options_);
+    to_forecasts(detail::select_modes(model_->forward(batch), model_options_.modes, model_options_),
                  part, out);
   }
   return out;
@@ -189,15 +174,10 @@ class LgtPredictor final : public Predictor {
   }
 
  private:
-  LgtForecaster forecaster_;
+  TorchLgtForecaster forecaster_;
 };
 
 }  // namespace
-
-std::unique_ptr<Predictor> make_lgt_predictor(const std::string& checkpoint_path,
-                                              const LgtPredictorOptions& options) {
-  return std::make_unique<LgtPredictor>(checkpoint_path, options);
-}
 
 // ---- TorchScript predictors ------------------------------------------------------------
 
@@ -216,7 +196,15 @@ std::string first_line(const std::string& s) {
 
 }  // namespace
 
-struct TorchScriptForecaster::Impl {
+// TorchScriptForecaster's LibTorch side.
+class TorchScriptModuleForecaster final : public ForecasterBackend {
+ public:
+  TorchScriptModuleForecaster(const std::string& path, int threads);
+  const LgtModelOptions& model_options() const override { return model; }
+  const FeatureOptions& feature_options() const override { return features; }
+  std::vector<Forecast> forecast(const std::vector<const SceneFeatures*>& scenes) override;
+
+ private:
   std::string path;
   torch::jit::script::Module module;
   FeatureOptions features;
@@ -228,35 +216,27 @@ struct TorchScriptForecaster::Impl {
   void forward(const std::vector<const SceneFeatures*>& part, std::vector<Forecast>& out);
 };
 
-TorchScriptForecaster::TorchScriptForecaster(const std::string& path, int threads)
-    : impl_(std::make_unique<Impl>()) {
+TorchScriptModuleForecaster::TorchScriptModuleForecaster(const std::string& module_path,
+                                                         int threads) {
   keep_tensor_blocks_in_heap();
   if (threads > 0) torch::set_num_threads(threads);
-  impl_->path = path;
+  path = module_path;
   try {
-    impl_->module = torch::jit::load(path);
+    module = torch::jit::load(path);
   } catch (const std::exception& e) {
     throw InputError(path + ": not a TorchScript module (torch.jit.save): " + first_line(e.what()));
   }
-  impl_->module.eval();
-  if (!impl_->module.find_method("forward")) {
-    throw InputError(path + ": the module has no forward()");
-  }
-  const FeatureOptions& f = impl_->features;
-  LgtModelOptions& m = impl_->model;
-  m.decoder = "lane";
-  m.history_steps = f.history_steps;
-  m.lane_points = f.lane_points;
-  m.max_paths = f.max_paths;
-  m.path_points = f.path_points;
-  m.path_spacing_m = f.path_spacing_m;
+  module.eval();
+  if (!module.find_method("forward")) throw InputError(path + ": the module has no forward()");
+  model.decoder = "lane";
+  model.history_steps = features.history_steps;
+  model.lane_points = features.lane_points;
+  model.max_paths = features.max_paths;
+  model.path_points = features.path_points;
+  model.path_spacing_m = features.path_spacing_m;
 }
 
-TorchScriptForecaster::~TorchScriptForecaster() = default;
-
-const FeatureOptions& TorchScriptForecaster::feature_options() const { return impl_->features; }
-
-std::vector<Forecast> TorchScriptForecaster::forecast(
+std::vector<Forecast> TorchScriptModuleForecaster::forecast(
     const std::vector<const SceneFeatures*>& scenes) {
   constexpr std::size_t kChunk = 512;
   std::vector<Forecast> out;
@@ -265,12 +245,12 @@ std::vector<Forecast> TorchScriptForecaster::forecast(
   for (std::size_t start = 0; start < scenes.size(); start += kChunk) {
     const std::vector<const SceneFeatures*> part(
         scenes.begin() + start, scenes.begin() + std::min(scenes.size(), start + kChunk));
-    impl_->forward(part, out);
+    forward(part, out);
   }
   return out;
 }
 
-void TorchScriptForecaster::Impl::forward(const std::vector<const SceneFeatures*>& part,
+void TorchScriptModuleForecaster::forward(const std::vector<const SceneFeatures*>& part,
                                           std::vector<Forecast>& out) {
   const auto b = detail::collate(part, model);
   const int64_t B = b.size();
@@ -376,14 +356,10 @@ class TorchScriptPredictor final : public Predictor {
   }
 
  private:
-  TorchScriptForecaster forecaster_;
+  TorchScriptModuleForecaster forecaster_;
 };
 
 }  // namespace
-
-std::unique_ptr<Predictor> make_torchscript_predictor(const std::string& module_path, int threads) {
-  return std::make_unique<TorchScriptPredictor>(module_path, threads);
-}
 
 // ---- training ------------------------------------------------------------------------
 
@@ -611,8 +587,10 @@ std::uint64_t parameter_hash(detail::LgtModel& model) {
 
 }  // namespace
 
-TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
-                      const std::vector<Sample>& val) {
+namespace {
+
+TrainResult train_with_torch(const TrainOptions& opt, const std::vector<Sample>& train,
+                             const std::vector<Sample>& val) {
   keep_tensor_blocks_in_heap();
   DataParallel dp(opt.distributed);
   // Rank 0 speaks for a data-parallel run; the others only when asked (resume, init).
@@ -884,4 +862,38 @@ TrainResult train_lgt(const TrainOptions& opt, const std::vector<Sample>& train,
   return result;
 }
 
+// ---- the backend ----------------------------------------------------------------------
+
+class Backend final : public TorchBackend {
+ public:
+  std::unique_ptr<Predictor> lgt_predictor(const std::string& checkpoint,
+                                           const LgtPredictorOptions& options) override {
+    return std::make_unique<LgtPredictor>(checkpoint, options);
+  }
+  std::unique_ptr<Predictor> torchscript_predictor(const std::string& module,
+                                                   int threads) override {
+    return std::make_unique<TorchScriptPredictor>(module, threads);
+  }
+  std::unique_ptr<ForecasterBackend> lgt_forecaster(const std::string& checkpoint,
+                                                    const LgtPredictorOptions& o) override {
+    return std::make_unique<TorchLgtForecaster>(checkpoint, o);
+  }
+  std::unique_ptr<ForecasterBackend> torchscript_forecaster(const std::string& module,
+                                                            int threads) override {
+    return std::make_unique<TorchScriptModuleForecaster>(module, threads);
+  }
+  TrainResult train(const TrainOptions& options, const std::vector<Sample>& train,
+                    const std::vector<Sample>& val) override {
+    return train_with_torch(options, train, val);
+  }
+};
+
+}  // namespace
+
 }  // namespace lgt::predictor
+
+extern "C" __attribute__((visibility("default"))) lgt::predictor::TorchBackend*
+lgt_torch_backend() {
+  static lgt::predictor::Backend backend;
+  return &backend;
+}
