@@ -12,7 +12,8 @@
 # training budget: a rerun resumes up to it; default 130), EPOCHS (default 12),
 # FINETUNE_MINUTES (a second stage from the first stage's best weights at a lower rate,
 # 5 epochs of the same data; default 80, 0 = none: the shipped weights had it, the two
-# stages take about 3.6 h, over the 2.5 h the issue allows).
+# stages take about 3.6 h, over the 2.5 h the issue allows), RECIPE_STOP=data (stop after
+# step 2: scenarios and shards only, as scripts/lgt_ablation.sh uses them).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 work="${1:-data/lgt-recipe}"
@@ -45,6 +46,11 @@ collect "${real_cfgs[@]}" --seeds 1 --scale 1.0 --period 2
 collect "${real_cfgs[@]}" --seeds 2 --scale 1.5 --period 2
 collect "${real_cfgs[@]}" --seeds 3 --val-seeds 3 --scale 1.0 --period 3
 collect "$(cfg rw_bs3d)" "$(cfg rw_ramp)" --seeds 11 --scale 0.7,1.0 --period 2
+
+if [ "${RECIPE_STOP:-}" = data ]; then
+  echo "recipe: stopping after the shards (RECIPE_STOP=data)" >&2
+  exit 0
+fi
 
 echo "recipe: 3/4 training -> $run/lgt.pt" >&2
 resume=()
