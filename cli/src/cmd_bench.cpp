@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "lgt/core/resources.h"
+#include "lgt/core/run_files.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/builder.h"
 #include "lgt/predictor/factory.h"
@@ -42,7 +43,7 @@ int bench(const BenchArgs& a) {
   so.demand_scale = a.scale;
   so.end_s = a.end_s;
   sim::LoopOptions lo;
-  lo.scenario = scenario_name(cfg);
+  lo.scenario = core::scenario_name(cfg);
   lo.pipelined = !a.serial;
   const auto fn = [&](const sim::SceneSnapshot& s, const sim::History& h,
                       const std::vector<std::string>& targets) {

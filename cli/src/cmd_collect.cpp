@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "interrupt.h"
 #include "lgt/core/resources.h"
+#include "lgt/core/run_files.h"
 #include "lgt/maps/error.h"
 #include "lgt/predictor/dataset.h"
 #include "lgt/scenarios/process_pool.h"
@@ -70,7 +71,7 @@ std::vector<ShardPlan> plan_shards(const CollectArgs& a) {
   std::vector<ShardPlan> plan;
   for (const auto& sc : a.scenarios) {
     const std::string cfg = resolve_scenario(sc);
-    const std::string name = scenario_name(cfg);
+    const std::string name = core::scenario_name(cfg);
     for (int seed : a.seeds) {
       for (double scale : a.scales) {
         ShardPlan p{cfg,  name,  test.count(name) ? "test" : val.count(seed) ? "val" : "train",

@@ -44,14 +44,6 @@ bool install(int sig, struct sigaction* old) {
 
 }  // namespace
 
-const char* signal_name(int signal) {
-  if (signal == SIGINT) return "SIGINT";
-  if (signal == SIGTERM) return "SIGTERM";
-  static thread_local char buf[16];
-  std::snprintf(buf, sizeof(buf), "signal %d", signal % 100);
-  return buf;
-}
-
 InterruptGuard::InterruptGuard(const char* command) {
   if (g_active) throw Error("InterruptGuard: only one at a time");
   g_active = true;

@@ -29,9 +29,6 @@ class InterruptGuard {
   int exit_code() const { return interrupted_exit_code(signal()); }
 };
 
-// "SIGINT", "SIGTERM", else "signal N" (N up to 99).
-const char* signal_name(int signal);
-
 // For a process started by `lgt suite` (the environment variable LGT_SUITE_PID names the
 // suite): asks the kernel to send SIGTERM when the suite dies, even by SIGKILL, so no run
 // outlives it; a suite that is already gone is treated as that SIGTERM. Call it after the

@@ -17,15 +17,6 @@ const char* git_revision() { return LGT_GIT_REVISION; }
 
 std::string default_scenario() { return core::resource_path("scenarios/default/default.sumocfg"); }
 
-std::string scenario_name(const std::string& sumocfg) {
-  std::string name = fs::path(sumocfg).filename().string();
-  const std::string ext = ".sumocfg";
-  if (name.size() > ext.size() && name.compare(name.size() - ext.size(), ext.size(), ext) == 0) {
-    name.resize(name.size() - ext.size());
-  }
-  return name;
-}
-
 std::string utc_stamp(const char* format) {
   const std::time_t now = std::time(nullptr);
   std::tm tm{};

@@ -10,8 +10,6 @@ namespace lgt::cli {
 
 // The bundled default scenario (scenarios/default/default.sumocfg in the source tree).
 std::string default_scenario();
-// "default" for ".../default/default.sumocfg": the file name without .sumocfg.
-std::string scenario_name(const std::string& sumocfg);
 // <results_dir>/<scenario>-<predictor>-s<seed>-<UTC timestamp>, made unique.
 std::filesystem::path make_run_dir(const std::string& results_dir, const std::string& scenario,
                                    const std::string& predictor, int seed);

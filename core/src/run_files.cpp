@@ -73,6 +73,15 @@ double csv_number(std::string_view text, const std::string& where) {
   return v;
 }
 
+std::string scenario_name(const std::string& sumocfg) {
+  std::string name = std::filesystem::path(sumocfg).filename().string();
+  const std::string ext = ".sumocfg";
+  if (name.size() > ext.size() && name.compare(name.size() - ext.size(), ext.size(), ext) == 0) {
+    name.resize(name.size() - ext.size());
+  }
+  return name;
+}
+
 double scenario_time(std::string_view scenario_id) {
   const auto at = scenario_id.rfind('@');
   if (at == std::string_view::npos) return NAN;

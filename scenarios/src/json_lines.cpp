@@ -1,7 +1,10 @@
 #include "json_lines.h"
 
+#include <algorithm>
 #include <cctype>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <vector>
 
 namespace lgt::scenarios::internal {
 
@@ -164,6 +167,107 @@ std::string last_key_before(const std::string& text, std::size_t offset) {
     i = j;
   }
   return last;
+}
+
+bool parse_checked(const std::string& text, nlohmann::json* doc,
+                   std::vector<JsonProblem>* problems) {
+  using nlohmann::json;
+  // JSON keeps only the last of two equal keys: the first would be ignored silently.
+  std::vector<std::set<std::string>> keys;               // of each open object
+  std::vector<std::pair<std::string, bool>> duplicates;  // key, at the top level
+  const json::parser_callback_t cb = [&](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) keys.emplace_back();
+    if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+    if (event == json::parse_event_t::key && !keys.empty() &&
+        !keys.back().insert(parsed.get<std::string>()).second) {
+      duplicates.emplace_back(parsed.get<std::string>(), keys.size() == 1);
+    }
+    return true;
+  };
+  try {
+    *doc = json::parse(text, cb);
+  } catch (const json::parse_error& e) {
+    // e.byte is 1-based: the byte at which the parser gave up.
+    const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
+    const auto pos = position_of(text, offset);
+    std::string what = e.what();
+    const auto colon = what.find(": ", what.find("parse error"));
+    if (colon != std::string::npos) what = what.substr(colon + 2);
+    const std::string key = last_key_before(text, offset);
+    problems->push_back({pos.line, key.empty() ? "" : "/" + pointer_token(key),
+                         "JSON syntax error at column " + std::to_string(pos.column) +
+                             (key.empty() ? "" : " (in or after key '" + key + "')") + ": " +
+                             what});
+    return false;
+  } catch (const json::out_of_range& e) {
+    // nlohmann reports a number beyond double ("number overflow parsing '1e999'") without
+    // a position: the number is found in the text instead.
+    const std::string what = e.what();
+    const auto open = what.find('\''), close = what.rfind('\'');
+    const std::string number =
+        open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
+    const auto at = number.empty() ? std::string::npos : text.find(number);
+    JsonProblem p;
+    if (at != std::string::npos) {
+      p.line = position_of(text, at).line;
+      const std::string key = last_key_before(text, at);
+      p.key = key.empty() ? "" : "/" + pointer_token(key);
+    }
+    p.message = "number " + (number.empty() ? std::string("") : number + " ") +
+                "is beyond the range of a double";
+    problems->push_back(p);
+    return false;
+  }
+  const JsonLineIndex lines(text);
+  for (const auto& [k, top] : duplicates) {
+    const std::string pointer = top ? "/" + pointer_token(k) : "";
+    problems->push_back({lines.line_of(pointer), pointer,
+                         "key '" + k +
+                             "' appears twice in one object (JSON would keep only the "
+                             "last)"});
+  }
+  return true;
+}
+
+std::string type_name(const nlohmann::json& v) {
+  if (v.is_number_integer()) return "an integer";
+  if (v.is_number()) return "a number";
+  if (v.is_string()) return "a string";
+  if (v.is_array()) return "a list";
+  if (v.is_object()) return "an object";
+  if (v.is_boolean()) return "a boolean";
+  return "null";
+}
+
+namespace {
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+std::string did_you_mean(const std::string& key, const std::vector<std::string>& known) {
+  std::string hint;
+  for (const auto& k : known) {
+    if (edit_distance(key, k) <= 2) hint = " (did you mean '" + k + "'?)";
+  }
+  return hint;
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out;
 }
 
 }  // namespace lgt::scenarios::internal

@@ -4,7 +4,9 @@
 
 #include <cstddef>
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <vector>
 
 namespace lgt::scenarios::internal {
 
@@ -34,5 +36,26 @@ std::string last_key_before(const std::string& text, std::size_t offset);
 
 // "/a~1b" escaping of one pointer token.
 std::string pointer_token(const std::string& key);
+
+// A problem of a JSON file (suite manifest, events file): its line (0 = unknown), the
+// JSON pointer of the value ("" = the whole file) and what is wrong.
+struct JsonProblem {
+  int line = 0;
+  std::string key;
+  std::string message;
+};
+
+// Parses `text` and reports what nlohmann's parser would let pass or say without a
+// position: a key twice in one object (JSON keeps the last: one problem each, the document
+// still parses), a syntax error (line, column and the key it broke) and a number beyond a
+// double (its line). Returns false when the text does not parse.
+bool parse_checked(const std::string& text, nlohmann::json* doc,
+                   std::vector<JsonProblem>* problems);
+
+// "an integer", "a number", "a string", "a list", "an object", "a boolean", "null".
+std::string type_name(const nlohmann::json& v);
+// " (did you mean 'k'?)" for the first of `known` within two edits of `key`, else "".
+std::string did_you_mean(const std::string& key, const std::vector<std::string>& known);
+std::string join(const std::vector<std::string>& v);  // "a, b, c"
 
 }  // namespace lgt::scenarios::internal

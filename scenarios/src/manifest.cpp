@@ -17,44 +17,15 @@ namespace lgt::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
+using internal::join;
 using internal::JsonLineIndex;
+using internal::type_name;
 using nlohmann::json;
 
 const std::vector<std::string> kKeys = {
     "name",       "description", "scenarios",       "seeds",       "scales",
     "predictors", "end_s",       "predict_every_s", "drive_share", "drive_mode"};
 const std::vector<std::string> kRequired = {"name", "scenarios", "seeds", "predictors"};
-
-std::string type_name(const json& v) {
-  if (v.is_number_integer()) return "an integer";
-  if (v.is_number()) return "a number";
-  if (v.is_string()) return "a string";
-  if (v.is_array()) return "a list";
-  if (v.is_object()) return "an object";
-  if (v.is_boolean()) return "a boolean";
-  return "null";
-}
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-std::string join(const std::vector<std::string>& v) {
-  std::string out;
-  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
 
 std::string display_key(const std::string& pointer) {
   // "/seeds/1" -> "seeds[1]"; "" -> "(top level)".
@@ -81,32 +52,11 @@ class Checker {
   std::vector<ManifestProblem> run(SuiteManifest* out) {
     out->path = path_;
     json doc;
-    // JSON keeps only the last of two equal keys: the first would be ignored silently.
-    std::vector<std::set<std::string>> keys;               // of each open object
-    std::vector<std::pair<std::string, bool>> duplicates;  // key, at the top level
-    const json::parser_callback_t cb = [&](int, json::parse_event_t event, json& parsed) {
-      if (event == json::parse_event_t::object_start) keys.emplace_back();
-      if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
-      if (event == json::parse_event_t::key && !keys.empty() &&
-          !keys.back().insert(parsed.get<std::string>()).second) {
-        duplicates.emplace_back(parsed.get<std::string>(), keys.size() == 1);
-      }
-      return true;
-    };
-    try {
-      doc = json::parse(text_, cb);
-    } catch (const json::parse_error& e) {
-      syntax_error(e);
-      return problems_;
-    } catch (const json::out_of_range& e) {
-      number_overflow(e);
-      return problems_;
-    }
+    std::vector<internal::JsonProblem> parsed;
+    const bool ok = internal::parse_checked(text_, &doc, &parsed);
+    for (const auto& p : parsed) problems_.push_back({p.line, p.key, p.message});
+    if (!ok) return problems_;
     lines_.emplace(text_);
-    for (const auto& [k, top] : duplicates) {
-      add(top ? "/" + internal::pointer_token(k) : "",
-          "key '" + k + "' appears twice in one object (JSON would keep only the last)");
-    }
     if (!doc.is_object()) {
       add("", "a manifest is a JSON object {\"name\": ..., \"scenarios\": [...], ...}, got " +
                   type_name(doc));
@@ -114,12 +64,8 @@ class Checker {
     }
     for (const auto& [key, value] : doc.items()) {
       if (std::find(kKeys.begin(), kKeys.end(), key) != kKeys.end()) continue;
-      std::string hint;
-      for (const auto& k : kKeys) {
-        if (edit_distance(key, k) <= 2) hint = " (did you mean '" + k + "'?)";
-      }
       add("/" + internal::pointer_token(key),
-          "unknown key" + hint + "; known keys: " + join(kKeys));
+          "unknown key" + internal::did_you_mean(key, kKeys) + "; known keys: " + join(kKeys));
     }
     for (const auto& k : kRequired) {
       if (!doc.contains(k)) add("", "required key '" + k + "' is missing");
@@ -159,41 +105,6 @@ class Checker {
  private:
   void add(const std::string& pointer, const std::string& message) {
     problems_.push_back({lines_ ? lines_->line_of(pointer) : 0, pointer, message});
-  }
-
-  // nlohmann reports a number beyond double ("number overflow parsing '1e999'") without a
-  // position: the number is found in the text instead.
-  void number_overflow(const json::out_of_range& e) {
-    const std::string what = e.what();
-    const auto open = what.find('\''), close = what.rfind('\'');
-    const std::string number =
-        open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
-    const auto at = number.empty() ? std::string::npos : text_.find(number);
-    ManifestProblem p;
-    if (at != std::string::npos) {
-      p.line = internal::position_of(text_, at).line;
-      const std::string key = internal::last_key_before(text_, at);
-      p.key = key.empty() ? "" : "/" + internal::pointer_token(key);
-    }
-    p.message = "number " + (number.empty() ? std::string("") : number + " ") +
-                "is beyond the range of a double";
-    problems_.push_back(p);
-  }
-
-  void syntax_error(const json::parse_error& e) {
-    // e.byte is 1-based: the byte at which the parser gave up.
-    const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
-    const auto pos = internal::position_of(text_, offset);
-    std::string what = e.what();
-    const auto colon = what.find(": ", what.find("parse error"));
-    if (colon != std::string::npos) what = what.substr(colon + 2);
-    const std::string key = internal::last_key_before(text_, offset);
-    ManifestProblem p;
-    p.line = pos.line;
-    p.key = key.empty() ? "" : "/" + internal::pointer_token(key);
-    p.message = "JSON syntax error at column " + std::to_string(pos.column) +
-                (key.empty() ? "" : " (in or after key '" + key + "')") + ": " + what;
-    problems_.push_back(p);
   }
 
   // A non-empty list; else a problem and false.

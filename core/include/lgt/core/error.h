@@ -29,5 +29,7 @@ inline constexpr int to_int(ExitCode c) { return static_cast<int>(c); }
 // A run, suite or training stopped by a signal exits 128 + its number (130 SIGINT, 143
 // SIGTERM), as a shell reports it.
 inline constexpr int interrupted_exit_code(int signal) { return 128 + signal; }
+// "SIGINT", "SIGTERM", else "signal N" (N up to 99).
+const char* signal_name(int signal);
 
 }  // namespace lgt

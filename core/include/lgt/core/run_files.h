@@ -28,6 +28,9 @@ std::string csv_header_line(const std::vector<std::string>& columns);
 void split_csv(std::string_view line, std::vector<std::string_view>& fields);
 // A finite number, all of `text`; else InputError "<where>: '<text>' is not a number".
 double csv_number(std::string_view text, const std::string& where);
+// A scenario's name: "default" for ".../default/default.sumocfg" (the file name without
+// .sumocfg), as run folders, scenario ids and suite summaries spell it.
+std::string scenario_name(const std::string& sumocfg);
 // t0 of a scenario id "<scenario>@<t0>", or NaN when it has none.
 double scenario_time(std::string_view scenario_id);
 

@@ -1,0 +1,284 @@
+#include "lgt/scenarios/run_scenario.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <set>
+
+#include "lgt/core/error.h"
+#include "lgt/core/progress.h"
+#include "lgt/core/run_files.h"
+#include "lgt/maps/atomic_file.h"
+#include "lgt/maps/builder.h"
+#include "lgt/predictor/factory.h"
+#include "lgt/scenarios/report.h"
+#include "lgt/sim/observers.h"
+#include "lgt/sim/results.h"
+
+namespace lgt::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The request's drive options as a selection; classes and edges checked against the class
+// names and the network (lgt::InputError).
+sim::DriveSelection drive_selection_of(const RunRequest& rq, const maps::LaneGraph& graph,
+                                       const std::string& net) {
+  const DriveRequest& a = rq.drive;
+  sim::DriveSelection d;
+  d.mode = a.mode;
+  d.ids = a.ids;
+  d.seed = static_cast<std::uint64_t>(rq.seed);
+  d.share = a.share;
+  for (const auto& name : a.classes) {
+    sim::AgentClass c;
+    if (!sim::agent_class_from_string(name, &c)) {
+      throw InputError("--drive-class: unknown class '" + name +
+                       "' (car, bus, truck, motorcycle, bicycle, other)");
+    }
+    d.classes.push_back(c);
+  }
+  if (!a.from_edges.empty()) {
+    std::set<std::string> edges;
+    for (const auto& s : graph.segments()) {
+      const auto underscore = s.sumo_lane.rfind('_');
+      edges.insert(s.sumo_lane.substr(0, underscore));
+    }
+    for (const auto& e : a.from_edges) {
+      if (edges.count(e) == 0) {
+        throw InputError("--drive-from: " + net + " has no edge '" + e + "' with a drivable lane");
+      }
+    }
+    d.from_edges = a.from_edges;
+  }
+  // A class or edge filter alone selects every vehicle it lets through.
+  if (d.share <= 0.0 && (!d.classes.empty() || !d.from_edges.empty())) d.share = 1.0;
+  return d;
+}
+
+// The model the manifest records: a TorchScript module's absolute path, else -m's.
+std::string model_of(const RunRequest& rq) {
+  const std::string prefix = "torchscript:";
+  if (rq.predictor.rfind(prefix, 0) == 0) {
+    return fs::absolute(rq.predictor.substr(prefix.size())).lexically_normal().string();
+  }
+  return rq.model;
+}
+
+nlohmann::json null_unless(bool set, nlohmann::json value) {
+  return set ? std::move(value) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+render::SnapshotPolicy effective_policy(const SnapshotRequest& s) {
+  render::SnapshotPolicy p = s.policy;
+  if (!s.animate.empty()) p.vehicle_id = s.animate;
+  if (p.every_s <= 0.0 && p.worst_k == 0 && !p.misses_only && p.vehicle_id.empty()) {
+    p.worst_k = 12;
+  }
+  return p;
+}
+
+struct ScenarioRun::Impl {
+  RunRequest rq;
+  std::string scenario, net;
+  maps::LaneGraph graph;
+  std::unique_ptr<predictor::Predictor> predictor;
+  std::string predictor_name;
+  sim::DriveSelection drive;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  bool ran = false;
+};
+
+ScenarioRun::ScenarioRun(RunRequest request) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.rq = std::move(request);
+  const RunRequest& rq = m.rq;
+  m.scenario = core::scenario_name(rq.sumocfg);
+  m.net = sim::net_file_of_sumocfg(rq.sumocfg);
+  m.graph = maps::build_lane_graph(m.net);
+  m.predictor = predictor::make_predictor(rq.predictor, rq.model, rq.threads);
+  m.predictor_name = m.predictor->name();
+  m.drive = drive_selection_of(rq, m.graph, m.net);
+  if (rq.log && rq.predictor == "default" && m.predictor->name() != "lgt") {
+    *rq.log << "lgt run: note: no shipped LGT weights at " << predictor::default_model_path()
+            << "; forecasting with the lane-following baseline\n";
+  }
+}
+
+ScenarioRun::~ScenarioRun() = default;
+const std::string& ScenarioRun::scenario() const { return impl_->scenario; }
+const std::string& ScenarioRun::predictor() const { return impl_->predictor_name; }
+
+RunOutcome ScenarioRun::run(const fs::path& dir) {
+  Impl& m = *impl_;
+  if (m.ran) throw std::logic_error("ScenarioRun::run: called twice");
+  m.ran = true;
+  const RunRequest& rq = m.rq;
+  const maps::LaneGraph& graph = m.graph;
+  const std::string& net = m.net;
+  std::ostream* log = rq.log;
+  RunOutcome out;
+  out.dir = dir;
+  out.scenario = m.scenario;
+  out.seed = rq.seed;
+  out.predictor = m.predictor_name;
+  if (log && rq.progress) {
+    *log << "lgt run: " << out.scenario << " (" << rq.sumocfg << "), predictor " << out.predictor
+         << ", seed " << rq.seed << ", scale " << rq.scale << ", " << graph.size()
+         << " lane segments\n";
+  }
+  sim::SessionOptions so;
+  so.sumocfg = rq.sumocfg;
+  so.seed = rq.seed;
+  so.demand_scale = rq.scale;
+  so.end_s = rq.end_s;
+  sim::RunRecorder recorder(dir, out.scenario, rq.save_forecasts);
+  // Pictures are drawn on the snapshot writer's own thread, so snapshots do not keep the
+  // loop serial (an OSMesa context belongs to the thread that made it).
+  std::optional<render::SnapshotTaker> snapshots;
+  if (rq.snapshots) {
+    snapshots.emplace(dir, graph, effective_policy(*rq.snapshots), rq.snapshots->picture);
+  }
+
+  sim::Session session(so);
+  core::Progress progress(rq.progress);
+  sim::ProgressPrinter progress_printer(progress);
+  sim::LoopOptions lo;
+  lo.scenario = out.scenario;
+  lo.predict_every_s = rq.predict_every_s;
+  lo.min_history_s = rq.min_history_s;
+  lo.pipelined = !rq.serial;
+  lo.drive = m.drive;
+  lo.lane_graph = &graph;  // the off-road check of graded forecasts
+  lo.stop = rq.stop;
+  lo.observers = {&recorder, &progress_printer};
+  if (snapshots) lo.observers.push_back(&*snapshots);
+  const auto forecast = [&](const sim::SceneSnapshot& s, const sim::History& h,
+                            const std::vector<std::string>& targets) {
+    return m.predictor->predict({&s, &h, &graph, targets});
+  };
+  out.loop = sim::run_closed_loop(session, forecast, lo);
+  out.drive = lo.drive;
+  const sim::LoopResult& r = out.loop;
+  progress.done();
+  out.stop_signal = r.stopped && rq.stop ? rq.stop->load() : 0;
+
+  if (snapshots) {
+    const std::string& animate = rq.snapshots->animate;
+    const fs::path animation =
+        animate.empty() ? "" : snapshots->folder() / (animate + "." + rq.snapshots->animate_format);
+    const auto done = snapshots->finish(
+        out.scenario + " — " + out.predictor + ", seed " + std::to_string(rq.seed), animate,
+        animation);
+    if (log && !animate.empty() && !done.animation_written) {
+      *log << "lgt run: note: fewer than two graded forecasts of " << animate
+           << ", no animation written\n";
+    }
+    out.pictures = done.pictures;
+    out.snapshot_index = snapshots->folder() / "index.html";
+  }
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - m.start).count();
+
+  nlohmann::json manifest = rq.manifest_base;
+  manifest.update({{"scenario", out.scenario},
+                   {"sumocfg", fs::absolute(rq.sumocfg).lexically_normal().string()},
+                   {"net_file", fs::absolute(net).lexically_normal().string()},
+                   {"seed", rq.seed},
+                   {"scale", rq.scale},
+                   {"predictor", out.predictor},
+                   {"model", model_of(rq)},
+                   {"predict_every_s", rq.predict_every_s},
+                   {"min_history_s", rq.min_history_s},
+                   {"end_s", null_unless(rq.end_s > 0.0, rq.end_s)},
+                   {"interrupted", r.stopped},
+                   {"interrupted_by",
+                    r.stopped ? nlohmann::json(signal_name(out.stop_signal)) : nlohmann::json()},
+                   {"snapshots", out.pictures},
+                   {"wall_s", out.wall_s},
+                   {"drive", rq.drive.ids},
+                   {"drive_share", lo.drive.share},
+                   {"drive_classes", rq.drive.classes},
+                   {"drive_from", rq.drive.from_edges},
+                   {"driven", r.driven}});
+  manifest.update(sim::to_json(r));
+  manifest["timing_s"]["snapshots_loop"] = snapshots ? snapshots->loop_seconds() : 0.0;
+  manifest["timing_s"]["snapshots_drawing"] = snapshots ? snapshots->drawing_seconds() : 0.0;
+  nlohmann::json metrics = sim::to_json(r.metrics);
+  metrics["manifest"] = manifest;
+  recorder.commit();
+  write_file_atomic((dir / "metrics.json").string(), metrics.dump(2) + "\n");
+  // The page is a view of the files above: if it fails, the run's results still stand.
+  try {
+    write_run_report(dir);
+    out.report = dir / "report.html";
+  } catch (const std::exception& e) {
+    if (log) *log << "lgt run: note: no report.html: " << e.what() << "\n";
+  }
+  return out;
+}
+
+void print_run_summary(std::ostream& out, std::ostream& err, const RunOutcome& o, bool quiet) {
+  const sim::LoopResult& r = o.loop;
+  if (!quiet) {
+    out << "\n"
+        << o.scenario << " — " << o.predictor << ", seed " << o.seed << ", " << r.sim_time_s
+        << " s simulated in " << std::fixed << std::setprecision(1) << o.wall_s << " s wall, "
+        << r.forecasts << " forecasts, up to " << r.max_vehicles << " vehicles\n";
+    out.unsetf(std::ios::fixed);
+  }
+  sim::print_metric_table(out, r.metrics);
+  if (!o.drive.empty()) {
+    const bool follow = o.drive.mode == sim::DriveMode::kFollow;
+    out << "driven by the predictor (" << sim::to_string(o.drive.mode) << "): " << r.driven.size()
+        << " vehicle(s), " << r.driven_steps
+        << (follow ? " steps at the planned speed, " : " placed steps, ") << r.drive_refused
+        << (follow ? " refused by SUMO, " : " placements refused by SUMO, ");
+    if (follow) {
+      out << r.drive_lane_changes << " lane changes asked, " << r.drive_off_route
+          << " modes off the route (route kept); ";
+    } else {
+      out << r.drive_handed_back << " hand-backs to SUMO on a route's last edge; ";
+    }
+    out << r.drive_overlaps << " box overlaps with other vehicles (" << r.drive_overlapping_vehicles
+        << " driven vehicles); " << r.collided_vehicles
+        << " vehicles in collisions (SUMO removes them)\n";
+    const auto motion = [](const char* who, const sim::MotionSummary& m) {
+      const auto pct = [&](std::size_t n) {
+        return m.steps ? 100.0 * static_cast<double>(n) / static_cast<double>(m.steps) : 0.0;
+      };
+      char buf[256];
+      std::snprintf(buf, sizeof(buf),
+                    "%s %.1f km, %zu collisions (%.2f per km), |accel| > 10 m/s2 in %.2f %% of "
+                    "steps, braking > 4.5 m/s2 in %.2f %%, standing %.1f %%, off-road %.2f %%",
+                    who, m.km, m.collisions, m.collisions_per_km(), pct(m.accel_over),
+                    pct(m.decel_over), pct(m.standstill), pct(m.off_road));
+      return std::string(buf);
+    };
+    out << "driving: " << motion("driven", r.drive_realism.driven) << "; "
+        << motion("SUMO's", r.drive_realism.sumo) << "\n";
+    for (const auto& id : r.never_driven) {
+      err << "lgt run: note: vehicle " << id
+          << " was never forecast, so it was never driven (no such id, or it did not "
+             "stay long enough)\n";
+    }
+  }
+  if (!o.snapshot_index.empty()) {
+    out << "snapshots: " << o.pictures << " pictures, index " << o.snapshot_index.string() << "\n";
+  }
+  if (!o.report.empty()) out << "report: " << o.report.string() << "\n";
+  out << "results: " << o.dir.string() << "\n";
+  if (r.stopped) {
+    err << "lgt run: interrupted by " << signal_name(o.stop_signal) << " at t=" << r.sim_time_s
+        << " s: the run folder holds the " << r.metrics.overall.count()
+        << " forecasts graded until then (\"interrupted\": true in metrics.json)\n";
+  }
+}
+
+}  // namespace lgt::scenarios
