@@ -45,6 +45,7 @@ struct RunArgs {
   std::string snapshot_view = "target";
   std::string animate;  // vehicle id: its forecasts over time as an animation
   std::string animate_format = "gif";
+  std::string events;  // scripted events file
 };
 
 // Any snapshot option asks for snapshots.
@@ -80,6 +81,7 @@ scenarios::RunRequest request_of(const RunArgs& a, const std::atomic<int>& stop)
     s.animate_format = a.animate_format;
     rq.snapshots = s;
   }
+  rq.events_file = a.events;
   rq.manifest_base = base_manifest("run");
   rq.stop = &stop;
   rq.progress = !a.quiet;
@@ -174,6 +176,12 @@ void add(CLI::App& app) {
                   "only vehicles first seen on these SUMO edges count for --drive-share "
                   "(alone: all of them are driven)")
       ->delimiter(',');
+  cmd->add_option("--events", opts->events,
+                  "scripted events (JSON: hard brakes, lane and edge closures, speed limits, "
+                  "traffic-light switches, demand surges; docs/formats.md): forecast error "
+                  "around each before, during and after it, its recovery time, a timeline "
+                  "picture per event in <run>/events/ (example: scenarios/default/events.json)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--serial", opts->serial,
                 "grade and forecast on the stepping thread instead of a worker thread that "
                 "runs a few steps behind SUMO (same results, slower; runs with --drive are "

@@ -16,6 +16,8 @@
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/builder.h"
 #include "lgt/predictor/factory.h"
+#include "lgt/scenarios/events_file.h"
+#include "lgt/scenarios/plot.h"
 #include "lgt/scenarios/report.h"
 #include "lgt/sim/observers.h"
 #include "lgt/sim/results.h"
@@ -70,6 +72,49 @@ std::string model_of(const RunRequest& rq) {
   return rq.model;
 }
 
+// A file name part from an event's name: letters, digits, '-' and '_' kept, the rest '_'.
+std::string slug(const std::string& name) {
+  std::string out;
+  for (const unsigned char c : name) out += std::isalnum(c) || c == '-' || c == '_' ? char(c) : '_';
+  return out.substr(0, 60);
+}
+
+// One timeline per fired event: minFDE6 of the forecasts around it by forecast time,
+// relative to the event's start, with the before level and the event's start and end.
+std::vector<fs::path> write_event_plots(const fs::path& folder,
+                                        const std::vector<sim::EventReport>& reports) {
+  std::vector<fs::path> written;
+  for (std::size_t i = 0; i < reports.size(); ++i) {
+    const sim::EventReport& r = reports[i];
+    if (!r.fired || r.timeline.empty()) continue;
+    LineChart c;
+    c.title = r.event.name + " at " +
+              std::to_string(static_cast<long long>(std::lround(r.start_s))) + " s";
+    c.x_label = "forecast time t0 - event start (s)";
+    c.y_label = "minFDE6 (m)";
+    Series err{"minFDE6 around the event (1 s bins)", {}, {}};
+    double top = 0.0;
+    for (std::size_t b = 0; b < r.timeline.size(); ++b) {
+      err.x.push_back(r.timeline_start_s + static_cast<double>(b) + 0.5 - r.start_s);
+      err.y.push_back(r.timeline[b].min_fde6());
+      if (std::isfinite(err.y.back())) top = std::max(top, err.y.back());
+    }
+    const double x0 = err.x.front(), x1 = err.x.back();
+    for (double t = 10.0 * std::ceil(x0 / 10.0); t <= x1; t += 10.0) c.x_ticks.push_back(t);
+    c.series.push_back(std::move(err));
+    if (r.before.count > 0) {
+      c.series.push_back({"before level", {x0, x1}, {r.before.min_fde6(), r.before.min_fde6()}});
+    }
+    c.series.push_back({"event start", {0.0, 0.0}, {0.0, top}});
+    c.series.push_back({"event end", {r.end_s - r.start_s, r.end_s - r.start_s}, {0.0, top}});
+    fs::create_directories(folder);
+    const fs::path png = folder / (std::to_string(i + 1) + "-" + slug(r.event.name) + ".png");
+    write_line_charts_png(png.string(), {c}, 720, 380);
+    written.push_back(png);
+  }
+  return written;
+}
+
 nlohmann::json null_unless(bool set, nlohmann::json value) {
   return set ? std::move(value) : nlohmann::json(nullptr);
 }
@@ -92,6 +137,7 @@ struct ScenarioRun::Impl {
   std::unique_ptr<predictor::Predictor> predictor;
   std::string predictor_name;
   sim::DriveSelection drive;
+  std::optional<EventsFile> events;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   bool ran = false;
 };
@@ -106,6 +152,7 @@ ScenarioRun::ScenarioRun(RunRequest request) : impl_(std::make_unique<Impl>()) {
   m.predictor = predictor::make_predictor(rq.predictor, rq.model, rq.threads);
   m.predictor_name = m.predictor->name();
   m.drive = drive_selection_of(rq, m.graph, m.net);
+  if (!rq.events_file.empty()) m.events = read_events_file(rq.events_file);
   if (rq.log && rq.predictor == "default" && m.predictor->name() != "lgt") {
     *rq.log << "lgt run: note: no shipped LGT weights at " << predictor::default_model_path()
             << "; forecasting with the lane-following baseline\n";
@@ -139,6 +186,22 @@ RunOutcome ScenarioRun::run(const fs::path& dir) {
   so.seed = rq.seed;
   so.demand_scale = rq.scale;
   so.end_s = rq.end_s;
+  // A closed lane or edge can leave a vehicle's route without a connection: SUMO then drops
+  // that vehicle with a warning instead of stopping the run.
+  if (m.events && std::any_of(m.events->events.begin(), m.events->events.end(), [](const auto& e) {
+        return e.kind == sim::EventKind::kCloseLane || e.kind == sim::EventKind::kCloseEdge;
+      })) {
+    so.extra_args.insert(so.extra_args.end(), {"--ignore-route-errors", "true"});
+  }
+
+  // SUMO first: the events file's lanes, edges and lights are checked against the loaded
+  // network before any file of the run is written.
+  sim::Session session(so);
+  std::optional<sim::EventScript> events;
+  if (m.events) {
+    events.emplace(m.events->events, m.events->settings, m.events->path);
+    events->check(session);
+  }
   sim::RunRecorder recorder(dir, out.scenario, rq.save_forecasts);
   // Pictures are drawn on the snapshot writer's own thread, so snapshots do not keep the
   // loop serial (an OSMesa context belongs to the thread that made it).
@@ -147,7 +210,6 @@ RunOutcome ScenarioRun::run(const fs::path& dir) {
     snapshots.emplace(dir, graph, effective_policy(*rq.snapshots), rq.snapshots->picture);
   }
 
-  sim::Session session(so);
   core::Progress progress(rq.progress);
   sim::ProgressPrinter progress_printer(progress);
   sim::LoopOptions lo;
@@ -160,6 +222,10 @@ RunOutcome ScenarioRun::run(const fs::path& dir) {
   lo.stop = rq.stop;
   lo.observers = {&recorder, &progress_printer};
   if (snapshots) lo.observers.push_back(&*snapshots);
+  if (events) {
+    lo.observers.push_back(&*events);
+    lo.step_hooks.push_back(&*events);
+  }
   const auto forecast = [&](const sim::SceneSnapshot& s, const sim::History& h,
                             const std::vector<std::string>& targets) {
     return m.predictor->predict({&s, &h, &graph, targets});
@@ -211,6 +277,13 @@ RunOutcome ScenarioRun::run(const fs::path& dir) {
   manifest["timing_s"]["snapshots_loop"] = snapshots ? snapshots->loop_seconds() : 0.0;
   manifest["timing_s"]["snapshots_drawing"] = snapshots ? snapshots->drawing_seconds() : 0.0;
   nlohmann::json metrics = sim::to_json(r.metrics);
+  if (events) {
+    out.events = events->reports(r.sim_time_s);
+    out.event_radius_m = m.events->settings.radius_m;
+    metrics["events"] = sim::to_json(out.events, m.events->settings);
+    metrics["events"]["file"] = fs::absolute(m.events->path).lexically_normal().string();
+    out.event_plots = write_event_plots(dir / "events", out.events);
+  }
   metrics["manifest"] = manifest;
   recorder.commit();
   write_file_atomic((dir / "metrics.json").string(), metrics.dump(2) + "\n");
@@ -223,6 +296,45 @@ RunOutcome ScenarioRun::run(const fs::path& dir) {
   }
   return out;
 }
+
+namespace {
+void print_events(std::ostream& out, const RunOutcome& o) {
+  char head[160];
+  std::snprintf(head, sizeof(head),
+                "events (forecasts within %.0f m; minFDE6 m / MR6 / count, before - affected - "
+                "after):\n",
+                o.event_radius_m);
+  out << head;
+  for (const auto& r : o.events) {
+    char buf[320];
+    if (!r.fired) {
+      std::snprintf(buf, sizeof(buf), "  %-28s %s\n", r.event.name.c_str(), r.skipped.c_str());
+      out << buf;
+      continue;
+    }
+    const auto w = [](const sim::EventWindow& x) {
+      char b[64];
+      if (x.count == 0) return std::string("-");
+      std::snprintf(b, sizeof(b), "%.2f / %.2f / %zu", x.min_fde6(), x.mr6(), x.count);
+      return std::string(b);
+    };
+    std::string rec = "not recovered in the window";
+    if (r.recovery_s) {
+      char b[64];
+      std::snprintf(b, sizeof(b), "recovered %.0f s after the start", *r.recovery_s);
+      rec = b;
+    }
+    std::snprintf(buf, sizeof(buf), "  %-28s %7.1f-%7.1f s   %s - %s - %s; %s\n",
+                  r.event.name.c_str(), r.start_s, r.end_s, w(r.before).c_str(),
+                  w(r.affected).c_str(), w(r.after).c_str(), rec.c_str());
+    out << buf;
+  }
+  if (!o.event_plots.empty()) {
+    out << "event timelines: " << o.event_plots.size() << " pictures in "
+        << o.event_plots.front().parent_path().string() << "\n";
+  }
+}
+}  // namespace
 
 void print_run_summary(std::ostream& out, std::ostream& err, const RunOutcome& o, bool quiet) {
   const sim::LoopResult& r = o.loop;
@@ -269,6 +381,7 @@ void print_run_summary(std::ostream& out, std::ostream& err, const RunOutcome& o
              "stay long enough)\n";
     }
   }
+  if (!o.events.empty()) print_events(out, o);
   if (!o.snapshot_index.empty()) {
     out << "snapshots: " << o.pictures << " pictures, index " << o.snapshot_index.string() << "\n";
   }

@@ -272,6 +272,7 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
   if (!pipelined) {
     while (!session.finished() && !stop_requested()) {
       if (!options.drive.empty()) consumer.drive(session);
+      for (StepHook* h : options.step_hooks) h->before_step(session);
       const auto t = Clock::now();
       const SceneSnapshot& snap = session.step(next_is_tick());
       count(snap, t);
@@ -300,6 +301,7 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
         SceneSnapshot* slot = pipe.acquire();
         result.stall_s += seconds_since(t);
         if (slot == nullptr) break;  // the worker failed: its error is rethrown below
+        for (StepHook* h : options.step_hooks) h->before_step(session);
         t = Clock::now();
         session.step_into(*slot, next_is_tick());
         count(*slot, t);

@@ -2,6 +2,7 @@
 
 #include <libsumo/libsumo.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -350,6 +351,154 @@ std::vector<std::string> Session::route_ahead(const std::string& vehicle_id) con
   } catch (const std::exception&) {
     return {};
   }
+}
+
+// ---- scripted events ------------------------------------------------------------------
+
+namespace {
+// libsumo's errors on objects the events file named, as one line of bad input.
+template <typename F>
+auto sumo_call(const std::string& what, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const libsumo::TraCIException& e) {
+    throw InputError(what + ": " + e.what());
+  }
+}
+bool contains(const std::vector<std::string>& ids, const std::string& id) {
+  return std::find(ids.begin(), ids.end(), id) != ids.end();
+}
+}  // namespace
+
+std::optional<Session::VehicleNow> Session::vehicle_now(const std::string& vehicle_id) const {
+  try {
+    const auto p = libsumo::Vehicle::getPosition(vehicle_id);
+    return VehicleNow{{p.x, p.y},
+                      libsumo::Vehicle::getSpeed(vehicle_id),
+                      libsumo::Vehicle::getRoadID(vehicle_id)};
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+bool Session::slow_down(const std::string& vehicle_id, double speed_mps, double duration_s) {
+  try {
+    libsumo::Vehicle::slowDown(vehicle_id, speed_mps, duration_s);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+bool Session::has_lane(const std::string& id) const {
+  return contains(libsumo::Lane::getIDList(), id);
+}
+bool Session::has_edge(const std::string& id) const {
+  return id.empty() || id[0] == ':' ? false : contains(libsumo::Edge::getIDList(), id);
+}
+bool Session::has_signal(const std::string& id) const {
+  return contains(libsumo::TrafficLight::getIDList(), id);
+}
+
+std::vector<std::string> Session::edge_lanes(const std::string& edge_id) const {
+  const int n = sumo_call("edge " + edge_id, [&] { return libsumo::Edge::getLaneNumber(edge_id); });
+  std::vector<std::string> lanes;
+  for (int i = 0; i < n; ++i) lanes.push_back(edge_id + "_" + std::to_string(i));
+  return lanes;
+}
+
+Eigen::Vector2d Session::lane_midpoint(const std::string& lane_id) const {
+  const auto shape =
+      sumo_call("lane " + lane_id, [&] { return libsumo::Lane::getShape(lane_id).value; });
+  if (shape.empty()) throw InputError("lane " + lane_id + ": no shape");
+  double total = 0.0;
+  for (std::size_t i = 1; i < shape.size(); ++i) {
+    total += std::hypot(shape[i].x - shape[i - 1].x, shape[i].y - shape[i - 1].y);
+  }
+  double left = total / 2.0;
+  for (std::size_t i = 1; i < shape.size(); ++i) {
+    const double len = std::hypot(shape[i].x - shape[i - 1].x, shape[i].y - shape[i - 1].y);
+    if (len >= left && len > 0.0) {
+      const double f = left / len;
+      return {shape[i - 1].x + f * (shape[i].x - shape[i - 1].x),
+              shape[i - 1].y + f * (shape[i].y - shape[i - 1].y)};
+    }
+    left -= len;
+  }
+  return {shape.back().x, shape.back().y};
+}
+
+std::vector<std::string> Session::lane_allowed(const std::string& lane_id) const {
+  return sumo_call("lane " + lane_id, [&] { return libsumo::Lane::getAllowed(lane_id); });
+}
+
+void Session::close_lane(const std::string& lane_id) {
+  sumo_call("lane " + lane_id, [&] { libsumo::Lane::setDisallowed(lane_id, {"all"}); });
+}
+
+void Session::reopen_lane(const std::string& lane_id, const std::vector<std::string>& allowed) {
+  sumo_call("lane " + lane_id, [&] { libsumo::Lane::setAllowed(lane_id, allowed); });
+}
+
+double Session::lane_max_speed(const std::string& lane_id) const {
+  return sumo_call("lane " + lane_id, [&] { return libsumo::Lane::getMaxSpeed(lane_id); });
+}
+
+void Session::set_lane_max_speed(const std::string& lane_id, double speed_mps) {
+  sumo_call("lane " + lane_id, [&] { libsumo::Lane::setMaxSpeed(lane_id, speed_mps); });
+}
+
+std::string Session::signal_program(const std::string& tls_id) const {
+  return sumo_call("traffic light " + tls_id,
+                   [&] { return libsumo::TrafficLight::getProgram(tls_id); });
+}
+
+int Session::signal_phases(const std::string& tls_id) const {
+  return sumo_call("traffic light " + tls_id, [&] {
+    const std::string program = libsumo::TrafficLight::getProgram(tls_id);
+    for (const auto& logic : libsumo::TrafficLight::getAllProgramLogics(tls_id)) {
+      if (logic.programID == program) return static_cast<int>(logic.phases.size());
+    }
+    return 0;
+  });
+}
+
+bool Session::has_signal_program(const std::string& tls_id, const std::string& program) const {
+  return sumo_call("traffic light " + tls_id, [&] {
+    for (const auto& logic : libsumo::TrafficLight::getAllProgramLogics(tls_id)) {
+      if (logic.programID == program) return true;
+    }
+    return program == "off";  // SUMO's built-in: every light off
+  });
+}
+
+void Session::set_signal_phase(const std::string& tls_id, int phase) {
+  sumo_call("traffic light " + tls_id, [&] { libsumo::TrafficLight::setPhase(tls_id, phase); });
+}
+
+void Session::set_signal_program(const std::string& tls_id, const std::string& program) {
+  sumo_call("traffic light " + tls_id, [&] { libsumo::TrafficLight::setProgram(tls_id, program); });
+}
+
+Eigen::Vector2d Session::signal_place(const std::string& tls_id) const {
+  const auto lanes = sumo_call("traffic light " + tls_id,
+                               [&] { return libsumo::TrafficLight::getControlledLanes(tls_id); });
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (const auto& lane : lanes) {
+    const auto shape = libsumo::Lane::getShape(lane).value;
+    if (shape.empty()) continue;
+    sum += Eigen::Vector2d(shape.back().x, shape.back().y);
+    ++n;
+  }
+  if (n == 0) throw InputError("traffic light " + tls_id + ": controls no lane");
+  return sum / n;
+}
+
+double Session::demand_scale() const { return libsumo::Simulation::getScale(); }
+
+void Session::set_demand_scale(double scale) {
+  sumo_call("demand scale", [&] { libsumo::Simulation::setScale(scale); });
 }
 
 }  // namespace lgt::sim

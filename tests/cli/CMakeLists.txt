@@ -121,3 +121,8 @@ endforeach()
 # also after the prefix is moved.
 cli_test(cli_install_relocatable 0 "relocatable install ok"
          ${CMAKE_CURRENT_SOURCE_DIR}/install_relocatable.sh ${CMAKE_BINARY_DIR})
+# Scripted events (lgt run --events): a hard brake on the straight road degrades and then
+# recovers the forecasts around it (recovery time within the physics' tolerance), the run
+# is deterministic, the bundled example runs, bad files are one line with file:line.
+cli_test(cli_run_events 0 "events ok" /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/events_test.py
+         ${LGT} ${SCN} ${OUT}/events)

@@ -2,6 +2,7 @@
 # `lgt suite` / `lgt compare` / `lgt run` on real scenarios.
 lgt_test(scenarios_unit_test NO_CLI
   SOURCES manifest_test.cpp suite_test.cpp compare_test.cpp plot_test.cpp slurm_script_test.cpp
+          events_file_test.cpp
   LIBS lgt::scenarios lgt::render)
 
 if(NOT TARGET lgt)

@@ -15,6 +15,7 @@
 
 #include "lgt/render/snapshot_taker.h"
 #include "lgt/sim/closed_loop.h"
+#include "lgt/sim/events.h"
 
 namespace lgt::scenarios {
 
@@ -49,6 +50,7 @@ struct RunRequest {
   bool serial = false;
   DriveRequest drive;
   std::optional<SnapshotRequest> snapshots;
+  std::string events_file;  // scripted events (events_file.h); "" = none
   // The manifest's fields before the run's own (lgt version, revision, command, time).
   nlohmann::json manifest_base = nlohmann::json::object();
   // 0, or a signal number: polled by the loop, which then stops and the folder is written
@@ -68,6 +70,9 @@ struct RunOutcome {
   std::size_t pictures = 0;
   std::filesystem::path snapshot_index;  // empty without snapshots
   std::filesystem::path report;          // empty when report.html could not be written
+  std::vector<sim::EventReport> events;  // one per scripted event, in file order
+  double event_radius_m = 0.0;
+  std::vector<std::filesystem::path> event_plots;  // <dir>/events/*.png
   double wall_s = 0.0;
   int stop_signal = 0;  // the signal that stopped the run, 0 when it ran to its end
 };
@@ -77,8 +82,8 @@ struct RunOutcome {
 render::SnapshotPolicy effective_policy(const SnapshotRequest& s);
 
 // A run in two steps, so the caller can name its folder after the predictor: the
-// constructor reads the network, makes the predictor and checks the drive options
-// (lgt::InputError for bad input, before any file is written); run() steps the
+// constructor reads the network, makes the predictor, checks the drive options and reads
+// the events file (lgt::InputError for bad input, before any file is written); run() steps the
 // scenario into `dir` (a folder the caller made ready: cli's OutputDir), once.
 class ScenarioRun {
  public:

@@ -20,6 +20,15 @@
 
 namespace lgt::sim {
 
+// Acts on SUMO before each step, on the stepping thread (scripted events: events.h). The
+// loop calls before_step(session) of every hook, in order, before every step; a hook may
+// call Session's setters but must not step.
+class StepHook {
+ public:
+  virtual ~StepHook() = default;
+  virtual void before_step(Session& session) = 0;
+};
+
 // Forecasts for `targets` (vehicle ids present in the snapshot), one per target, in order.
 using ForecastFn =
     std::function<std::vector<Forecast>(const SceneSnapshot& snapshot, const History& history,
@@ -34,6 +43,7 @@ struct LoopOptions {
   // Told about every step, grade, tick and progress (loop_observer.h); not owned, called in
   // this order.
   std::vector<LoopObserver*> observers;
+  std::vector<StepHook*> step_hooks;  // not owned; see StepHook
   // true: SUMO steps on the calling thread while one worker thread keeps the histories,
   // forecasts and grades, a few steps behind (SUMO's state is read straight into a free
   // slot of a small ring the worker drains in order).

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,41 @@ class Session {
   // The edges still ahead of the vehicle on its route, the current one first (empty for a
   // vehicle SUMO does not know).
   std::vector<std::string> route_ahead(const std::string& vehicle_id) const;
+  // ---- Scripted events (events.h) ----------------------------------------------------
+  struct VehicleNow {
+    Eigen::Vector2d position_m;  // front bumper
+    double speed_mps = 0.0;
+    std::string edge;  // SUMO's road id (an internal edge inside junctions)
+  };
+  // nullopt when SUMO does not know the vehicle (not departed yet, or gone).
+  std::optional<VehicleNow> vehicle_now(const std::string& vehicle_id) const;
+  // libsumo slowDown: to `speed_mps` over `duration_s`. False when SUMO refuses.
+  bool slow_down(const std::string& vehicle_id, double speed_mps, double duration_s);
+  bool has_lane(const std::string& lane_id) const;
+  bool has_edge(const std::string& edge_id) const;
+  bool has_signal(const std::string& tls_id) const;
+  std::vector<std::string> edge_lanes(const std::string& edge_id) const;  // lane 0 first
+  Eigen::Vector2d lane_midpoint(const std::string& lane_id) const;  // half-way along the shape
+  // The classes allowed on a lane (libsumo getAllowed; empty = all), closing it to every
+  // class, and opening it again to `allowed`.
+  std::vector<std::string> lane_allowed(const std::string& lane_id) const;
+  void close_lane(const std::string& lane_id);
+  void reopen_lane(const std::string& lane_id, const std::vector<std::string>& allowed);
+  double lane_max_speed(const std::string& lane_id) const;
+  void set_lane_max_speed(const std::string& lane_id, double speed_mps);
+  // Traffic lights: the running programme, its number of phases, whether a programme
+  // exists, switching phase or programme, and where it is (the mean of the ends of the
+  // lanes it controls). Errors are lgt::InputError with SUMO's message.
+  std::string signal_program(const std::string& tls_id) const;
+  int signal_phases(const std::string& tls_id) const;
+  bool has_signal_program(const std::string& tls_id, const std::string& program) const;
+  void set_signal_phase(const std::string& tls_id, int phase);
+  void set_signal_program(const std::string& tls_id, const std::string& program);
+  Eigen::Vector2d signal_place(const std::string& tls_id) const;
+  // SUMO's demand scale (--scale), changeable while running (libsumo setScale).
+  double demand_scale() const;
+  void set_demand_scale(double scale);
+
   // Metres to the end of the vehicle's last route edge once it drives on that edge,
   // infinity before (a placed vehicle never passes its arrival point, so the caller hands
   // it back to SUMO near there to finish the trip).
