@@ -130,7 +130,10 @@ int launch_local_ranks(int ranks, const std::string& checkpoint) {
       done[i] = true;
       --left;
       const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      if (code != 0 && first_failure == 0) {
+      // A rank that stopped on the signal we passed on did what it was asked: the others,
+      // rank 0 among them writing the checkpoint, are left to finish too.
+      const bool stopped_as_asked = forwarded != 0 && code == 128 + forwarded;
+      if (code != 0 && first_failure == 0 && !stopped_as_asked) {
         first_failure = code;
         // The others would wait for it in their next all-reduce: stop them too (only rank
         // 0 writes, atomically, so a kill loses no file).
@@ -146,7 +149,8 @@ int launch_local_ranks(int ranks, const std::string& checkpoint) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  return first_failure;
+  if (first_failure != 0) return first_failure;
+  return interrupt.signal() != 0 ? interrupt.exit_code() : 0;
 }
 
 }  // namespace lgt::cli
