@@ -12,10 +12,10 @@
 #include <filesystem>
 #include <random>
 
+#include "lgt/core/omp_policy.h"
 #include "lgt/maps/builder.h"
 #include "lgt/predictor/dataset.h"
 #include "lgt/predictor/lgt_predictor.h"
-#include "lgt/predictor/omp_policy.h"
 #include "lgt/predictor/train.h"
 
 LGT_PASSIVE_OMP_WAIT_POLICY()

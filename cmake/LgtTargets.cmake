@@ -23,8 +23,8 @@ endfunction()
 # NO_CLI tests build without the cli (and everything it links).
 function(lgt_test name)
   cmake_parse_arguments(ARG "NO_CLI" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  add_executable(${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/omp_passive.cpp)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} lgt::core GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     LGT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LGT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

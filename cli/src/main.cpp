@@ -11,8 +11,8 @@
 #include <string>
 
 #include "commands.h"
+#include "lgt/core/omp_policy.h"
 #include "lgt/maps/error.h"
-#include "lgt/predictor/omp_policy.h"
 #include "run_common.h"
 
 LGT_PASSIVE_OMP_WAIT_POLICY()

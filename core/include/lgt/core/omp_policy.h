@@ -1,4 +1,4 @@
-// LGT_PASSIVE_OMP_WAIT_POLICY(): once in an executable's main TU (lgt, the benchmarks).
+// LGT_PASSIVE_OMP_WAIT_POLICY(): once in an executable (lgt, the benchmarks, every test).
 //
 // Debian's LibTorch runs on libgomp, whose idle threads spin; with another process busy on
 // one of two cores, a spinning thread steals the core its partner needs (a 200-vehicle
