@@ -148,13 +148,18 @@ std::vector<Forecast> TorchLgtForecaster::forecast(
 
 namespace {
 
-class LgtPredictor final : public Predictor {
+// A Predictor over a batched forecaster of prebuilt features (the LGT network, a TorchScript
+// module): each target's agent-centric scene, then one forward pass for all of them.
+template <typename Forecaster>
+class FeaturePredictor final : public Predictor {
  public:
-  LgtPredictor(const std::string& path, const LgtPredictorOptions& o) : forecaster_(path, o) {}
-  std::string name() const override { return "lgt"; }
+  template <typename... Args>
+  explicit FeaturePredictor(std::string name, Args&&... args)
+      : name_(std::move(name)), forecaster_(std::forward<Args>(args)...) {}
+  std::string name() const override { return name_; }
   std::vector<Forecast> predict(const PredictionRequest& r) override {
     if (r.snapshot == nullptr || r.history == nullptr || r.graph == nullptr) {
-      throw Error("lgt predictor: request without snapshot, history or graph");
+      throw Error(name_ + " predictor: request without snapshot, history or graph");
     }
     std::vector<SceneFeatures> feats;
     feats.reserve(r.targets.size());
@@ -174,7 +179,8 @@ class LgtPredictor final : public Predictor {
   }
 
  private:
-  TorchLgtForecaster forecaster_;
+  std::string name_;
+  Forecaster forecaster_;
 };
 
 }  // namespace
@@ -326,40 +332,6 @@ void TorchScriptModuleForecaster::forward(const std::vector<const SceneFeatures*
     out.push_back(std::move(f));
   }
 }
-
-namespace {
-
-class TorchScriptPredictor final : public Predictor {
- public:
-  TorchScriptPredictor(const std::string& path, int threads) : forecaster_(path, threads) {}
-  std::string name() const override { return "torchscript"; }
-
-  std::vector<Forecast> predict(const PredictionRequest& r) override {
-    if (r.snapshot == nullptr || r.history == nullptr || r.graph == nullptr) {
-      throw Error("torchscript predictor: request without snapshot, history or graph");
-    }
-    std::vector<SceneFeatures> feats;
-    feats.reserve(r.targets.size());
-    const LaneSignals signals = lane_signals(*r.snapshot, *r.graph);
-    for (const auto& id : r.targets) {
-      feats.push_back(build_features(*r.snapshot, *r.history, *r.graph, id,
-                                     forecaster_.feature_options(), &signals));
-    }
-    std::vector<const SceneFeatures*> ptrs;
-    for (const auto& f : feats) ptrs.push_back(&f);
-    auto out = forecaster_.forecast(ptrs);
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      out[i].vehicle_id = r.targets[i];
-      out[i].time_s = r.snapshot->time_s;
-    }
-    return out;
-  }
-
- private:
-  TorchScriptModuleForecaster forecaster_;
-};
-
-}  // namespace
 
 // ---- training ------------------------------------------------------------------------
 
@@ -868,11 +840,12 @@ class Backend final : public TorchBackend {
  public:
   std::unique_ptr<Predictor> lgt_predictor(const std::string& checkpoint,
                                            const LgtPredictorOptions& options) override {
-    return std::make_unique<LgtPredictor>(checkpoint, options);
+    return std::make_unique<FeaturePredictor<TorchLgtForecaster>>("lgt", checkpoint, options);
   }
   std::unique_ptr<Predictor> torchscript_predictor(const std::string& module,
                                                    int threads) override {
-    return std::make_unique<TorchScriptPredictor>(module, threads);
+    return std::make_unique<FeaturePredictor<TorchScriptModuleForecaster>>("torchscript", module,
+                                                                           threads);
   }
   std::unique_ptr<ForecasterBackend> lgt_forecaster(const std::string& checkpoint,
                                                     const LgtPredictorOptions& o) override {
