@@ -13,6 +13,7 @@ lgt_fuzzer(net_xml lgt::maps)
 lgt_fuzzer(av2_json lgt::maps)
 lgt_fuzzer(sumocfg lgt::sim)
 lgt_fuzzer(manifest lgt::scenarios)
+lgt_fuzzer(events lgt::scenarios)
 lgt_fuzzer(score_csv lgt::sim)
 lgt_fuzzer(shard lgt::predictor)
 # The checkpoint reader is LibTorch's side (liblgt_torch.so, loaded by torch_backend()).

@@ -4,7 +4,7 @@
 #
 #   scripts/fuzz.sh [--seconds N] [--seed S] [--build-only] [TARGET ...]
 #
-# TARGET: net_xml av2_json sumocfg manifest score_csv shard checkpoint (default: all).
+# TARGET: net_xml av2_json sumocfg manifest events score_csv shard checkpoint (default: all).
 # N: seconds per target (default 60; CI runs 30). S: libFuzzer's random seed (default 0 =
 # a new one each run; CI fixes it so that a run can be repeated). The corpus grows in
 # $LGT_FUZZ_DIR/corpus/TARGET (default build-fuzz/, the build scripts/sanitize.sh shares);
@@ -28,7 +28,7 @@ while [ $# -gt 0 ]; do
     *) targets+=("$1"); shift ;;
   esac
 done
-all=(net_xml av2_json sumocfg manifest score_csv shard checkpoint)
+all=(net_xml av2_json sumocfg manifest events score_csv shard checkpoint)
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
 for t in "${targets[@]}"; do
   [[ " ${all[*]} " == *" $t "* ]] || { echo "fuzz.sh: unknown target $t (one of: ${all[*]})" >&2; exit 2; }
@@ -63,6 +63,7 @@ seed_all() {
     "$root"/tests/scenarios/data/osm_small/*.net.xml
   seed sumocfg "$root"/scenarios/*/*.sumocfg "$root"/tests/cli/data/*.sumocfg
   seed manifest "$root"/scenarios/suites/*.json "$root"/tests/scenarios/data/*.json
+  seed events "$root"/scenarios/*/events.json
   local fx="$root/tests/render/data/run_fixture" sc="$build/corpus/score_csv"
   mkdir -p "$sc"
   { cat "$fx/forecasts.csv"; printf -- '----\n'; cat "$fx/truth.csv"; } >"$sc/seed-run_fixture"
