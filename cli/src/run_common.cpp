@@ -40,8 +40,7 @@ fs::path make_run_dir(const std::string& results_dir, const std::string& scenari
 const std::vector<std::string>& run_folder_entries() {
   static const std::vector<std::string> entries = {"metrics.json", "graded.csv", "forecasts.csv",
                                                    "truth.csv",    "tracks.csv", "snapshots",
-                                                   "report.html",  "report",
-                                                   "events"};
+                                                   "report.html",  "report",     "events"};
   return entries;
 }
 

@@ -58,7 +58,7 @@ TorchBackend* load() {
   std::string all;
   for (const auto& t : tried) all += (all.empty() ? "" : "; ") + t;
   throw InputError("cannot load lgt's LibTorch part (" + std::string(kLibrary) +
-              ", needed for the LGT network, TorchScript modules and training): " + all);
+                   ", needed for the LGT network, TorchScript modules and training): " + all);
 }
 
 }  // namespace

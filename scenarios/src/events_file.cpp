@@ -50,10 +50,12 @@ class Parser {
            "an events file is a JSON object {\"events\": [...]}, got " + internal::type_name(doc));
     }
     unknown_keys(doc, "", kTopKeys);
-    if (doc.contains("radius_m"))
+    if (doc.contains("radius_m")) {
       out.settings.radius_m = number(doc["radius_m"], "/radius_m", 0.0, 1e5, true);
-    if (doc.contains("window_s"))
+    }
+    if (doc.contains("window_s")) {
       out.settings.window_s = number(doc["window_s"], "/window_s", 0.0, 3600.0, true);
+    }
     if (!doc.contains("events")) fail("", "required key 'events' is missing");
     const json& list = doc["events"];
     if (!list.is_array()) {
@@ -105,12 +107,13 @@ class Parser {
   sim::ScriptedEvent event(const json& e, const std::string& at) {
     sim::ScriptedEvent ev;
     ev.line = lines_->line_of(at);
-    if (!e.is_object())
+    if (!e.is_object()) {
       fail(at, "an event is an object {\"type\": ..., ...}, got " + internal::type_name(e));
+    }
     if (!e.contains("type")) fail(at, "required key 'type' is missing");
     const std::string type = text(e["type"], at + "/type");
     std::vector<std::string> names;
-    for (const auto& t : kTypes) names.push_back(sim::to_string(t.kind));
+    for (const auto& t : kTypes) names.emplace_back(sim::to_string(t.kind));
     if (!sim::event_kind_from_string(type, &ev.kind)) {
       fail(at + "/type", "unknown event type '" + type + "'" + internal::did_you_mean(type, names) +
                              "; known: " + internal::join(names));
@@ -138,12 +141,14 @@ class Parser {
       if (!has("vehicle")) fail(at, "'on_edge' needs 'vehicle': the vehicle that reaches it");
     }
     if (has("vehicle")) ev.vehicle = text(e["vehicle"], ptr("vehicle"));
-    if (has("duration_s"))
+    if (has("duration_s")) {
       ev.duration_s = number(e["duration_s"], ptr("duration_s"), 0.0, kMaxTimeS, true);
+    }
     switch (ev.kind) {
       case sim::EventKind::kBrake:
-        if (has("decel_mps2"))
+        if (has("decel_mps2")) {
           ev.decel_mps2 = number(e["decel_mps2"], ptr("decel_mps2"), 0.0, 20.0, true);
+        }
         ev.target = ev.vehicle;
         break;
       case sim::EventKind::kCloseLane:
@@ -153,15 +158,17 @@ class Parser {
         ev.target = text(e["edge"], ptr("edge"));
         break;
       case sim::EventKind::kSpeedLimit:
-        if (has("lane") == has("edge"))
+        if (has("lane") == has("edge")) {
           fail(at, "a speed_limit event needs 'lane' or 'edge' (one)");
+        }
         ev.target = has("lane") ? text(e["lane"], ptr("lane")) : text(e["edge"], ptr("edge"));
         ev.speed_mps = number(e["speed_mps"], ptr("speed_mps"), 0.0, 100.0, true);
         break;
       case sim::EventKind::kSignal:
         ev.target = text(e["tls"], ptr("tls"));
-        if (has("phase") == has("program"))
+        if (has("phase") == has("program")) {
           fail(at, "a signal event needs 'phase' or 'program' (one)");
+        }
         if (has("phase")) {
           if (!e["phase"].is_number_integer() || e["phase"].get<long long>() < 0 ||
               e["phase"].get<long long>() > 1000) {
