@@ -66,6 +66,27 @@ void add(EvalScores& r, const Sample& s, const std::vector<std::vector<Eigen::Ve
   r.calibration.add(probabilities, sc.best_mode);
 }
 
+// Forecasts every sample from its own prebuilt features in batches of 256 (the LGT network,
+// a TorchScript module) and grades them; `label` names the predictor in the progress line.
+template <typename Forecaster>
+void grade_batched(EvalScores& r, Forecaster& fc, const std::string& label,
+                   const std::vector<Sample>& samples, Networks& networks,
+                   core::Progress& progress) {
+  constexpr std::size_t kBatch = 256;
+  for (std::size_t start = 0; start < samples.size(); start += kBatch) {
+    std::vector<const SceneFeatures*> scenes;
+    const std::size_t end = std::min(samples.size(), start + kBatch);
+    for (std::size_t i = start; i < end; ++i) scenes.push_back(&samples[i].features);
+    const auto out = fc.forecast(scenes);
+    for (std::size_t i = start; i < end; ++i) {
+      const auto& f = out[i - start];
+      add(r, samples[i], f.modes, f.probabilities, truth_world(samples[i]),
+          *networks.find(samples[i].meta.net_file, false).checker);
+    }
+    progress.update(double(end) / samples.size(), label + " " + std::to_string(end) + " samples");
+  }
+}
+
 void grade_lgt(EvalScores& r, const std::vector<Sample>& samples, const EvalOptions& o,
                const std::string& model, Networks& networks, core::Progress& progress) {
   LgtPredictorOptions po;
@@ -73,39 +94,14 @@ void grade_lgt(EvalScores& r, const std::vector<Sample>& samples, const EvalOpti
   po.mode_nms_m = o.mode_nms_m;
   po.mode_path_min_p = o.mode_path_min_p;
   LgtForecaster fc(model, po);
-  constexpr std::size_t kBatch = 256;
-  for (std::size_t start = 0; start < samples.size(); start += kBatch) {
-    std::vector<const SceneFeatures*> scenes;
-    const std::size_t end = std::min(samples.size(), start + kBatch);
-    for (std::size_t i = start; i < end; ++i) scenes.push_back(&samples[i].features);
-    const auto out = fc.forecast(scenes);
-    for (std::size_t i = start; i < end; ++i) {
-      const auto& f = out[i - start];
-      add(r, samples[i], f.modes, f.probabilities, truth_world(samples[i]),
-          *networks.find(samples[i].meta.net_file, false).checker);
-    }
-    progress.update(double(end) / samples.size(), "lgt " + std::to_string(end) + " samples");
-  }
+  grade_batched(r, fc, "lgt", samples, networks, progress);
 }
 
 // A TorchScript module (-p torchscript:FILE) gets each sample's own features, as LGT does.
 void grade_torchscript(EvalScores& r, const std::string& name, const std::vector<Sample>& samples,
                        const EvalOptions& o, Networks& networks, core::Progress& progress) {
   TorchScriptForecaster fc(name.substr(name.find(':') + 1), o.threads);
-  constexpr std::size_t kBatch = 256;
-  for (std::size_t start = 0; start < samples.size(); start += kBatch) {
-    std::vector<const SceneFeatures*> scenes;
-    const std::size_t end = std::min(samples.size(), start + kBatch);
-    for (std::size_t i = start; i < end; ++i) scenes.push_back(&samples[i].features);
-    const auto out = fc.forecast(scenes);
-    for (std::size_t i = start; i < end; ++i) {
-      const auto& f = out[i - start];
-      add(r, samples[i], f.modes, f.probabilities, truth_world(samples[i]),
-          *networks.find(samples[i].meta.net_file, false).checker);
-    }
-    progress.update(double(end) / samples.size(),
-                    "torchscript " + std::to_string(end) + " samples");
-  }
+  grade_batched(r, fc, "torchscript", samples, networks, progress);
 }
 
 // A baseline sees the scene rebuilt from the sample and the scenario's lane graph.
