@@ -2,12 +2,9 @@
 // `lgt run` process, at most -j at once (scenarios::run_suite), then the overall table.
 #include <unistd.h>
 
-#include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "commands.h"
@@ -17,6 +14,7 @@
 #include "lgt/predictor/factory.h"
 #include "lgt/scenarios/manifest.h"
 #include "lgt/scenarios/run_suite.h"
+#include "lgt/scenarios/suite_console.h"
 #include "run_common.h"
 #include "slurm_args.h"
 
@@ -25,7 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace sc = lgt::scenarios;
-using nlohmann::json;
 
 struct SuiteArgs {
   std::string manifest;
@@ -36,84 +33,6 @@ struct SuiteArgs {
   double end_s = -1.0;
   bool resume = false;
   SlurmArgs slurm;
-};
-
-// "  plausibility lane: acc@0.1s 25.6% (truth 18.1%), ..." from a summary group's entries.
-std::string plausibility_line(const std::string& predictor, const json& p) {
-  const json modes = p.value(sc::kPlausibilityModes, json::object());
-  const json truth = p.value(sc::kPlausibilityTruth, json::object());
-  std::string line = "  plausibility " + predictor + ":";
-  for (const auto& m : sc::plausibility_metrics()) {
-    const bool share = std::string(m.key) != "wiggle_mean_rad";
-    const auto v = [&](const json& e) {
-      const json x = e.value(m.key, json(nullptr));
-      if (!x.is_number()) return std::string("-");
-      char buf[32];
-      std::snprintf(buf, sizeof(buf), share ? "%.1f%%" : "%.3f rad",
-                    (share ? 100.0 : 1.0) * x.get<double>());
-      return std::string(buf);
-    };
-    line += std::string(line.back() == ':' ? " " : ", ") + m.label + " " + v(modes) + " (truth " +
-            v(truth) + ")";
-  }
-  return line + "\n";
-}
-
-std::string runs(std::size_t k) { return std::to_string(k) + (k == 1 ? " run" : " runs"); }
-
-// The suite's lines on stderr: the plan, then one line per finished run (redrawn in place
-// on a terminal) and the end of the stderr of each failed one.
-class SuitePrinter : public sc::SuiteListener {
- public:
-  SuitePrinter(const sc::SuiteRunOptions& o, std::string manifest_path)
-      : o_(o), manifest_path_(std::move(manifest_path)), tty_(::isatty(STDERR_FILENO) != 0) {}
-  bool tty() const { return tty_; }
-
-  void on_plan(const std::vector<sc::RunSpec>& plan, std::size_t kept) override {
-    const auto n = [](std::size_t k, const char* what) {
-      return std::to_string(k) + " " + what + (k == 1 ? "" : "s");
-    };
-    const auto& m = o_.manifest;
-    std::cerr << "lgt suite: " << m.name << " (" << manifest_path_
-              << "): " << n(m.scenarios.size(), "scenario") << " x " << n(m.seeds.size(), "seed")
-              << " x " << n(m.scales.size(), "scale") << " x "
-              << n(m.predictors.size(), "predictor") << " = " << runs(plan.size()) << ", "
-              << (o_.slurm ? "as one Slurm array job" : "") << (o_.slurm && o_.jobs > 0 ? ", " : "")
-              << (o_.slurm && o_.jobs <= 0 ? "" : std::to_string(o_.jobs) + " at a time") << " -> "
-              << o_.dir.string() << "\n";
-    if (o_.resume) {
-      std::cerr << "lgt suite: --resume: " << kept << " of " << runs(plan.size())
-                << " already finished, " << plan.size() - kept << " to run\n";
-    }
-  }
-  void on_run_end(const sc::SuiteRunEnd& e) override {
-    const char* id = e.spec->id.c_str();
-    if (!e.why.empty()) {
-      if (tty_) std::fprintf(stderr, "\r\033[K");
-      std::fprintf(stderr, "FAILED %s (%s); last lines of %s:\n%s", id, e.why.c_str(),
-                   e.stderr_path.c_str(), e.stderr_tail.c_str());
-    }
-    char line[256];
-    std::snprintf(line, sizeof(line), "[%zu/%zu runs done, %zu failed, %.0f s] %s %s (%.1f s)",
-                  e.done, e.total, e.failed, e.elapsed_s,
-                  e.result.ok() ? "ok" : (e.stopped ? "interrupted" : "FAILED"), id,
-                  e.result.wall_s);
-    if (tty_) {
-      std::fprintf(stderr, "\r%s\033[K%s", line, e.done == e.total ? "\n" : "");
-    } else {
-      std::fprintf(stderr, "%s\n", line);
-    }
-    std::fflush(stderr);
-  }
-  void on_unreadable(const sc::RunSpec& spec, const fs::path& file) override {
-    std::fprintf(stderr, "FAILED %s: exit 0 but no readable %s\n", spec.id.c_str(),
-                 file.string().c_str());
-  }
-
- private:
-  const sc::SuiteRunOptions& o_;
-  std::string manifest_path_;
-  bool tty_;
 };
 
 int suite(const SuiteArgs& a, const CLI::App& cmd) {
@@ -161,7 +80,7 @@ int suite(const SuiteArgs& a, const CLI::App& cmd) {
       so.dir = fs::path(a.results_dir) / (name + "-" + std::to_string(i));
     }
   }
-  SuitePrinter printer(so, manifest_path);
+  sc::SuiteConsole printer(so, manifest_path);
   const sc::SuiteReport report = sc::run_suite(so, &printer);
   const fs::path& dir = so.dir;
   if (report.dry_run) {
@@ -174,36 +93,12 @@ int suite(const SuiteArgs& a, const CLI::App& cmd) {
   if (report.interrupted) {
     if (printer.tty()) std::cerr << "\n";
     std::cerr << "lgt suite: interrupted by " << signal_name(interrupt.signal()) << ": "
-              << report.finished << " of " << runs(report.plan.size())
+              << report.finished << " of " << sc::run_count(report.plan.size())
               << " finished, no summary written; 'lgt suite " << manifest_path << " --resume -o "
               << dir.string() << "' runs the rest\n";
     return interrupt.exit_code();
   }
-  const json& summary = report.summary;
-
-  char buf[256];
-  namespace k = core::metric;
-  for (const auto& p : so.manifest.predictors) {
-    const json& g = summary["overall"][p];
-    const auto v = [&](const char* k) { return g[k].is_number() ? g[k].get<double>() : NAN; };
-    std::snprintf(buf, sizeof(buf),
-                  "overall %-6s n %6lld  minADE6 %.3f  minFDE6 %.3f  MR6 %.3f  "
-                  "b-minFDE6 %.3f  minFDE1 %.3f\n",
-                  p.c_str(), g["count"].get<long long>(), v(k::kMinAde6.key), v(k::kMinFde6.key),
-                  v(k::kMr6.key), v(k::kBMinFde6.key), v(k::kMinFde1.key));
-    std::cout << buf << plausibility_line(p, g.value("plausibility", json::object()));
-  }
-  const std::string at_once =
-      so.jobs > 0 ? std::to_string(so.jobs) + " at a time" : "Slurm array, no limit";
-  std::snprintf(buf, sizeof(buf), "%zu runs in %.1f s wall (%s), %zu failed\n", report.plan.size(),
-                report.wall_s, at_once.c_str(), report.failed);
-  std::cout << buf;
-  if (report.report_error.empty()) {
-    std::cout << "report: " << (dir / "report.html").string() << "\n";
-  } else {
-    std::cerr << "lgt suite: note: no report.html: " << report.report_error << "\n";
-  }
-  std::cout << "results: " << dir.string() << "/summary.md\n";
+  sc::print_suite_report(std::cout, std::cerr, so, report);
   return report.failed > 0 ? 1 : 0;
 }
 
