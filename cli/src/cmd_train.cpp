@@ -1,6 +1,5 @@
 // lgt train: train the LGT model on dataset shards written by `lgt collect`.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -10,7 +9,6 @@
 #include "commands.h"
 #include "interrupt.h"
 #include "lgt/maps/error.h"
-#include "lgt/predictor/dataset.h"
 #include "lgt/predictor/lgt_options.h"
 #include "lgt/predictor/train.h"
 #include "train_launcher.h"
@@ -20,109 +18,37 @@ namespace {
 namespace fs = std::filesystem;
 
 struct TrainArgs {
-  std::string data;                     // folder with train/ and val/
-  std::vector<std::string> train, val;  // explicit shards or folders instead
-  std::size_t max_train_samples = 0;
-  double keep_fraction = 1.0;
-  std::size_t max_per_shard = 0;  // 0 = no cap
+  std::string data;  // folder with train/ and val/
+  predictor::TrainData shards;
   bool no_rpe_bias = false, no_spd = false, no_local = false;
   int launch_ranks = 0;  // --ranks: start this many local ranks (train_launcher.h)
   predictor::TrainOptions options;
 };
 
-// A data-parallel rank's share of the training shards: shard i (in the order of --train,
-// each folder sorted) goes to rank i % world size. Only rank 0 validates.
-void take_share(TrainArgs& a) {
-  const auto& d = a.options.distributed;
-  if (d.rank < 0 || d.rank >= d.world_size) {
-    throw InputError("train: rank " + std::to_string(d.rank) + " is not in world size " +
-                     std::to_string(d.world_size));
-  }
-  if (d.world_size <= 1) return;
-  std::vector<std::string> files, mine;
-  for (const auto& p : a.train) {
-    for (auto& f : predictor::find_shards(p)) files.push_back(std::move(f));
-  }
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    if (static_cast<int>(i % static_cast<std::size_t>(d.world_size)) == d.rank) {
-      mine.push_back(files[i]);
-    }
-  }
-  if (mine.empty()) {
-    throw InputError("train: " + std::to_string(files.size()) + " training shards for " +
-                     std::to_string(d.world_size) + " ranks: every rank needs one at least");
-  }
-  std::fprintf(stderr, "train: rank %d of %d: %zu of %zu training shards\n", d.rank, d.world_size,
-               mine.size(), files.size());
-  a.train = std::move(mine);
-  if (d.rank != 0) a.val.clear();
-}
-
 int run(TrainArgs& a) {
   auto& o = a.options;
+  auto& d = a.shards;
   if (!a.data.empty()) {
-    if (a.train.empty()) a.train.push_back((fs::path(a.data) / "train").string());
-    if (a.val.empty() && fs::exists(fs::path(a.data) / "val")) {
-      a.val.push_back((fs::path(a.data) / "val").string());
+    if (d.train.empty()) d.train.push_back((fs::path(a.data) / "train").string());
+    if (d.val.empty() && fs::exists(fs::path(a.data) / "val")) {
+      d.val.push_back((fs::path(a.data) / "val").string());
     }
   }
-  if (a.train.empty()) throw InputError("train: give --data or --train");
+  if (d.train.empty()) throw InputError("train: give --data or --train");
   if (o.checkpoint.empty()) throw InputError("train: give -o/--out (the checkpoint)");
   if (a.no_rpe_bias) o.model.use_rpe_bias = false;
   if (a.no_spd) o.model.use_spd = false;
   if (a.no_local) o.model.use_local_attention = false;
   if (a.launch_ranks > 0) return launch_local_ranks(a.launch_ranks, o.checkpoint);
-  take_share(a);
   InterruptGuard guard("lgt train");
   o.stop = &guard.flag();
-  const auto t0 = std::chrono::steady_clock::now();
-  predictor::FeatureOptions features;
-  predictor::ShardLoadOptions lo;
-  lo.max_samples = a.max_train_samples;
-  lo.fraction = a.keep_fraction;
-  lo.per_shard = a.max_per_shard;
-  lo.stop = &guard.flag();
-  const auto train = predictor::load_shards(a.train, lo, &features);
-  predictor::FeatureOptions val_features = features;
-  // Validation uses a --max-val-samples subset: keep about twice that, spread evenly over
-  // the shards, instead of holding every validation sample in memory.
-  std::size_t val_shards = 0;
-  for (const auto& p : a.val) val_shards += predictor::find_shards(p).size();
-  const std::size_t val_cap =
-      val_shards == 0 ? 0 : std::max<std::size_t>(1, 2 * o.max_val_samples / val_shards);
-  predictor::ShardLoadOptions vo;
-  vo.per_shard = val_cap;
-  vo.what = "val";
-  vo.stop = &guard.flag();
-  const auto val = a.val.empty() ? std::vector<predictor::Sample>{}
-                                 : predictor::load_shards(a.val, vo, &val_features);
-  if (guard.signal() != 0) {
+  const predictor::ShardTrainResult run = predictor::train_on_shards(o, d);
+  if (run.interrupted_loading) {
     std::fprintf(stderr, "lgt train: %s while loading: nothing trained, %s untouched\n",
                  signal_name(guard.signal()), o.checkpoint.c_str());
     return guard.exit_code();
   }
-  if (predictor::to_json_string(val_features) != predictor::to_json_string(features)) {
-    throw InputError("train: validation shards were built with other feature options");
-  }
-  o.features = features;
-  o.model.history_steps = features.history_steps;
-  o.model.lane_points = features.lane_points;
-  if (o.model.decoder == "lane") {
-    if (features.max_paths <= 0) {
-      throw InputError(
-          "train: --decoder lane needs candidate paths, the shards have none (written before "
-          "dataset format 2): collect them again");
-    }
-    o.model.max_paths = features.max_paths;
-    o.model.path_points = features.path_points;
-    o.model.path_spacing_m = features.path_spacing_m;
-  }
-  std::fprintf(stderr, "train: %zu train / %zu val samples loaded in %.1f s\n", train.size(),
-               val.size(),
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  const fs::path parent = fs::path(o.checkpoint).parent_path();
-  if (!parent.empty()) fs::create_directories(parent);
-  const auto r = predictor::train_lgt(o, train, val);
+  const predictor::TrainResult& r = run.result;
   std::printf("lgt train: %d epochs, %.1f min training, %zu samples seen, %.0f samples/s%s -> %s\n",
               r.epochs_done, r.elapsed_s / 60.0, r.samples_seen, r.samples_per_s,
               r.stopped_by_time ? " (stopped by --max-minutes)"
@@ -165,8 +91,9 @@ void add(CLI::App& app) {
       "--resume continues a run from its checkpoint; --max-minutes, SIGINT and SIGTERM save and\n"
       "stop cleanly (a signal: the epoch so far, without validation; exit 130 / 143).");
   cmd->add_option("-d,--data", a->data, "dataset folder holding train/ and val/");
-  cmd->add_option("--train", a->train, "training shards or folders (instead of <data>/train)");
-  cmd->add_option("--val", a->val, "validation shards or folders (instead of <data>/val)");
+  cmd->add_option("--train", a->shards.train,
+                  "training shards or folders (instead of <data>/train)");
+  cmd->add_option("--val", a->shards.val, "validation shards or folders (instead of <data>/val)");
   cmd->add_option("-o,--out", o.checkpoint, "checkpoint to write (and to --resume from)")
       ->required();
   cmd->add_flag("--resume", o.resume, "continue from --out (weights, optimizer, epoch, clock)");
@@ -185,12 +112,12 @@ void add(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--seed", o.seed, "seed of initialisation and shuffling")->capture_default_str();
   cmd->add_option("-j,--threads", o.threads, "LibTorch CPU threads")->capture_default_str();
-  cmd->add_option("--max-train-samples", a->max_train_samples,
+  cmd->add_option("--max-train-samples", a->shards.max_train_samples,
                   "use at most this many training samples (0 = all)");
-  cmd->add_option("--keep-fraction", a->keep_fraction,
+  cmd->add_option("--keep-fraction", a->shards.keep_fraction,
                   "keep this fraction of the training samples (deterministic per sample)")
       ->capture_default_str();
-  cmd->add_option("--max-per-shard", a->max_per_shard,
+  cmd->add_option("--max-per-shard", a->shards.max_per_shard,
                   "keep about this many training samples of each shard at most (0 = all), so that\n"
                   "dense runs and busy networks do not outweigh the rest")
       ->capture_default_str();

@@ -81,4 +81,26 @@ struct TrainResult {
 TrainResult train_lgt(const TrainOptions& options, const std::vector<Sample>& train,
                       const std::vector<Sample>& val);
 
+// `lgt train` as a library call: where the samples come from and how many are kept.
+struct TrainData {
+  std::vector<std::string> train, val;  // shards or folders of shards
+  std::size_t max_train_samples = 0;    // 0 = all
+  double keep_fraction = 1.0;           // deterministic per sample (keep_sample)
+  std::size_t max_per_shard = 0;        // 0 = no cap
+};
+
+struct ShardTrainResult {
+  TrainResult result;
+  std::size_t train_samples = 0, val_samples = 0;
+  bool interrupted_loading = false;  // TrainOptions::stop was set before training began
+};
+
+// Loads the shards and trains: a data-parallel rank (options.distributed) takes every
+// world-size-th training shard and only rank 0 validates; validation keeps about twice
+// max_val_samples, spread over the shards; the model's history, lane and path sizes come
+// from the shards' feature options. Progress lines go to stderr. Throws lgt::InputError for
+// shards with other feature options than each other, the lane decoder on shards without
+// candidate paths, a rank outside the world or fewer training shards than ranks.
+ShardTrainResult train_on_shards(TrainOptions options, TrainData data);
+
 }  // namespace lgt::predictor
