@@ -37,6 +37,7 @@ struct RunArgs {
   std::string drive_mode = "replay";
   double drive_share = 0.0;
   std::vector<std::string> drive_classes, drive_from;
+  bool no_counterfactual = false;
   int threads = 1;  // one LibTorch thread: see predictor/README.md, "Threads"
   // Snapshots (pictures of chosen forecasts).
   bool snapshots = false;
@@ -69,7 +70,8 @@ scenarios::RunRequest request_of(const RunArgs& a, const std::atomic<int>& stop)
   rq.min_history_s = a.min_history_s;
   rq.save_forecasts = a.save_forecasts;
   rq.serial = a.serial;
-  rq.drive = {a.drive, sim::DriveMode::kReplay, a.drive_share, a.drive_classes, a.drive_from};
+  rq.drive = {a.drive,      sim::DriveMode::kReplay, a.drive_share, a.drive_classes,
+              a.drive_from, !a.no_counterfactual};
   sim::drive_mode_from_string(a.drive_mode, &rq.drive.mode);  // CLI11 checked the name
   if (wants_snapshots(a)) {
     scenarios::SnapshotRequest s;
@@ -176,6 +178,11 @@ void add(CLI::App& app) {
                   "only vehicles first seen on these SUMO edges count for --drive-share "
                   "(alone: all of them are driven)")
       ->delimiter(',');
+  cmd->add_flag("--no-counterfactual", opts->no_counterfactual,
+                "with driving: skip the second run of the same scenario left to SUMO (same seed, "
+                "scale and events) that measures the driven vehicles undriven (progress, speed "
+                "and acceleration distributions against them; it costs the time of a run "
+                "without forecasts)");
   cmd->add_option("--events", opts->events,
                   "scripted events (JSON: hard brakes, lane and edge closures, speed limits, "
                   "traffic-light switches, demand surges; docs/formats.md): forecast error "

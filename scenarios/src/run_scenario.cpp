@@ -196,11 +196,12 @@ RunOutcome ScenarioRun::run(const fs::path& dir) {
 
   // SUMO first: the events file's lanes, edges and lights are checked against the loaded
   // network before any file of the run is written.
-  sim::Session session(so);
+  std::optional<sim::Session> session;  // reset before the counterfactual run's
+  session.emplace(so);
   std::optional<sim::EventScript> events;
   if (m.events) {
     events.emplace(m.events->events, m.events->settings, m.events->path);
-    events->check(session);
+    events->check(*session);
   }
   sim::RunRecorder recorder(dir, out.scenario, rq.save_forecasts);
   // Pictures are drawn on the snapshot writer's own thread, so snapshots do not keep the
@@ -230,11 +231,31 @@ RunOutcome ScenarioRun::run(const fs::path& dir) {
                             const std::vector<std::string>& targets) {
     return m.predictor->predict({&s, &h, &graph, targets});
   };
-  out.loop = sim::run_closed_loop(session, forecast, lo);
+  out.loop = sim::run_closed_loop(*session, forecast, lo);
   out.drive = lo.drive;
   const sim::LoopResult& r = out.loop;
   progress.done();
   out.stop_signal = r.stopped && rq.stop ? rq.stop->load() : 0;
+  session.reset();  // libsumo holds one simulation per process
+  if (!lo.drive.empty() && rq.drive.counterfactual && !r.stopped && !r.driven_spans.empty()) {
+    // The same run left to SUMO: same seed, scale and scripted events, nobody driven.
+    if (log && rq.progress) {
+      *log << "lgt run: the counterfactual: the same run undriven, to measure the "
+           << r.driven_spans.size() << " driven vehicles as SUMO drives them\n";
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    sim::Session undriven(so);
+    std::optional<sim::EventScript> same_events;
+    std::vector<sim::StepHook*> hooks;
+    if (m.events) {
+      same_events.emplace(m.events->events, m.events->settings, m.events->path);
+      hooks.push_back(&*same_events);
+    }
+    out.loop.drive_realism.undriven = sim::measure_undriven(
+        undriven, r.driven_spans, hooks, r.drive_realism.accel_limit_mps2, &graph, rq.stop);
+    out.counterfactual_wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
 
   if (snapshots) {
     const std::string& animate = rq.snapshots->animate;
@@ -272,10 +293,14 @@ RunOutcome ScenarioRun::run(const fs::path& dir) {
                    {"drive_share", lo.drive.share},
                    {"drive_classes", rq.drive.classes},
                    {"drive_from", rq.drive.from_edges},
-                   {"driven", r.driven}});
+                   {"driven", r.driven},
+                   {"counterfactual", rq.drive.counterfactual && !lo.drive.empty()}});
   manifest.update(sim::to_json(r));
   manifest["timing_s"]["snapshots_loop"] = snapshots ? snapshots->loop_seconds() : 0.0;
   manifest["timing_s"]["snapshots_drawing"] = snapshots ? snapshots->drawing_seconds() : 0.0;
+  if (out.counterfactual_wall_s > 0.0) {
+    manifest["timing_s"]["counterfactual"] = out.counterfactual_wall_s;
+  }
   nlohmann::json metrics = sim::to_json(r.metrics);
   if (events) {
     out.events = events->reports(r.sim_time_s);
@@ -362,19 +387,48 @@ void print_run_summary(std::ostream& out, std::ostream& err, const RunOutcome& o
         << " driven vehicles); " << r.collided_vehicles
         << " vehicles in collisions (SUMO removes them)\n";
     const auto motion = [](const char* who, const sim::MotionSummary& m) {
-      const auto pct = [&](std::size_t n) {
-        return m.steps ? 100.0 * static_cast<double>(n) / static_cast<double>(m.steps) : 0.0;
-      };
-      char buf[256];
+      const auto pct = [&](std::size_t n) { return 100.0 * m.share(n); };
+      char buf[320];
       std::snprintf(buf, sizeof(buf),
-                    "%s %.1f km, %zu collisions (%.2f per km), |accel| > 10 m/s2 in %.2f %% of "
-                    "steps, braking > 4.5 m/s2 in %.2f %%, standing %.1f %%, off-road %.2f %%",
+                    "  %-9s %7.1f km  %3zu collisions (%.2f per km)  |accel| > 10 m/s2 %5.2f %%  "
+                    "braking > 4.5 %5.2f %%  jerk > 8.37 m/s3 %5.2f %%  yaw rate > 0.95 %5.2f %%  "
+                    "TTC < 1.5 s %5.2f %%  standing %4.1f %%  off-road %4.2f %%\n",
                     who, m.km, m.collisions, m.collisions_per_km(), pct(m.accel_over),
-                    pct(m.decel_over), pct(m.standstill), pct(m.off_road));
+                    pct(m.decel_over), pct(m.jerk_over), pct(m.yaw_over), pct(m.low_ttc),
+                    pct(m.standstill), pct(m.off_road));
       return std::string(buf);
     };
-    out << "driving: " << motion("driven", r.drive_realism.driven) << "; "
-        << motion("SUMO's", r.drive_realism.sumo) << "\n";
+    const sim::DriveRealism& dr = r.drive_realism;
+    out << "driving realism (share of steps):\n" << motion("driven", dr.driven);
+    if (dr.undriven) out << motion("undriven", *dr.undriven);
+    out << motion("SUMO's", dr.sumo);
+    if (dr.undriven) {
+      const auto w = [](const std::optional<double>& v, const char* unit) {
+        char buf[48];
+        if (v) {
+          std::snprintf(buf, sizeof(buf), "%.2f %s", *v, unit);
+        } else {
+          std::snprintf(buf, sizeof(buf), "-");
+        }
+        return std::string(buf);
+      };
+      char buf[256];
+      std::snprintf(buf, sizeof(buf), "%.3f",
+                    dr.undriven->km > 0 ? dr.driven.km / dr.undriven->km : NAN);
+      out << "  driven against the same vehicles undriven (the counterfactual, " << std::fixed
+          << std::setprecision(1) << o.counterfactual_wall_s << " s): progress " << buf
+          << " x, speed distribution W1 "
+          << w(sim::wasserstein1(dr.driven.speed_hist, dr.undriven->speed_hist, sim::kSpeedBinMps),
+               "m/s")
+          << ", acceleration W1 "
+          << w(sim::wasserstein1(dr.driven.accel_hist, dr.undriven->accel_hist, sim::kAccelBinMps2),
+               "m/s2")
+          << "\n";
+      out.unsetf(std::ios::fixed);
+    } else {
+      out << "  (undriven: no counterfactual run" << (r.stopped ? ", the run was interrupted" : "")
+          << ")\n";
+    }
     for (const auto& id : r.never_driven) {
       err << "lgt run: note: vehicle " << id
           << " was never forecast, so it was never driven (no such id, or it did not "

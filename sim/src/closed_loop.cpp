@@ -95,6 +95,7 @@ class Consumer {
     result_.driven = driver_.selected();
     result_.drive_mode = options_.drive.mode;
     result_.drive_realism = driver_.realism();
+    result_.driven_spans = driver_.driven_spans();
   }
 
   // Places the driven vehicles for the coming step along their latest plans.
@@ -335,8 +336,7 @@ namespace {
 
 nlohmann::json to_json(const MotionSummary& m) {
   const auto share = [&](std::size_t n) {
-    return m.steps > 0 ? nlohmann::json(static_cast<double>(n) / static_cast<double>(m.steps))
-                       : nlohmann::json();
+    return m.steps > 0 ? nlohmann::json(m.share(n)) : nlohmann::json();
   };
   return {
       {"steps", m.steps},
@@ -345,8 +345,15 @@ nlohmann::json to_json(const MotionSummary& m) {
       {"collisions_per_km", m.km > 0.0 ? nlohmann::json(m.collisions_per_km()) : nlohmann::json()},
       {"accel_share", share(m.accel_over)},
       {"hard_brake_share", share(m.decel_over)},
+      {"jerk_share", share(m.jerk_over)},
+      {"yaw_rate_share", share(m.yaw_over)},
+      {"low_ttc_share", share(m.low_ttc)},
       {"standstill_share", share(m.standstill)},
       {"off_road_share", share(m.off_road)}};
+}
+
+nlohmann::json or_null(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json();
 }
 
 nlohmann::json loop_fields(const LoopResult& r);
@@ -360,7 +367,19 @@ nlohmann::json to_json(const LoopResult& r) {
                           {"sumo", to_json(r.drive_realism.sumo)},
                           {"accel_limit_mps2", r.drive_realism.accel_limit_mps2},
                           {"hard_brake_mps2", kHardBrakeMps2},
+                          {"jerk_limit_mps3", kJerkLimitMps3},
+                          {"yaw_rate_limit_radps", kYawRateLimitRadps},
+                          {"low_ttc_s", kLowTtcS},
                           {"off_road_checked", r.drive_realism.off_road_checked}};
+    const auto& u = r.drive_realism.undriven;
+    const MotionSummary& d = r.drive_realism.driven;
+    j["drive_realism"]["undriven"] = u ? to_json(*u) : nlohmann::json();
+    if (u) {
+      j["drive_realism"]["against_undriven"] = {
+          {"progress_ratio", u->km > 0.0 ? nlohmann::json(d.km / u->km) : nlohmann::json()},
+          {"speed_w1_mps", or_null(wasserstein1(d.speed_hist, u->speed_hist, kSpeedBinMps))},
+          {"accel_w1_mps2", or_null(wasserstein1(d.accel_hist, u->accel_hist, kAccelBinMps2))}};
+    }
   }
   return j;
 }

@@ -85,43 +85,38 @@ bool boxes_overlap(const VehicleState& a, const VehicleState& b) {
 }
 
 void DriveController::set_lane_graph(const maps::LaneGraph* graph) {
-  road_.reset();
-  if (graph != nullptr && graph->size() > 0) road_.emplace(PlausibilityLimits{}, graph);
-  realism_.off_road_checked = road_.has_value();
+  meter_.emplace(2, realism_.accel_limit_mps2, graph, /*mixed_group=*/1);
+  realism_.off_road_checked = meter_->off_road_checked();
+}
+
+const DriveRealism& DriveController::realism() const {
+  if (meter_) {
+    realism_.driven = meter_->group(0);
+    realism_.sumo = meter_->group(1);
+  }
+  return realism_;
 }
 
 void DriveController::measure(const SceneSnapshot& s) {
-  for (const std::string& id : s.teleported) last_.erase(id);  // a jump, not motion
-  for (const std::string& id : s.collided) {
-    const auto it = last_.find(id);
-    if (it != last_.end()) ++(it->second.driven ? realism_.driven : realism_.sumo).collisions;
-  }
-  // Updated in place (a vehicle's entry lives as long as the vehicle): no allocation per
-  // step but for vehicles that appear.
+  if (!meter_) set_lane_graph(nullptr);
+  meter_->measure(s, [this](const std::string& id, double) { return plans_.count(id) ? 0 : 1; });
+  // The spans of the driven group's steps: (previous step, this step] of a vehicle planned
+  // at both, joined into stretches.
+  std::unordered_map<std::string, double> now;
   for (const VehicleState& v : s.vehicles) {
-    const bool driven = plans_.count(v.id) > 0;
-    auto [it, appeared] = last_.try_emplace(v.id);
-    Last& last = it->second;
-    if (!appeared && s.time_s > last.time) {
-      MotionSummary& m = (driven && last.driven) ? realism_.driven : realism_.sumo;
-      const double dt = s.time_s - last.time;
-      const double accel = (v.speed_mps - last.speed) / dt;
-      ++m.steps;
-      m.km += (v.center_m - last.center).norm() / 1000.0;
-      if (std::abs(accel) > realism_.accel_limit_mps2) ++m.accel_over;
-      if (accel < -kHardBrakeMps2) ++m.decel_over;
-      if (v.speed_mps < 0.1) ++m.standstill;
-      if (road_ && !road_->on_road(v.center_m, &last.lane)) ++m.off_road;
+    if (plans_.count(v.id) == 0) continue;
+    now[v.id] = s.time_s;
+    const auto prev = driven_at_.find(v.id);
+    if (prev == driven_at_.end() || !(s.time_s > prev->second)) continue;
+    auto& spans = spans_[v.id];
+    if (!spans.empty() && spans.back().second == prev->second) {
+      spans.back().second = s.time_s;
+    } else {
+      spans.emplace_back(prev->second, s.time_s);
     }
-    last.center = v.center_m;
-    last.speed = v.speed_mps;
-    last.time = s.time_s;
-    last.driven = driven;
   }
-  // Vehicles not in this snapshot have left.
-  for (auto it = last_.begin(); it != last_.end();) {
-    it = it->second.time == s.time_s ? std::next(it) : last_.erase(it);
-  }
+  for (const std::string& id : s.teleported) now.erase(id);
+  driven_at_ = std::move(now);
 }
 
 void DriveController::on_step(const SceneSnapshot& snapshot) {

@@ -126,3 +126,8 @@ cli_test(cli_install_relocatable 0 "relocatable install ok"
 # is deterministic, the bundled example runs, bad files are one line with file:line.
 cli_test(cli_run_events 0 "events ok" /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/events_test.py
          ${LGT} ${SCN} ${OUT}/events)
+# The counterfactual (issue 13.3): the same run left to SUMO. On the straight road every
+# car drives at a constant 20 m/s, so constant velocity in follow mode drives them exactly
+# as SUMO does: progress 1.000 x and speed distributions within 0.05 m/s.
+cli_test(cli_run_drive_counterfactual 0 "the counterfactual, [0-9.]+ s\\): progress 1\\.00[0-9] x, speed distribution W1 0\\.0[0-4] m/s" ${LGT} run ${SCN}/straight_road/straight_road.sumocfg -p cv --end 200 --drive-share 0.5 --drive-mode follow -q --overwrite -o ${OUT}/drive_counterfactual)
+cli_test(cli_run_drive_no_counterfactual 0 "\\(undriven: no counterfactual run\\)" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --drive-share 0.3 --no-counterfactual -q --overwrite -o ${OUT}/drive_no_counterfactual)

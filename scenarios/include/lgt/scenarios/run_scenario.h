@@ -27,6 +27,9 @@ struct DriveRequest {
   double share = 0.0;
   std::vector<std::string> classes;     // agent class names (car, bus, ...)
   std::vector<std::string> from_edges;  // SUMO edge ids
+  // After the run, the same scenario (seed, scale, events) again with nobody driven, to
+  // measure the driven vehicles undriven over the same spans of time (DriveRealism::undriven).
+  bool counterfactual = true;
 };
 
 struct SnapshotRequest {
@@ -74,7 +77,8 @@ struct RunOutcome {
   double event_radius_m = 0.0;
   std::vector<std::filesystem::path> event_plots;  // <dir>/events/*.png
   double wall_s = 0.0;
-  int stop_signal = 0;  // the signal that stopped the run, 0 when it ran to its end
+  double counterfactual_wall_s = 0.0;  // of the undriven run (0: none made)
+  int stop_signal = 0;                 // the signal that stopped the run, 0 when it ran to its end
 };
 
 // The policy `lgt run --snapshots` means: the 12 worst forecasts when nothing else is chosen;

@@ -89,8 +89,10 @@ struct LoopResult {
   // Follow mode (DriveCounts): lane changes asked of SUMO, modes heading off the route.
   std::size_t drive_lane_changes = 0, drive_off_route = 0;
   DriveMode drive_mode = DriveMode::kReplay;
-  // How the driven vehicles moved while driven, against the vehicles SUMO drove.
+  // How the driven vehicles moved while driven, against the vehicles SUMO drove (and, once
+  // the caller has made the counterfactual run, against themselves undriven).
   DriveRealism drive_realism;
+  DrivenSpans driven_spans;  // when each driven vehicle was driven (measure_undriven)
   // Box overlaps of placed vehicles with others (DriveCounts::overlaps) and the placed
   // vehicles in at least one: contacts SUMO's same-lane check does not see.
   std::size_t drive_overlaps = 0, drive_overlapping_vehicles = 0;

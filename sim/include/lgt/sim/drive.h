@@ -20,6 +20,7 @@
 
 #include "lgt/sim/forecast.h"
 #include "lgt/sim/loop_observer.h"
+#include "lgt/sim/motion.h"
 #include "lgt/sim/plausibility.h"
 #include "lgt/sim/snapshot.h"
 
@@ -78,23 +79,12 @@ struct DriveCounts {
   std::size_t overlapping_vehicles = 0;
 };
 
-// How the vehicles moved, step to step, from their states in consecutive snapshots: for
-// the driven vehicles while the predictor drives them, and for the vehicles SUMO drives in
-// the same run (the reference: same network, same traffic). A step counts when the vehicle
-// is in both snapshots and did not teleport.
-struct MotionSummary {
-  std::size_t steps = 0;
-  double km = 0.0;             // distance travelled by the box centre
-  std::size_t collisions = 0;  // vehicles of the group SUMO reported in a collision
-  std::size_t accel_over = 0;  // steps with |speed change| / dt above the limit
-  std::size_t decel_over = 0;  // steps braking harder than kHardBrakeMps2
-  std::size_t standstill = 0;  // steps below 0.1 m/s
-  std::size_t off_road = 0;    // steps ending off every lane (with a lane graph)
-  double collisions_per_km() const { return km > 0.0 ? static_cast<double>(collisions) / km : 0.0; }
-};
-inline constexpr double kHardBrakeMps2 = 4.5;  // a hard brake, as nuPlan's comfort limits
+// How the vehicles moved (motion.h): the driven vehicles while the predictor drives them,
+// the vehicles SUMO drives in the same run, and (when the counterfactual run was made) the
+// driven vehicles over the same spans of time in the same run left to SUMO.
 struct DriveRealism {
   MotionSummary driven, sumo;
+  std::optional<MotionSummary> undriven;
   double accel_limit_mps2 = 10.0;  // PlausibilityLimits::max_accel_mps2
   bool off_road_checked = false;   // a lane graph was given (set_lane_graph)
 };
@@ -126,7 +116,9 @@ class DriveController : public LoopObserver {
   void drive(Session& session);
 
   const DriveCounts& counts() const { return counts_; }
-  const DriveRealism& realism() const { return realism_; }
+  const DriveRealism& realism() const;
+  // When each vehicle was driven (the driven group's steps), for measure_undriven.
+  const DrivenSpans& driven_spans() const { return spans_; }
   // The graph the off-road check of the motion summaries uses (not owned; null: none).
   void set_lane_graph(const maps::LaneGraph* graph);
   // The ids listed that never got a plan (no such vehicle, or never forecast).
@@ -148,16 +140,10 @@ class DriveController : public LoopObserver {
   DriveCounts counts_;
   std::unordered_set<std::string> contact_, overlapped_;  // pairs "a|b" in contact; drivers
   std::unordered_set<std::string> next_contact_;
-  // The previous step's state of every vehicle (motion summaries).
-  struct Last {
-    Eigen::Vector2d center = Eigen::Vector2d::Zero();
-    double speed = 0.0, time = 0.0;
-    bool driven = false;
-    maps::SegmentId lane = -1;  // the on-road check's hint (-1: none yet)
-  };
-  std::optional<PlausibilityChecker> road_;
-  std::unordered_map<std::string, Last> last_;
-  DriveRealism realism_;
+  std::optional<MotionMeter> meter_;  // group 0 = driven, 1 = SUMO's
+  DrivenSpans spans_;
+  std::unordered_map<std::string, double> driven_at_;  // planned vehicles: the last step's time
+  mutable DriveRealism realism_;
   void measure(const SceneSnapshot& snapshot);
 };
 
