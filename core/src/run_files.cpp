@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <functional>
 
 #include "lgt/core/error.h"
 
@@ -168,7 +169,8 @@ void CsvReader::expect_fields(std::size_t n) {
   }
 }
 
-std::vector<GradedRow> read_graded_csv(const std::filesystem::path& file) {
+void for_each_graded_row(const std::filesystem::path& file,
+                         const std::function<void(const GradedRow&)>& visit) {
   // By name: a later lgt may add columns.
   CsvReader in(file, graded_columns(), CsvReader::Header::kNamed);
   std::vector<std::size_t> col;
@@ -181,17 +183,16 @@ std::vector<GradedRow> read_graded_csv(const std::filesystem::path& file) {
     }
     return f == "1";
   };
-  std::vector<GradedRow> rows;
+  GradedRow r;
   while (in.next()) {
     in.expect_fields(in.header_size());
     const auto& f = in.fields();
-    GradedRow r;
-    r.scenario_id = std::string(f[col[0]]);
-    r.track_id = std::string(f[col[1]]);
+    r.scenario_id.assign(f[col[0]]);
+    r.track_id.assign(f[col[1]]);
     if (!agent_class_from_string(f[col[2]], &r.cls)) {
       throw InputError(in.where() + ": unknown class '" + std::string(f[col[2]]) + "'");
     }
-    r.maneuver = std::string(f[col[3]]);
+    r.maneuver.assign(f[col[3]]);
     r.t0_s = scenario_time(r.scenario_id);
     if (!std::isfinite(r.t0_s)) {
       throw InputError(in.where() + ": scenario id '" + r.scenario_id + "' has no @<t0>");
@@ -205,8 +206,13 @@ std::vector<GradedRow> read_graded_csv(const std::filesystem::path& file) {
     s.min_fde1 = in.number(col[9]);
     s.miss1 = flag(10);
     s.p_best = in.number(col[11]);
-    rows.push_back(std::move(r));
+    visit(r);
   }
+}
+
+std::vector<GradedRow> read_graded_csv(const std::filesystem::path& file) {
+  std::vector<GradedRow> rows;
+  for_each_graded_row(file, [&](const GradedRow& r) { rows.push_back(r); });
   return rows;
 }
 

@@ -145,12 +145,14 @@ RecordedForecast load_recorded_forecast(const fs::path& run_dir, const std::stri
   {
     const fs::path p = run_dir / "graded.csv";
     if (!fs::exists(p)) throw InputError(p.string() + ": file not found");
-    for (const core::GradedRow& row : core::read_graded_csv(p)) {
-      if (row.scenario_id == rec.scenario_id && row.track_id == vehicle_id) {
+    // Streamed: a long run's file holds millions of rows. The first match wins.
+    bool found = false;
+    core::for_each_graded_row(p, [&](const core::GradedRow& row) {
+      if (!found && row.scenario_id == rec.scenario_id && row.track_id == vehicle_id) {
         sc.metrics = row.score;
-        break;
+        found = true;
       }
-    }
+    });
   }
 
   // tracks.csv: everyone at t0, the target over the 5 s before. Rows are in time order.

@@ -50,10 +50,21 @@ json read_json(const fs::path& p) {
   }
 }
 
-// graded.csv's rows; none when the run graded nothing (the file may then be absent).
-std::vector<core::GradedRow> read_graded(const fs::path& p) {
-  if (!fs::exists(p)) return {};
-  return core::read_graded_csv(p);
+// graded.csv streamed into 10 s bins of t0 (bin -> sum of minFDE6, of minFDE1, count): a
+// long run's file holds millions of rows, more than the report should hold in memory. None
+// when the run graded nothing (the file may then be absent).
+using FineBins = std::map<long, std::array<double, 3>>;
+constexpr double kFineBinS = 10.0;
+FineBins read_graded_bins(const fs::path& p) {
+  FineBins bins;
+  if (!fs::exists(p)) return bins;
+  core::for_each_graded_row(p, [&](const core::GradedRow& r) {
+    auto& s = bins[static_cast<long>(std::floor(r.t0_s / kFineBinS))];
+    s[0] += r.score.min_fde6;
+    s[1] += r.score.min_fde1;
+    s[2] += 1.0;
+  });
+  return bins;
 }
 
 LineChart chart(const char* title, const char* x_label, const char* y_label) {
@@ -69,19 +80,19 @@ void write_chart(const fs::path& path, const std::vector<LineChart>& charts) {
   write_line_charts_png(path.string(), charts, 620, 400);  // atomic
 }
 
-// minFDE6 and minFDE1 of the forecasts made in each time bin (about 30 bins over the run).
-LineChart over_time(const std::vector<core::GradedRow>& rows) {
+// minFDE6 and minFDE1 of the forecasts made in each time bin (about 30 bins over the run,
+// each a whole number of the 10 s bins read).
+LineChart over_time(const FineBins& fine) {
   LineChart c = chart("error of the forecasts made at t0", "t0 (s, simulated)", "metres");
-  if (rows.empty()) return c;
-  double t_max = 0.0;
-  for (const auto& r : rows) t_max = std::max(t_max, r.t0_s);
+  if (fine.empty()) return c;
+  // The latest t0 lies in the last fine bin: its end bounds it.
+  const double t_max = static_cast<double>(fine.rbegin()->first + 1) * kFineBinS;
   const double bin = std::max(10.0, std::ceil(t_max / 30.0 / 10.0) * 10.0);
+  const long per = std::max(1L, std::lround(bin / kFineBinS));
   std::map<long, std::array<double, 3>> sums;  // bin -> (fde6, fde1, n)
-  for (const auto& r : rows) {
-    auto& s = sums[static_cast<long>(r.t0_s / bin)];
-    s[0] += r.score.min_fde6;
-    s[1] += r.score.min_fde1;
-    s[2] += 1.0;
+  for (const auto& [b, f] : fine) {
+    auto& s = sums[b >= 0 ? b / per : -((-b + per - 1) / per)];
+    for (int k = 0; k < 3; ++k) s[k] += f[k];
   }
   Series f6{core::metric::kMinFde6.label, {}, {}}, f1{core::metric::kMinFde1.label, {}, {}};
   for (const auto& [b, s] : sums) {
@@ -220,7 +231,7 @@ void write_run_report(const fs::path& run_dir) {
                      ": no \"overall\" metrics (not a run folder of lgt run?)");
   }
   const json man = metrics.value("manifest", json::object());
-  const auto graded = read_graded(run_dir / "graded.csv");
+  const FineBins graded = read_graded_bins(run_dir / "graded.csv");
   const fs::path charts = run_dir / "report";
   fs::create_directories(charts);
 

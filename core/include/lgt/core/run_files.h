@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -81,5 +82,9 @@ struct GradedRow {
 };
 // Every row of a graded.csv, in file order.
 std::vector<GradedRow> read_graded_csv(const std::filesystem::path& file);
+// The same rows one at a time, without holding the file (a long run's graded.csv holds
+// millions): `visit` gets each row, valid only during the call.
+void for_each_graded_row(const std::filesystem::path& file,
+                         const std::function<void(const GradedRow&)>& visit);
 
 }  // namespace lgt::core
