@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -23,8 +24,8 @@ using internal::type_name;
 using nlohmann::json;
 
 const std::vector<std::string> kKeys = {
-    "name",       "description", "scenarios",       "seeds",       "scales",
-    "predictors", "end_s",       "predict_every_s", "drive_share", "drive_mode"};
+    "name",  "description",     "scenarios",   "seeds",      "scales", "predictors",
+    "end_s", "predict_every_s", "drive_share", "drive_mode", "events"};
 const std::vector<std::string> kRequired = {"name", "scenarios", "seeds", "predictors"};
 
 std::string display_key(const std::string& pointer) {
@@ -99,12 +100,49 @@ class Checker {
         out->drive_mode = v.get<std::string>();
       }
     }
+    if (doc.contains("events")) out->events = events(doc["events"], *out);
     return problems_;
   }
 
  private:
   void add(const std::string& pointer, const std::string& message) {
     problems_.push_back({lines_ ? lines_->line_of(pointer) : 0, pointer, message});
+  }
+
+  // {"<scenario name>": "<events file>"}: the files relative to the manifest's folder, the
+  // names those of the manifest's scenarios.
+  std::map<std::string, std::string> events(const json& v, const SuiteManifest& m) {
+    std::map<std::string, std::string> out;
+    if (!v.is_object()) {
+      add("/events",
+          "expected an object {\"<scenario name>\": \"<events file>\"}, got " + type_name(v));
+      return out;
+    }
+    const fs::path base = path_.empty() ? fs::path() : fs::path(path_).parent_path();
+    std::vector<std::string> names;
+    for (const auto& s : m.scenarios) names.push_back(s.name);
+    for (const auto& [name, file] : v.items()) {
+      const std::string key = "/events/" + internal::pointer_token(name);
+      if (std::find(names.begin(), names.end(), name) == names.end()) {
+        add(key, "no scenario '" + name + "' in this manifest" +
+                     internal::did_you_mean(name, names) +
+                     (names.empty() ? "" : "; its scenarios: " + join(names)));
+        continue;
+      }
+      if (!file.is_string() || file.get<std::string>().empty()) {
+        add(key, "expected the path of an events file, got " + file.dump());
+        continue;
+      }
+      const fs::path f = fs::path(file.get<std::string>()).is_absolute()
+                             ? fs::path(file.get<std::string>())
+                             : base / file.get<std::string>();
+      if (opt_.check_files && !fs::is_regular_file(f)) {
+        add(key, "events file not found: " + f.string());
+        continue;
+      }
+      out[name] = f.string();
+    }
+    return out;
   }
 
   // A non-empty list; else a problem and false.

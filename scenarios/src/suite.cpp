@@ -160,8 +160,21 @@ std::vector<std::string> run_arguments(const SuiteManifest& m, const RunSpec& r,
     a.insert(a.end(), {"--drive-share", num});
   }
   if (m.drive_mode) a.insert(a.end(), {"--drive-mode", *m.drive_mode});
+  const auto events = m.events.find(r.scenario);
+  if (events != m.events.end()) a.insert(a.end(), {"--events", events->second});
   return a;
 }
+
+namespace {
+// The run had the manifest's events file for its scenario, or none when it has none.
+bool same_events(const json& metrics, const SuiteManifest& m, const RunSpec& r) {
+  const auto it = m.events.find(r.scenario);
+  if (it == m.events.end()) return !metrics.contains("events");
+  return metrics.contains("events") && metrics["events"].is_object() &&
+         metrics["events"].value("file", std::string()) ==
+             std::filesystem::absolute(it->second).lexically_normal().string();
+}
+}  // namespace
 
 bool is_finished_run(const json& metrics, const SuiteManifest& m, const RunSpec& r,
                      const std::string& git_revision) {
@@ -182,7 +195,7 @@ bool is_finished_run(const json& metrics, const SuiteManifest& m, const RunSpec&
          man.value("drive_share", 0.0) == m.drive_share.value_or(0.0) &&
          (!m.drive_share ||
           man.value("drive_mode", std::string("replay")) == m.drive_mode.value_or("replay")) &&
-         (git_revision.empty() || same("git_revision", git_revision));
+         same_events(metrics, m, r) && (git_revision.empty() || same("git_revision", git_revision));
 }
 
 json make_summary(const SuiteManifest& m, const std::vector<RunOutcome>& outcomes) {
@@ -199,6 +212,12 @@ json make_summary(const SuiteManifest& m, const std::vector<RunOutcome>& outcome
   // Drive settings only when given: suites without them keep their summary as it was.
   if (m.drive_share) suite["drive_share"] = *m.drive_share;
   if (m.drive_mode) suite["drive_mode"] = *m.drive_mode;
+  if (!m.events.empty()) {  // by scenario; file names only, no absolute paths
+    suite["events"] = json::object();
+    for (const auto& [name, file] : m.events) {
+      suite["events"][name] = std::filesystem::path(file).filename().string();
+    }
+  }
   suite["scenarios"] = json::array();
   for (const auto& s : m.scenarios) {
     suite["scenarios"].push_back({{"name", s.name}, {"entry", s.entry}});

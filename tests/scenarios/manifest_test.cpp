@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -252,4 +253,54 @@ TEST(Manifest, DriveSettingsReachEveryRun) {
   EXPECT_EQ(ps[1].key, "/drive_mode");
   EXPECT_EQ(ps[1].line, 7);
   EXPECT_NE(ps[1].message.find("\"steer\""), std::string::npos) << ps[1].message;
+}
+
+// Issue 13.5: scripted events per scenario reach that scenario's runs only; a name that
+// is not one of the manifest's scenarios and a missing file are problems with their lines.
+TEST(Manifest, EventsFilesReachTheirScenariosRuns) {
+  const std::string events = std::string(LGT_SOURCE_DIR) + "/scenarios/default/events.json";
+  const std::string text = R"({
+  "name": "events",
+  "scenarios": ["default", "ci_small"],
+  "seeds": [1],
+  "predictors": ["cv"],
+  "events": {"default": ")" +
+                           events + R"("}
+})";
+  const sc::SuiteManifest m = sc::parse_manifest(text, "suite.json", options());
+  ASSERT_EQ(m.events.size(), 1u);
+  EXPECT_EQ(m.events.at("default"), events);
+  const auto plan = sc::plan_runs(m);
+  ASSERT_EQ(plan.size(), 2u);
+  for (const auto& run : plan) {
+    const auto args = sc::run_arguments(m, run, "out/x", 1);
+    const auto it = std::find(args.begin(), args.end(), "--events");
+    if (run.scenario == "default") {
+      ASSERT_NE(it, args.end());
+      EXPECT_EQ(*(it + 1), events);
+    } else {
+      EXPECT_EQ(it, args.end()) << run.id;
+    }
+  }
+
+  const auto ps = problems(R"({
+  "name": "events",
+  "scenarios": ["default"],
+  "seeds": [1],
+  "predictors": ["cv"],
+  "events": {"defualt": "events.json",
+             "default": "no_such_events.json"}
+})");
+  ASSERT_EQ(ps.size(), 2u);
+  EXPECT_EQ(ps[0].key, "/events/defualt");
+  EXPECT_EQ(ps[0].line, 6);
+  EXPECT_NE(ps[0].message.find("did you mean 'default'"), std::string::npos) << ps[0].message;
+  EXPECT_EQ(ps[1].key, "/events/default");
+  EXPECT_EQ(ps[1].line, 7);
+  EXPECT_NE(ps[1].message.find("events file not found"), std::string::npos) << ps[1].message;
+  EXPECT_EQ(problems(R"({"name": "e", "scenarios": ["default"], "seeds": [1],
+    "predictors": ["cv"], "events": ["events.json"]})")
+                .at(0)
+                .key,
+            "/events");
 }

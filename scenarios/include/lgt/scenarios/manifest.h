@@ -14,7 +14,10 @@
 //     "drive_share": 0.2,                       // optional: the predictor drives this share
 //                                               //   of the vehicles, (0, 1] (lgt run
 //                                               --drive-share)
-//     "drive_mode": "follow"                    // optional: "replay" (default) or "follow"
+//     "drive_mode": "follow",                   // optional: "replay" (default) or "follow"
+//     "events": {"default": "events.json"}      // optional: scripted events (lgt run
+//                                               //   --events) per scenario name, paths
+//                                               //   relative to the manifest's folder
 //   }
 //
 // A scenario entry that ends in ".sumocfg" or contains '/' is a path relative to the
@@ -23,6 +26,7 @@
 // unique: they key the summary.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,7 +56,8 @@ struct SuiteManifest {
   std::optional<double> end_s;
   std::optional<double> predict_every_s;
   std::optional<double> drive_share;
-  std::optional<std::string> drive_mode;  // "replay" or "follow"
+  std::optional<std::string> drive_mode;      // "replay" or "follow"
+  std::map<std::string, std::string> events;  // scenario name -> events file (resolved)
 };
 
 struct ManifestOptions {
