@@ -109,6 +109,48 @@ class Comparer {
     }
   }
 
+  // How the driven vehicles moved (metrics.json manifest's drive_realism): the driven
+  // group's rates (lower is better) and the distances to the same vehicles undriven (lower
+  // is better; progress as its gap |1 - ratio|). A side without driving is a note.
+  void realism(const std::string& predictor, const json& b, const json& n) {
+    if (!b.is_object() && !n.is_object()) return;
+    if (!b.is_object() || !n.is_object()) {
+      rep_.notes.push_back(std::string("driven vehicles only in ") +
+                           (b.is_object() ? "BASE" : "NEW") + "; their realism is not compared");
+      return;
+    }
+    const json db = b.value("driven", json::object()), dn = n.value("driven", json::object());
+    for (const auto& [key, label] :
+         {std::pair<const char*, const char*>{"collisions_per_km", "collisions/km"},
+          {"hard_brake_share", "hard brakes"},
+          {"jerk_share", "jerk > 8.37"},
+          {"yaw_rate_share", "yaw > 0.95/s"},
+          {"low_ttc_share", "TTC < 1.5 s"},
+          {"off_road_share", "off-road"}}) {
+      const auto vb = number(db, key), vn = number(dn, key);
+      if (!vb && !vn) continue;
+      rep_.rows.push_back({"driving [driven]", predictor, label, vb, vn, judge(vb, vn, opt_)});
+    }
+    const json ub = b.value("against_undriven", json::object());
+    const json un = n.value("against_undriven", json::object());
+    const auto gap = [](const std::optional<double>& r) -> std::optional<double> {
+      if (!r) return std::nullopt;
+      return std::abs(1.0 - *r);
+    };
+    const auto pb = gap(number(ub, "progress_ratio")), pn = gap(number(un, "progress_ratio"));
+    if (pb || pn) {
+      rep_.rows.push_back(
+          {"driving [vs undriven]", predictor, "progress gap", pb, pn, judge(pb, pn, opt_)});
+    }
+    for (const auto& [key, label] :
+         {std::pair<const char*, const char*>{"speed_w1_mps", "speed W1"},
+          {"accel_w1_mps2", "accel W1"}}) {
+      const auto vb = number(ub, key), vn = number(un, key);
+      if (!vb && !vn) continue;
+      rep_.rows.push_back({"driving [vs undriven]", predictor, label, vb, vn, judge(vb, vn, opt_)});
+    }
+  }
+
  private:
   const CompareOptions& opt_;
   CompareReport& rep_;
@@ -224,6 +266,7 @@ void compare_runs(const json& b, const json& n, const CompareOptions& o, Compare
       c.group(std::string(label) + " " + k, pred, gb[k], gn[k], false);
     }
   }
+  c.realism(pred, mb.value("drive_realism", json()), mn.value("drive_realism", json()));
 }
 
 std::string fmt(const std::optional<double>& v, bool integer) {

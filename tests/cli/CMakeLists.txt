@@ -131,3 +131,8 @@ cli_test(cli_run_events 0 "events ok" /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DI
 # as SUMO does: progress 1.000 x and speed distributions within 0.05 m/s.
 cli_test(cli_run_drive_counterfactual 0 "the counterfactual, [0-9.]+ s\\): progress 1\\.00[0-9] x, speed distribution W1 0\\.0[0-4] m/s" ${LGT} run ${SCN}/straight_road/straight_road.sumocfg -p cv --end 200 --drive-share 0.5 --drive-mode follow -q --overwrite -o ${OUT}/drive_counterfactual)
 cli_test(cli_run_drive_no_counterfactual 0 "\\(undriven: no counterfactual run\\)" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --drive-share 0.3 --no-counterfactual -q --overwrite -o ${OUT}/drive_no_counterfactual)
+# lgt compare gates the driven vehicles' realism: the same cars driven in replay mode (placed
+# on their modes, through the queue) collide where follow mode's do not.
+cli_test(cli_run_drive_replay_120 0 "driven by the predictor \\(replay\\)" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 120 --drive-share 0.2 --drive-mode replay -q --overwrite -o ${OUT}/drive_replay_120)
+cli_test(cli_compare_drive_realism 3 "driving \\[driven\\] +cv +collisions/km +0\\.000 +[1-9][0-9.]* .*WORSE" ${LGT} compare ${OUT}/drive_follow ${OUT}/drive_replay_120)
+set_tests_properties(cli_compare_drive_realism PROPERTIES DEPENDS "cli_run_drive_follow;cli_run_drive_replay_120")
