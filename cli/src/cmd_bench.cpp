@@ -29,6 +29,8 @@ struct BenchArgs {
   int reps = 3;
   int threads = 2;
   bool serial = false;
+  double drive_share = 0.0;
+  std::string drive_mode = "follow";
   std::string out;
 };
 
@@ -45,28 +47,48 @@ int bench(const BenchArgs& a) {
   sim::LoopOptions lo;
   lo.scenario = core::scenario_name(cfg);
   lo.pipelined = !a.serial;
+  // With --drive-share: the same closed loop undriven is the first arm (the cost of driving).
+  // Both arms then check forecasts against the lane graph, as lgt run does.
+  const bool driving = a.drive_share > 0.0;
+  if (driving) lo.lane_graph = &graph;
+  const sim::LoopOptions undriven = lo;
+  if (driving) {
+    lo.drive.share = a.drive_share;
+    lo.drive.seed = static_cast<std::uint64_t>(so.seed);
+    sim::drive_mode_from_string(a.drive_mode, &lo.drive.mode);  // CLI11 checked the name
+  }
   const auto fn = [&](const sim::SceneSnapshot& s, const sim::History& h,
                       const std::vector<std::string>& targets) {
     return predictor->predict({&s, &h, &graph, targets});
   };
   std::cerr << "lgt bench: " << lo.scenario << " at scale " << a.scale << ", " << a.end_s
             << " s, predictor " << predictor->name() << ", " << a.reps
-            << " alternating bare/closed-loop repetitions, " << (a.serial ? "serial" : "pipelined")
-            << " loop\n";
-  const auto r =
-      sim::measure_overhead(so, fn, lo, a.reps, [](int rep, const sim::OverheadReport& o) {
-        std::fprintf(stderr, "  rep %d: best bare %.2f s, best closed loop %.2f s\n", rep, o.bare_s,
+            << (driving ? " alternating undriven/driven closed-loop repetitions, "
+                        : " alternating bare/closed-loop repetitions, ")
+            << (a.serial ? "serial" : "pipelined") << " loop\n";
+  const auto r = sim::measure_overhead(
+      so, fn, lo, a.reps,
+      [driving](int rep, const sim::OverheadReport& o) {
+        std::fprintf(stderr, "  rep %d: best %s %.2f s, best %s %.2f s\n", rep,
+                     driving ? "undriven" : "bare", o.bare_s, driving ? "driven" : "closed loop",
                      o.full_s);
-      });
+      },
+      driving ? &undriven : nullptr);
   const auto& f = r.full;
   const double per_vehicle_ms = f.forecasts > 0 ? 1e3 * f.predict_s / f.forecasts : 0.0;
   std::printf("scenario %s, scale %.2f, %.0f s simulated, predictor %s, forecast every 1 s\n",
               lo.scenario.c_str(), a.scale, a.end_s, predictor->name().c_str());
   std::printf("max simultaneous vehicles %zu, forecasts %zu, graded %zu\n", f.max_vehicles,
               f.forecasts, f.metrics.overall.count());
-  std::printf("bare SUMO stepping  %.3f s (best of %d)\n", r.bare_s, r.reps);
-  std::printf("closed loop         %.3f s (best of %d, %s)\n", r.full_s, r.reps,
-              f.pipelined ? "pipelined" : "serial");
+  if (driving) {
+    std::printf("driving %.0f %% of the vehicles (%s), %zu driven\n", 100.0 * a.drive_share,
+                a.drive_mode.c_str(), f.driven.size());
+  }
+  std::printf("%-21s %.3f s (best of %d)\n",
+              driving ? "closed loop, undriven" : "bare SUMO stepping", r.bare_s, r.reps);
+  std::printf("%-21s %.3f s (best of %d, %s)\n", driving ? "closed loop, driven" : "closed loop",
+              r.full_s, r.reps,
+              f.pipelined ? "pipelined" : "serial: driving needs each tick's plans first");
   std::printf(
       "  SUMO step %.3f s (reading states %.3f), history %.3f, predict %.3f "
       "(%.3f ms per vehicle), score %.3f\n",
@@ -77,9 +99,11 @@ int bench(const BenchArgs& a) {
         "%.3f s handing snapshots over and %.3f s waiting for it)\n",
         f.handoff_s, f.stall_s);
   }
-  std::printf("overhead ratio      %.3f  (wall time, the target's measure)\n", r.ratio);
-  std::printf("CPU time            bare %.3f s, closed loop %.3f s, ratio %.3f (all threads)\n",
-              r.bare_cpu_s, r.full_cpu_s, r.cpu_ratio);
+  std::printf("%s %.3f  (wall time%s)\n", driving ? "drive cost ratio   " : "overhead ratio     ",
+              r.ratio, driving ? ": driven / undriven" : ", the target's measure");
+  std::printf("CPU time            %s %.3f s, %s %.3f s, ratio %.3f (all threads)\n",
+              driving ? "undriven" : "bare", r.bare_cpu_s, driving ? "driven" : "closed loop",
+              r.full_cpu_s, r.cpu_ratio);
   if (!a.out.empty()) {
     nlohmann::json j = base_manifest("bench");
     j.update({{"scenario", lo.scenario},
@@ -90,6 +114,9 @@ int bench(const BenchArgs& a) {
               {"bare_s", r.bare_s},
               {"closed_loop_s", r.full_s},
               {"ratio", r.ratio},
+              {"drive_share", a.drive_share},
+              {"drive_mode", driving ? nlohmann::json(a.drive_mode) : nlohmann::json()},
+              {"driven", f.driven.size()},
               {"pipelined", f.pipelined},
               {"bare_cpu_s", r.bare_cpu_s},
               {"closed_loop_cpu_s", r.full_cpu_s},
@@ -136,6 +163,13 @@ void add(CLI::App& app) {
   cmd->add_flag("--serial", opts->serial,
                 "measure the serial loop (everything on the stepping thread) instead of the "
                 "default pipelined one");
+  cmd->add_option("--drive-share", opts->drive_share,
+                  "measure the cost of driving this share of the vehicles instead: the same "
+                  "closed loop undriven and driven alternate (lgt run --drive-share)")
+      ->check(finite_in(0.0, 1.0));
+  cmd->add_option("--drive-mode", opts->drive_mode, "with --drive-share: replay or follow")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"replay", "follow"}));
   cmd->add_option("-o,--out", opts->out, "also write the numbers as JSON to this file");
   cmd->callback([opts] { exit_code() = bench(*opts); });
 }

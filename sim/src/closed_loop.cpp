@@ -417,12 +417,21 @@ nlohmann::json loop_fields(const LoopResult& r) {
 
 OverheadReport measure_overhead(SessionOptions so, const ForecastFn& forecast,
                                 const LoopOptions& options, int reps,
-                                const std::function<void(int, const OverheadReport&)>& on_rep) {
+                                const std::function<void(int, const OverheadReport&)>& on_rep,
+                                const LoopOptions* baseline) {
   if (reps < 1) throw InputError("--reps must be at least 1");
   OverheadReport report;
   report.bare_s = report.full_s = std::numeric_limits<double>::infinity();
   for (int r = 0; r < reps; ++r) {
-    {
+    if (baseline != nullptr) {
+      so.observe = true;
+      Session session(so);
+      const LoopResult base = run_closed_loop(session, forecast, *baseline);
+      if (base.wall_s < report.bare_s) {
+        report.bare_s = base.wall_s;
+        report.bare_cpu_s = base.cpu_s;
+      }
+    } else {
       so.observe = false;
       Session session(so);
       const auto t0 = Clock::now();

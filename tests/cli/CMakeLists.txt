@@ -136,3 +136,5 @@ cli_test(cli_run_drive_no_counterfactual 0 "\\(undriven: no counterfactual run\\
 cli_test(cli_run_drive_replay_120 0 "driven by the predictor \\(replay\\)" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 120 --drive-share 0.2 --drive-mode replay -q --overwrite -o ${OUT}/drive_replay_120)
 cli_test(cli_compare_drive_realism 3 "driving \\[driven\\] +cv +collisions/km +0\\.000 +[1-9][0-9.]* .*WORSE" ${LGT} compare ${OUT}/drive_follow ${OUT}/drive_replay_120)
 set_tests_properties(cli_compare_drive_realism PROPERTIES DEPENDS "cli_run_drive_follow;cli_run_drive_replay_120")
+# The cost of driving (issue 13): undriven and driven closed loops alternate in one process.
+cli_test(cli_bench_drive 0 "driving 20 % of the vehicles \\(follow\\), [1-9][0-9]* driven.*drive cost ratio +[0-9.]+ +\\(wall time: driven / undriven\\)" ${LGT} bench ${SCN}/ci_small/ci_small.sumocfg -p cv --end 60 --reps 1 --scale 1 --drive-share 0.2)

@@ -125,8 +125,12 @@ struct OverheadReport {
   int reps = 0;
   LoopResult full;  // the last closed-loop run (its breakdown)
 };
+// With `baseline`, the first arm of each repetition is that closed loop instead of bare
+// stepping (bare_s is then its time): e.g. the cost of driving vehicles, undriven against
+// driven, as a ratio measured in one process.
 OverheadReport measure_overhead(SessionOptions session_options, const ForecastFn& forecast,
                                 const LoopOptions& options, int reps,
-                                const std::function<void(int, const OverheadReport&)>& on_rep = {});
+                                const std::function<void(int, const OverheadReport&)>& on_rep = {},
+                                const LoopOptions* baseline = nullptr);
 
 }  // namespace lgt::sim
