@@ -11,7 +11,9 @@
 # script can be stopped and started again. Seed 1 of every row runs before any seed 2.
 # Environment: LGT (the binary, default build/cli/lgt), EPOCHS (default 3),
 # KEEP_FRACTION (default 0.06), MAX_MINUTES (per run, default 30), ROWS (default all:
-# full no_rpe_bias no_spd no_local_attention).
+# full no_rpe_bias no_spd no_local_attention), SEEDS (default "1 2"), STORE (default
+# results/lgt_ablation.json: every finished run's metrics are added to it, so the table
+# can hold seeds that were trained on another machine).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 work="${1:-data/lgt-recipe}"
@@ -36,7 +38,7 @@ flags_of() {
 }
 
 rows=(${ROWS:-full no_rpe_bias no_spd no_local_attention})
-for seed in 1 2; do
+for seed in ${SEEDS:-1 2}; do
   for row in "${rows[@]}"; do
     dir="$runs/abl_$row"
     [ "$seed" = 1 ] || dir="${dir}_s$seed"
@@ -54,4 +56,4 @@ for seed in 1 2; do
       --json "$dir/eval.json"
   done
 done
-"$root/scripts/ablation_table.py" "$runs"
+"$root/scripts/ablation_table.py" "$runs" --store "${STORE:-$root/results/lgt_ablation.json}"
