@@ -1,6 +1,7 @@
 #include "lgt/scenarios/manifest.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -45,6 +46,23 @@ std::string display_key(const std::string& pointer) {
   return out;
 }
 
+}  // namespace
+
+std::string torchscript_display_name(const std::string& file) {
+  std::string stem = fs::path(file).stem().string();
+  for (char& c : stem) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.') c = '_';
+  }
+  return "ts_" + (stem.empty() ? std::string("model") : stem);
+}
+
+std::string predictor_argument(const SuiteManifest& m, const std::string& predictor) {
+  const auto it = m.torchscript.find(predictor);
+  return it == m.torchscript.end() ? predictor : kTorchScriptPrefix + it->second;
+}
+
+namespace {
+
 class Checker {
  public:
   Checker(const std::string& text, const std::string& path, const ManifestOptions& options)
@@ -83,7 +101,10 @@ class Checker {
     if (doc.contains("seeds")) out->seeds = seeds(doc["seeds"]);
     if (doc.contains("scales")) out->scales = scales(doc["scales"], "/scales");
     // Bounds that keep every run possible: beyond them each run would fail or never end.
-    if (doc.contains("predictors")) out->predictors = predictors(doc["predictors"]);
+    if (doc.contains("predictors")) {
+      out->predictors = predictors(doc["predictors"]);
+      out->torchscript = torchscript_;
+    }
     if (doc.contains("end_s")) out->end_s = positive(doc["end_s"], "/end_s", 0.0, kMaxEndS);
     if (doc.contains("predict_every_s")) {
       out->predict_every_s = positive(doc["predict_every_s"], "/predict_every_s", kMinPredictEveryS,
@@ -105,6 +126,8 @@ class Checker {
   }
 
  private:
+  std::map<std::string, std::string> torchscript_;  // display name -> .pt file
+
   void add(const std::string& pointer, const std::string& message) {
     problems_.push_back({lines_ ? lines_->line_of(pointer) : 0, pointer, message});
   }
@@ -261,8 +284,30 @@ class Checker {
         add(ptr, "expected a predictor name, got " + type_name(v[i]));
         continue;
       }
-      const std::string p = v[i].get<std::string>();
+      std::string p = v[i].get<std::string>();
       const auto& known = opt_.known_predictors;
+      if (p.rfind(kTorchScriptPrefix, 0) == 0) {
+        // Your own model: named after its file in ids and tables, passed on as the file.
+        const std::string file = p.substr(std::string(kTorchScriptPrefix).size());
+        if (file.empty()) {
+          add(ptr, "torchscript: needs a file, e.g. \"torchscript:models/mine.pt\"");
+          continue;
+        }
+        const fs::path base = path_.empty() ? fs::path() : fs::path(path_).parent_path();
+        const fs::path f = fs::path(file).is_absolute() ? fs::path(file) : base / file;
+        if (opt_.check_files && !fs::is_regular_file(f)) {
+          add(ptr, "TorchScript file not found: " + f.string());
+          continue;
+        }
+        p = torchscript_display_name(file);
+        if (std::find(out.begin(), out.end(), p) != out.end()) {
+          add(ptr, "two TorchScript models are both named '" + p + "' (by their file names)");
+          continue;
+        }
+        out.push_back(p);
+        torchscript_[p] = fs::absolute(f).lexically_normal().string();
+        continue;
+      }
       if (!known.empty() && std::find(known.begin(), known.end(), p) == known.end()) {
         add(ptr, "unknown predictor '" + p + "' (choose " + join(known) + ")");
       } else if (std::find(out.begin(), out.end(), p) != out.end()) {

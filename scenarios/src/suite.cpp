@@ -140,7 +140,7 @@ std::vector<std::string> run_arguments(const SuiteManifest& m, const RunSpec& r,
   char scale[32];
   std::snprintf(scale, sizeof(scale), "%.17g", r.scale);
   std::vector<std::string> a = {"run",     r.sumocfg,
-                                "-p",      r.predictor,
+                                "-p",      predictor_argument(m, r.predictor),
                                 "-s",      std::to_string(r.seed),
                                 "--scale", scale,
                                 "-j",      std::to_string(threads),
@@ -166,6 +166,15 @@ std::vector<std::string> run_arguments(const SuiteManifest& m, const RunSpec& r,
 }
 
 namespace {
+// The run's predictor: the manifest's name, or for a TorchScript entry "torchscript" with
+// the manifest's file as its model.
+bool same_predictor(const json& man, const SuiteManifest& m, const RunSpec& r) {
+  const auto it = m.torchscript.find(r.predictor);
+  if (it == m.torchscript.end()) return man.value("predictor", std::string()) == r.predictor;
+  return man.value("predictor", std::string()) == "torchscript" &&
+         man.value("model", std::string()) == it->second;
+}
+
 // The run had the manifest's events file for its scenario, or none when it has none.
 bool same_events(const json& metrics, const SuiteManifest& m, const RunSpec& r) {
   const auto it = m.events.find(r.scenario);
@@ -189,7 +198,7 @@ bool is_finished_run(const json& metrics, const SuiteManifest& m, const RunSpec&
   const std::string sumocfg = std::filesystem::absolute(r.sumocfg).lexically_normal().string();
   const json end_s = m.end_s ? json(*m.end_s) : json(nullptr);
   return same("command", "run") && same("sumocfg", sumocfg) && same("seed", r.seed) &&
-         same("scale", r.scale) && same("predictor", r.predictor) && same("end_s", end_s) &&
+         same("scale", r.scale) && same_predictor(man, m, r) && same("end_s", end_s) &&
          same("predict_every_s", m.predict_every_s.value_or(1.0)) &&
          // A run manifest without drive settings drove nothing, in replay mode.
          man.value("drive_share", 0.0) == m.drive_share.value_or(0.0) &&

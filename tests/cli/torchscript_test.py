@@ -10,6 +10,8 @@ exported here from Python (Debian's python3-torch; exit 77 = skipped without it)
    the highest score).
 4. Contract violations are one error line and exit 2: the wrong output shape (naming the
    tensor and the expected shape), non-finite values, a file that is no module.
+5. A suite manifest takes "torchscript:FILE" (relative to the manifest): the runs and the
+   summary name it ts_<stem>, its metrics are cv's, and --resume keeps its runs.
 """
 import json
 import os
@@ -112,6 +114,24 @@ with open(ev) as f:
 a, b = preds["cv"]["overall"], preds["torchscript:" + os.path.join(out, "cv.pt")]["overall"]
 assert a["count"] == b["count"] > 0 and abs(a["min_fde6"] - b["min_fde6"]) < 1e-5, (a, b)
 print("ok: lgt eval -p torchscript:cv.pt = cv on %d samples" % a["count"])
+
+# lgt suite: the module beside the built-in cv, named after its file.
+with open(os.path.join(out, "suite.json"), "w") as f:
+    json.dump({"name": "ts", "scenarios": [os.path.abspath(cfg)], "seeds": [1],
+               "predictors": ["cv", "torchscript:cv.pt"], "end_s": 40}, f)
+suite = os.path.join(out, "suite")
+for extra in ([], ["--resume"]):
+    p = subprocess.run([lgt, "suite", os.path.join(out, "suite.json"), "-j", "2", "-o", suite]
+                       + extra, capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, (extra, p.stderr[-2000:])
+assert "2 of 2 runs already finished" in p.stderr, p.stderr[-2000:]
+with open(os.path.join(suite, "summary.json")) as f:
+    overall = json.load(f)["overall"]
+assert set(overall) == {"cv", "ts_cv"}, sorted(overall)
+assert overall["cv"]["count"] == overall["ts_cv"]["count"] > 0
+assert abs(overall["cv"]["min_fde6"] - overall["ts_cv"]["min_fde6"]) < 1e-5, overall
+print("ok: lgt suite with torchscript:cv.pt: ts_cv = cv on %d forecasts, resumed"
+      % overall["cv"]["count"])
 
 err = run("torchscript:" + os.path.join(out, "wrong.pt"), "ts_wrong", expect=2)
 assert "trajectories have shape [" in err and "expected [B, K, 60, 2]" in err, err

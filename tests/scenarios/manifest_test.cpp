@@ -304,3 +304,30 @@ TEST(Manifest, EventsFilesReachTheirScenariosRuns) {
                 .key,
             "/events");
 }
+
+// Issue 14: "torchscript:FILE" predictors are named ts_<stem>, passed on as the absolute
+// file, and a missing file, an empty one or two files of one stem are problems.
+TEST(Manifest, TorchScriptEntriesAreNamedAfterTheirFile) {
+  const std::string events = std::string(LGT_SOURCE_DIR) + "/scenarios/default/events.json";
+  const std::string text = R"({"name": "ts", "scenarios": ["ci_small"], "seeds": [1],
+    "predictors": ["cv", "torchscript:)" +
+                           events + R"("]})";
+  const sc::SuiteManifest m = sc::parse_manifest(text, "suite.json", options());
+  ASSERT_EQ(m.predictors, (std::vector<std::string>{"cv", "ts_events"}));
+  EXPECT_EQ(sc::predictor_argument(m, "cv"), "cv");
+  EXPECT_EQ(sc::predictor_argument(m, "ts_events"), "torchscript:" + events);
+  EXPECT_EQ(sc::plan_runs(m).at(1).id, "ci_small-ts_events-s1-x1");
+  EXPECT_EQ(sc::torchscript_display_name("dir/my model-v2.pt"), "ts_my_model_v2");
+
+  const auto ps = problems(R"({"name": "ts", "scenarios": ["ci_small"], "seeds": [1],
+    "predictors": ["torchscript:", "torchscript:nowhere/x.pt",
+                   "torchscript:)" +
+                           events + R"(", "torchscript:)" + events + R"("]})");
+  ASSERT_EQ(ps.size(), 3u);
+  EXPECT_EQ(ps[0].key, "/predictors/0");
+  EXPECT_NE(ps[0].message.find("needs a file"), std::string::npos) << ps[0].message;
+  EXPECT_EQ(ps[1].key, "/predictors/1");
+  EXPECT_NE(ps[1].message.find("TorchScript file not found"), std::string::npos);
+  EXPECT_EQ(ps[2].key, "/predictors/3");
+  EXPECT_NE(ps[2].message.find("both named 'ts_events'"), std::string::npos) << ps[2].message;
+}

@@ -6,7 +6,9 @@
 //     "scenarios": ["default", "my/net.sumocfg"],
 //     "seeds": [1, 2],                          // SUMO seeds, integers >= 0
 //     "scales": [1],                            // optional (default [1]): scales in (0, 100]
-//     "predictors": ["lane", "cv"],
+//     "predictors": ["lane", "cv", "torchscript:models/mine.pt"],   // your own model: named
+//                                               //   ts_<file stem> in ids and tables, the
+//                                               //   file relative to the manifest's folder
 //     "end_s": 120,                             // optional: stop each run after this (s),
 //                                               //   at most 1e7
 //     "predict_every_s": 1.0,                   // optional: seconds between prediction ticks,
@@ -58,7 +60,16 @@ struct SuiteManifest {
   std::optional<double> drive_share;
   std::optional<std::string> drive_mode;      // "replay" or "follow"
   std::map<std::string, std::string> events;  // scenario name -> events file (resolved)
+  // TorchScript entries of `predictors`: display name (ts_<stem>) -> absolute .pt path.
+  std::map<std::string, std::string> torchscript;
 };
+
+inline constexpr const char* kTorchScriptPrefix = "torchscript:";
+// "ts_mine" for "models/mine.pt" (characters other than letters, digits, '_' and '.' -> '_').
+std::string torchscript_display_name(const std::string& file);
+// What `lgt run -p` gets for one of the manifest's predictors: the name itself, or
+// "torchscript:<absolute file>" for a TorchScript entry.
+std::string predictor_argument(const SuiteManifest& m, const std::string& predictor);
 
 struct ManifestOptions {
   std::string bundled_dir;                    // folder of the bundled scenarios
