@@ -38,7 +38,8 @@ std::string exact(double v) {
   return buf;
 }
 
-void logf(std::FILE* log, const char* fmt, auto... args) {
+template <typename... Args>
+void log_line(std::FILE* log, const char* fmt, Args... args) {
   if (log == nullptr) return;
   std::fprintf(log, fmt, args...);
   std::fflush(log);
@@ -73,8 +74,8 @@ CollectReport collect_on_slurm(const CollectRequest& r, const std::vector<ShardP
     const std::string base = (fs::path(so.work_dir) / p.path.stem()).string();
     jobs.push_back({shard_arguments(r, p), base + ".out", base + ".err"});
   }
-  logf(r.log, "lgt collect: %zu shards as one Slurm array job -> %s\n", plan.size(),
-       r.out.string().c_str());
+  log_line(r.log, "lgt collect: %zu shards as one Slurm array job -> %s\n", plan.size(),
+           r.out.string().c_str());
   CollectReport report;
   report.shards = plan.size();
   std::size_t done = 0;
@@ -84,12 +85,13 @@ CollectReport collect_on_slurm(const CollectRequest& r, const std::vector<ShardP
       ++report.failed;
       const std::string why =
           jr.error.empty() ? "exit code " + std::to_string(jr.exit_code) : jr.error;
-      logf(r.log, "FAILED %s (%s); last lines of %s:\n%s", plan[i].path.string().c_str(),
-           why.c_str(), jobs[i].stderr_path.c_str(), tail_of_file(jobs[i].stderr_path, 8).c_str());
+      log_line(r.log, "FAILED %s (%s); last lines of %s:\n%s", plan[i].path.string().c_str(),
+               why.c_str(), jobs[i].stderr_path.c_str(),
+               tail_of_file(jobs[i].stderr_path, 8).c_str());
     }
-    logf(r.log, "[%zu/%zu shards done, %zu failed] %s %s (%.1f s)\n", done, plan.size(),
-         report.failed, jr.ok() ? "ok" : "FAILED", plan[i].path.filename().string().c_str(),
-         jr.wall_s);
+    log_line(r.log, "[%zu/%zu shards done, %zu failed] %s %s (%.1f s)\n", done, plan.size(),
+             report.failed, jr.ok() ? "ok" : "FAILED", plan[i].path.filename().string().c_str(),
+             jr.wall_s);
   };
   const auto results =
       run_jobs_slurm(self_executable(), jobs, r.slurm_jobs, on_done, r.stop, {}, so);
@@ -164,7 +166,7 @@ CollectReport collect_dataset(const CollectRequest& r) {
   std::size_t skipped = 0;
   for (auto& p : plan_shards(r)) {
     if (r.skip_existing && fs::exists(p.path)) {
-      logf(r.log, "collect: %s exists, skipped\n", p.path.string().c_str());
+      log_line(r.log, "collect: %s exists, skipped\n", p.path.string().c_str());
       ++skipped;
       continue;
     }
@@ -189,11 +191,11 @@ CollectReport collect_dataset(const CollectRequest& r) {
     const predictor::CollectRunResult run = collect_shard(r, p);
     report.samples += run.samples.size();
     report.dropped += run.dropped;
-    logf(r.log,
-         "collect: %s: %zu samples (%zu dropped: vehicle left / teleported before 6 s), %.0f s "
-         "elapsed\n",
-         p.path.string().c_str(), run.samples.size(), run.dropped,
-         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
+    log_line(r.log,
+             "collect: %s: %zu samples (%zu dropped: vehicle left / teleported before 6 s), %.0f s "
+             "elapsed\n",
+             p.path.string().c_str(), run.samples.size(), run.dropped,
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
   }
   return report;
 }
