@@ -27,28 +27,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void print_summary(const MapArgs& a, const maps::LaneGraph& g, double build_s, double write_s) {
-  const maps::LaneGraphSummary s = maps::summarize(g);
-  const maps::LaneGraphOptions& o = g.options();
-  std::printf("lgt map: %s -> %s\n", a.net.c_str(),
-              a.out.empty() ? "(not written)" : a.out.c_str());
-  std::printf("  segments            %zu (cut from %zu SUMO lanes; %zu internal segments)\n",
-              s.segments, s.sumo_lanes, s.internal_segments);
-  std::printf("  lane types          vehicle %zu, bus %zu, bike %zu segments\n", s.vehicle, s.bus,
-              s.bike);
-  std::printf("  lane-change limits  %zu SUMO lanes may not change to a neighbour\n",
-              s.lanes_with_change_prohibition);
-  std::printf("  dead ends           %zu segments without successors\n", s.dead_ends);
-  std::printf("  components          %zu (connected by successor and neighbour links)\n",
-              s.components);
-  std::printf("  bounds              x %.1f .. %.1f m, y %.1f .. %.1f m%s\n", s.min.x(), s.max.x(),
-              s.min.y(), s.max.y(), g.lefthand() ? " (lefthand net)" : "");
-  std::printf("  options             segments <= %g m, %d centerline points, SPD cap %d hops\n",
-              o.max_segment_length_m, o.centerline_points, o.spd_cap);
-  std::printf("  time                %.3f s (build %.3f s, write %.3f s)\n", build_s + write_s,
-              build_s, write_s);
-}
-
 // Output paths that can never be written, refused before the network is converted.
 void check_output_file(const std::string& option, const std::string& path) {
   if (!path.empty() && std::filesystem::is_directory(path)) {
@@ -73,7 +51,7 @@ int run(const MapArgs& a) {
     maps::write_av2_json(graph, a.out);
   }
   const double write_s = seconds_since(t1);
-  print_summary(a, graph, build_s, write_s);
+  maps::print_summary(stdout, a.net, a.out, graph, build_s, write_s);
   if (!a.png.empty()) {
     const auto t2 = std::chrono::steady_clock::now();
     render::render_map_png(graph, a.png, a.png_size);

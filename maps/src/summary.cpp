@@ -1,5 +1,6 @@
 #include "lgt/maps/summary.h"
 
+#include <cstdio>
 #include <numeric>
 #include <unordered_set>
 
@@ -52,6 +53,30 @@ LaneGraphSummary summarize(const LaneGraph& graph) {
   }
   std::tie(out.min, out.max) = graph.bounds();
   return out;
+}
+
+void print_summary(std::FILE* out, const std::string& net, const std::string& written,
+                   const LaneGraph& g, double build_s, double write_s) {
+  const LaneGraphSummary s = summarize(g);
+  const LaneGraphOptions& o = g.options();
+  std::fprintf(out, "lgt map: %s -> %s\n", net.c_str(),
+               written.empty() ? "(not written)" : written.c_str());
+  std::fprintf(out, "  segments            %zu (cut from %zu SUMO lanes; %zu internal segments)\n",
+               s.segments, s.sumo_lanes, s.internal_segments);
+  std::fprintf(out, "  lane types          vehicle %zu, bus %zu, bike %zu segments\n", s.vehicle,
+               s.bus, s.bike);
+  std::fprintf(out, "  lane-change limits  %zu SUMO lanes may not change to a neighbour\n",
+               s.lanes_with_change_prohibition);
+  std::fprintf(out, "  dead ends           %zu segments without successors\n", s.dead_ends);
+  std::fprintf(out, "  components          %zu (connected by successor and neighbour links)\n",
+               s.components);
+  std::fprintf(out, "  bounds              x %.1f .. %.1f m, y %.1f .. %.1f m%s\n", s.min.x(),
+               s.max.x(), s.min.y(), s.max.y(), g.lefthand() ? " (lefthand net)" : "");
+  std::fprintf(out,
+               "  options             segments <= %g m, %d centerline points, SPD cap %d hops\n",
+               o.max_segment_length_m, o.centerline_points, o.spd_cap);
+  std::fprintf(out, "  time                %.3f s (build %.3f s, write %.3f s)\n",
+               build_s + write_s, build_s, write_s);
 }
 
 }  // namespace lgt::maps

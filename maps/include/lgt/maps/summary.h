@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdio>
+#include <string>
 
 #include "lgt/maps/lane_graph.h"
 
@@ -20,5 +22,10 @@ struct LaneGraphSummary {
 };
 
 LaneGraphSummary summarize(const LaneGraph& graph);
+
+// The summary `lgt map` prints: `net` converted to `written` ("" = not written), the counts
+// above, the graph's options and the build and write times.
+void print_summary(std::FILE* out, const std::string& net, const std::string& written,
+                   const LaneGraph& graph, double build_s, double write_s);
 
 }  // namespace lgt::maps
