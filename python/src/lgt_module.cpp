@@ -18,6 +18,7 @@
 #include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
 #include "lgt/predictor/batch.h"
+#include "lgt/predictor/factory.h"
 #include "lgt/predictor/features.h"
 #include "lgt/predictor/predictor.h"
 #include "lgt/sim/closed_loop.h"
@@ -239,18 +240,14 @@ std::string run(const std::string& sumocfg, py::object predictor, int seed, doub
   std::unique_ptr<lp::Predictor> builtin;
   std::optional<CallablePredictor> callable;
   if (py::isinstance<py::str>(predictor)) {
-    const std::string name = predictor.cast<std::string>();
-    if (name == "cv") {
-      builtin = lp::make_constant_velocity();
-    } else if (name == "lane") {
-      builtin = lp::make_lane_following();
-    } else {
-      throw lgt::InputError("run: predictor '" + name + "': give cv, lane or a callable");
-    }
+    // The CLI's names: cv, lane, lgt, torchscript:FILE (the last two load liblgt_torch.so,
+    // found through LGT_TORCH_LIBRARY when the package is used outside the build tree).
+    builtin = lp::make_predictor(predictor.cast<std::string>(), "", 1);
   } else if (py::isinstance<py::function>(predictor)) {
     callable.emplace(predictor.cast<py::function>());
   } else {
-    throw lgt::InputError("run: predictor must be 'cv', 'lane' or a callable");
+    throw lgt::InputError(
+        "run: predictor must be a name ('cv', 'lane', 'lgt', 'torchscript:FILE') or a callable");
   }
   lgt::sim::LoopOptions lo;
   lo.scenario = std::filesystem::path(sumocfg).stem().string();
