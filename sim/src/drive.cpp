@@ -89,34 +89,38 @@ void DriveController::set_lane_graph(const maps::LaneGraph* graph) {
   realism_.off_road_checked = meter_->off_road_checked();
 }
 
-const DriveRealism& DriveController::realism() const {
+DriveRealism DriveController::realism() const {
+  DriveRealism r = realism_;
   if (meter_) {
-    realism_.driven = meter_->group(0);
-    realism_.sumo = meter_->group(1);
+    r.driven = meter_->group(0);
+    r.sumo = meter_->group(1);
   }
-  return realism_;
+  return r;
 }
 
 void DriveController::measure(const SceneSnapshot& s) {
   if (!meter_) set_lane_graph(nullptr);
   meter_->measure(s, [this](const std::string& id, double) { return plans_.count(id) ? 0 : 1; });
   // The spans of the driven group's steps: (previous step, this step] of a vehicle planned
-  // at both, joined into stretches.
-  std::unordered_map<std::string, double> now;
+  // at both, joined into stretches. driven_at_ is updated in place, as the meter's states.
+  for (const std::string& id : s.teleported) driven_at_.erase(id);  // a jump: a new stretch
   for (const VehicleState& v : s.vehicles) {
     if (plans_.count(v.id) == 0) continue;
-    now[v.id] = s.time_s;
-    const auto prev = driven_at_.find(v.id);
-    if (prev == driven_at_.end() || !(s.time_s > prev->second)) continue;
-    auto& spans = spans_[v.id];
-    if (!spans.empty() && spans.back().second == prev->second) {
-      spans.back().second = s.time_s;
-    } else {
-      spans.emplace_back(prev->second, s.time_s);
+    auto [prev, first] = driven_at_.try_emplace(v.id, s.time_s);
+    if (!first && s.time_s > prev->second) {
+      auto& spans = spans_[v.id];
+      if (!spans.empty() && spans.back().second == prev->second) {
+        spans.back().second = s.time_s;
+      } else {
+        spans.emplace_back(prev->second, s.time_s);
+      }
     }
+    prev->second = s.time_s;
   }
-  for (const std::string& id : s.teleported) now.erase(id);
-  driven_at_ = std::move(now);
+  // Vehicles not planned in this snapshot (gone, or given back to SUMO) end their stretch.
+  for (auto it = driven_at_.begin(); it != driven_at_.end();) {
+    it = it->second == s.time_s ? std::next(it) : driven_at_.erase(it);
+  }
 }
 
 void DriveController::on_step(const SceneSnapshot& snapshot) {

@@ -91,9 +91,14 @@ void MotionMeter::measure(const SceneSnapshot& s, const GroupOf& group_of) {
             std::clamp(static_cast<int>(std::floor((*accel - kAccelLowMps2) / kAccelBinMps2)), 0,
                        kAccelBins - 1))]++;
         if (!cells_built) {
-          cells_.clear();
+          // Only the cells filled last step are emptied; their storage is kept.
+          for (const std::int64_t key : filled_) cells_[key].clear();
+          filled_.clear();
           for (const VehicleState& o : s.vehicles) {
-            cells_[cell_key(cell_of(o.center_m.x()), cell_of(o.center_m.y()))].push_back(&o);
+            const std::int64_t key = cell_key(cell_of(o.center_m.x()), cell_of(o.center_m.y()));
+            auto& cell = cells_[key];
+            if (cell.empty()) filled_.push_back(key);
+            cell.push_back(&o);
           }
           cells_built = true;
         }

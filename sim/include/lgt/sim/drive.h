@@ -116,7 +116,7 @@ class DriveController : public LoopObserver {
   void drive(Session& session);
 
   const DriveCounts& counts() const { return counts_; }
-  const DriveRealism& realism() const;
+  DriveRealism realism() const;
   // When each vehicle was driven (the driven group's steps), for measure_undriven.
   const DrivenSpans& driven_spans() const { return spans_; }
   // The graph the off-road check of the motion summaries uses (not owned; null: none).
@@ -143,7 +143,7 @@ class DriveController : public LoopObserver {
   std::optional<MotionMeter> meter_;  // group 0 = driven, 1 = SUMO's
   DrivenSpans spans_;
   std::unordered_map<std::string, double> driven_at_;  // planned vehicles: the last step's time
-  mutable DriveRealism realism_;
+  DriveRealism realism_;  // the limits and the off-road flag; the summaries are the meter's
   void measure(const SceneSnapshot& snapshot);
 };
 

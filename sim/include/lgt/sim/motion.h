@@ -9,6 +9,7 @@
 #include <array>
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -111,6 +112,7 @@ class MotionMeter {
   std::unordered_map<std::string, Last> last_;
   // Vehicles per 25 m cell for the leader search of time_to_collision.
   std::unordered_map<std::int64_t, std::vector<const VehicleState*>> cells_;
+  std::vector<std::int64_t> filled_;  // the cells holding vehicles of the current snapshot
   std::vector<const VehicleState*> near_;
 };
 
