@@ -412,18 +412,13 @@ void print_run_summary(std::ostream& out, std::ostream& err, const RunOutcome& o
         }
         return std::string(buf);
       };
-      char buf[256];
-      std::snprintf(buf, sizeof(buf), "%.3f",
-                    dr.undriven->km > 0 ? dr.driven.km / dr.undriven->km : NAN);
+      const sim::UndrivenComparison c = sim::compare_to_undriven(dr.driven, *dr.undriven);
+      char ratio[32] = "-";
+      if (c.progress_ratio) std::snprintf(ratio, sizeof(ratio), "%.3f", *c.progress_ratio);
       out << "  driven against the same vehicles undriven (the counterfactual, " << std::fixed
-          << std::setprecision(1) << o.counterfactual_wall_s << " s): progress " << buf
-          << " x, speed distribution W1 "
-          << w(sim::wasserstein1(dr.driven.speed_hist, dr.undriven->speed_hist, sim::kSpeedBinMps),
-               "m/s")
-          << ", acceleration W1 "
-          << w(sim::wasserstein1(dr.driven.accel_hist, dr.undriven->accel_hist, sim::kAccelBinMps2),
-               "m/s2")
-          << "\n";
+          << std::setprecision(1) << o.counterfactual_wall_s << " s): progress " << ratio
+          << " x, speed distribution W1 " << w(c.speed_w1_mps, "m/s") << ", acceleration W1 "
+          << w(c.accel_w1_mps2, "m/s2") << "\n";
       out.unsetf(std::ios::fixed);
     } else {
       out << "  (undriven: no counterfactual run" << (r.stopped ? ", the run was interrupted" : "")

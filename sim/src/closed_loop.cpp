@@ -375,10 +375,10 @@ nlohmann::json to_json(const LoopResult& r) {
     const MotionSummary& d = r.drive_realism.driven;
     j["drive_realism"]["undriven"] = u ? to_json(*u) : nlohmann::json();
     if (u) {
-      j["drive_realism"]["against_undriven"] = {
-          {"progress_ratio", u->km > 0.0 ? nlohmann::json(d.km / u->km) : nlohmann::json()},
-          {"speed_w1_mps", or_null(wasserstein1(d.speed_hist, u->speed_hist, kSpeedBinMps))},
-          {"accel_w1_mps2", or_null(wasserstein1(d.accel_hist, u->accel_hist, kAccelBinMps2))}};
+      const UndrivenComparison c = compare_to_undriven(d, *u);
+      j["drive_realism"]["against_undriven"] = {{"progress_ratio", or_null(c.progress_ratio)},
+                                                {"speed_w1_mps", or_null(c.speed_w1_mps)},
+                                                {"accel_w1_mps2", or_null(c.accel_w1_mps2)}};
     }
   }
   return j;

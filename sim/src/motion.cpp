@@ -128,6 +128,14 @@ void MotionMeter::measure(const SceneSnapshot& s, const GroupOf& group_of) {
   }
 }
 
+UndrivenComparison compare_to_undriven(const MotionSummary& d, const MotionSummary& u) {
+  UndrivenComparison c;
+  if (u.km > 0.0) c.progress_ratio = d.km / u.km;
+  c.speed_w1_mps = wasserstein1(d.speed_hist, u.speed_hist, kSpeedBinMps);
+  c.accel_w1_mps2 = wasserstein1(d.accel_hist, u.accel_hist, kAccelBinMps2);
+  return c;
+}
+
 std::optional<MotionSummary> measure_undriven(Session& session, const DrivenSpans& spans,
                                               const std::vector<StepHook*>& hooks,
                                               double accel_limit_mps2, const maps::LaneGraph* graph,

@@ -84,6 +84,14 @@ std::optional<double> wasserstein1(const std::array<std::size_t, N>& a,
   return w;
 }
 
+// Driven vehicles against themselves undriven (the counterfactual): distance driven over
+// distance undriven, and the earth mover's distances of the speed and acceleration
+// histograms. Each nullopt when a side has nothing to compare.
+struct UndrivenComparison {
+  std::optional<double> progress_ratio, speed_w1_mps, accel_w1_mps2;
+};
+UndrivenComparison compare_to_undriven(const MotionSummary& driven, const MotionSummary& undriven);
+
 // Measures the steps of the vehicles of every snapshot into the group summaries.
 class MotionMeter {
  public:
