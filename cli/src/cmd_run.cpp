@@ -46,14 +46,15 @@ struct RunArgs {
   std::string snapshot_view = "target";
   std::string animate;  // vehicle id: its forecasts over time as an animation
   std::string animate_format = "gif";
-  std::string events;  // scripted events file
+  std::string events;               // scripted events file
+  std::size_t snapshot_events = 0;  // pictures per scripted event
 };
 
 // Any snapshot option asks for snapshots.
 bool wants_snapshots(const RunArgs& a) {
   const auto& p = a.snapshot_policy;
   return a.snapshots || !a.animate.empty() || p.every_s > 0.0 || p.worst_k > 0 || p.misses_only ||
-         !p.vehicle_id.empty();
+         !p.vehicle_id.empty() || a.snapshot_events > 0;
 }
 
 scenarios::RunRequest request_of(const RunArgs& a, const std::atomic<int>& stop) {
@@ -81,9 +82,13 @@ scenarios::RunRequest request_of(const RunArgs& a, const std::atomic<int>& stop)
         a.snapshot_view == "scene" ? render::ViewKind::kScene : render::ViewKind::kTarget;
     s.animate = a.animate;
     s.animate_format = a.animate_format;
+    s.at_events = a.snapshot_events;
     rq.snapshots = s;
   }
   rq.events_file = a.events;
+  if (a.snapshot_events > 0 && a.events.empty()) {
+    throw InputError("--snapshot-events: pictures at scripted events need --events FILE");
+  }
   rq.manifest_base = base_manifest("run");
   rq.stop = &stop;
   rq.progress = !a.quiet;
@@ -213,6 +218,11 @@ void add(CLI::App& app) {
   cmd->add_option("--snapshot-vehicle", opts->snapshot_policy.vehicle_id,
                   "only this vehicle's forecasts")
       ->group(snap);
+  cmd->add_option("--snapshot-events", opts->snapshot_events,
+                  "pictures of the forecasts of the N vehicles nearest each scripted event\n"
+                  "(--events; within its radius) at the tick it starts, titled with the event")
+      ->group(snap)
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--snapshot-size", opts->snapshot_size, "picture size in pixels")
       ->capture_default_str()
       ->check(CLI::Range(16, 8192))

@@ -323,6 +323,7 @@ bool SnapshotSelector::tick_selected(double t0_s) {
 }
 
 bool SnapshotSelector::qualifies(const std::string& vehicle_id, double t0_s) {
+  if (!policy_.enabled) return false;
   if (!policy_.vehicle_id.empty() && vehicle_id != policy_.vehicle_id) return false;
   return tick_selected(t0_s);
 }

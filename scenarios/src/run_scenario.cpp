@@ -125,7 +125,11 @@ render::SnapshotPolicy effective_policy(const SnapshotRequest& s) {
   render::SnapshotPolicy p = s.policy;
   if (!s.animate.empty()) p.vehicle_id = s.animate;
   if (p.every_s <= 0.0 && p.worst_k == 0 && !p.misses_only && p.vehicle_id.empty()) {
-    p.worst_k = 12;
+    if (s.at_events > 0) {
+      p.enabled = false;
+    } else {
+      p.worst_k = 12;
+    }
   }
   return p;
 }
@@ -226,6 +230,7 @@ RunOutcome ScenarioRun::run(const fs::path& dir) {
   if (events) {
     lo.observers.push_back(&*events);
     lo.step_hooks.push_back(&*events);
+    if (snapshots) snapshots->picture_events(&*events, rq.snapshots->at_events);
   }
   const auto forecast = [&](const sim::SceneSnapshot& s, const sim::History& h,
                             const std::vector<std::string>& targets) {

@@ -190,6 +190,13 @@ void EventScript::fire(Session& session, std::size_t i, double now) {
       session.set_demand_scale(s.old_scale * e.factor);
       break;
   }
+  const std::lock_guard<std::mutex> lock(fired_mutex_);
+  fired_.push_back({i, e.name, now, s.place});
+}
+
+std::vector<FiredEvent> EventScript::fired_so_far() const {
+  const std::lock_guard<std::mutex> lock(fired_mutex_);
+  return fired_;
 }
 
 void EventScript::finish(Session& session, std::size_t i, double now) {

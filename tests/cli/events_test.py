@@ -8,7 +8,8 @@
    constant speed again. Expected recovery, from the physics of the scenario: 20/7.5 =
    2.7 s to stop + 10 s standing + 20/2.6 = 7.7 s back to 20 m/s = 20.4 s for cv.5, the
    follower a few seconds later; the test allows 15-32 s.
-2. The same run twice gives the same events section (determinism).
+2. The same run twice gives the same events section (determinism); --snapshot-events 1
+   pictures the braking car's own forecast at the tick the brake starts, and nothing else.
 3. The bundled example for the default scenario runs (brake, lane closure, signals off).
 4. Bad events files: exit 2 and one line naming file:line and the id or key.
 """
@@ -46,7 +47,8 @@ brake = write("brake.json", json.dumps({"radius_m": 250, "window_s": 30, "events
 runs = []
 for i in range(2):
     d = os.path.join(out, f"brake{i}")
-    p = run(["run", road, "-p", "cv", "--end", "170", "--events", brake, "-q", "-o", d])
+    pictures = ["--snapshot-events", "1"] if i == 0 else []
+    p = run(["run", road, "-p", "cv", "--end", "170", "--events", brake, "-q", "-o", d, *pictures])
     runs.append(json.load(open(os.path.join(d, "metrics.json")))["events"])
 ev = runs[0]["list"][0]
 print(f"brake: start {ev['start_s']} end {ev['end_s']} before {ev['before']} "
@@ -63,6 +65,12 @@ png = [f for f in os.listdir(os.path.join(out, "brake0", "events")) if f.endswit
 assert png == ["1-brake_cv_5.png"], png
 assert "events (forecasts within 250 m" in p.stdout and "brake cv.5" in p.stdout, p.stdout
 assert runs[0] == runs[1], "the same run twice gave different events sections"
+shots = sorted(os.listdir(os.path.join(out, "brake0", "snapshots")))
+assert shots == ["cv.5_80.0.png", "index.html", "index.json", "index.md"], shots
+assert not os.path.exists(os.path.join(out, "brake1", "snapshots"))
+p = run(["run", road, "-p", "cv", "--end", "20", "--snapshot-events", "2", "-q", "-o",
+         os.path.join(out, "no-events")], code=2)
+assert "--snapshot-events: pictures at scripted events need --events FILE" in p.stderr, p.stderr
 
 # The bundled example on the default scenario.
 default_events = os.path.join(scn, "default", "events.json")

@@ -1,5 +1,6 @@
 #include "lgt/render/snapshot_taker.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -22,14 +23,48 @@ SnapshotTaker::SnapshotTaker(const std::filesystem::path& run_dir, const maps::L
                              SnapshotPolicy policy, SnapshotOptions options)
     : selector_(std::move(policy)), writer_(run_dir, std::move(options), graph) {}
 
+void SnapshotTaker::picture_events(const sim::EventScript* events, std::size_t per_event) {
+  events_ = events;
+  per_event_ = per_event;
+}
+
+std::unordered_map<std::string, std::string> SnapshotTaker::event_picks(
+    const std::vector<sim::Forecast>& forecasts, const sim::SceneSnapshot& s) {
+  std::unordered_map<std::string, std::string> picks;
+  if (!events_ || per_event_ == 0) return picks;
+  const auto fired = events_->fired_so_far();
+  const double radius = events_->settings().radius_m;
+  for (; events_pictured_ < fired.size(); ++events_pictured_) {
+    const auto& e = fired[events_pictured_];
+    if (e.start_s > s.time_s + 1e-6) break;  // not yet: fired after this tick's state
+    if (!e.place_m) continue;
+    std::vector<std::pair<double, const std::string*>> near;
+    for (const auto& f : forecasts) {
+      for (const auto& v : s.vehicles) {
+        if (v.id != f.vehicle_id) continue;
+        const double d = (v.center_m - *e.place_m).norm();
+        if (d <= radius) near.emplace_back(d, &f.vehicle_id);
+        break;
+      }
+    }
+    std::sort(near.begin(), near.end());
+    if (near.size() > per_event_) near.resize(per_event_);
+    for (const auto& [d, id] : near) picks.emplace(key(*id, s.time_s), e.name);
+  }
+  return picks;
+}
+
 void SnapshotTaker::on_forecasts(const std::vector<sim::Forecast>& forecasts,
                                  const sim::SceneSnapshot& s, const sim::History& h) {
   const Timer t(seconds_);
   drop_ungraded(s.time_s);
   std::shared_ptr<const std::vector<sim::VehicleState>> vehicles;
   std::shared_ptr<std::vector<std::string>> driven;
+  auto picks = event_picks(forecasts, s);
   for (const auto& f : forecasts) {
-    if (!selector_.wants(f.vehicle_id, f.time_s)) continue;
+    const bool wanted = selector_.wants(f.vehicle_id, f.time_s);
+    const auto pick = picks.find(key(f.vehicle_id, f.time_s));
+    if (!wanted && pick == picks.end()) continue;
     if (!vehicles) {
       vehicles = std::make_shared<const std::vector<sim::VehicleState>>(s.vehicles);
       driven = std::make_shared<std::vector<std::string>>();
@@ -38,7 +73,13 @@ void SnapshotTaker::on_forecasts(const std::vector<sim::Forecast>& forecasts,
       }
     }
     // The modes come back with the grade; only what is gone by then is kept.
-    Kept k{vehicles, {}, f.time_s, s.signal_lanes, s.signal_states, driven};
+    Kept k{vehicles,
+           {},
+           f.time_s,
+           s.signal_lanes,
+           s.signal_states,
+           driven,
+           pick == picks.end() ? std::string() : pick->second};
     const auto past = h.of(f.vehicle_id);
     k.history.assign(past.begin(), past.end());
     kept_[key(f.vehicle_id, f.time_s)] = std::move(k);
@@ -52,13 +93,18 @@ void SnapshotTaker::on_graded(const sim::GradedForecast& g) {
   Kept k = std::move(it->second);
   kept_.erase(it);
   // Worst-k: a grade that cannot make the cut costs no scene.
-  if (!selector_.may_select(g.score.min_fde6)) return;
+  if (k.event.empty() && !selector_.may_select(g.score.min_fde6)) return;
   auto scene = make_forecast_scene(g.forecast.vehicle_id, g.forecast.time_s, *k.vehicles, k.history,
                                    g.truth, g.forecast.modes, g.forecast.probabilities, g.score);
-  scene.title = g.scenario_id;
+  scene.title = k.event.empty() ? g.scenario_id : g.scenario_id + " at " + k.event;
   scene.signal_lanes = std::move(k.signal_lanes);
   scene.signal_states = std::move(k.signal_states);
   if (k.driven) scene.driven_ids = *k.driven;
+  // An event's picture is drawn as it is, not offered to the selector (no second copy).
+  if (!k.event.empty()) {
+    writer_.write(std::move(scene));
+    return;
+  }
   for (auto& chosen : selector_.offer(std::move(scene))) writer_.write(std::move(chosen));
 }
 

@@ -137,6 +137,7 @@ ForecastScene make_forecast_scene(const std::string& target_id, double t0_s,
 //  - worst_k > 0: of the qualifying forecasts, only the k with the largest minFDE6 over the
 //    whole run, handed out by finish().
 struct SnapshotPolicy {
+  bool enabled = true;  // false: selects nothing (e.g. pictures only at scripted events)
   double every_s = 0.0;
   std::size_t worst_k = 0;
   bool misses_only = false;

@@ -37,6 +37,9 @@ struct SnapshotRequest {
   render::SnapshotOptions picture;
   std::string animate;                 // a vehicle id: its forecasts as an animation
   std::string animate_format = "gif";  // gif or mp4
+  // Pictures of the forecasts of this many vehicles nearest each scripted event, at the
+  // tick it starts (render::SnapshotTaker::picture_events); 0 = none.
+  std::size_t at_events = 0;
 };
 
 struct RunRequest {
@@ -81,8 +84,9 @@ struct RunOutcome {
   int stop_signal = 0;                 // the signal that stopped the run, 0 when it ran to its end
 };
 
-// The policy `lgt run --snapshots` means: the 12 worst forecasts when nothing else is chosen;
-// --animate's vehicle selects its forecasts.
+// The policy `lgt run --snapshots` means: the 12 worst forecasts when nothing else is chosen
+// (nothing but the event pictures when only those are asked for); --animate's vehicle
+// selects its forecasts.
 render::SnapshotPolicy effective_policy(const SnapshotRequest& s);
 
 // A run in two steps, so the caller can name its folder after the predictor: the

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -76,6 +77,15 @@ struct EventReport {
   std::vector<EventWindow> timeline;  // one-second bins
 };
 
+// An event that has acted, as observers on the other thread may read it while the loop
+// runs (EventScript::fired_so_far).
+struct FiredEvent {
+  std::size_t index = 0;  // in file order
+  std::string name;
+  double start_s = 0.0;
+  std::optional<Eigen::Vector2d> place_m;  // none for a surge
+};
+
 // The step hook that applies the events and the observer that collects the graded
 // forecasts around them (LoopOptions::step_hooks and ::observers: both on one object; the
 // two threads touch separate state, read together by reports() after the loop).
@@ -91,6 +101,10 @@ class EventScript : public StepHook, public LoopObserver {
   // that last to the end.
   std::vector<EventReport> reports(double run_end_s) const;
   const std::vector<ScriptedEvent>& events() const { return events_; }
+  const EventSettings& settings() const { return settings_; }
+  // The events that have acted so far, in firing order; safe to call from any thread
+  // (e.g. an observer's, which runs behind the stepping thread).
+  std::vector<FiredEvent> fired_so_far() const;
 
  private:
   struct State {
@@ -119,6 +133,8 @@ class EventScript : public StepHook, public LoopObserver {
   std::string file_;
   std::vector<State> state_;    // stepping thread
   std::vector<Graded> graded_;  // worker thread
+  mutable std::mutex fired_mutex_;
+  std::vector<FiredEvent> fired_;  // written by the stepping thread, read by any
 };
 
 // metrics.json "events": one object per report (docs/formats.md).

@@ -13,6 +13,7 @@
 
 #include "lgt/maps/lane_graph.h"
 #include "lgt/render/snapshots.h"
+#include "lgt/sim/events.h"
 #include "lgt/sim/loop_observer.h"
 
 namespace lgt::render {
@@ -23,6 +24,12 @@ class SnapshotTaker : public sim::LoopObserver {
   // outlive the taker.
   SnapshotTaker(const std::filesystem::path& run_dir, const maps::LaneGraph& graph,
                 SnapshotPolicy policy, SnapshotOptions options);
+
+  // Also pictures, whatever the policy, of the forecasts of the `per_event` vehicles
+  // nearest each scripted event (within its radius) made at the first tick at or after
+  // the event starts; titled "at <event name>". Events without a place (surge) get none.
+  // `events` must outlive the taker.
+  void picture_events(const sim::EventScript* events, std::size_t per_event);
 
   void on_forecasts(const std::vector<sim::Forecast>& forecasts, const sim::SceneSnapshot& s,
                     const sim::History& h) override;
@@ -54,7 +61,11 @@ class SnapshotTaker : public sim::LoopObserver {
     std::shared_ptr<const std::vector<std::string>> signal_lanes;  // traffic lights at t0
     std::string signal_states;
     std::shared_ptr<const std::vector<std::string>> driven;  // driven vehicles at t0, per tick
+    std::string event;  // "" or the scripted event it is pictured for
   };
+  // Marks the forecasts at the events that started by this tick (picture_events).
+  std::unordered_map<std::string, std::string> event_picks(
+      const std::vector<sim::Forecast>& forecasts, const sim::SceneSnapshot& s);
   void drop_ungraded(double now_s);
   static std::string key(const std::string& id, double t);
 
@@ -62,6 +73,8 @@ class SnapshotTaker : public sim::LoopObserver {
   SnapshotSelector selector_;
   BackgroundSnapshotWriter writer_;
   std::unordered_map<std::string, Kept> kept_;
+  const sim::EventScript* events_ = nullptr;
+  std::size_t per_event_ = 0, events_pictured_ = 0;  // fired events handled so far
 };
 
 }  // namespace lgt::render
