@@ -21,7 +21,8 @@ struct TrainArgs {
   std::string data;  // folder with train/ and val/
   predictor::TrainData shards;
   bool no_rpe_bias = false, no_spd = false, no_local = false;
-  int launch_ranks = 0;  // --ranks: start this many local ranks (train_launcher.h)
+  std::string path_sampling;  // "" = the default (new model) or the checkpoint's (--init)
+  int launch_ranks = 0;       // --ranks: start this many local ranks (train_launcher.h)
   predictor::TrainOptions options;
 };
 
@@ -39,6 +40,7 @@ int run(TrainArgs& a) {
   if (a.no_rpe_bias) o.model.use_rpe_bias = false;
   if (a.no_spd) o.model.use_spd = false;
   if (a.no_local) o.model.use_local_attention = false;
+  if (!a.path_sampling.empty()) o.model.path_sampling = o.init_path_sampling = a.path_sampling;
   if (a.launch_ranks > 0) return launch_local_ranks(a.launch_ranks, o.checkpoint);
   InterruptGuard guard("lgt train");
   o.stop = &guard.flag();
@@ -136,6 +138,12 @@ void add(CLI::App& app) {
                   "paper's 60 x 2 coordinates)")
       ->check(CLI::IsMember({"kinematic", "bezier", "lane", "direct"}))
       ->capture_default_str();
+  cmd->add_option("--path-sampling", a->path_sampling,
+                  "lane decoder: which points of a candidate path its encoder sees: near (dense\n"
+                  "near the vehicle, each with the slowest limit around it) or uniform (evenly\n"
+                  "spread); with --init it replaces the checkpoint's (default: near, or the\n"
+                  "checkpoint's)")
+      ->check(CLI::IsMember({"near", "uniform"}));
   cmd->add_option("--cls-loss", o.loss.cls_loss,
                   "confidence loss: ce (cross-entropy against the best mode) or margin (the "
                   "paper's)")

@@ -156,6 +156,10 @@ void LgtModelOptions::validate() const {
   if (!(mode_path_min_p >= 0) || !std::isfinite(mode_path_min_p)) {
     throw InputError("LGT options: mode_path_min_p must be finite and >= 0");
   }
+  if (path_sampling != "uniform" && path_sampling != "near") {
+    throw InputError("LGT options: path_sampling must be 'uniform' or 'near', got '" +
+                     path_sampling + "'");
+  }
   if (decoder_knots < 2 || decoder_knots > horizon_steps) {
     throw InputError("LGT options: decoder_knots must be in [2, horizon_steps], got " +
                      std::to_string(decoder_knots));
@@ -183,6 +187,7 @@ std::string to_json_string(const LgtModelOptions& o) {
   LGT_DECODER_FIELDS(X)
   LGT_LANE_FIELDS(X)
   X(mode_path_min_p)
+  X(path_sampling)
 #undef X
   return j.dump();
 }
@@ -208,6 +213,11 @@ LgtModelOptions model_options_from_json(const std::string& s) {
     // default.
     if (j.contains("mode_path_min_p")) {
       read_field(j, "mode_path_min_p", o.mode_path_min_p, "LGT model options");
+    }
+    // Checkpoints before the option saw evenly spread path points.
+    o.path_sampling = "uniform";
+    if (j.contains("path_sampling")) {
+      read_field(j, "path_sampling", o.path_sampling, "LGT model options");
     }
   }
   o.validate();

@@ -372,6 +372,36 @@ torch::Tensor decode_trajectories(const torch::Tensor& raw, const torch::Tensor&
 
 // ---- the model -----------------------------------------------------------------------
 
+constexpr int64_t kPathSamples = 15;
+
+// Which points the path encoder sees. "uniform": evenly spread over the path. "near": at
+// (k / (S - 1))^2 of its length (150 points of 2 m: 0, 2, 6, 14, 24, 38 ... 298 m), where
+// the next seconds are decided, and each point carries the lowest speed limit and the
+// strongest stop of the points around it: a right turn's junction lane (8-10 m at 5-6 m/s)
+// falls between evenly spread points 21 m apart, so the slowdown it asks for was unseen.
+torch::Tensor sampled_path_points(const LgtBatch& b, const LgtModelOptions& o) {
+  const int64_t N = b.paths.size(2), S = kPathSamples;
+  const bool near = o.path_sampling == "near";
+  std::vector<int64_t> pick(S);
+  for (int64_t i = 0; i < S; ++i) {
+    const double u = double(i) / double(S - 1);
+    pick[i] = near ? std::llround(double(N - 1) * u * u) : i * (N - 1) / (S - 1);
+  }
+  auto sel = b.paths.index_select(2, torch::tensor(pick, torch::kLong));  // [B,M,S,4]
+  if (!near) return sel;
+  std::vector<torch::Tensor> limit(S), stop(S);
+  for (int64_t i = 0; i < S; ++i) {
+    const int64_t lo = i == 0 ? 0 : (pick[i - 1] + pick[i]) / 2 + 1;
+    const int64_t hi = i == S - 1 ? N - 1 : std::max(lo, (pick[i] + pick[i + 1]) / 2);
+    const auto window = b.paths.slice(2, std::min(lo, pick[i]), hi + 1);  // [B,M,w,4]
+    limit[i] = window.select(-1, PathFeature::kSpeedLimit).amin(-1);
+    stop[i] = window.select(-1, PathFeature::kStop).amax(-1);
+  }
+  return torch::stack({sel.select(-1, PathFeature::kX), sel.select(-1, PathFeature::kY),
+                       torch::stack(limit, -1), torch::stack(stop, -1)},
+                      -1);
+}
+
 namespace {
 
 torch::nn::ModuleList make_layers(torch::nn::Module& parent, const char* name, int n,
@@ -383,19 +413,15 @@ torch::nn::ModuleList make_layers(torch::nn::Module& parent, const char* name, i
   return list;
 }
 
-// The path encoder's input: kPathSamples points of each path (x, y, speed limit; evenly
-// spread over its length), the one-hot kind, the target's offset and the fork prior.
-constexpr int64_t kPathSamples = 15;
+// The path encoder's input: kPathSamples points of each path (x, y, speed limit, stop;
+// sampled_path_points), the one-hot kind, the target's offset and the fork prior.
 constexpr int64_t kPathKinds = 4;
 // The rest of path_info (offset, prior, stop distance and light, leader distance and
 // speed) plus the two distances once more as exp(-d / 15 m), sharp where braking matters.
 constexpr int64_t kPathEncoderInputs = kPathSamples * kPathFeatures + kPathKinds + 6 + 2;
 
 torch::Tensor path_encoder_input(const LgtBatch& b, const LgtModelOptions& o) {
-  const int64_t N = b.paths.size(2);
-  std::vector<int64_t> pick(kPathSamples);
-  for (int64_t i = 0; i < kPathSamples; ++i) pick[i] = i * (N - 1) / (kPathSamples - 1);
-  const auto sel = b.paths.index_select(2, torch::tensor(pick, torch::kLong));  // [B,M,S,4]
+  const auto sel = sampled_path_points(b, o);  // [B,M,S,4]
   const auto scale =
       torch::tensor({1.0 / o.pos_scale_m, 1.0 / o.pos_scale_m, 1.0 / 30.0, 1.0}, torch::kFloat);
   const auto pts = (sel * scale).flatten(2);  // [B,M,S*4]

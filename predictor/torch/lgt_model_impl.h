@@ -141,6 +141,9 @@ struct LgtOutput {
 // confidences are log-probabilities (softmax gives the merged, renormalised ones).
 LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o);
 
+// The points of each candidate path the path encoder sees (o.path_sampling), [B, M, 15, 4].
+torch::Tensor sampled_path_points(const LgtBatch& b, const LgtModelOptions& o);
+
 struct LgtModelImpl : torch::nn::Module {
   explicit LgtModelImpl(const LgtModelOptions& options);
   LgtOutput forward(const LgtBatch& batch);

@@ -623,6 +623,12 @@ TrainResult train_with_torch(const TrainOptions& opt, const std::vector<Sample>&
     if (to_json_string(meta.model) != to_json_string(opt.model)) {
       log("init: using the model options stored in " + opt.init);
     }
+    if (!opt.init_path_sampling.empty() && opt.init_path_sampling != meta.model.path_sampling) {
+      meta.model.path_sampling = opt.init_path_sampling;
+      meta.model.validate();
+      model->options.path_sampling = opt.init_path_sampling;
+      log("init: path points sampled '" + opt.init_path_sampling + "' instead of the checkpoint's");
+    }
     log("init: starting from the weights of " + opt.init);
   } else {
     opt.model.validate();

@@ -507,6 +507,52 @@ TEST(LgtDecoder, ThePathsFirstThresholdIsSavedAndDefaultsForOlderCheckpoints) {
   EXPECT_THROW(model_options_from_json(j.dump()), InputError);
 }
 
+TEST(LgtDecoder, PathSamplingIsSavedAndOlderCheckpointsSampledUniformly) {
+  LgtModelOptions o;
+  EXPECT_EQ(o.path_sampling, "near");
+  auto j = nlohmann::json::parse(to_json_string(o));
+  EXPECT_EQ(model_options_from_json(j.dump()).path_sampling, "near");
+  j.erase("path_sampling");  // a checkpoint written before the option
+  EXPECT_EQ(model_options_from_json(j.dump()).path_sampling, "uniform");
+  j["path_sampling"] = "dense";
+  EXPECT_THROW(model_options_from_json(j.dump()), InputError);
+}
+
+// A 150-point path at 2 m with an 8 m stretch at 5 m/s (a right turn's junction lane) at
+// 30-38 m and a red light at 60 m: evenly spread points (every ~21 m) see neither.
+TEST(LgtDecoder, NearSamplingSeesAShortSlowStretchAndAStop) {
+  detail::LgtBatch b;
+  b.paths = torch::zeros({1, 1, 150, 4});
+  for (int n = 0; n < 150; ++n) {
+    b.paths[0][0][n][0] = 2.0 * n;
+    b.paths[0][0][n][2] = n >= 15 && n <= 19 ? 5.0 : 14.0;
+    b.paths[0][0][n][3] = n == 30 ? 1.0 : 0.0;
+  }
+  LgtModelOptions o;
+  o.path_sampling = "uniform";
+  const auto u = detail::sampled_path_points(b, o);
+  EXPECT_FLOAT_EQ(u.select(-1, 2).min().item<float>(), 14.0f);
+  EXPECT_FLOAT_EQ(u.select(-1, 3).max().item<float>(), 0.0f);
+  o.path_sampling = "near";
+  const auto s = detail::sampled_path_points(b, o);
+  ASSERT_EQ(s.sizes(), torch::IntArrayRef({1, 1, 15, 4}));
+  EXPECT_FLOAT_EQ(s.select(-1, 2).min().item<float>(), 5.0f);
+  EXPECT_FLOAT_EQ(s.select(-1, 3).max().item<float>(), 1.0f);
+  // Positions are the path's own points, denser near the vehicle, the last one its end.
+  const auto x = s.select(-1, 0)[0][0];
+  EXPECT_FLOAT_EQ(x[0].item<float>(), 0.0f);
+  EXPECT_FLOAT_EQ(x[1].item<float>(), 2.0f);
+  EXPECT_FLOAT_EQ(x[14].item<float>(), 298.0f);
+  for (int k = 1; k < 15; ++k) EXPECT_GT(x[k].item<float>(), x[k - 1].item<float>());
+  // Each of the 150 points lies in exactly one point's window: the slow stretch is seen by
+  // the points around 30-38 m and by no point far from it.
+  const auto lim = s.select(-1, 2)[0][0];
+  int slow = 0;
+  for (int k = 0; k < 15; ++k) slow += lim[k].item<float>() < 6.0f;
+  EXPECT_GE(slow, 1);
+  EXPECT_LE(slow, 2);
+}
+
 TEST(LgtDecoder, OldCheckpointOptionsMeanTheDirectHeader) {
   auto j = nlohmann::json::parse(to_json_string(LgtModelOptions{}));
   for (const char* f : {"decoder", "decoder_knots", "max_accel_mps2", "max_decel_mps2",

@@ -31,6 +31,9 @@ struct TrainOptions {
   // Not resuming: start from this checkpoint's weights and model options (fine-tuning),
   // with a fresh optimizer, epoch count and clock. "" = random initialisation.
   std::string init;
+  // With `init`: the lane decoder's path_sampling for the fine-tune instead of the
+  // checkpoint's ("" = keep it); a new model takes model.path_sampling.
+  std::string init_path_sampling;
   int epochs = 30;
   double max_minutes = 0.0;  // > 0: save and stop cleanly once this much training time is used
   int batch_size = 64;
