@@ -260,6 +260,10 @@ RunOutcome ScenarioRun::run(const fs::path& dir) {
         undriven, r.driven_spans, hooks, r.drive_realism.accel_limit_mps2, &graph, rq.stop);
     out.counterfactual_wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!out.loop.drive_realism.undriven && rq.stop && rq.stop->load() != 0) {
+      out.stop_signal = rq.stop->load();  // lgt run exits 130/143, as for the run itself
+      out.counterfactual_interrupted = true;
+    }
   }
 
   if (snapshots) {
@@ -279,27 +283,31 @@ RunOutcome ScenarioRun::run(const fs::path& dir) {
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - m.start).count();
 
   nlohmann::json manifest = rq.manifest_base;
-  manifest.update({{"scenario", out.scenario},
-                   {"sumocfg", fs::absolute(rq.sumocfg).lexically_normal().string()},
-                   {"net_file", fs::absolute(net).lexically_normal().string()},
-                   {"seed", rq.seed},
-                   {"scale", rq.scale},
-                   {"predictor", out.predictor},
-                   {"model", model_of(rq)},
-                   {"predict_every_s", rq.predict_every_s},
-                   {"min_history_s", rq.min_history_s},
-                   {"end_s", null_unless(rq.end_s > 0.0, rq.end_s)},
-                   {"interrupted", r.stopped},
-                   {"interrupted_by",
-                    r.stopped ? nlohmann::json(signal_name(out.stop_signal)) : nlohmann::json()},
-                   {"snapshots", out.pictures},
-                   {"wall_s", out.wall_s},
-                   {"drive", rq.drive.ids},
-                   {"drive_share", lo.drive.share},
-                   {"drive_classes", rq.drive.classes},
-                   {"drive_from", rq.drive.from_edges},
-                   {"driven", r.driven},
-                   {"counterfactual", rq.drive.counterfactual && !lo.drive.empty()}});
+  manifest.update(
+      {{"scenario", out.scenario},
+       {"sumocfg", fs::absolute(rq.sumocfg).lexically_normal().string()},
+       {"net_file", fs::absolute(net).lexically_normal().string()},
+       {"seed", rq.seed},
+       {"scale", rq.scale},
+       {"predictor", out.predictor},
+       {"model", model_of(rq)},
+       {"predict_every_s", rq.predict_every_s},
+       {"min_history_s", rq.min_history_s},
+       {"end_s", null_unless(rq.end_s > 0.0, rq.end_s)},
+       {"interrupted", out.stop_signal != 0},
+       {"interrupted_by",
+        out.stop_signal != 0 ? nlohmann::json(signal_name(out.stop_signal)) : nlohmann::json()},
+       {"interrupted_during", out.counterfactual_interrupted ? nlohmann::json("counterfactual")
+                              : r.stopped                    ? nlohmann::json("run")
+                                                             : nlohmann::json()},
+       {"snapshots", out.pictures},
+       {"wall_s", out.wall_s},
+       {"drive", rq.drive.ids},
+       {"drive_share", lo.drive.share},
+       {"drive_classes", rq.drive.classes},
+       {"drive_from", rq.drive.from_edges},
+       {"driven", r.driven},
+       {"counterfactual", rq.drive.counterfactual && !lo.drive.empty()}});
   manifest.update(sim::to_json(r));
   manifest["timing_s"]["snapshots_loop"] = snapshots ? snapshots->loop_seconds() : 0.0;
   manifest["timing_s"]["snapshots_drawing"] = snapshots ? snapshots->drawing_seconds() : 0.0;
@@ -426,7 +434,10 @@ void print_run_summary(std::ostream& out, std::ostream& err, const RunOutcome& o
           << w(c.accel_w1_mps2, "m/s2") << "\n";
       out.unsetf(std::ios::fixed);
     } else {
-      out << "  (undriven: no counterfactual run" << (r.stopped ? ", the run was interrupted" : "")
+      out << "  (undriven: no counterfactual run"
+          << (o.counterfactual_interrupted ? ", it was interrupted"
+              : r.stopped                  ? ", the run was interrupted"
+                                           : "")
           << ")\n";
     }
     for (const auto& id : r.never_driven) {
@@ -445,6 +456,11 @@ void print_run_summary(std::ostream& out, std::ostream& err, const RunOutcome& o
     err << "lgt run: interrupted by " << signal_name(o.stop_signal) << " at t=" << r.sim_time_s
         << " s: the run folder holds the " << r.metrics.overall.count()
         << " forecasts graded until then (\"interrupted\": true in metrics.json)\n";
+  } else if (o.counterfactual_interrupted) {
+    err << "lgt run: interrupted by " << signal_name(o.stop_signal)
+        << " during the counterfactual: the run folder holds all " << r.metrics.overall.count()
+        << " graded forecasts, without the undriven comparison (\"interrupted_during\": "
+           "\"counterfactual\" in metrics.json)\n";
   }
 }
 

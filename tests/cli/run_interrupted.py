@@ -5,6 +5,8 @@ SIGTERM and SIGINT while the run grades: exit 143 / 130, a complete run folder w
 metrics.json says "interrupted": true over the forecasts graded so far (graded.csv has
 exactly those rows), and no temporary file left. SIGKILL: no final file at all, and the
 next run into the folder removes the stale temporaries and runs. Two signals: exit at once.
+A signal during the counterfactual (the undriven run after a driven one): exit 143, every
+graded forecast kept, "interrupted_during": "counterfactual" and no undriven comparison.
 """
 import glob
 import json
@@ -99,4 +101,32 @@ assert proc.returncode == 143, proc.returncode
 assert not os.path.exists(os.path.join(folder, "metrics.json"))
 assert not os.path.exists(os.path.join(folder, "graded.csv"))
 print("two signals: exit 143 at once, no final file written")
+
+# During the counterfactual: the graded run is whole, the undriven comparison is not made.
+folder = os.path.join(out, "counterfactual")
+proc = subprocess.Popen([lgt, "run", cfg, "-p", "cv", "--scale", "2", "--drive-share", "0.2",
+                         "--drive-mode", "follow", "-o", folder], stdout=subprocess.PIPE,
+                        stderr=subprocess.PIPE, start_new_session=True)
+seen = b""
+deadline = time.time() + 300
+while b"the counterfactual:" not in seen:
+    chunk = proc.stderr.read1(4096)
+    if not chunk or time.time() > deadline:
+        proc.kill()
+        sys.exit("no counterfactual announced; stderr:\n" + seen.decode(errors="replace"))
+    seen += chunk
+proc.send_signal(signal.SIGTERM)
+stdout, stderr = proc.communicate(timeout=120)
+stderr = (seen + stderr).decode(errors="replace")
+assert proc.returncode == 143, (proc.returncode, stderr[-2000:])
+assert "during the counterfactual" in stderr, stderr[-2000:]
+with open(os.path.join(folder, "metrics.json")) as f:
+    metrics = json.load(f)
+man = metrics["manifest"]
+assert man["interrupted"] is True and man["interrupted_during"] == "counterfactual", man
+assert man["simulated_s"] >= 299, man["simulated_s"]  # the graded run reached its end
+assert man["drive_realism"]["undriven"] is None, man["drive_realism"]
+assert not temporaries(folder), temporaries(folder)
+print("SIGTERM during the counterfactual: exit 143, %d forecasts graded, no undriven run"
+      % metrics["overall"]["count"])
 print("interrupted runs ok")

@@ -82,6 +82,8 @@ struct RunOutcome {
   double wall_s = 0.0;
   double counterfactual_wall_s = 0.0;  // of the undriven run (0: none made)
   int stop_signal = 0;                 // the signal that stopped the run, 0 when it ran to its end
+  // A signal came during the counterfactual (the graded run itself was complete).
+  bool counterfactual_interrupted = false;
 };
 
 // The policy `lgt run --snapshots` means: the 12 worst forecasts when nothing else is chosen
