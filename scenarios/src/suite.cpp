@@ -52,6 +52,56 @@ struct PlausibilityPool {
   }
 };
 
+// Pools the driven vehicles' realism of runs with --drive* (the run manifest's
+// drive_realism): km and collisions summed, shares weighted by the steps they are over,
+// the progress against the undriven counterfactual as km driven / km undriven over the runs
+// that have one, the W1 distances as the step-weighted mean of the runs'.
+struct DrivePool {
+  static constexpr std::array<const char*, 6> kShares = {"hard_brake_share", "jerk_share",
+                                                         "yaw_rate_share",   "low_ttc_share",
+                                                         "off_road_share",   "standstill_share"};
+  double runs = 0.0, steps = 0.0, km = 0.0, collisions = 0.0;
+  std::array<double, kShares.size()> shares{};
+  double compared_km = 0.0, undriven_km = 0.0, w1_steps = 0.0, speed_w1 = 0.0, accel_w1 = 0.0;
+
+  void add(const json& realism) {
+    if (!realism.is_object() || !realism.contains("driven")) return;
+    const json& d = realism["driven"];
+    const double n = number_or_zero(d, "steps");
+    if (n <= 0.0) return;
+    runs += 1.0;
+    steps += n;
+    km += number_or_zero(d, "km");
+    collisions += number_or_zero(d, "collisions");
+    for (std::size_t i = 0; i < kShares.size(); ++i) {
+      shares[i] += n * number_or_zero(d, kShares[i]);
+    }
+    const json u = realism.value("undriven", json());
+    const json a = realism.value("against_undriven", json());
+    if (u.is_object() && a.is_object()) {
+      compared_km += number_or_zero(d, "km");
+      undriven_km += number_or_zero(u, "km");
+      w1_steps += n;
+      speed_w1 += n * number_or_zero(a, "speed_w1_mps");
+      accel_w1 += n * number_or_zero(a, "accel_w1_mps2");
+    }
+  }
+
+  json to_json() const {
+    json j = {{"runs", static_cast<long long>(runs)},
+              {"steps", static_cast<long long>(steps)},
+              {"km", std::round(km * 1e6) / 1e6},
+              {"collisions", static_cast<long long>(collisions)},
+              {"collisions_per_km",
+               km > 0.0 ? json(std::round(collisions / km * 1e6) / 1e6) : json(nullptr)}};
+    for (std::size_t i = 0; i < kShares.size(); ++i) j[kShares[i]] = rounded(shares[i], steps);
+    j["progress_ratio"] = rounded(compared_km, undriven_km);
+    j["speed_w1_mps"] = rounded(speed_w1, w1_steps);
+    j["accel_w1_mps2"] = rounded(accel_w1, w1_steps);
+    return j;
+  }
+};
+
 const std::array<const char*, 3>& plausibility_entries() {
   static const std::array<const char*, 3> e = {kPlausibilityModes, kPlausibilityTopMode,
                                                kPlausibilityTruth};
@@ -64,6 +114,7 @@ struct Pool {
   double count = 0.0;
   std::vector<double> sums = std::vector<double>(suite_metrics().size(), 0.0);
   std::array<PlausibilityPool, 3> plausibility;
+  DrivePool drive;
 
   void add(const RunOutcome& o) {
     ++runs;
@@ -71,6 +122,7 @@ struct Pool {
       ++failed;
       return;
     }
+    drive.add(o.metrics.value("manifest", json::object()).value("drive_realism", json()));
     const json& m = o.metrics.at("overall");
     const double n = m.value("count", 0.0);
     if (n <= 0.0) return;
@@ -92,6 +144,7 @@ struct Pool {
     for (std::size_t i = 0; i < plausibility.size(); ++i) {
       j["plausibility"][plausibility_entries()[i]] = plausibility[i].to_json();
     }
+    if (drive.runs > 0.0) j["drive_realism"] = drive.to_json();
     return j;
   }
 };

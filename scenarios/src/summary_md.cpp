@@ -56,6 +56,44 @@ std::string percent_cell(const json& v) {
   return buf;
 }
 
+// The driven vehicles' realism (runs with --drive*): one row per scenario and predictor
+// that drove; nothing when no run did.
+void drive_table(std::ostream& os, const std::vector<std::string>& predictors,
+                 const std::vector<std::pair<std::string, const json*>>& rows) {
+  bool any = false;
+  for (const auto& [label, groups] : rows) {
+    for (const auto& p : predictors) {
+      any = any || (groups && groups->contains(p) && (*groups)[p].contains("drive_realism"));
+    }
+  }
+  if (!any) return;
+  os << "\n## Driven vehicles\n\nThe vehicles the predictor drove (`drive_share` / "
+        "`drive_mode`), pooled over the runs: km driven, collisions per km, shares of their "
+        "steps over the limits (hard brake, jerk, yaw rate, time to collision below 1.5 s, "
+        "off every lane), and against the same vehicles undriven (the counterfactual): km "
+        "driven / km undriven and the speed distribution's W1 (m/s); definitions in "
+        "docs/formats.md.\n\n"
+        "| scenario | predictor | runs | km | collisions/km | hard brake | jerk | yaw | TTC < "
+        "1.5 s | off-road | progress | speed W1 |\n"
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& [label, groups] : rows) {
+    for (const auto& p : predictors) {
+      if (!groups || !groups->contains(p) || !(*groups)[p].contains("drive_realism")) continue;
+      const json& d = (*groups)[p]["drive_realism"];
+      char km[32];
+      std::snprintf(km, sizeof(km), "%.1f", d.value("km", 0.0));
+      os << "| " << label << " | " << p << " | " << d.value("runs", 0) << " | " << km << " | "
+         << cell(d.value("collisions_per_km", json())) << " |";
+      for (const char* k : {"hard_brake_share", "jerk_share", "yaw_rate_share", "low_ttc_share",
+                            "off_road_share"}) {
+        os << " " << percent_cell(d.value(k, json())) << " |";
+      }
+      os << " " << cell(d.value("progress_ratio", json())) << " | "
+         << cell(d.value("speed_w1_mps", json())) << " |\n";
+    }
+  }
+}
+
 // The plausibility figures of one entry (modes or truth) as cells.
 void plausibility_cells(std::ostream& os, const json& e) {
   for (const auto& m : plausibility_metrics()) {
@@ -137,6 +175,7 @@ std::string summary_markdown(const json& s) {
         "acceleration above 10 m/s² at 0.1 s / 0.5 s resolution; yaw: a turn tighter than "
         "the class can drive; off-road: a point off every lane.\n\n";
   plausibility_table(os, predictors, rows);
+  drive_table(os, predictors, rows);
 
   if (scales.size() > 1) {
     namespace k = core::metric;

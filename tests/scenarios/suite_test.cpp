@@ -186,6 +186,57 @@ TEST(Suite, PlausibilityPoolsEachShareOverItsOwnCount) {
       << md;
 }
 
+// Driven vehicles: km and collisions add up, shares weigh by steps, progress is km driven
+// over km undriven of the runs with a counterfactual; a run that drove nobody adds nothing.
+TEST(Suite, DriveRealismPoolsOverTheDrivenSteps) {
+  auto m = two_by_two();
+  m.scales = {1};
+  m.scenarios.resize(1);
+  m.predictors = {"cv"};
+  m.seeds = {1, 2, 3};
+  const auto plan = sc::plan_runs(m);
+  const auto motion = [](long long steps, double km, long long collisions, double share) {
+    return json{{"steps", steps},           {"km", km},
+                {"collisions", collisions}, {"hard_brake_share", share},
+                {"jerk_share", share / 2},  {"yaw_rate_share", 0.0},
+                {"low_ttc_share", share},   {"off_road_share", 0.0},
+                {"standstill_share", 0.0}};
+  };
+  std::vector<sc::RunOutcome> os(3);
+  for (int i = 0; i < 3; ++i) {
+    os[i].spec = plan[i];
+    os[i].ok = true;
+    os[i].metrics = metrics(10, 2.0, 0.5);
+  }
+  os[0].metrics["manifest"]["drive_realism"] = {
+      {"driven", motion(300, 2.0, 1, 0.1)},
+      {"undriven", motion(300, 4.0, 0, 0.0)},
+      {"against_undriven", {{"progress_ratio", 0.5}, {"speed_w1_mps", 3.0}, {"accel_w1_mps2", 1}}}};
+  os[1].metrics["manifest"]["drive_realism"] = {{"driven", motion(100, 1.0, 2, 0.5)},
+                                                {"undriven", nullptr}};  // no counterfactual
+  const json s = sc::make_summary(m, os);
+  const json& d = s["scenarios"]["a"]["cv"]["drive_realism"];
+  EXPECT_EQ(d["runs"], 2);
+  EXPECT_EQ(d["steps"], 400);
+  EXPECT_NEAR(d["km"].get<double>(), 3.0, 1e-9);
+  EXPECT_EQ(d["collisions"], 3);
+  EXPECT_NEAR(d["collisions_per_km"].get<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(d["hard_brake_share"].get<double>(), (300 * 0.1 + 100 * 0.5) / 400, 1e-6);
+  EXPECT_NEAR(d["progress_ratio"].get<double>(), 0.5, 1e-6);  // the first run only
+  EXPECT_NEAR(d["speed_w1_mps"].get<double>(), 3.0, 1e-6);
+  const std::string md = sc::summary_markdown(s);
+  EXPECT_NE(md.find("## Driven vehicles"), std::string::npos) << md;
+  EXPECT_NE(md.find("| a | cv | 2 | 3.0 | 1.000 | 20.0% | 10.0% | 0.0% | 20.0% | 0.0% | 0.500 | "
+                    "3.000 |"),
+            std::string::npos)
+      << md;
+  // Without driven runs there is no such section.
+  os[0].metrics["manifest"].erase("drive_realism");
+  os[1].metrics["manifest"].erase("drive_realism");
+  EXPECT_EQ(sc::summary_markdown(sc::make_summary(m, os)).find("## Driven vehicles"),
+            std::string::npos);
+}
+
 // --resume keeps a run only when it is complete and made with the suite's settings.
 TEST(Suite, OnlyACompleteRunWithTheSameSettingsCountsAsFinished) {
   const sc::SuiteManifest m = two_by_two();
