@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -261,6 +262,17 @@ std::vector<JobResult> run_jobs_slurm(
     }
     if (open.empty()) break;
     std::this_thread::sleep_for(std::chrono::duration<double>(o.poll_s));
+  }
+  // Every task has reported (its exit file is written just before its script ends), but
+  // Slurm may still be completing the job: wait, up to 60 s, for it to leave the queue,
+  // so that nothing of the suite is left on the cluster when lgt returns.
+  const auto deadline = Clock::now() + std::chrono::seconds(60);
+  while (true) {
+    const Captured q = capture({"squeue", "-h", "-j", job_id, "-o", "%i"});
+    const bool left = (q.exit_code == 0 && one_line(q.output).empty()) ||
+                      q.output.find("Invalid job id") != std::string::npos;
+    if (left || Clock::now() >= deadline) break;
+    std::this_thread::sleep_for(std::chrono::duration<double>(std::min(o.poll_s, 0.5)));
   }
   return results;
 }
