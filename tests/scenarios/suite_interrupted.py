@@ -34,8 +34,36 @@ def proc_stats():
 
 
 def session_members(sid):
-    """Pids of live processes in session `sid` (zombies included: not yet reaped)."""
-    return [pid for pid, fields in proc_stats() if int(fields[3]) == sid]
+    """Pids of live processes in session `sid` (zombies included: not yet reaped).
+
+    Not counted: llvm-symbolizer, which the sanitizer runtime of an instrumented build
+    (scripts/sanitize.sh) starts at exit to symbolize its suppressed leak reports and
+    leaves to init; it is no process of lgt's (a plain build never starts one)."""
+    return [pid for pid, fields in proc_stats()
+            if int(fields[3]) == sid and command(pid) != "llvm-symbolizer"]
+
+
+def command(pid):
+    try:
+        with open("/proc/%d/comm" % pid) as f:
+            return f.read().strip()
+    except OSError:
+        return ""
+
+
+def describe(pids):
+    """pid (command) state, parent for a message."""
+    out = []
+    for pid in pids:
+        try:
+            with open("/proc/%d/stat" % pid) as f:
+                text = f.read()
+            comm = text[text.index("(") + 1:text.rindex(")")]
+            fields = text.rsplit(")", 1)[1].split()
+            out.append("%d (%s) state %s, parent %s" % (pid, comm, fields[0], fields[1]))
+        except OSError:
+            out.append("%d (gone)" % pid)
+    return "; ".join(out)
 
 
 def children_of(pid):
@@ -80,7 +108,7 @@ _, err = suite.communicate(timeout=120)
 assert suite.returncode == 143, (suite.returncode, err)
 assert "interrupted by SIGTERM: 1 of 2 runs finished, no summary written" in err, err
 left = session_members(suite.pid)
-assert not left, "processes of the suite's session still there: %s" % left
+assert not left, "processes of the suite's session still there: %s" % describe(left)
 assert not os.path.exists(os.path.join(a, "summary.json"))
 short = load(os.path.join(a, "runs", SHORT, "metrics.json"))
 assert short["manifest"]["interrupted"] is False
@@ -115,7 +143,7 @@ deadline = time.time() + 120
 while session_members(suite.pid) and time.time() < deadline:
     time.sleep(0.1)
 left = session_members(suite.pid)
-assert not left, "orphaned after SIGKILL of the suite: %s" % left
+assert not left, "orphaned after SIGKILL of the suite: %s" % describe(left)
 long_run = load(os.path.join(c, "runs", LONG, "metrics.json"))
 assert long_run["manifest"]["interrupted"] is True, long_run["manifest"]
 assert long_run["manifest"]["interrupted_by"] == "SIGTERM"
