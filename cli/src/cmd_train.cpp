@@ -141,7 +141,7 @@ void add(CLI::App& app) {
   cmd->add_option("--path-sampling", a->path_sampling,
                   "lane decoder: which points of a candidate path its encoder sees: near (dense\n"
                   "near the vehicle, each with the slowest limit around it) or uniform (evenly\n"
-                  "spread); with --init it replaces the checkpoint's (default: near, or the\n"
+                  "spread); with --init it replaces the checkpoint's (default: uniform, or the\n"
                   "checkpoint's)")
       ->check(CLI::IsMember({"near", "uniform"}));
   cmd->add_option("--cls-loss", o.loss.cls_loss,

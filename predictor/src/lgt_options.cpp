@@ -215,7 +215,6 @@ LgtModelOptions model_options_from_json(const std::string& s) {
       read_field(j, "mode_path_min_p", o.mode_path_min_p, "LGT model options");
     }
     // Checkpoints before the option saw evenly spread path points.
-    o.path_sampling = "uniform";
     if (j.contains("path_sampling")) {
       read_field(j, "path_sampling", o.path_sampling, "LGT model options");
     }

@@ -509,7 +509,8 @@ TEST(LgtDecoder, ThePathsFirstThresholdIsSavedAndDefaultsForOlderCheckpoints) {
 
 TEST(LgtDecoder, PathSamplingIsSavedAndOlderCheckpointsSampledUniformly) {
   LgtModelOptions o;
-  EXPECT_EQ(o.path_sampling, "near");
+  EXPECT_EQ(o.path_sampling, "uniform");
+  o.path_sampling = "near";
   auto j = nlohmann::json::parse(to_json_string(o));
   EXPECT_EQ(model_options_from_json(j.dump()).path_sampling, "near");
   j.erase("path_sampling");  // a checkpoint written before the option

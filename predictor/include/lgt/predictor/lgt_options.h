@@ -51,25 +51,25 @@ struct LgtModelOptions {
   //   "direct":    the paper's 60 x 2 coordinates (kept for Table II).
   // Zero header output means constant velocity for "kinematic" and "bezier".
   std::string decoder = "lane";
-  int decoder_knots = 12;              // "kinematic": control knots over the horizon
-  double max_accel_mps2 = 4.0;         // "kinematic": longitudinal limits ...
-  double max_decel_mps2 = 8.0;         // ... (SUMO: accel 2.6, decel 4.5, emergency 9)
-  double max_lat_accel_mps2 = 7.0;     // "kinematic": |v^2 kappa| limit
-  double max_curvature_per_m = 0.25;   // "kinematic": |kappa| limit (4 m turning radius)
-  int max_paths = 10;                  // "lane": candidate paths per target (features.h)
-  int path_points = 150;               // "lane": points per candidate path ...
-  double path_spacing_m = 2.0;         // ... this far apart
-  int path_profiles = 6;               // "lane": speed/offset profiles per path
-  double max_lateral_offset_m = 2.0;   // "lane": learned offset from the path, |d| limit
-  double mode_nms_m = 2.0;             // "lane": candidates ending closer than this to a
-                                       // more probable one are merged into it
-  double mode_path_min_p = 0.02;       // "lane": a path with at least this probability gets
-                                       // its best candidate among the modes before any
-                                       // second candidate of a path; > 1: by probability only
-  std::string path_sampling = "near";  // "lane": which points of a path its encoder sees:
-                                       // "uniform" (evenly spread; checkpoints before the
-                                       // option) or "near" (dense near the vehicle, each
-                                       // point the slowest limit / strongest stop around it)
+  int decoder_knots = 12;                 // "kinematic": control knots over the horizon
+  double max_accel_mps2 = 4.0;            // "kinematic": longitudinal limits ...
+  double max_decel_mps2 = 8.0;            // ... (SUMO: accel 2.6, decel 4.5, emergency 9)
+  double max_lat_accel_mps2 = 7.0;        // "kinematic": |v^2 kappa| limit
+  double max_curvature_per_m = 0.25;      // "kinematic": |kappa| limit (4 m turning radius)
+  int max_paths = 10;                     // "lane": candidate paths per target (features.h)
+  int path_points = 150;                  // "lane": points per candidate path ...
+  double path_spacing_m = 2.0;            // ... this far apart
+  int path_profiles = 6;                  // "lane": speed/offset profiles per path
+  double max_lateral_offset_m = 2.0;      // "lane": learned offset from the path, |d| limit
+  double mode_nms_m = 2.0;                // "lane": candidates ending closer than this to a
+                                          // more probable one are merged into it
+  double mode_path_min_p = 0.02;          // "lane": a path with at least this probability gets
+                                          // its best candidate among the modes before any
+                                          // second candidate of a path; > 1: by probability only
+  std::string path_sampling = "uniform";  // "lane": which points of a path its encoder
+                                          // sees: "uniform" (evenly spread) or "near" (dense
+                                          // near the vehicle, each point the slowest limit /
+                                          // strongest stop around it; README: measured worse)
   // Fixed input scaling (inputs are raw metres / m/s).
   double pos_scale_m = 50.0;
   double vel_scale_mps = 20.0;
