@@ -11,9 +11,11 @@
 # Environment: LGT (the binary, default build/cli/lgt), TRAIN_MINUTES (the total
 # training budget: a rerun resumes up to it; default 130), EPOCHS (default 12),
 # FINETUNE_MINUTES (a second stage from the first stage's best weights at a lower rate,
-# 5 epochs of the same data; default 80, 0 = none: the shipped weights had it, the two
-# stages take about 3.6 h, over the 2.5 h the issue allows), RECIPE_STOP=data (stop after
-# step 2: scenarios and shards only, as scripts/lgt_ablation.sh uses them).
+# 5 epochs of the same data; default 80, 0 = none), FINETUNE2_MINUTES (a third stage from
+# the second's best weights on seed 3's 15 % of the shards; default 60, 0 = none). The
+# shipped weights had all three: 130 + 80 + 60 min of training, about 4.6 h with
+# collection and validation, over the 2.5 h the issue allows. RECIPE_STOP=data (stop
+# after step 2: scenarios and shards only, as scripts/lgt_ablation.sh uses them).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 work="${1:-data/lgt-recipe}"
@@ -69,6 +71,20 @@ if [ "${FINETUNE_MINUTES:-80}" != 0 ]; then
     --keep-fraction 0.3 --max-per-shard 10000 --max-val-samples 3000 --seed 2 -j 1 \
     --log-every 200
   best="$run/ft.best.pt"
+fi
+
+if [ "${FINETUNE_MINUTES:-80}" != 0 ] && [ "${FINETUNE2_MINUTES:-60}" != 0 ]; then
+  # A third stage on a different half of the shards (seed 3's draw of 15 %), again from
+  # the best weights with a fresh optimizer: on validation minFDE6 1.343 -> 1.326, MR6
+  # 0.152 -> 0.137 (predictor/README.md, "Training recipe").
+  echo "recipe: 3c/4 second fine-tuning from $best -> $run/ft2.pt" >&2
+  start=(--init "$best")
+  [ -f "$run/ft2.pt" ] && start=(--resume)
+  "$lgt" train --data "$data" -o "$run/ft2.pt" "${start[@]}" --epochs 8 \
+    --max-minutes "${FINETUNE2_MINUTES:-60}" --lr 2e-4 --lr-final 3e-5 --lr-decay-at 0.6 \
+    --keep-fraction 0.15 --max-per-shard 5000 --max-val-samples 3000 --seed 3 -j 1 \
+    --log-every 200
+  best="$run/ft2.best.pt"
 fi
 
 echo "recipe: 4/4 evaluation on $test_nets -> $run/eval.json" >&2
