@@ -271,8 +271,11 @@ void write_run_report(const fs::path& run_dir) {
   meta("lgt", "git_revision");
   h << "<br>" << html_escape(man.value("command", std::string())) << "</p>\n";
   if (man.value("interrupted", false)) {
-    h << "<p class=\"miss\">Interrupted: the numbers cover what was graded before the "
-         "signal.</p>\n";
+    h << (man.value("interrupted_during", json()) == "counterfactual"
+              ? "<p class=\"miss\">Interrupted during the counterfactual: every forecast is "
+                "graded, but the driven vehicles have no undriven comparison.</p>\n"
+              : "<p class=\"miss\">Interrupted: the numbers cover what was graded before the "
+                "signal.</p>\n");
   }
 
   const json& all = metrics["overall"];

@@ -127,6 +127,8 @@ assert man["interrupted"] is True and man["interrupted_during"] == "counterfactu
 assert man["simulated_s"] >= 299, man["simulated_s"]  # the graded run reached its end
 assert man["drive_realism"]["undriven"] is None, man["drive_realism"]
 assert not temporaries(folder), temporaries(folder)
+with open(os.path.join(folder, "report.html")) as f:
+    assert "Interrupted during the counterfactual" in f.read()
 print("SIGTERM during the counterfactual: exit 143, %d forecasts graded, no undriven run"
       % metrics["overall"]["count"])
 print("interrupted runs ok")
