@@ -13,6 +13,9 @@ import lgt
 
 SRC = pathlib.Path(os.environ.get("LGT_SOURCE_DIR", pathlib.Path(__file__).parents[2]))
 LGT = os.environ.get("LGT_BINARY", str(SRC / "build" / "cli" / "lgt"))
+# The environment of the lgt processes started here: without the LD_PRELOAD the python_lgt
+# test sets for the interpreter under scripts/sanitize.sh (lgt carries its own runtime).
+LGT_ENV = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
 CFG = SRC / "scenarios" / "ci_small" / "ci_small.sumocfg"
 NET = SRC / "scenarios" / "ci_small" / "ci_small.net.xml"
 
@@ -33,7 +36,8 @@ def test_lane_graph_arrays_match_the_av2_map_of_lgt_map(tmp_path):
         for j in succ:
             assert i in g["predecessors"][j]
     out = tmp_path / "lanes.json"
-    subprocess.run([LGT, "map", str(NET), "-o", str(out)], check=True, capture_output=True)
+    subprocess.run([LGT, "map", str(NET), "-o", str(out)], check=True, capture_output=True,
+                   env=LGT_ENV)
     assert lgt.av2_map(NET) == json.loads(out.read_text())
     assert len(json.loads(out.read_text())["lane_segments"]) == n
 
@@ -60,10 +64,10 @@ def read_rows(path):
 def test_score_all_gives_the_numbers_of_lgt_score(tmp_path):
     run = tmp_path / "run"
     subprocess.run([LGT, "run", str(CFG), "-p", "lane", "--end", "60", "-q", "--save-forecasts",
-                    "-o", str(run)], check=True, capture_output=True)
+                    "-o", str(run)], check=True, capture_output=True, env=LGT_ENV)
     scored = tmp_path / "scored"
     subprocess.run([LGT, "score", str(run / "forecasts.csv"), str(run / "truth.csv"), "-q", "-o",
-                    str(scored)], check=True, capture_output=True)
+                    str(scored)], check=True, capture_output=True, env=LGT_ENV)
     expected = json.loads((scored / "metrics.json").read_text())["overall"]
     _, frows = read_rows(run / "forecasts.csv")
     _, trows = read_rows(run / "truth.csv")
