@@ -194,9 +194,10 @@ void EventScript::fire(Session& session, std::size_t i, double now) {
   fired_.push_back({i, e.name, now, s.place});
 }
 
-std::vector<FiredEvent> EventScript::fired_so_far() const {
+std::vector<FiredEvent> EventScript::fired_since(std::size_t first) const {
   const std::lock_guard<std::mutex> lock(fired_mutex_);
-  return fired_;
+  if (first >= fired_.size()) return {};
+  return {fired_.begin() + static_cast<std::ptrdiff_t>(first), fired_.end()};
 }
 
 void EventScript::finish(Session& session, std::size_t i, double now) {

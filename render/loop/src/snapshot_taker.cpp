@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string_view>
+#include <unordered_set>
 
 namespace lgt::render {
 namespace {
@@ -32,20 +34,19 @@ std::unordered_map<std::string, std::string> SnapshotTaker::event_picks(
     const std::vector<sim::Forecast>& forecasts, const sim::SceneSnapshot& s) {
   std::unordered_map<std::string, std::string> picks;
   if (!events_ || per_event_ == 0) return picks;
-  const auto fired = events_->fired_so_far();
   const double radius = events_->settings().radius_m;
-  for (; events_pictured_ < fired.size(); ++events_pictured_) {
-    const auto& e = fired[events_pictured_];
+  std::unordered_set<std::string_view> forecast_ids;
+  for (const auto& e : events_->fired_since(events_pictured_)) {
     if (e.start_s > s.time_s + 1e-6) break;  // not yet: fired after this tick's state
+    ++events_pictured_;
     if (!e.place_m) continue;
+    if (forecast_ids.empty()) {
+      for (const auto& f : forecasts) forecast_ids.insert(f.vehicle_id);
+    }
     std::vector<std::pair<double, const std::string*>> near;
-    for (const auto& f : forecasts) {
-      for (const auto& v : s.vehicles) {
-        if (v.id != f.vehicle_id) continue;
-        const double d = (v.center_m - *e.place_m).norm();
-        if (d <= radius) near.emplace_back(d, &f.vehicle_id);
-        break;
-      }
+    for (const auto& v : s.vehicles) {
+      const double d = (v.center_m - *e.place_m).norm();
+      if (d <= radius && forecast_ids.count(v.id)) near.emplace_back(d, &v.id);
     }
     std::sort(near.begin(), near.end());
     if (near.size() > per_event_) near.resize(per_event_);
@@ -60,10 +61,10 @@ void SnapshotTaker::on_forecasts(const std::vector<sim::Forecast>& forecasts,
   drop_ungraded(s.time_s);
   std::shared_ptr<const std::vector<sim::VehicleState>> vehicles;
   std::shared_ptr<std::vector<std::string>> driven;
-  auto picks = event_picks(forecasts, s);
+  const auto picks = event_picks(forecasts, s);
   for (const auto& f : forecasts) {
     const bool wanted = selector_.wants(f.vehicle_id, f.time_s);
-    const auto pick = picks.find(key(f.vehicle_id, f.time_s));
+    const auto pick = picks.empty() ? picks.end() : picks.find(key(f.vehicle_id, f.time_s));
     if (!wanted && pick == picks.end()) continue;
     if (!vehicles) {
       vehicles = std::make_shared<const std::vector<sim::VehicleState>>(s.vehicles);

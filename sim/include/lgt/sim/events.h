@@ -102,9 +102,10 @@ class EventScript : public StepHook, public LoopObserver {
   std::vector<EventReport> reports(double run_end_s) const;
   const std::vector<ScriptedEvent>& events() const { return events_; }
   const EventSettings& settings() const { return settings_; }
-  // The events that have acted so far, in firing order; safe to call from any thread
+  // The events that have acted so far, in firing order, from the `first`-th on (an
+  // observer that keeps count asks only for the new ones); safe to call from any thread
   // (e.g. an observer's, which runs behind the stepping thread).
-  std::vector<FiredEvent> fired_so_far() const;
+  std::vector<FiredEvent> fired_since(std::size_t first) const;
 
  private:
   struct State {
