@@ -10,6 +10,7 @@
 #include <limits>
 #include <mutex>
 #include <thread>
+#include <utility>
 
 #include "lgt/maps/error.h"
 #include "lgt/sim/drive.h"
@@ -270,15 +271,20 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
     result.max_vehicles = std::max(result.max_vehicles, snap.vehicles.size());
   };
 
+  // The step hooks act on the newest state before the consumer sees it, in both modes, so
+  // an observer asking what has fired by a snapshot's time (the snapshot taker's event
+  // pictures) gets the same answer whatever the threads' timing.
   if (!pipelined) {
+    const SceneSnapshot* pending = nullptr;  // stepped, its hooks not run yet
     while (!session.finished() && !stop_requested()) {
-      if (!options.drive.empty()) consumer.drive(session);
       for (StepHook* h : options.step_hooks) h->before_step(session);
+      if (pending != nullptr) consumer.consume(*pending);
+      if (!options.drive.empty()) consumer.drive(session);
       const auto t = Clock::now();
-      const SceneSnapshot& snap = session.step(next_is_tick());
-      count(snap, t);
-      consumer.consume(snap);
+      pending = &session.step(next_is_tick());
+      count(*pending, t);
     }
+    if (pending != nullptr) consumer.consume(*pending);
   } else {
     // SUMO writes each state straight into a free slot of the pipe: nothing is copied.
     SnapshotPipe pipe(options.pipeline_depth);
@@ -296,20 +302,27 @@ LoopResult run_closed_loop(Session& session, const ForecastFn& forecast,
         pipe.fail(std::current_exception());
       }
     });
+    SceneSnapshot* pending = nullptr;  // stepped, its hooks not run yet
+    const auto hand_over = [&] {
+      if (pending == nullptr) return;
+      const auto t = Clock::now();
+      pipe.push(std::exchange(pending, nullptr));
+      result.handoff_s += seconds_since(t);
+    };
     try {
       while (!session.finished() && !stop_requested()) {
+        for (StepHook* h : options.step_hooks) h->before_step(session);
+        hand_over();
         auto t = Clock::now();
         SceneSnapshot* slot = pipe.acquire();
         result.stall_s += seconds_since(t);
         if (slot == nullptr) break;  // the worker failed: its error is rethrown below
-        for (StepHook* h : options.step_hooks) h->before_step(session);
         t = Clock::now();
         session.step_into(*slot, next_is_tick());
         count(*slot, t);
-        t = Clock::now();
-        pipe.push(slot);
-        result.handoff_s += seconds_since(t);
+        pending = slot;
       }
+      hand_over();
     } catch (...) {
       pipe.close();
       worker.join();

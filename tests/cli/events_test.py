@@ -9,7 +9,8 @@
    2.7 s to stop + 10 s standing + 20/2.6 = 7.7 s back to 20 m/s = 20.4 s for cv.5, the
    follower a few seconds later; the test allows 15-32 s.
 2. The same run twice gives the same events section (determinism); --snapshot-events 1
-   pictures the braking car's own forecast at the tick the brake starts, and nothing else.
+   pictures the braking car's own forecast at the tick the brake starts, and nothing else,
+   in a pipelined and in a serial (driving) loop alike.
 3. The bundled example for the default scenario runs (brake, lane closure, signals off).
 4. Bad events files: exit 2 and one line naming file:line and the id or key.
 """
@@ -68,6 +69,13 @@ assert runs[0] == runs[1], "the same run twice gave different events sections"
 shots = sorted(os.listdir(os.path.join(out, "brake0", "snapshots")))
 assert shots == ["cv.5_80.0.png", "index.html", "index.json", "index.md"], shots
 assert not os.path.exists(os.path.join(out, "brake1", "snapshots"))
+# A loop that drives a vehicle runs serially: the picture is taken at the same tick (the
+# events act before the forecasts of their state are seen, in both modes).
+d = os.path.join(out, "brake-serial")
+run(["run", road, "-p", "cv", "--end", "100", "--events", brake, "--drive", "cv.1", "-q",
+     "-o", d, "--snapshot-events", "1"])
+shots = sorted(f for f in os.listdir(os.path.join(d, "snapshots")) if f.endswith(".png"))
+assert shots == ["cv.5_80.0.png"], shots
 p = run(["run", road, "-p", "cv", "--end", "20", "--snapshot-events", "2", "-q", "-o",
          os.path.join(out, "no-events")], code=2)
 assert "--snapshot-events: pictures at scripted events need --events FILE" in p.stderr, p.stderr

@@ -21,8 +21,10 @@
 namespace lgt::sim {
 
 // Acts on SUMO before each step, on the stepping thread (scripted events: events.h). The
-// loop calls before_step(session) of every hook, in order, before every step; a hook may
-// call Session's setters but must not step.
+// loop calls before_step(session) of every hook, in order, before every step and before
+// the observers see the state it acts on (so what a hook records by a state's time is
+// there when that state's forecasts reach an observer); a hook may call Session's setters
+// but must not step.
 class StepHook {
  public:
   virtual ~StepHook() = default;
