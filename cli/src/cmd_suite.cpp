@@ -38,6 +38,9 @@ struct SuiteArgs {
 int suite(const SuiteArgs& a, const CLI::App& cmd) {
   // SIGINT/SIGTERM: no new run starts, the running ones get the signal and are waited for.
   const InterruptGuard interrupt("lgt suite");
+  if (a.resume && a.out.empty()) {
+    throw InputError("--resume needs -o SUITE_DIR, the suite to resume");
+  }
   const std::string manifest_path =
       a.manifest.empty() ? core::resource_path("scenarios/suites/default.json") : a.manifest;
   sc::ManifestOptions mo;
@@ -47,20 +50,16 @@ int suite(const SuiteArgs& a, const CLI::App& cmd) {
   if (!a.scales.empty()) m.scales = sc::parse_scale_list(a.scales);
   if (a.end_s > 0.0) m.end_s = a.end_s;
 
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   sc::SuiteRunOptions so;
   so.manifest = std::move(m);
   so.manifest_path = manifest_path;
   so.resume = a.resume;
   so.slurm = slurm_options(cmd, a.slurm);
   so.executable = sc::self_executable();
-  if (so.slurm) {  // -j: the array's concurrency limit, none by default
-    so.jobs = a.jobs;
-    so.threads_per_run = so.slurm->cpus_per_task;
+  sc::share_cpus(so, a.jobs, std::thread::hardware_concurrency());
+  if (so.slurm) {
     print_queue_changes(*so.slurm, "lgt suite");
   } else {
-    so.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(hw);
-    so.threads_per_run = std::max(1, static_cast<int>(hw) / so.jobs);
     // Each run stops when this process dies (stop_with_suite); not for Slurm tasks, whose
     // parent is the job's shell.
     so.environment = {std::string(kSuitePidVariable) + "=" + std::to_string(::getpid())};
@@ -69,33 +68,18 @@ int suite(const SuiteArgs& a, const CLI::App& cmd) {
   so.git_revision = git_revision();
   so.lgt_version = LGT_VERSION;
   so.started_utc = utc_stamp("%Y-%m-%dT%H:%M:%SZ");
-  so.dir = a.out;
-  if (a.resume && so.dir.empty()) {
-    throw InputError("--resume needs -o SUITE_DIR, the suite to resume");
-  }
-  if (so.dir.empty()) {
-    const std::string name = "suite-" + so.manifest.name + "-" + utc_stamp("%Y%m%d-%H%M%S");
-    so.dir = fs::path(a.results_dir) / name;
-    for (int i = 2; fs::exists(so.dir); ++i) {
-      so.dir = fs::path(a.results_dir) / (name + "-" + std::to_string(i));
-    }
-  }
+  so.dir = a.out.empty()
+               ? sc::new_suite_dir(a.results_dir, so.manifest.name, utc_stamp("%Y%m%d-%H%M%S"))
+               : fs::path(a.out);
   sc::SuiteConsole printer(so, manifest_path);
   const sc::SuiteReport report = sc::run_suite(so, &printer);
-  const fs::path& dir = so.dir;
   if (report.dry_run) {
-    std::cout << "job script: " << report.slurm_script << "\nsubmit it with: sbatch "
-              << sc::shell_quote(report.slurm_script) << "\nwhen it has ended: lgt suite "
-              << sc::shell_quote(manifest_path) << " --resume -o " << sc::shell_quote(dir.string())
-              << " (keeps the finished runs, writes the summary)\n";
+    sc::print_suite_dry_run(std::cout, so, report);
     return 0;
   }
   if (report.interrupted) {
     if (printer.tty()) std::cerr << "\n";
-    std::cerr << "lgt suite: interrupted by " << signal_name(interrupt.signal()) << ": "
-              << report.finished << " of " << sc::run_count(report.plan.size())
-              << " finished, no summary written; 'lgt suite " << manifest_path << " --resume -o "
-              << dir.string() << "' runs the rest\n";
+    sc::print_suite_interrupted(std::cerr, so, report, signal_name(interrupt.signal()));
     return interrupt.exit_code();
   }
   sc::print_suite_report(std::cout, std::cerr, so, report);

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "lgt/core/resources.h"
+#include "lgt/core/run_files.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 #include "lgt_git_revision.h"
@@ -28,13 +29,8 @@ std::string utc_stamp(const char* format) {
 
 fs::path make_run_dir(const std::string& results_dir, const std::string& scenario,
                       const std::string& predictor, int seed) {
-  const std::string base =
-      scenario + "-" + predictor + "-s" + std::to_string(seed) + "-" + utc_stamp("%Y%m%d-%H%M%S");
-  fs::path dir = fs::path(results_dir) / base;
-  for (int i = 2; fs::exists(dir); ++i) {
-    dir = fs::path(results_dir) / (base + "-" + std::to_string(i));
-  }
-  return dir;
+  return core::unused_folder(results_dir, scenario + "-" + predictor + "-s" + std::to_string(seed) +
+                                              "-" + utc_stamp("%Y%m%d-%H%M%S"));
 }
 
 const std::vector<std::string>& run_folder_entries() {

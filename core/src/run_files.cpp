@@ -19,6 +19,14 @@ std::vector<std::string> with_xy(std::vector<std::string> leading) {
 
 }  // namespace
 
+std::filesystem::path unused_folder(const std::filesystem::path& parent, const std::string& base) {
+  std::filesystem::path dir = parent / base;
+  for (int i = 2; std::filesystem::exists(dir); ++i) {
+    dir = parent / (base + "-" + std::to_string(i));
+  }
+  return dir;
+}
+
 const std::vector<std::string>& graded_columns() {
   static const std::vector<std::string> c = {"scenario_id", "track_id", "class", "maneuver",
                                              "min_ade6",    "min_fde6", "miss6", "brier_min_fde6",

@@ -1,9 +1,12 @@
 #include "lgt/scenarios/run_suite.h"
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <thread>
 
+#include "lgt/core/run_files.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/error.h"
 #include "lgt/scenarios/report.h"
@@ -183,6 +186,22 @@ SuiteReport run_suite(const SuiteRunOptions& o, SuiteListener* listener) {
     report.report_error = e.what();
   }
   return report;
+}
+
+void share_cpus(SuiteRunOptions& options, int jobs, unsigned cpu_threads) {
+  const int cpus = static_cast<int>(std::max(1u, cpu_threads));
+  if (options.slurm) {
+    options.jobs = jobs;
+    options.threads_per_run = options.slurm->cpus_per_task;
+    return;
+  }
+  options.jobs = jobs > 0 ? jobs : cpus;
+  options.threads_per_run = std::max(1, cpus / options.jobs);
+}
+
+std::filesystem::path new_suite_dir(const std::filesystem::path& results_dir,
+                                    const std::string& name, const std::string& stamp) {
+  return core::unused_folder(results_dir, "suite-" + name + "-" + stamp);
 }
 
 }  // namespace lgt::scenarios

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lgt/core/metric_keys.h"
+#include "lgt/scenarios/slurm.h"
 
 namespace lgt::scenarios {
 namespace {
@@ -117,6 +118,21 @@ void print_suite_report(std::ostream& out, std::ostream& err, const SuiteRunOpti
     err << "lgt suite: note: no report.html: " << report.report_error << "\n";
   }
   out << "results: " << options.dir.string() << "/summary.md\n";
+}
+
+void print_suite_dry_run(std::ostream& out, const SuiteRunOptions& options,
+                         const SuiteReport& report) {
+  out << "job script: " << report.slurm_script << "\nsubmit it with: sbatch "
+      << shell_quote(report.slurm_script) << "\nwhen it has ended: lgt suite "
+      << shell_quote(options.manifest_path) << " --resume -o " << shell_quote(options.dir.string())
+      << " (keeps the finished runs, writes the summary)\n";
+}
+
+void print_suite_interrupted(std::ostream& err, const SuiteRunOptions& options,
+                             const SuiteReport& report, const std::string& signal) {
+  err << "lgt suite: interrupted by " << signal << ": " << report.finished << " of "
+      << run_count(report.plan.size()) << " finished, no summary written; 'lgt suite "
+      << options.manifest_path << " --resume -o " << options.dir.string() << "' runs the rest\n";
 }
 
 }  // namespace lgt::scenarios

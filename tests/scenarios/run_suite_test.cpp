@@ -81,5 +81,36 @@ TEST(RunSuite, AFailedRunIsReportedWithItsStderrAndTheGoodOneSummarised) {
   fs::remove_all(dir);
 }
 
+TEST(ShareCpus, LocalRunsShareTheThreadsAndSlurmTasksKeepTheirOwn) {
+  SuiteRunOptions o;
+  share_cpus(o, 0, 8);  // none asked for: one run per CPU thread
+  EXPECT_EQ(o.jobs, 8);
+  EXPECT_EQ(o.threads_per_run, 1);
+  share_cpus(o, 3, 8);
+  EXPECT_EQ(o.jobs, 3);
+  EXPECT_EQ(o.threads_per_run, 2);
+  share_cpus(o, 16, 8);  // more runs than threads: one thread each
+  EXPECT_EQ(o.threads_per_run, 1);
+  share_cpus(o, 0, 0);  // the count unknown: one run
+  EXPECT_EQ(o.jobs, 1);
+  EXPECT_EQ(o.threads_per_run, 1);
+  o.slurm.emplace();
+  o.slurm->cpus_per_task = 4;
+  share_cpus(o, 0, 8);  // the array unlimited, each task its CPUs
+  EXPECT_EQ(o.jobs, 0);
+  EXPECT_EQ(o.threads_per_run, 4);
+}
+
+TEST(NewSuiteDir, NamesTheSuiteAndNeverReusesAFolder) {
+  const fs::path root = fs::temp_directory_path() / ("lgt_suite_dir_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  EXPECT_EQ(new_suite_dir(root, "smoke", "20261217-160000"), root / "suite-smoke-20261217-160000");
+  fs::create_directories(root / "suite-smoke-20261217-160000");
+  fs::create_directories(root / "suite-smoke-20261217-160000-2");
+  EXPECT_EQ(new_suite_dir(root, "smoke", "20261217-160000"),
+            root / "suite-smoke-20261217-160000-3");
+  fs::remove_all(root);
+}
+
 }  // namespace
 }  // namespace lgt::scenarios

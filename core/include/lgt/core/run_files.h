@@ -16,6 +16,10 @@
 
 namespace lgt::core {
 
+// parent / base, or parent / "<base>-2", "<base>-3" ... the first that does not exist yet
+// (the default names of run and suite folders).
+std::filesystem::path unused_folder(const std::filesystem::path& parent, const std::string& base);
+
 // Columns, in file order. forecasts.csv and truth.csv end in x_1,y_1,...,x_60,y_60.
 const std::vector<std::string>& graded_columns();    // scenario_id,track_id,class,maneuver,...
 const std::vector<std::string>& forecast_columns();  // scenario_id,track_id,probability,x_1,...

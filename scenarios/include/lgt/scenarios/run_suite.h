@@ -79,6 +79,16 @@ struct SuiteReport {
   bool dry_run = false;      // the Slurm job was only written, nothing ran
 };
 
+// Sets options.jobs and options.threads_per_run from the requested runs at once (`jobs`,
+// <= 0: none asked for). Locally: `jobs`, or one run per CPU thread, and the CPU threads
+// shared out among them (at least one each). On Slurm: `jobs` is the array's concurrency
+// limit (<= 0: none) and each run gets its task's CPUs.
+void share_cpus(SuiteRunOptions& options, int jobs, unsigned cpu_threads);
+
+// <results_dir>/suite-<name>-<stamp>, with "-2", "-3" ... appended while that exists.
+std::filesystem::path new_suite_dir(const std::filesystem::path& results_dir,
+                                    const std::string& name, const std::string& stamp);
+
 // Runs the suite into options.dir. Throws lgt::InputError for a resume without a suite
 // folder, lgt::Error when the suite folder cannot be written.
 SuiteReport run_suite(const SuiteRunOptions& options, SuiteListener* listener = nullptr);

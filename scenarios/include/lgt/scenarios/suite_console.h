@@ -34,6 +34,14 @@ class SuiteConsole : public SuiteListener {
 void print_suite_report(std::ostream& out, std::ostream& err, const SuiteRunOptions& options,
                         const SuiteReport& report);
 
+// A Slurm dry run: where the job script is, how to submit it and how to merge afterwards.
+void print_suite_dry_run(std::ostream& out, const SuiteRunOptions& options,
+                         const SuiteReport& report);
+
+// A suite stopped by `signal` (e.g. "SIGTERM"): how many runs finished and how to resume.
+void print_suite_interrupted(std::ostream& err, const SuiteRunOptions& options,
+                             const SuiteReport& report, const std::string& signal);
+
 // "2 runs" / "1 run".
 std::string run_count(std::size_t k);
 
