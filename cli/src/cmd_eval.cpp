@@ -23,6 +23,7 @@ struct EvalArgs {
 
 int run(EvalArgs a) {
   a.eval.progress = !a.quiet;
+  prepare_output_file("--json", a.json_out);  // before minutes of evaluation
   const predictor::EvalReport report = predictor::evaluate_open_loop(a.eval);
   predictor::print_eval_report(std::cout, report, a.eval.data.front());
   if (!a.json_out.empty()) {
@@ -32,8 +33,6 @@ int run(EvalArgs a) {
     j["manifest"]["data"] = a.eval.data;
     j["manifest"]["samples"] = report.samples;
     j["manifest"]["every"] = a.eval.every;
-    const fs::path parent = fs::path(a.json_out).parent_path();
-    if (!parent.empty()) fs::create_directories(parent);
     write_file_atomic(a.json_out, j.dump(2) + "\n");
     std::cout << "\nwrote " << a.json_out << "\n";
   }

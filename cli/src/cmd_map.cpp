@@ -11,6 +11,7 @@
 #include "lgt/maps/error.h"
 #include "lgt/maps/summary.h"
 #include "lgt/render/scene_renderer.h"
+#include "run_common.h"
 
 namespace lgt::cli {
 namespace {
@@ -27,29 +28,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Output paths that can never be written, refused before the network is converted.
-void check_output_file(const std::string& option, const std::string& path) {
-  if (!path.empty() && std::filesystem::is_directory(path)) {
-    throw InputError(option + " " + path + ": is a folder; give a file name");
-  }
-}
-
 int run(const MapArgs& a) {
-  check_output_file("-o", a.out);
-  check_output_file("--png", a.png);
+  prepare_output_file("-o", a.out);
+  prepare_output_file("--png", a.png);
   const auto t0 = std::chrono::steady_clock::now();
   const maps::LaneGraph graph = maps::build_lane_graph(a.net, a.options);
   const double build_s = seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
-  if (!a.out.empty()) {
-    const std::filesystem::path parent = std::filesystem::path(a.out).parent_path();
-    std::error_code ec;
-    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-    if (ec) {
-      throw InputError(a.out + ": cannot create folder " + parent.string() + ": " + ec.message());
-    }
-    maps::write_av2_json(graph, a.out);
-  }
+  if (!a.out.empty()) maps::write_av2_json(graph, a.out);
   const double write_s = seconds_since(t1);
   maps::print_summary(stdout, a.net, a.out, graph, build_s, write_s);
   if (!a.png.empty()) {

@@ -33,6 +33,20 @@ fs::path make_run_dir(const std::string& results_dir, const std::string& scenari
                                               "-" + utc_stamp("%Y%m%d-%H%M%S"));
 }
 
+void prepare_output_file(const std::string& option, const std::string& path) {
+  if (path.empty()) return;
+  if (fs::is_directory(path)) {
+    throw InputError(option + " " + path + ": is a folder; give a file name");
+  }
+  const fs::path parent = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty()) fs::create_directories(parent, ec);
+  if (ec) {
+    throw InputError(option + " " + path + ": cannot create folder " + parent.string() + ": " +
+                     ec.message());
+  }
+}
+
 const std::vector<std::string>& run_folder_entries() {
   static const std::vector<std::string> entries = {"metrics.json", "graded.csv", "forecasts.csv",
                                                    "truth.csv",    "tracks.csv", "snapshots",

@@ -21,6 +21,11 @@ const char* git_revision();
 // lgt version, git revision, command, UTC start time, host cores.
 nlohmann::json base_manifest(const std::string& command);
 
+// Makes `path` (an output file given by `option`; "" = none) writable before any work:
+// lgt::InputError "<option> <path>: ..." when it is a folder or its folder cannot be
+// created; creates that folder.
+void prepare_output_file(const std::string& option, const std::string& path);
+
 // The files and folders a run writes into its folder (what --overwrite clears).
 const std::vector<std::string>& run_folder_entries();
 
