@@ -107,6 +107,12 @@ add_test(NAME cli_run_torchscript COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURC
          ${LGT} ${SCN}/ci_small/ci_small.sumocfg ${OUT}/torchscript)
 set_tests_properties(cli_run_torchscript PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 300
                      ENVIRONMENT "SUMO_HOME=${SUMO_HOME_DIR}")
+# The shipped LGT exported by scripts/export_lgt.py: -p torchscript:lgt.pt gives -p lgt's
+# metrics and forecasts.csv; a file that is no checkpoint is exit 2 (77 = skipped).
+add_test(NAME cli_run_torchscript_lgt COMMAND /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/torchscript_lgt_test.py ${LGT} ${SCN} ${OUT}/torchscript_lgt)
+set_tests_properties(cli_run_torchscript_lgt PROPERTIES SKIP_RETURN_CODE 77 LABELS cli
+                     TIMEOUT 300 ENVIRONMENT "SUMO_HOME=${SUMO_HOME_DIR}")
 # Issue 14.3: a run's report.html renders in headless Chromium with every image loaded.
 # (The script's own exit code: 0 passed, 77 skipped without chromium, else failed.)
 add_test(NAME cli_run_report COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py ${LGT}
