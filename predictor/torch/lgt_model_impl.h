@@ -17,9 +17,9 @@ namespace lgt::predictor::detail {
 
 // B scenes padded to the largest agent / lane count of the batch (at least 1 lane slot).
 struct LgtBatch {
-  torch::Tensor agents;      // [B, A, T, 8] float, raw units
+  torch::Tensor agents;      // [B, A, T, kAgentFeatures] float, raw units
   torch::Tensor agent_mask;  // [B, A] bool, true = real agent
-  torch::Tensor lanes;       // [B, L, P, 8] float
+  torch::Tensor lanes;       // [B, L, P, kLaneFeatures] float
   torch::Tensor lane_mask;   // [B, L] bool
   torch::Tensor relations;   // [B, 6, L, L] float (M_p, M_s, M_l, M_r, M_pre_spd, M_suc_spd)
   torch::Tensor lateral;     // [B, L, L] int64: LaneMark + 1, 0 = no lateral neighbour
