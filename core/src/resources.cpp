@@ -1,5 +1,7 @@
 #include "lgt/core/resources.h"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <system_error>
@@ -23,6 +25,19 @@ bool inside(const fs::path& p, const fs::path& dir) {
   return mismatch.first == b.end();
 }
 
+// The file this code was loaded from: the executable, or the shared object lgt::core is
+// linked into (the Python package's module).
+fs::path this_image() {
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<const void*>(&this_image), &info) == 0 ||
+      info.dli_fname == nullptr || *info.dli_fname == '\0') {
+    return {};
+  }
+  std::error_code ec;
+  const fs::path p = fs::canonical(info.dli_fname, ec);
+  return ec ? fs::path() : p;
+}
+
 fs::path find() {
   if (const char* env = std::getenv("LGT_RESOURCE_DIR"); env != nullptr && *env != '\0') {
     if (!is_dir(env)) throw InputError(std::string("LGT_RESOURCE_DIR=") + env + ": not a folder");
@@ -32,7 +47,10 @@ fs::path find() {
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   fs::path installed = ec ? fs::path() : exe.parent_path().parent_path() / "share" / "lgt";
   if (!installed.empty() && is_dir(installed / "scenarios")) return installed;
-  if (!ec && inside(exe, LGT_BINARY_DIR) && is_dir(LGT_SOURCE_DIR)) return fs::path(LGT_SOURCE_DIR);
+  const fs::path image = this_image();
+  const bool in_build_tree =
+      (!ec && inside(exe, LGT_BINARY_DIR)) || (!image.empty() && inside(image, LGT_BINARY_DIR));
+  if (in_build_tree && is_dir(LGT_SOURCE_DIR)) return fs::path(LGT_SOURCE_DIR);
   throw InputError("lgt's bundled scenarios and weights are not found: looked in " +
                    (installed.empty() ? std::string("<unknown prefix>") : installed.string()) +
                    " (install with cmake --install, or set LGT_RESOURCE_DIR)");

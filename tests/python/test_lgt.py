@@ -102,6 +102,19 @@ def test_a_callable_predictor_reproduces_the_cv_baseline():
     assert mine["unscorable"] == builtin["unscorable"]
 
 
+def test_the_shipped_lgt_by_name_gives_the_cli_numbers(tmp_path):
+    # The weights are found from the module's place in the build tree, as lgt finds them
+    # from its executable's (no LGT_RESOURCE_DIR in CTest's environment).
+    env = {k: v for k, v in LGT_ENV.items() if k != "LGT_RESOURCE_DIR"}
+    subprocess.run([LGT, "run", str(CFG), "-p", "lgt", "-j", "1", "--end", "30", "-q",
+                    "-o", str(tmp_path / "cli")], check=True, env=env)
+    cli = json.loads((tmp_path / "cli" / "metrics.json").read_text())["overall"]
+    mine = lgt.run(CFG, "lgt", end_s=30)["overall"]
+    assert mine["count"] == cli["count"] > 10
+    for k in ("min_fde6", "b_min_fde6", "mr6", "min_fde1"):
+        assert mine[k] == pytest.approx(cli[k], abs=1e-9), k
+
+
 def test_the_callable_sees_the_documented_batch():
     seen = {}
 
