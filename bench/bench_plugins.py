@@ -1,14 +1,16 @@
 #!/usr/bin/env python3
 """What a model of your own costs in the closed loop: the default scenario run by the
 built-in constant-velocity baseline, by the same baseline as a TorchScript module
-(`-p torchscript:FILE`) and as a Python callable (`lgt.run(cfg, callable)`), alternating in
-one Python process, best wall time of each; prints the ratios to the built-in cv.
+(`-p torchscript:FILE`) and as a Python callable (`lgt.run(cfg, callable)`), and by the
+built-in LGT and the same weights exported by scripts/export_lgt.py, alternating in one
+Python process, best wall time of each; prints the ratios to the built-in cv and LGT.
 
 Usage: PYTHONPATH=build/python bench/bench_plugins.py [REPS] [END_S]
 (needs Debian's python3-torch for the TorchScript module; SUMO_HOME is set if missing)."""
 import json
 import os
 import pathlib
+import subprocess
 import sys
 import tempfile
 import time
@@ -49,8 +51,12 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         module = pathlib.Path(tmp) / "cv.pt"
         export_cv(module)
+        exported = pathlib.Path(tmp) / "lgt.pt"
+        subprocess.run([sys.executable, str(ROOT / "scripts" / "export_lgt.py"), str(exported)],
+                       check=True)
         arms = [("cv (built-in)", "cv"), ("TorchScript cv", "torchscript:" + str(module)),
-                ("Python callable cv", cv_callable)]
+                ("Python callable cv", cv_callable), ("LGT (built-in)", "lgt"),
+                ("TorchScript LGT", "torchscript:" + str(exported))]
         best = {name: float("inf") for name, _ in arms}
         counts = {}
         for rep in range(reps):
@@ -61,14 +67,16 @@ def main():
                 best[name] = min(best[name], wall)
                 counts[name] = (m["overall"]["count"], m["overall"]["min_fde6"])
                 print(f"rep {rep + 1}: {name:20s} {wall:6.2f} s", file=sys.stderr, flush=True)
-    base = best["cv (built-in)"]
+    def base(name):  # each model against its built-in self
+        return best["LGT (built-in)" if "LGT" in name else "cv (built-in)"]
+
     print(f"default scenario, {end_s:.0f} s simulated, best of {reps} (alternating):")
     for name, _ in arms:
         n, fde = counts[name]
-        print(f"  {name:20s} {best[name]:6.2f} s  ratio {best[name] / base:5.2f}  "
+        print(f"  {name:20s} {best[name]:6.2f} s  ratio {best[name] / base(name):5.2f}  "
               f"({n} graded, minFDE6 {fde:.4f})")
     print(json.dumps({"reps": reps, "end_s": end_s, "best_s": best,
-                      "ratio": {k: v / base for k, v in best.items()}}))
+                      "ratio": {k: v / base(k) for k, v in best.items()}}))
     return 0
 
 
