@@ -200,6 +200,35 @@ TEST(Features, CandidatePathsFollowTheLanesFromTheTarget) {
   EXPECT_EQ(build_features(sc.snap, sc.history, g, "t", none).num_paths, 0);
 }
 
+TEST(Features, APathPastTheEndOfALaneThatEndsReadsAsARedLight) {
+  // ab_0 without its connection: it ends at x = 50 beside ab_1, which goes on (an
+  // acceleration lane). bc's lanes both end at x = 105, the edge of the network.
+  std::string net = two_edge_net();
+  for (const char* line :
+       {R"(<connection from="ab" to="bc" fromLane="0" toLane="0" via=":b_0_0"/>)",
+        R"(<connection from=":b_0" to="bc" fromLane="0" toLane="0"/>)"}) {
+    const auto at = net.find(line);
+    ASSERT_NE(at, std::string::npos) << line;
+    net.erase(at, std::string(line).size());
+  }
+  maps::LaneGraphOptions o;
+  o.max_segment_length_m = 25.0;
+  const auto g = maps::build_lane_graph_from_string(net, o, "lane_drop_net");
+  auto sc = scene();
+  put_target_on_ab0(sc);
+  const auto f = build_features(sc.snap, sc.history, g, "t");
+  ASSERT_EQ(f.num_paths, 2);  // its own lane, and the left neighbour ab_1
+  // Own lane: clear up to its end 30 m ahead (x = 50), a red from there on.
+  EXPECT_EQ(f.path(0, 14, PathFeature::kStop), 0.0f);  // x = 48
+  EXPECT_EQ(f.path(0, 16, PathFeature::kStop), 1.0f);  // x = 52
+  EXPECT_EQ(f.path(0, 149, PathFeature::kStop), 1.0f);
+  EXPECT_NEAR(f.path_info[PathInfo::kStopM], 32.0, 1e-4);  // the first point past the end
+  EXPECT_EQ(f.path_info[PathInfo::kStop], 1.0f);
+  // The lane that goes on runs into the network's edge: no stop there.
+  for (int n = 0; n < f.path_points; ++n) EXPECT_EQ(f.path(1, n, PathFeature::kStop), 0.0f) << n;
+  EXPECT_EQ(f.path_info[kPathInfo + PathInfo::kStop], 0.0f);
+}
+
 TEST(Features, TrafficLightsAndLeadersReachLanesAndPaths) {
   const auto g = graph();
   auto sc = scene();

@@ -65,7 +65,9 @@ inline constexpr int kRelationKinds = 6;
 // from the target's projection onto the path:
 //   0 x, 1 y            position (target frame, m)
 //   2 speed_limit_mps   of the lane under the point (0 beyond the known lanes)
-//   3 stop              the lane under the point has a red (1) or amber (0.5) light
+//   3 stop              the lane under the point has a red (1) or amber (0.5) light; 1
+//                       also past the end of a lane that ends beside one that goes on (an
+//                       acceleration lane, a lane drop), where the path leaves the road
 inline constexpr int kPathFeatures = 4;
 struct PathFeature {
   enum : int { kX, kY, kSpeedLimit, kStop, kCount };
