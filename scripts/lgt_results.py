@@ -1,12 +1,18 @@
 #!/usr/bin/env python3
 """Writes results/lgt_eval.md and results/lgt_eval.json from the LGT evaluation outputs:
 
-    lgt_results.py EVAL_JSON CHECKPOINT RUNS_DIR OUT_MD OUT_JSON HEADER_TEXT
+    lgt_results.py EVAL_JSON CHECKPOINT RUNS_DIR OUT_MD OUT_JSON HEADER_TEXT [APPENDIX_MD]
 
 EVAL_JSON   `lgt eval --json` on the held-out shards (open loop; LGT and the baselines)
 CHECKPOINT  the training checkpoint (its header holds the training history)
 RUNS_DIR    closed-loop `lgt run` folders named <scenario>-<predictor> (metrics.json each)
 HEADER_TEXT markdown put under the title: date, commit and the commands that made the inputs
+APPENDIX_MD a markdown file appended at the end (earlier measurements worth keeping)
+
+After the tables it writes the issue's targets for the held-out networks, each computed from
+the same numbers: LGT against the better baseline per network and per manoeuvre class with
+more than 200 samples, MR6, minFDE1 / MR1 against lane following, and the plausibility
+limits against the truth and lane following.
 """
 import json, os, struct, sys
 
@@ -52,7 +58,112 @@ def gain(lgt, base):
     return f'{100 * (1 - lgt / base):+.0f}%' if base > 0 else '-'
 
 
-def main(eval_json, ckpt, runs_dir, out_md, out_json, header):
+def pct(lgt, base):
+    return f'{100 * (lgt / base - 1):+.0f} %' if base > 0 else '-'
+
+
+def targets(ev, runs):
+    """The issue's targets on the held-out networks -> markdown lines (open and closed loop)."""
+    preds = ev['predictors']
+    base_names = [p for p in preds if p != 'lgt']
+    scen_names = sorted(preds['lgt'].get('by_scenario', {}))
+    # Every place a target is checked: (label, {predictor: summary}, plausibility or None).
+    opened = [(s, {p: preds[p]['by_scenario'][s] for p in preds},
+               {p: preds[p]['plausibility_by_scenario'].get(s) for p in preds})
+              for s in scen_names]
+    closed = [(s, {p: r['overall'] for p, r in by.items()},
+               {p: r['plausibility'] for p, r in by.items()})
+              for s, by in sorted(runs.items()) if 'lgt' in by]
+
+    def vs_baseline(places, key):
+        cells, ok = [], True
+        for s, m, _ in places:
+            b = min(m[p][key] for p in m if p != 'lgt')
+            good = m['lgt'][key] <= 0.7 * b
+            ok &= good
+            cells.append(f"{s} {m['lgt'][key]:.2f} vs {b:.2f} ({pct(m['lgt'][key], b)})"
+                         + ('' if good else ' **no**'))
+        return ', '.join(cells), ok
+
+    def classes(groups):
+        cells, ok = [], True
+        for s, by in groups:
+            for mnv, lg in by['lgt'].items():
+                if lg['count'] <= 200:
+                    continue
+                for key in ['min_fde6', 'b_min_fde6']:
+                    b = min(by[p][mnv][key] for p in by if p != 'lgt' and mnv in by[p])
+                    if lg[key] > 0.7 * b:
+                        ok = False
+                        cells.append(f"**{s}{mnv} {key} {lg[key]:.2f} vs {b:.2f} "
+                                     f"({pct(lg[key], b)})**")
+        return ('every class yes' if ok else '; '.join(cells)), ok
+
+    def vs_lane(places, key, fmtv):
+        cells, ok = [], True
+        for s, m, _ in places:
+            good = m['lgt'][key] < m['lane'][key]
+            ok &= good
+            cells.append(f"{s} {fmtv(m['lgt'][key])} vs {fmtv(m['lane'][key])}"
+                         + ('' if good else ' **no**'))
+        return ', '.join(cells), ok
+
+    def mr6(places):
+        cells = [f"{s} {m['lgt']['mr6']:.3f}" + ('' if m['lgt']['mr6'] <= 0.2 else ' **no**')
+                 for s, m, _ in places]
+        return ', '.join(cells), all(m['lgt']['mr6'] <= 0.2 for _, m, _ in places)
+
+    def plaus(places, test, show):
+        cells, ok = [], True
+        for s, _, pl in places:
+            lg, tr = pl['lgt']['modes'], pl['lgt']['truth']
+            lane = pl['lane']['modes'] if pl.get('lane') else None
+            good = test(lg, tr, lane)
+            ok &= good
+            cells.append(f'{s} {show(lg, tr, lane)}' + ('' if good else ' **no**'))
+        return ', '.join(cells), ok
+
+    def p100(v):
+        return f'{100 * v:.1f} %'
+
+    def off_road(modes):
+        return f"{100 * modes['off_road_share']:.2f} %" if modes else '-'
+
+    rows = [
+        ('minFDE6 ≥ 30 % below the better baseline, each network',
+         vs_baseline(opened, 'min_fde6'), vs_baseline(closed, 'min_fde6')),
+        ('b-minFDE6 ≥ 30 % below, each network',
+         vs_baseline(opened, 'b_min_fde6'), vs_baseline(closed, 'b_min_fde6')),
+        ('the same for every manoeuvre class with > 200 samples',
+         classes([('', {p: preds[p]['by_maneuver'] for p in preds})]),
+         classes([(f'{s} ', {p: r.get('by_maneuver', {}) for p, r in by.items()})
+                  for s, by in sorted(runs.items()) if 'lgt' in by])),
+        ('minFDE1 below lane following', vs_lane(opened, 'min_fde1', lambda v: f'{v:.2f}'),
+         vs_lane(closed, 'min_fde1', lambda v: f'{v:.2f}')),
+        ('MR1 below lane following', vs_lane(opened, 'mr1', lambda v: f'{v:.3f}'),
+         vs_lane(closed, 'mr1', lambda v: f'{v:.3f}')),
+        ('MR6 ≤ 0.20', mr6(opened), mr6(closed)),
+    ]
+    wig = (lambda lg, tr, _: lg['wiggle_mean_rad'] <= 2 * tr['wiggle_mean_rad'],
+           lambda lg, tr, _: f"{lg['wiggle_mean_rad']:.3f} vs {tr['wiggle_mean_rad']:.3f}")
+    acc = (lambda lg, tr, _: lg['accel_share_10hz'] <= tr['accel_share_10hz'] + 0.05 and
+           lg['accel_share_2hz'] <= tr['accel_share_2hz'] + 0.05,
+           lambda lg, tr, _: f"{p100(lg['accel_share_10hz'])} / {p100(lg['accel_share_2hz'])} vs "
+                             f"{p100(tr['accel_share_10hz'])} / {p100(tr['accel_share_2hz'])}")
+    off = (lambda lg, tr, lane: lane is None or lg['off_road_share'] <= lane['off_road_share'],
+           lambda lg, tr, lane: f"{off_road(lg)} vs {off_road(lane)}")
+    for label, (test, show) in [('wiggle ≤ 2 x truth', wig),
+                                ('acceleration shares (0.1 s / 0.5 s) ≤ truth + 5 points', acc),
+                                ('off-road share of all modes ≤ lane following\'s', off)]:
+        rows.append((label, plaus(opened, test, show), plaus(closed, test, show)))
+    out = ['| target | open loop (`lgt eval`) | closed loop (`lgt run`) | met |',
+           '|---|---|---|---|']
+    for label, (o, ook), (c, cok) in rows:
+        out.append(f"| {label} | {o} | {c} | {'yes' if ook and cok else '**no**'} |")
+    return out
+
+
+def main(eval_json, ckpt, runs_dir, out_md, out_json, header, appendix=None):
     ev = json.load(open(eval_json))
     hdr = checkpoint_header(ckpt)
     st = hdr['train_state']
@@ -157,6 +268,12 @@ def main(eval_json, ckpt, runs_dir, out_md, out_json, header):
                  f"{e.get('val_b_min_fde6', 0):.3f} | {e['val_min_fde6']:.3f} | {e['val_mr6']:.3f} | "
                  f"{e['val_min_fde1']:.3f} | {e['samples_per_s']:.0f} | {e['elapsed_s'] / 60:.1f} |")
 
+    if 'lgt' in preds and 'lane' in preds:
+        L.append("\n## Against the issue's targets (held-out networks)\n")
+        L += targets(ev, runs)
+    if appendix:
+        L.append('\n' + open(appendix).read().strip())
+
     ev['training'] = {'checkpoint': ckpt, 'model_options': hdr['model_options'],
                       'feature_options': hdr['feature_options'], 'train_state': st}
     ev['closed_loop'] = runs
@@ -167,6 +284,6 @@ def main(eval_json, ckpt, runs_dir, out_md, out_json, header):
 
 
 if __name__ == '__main__':
-    if len(sys.argv) != 7:
+    if len(sys.argv) not in (7, 8):
         sys.exit(__doc__)
-    main(*sys.argv[1:7])
+    main(*sys.argv[1:])
