@@ -253,11 +253,14 @@ def main(eval_json, ckpt, runs_dir, out_md, out_json, header, appendix=None):
             L += plaus_rows(prow)
 
     L.append('\n## Training\n')
-    L.append(f"- {st['train_samples']} training samples, validation subset {st['val_samples']}; "
-             f"{st['epochs_done']} epochs, {st['samples_seen']} samples seen in "
+    ranks = st.get('world_size', 1)
+    share = f" (rank 0's share of {ranks} data-parallel ranks)" if ranks > 1 else ''
+    batch = f"{st['batch_size']} per rank" if ranks > 1 else f"{st['batch_size']}"
+    L.append(f"- {st['train_samples']} training samples{share}, validation subset "
+             f"{st['val_samples']}; {st['epochs_done']} epochs, {st['samples_seen']} samples seen in "
              f"{st['elapsed_s'] / 60:.1f} min of training (forward/backward/step; loading and "
              f"validation not included): **{st['samples_per_s']:.0f} samples/s**, batch "
-             f"{st['batch_size']}; stopped by the time budget: {st['stopped_by_time']}")
+             f"{batch}; stopped by the time budget: {st['stopped_by_time']}")
     L.append(f"- shipped weights = best validation brier-minFDE6 "
              f"({st.get('best_val_b_min_fde6', float('nan')):.3f} m)\n")
     L.append('| epoch | lr | train loss | val b-minFDE6 | val minFDE6 | val MR6 | val minFDE1 | '
