@@ -8,14 +8,18 @@
 # so the recipe can be stopped at any point and run again. Held out whole for test:
 # rw_bs3d (Braunschweig city centre, OpenStreetMap) and rw_ramp (a motorway on-ramp);
 # rw_cross is left out of training too (its junction and flows are one of bs3d's).
-# Environment: LGT (the binary, default build/cli/lgt), TRAIN_MINUTES (the total
-# training budget: a rerun resumes up to it; default 130), EPOCHS (default 12),
-# FINETUNE_MINUTES (a second stage from the first stage's best weights at a lower rate,
-# 5 epochs of the same data; default 80, 0 = none), FINETUNE2_MINUTES (a third stage from
-# the second's best weights on seed 3's 15 % of the shards; default 60, 0 = none). The
-# shipped weights had all three: 130 + 80 + 60 min of training, about 4.6 h with
-# collection and validation, over the 2.5 h the issue allows. RECIPE_STOP=data (stop
-# after step 2: scenarios and shards only, as scripts/lgt_ablation.sh uses them).
+# Environment: LGT (the binary, default build/cli/lgt), TRAIN_MINUTES (the training
+# budget: a rerun resumes up to it; default 105), EPOCHS (default 20), RANKS (data-parallel
+# training processes of one LibTorch thread each, default 2: on this 2-core machine 1.7x the
+# samples/s of one process, where a second LibTorch thread gave 1.1x), FINETUNE_MINUTES (a
+# second stage from the first stage's best weights at a lower rate, 5 epochs of the same
+# data; default 0 = none), FINETUNE2_MINUTES (a third stage from the second's best weights
+# on seed 3's 15 % of the shards; default 60 when there is a second stage, 0 = none). The
+# weights shipped before were trained in three one-process stages (130 + 80 + 60 min);
+# the shipped weights are this script's defaults, run once: 1 h 57 min wall for shards,
+# training and evaluation on the 2-core machine (predictor/README.md, "Training recipe").
+# RECIPE_STOP=data (stop after step 2: scenarios and shards only, as
+# scripts/lgt_ablation.sh uses them).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 work="${1:-data/lgt-recipe}"
@@ -58,22 +62,23 @@ echo "recipe: 3/4 training -> $run/lgt.pt" >&2
 resume=()
 [ -f "$run/lgt.pt" ] && resume=(--resume)
 "$lgt" train --data "$data" -o "$run/lgt.pt" "${resume[@]}" --decoder lane --cls-loss ce \
-  --epochs "${EPOCHS:-12}" --max-minutes "${TRAIN_MINUTES:-130}" --keep-fraction 0.3 \
-  --max-per-shard 10000 --max-val-samples 3000 --seed 1 -j 1 --log-every 100
+  --epochs "${EPOCHS:-20}" --max-minutes "${TRAIN_MINUTES:-105}" --lr-final 3e-5 \
+  --lr-decay-at 0.6 --keep-fraction 0.5 --max-per-shard 15000 --max-val-samples 3000 \
+  --seed 1 -j 1 --ranks "${RANKS:-2}" --log-every 100
 
 best="$run/lgt.best.pt"
-if [ "${FINETUNE_MINUTES:-80}" != 0 ]; then
+if [ "${FINETUNE_MINUTES:-0}" != 0 ]; then
   echo "recipe: 3b/4 fine-tuning from $best -> $run/ft.pt" >&2
   start=(--init "$best")
   [ -f "$run/ft.pt" ] && start=(--resume)  # continues the fine-tuning, not the first stage
   "$lgt" train --data "$data" -o "$run/ft.pt" "${start[@]}" --epochs 5 \
-    --max-minutes "${FINETUNE_MINUTES:-80}" --lr 2e-4 --lr-final 3e-5 --lr-decay-at 0.6 \
+    --max-minutes "$FINETUNE_MINUTES" --lr 2e-4 --lr-final 3e-5 --lr-decay-at 0.6 \
     --keep-fraction 0.3 --max-per-shard 10000 --max-val-samples 3000 --seed 2 -j 1 \
     --log-every 200
   best="$run/ft.best.pt"
 fi
 
-if [ "${FINETUNE_MINUTES:-80}" != 0 ] && [ "${FINETUNE2_MINUTES:-60}" != 0 ]; then
+if [ "${FINETUNE_MINUTES:-0}" != 0 ] && [ "${FINETUNE2_MINUTES:-60}" != 0 ]; then
   # A third stage on a different half of the shards (seed 3's draw of 15 %), again from
   # the best weights with a fresh optimizer: on validation minFDE6 1.343 -> 1.326, MR6
   # 0.152 -> 0.137 (predictor/README.md, "Training recipe").
