@@ -11,7 +11,8 @@
 # Environment: LGT (the binary, default build/cli/lgt), TRAIN_MINUTES (the training
 # budget: a rerun resumes up to it; default 105), EPOCHS (default 20), RANKS (data-parallel
 # training processes of one LibTorch thread each, default 2: on this 2-core machine 1.7x the
-# samples/s of one process, where a second LibTorch thread gave 1.1x), FINETUNE_MINUTES (a
+# samples/s of one process, where a second LibTorch thread gave 1.1x; each rank holds its
+# half of the shards, up to 11.7 GB at loading: RANKS=1 below ~24 GB), FINETUNE_MINUTES (a
 # second stage from the first stage's best weights at a lower rate, 5 epochs of the same
 # data; default 0 = none), FINETUNE2_MINUTES (a third stage from the second's best weights
 # on seed 3's 15 % of the shards; default 60 when there is a second stage, 0 = none). The
