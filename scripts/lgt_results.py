@@ -58,14 +58,9 @@ def gain(lgt, base):
     return f'{100 * (1 - lgt / base):+.0f}%' if base > 0 else '-'
 
 
-def pct(lgt, base):
-    return f'{100 * (lgt / base - 1):+.0f} %' if base > 0 else '-'
-
-
 def targets(ev, runs):
     """The issue's targets on the held-out networks -> markdown lines (open and closed loop)."""
     preds = ev['predictors']
-    base_names = [p for p in preds if p != 'lgt']
     scen_names = sorted(preds['lgt'].get('by_scenario', {}))
     # Every place a target is checked: (label, {predictor: summary}, plausibility or None).
     opened = [(s, {p: preds[p]['by_scenario'][s] for p in preds},
@@ -81,7 +76,7 @@ def targets(ev, runs):
             b = min(m[p][key] for p in m if p != 'lgt')
             good = m['lgt'][key] <= 0.7 * b
             ok &= good
-            cells.append(f"{s} {m['lgt'][key]:.2f} vs {b:.2f} ({pct(m['lgt'][key], b)})"
+            cells.append(f"{s} {m['lgt'][key]:.2f} vs {b:.2f} ({gain(m['lgt'][key], b)})"
                          + ('' if good else ' **no**'))
         return ', '.join(cells), ok
 
@@ -96,7 +91,7 @@ def targets(ev, runs):
                     if lg[key] > 0.7 * b:
                         ok = False
                         cells.append(f"**{s}{mnv} {key} {lg[key]:.2f} vs {b:.2f} "
-                                     f"({pct(lg[key], b)})**")
+                                     f"({gain(lg[key], b)})**")
         return ('every class yes' if ok else '; '.join(cells)), ok
 
     def vs_lane(places, key, fmtv):
@@ -273,6 +268,8 @@ def main(eval_json, ckpt, runs_dir, out_md, out_json, header, appendix=None):
 
     if 'lgt' in preds and 'lane' in preds:
         L.append("\n## Against the issue's targets (held-out networks)\n")
+        L.append("Percentages: how much lower LGT's error is than the baseline's, as above "
+                 "(negative = higher).\n")
         L += targets(ev, runs)
     if appendix:
         L.append('\n' + open(appendix).read().strip())
