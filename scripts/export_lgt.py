@@ -62,8 +62,11 @@ _FLOAT_OPTIONS = [
 ]
 MODEL_OPTIONS = {**{k: int for k in _INT_OPTIONS}, **{k: float for k in _FLOAT_OPTIONS},
                  "decoder": str, "path_sampling": str,
-                 "use_rpe_bias": bool, "use_spd": bool, "use_local_attention": bool}
-MODEL_OPTION_DEFAULTS = {"mode_path_min_p": 0.02, "path_sampling": "uniform"}
+                 "use_rpe_bias": bool, "use_spd": bool, "use_local_attention": bool,
+                 "turn_signals": bool}
+# Options added after the first lane-decoder checkpoints: what those checkpoints did.
+MODEL_OPTION_DEFAULTS = {"mode_path_min_p": 0.02, "path_sampling": "uniform",
+                         "turn_signals": False}
 
 # What lgt's TorchScript path builds the scenes with (FeatureOptions' defaults, features.h;
 # TorchScriptModuleForecaster in predictor/torch/lgt_runtime.cpp). -p lgt builds them with
@@ -443,6 +446,7 @@ class LgtModule(nn.Module):
         self.mode_nms_m = float(o["mode_nms_m"])
         self.mode_path_min_p = float(o["mode_path_min_p"])
         self.near_sampling = o["path_sampling"] == "near"
+        self.turn_signals = o["turn_signals"]
         self.use_local_attention = bool(o["use_local_attention"])
         self.a2l_neighbors = o["a2l_neighbors"]
         self.l2a_neighbors = o["l2a_neighbors"]
@@ -577,7 +581,9 @@ class LgtModule(nn.Module):
             [1.0 / 3.5, 1.0, 1.0 / 50.0, 1.0, 1.0 / 50.0, 1.0 / 15.0], dtype=torch.float32)
         near = torch.exp(-torch.stack([path_info[:, :, 3], path_info[:, :, 5]], -1)
                          .clamp_min(0) / 15.0)
-        return torch.cat([pts, kind, rest, near], -1)
+        if not self.turn_signals:
+            return torch.cat([pts, kind, rest, near], -1)
+        return torch.cat([pts, kind, rest, near, path_info[:, :, 7:9]], -1)
 
     def step_speeds(self, accel_raw: Tensor, v0: Tensor) -> Tensor:
         """Mean speed over each step from v0 under the bounded acceleration knots."""

@@ -220,7 +220,18 @@ Sample decode_record(Reader& rd) {
                        std::to_string(rd.base + rd.pos) + ")");
     }
     rd.get_array(f.paths, std::size_t(f.num_paths) * f.path_points * kPathFeatures, "paths");
-    rd.get_array(f.path_info, std::size_t(f.num_paths) * kPathInfo, "path info");
+    if (rd.version >= 4) {
+      rd.get_array(f.path_info, std::size_t(f.num_paths) * kPathInfo, "path info");
+    } else {  // without the turn signals: read as off
+      constexpr int kOld = PathInfo::kBlinkLeft;
+      std::vector<float> old;
+      rd.get_array(old, std::size_t(f.num_paths) * kOld, "path info");
+      f.path_info.assign(std::size_t(f.num_paths) * kPathInfo, 0.0f);
+      for (int m = 0; m < f.num_paths; ++m) {
+        std::copy_n(old.begin() + std::ptrdiff_t(m) * kOld, kOld,
+                    f.path_info.begin() + std::ptrdiff_t(m) * kPathInfo);
+      }
+    }
   }
   return s;
 }
@@ -240,11 +251,11 @@ ShardInfo parse_header(Reader& rd) {
   ShardInfo info;
   info.version = rd.get<std::uint32_t>("version");
   rd.version = info.version;
-  if (info.version < kShardVersion) {
+  if (info.version < kOldestShardVersion) {
     throw InputError("dataset shard " + rd.path + ": format version " +
                      std::to_string(info.version) + " has no traffic-light and leader features (" +
-                     "this build reads version " + std::to_string(kShardVersion) +
-                     "): collect it again with lgt collect");
+                     "this build reads versions " + std::to_string(kOldestShardVersion) + " to " +
+                     std::to_string(kShardVersion) + "): collect it again with lgt collect");
   }
   if (info.version > kShardVersion) {
     throw InputError("dataset shard " + rd.path + ": format version " +

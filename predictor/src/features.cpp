@@ -195,6 +195,8 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
     out.path_info.push_back(stop_aspect);
     out.path_info.push_back(static_cast<float>(leader_m));
     out.path_info.push_back(static_cast<float>(leader_speed));
+    out.path_info.push_back((v.blinkers & sim::kLeftBlinker) != 0 ? 1.0f : 0.0f);
+    out.path_info.push_back((v.blinkers & sim::kRightBlinker) != 0 ? 1.0f : 0.0f);
     ++out.num_paths;
   };
   const auto seg = graph.size() > 0 && !v.lane_id.empty()

@@ -188,6 +188,7 @@ std::string to_json_string(const LgtModelOptions& o) {
   LGT_LANE_FIELDS(X)
   X(mode_path_min_p)
   X(path_sampling)
+  X(turn_signals)
 #undef X
   return j.dump();
 }
@@ -217,6 +218,11 @@ LgtModelOptions model_options_from_json(const std::string& s) {
     // Checkpoints before the option saw evenly spread path points.
     if (j.contains("path_sampling")) {
       read_field(j, "path_sampling", o.path_sampling, "LGT model options");
+    }
+    // Nor did they see turn signals.
+    o.turn_signals = false;
+    if (j.contains("turn_signals")) {
+      read_field(j, "turn_signals", o.turn_signals, "LGT model options");
     }
   }
   o.validate();

@@ -417,8 +417,11 @@ torch::nn::ModuleList make_layers(torch::nn::Module& parent, const char* name, i
 // sampled_path_points), the one-hot kind, the target's offset and the fork prior.
 constexpr int64_t kPathKinds = 4;
 // The rest of path_info (offset, prior, stop distance and light, leader distance and
-// speed) plus the two distances once more as exp(-d / 15 m), sharp where braking matters.
-constexpr int64_t kPathEncoderInputs = kPathSamples * kPathFeatures + kPathKinds + 6 + 2;
+// speed) plus the two distances once more as exp(-d / 15 m), sharp where braking matters,
+// and the target's two turn signals when the model reads them (o.turn_signals).
+int64_t path_encoder_inputs(const LgtModelOptions& o) {
+  return kPathSamples * kPathFeatures + kPathKinds + 6 + 2 + (o.turn_signals ? 2 : 0);
+}
 
 torch::Tensor path_encoder_input(const LgtBatch& b, const LgtModelOptions& o) {
   const auto sel = sampled_path_points(b, o);  // [B,M,S,4]
@@ -431,14 +434,16 @@ torch::Tensor path_encoder_input(const LgtBatch& b, const LgtModelOptions& o) {
           kPathKinds)
           .to(torch::kFloat);
   const auto rest =
-      b.path_info.slice(-1, PathInfo::kOffset, kPathInfo) *
+      b.path_info.slice(-1, PathInfo::kOffset, PathInfo::kLeaderSpeed + 1) *
       torch::tensor({1.0 / 3.5, 1.0, 1.0 / 50.0, 1.0, 1.0 / 50.0, 1.0 / 15.0}, torch::kFloat);
   const auto near = torch::exp(-torch::stack({b.path_info.select(-1, PathInfo::kStopM),
                                               b.path_info.select(-1, PathInfo::kLeaderM)},
                                              -1)
                                     .clamp_min(0) /
                                15.0);
-  return torch::cat({pts, kind, rest, near}, -1);
+  if (!o.turn_signals) return torch::cat({pts, kind, rest, near}, -1);
+  const auto blinkers = b.path_info.slice(-1, PathInfo::kBlinkLeft, PathInfo::kBlinkRight + 1);
+  return torch::cat({pts, kind, rest, near, blinkers}, -1);
 }
 
 TransformerLayer layer_at(const torch::nn::ModuleList& list, size_t i) {
@@ -495,7 +500,7 @@ LgtModelImpl::LgtModelImpl(const LgtModelOptions& o) : options(o) {
   a2a = make_layers(*this, "a2a", o.a2a_layers, o);
   header = register_module("header", torch::nn::ModuleList());
   if (o.decoder == "lane") {
-    path_encoder = register_module("path_encoder", Mlp(kPathEncoderInputs, D, D));
+    path_encoder = register_module("path_encoder", Mlp(path_encoder_inputs(o), D, D));
     path_context = register_module("path_context", TransformerLayer(D, o.heads, ffn));
     path_header = register_module("path_header",
                                   Mlp(2 * D, 2 * D, o.path_profiles * (decoder_outputs(o) + 1)));

@@ -223,6 +223,8 @@ void Session::read_state(SceneSnapshot& s, bool lane_positions) {
     v.speed_mps = Vehicle::getSpeed(id);
     v.velocity_mps = v.speed_mps * dir;
     v.lane_id = Vehicle::getLaneID(id);
+    v.blinkers =
+        static_cast<std::uint8_t>(Vehicle::getSignals(id) & (kRightBlinker | kLeftBlinker));
     v.lane_pos_m =
         lane_positions ? Vehicle::getLanePosition(id) : std::numeric_limits<double>::quiet_NaN();
     // Lane ids are "<edge>_<index>": the road and index follow without two more lookups.

@@ -200,6 +200,28 @@ TEST(Features, CandidatePathsFollowTheLanesFromTheTarget) {
   EXPECT_EQ(build_features(sc.snap, sc.history, g, "t", none).num_paths, 0);
 }
 
+TEST(Features, EveryPathCarriesTheTargetsTurnSignals) {
+  const auto g = graph();
+  auto sc = scene();
+  put_target_on_ab0(sc);
+  const auto blinkers = [&](std::uint8_t on) {
+    for (auto& v : sc.snap.vehicles) v.blinkers = v.id == "t" ? on : sim::kRightBlinker;
+    const auto f = build_features(sc.snap, sc.history, g, "t");
+    std::vector<std::pair<float, float>> out;
+    for (int m = 0; m < f.num_paths; ++m) {
+      out.emplace_back(f.path_info[m * kPathInfo + PathInfo::kBlinkLeft],
+                       f.path_info[m * kPathInfo + PathInfo::kBlinkRight]);
+    }
+    return out;
+  };
+  using P = std::vector<std::pair<float, float>>;
+  // The target's own signals only (the neighbours' right blinkers are not its).
+  EXPECT_EQ(blinkers(0), (P{{0.f, 0.f}, {0.f, 0.f}}));
+  EXPECT_EQ(blinkers(sim::kLeftBlinker), (P{{1.f, 0.f}, {1.f, 0.f}}));
+  EXPECT_EQ(blinkers(sim::kRightBlinker), (P{{0.f, 1.f}, {0.f, 1.f}}));
+  EXPECT_EQ(blinkers(sim::kLeftBlinker | sim::kRightBlinker), (P{{1.f, 1.f}, {1.f, 1.f}}));
+}
+
 TEST(Features, APathPastTheEndOfALaneThatEndsReadsAsARedLight) {
   // ab_0 without its connection: it ends at x = 50 beside ab_1, which goes on (an
   // acceleration lane). bc's lanes both end at x = 105, the edge of the network.

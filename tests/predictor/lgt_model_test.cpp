@@ -519,6 +519,45 @@ TEST(LgtDecoder, PathSamplingIsSavedAndOlderCheckpointsSampledUniformly) {
   EXPECT_THROW(model_options_from_json(j.dump()), InputError);
 }
 
+TEST(LgtDecoder, TurnSignalsAreSavedAndOlderCheckpointsDidNotReadThem) {
+  LgtModelOptions o;
+  EXPECT_TRUE(o.turn_signals);  // new models read them
+  auto j = nlohmann::json::parse(to_json_string(o));
+  EXPECT_TRUE(model_options_from_json(j.dump()).turn_signals);
+  j.erase("turn_signals");  // a checkpoint written before the option
+  EXPECT_FALSE(model_options_from_json(j.dump()).turn_signals);
+}
+
+// The blinkers reach the confidences of a model that reads them and nothing of one that
+// does not (its path encoder keeps the older checkpoints' input size).
+TEST(LgtDecoder, OnlyAModelThatReadsTurnSignalsSeesThem) {
+  auto o = small_options();
+  const auto s = scenes();
+  auto blinking = s;
+  for (auto& x : blinking) {
+    for (int m = 0; m < x.features.num_paths; ++m) {
+      x.features.path_info[m * kPathInfo + PathInfo::kBlinkRight] = 1.0f;
+    }
+  }
+  const auto confidences = [](LgtModel& m, const detail::LgtBatch& b) {
+    torch::NoGradGuard g;
+    m->eval();
+    return m->forward(b).confidences;
+  };
+  for (const bool reads : {true, false}) {
+    o.turn_signals = reads;
+    torch::manual_seed(0);
+    LgtModel m(o);
+    const auto diff =
+        (confidences(m, batch_of(blinking, o)) - confidences(m, batch_of(s, o))).abs().max();
+    if (reads) {
+      EXPECT_GT(diff.item<double>(), 1e-5);
+    } else {
+      EXPECT_EQ(diff.item<double>(), 0.0);
+    }
+  }
+}
+
 // A 150-point path at 2 m with an 8 m stretch at 5 m/s (a right turn's junction lane) at
 // 30-38 m and a red light at 60 m: evenly spread points (every ~21 m) see neither.
 TEST(LgtDecoder, NearSamplingSeesAShortSlowStretchAndAStop) {

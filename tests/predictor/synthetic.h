@@ -92,9 +92,9 @@ inline Sample synthetic_sample(unsigned seed, int agents = 12, int cols = 8, int
       f.paths.push_back(13.9f);
       f.paths.push_back(0.f);  // no light
     }
-    // No light, no leader: both distances are the path's length.
-    f.path_info.insert(f.path_info.end(),
-                       {float(static_cast<int>(kind)), offset, prior, 300.f, 0.f, 300.f, 0.f});
+    // No light, no leader (both distances are the path's length), no turn signal.
+    f.path_info.insert(f.path_info.end(), {float(static_cast<int>(kind)), offset, prior, 300.f, 0.f,
+                                           300.f, 0.f, 0.f, 0.f});
     ++f.num_paths;
   };
   add_path(PathKind::kOwnLane, 0.f, 0.5f, false, 0.f);

@@ -386,6 +386,31 @@ TEST(Session, SnapshotsCarryTheTrafficLightOfEachSignalisedLink) {
   EXPECT_EQ(signal_aspect('O'), SignalAspect::kNone);
 }
 
+// Lane changes and turns are signalled: SUMO blinks before them, and lgt reads the blinkers
+// (the predictor's turn-signal input).
+TEST(Session, SnapshotsCarryTheTurnSignalsSumoShows) {
+  const auto blinking = [](const std::string& name) {
+    SessionOptions so;
+    so.sumocfg = scenario(name);
+    Session session(so);
+    std::set<std::string> left, right;
+    for (int i = 0; i < 600; ++i) {
+      for (const auto& v : session.step(false).vehicles) {
+        EXPECT_EQ(v.blinkers & ~(kLeftBlinker | kRightBlinker), 0) << v.id;
+        if ((v.blinkers & kLeftBlinker) != 0) left.insert(v.id);
+        if ((v.blinkers & kRightBlinker) != 0) right.insert(v.id);
+      }
+    }
+    return std::make_pair(left.size(), right.size());
+  };
+  // ci_small's cross: vehicles turn both ways at junction C.
+  const auto [left, right] = blinking("ci_small");
+  EXPECT_GE(left, 3u);
+  EXPECT_GE(right, 3u);
+  // One road, one lane: nothing to signal.
+  EXPECT_EQ(blinking("straight_road"), std::make_pair(std::size_t{0}, std::size_t{0}));
+}
+
 TEST(Session, ConstantVelocityOnAStraightRoadAtConstantSpeedScoresNearZero) {
   SessionOptions so;
   so.sumocfg = scenario("straight_road");

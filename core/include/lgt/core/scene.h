@@ -38,7 +38,11 @@ struct VehicleState {
   double lane_pos_m = 0.0;
   int lane_index = 0;
   std::string road_id;
+  // The turn signals SUMO shows at this step: kRightBlinker | kLeftBlinker (libsumo's
+  // getSignals bits 0 and 1; both for hazard lights). 0 in states read back from files.
+  std::uint8_t blinkers = 0;
 };
+inline constexpr std::uint8_t kRightBlinker = 1, kLeftBlinker = 2;
 
 struct SceneSnapshot {
   std::int64_t step = 0;  // step index since load

@@ -39,8 +39,10 @@ struct Sample {
 // ---- shards --------------------------------------------------------------------------
 
 // 2 added the candidate paths, 3 the traffic lights (lane and path features) and the
-// leader on each path; older shards are refused (their features do not fit the model).
-inline constexpr std::uint32_t kShardVersion = 3;
+// leader on each path, 4 the target's turn signals (path info); version 3 is read with the
+// turn signals off, older shards are refused (their features do not fit the model).
+inline constexpr std::uint32_t kShardVersion = 4;
+inline constexpr std::uint32_t kOldestShardVersion = 3;
 inline constexpr const char* kShardExtension = ".lgtds";
 
 struct ShardInfo {

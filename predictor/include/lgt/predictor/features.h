@@ -84,9 +84,22 @@ static_assert(PathFeature::kCount == kPathFeatures);
 //   5 leader_m          arc length to the nearest other agent on the path ahead, box centre
 //                       to box centre (the path's length when there is none) ...
 //   6 leader_speed_mps  ... and its speed along the path (0 when none)
-inline constexpr int kPathInfo = 7;
+//   7 blink_left        the target's left turn signal at t = 0 (1 on, 0 off), the same for
+//   8 blink_right       all its paths: SUMO signals the next turn and lane change
+inline constexpr int kPathInfo = 9;
 struct PathInfo {
-  enum : int { kKind, kOffset, kPrior, kStopM, kStop, kLeaderM, kLeaderSpeed, kCount };
+  enum : int {
+    kKind,
+    kOffset,
+    kPrior,
+    kStopM,
+    kStop,
+    kLeaderM,
+    kLeaderSpeed,
+    kBlinkLeft,
+    kBlinkRight,
+    kCount
+  };
 };
 static_assert(PathInfo::kCount == kPathInfo);
 enum class PathKind : int { kOwnLane = 0, kLeftLane = 1, kRightLane = 2, kStraight = 3 };
