@@ -46,9 +46,25 @@ const std::vector<std::string>& truth_columns() {
 }
 
 const std::vector<std::string>& tracks_columns() {
-  static const std::vector<std::string> c = {"time_s",      "track_id", "class",   "x",      "y",
-                                             "heading_rad", "length_m", "width_m", "lane_id"};
+  static const std::vector<std::string> c = {"time_s",   "track_id", "class",   "x",
+                                             "y",        "heading_rad", "length_m", "width_m",
+                                             "lane_id",  "blinkers"};
   return c;
+}
+
+const char* blinkers_to_string(std::uint8_t blinkers) {
+  static const char* const kText[] = {"", "R", "L", "LR"};
+  return kText[blinkers & (kRightBlinker | kLeftBlinker)];
+}
+
+bool blinkers_from_string(std::string_view text, std::uint8_t* out) {
+  for (std::uint8_t b = 0; b < 4; ++b) {
+    if (text == blinkers_to_string(b)) {
+      *out = b;
+      return true;
+    }
+  }
+  return false;
 }
 
 std::string csv_header_line(const std::vector<std::string>& columns) {

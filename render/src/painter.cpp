@@ -335,6 +335,18 @@ void Painter::vehicles(const ForecastScene& scene, bool target_only, bool skip_t
     closed.push_back(box[0]);
     closed.push_back(box[1]);
     b_.polyline(closed, is_target ? m(0.22, 2.0) : m(0.1, 1.0), palette::kOutline);
+    // Turn signals: an amber light at the front and the rear corner of the signalled side
+    // (both sides for hazard lights), ringed dark so that it shows on an orange car.
+    for (const auto& [bit, side] :
+         {std::pair{core::kLeftBlinker, 0.5}, {core::kRightBlinker, -0.5}}) {
+      if ((v.blinkers & bit) == 0) continue;
+      for (const double end : {0.5, -0.5}) {
+        const Vec2 c = at(0.85 * end, 0.8 * side);
+        const double r = m(0.45, 2.5);
+        b_.disc(c, r + m(0.12, 1.0), palette::kOutline);
+        b_.disc(c, r, palette::kBlinker);
+      }
+    }
   }
 }
 
@@ -638,6 +650,10 @@ void Painter::forecast_legend(const ForecastScene& scene, bool signals_drawn) {
   }
   if (any_driven) {
     rows.push_back({"driven by the predictor", Swatch::kBox, rgb(0xFFFFFF), palette::kDriven, 1});
+  }
+  if (std::any_of(scene.vehicles.begin(), scene.vehicles.end(),
+                  [](const core::VehicleState& v) { return v.blinkers != 0; })) {
+    rows.push_back({"turn signal on", Swatch::kBox, palette::kBlinker, palette::kOutline, 1});
   }
   if (signals_drawn) {
     rows.push_back({"traffic light red / amber / green", Swatch::kSignals, {}, {}, 1});

@@ -158,7 +158,19 @@ RecordedForecast load_recorded_forecast(const fs::path& run_dir, const std::stri
   // tracks.csv: everyone at t0, the target over the 5 s before. Rows are in time order.
   {
     const fs::path p = run_dir / "tracks.csv";
-    core::CsvReader in = open(p, core::tracks_columns());
+    // Files written before the blinkers column read with every vehicle's blinkers off.
+    const auto& all = core::tracks_columns();
+    if (!fs::exists(p)) {
+      throw InputError(p.string() + ": file not found (was the run made with --save-forecasts?)");
+    }
+    core::CsvReader in(p, {all.begin(), all.begin() + core::kTracksColumnsBeforeBlinkers},
+                       core::CsvReader::Header::kPrefix);
+    const bool has_blinkers = in.header_size() == all.size();
+    if (!has_blinkers && in.header_size() != core::kTracksColumnsBeforeBlinkers) {
+      throw InputError(p.string() + ": the header has " + std::to_string(in.header_size()) +
+                       " columns, expected " + std::to_string(all.size()) + " (" +
+                       core::csv_header_line(all).substr(0, 60) + "...)");
+    }
     while (in.next()) {
       const std::string_view lv(in.line());
       const auto c1 = lv.find(',');
@@ -170,7 +182,7 @@ RecordedForecast load_recorded_forecast(const fs::path& run_dir, const std::stri
       const auto c2 = lv.find(',', c1 + 1);
       const bool is_target = lv.substr(c1 + 1, c2 - c1 - 1) == vehicle_id;
       if (!at_t0 && !is_target) continue;
-      in.expect_fields(core::tracks_columns().size());
+      in.expect_fields(in.header_size());
       const auto& cols = in.fields();
       const Eigen::Vector2d c(in.number(3), in.number(4));
       if (is_target) sc.history.push_back(c);
@@ -185,6 +197,10 @@ RecordedForecast load_recorded_forecast(const fs::path& run_dir, const std::stri
         v.length_m = in.number(6);
         v.width_m = in.number(7);
         v.lane_id = std::string(cols[8]);
+        if (has_blinkers && !core::blinkers_from_string(cols[9], &v.blinkers)) {
+          throw InputError(in.where() + ": blinkers '" + std::string(cols[9]) +
+                           "' is not one of '', L, R, LR");
+        }
         sc.vehicles.push_back(std::move(v));
       }
     }

@@ -267,7 +267,7 @@ void write_tracks_rows(std::ostream& os, const SceneSnapshot& s) {
     put(os, v.length_m);
     os << ',';
     put(os, v.width_m);
-    os << ',' << v.lane_id << '\n';
+    os << ',' << v.lane_id << ',' << core::blinkers_to_string(v.blinkers) << '\n';
   }
 }
 

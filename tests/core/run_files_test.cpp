@@ -76,8 +76,23 @@ TEST(Columns, MatchTheFormatsAndTheHeaderLineJoinsThem) {
   EXPECT_EQ(forecast_columns().size(), 3u + 120u);
   EXPECT_EQ(forecast_columns().back(), "y_60");
   EXPECT_EQ(truth_columns()[3], "maneuver");
-  EXPECT_EQ(tracks_columns().back(), "lane_id");
+  EXPECT_EQ(tracks_columns()[kTracksColumnsBeforeBlinkers - 1], "lane_id");
+  EXPECT_EQ(tracks_columns().back(), "blinkers");
   EXPECT_EQ(csv_header_line({"a", "b"}), "a,b\n");
+}
+
+TEST(Columns, BlinkersReadBackAsWritten) {
+  for (std::uint8_t b = 0; b < 4; ++b) {
+    std::uint8_t back = 99;
+    ASSERT_TRUE(blinkers_from_string(blinkers_to_string(b), &back)) << int(b);
+    EXPECT_EQ(back, b);
+  }
+  EXPECT_STREQ(blinkers_to_string(kLeftBlinker), "L");
+  EXPECT_STREQ(blinkers_to_string(kLeftBlinker | kRightBlinker), "LR");
+  std::uint8_t out = 7;
+  EXPECT_FALSE(blinkers_from_string("RL", &out));
+  EXPECT_FALSE(blinkers_from_string("left", &out));
+  EXPECT_EQ(out, 7);
 }
 
 TEST_F(CsvFiles, TheReaderChecksTheHeaderAndNamesFileAndLine) {

@@ -78,6 +78,27 @@ TEST_F(RunFolder, LoadsTheForecastItsTruthTracksAndMetrics) {
   EXPECT_DOUBLE_EQ(r.scene.history.back().x(), 0.0);
 }
 
+// The fixture's tracks.csv has no blinkers column (written before it): every signal off.
+// With the column, each vehicle's signals come back; a bad value is named.
+TEST_F(RunFolder, BlinkersComeFromTheTracksWhenTheyHaveThem) {
+  for (const auto& v : load_recorded_forecast(dir_, "a", 1.0).scene.vehicles) {
+    EXPECT_EQ(v.blinkers, 0) << v.id;
+  }
+  const auto tracks = [&](const char* b_blinkers) {
+    put("tracks.csv", std::string("time_s,track_id,class,x,y,heading_rad,length_m,width_m,lane_id,"
+                                  "blinkers\n1.0,a,car,0,0,0.0,4.5,1.8,E0_0,\n1.0,b,truck,50,0,0.0,"
+                                  "9,2.5,E0_1,") +
+                          b_blinkers + "\n");
+  };
+  tracks("R");
+  for (const auto& v : load_recorded_forecast(dir_, "a", 1.0).scene.vehicles) {
+    EXPECT_EQ(v.blinkers, v.id == "b" ? core::kRightBlinker : 0) << v.id;
+  }
+  tracks("right");
+  EXPECT_NE(error_of("a", 1.0).find("tracks.csv:3: blinkers 'right'"), std::string::npos)
+      << error_of("a", 1.0);
+}
+
 TEST_F(RunFolder, UngradedForecastHasNoTruthNorMetrics) {
   const RecordedForecast r = load_recorded_forecast(dir_, "a", 2.0);
   EXPECT_TRUE(r.scene.truth.empty());

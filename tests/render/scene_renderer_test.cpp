@@ -91,6 +91,44 @@ TEST(SceneRenderer, ADrivenVehicleIsRingedInTheDrivenColour) {
   EXPECT_EQ(img.at(static_cast<int>(p.x()), static_cast<int>(p.y())), class_color(driven.cls));
 }
 
+// A turn signal lights the corners of its side of the box, and only those.
+TEST(SceneRenderer, ATurnSignalLightsItsSideOfTheBox) {
+  SceneRenderer r(512, 512);
+  const auto g = demo_graph();
+  auto sc = demo_scene();
+  ASSERT_GE(sc.vehicles.size(), 2u);
+  const View view = r.view_of(ViewKind::kScene, g, sc, 120.0);
+  core::VehicleState& v = sc.vehicles[0];
+  // Blinker pixels within 3 m of the box centre, on the vehicle's left and right.
+  const auto lit = [&](const Image& img) {
+    const Eigen::Vector2d c = view.to_pixel(v.center_m);
+    const Eigen::Vector2d left = view.to_pixel(
+        v.center_m + Eigen::Vector2d(-std::sin(v.heading_rad), std::cos(v.heading_rad)));
+    const int reach = static_cast<int>(std::ceil(3.0 * view.px_per_m()));
+    std::pair<std::size_t, std::size_t> n{0, 0};
+    for (int y = std::max(0, int(c.y()) - reach); y < std::min(img.height, int(c.y()) + reach);
+         ++y) {
+      for (int x = std::max(0, int(c.x()) - reach); x < std::min(img.width, int(c.x()) + reach);
+           ++x) {
+        if (channel_diff(img.at(x, y), palette::kBlinker) >= 8) continue;
+        const bool on_left = (Eigen::Vector2d(x, y) - c).dot(left - c) > 0;
+        (on_left ? n.first : n.second) += 1;
+      }
+    }
+    return n;
+  };
+  using N = std::pair<std::size_t, std::size_t>;
+  EXPECT_EQ(lit(r.render(g, sc, view, nothing_but_vehicles())), (N{0, 0}));
+  v.blinkers = core::kLeftBlinker;
+  const auto left = lit(r.render(g, sc, view, nothing_but_vehicles()));
+  EXPECT_GT(left.first, 4u);
+  EXPECT_EQ(left.second, 0u);
+  v.blinkers = core::kRightBlinker | core::kLeftBlinker;
+  const auto both = lit(r.render(g, sc, view, nothing_but_vehicles()));
+  EXPECT_GT(both.first, 4u);
+  EXPECT_GT(both.second, 4u);
+}
+
 TEST(SceneRenderer, EmptySceneIsBackgroundOnly) {
   SceneRenderer r(200, 120);
   const maps::LaneGraph empty;

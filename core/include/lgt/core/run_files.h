@@ -24,7 +24,13 @@ std::filesystem::path unused_folder(const std::filesystem::path& parent, const s
 const std::vector<std::string>& graded_columns();    // scenario_id,track_id,class,maneuver,...
 const std::vector<std::string>& forecast_columns();  // scenario_id,track_id,probability,x_1,...
 const std::vector<std::string>& truth_columns();     // scenario_id,track_id,class,maneuver,x_1,...
-const std::vector<std::string>& tracks_columns();    // time_s,track_id,class,x,y,...,lane_id
+const std::vector<std::string>& tracks_columns();    // time_s,track_id,class,x,y,...,blinkers
+// The first nine tracks columns (up to lane_id): tracks.csv written before the blinkers.
+inline constexpr std::size_t kTracksColumnsBeforeBlinkers = 9;
+// A vehicle's blinkers as tracks.csv spells them ("", "L", "R", "LR") and back; false (and
+// *out untouched) for any other text.
+const char* blinkers_to_string(std::uint8_t blinkers);
+bool blinkers_from_string(std::string_view text, std::uint8_t* out);
 // The header line of a file: its columns joined by commas, with the newline.
 std::string csv_header_line(const std::vector<std::string>& columns);
 

@@ -43,7 +43,8 @@ inline constexpr Rgba kTruth = rgb(0x2E9D3A);
 inline constexpr Rgba kPrediction = rgb(0xD62728);
 inline constexpr Rgba kText = rgb(0x1E2328);
 inline constexpr Rgba kOutline = rgb(0x202428);
-inline constexpr Rgba kDriven = rgb(0x00695C);  // ring of a vehicle the predictor drives
+inline constexpr Rgba kDriven = rgb(0x00695C);   // ring of a vehicle the predictor drives
+inline constexpr Rgba kBlinker = rgb(0xFFC107);  // a turn signal that is on
 // Traffic lights, drawn along the first metres of each controlled junction lane; darker
 // and lighter than the prediction red and the truth green so that they do not read as
 // trajectories.
