@@ -60,9 +60,13 @@ TEST_F(Training, OverfitsATinyDataset) {
   ASSERT_EQ(r.epochs_done, 150);
   const auto& first = r.history.front();
   const auto& last = r.history.back();
-  // The lane decoder's loss falls less far in 150 epochs than the kinematic one's (measured
-  // 8.6 -> 1.1): its confidence term is a cross-entropy over 24 candidates, not 6.
-  EXPECT_LT(last.train_loss, 0.2 * first.train_loss)
+  // Where the loss ends is the data's, where it starts is the initialisation's: two inits
+  // (the model with and without the turn-signal inputs, which shifts every later draw)
+  // measured 7.76 -> 1.03 and 3.69 -> 1.05. So the end is held to a level, and the fall to
+  // a factor every init clears (the lane decoder's confidence term is a cross-entropy over
+  // 24 candidates, which 150 epochs do not take to zero).
+  EXPECT_LT(last.train_loss, 1.5) << "loss " << first.train_loss << " -> " << last.train_loss;
+  EXPECT_LT(last.train_loss, 0.5 * first.train_loss)
       << "loss " << first.train_loss << " -> " << last.train_loss;
   EXPECT_LT(last.val_min_fde6, 1.0) << "minFDE6 on the training samples themselves";
   EXPECT_GT(r.samples_per_s, 0.0);
