@@ -473,7 +473,8 @@ class LgtModule(nn.Module):
         self.l2l = layers(o["l2l_layers"])
         self.l2a = layers(o["l2a_layers"])
         self.a2a = layers(o["a2a_layers"])
-        self.path_encoder = Mlp(PATH_ENCODER_INPUTS, d, d)
+        # The target's two turn signals follow the path's inputs when the model reads them.
+        self.path_encoder = Mlp(PATH_ENCODER_INPUTS + (2 if self.turn_signals else 0), d, d)
         self.path_context = TransformerLayer(d, heads, ffn)
         n_out = o["decoder_knots"] + LATERAL_CONTROLS
         self.path_header = Mlp(2 * d, 2 * d, o["path_profiles"] * (n_out + 1))
