@@ -16,7 +16,7 @@
 # second stage from the first stage's best weights at a lower rate, 5 epochs of the same
 # data; default 0 = none), FINETUNE2_MINUTES (a third stage from the second's best weights
 # on seed 3's 15 % of the shards; default 60 when there is a second stage, 0 = none). The
-# weights shipped before were trained in three one-process stages (130 + 80 + 60 min);
+# second version of the weights was trained in three one-process stages (130 + 80 + 60 min);
 # the shipped weights are this script's defaults, run once: 1 h 57 min wall for shards,
 # training and evaluation on the 2-core machine (predictor/README.md, "Training recipe").
 # RECIPE_STOP=data (stop after step 2: scenarios and shards only, as
