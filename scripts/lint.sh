@@ -45,6 +45,11 @@ for f in "${files[@]}"; do
     *) tidy+=("$f") ;;
   esac
 done
+if [ ${#tidy[@]} -eq 0 ]; then
+  # Only files clang-tidy does not check (tests, headers): without one, it prints its usage.
+  [ $status = 0 ] && echo "lint: clang-format clean (${#files[@]} files), no file for clang-tidy"
+  exit $status
+fi
 log="$(mktemp)"
 trap 'rm -f "$log"' EXIT
 # Two at a time; --quiet drops the "N warnings generated" (system headers) lines.
