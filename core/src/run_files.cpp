@@ -46,9 +46,9 @@ const std::vector<std::string>& truth_columns() {
 }
 
 const std::vector<std::string>& tracks_columns() {
-  static const std::vector<std::string> c = {"time_s",   "track_id", "class",   "x",
-                                             "y",        "heading_rad", "length_m", "width_m",
-                                             "lane_id",  "blinkers"};
+  static const std::vector<std::string> c = {"time_s",  "track_id",    "class",    "x",
+                                             "y",       "heading_rad", "length_m", "width_m",
+                                             "lane_id", "blinkers"};
   return c;
 }
 

@@ -70,8 +70,8 @@ struct LgtModelOptions {
                                           // sees: "uniform" (evenly spread) or "near" (dense
                                           // near the vehicle, each point the slowest limit /
                                           // strongest stop around it; README: measured worse)
-  bool turn_signals = true;  // "lane": the path encoder sees the target's turn signals
-                             // (path info); checkpoints before the option did not
+  bool turn_signals = true;               // "lane": the path encoder sees the target's turn signals
+                                          // (path info); checkpoints before the option did not
   // Fixed input scaling (inputs are raw metres / m/s).
   double pos_scale_m = 50.0;
   double vel_scale_mps = 20.0;
