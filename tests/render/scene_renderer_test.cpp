@@ -60,6 +60,17 @@ TEST(SceneRenderer, VehicleBoxHasItsClassColourAtItsPosition) {
   EXPECT_EQ(img.at(256, 256), class_color(core::AgentClass::kCar));
 }
 
+// Calls fn(x, y) for every pixel of img within `reach` pixels (a square) of c.
+template <typename Fn>
+void for_each_pixel_near(const Image& img, const Eigen::Vector2d& c, int reach, Fn fn) {
+  for (int y = std::max(0, int(c.y()) - reach); y < std::min(img.height, int(c.y()) + reach); ++y) {
+    for (int x = std::max(0, int(c.x()) - reach); x < std::min(img.width, int(c.x()) + reach);
+         ++x) {
+      fn(x, y);
+    }
+  }
+}
+
 TEST(SceneRenderer, ADrivenVehicleIsRingedInTheDrivenColour) {
   SceneRenderer r(512, 512);
   const auto g = demo_graph();
@@ -71,13 +82,9 @@ TEST(SceneRenderer, ADrivenVehicleIsRingedInTheDrivenColour) {
     const Eigen::Vector2d c = view.to_pixel(v.center_m);
     const int reach = static_cast<int>(std::ceil(4.0 * view.px_per_m()));
     std::size_t n = 0;
-    for (int y = std::max(0, int(c.y()) - reach); y < std::min(img.height, int(c.y()) + reach);
-         ++y) {
-      for (int x = std::max(0, int(c.x()) - reach); x < std::min(img.width, int(c.x()) + reach);
-           ++x) {
-        n += channel_diff(img.at(x, y), palette::kDriven) < 8 ? 1 : 0;
-      }
-    }
+    for_each_pixel_near(img, c, reach, [&](int x, int y) {
+      n += channel_diff(img.at(x, y), palette::kDriven) < 8 ? 1 : 0;
+    });
     return n;
   };
   const Image plain = r.render(g, sc, view, nothing_but_vehicles());
@@ -106,15 +113,11 @@ TEST(SceneRenderer, ATurnSignalLightsItsSideOfTheBox) {
         v.center_m + Eigen::Vector2d(-std::sin(v.heading_rad), std::cos(v.heading_rad)));
     const int reach = static_cast<int>(std::ceil(3.0 * view.px_per_m()));
     std::pair<std::size_t, std::size_t> n{0, 0};
-    for (int y = std::max(0, int(c.y()) - reach); y < std::min(img.height, int(c.y()) + reach);
-         ++y) {
-      for (int x = std::max(0, int(c.x()) - reach); x < std::min(img.width, int(c.x()) + reach);
-           ++x) {
-        if (channel_diff(img.at(x, y), palette::kBlinker) >= 8) continue;
-        const bool on_left = (Eigen::Vector2d(x, y) - c).dot(left - c) > 0;
-        (on_left ? n.first : n.second) += 1;
-      }
-    }
+    for_each_pixel_near(img, c, reach, [&](int x, int y) {
+      if (channel_diff(img.at(x, y), palette::kBlinker) >= 8) return;
+      const bool on_left = (Eigen::Vector2d(x, y) - c).dot(left - c) > 0;
+      (on_left ? n.first : n.second) += 1;
+    });
     return n;
   };
   using N = std::pair<std::size_t, std::size_t>;
