@@ -22,11 +22,12 @@ constexpr double kHistoryS = 5.0;
 
 // A run-folder CSV file with its header checked; a missing file is most often a run made
 // without --save-forecasts.
-core::CsvReader open(const fs::path& p, const std::vector<std::string>& columns) {
+core::CsvReader open(const fs::path& p, const std::vector<std::string>& columns,
+                     core::CsvReader::Header header = core::CsvReader::Header::kExact) {
   if (!fs::exists(p)) {
     throw InputError(p.string() + ": file not found (was the run made with --save-forecasts?)");
   }
-  return core::CsvReader(p, columns);
+  return core::CsvReader(p, columns, header);
 }
 
 std::vector<Eigen::Vector2d> xy_columns(const std::vector<std::string_view>& cols,
@@ -160,11 +161,8 @@ RecordedForecast load_recorded_forecast(const fs::path& run_dir, const std::stri
     const fs::path p = run_dir / "tracks.csv";
     // Files written before the blinkers column read with every vehicle's blinkers off.
     const auto& all = core::tracks_columns();
-    if (!fs::exists(p)) {
-      throw InputError(p.string() + ": file not found (was the run made with --save-forecasts?)");
-    }
-    core::CsvReader in(p, {all.begin(), all.begin() + core::kTracksColumnsBeforeBlinkers},
-                       core::CsvReader::Header::kPrefix);
+    core::CsvReader in = open(p, {all.begin(), all.begin() + core::kTracksColumnsBeforeBlinkers},
+                              core::CsvReader::Header::kPrefix);
     const bool has_blinkers = in.header_size() == all.size();
     if (!has_blinkers && in.header_size() != core::kTracksColumnsBeforeBlinkers) {
       throw InputError(p.string() + ": the header has " + std::to_string(in.header_size()) +
