@@ -173,8 +173,16 @@ class LaneFollowing final : public Predictor {
       }
       const double s0 = line.project(v.center_m);
       caps.front().start_m = std::min(caps.front().start_m, s0);  // s0 < 0: before the lane
-      const std::vector<double> along =
+      // A lane that ends beside one that goes on: SUMO stops the vehicle with its front
+      // bumper at the end unless it changes lanes first; the follower stops there (held
+      // there when braking at kBrakeMps2 cannot make it), never running off the road.
+      const double end_m = internal::lane_ends_beside_another(g, b.segments.back())
+                               ? std::max(s0, line.length() - 0.5 * v.length_m)
+                               : 1e18;
+      if (end_m < 1e18) caps = tighter_of(caps, {{end_m, 0.0}});
+      std::vector<double> along =
           progress_along(tighter_of(caps, bend_caps(line)), s0, v.speed_mps);
+      for (double& s : along) s = std::min(s, end_m);
       // Start from where the vehicle is and blend into the centerline over 3 s, along a
       // cosine so that the blend adds no step in velocity where it ends (a linear blend
       // did: a kink at 3 s).

@@ -102,17 +102,6 @@ float stop_level(const LaneSignals& signals, maps::SegmentId id) {
   }
 }
 
-// True when segment `last` has no successor while a lateral neighbour has one: a lane that
-// ends, whose vehicles must change lanes (not the edge of the network, where all end).
-bool lane_ends_beside_another(const maps::LaneGraph& graph, maps::SegmentId last) {
-  const auto& seg = graph.segment(last);
-  if (!seg.successors.empty()) return false;
-  const auto goes_on = [&](const std::optional<maps::SegmentId>& n) {
-    return n && !graph.segment(*n).successors.empty();
-  };
-  return goes_on(seg.left) || goes_on(seg.right);
-}
-
 // The nearest other agent ahead on path m (whose points are already in out.paths): its
 // box centre within half a lane of the path, heading along it. Returns (arc length, speed
 // along the path), or (length, 0) when there is none.
@@ -226,7 +215,7 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
         const Eigen::Vector2d rel = v.center_m - bl.line.at(s0);
         // Past the end of a lane that ends beside one that goes on (an acceleration lane, a
         // lane drop) the path runs off the road: there it reads as a red light.
-        const bool lane_ends = lane_ends_beside_another(graph, b.segments.back());
+        const bool lane_ends = internal::lane_ends_beside_another(graph, b.segments.back());
         const auto stop = [&](double d) {
           const int i = bl.segment_at(s0 + d);
           if (i < 0) return lane_ends ? 1.0f : 0.0f;

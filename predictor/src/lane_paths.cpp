@@ -173,4 +173,13 @@ BranchLine branch_line(const maps::LaneGraph& g, const Branch& b) {
   return out;
 }
 
+bool lane_ends_beside_another(const maps::LaneGraph& g, maps::SegmentId last) {
+  const auto& seg = g.segment(last);
+  if (!seg.successors.empty()) return false;
+  const auto goes_on = [&](const std::optional<maps::SegmentId>& n) {
+    return n && !g.segment(*n).successors.empty();
+  };
+  return goes_on(seg.left) || goes_on(seg.right);
+}
+
 }  // namespace lgt::predictor::internal

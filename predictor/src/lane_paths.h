@@ -62,4 +62,9 @@ struct BranchLine {
 };
 BranchLine branch_line(const maps::LaneGraph& g, const Branch& b);
 
+// True when segment `last` has no successor while a lateral neighbour has one: a lane that
+// ends, whose vehicles must change lanes (an acceleration lane, a lane drop; not the edge
+// of the network, where all lanes end). SUMO stops a vehicle with its front bumper there.
+bool lane_ends_beside_another(const maps::LaneGraph& g, maps::SegmentId last);
+
 }  // namespace lgt::predictor::internal

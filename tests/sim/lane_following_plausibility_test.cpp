@@ -194,5 +194,34 @@ TEST(LaneFollowingPlausibility, AStartOffsetIsBlendedOutWithoutAKink) {
   EXPECT_NEAR(f.modes[0][9].y(), 0.5 * (1.0 + std::cos(kPi / 3.0)), 1e-9);  // at 1.0 s
 }
 
+TEST(LaneFollowingPlausibility, StopsAtTheEndOfAnAccelerationLane) {
+  // acc_0 ends at x = 0 beside acc_1, which goes on into exit_1: SUMO stops a vehicle that
+  // has not changed lanes with its front bumper at the end. The follower on acc_0 at
+  // 12 m/s brakes to stop there (it used to drive on past the end, off the road).
+  //
+  //   (-100,3.2) ==== acc_1 ====> (0,3.2) ==== exit_1 ====> (100,3.2)
+  //   (-100,0)   ==== acc_0 ====> (0,0)   (ends)
+  std::vector<maps::LaneSegment> s = {piece(0, "acc_0", line({-100, 0}, {0, 0}), 13.89),
+                                      piece(1, "acc_1", line({-100, 3.2}, {0, 3.2}), 13.89),
+                                      piece(2, "exit_1", line({0, 3.2}, {100, 3.2}), 13.89)};
+  s[0].left = 1;
+  s[1].right = 0;
+  s[1].successors = {2};
+  s[2].predecessors = {1};
+  const maps::LaneGraph g(s, {}, false);
+  VehicleState v = on_approach(-40.0, 0.0, 12.0);
+  v.lane_id = "acc_0";
+  v.road_id = "acc";
+  const Forecast f = follow(g, v);
+  ASSERT_EQ(f.modes.size(), 1u);
+  const auto& m = f.modes[0];
+  const auto t = PlausibilityChecker({}, &g).check(v.center_m, m, AgentClass::kCar);
+  EXPECT_FALSE(t.off_road);
+  EXPECT_FALSE(t.accel_10hz);
+  for (const auto& p : m) EXPECT_LE(p.x(), -0.5 * v.length_m + 1e-9);
+  EXPECT_NEAR(m.back().x(), -0.5 * v.length_m, 0.05);  // stopped at the end by 6 s
+  EXPECT_LE(max_second_difference_mps2(v.center_m, m), 4.5 + 0.1);
+}
+
 }  // namespace
 }  // namespace lgt::sim
