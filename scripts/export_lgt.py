@@ -621,7 +621,11 @@ class LgtModule(nn.Module):
                            torch.zeros_like(u))
         centres = torch.arange(self.lateral_controls, dtype=raw.dtype) + 2.0
         basis = cubic_bspline(u.unsqueeze(-1) - centres)
-        control = torch.tanh(raw[:, :, :, n:n + self.lateral_controls]) * self.max_lateral_offset_m
+        t_lat = torch.tanh(raw[:, :, :, n:n + self.lateral_controls])
+        # path_info 9 / 10 = PathInfo::kRoomLeft / kRoomRight
+        room_left = path_info[:, :, 9].clamp(0.0, self.max_lateral_offset_m).view(bsz, m, 1, 1)
+        room_right = path_info[:, :, 10].clamp(0.0, self.max_lateral_offset_m).view(bsz, m, 1, 1)
+        control = torch.where(t_lat > 0, t_lat * room_left, t_lat * room_right)
         learned = (basis * control.unsqueeze(3)).sum(-1)
         d0 = path_info[:, :, 1].view(bsz, m, 1, 1)
         offset = d0 * fade + learned

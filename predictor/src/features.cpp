@@ -88,6 +88,11 @@ void fill_agent(float* out, sim::HistoryView hist, const sim::VehicleState& now,
 }
 
 constexpr int kPathSmoothingPasses = 4;
+// A path into a lane that ends beside one that goes on merges into that lane over this
+// long at the target's speed before the end: a cosine move of 3.2 m over 2.5 s peaks at
+// 3.2 pi^2 / (2 x 2.5^2) = 2.5 m/s^2 sideways. At least kMergeMinM (slow traffic).
+constexpr double kMergeSeconds = 2.5;
+constexpr double kMergeMinM = 20.0;
 
 // Path feature "stop" of a segment: 1 red, 0.5 amber, 0 otherwise.
 float stop_level(const LaneSignals& signals, maps::SegmentId id) {
@@ -149,9 +154,15 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
   out.path_points = N;
   out.path_spacing_m = step;
   std::vector<Eigen::Vector2d> pts(N), tmp(N);
+  const double length = N * step;
+  struct Bounds {
+    double room_left_m, room_right_m;
+  };
+  const Bounds unbounded{kUnboundedRoomM, kUnboundedRoomM};
   const auto add = [&](PathKind kind, const std::function<Eigen::Vector2d(double)>& at,
                        const std::function<double(double)>& limit,
-                       const std::function<float(double)>& stop, double offset, double prior) {
+                       const std::function<float(double)>& stop, double offset, double prior,
+                       const Bounds& bounds) {
     for (int n = 0; n < N; ++n) pts[n] = at(n * step);
     // Binomial smoothing, the end points fixed: the lane graph's centerlines keep corners of
     // 10-20 degrees at some joins even after corner cutting, and a mode that follows a
@@ -161,7 +172,6 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
       tmp = pts;
       for (int n = 1; n + 1 < N; ++n) pts[n] = 0.25 * tmp[n - 1] + 0.5 * tmp[n] + 0.25 * tmp[n + 1];
     }
-    const double length = N * step;
     double stop_m = length;
     float stop_aspect = 0.0f;
     for (int n = 0; n < N; ++n) {
@@ -186,6 +196,8 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
     out.path_info.push_back(static_cast<float>(leader_speed));
     out.path_info.push_back((v.blinkers & sim::kLeftBlinker) != 0 ? 1.0f : 0.0f);
     out.path_info.push_back((v.blinkers & sim::kRightBlinker) != 0 ? 1.0f : 0.0f);
+    out.path_info.push_back(static_cast<float>(bounds.room_left_m));
+    out.path_info.push_back(static_cast<float>(bounds.room_right_m));
     ++out.num_paths;
   };
   const auto seg = graph.size() > 0 && !v.lane_id.empty()
@@ -214,17 +226,38 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
         const Eigen::Vector2d dir = bl.line.direction(s0);
         const Eigen::Vector2d rel = v.center_m - bl.line.at(s0);
         // Past the end of a lane that ends beside one that goes on (an acceleration lane, a
-        // lane drop) the path runs off the road: there it reads as a red light.
+        // lane drop) it reads as a red light, and the path merges into that lane over the
+        // last kMergeSeconds at the target's speed before the end (at least kMergeMinM).
         const bool lane_ends = internal::lane_ends_beside_another(graph, b.segments.back());
         const auto stop = [&](double d) {
           const int i = bl.segment_at(s0 + d);
           if (i < 0) return lane_ends ? 1.0f : 0.0f;
           return signals == nullptr ? 0.0f : stop_level(*signals, b.segments[i]);
         };
+        const internal::Polyline line =
+            lane_ends ? internal::merged_line(
+                            graph, b, bl.line,
+                            std::max(s0, bl.line.length() -
+                                             std::max(kMergeMinM, kMergeSeconds * v.speed_mps)),
+                            length)
+                      : bl.line;
+        Bounds bounds = unbounded;
+        for (std::size_t i = 0; i < b.segments.size(); ++i) {
+          const double from = bl.segment_start_m[i];
+          const double to =
+              i + 1 < b.segments.size() ? bl.segment_start_m[i + 1] : bl.line.length();
+          if (to <= s0 || from >= s0 + reach_m) continue;
+          const auto& lane = graph.segment(b.segments[i]);
+          const auto beside = [&](const std::optional<maps::SegmentId>& n) {
+            return 0.5 * lane.width_m + (n ? graph.segment(*n).width_m : 0.0) - kRoomMarginM;
+          };
+          bounds.room_left_m = std::min(bounds.room_left_m, beside(lane.left));
+          bounds.room_right_m = std::min(bounds.room_right_m, beside(lane.right));
+        }
         add(
-            kind, [&](double d) { return bl.line.at(s0 + d); },
+            kind, [&](double d) { return line.at(s0 + d); },
             [&](double d) { return bl.limit_at(s0 + d); }, stop,
-            dir.x() * rel.y() - dir.y() * rel.x(), b.probability);
+            dir.x() * rel.y() - dir.y() * rel.x(), b.probability, bounds);
       }
     }
   }
@@ -232,7 +265,7 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
     const Eigen::Vector2d dir(std::cos(v.heading_rad), std::sin(v.heading_rad));
     add(
         PathKind::kStraight, [&](double d) { return Eigen::Vector2d(v.center_m + d * dir); },
-        [&](double) { return v.speed_mps; }, [](double) { return 0.0f; }, 0.0, 1.0);
+        [&](double) { return v.speed_mps; }, [](double) { return 0.0f; }, 0.0, 1.0, unbounded);
   }
 }
 

@@ -182,4 +182,42 @@ bool lane_ends_beside_another(const maps::LaneGraph& g, maps::SegmentId last) {
   return goes_on(seg.left) || goes_on(seg.right);
 }
 
+Polyline merged_line(const maps::LaneGraph& g, const Branch& b, const Polyline& line, double from_s,
+                     double reach_m) {
+  if (b.segments.empty() || line.pts.size() < 2 ||
+      !lane_ends_beside_another(g, b.segments.back())) {
+    return line;
+  }
+  const auto& last = g.segment(b.segments.back());
+  const bool left = last.left && !g.segment(*last.left).successors.empty();
+  const maps::SegmentId onto_id = left ? *last.left : *last.right;
+  const auto onto_branches =
+      enumerate_branches(g, onto_id, reach_m + g.segment(onto_id).length_m, 1);
+  if (onto_branches.empty()) return line;
+  const Polyline onto = branch_line(g, onto_branches.front()).line;
+  if (onto.pts.size() < 2) return line;
+  const double end = line.length();
+  const double start = std::clamp(from_s, 0.0, end);
+  Polyline out;
+  std::vector<Vector2d> pts;
+  for (std::size_t i = 0; i < line.pts.size() && line.s[i] <= start; ++i) {
+    pts.push_back(line.pts[i]);
+  }
+  // Across, a point every metre (at least 8 in all).
+  const int n = std::max(8, static_cast<int>(std::ceil(end - start)));
+  for (int k = 0; k <= n; ++k) {
+    const double s = start + (end - start) * k / n;
+    const Vector2d p = line.at(s);
+    const Vector2d q = onto.at(onto.project(p));
+    const double w = 0.5 * (1.0 - std::cos(3.14159265358979323846 * k / n));
+    pts.emplace_back(p + w * (q - p));
+  }
+  const double on_from = onto.project(line.pts.back());
+  for (std::size_t i = 0; i < onto.pts.size(); ++i) {
+    if (onto.s[i] > on_from + 1e-6) pts.push_back(onto.pts[i]);
+  }
+  out.append(pts);
+  return out;
+}
+
 }  // namespace lgt::predictor::internal

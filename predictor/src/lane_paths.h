@@ -67,4 +67,13 @@ BranchLine branch_line(const maps::LaneGraph& g, const Branch& b);
 // of the network, where all lanes end). SUMO stops a vehicle with its front bumper there.
 bool lane_ends_beside_another(const maps::LaneGraph& g, maps::SegmentId last);
 
+// For a branch whose last lane ends beside one that goes on: its line merged into that
+// lane, the way a driver who has not changed lanes yet must. The line as it is up to
+// `from_s`, then moved across along a cosine onto the neighbour's line (the neighbour and
+// its most probable successors, on for `reach_m` beyond the end) so that it is on it at
+// the end, then the neighbour's line on from there. The left neighbour when both go on.
+// Returns the line unchanged for any other branch.
+Polyline merged_line(const maps::LaneGraph& g, const Branch& b, const Polyline& line, double from_s,
+                     double reach_m);
+
 }  // namespace lgt::predictor::internal

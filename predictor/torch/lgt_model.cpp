@@ -280,7 +280,9 @@ torch::Tensor decode_bezier(const torch::Tensor& raw, const torch::Tensor& veloc
 // seconds, not metres. The target's own offset fades out over u in [0, 2] (a cosine); the
 // learned offset is a uniform cubic B-spline in u with one control point per unit whose
 // first three (at u = -1, 0, 1) are zero, so offset and heading relative to the path start
-// at 0. Bounded control points bound the offset (a convex combination), its slope and
+// at 0. Each control point is bounded by the room beside the path on its side (PathInfo
+// kRoomLeft / kRoomRight, at most max_lateral_offset_m), so the offset keeps to the lanes
+// there. Bounded control points bound the offset (a convex combination), its slope and
 // curvature in u, and with du/dt <= 1 / 1.5 s and d2u/dt2 <= a / 8 m the lateral
 // acceleration it adds (see the decoder test).
 constexpr double kLateralUnitM = 8.0;
@@ -322,6 +324,8 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
   TORCH_CHECK(paths.dim() == 4 && paths.size(0) == B && paths.size(1) == M &&
                   paths.size(3) == kPathFeatures,
               "lane decoder: paths must be [B, M, N, ", kPathFeatures, "]");
+  TORCH_CHECK(path_info.dim() == 3 && path_info.size(2) == kPathInfo,
+              "lane decoder: path_info must be [B, M, ", kPathInfo, "]");
   const auto v = step_speeds(raw.slice(-1, 0, n), speed.view({B, 1, 1, 1}), o);  // [B,M,J,H]
   const auto s = torch::cumsum(v * kStepS, -1);
   const auto pos = paths.slice(-1, PathFeature::kX, PathFeature::kY + 1);  // [B,M,N,2]
@@ -344,7 +348,13 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
                                  torch::zeros_like(u));
   const auto centres = torch::arange(n_lat, raw.options()) + 2.0;  // control points at 2L ...
   const auto basis = cubic_bspline(u.unsqueeze(-1) - centres);     // [B,M,J,H,n_lat]
-  const auto control = torch::tanh(raw.slice(-1, n, n + n_lat)) * o.max_lateral_offset_m;
+  // Bounded by the room beside the path on each side (PathInfo::kRoomLeft / kRoomRight).
+  const auto room = [&](int field) {
+    return path_info.select(-1, field).clamp(0.0, o.max_lateral_offset_m).view({B, M, 1, 1});
+  };
+  const auto t_lat = torch::tanh(raw.slice(-1, n, n + n_lat));
+  const auto control = torch::where(t_lat > 0, t_lat * room(PathInfo::kRoomLeft),
+                                    t_lat * room(PathInfo::kRoomRight));
   const auto learned = (basis * control.unsqueeze(3)).sum(-1);  // [B,M,J,H]
   const auto d0 = path_info.select(-1, PathInfo::kOffset).view({B, M, 1, 1});
   const auto offset = d0 * fade + learned;  // [B,M,J,H]

@@ -122,9 +122,10 @@ torch::Tensor decode_trajectories(const torch::Tensor& raw, const torch::Tensor&
 // in LgtBatch, speed [B] at t = 0 -> [B, M * J, T', 2] positions (target frame). Progress
 // along the path is integrated from the current speed with the kinematic decoder's
 // acceleration limits (never reversing); the offset from the path starts at the target's
-// own (path_info offset) and fades out, plus a learned smooth offset bounded by
-// max_lateral_offset_m; both are functions of the distance driven, so a stopped vehicle
-// does not move sideways (see lgt_model.cpp).
+// own (path_info offset) and fades out, plus a learned smooth offset bounded by the room
+// beside the path (path_info room_left_m / room_right_m) and max_lateral_offset_m; both
+// are functions of the distance driven, so a stopped vehicle does not move sideways (see
+// lgt_model.cpp).
 torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
                           const torch::Tensor& path_info, const torch::Tensor& speed,
                           const LgtModelOptions& o);

@@ -94,17 +94,23 @@ TEST_F(Shards, BrokenShardsGiveAClearInputError) {
   EXPECT_THROW(find_shards(path("nothing-here")), InputError);
 }
 
-// A version 3 shard (before the turn signals, its path info 7 numbers per path) reads with
-// the turn signals off. Made from a version 4 shard of one record: path info ends the
-// record, so the record loses the last two numbers of each path.
-TEST_F(Shards, AVersion3ShardReadsWithTheTurnSignalsOff) {
+// Shards of older versions: 4 (before the room, path info 9 numbers per path) reads with
+// no bound, 3 (before the turn signals too, 7 numbers) also with the signals
+// off. Made from a current shard of one record: path info ends the record, so an older
+// record is the current one less the last numbers of each path.
+TEST_F(Shards, OlderShardsReadWithTheNewerPathInfoNeutral) {
   auto sample = test::synthetic_sample(1, 3, 2, 1);
   const int M = sample.features.num_paths;
   ASSERT_GT(M, 1);
-  for (int m = 0; m < M; ++m) sample.features.path_info[m * kPathInfo + PathInfo::kBlinkLeft] = 1;
-  write_shard(path("v4.lgtds"), {sample}, FeatureOptions{}, "train");
-  std::ifstream in(path("v4.lgtds"), std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (int m = 0; m < M; ++m) {
+    float* info = sample.features.path_info.data() + m * kPathInfo;
+    info[PathInfo::kBlinkLeft] = 1;
+    info[PathInfo::kRoomLeft] = 1.5f;
+    info[PathInfo::kRoomRight] = 4.5f;
+  }
+  write_shard(path("new.lgtds"), {sample}, FeatureOptions{}, "train");
+  std::ifstream in(path("new.lgtds"), std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto u32 = [&](std::size_t at) {
     std::uint32_t v;
     std::memcpy(&v, bytes.data() + at, 4);
@@ -116,38 +122,46 @@ TEST_F(Shards, AVersion3ShardReadsWithTheTurnSignalsOff) {
     return h;
   };
   const std::size_t rec_at = 16 + u32(12), len = u32(rec_at);
-  std::string rec = bytes.substr(rec_at + 4, len);
+  const std::string rec = bytes.substr(rec_at + 4, len);
   std::uint64_t sum;
   std::memcpy(&sum, bytes.data() + rec_at + 4 + len, 8);
   ASSERT_EQ(sum, fnv1a(rec)) << "the shard layout this test assumes changed";
   const std::size_t info_at = rec.size() - std::size_t(M) * kPathInfo * sizeof(float);
-  std::string old_info;
-  for (int m = 0; m < M; ++m) {
-    old_info += rec.substr(info_at + std::size_t(m) * kPathInfo * sizeof(float),
-                           PathInfo::kBlinkLeft * sizeof(float));
-  }
-  rec = rec.substr(0, info_at) + old_info;
-  std::string v3 = bytes.substr(0, 8);
-  const std::uint32_t version = 3, new_len = static_cast<std::uint32_t>(rec.size());
-  const std::uint64_t new_sum = fnv1a(rec);
-  v3.append(reinterpret_cast<const char*>(&version), 4);
-  v3 += bytes.substr(12, rec_at - 12);
-  v3.append(reinterpret_cast<const char*>(&new_len), 4);
-  v3 += rec;
-  v3.append(reinterpret_cast<const char*>(&new_sum), 8);
-  v3 += bytes.substr(rec_at + 4 + len + 8);
-  std::ofstream(path("v3.lgtds"), std::ios::binary) << v3;
-  const auto out = read_shard(path("v3.lgtds"));
-  ASSERT_EQ(out.size(), 1u);
-  ASSERT_EQ(out[0].features.path_info.size(), sample.features.path_info.size());
-  for (int m = 0; m < M; ++m) {
-    for (int k = 0; k < kPathInfo; ++k) {
-      const float want =
-          k >= PathInfo::kBlinkLeft ? 0.0f : sample.features.path_info[m * kPathInfo + k];
-      EXPECT_EQ(out[0].features.path_info[m * kPathInfo + k], want) << "path " << m << " " << k;
+  const auto older = [&](std::uint32_t version, int keep) {
+    std::string old_info;
+    for (int m = 0; m < M; ++m) {
+      old_info +=
+          rec.substr(info_at + std::size_t(m) * kPathInfo * sizeof(float), keep * sizeof(float));
     }
+    const std::string old_rec = rec.substr(0, info_at) + old_info;
+    std::string out = bytes.substr(0, 8);
+    const std::uint32_t new_len = static_cast<std::uint32_t>(old_rec.size());
+    const std::uint64_t new_sum = fnv1a(old_rec);
+    out.append(reinterpret_cast<const char*>(&version), 4);
+    out += bytes.substr(12, rec_at - 12);
+    out.append(reinterpret_cast<const char*>(&new_len), 4);
+    out += old_rec;
+    out.append(reinterpret_cast<const char*>(&new_sum), 8);
+    out += bytes.substr(rec_at + 4 + len + 8);
+    const std::string file = path("v" + std::to_string(version) + ".lgtds");
+    std::ofstream(file, std::ios::binary) << out;
+    return read_shard(file);
+  };
+  for (const auto& [version, keep] : {std::pair<std::uint32_t, int>{4, PathInfo::kRoomLeft},
+                                      std::pair<std::uint32_t, int>{3, PathInfo::kBlinkLeft}}) {
+    const auto out = older(version, keep);
+    ASSERT_EQ(out.size(), 1u);
+    ASSERT_EQ(out[0].features.path_info.size(), sample.features.path_info.size());
+    for (int m = 0; m < M; ++m) {
+      for (int k = 0; k < kPathInfo; ++k) {
+        float want = k < keep ? sample.features.path_info[m * kPathInfo + k] : 0.0f;
+        if (k == PathInfo::kRoomLeft || k == PathInfo::kRoomRight) want = kUnboundedRoomM;
+        EXPECT_EQ(out[0].features.path_info[m * kPathInfo + k], want)
+            << "version " << version << " path " << m << " " << k;
+      }
+    }
+    EXPECT_EQ(out[0].features.paths, sample.features.paths);
   }
-  EXPECT_EQ(out[0].features.paths, sample.features.paths);
 }
 
 // The collector: one sample per vehicle per second once 6 s of future are known; a vehicle

@@ -175,6 +175,9 @@ TEST(Features, CandidatePathsFollowTheLanesFromTheTarget) {
   EXPECT_NEAR(f.path_info[PathInfo::kOffset], 0.3, 1e-3);
   EXPECT_NEAR(f.path_info[kPathInfo + PathInfo::kOffset], -2.9, 1e-3);
   EXPECT_FLOAT_EQ(f.path_info[PathInfo::kPrior], 1.0f);  // no fork
+  // The own path's junction lane has no neighbour: 1.1 m of room on either side.
+  EXPECT_NEAR(f.path_info[PathInfo::kRoomLeft], 1.6 - 0.5, 1e-4);
+  EXPECT_NEAR(f.path_info[PathInfo::kRoomRight], 1.6 - 0.5, 1e-4);
   // Target frame: the own path starts under the target and runs along +x, 2 m per point,
   // with the lanes' speed limits (the junction lane's 8 m/s from x = 50 to 55).
   EXPECT_NEAR(f.path(0, 0, PathFeature::kX), 0.0, 1e-3);
@@ -222,7 +225,7 @@ TEST(Features, EveryPathCarriesTheTargetsTurnSignals) {
   EXPECT_EQ(blinkers(sim::kLeftBlinker | sim::kRightBlinker), (P{{1.f, 1.f}, {1.f, 1.f}}));
 }
 
-TEST(Features, APathPastTheEndOfALaneThatEndsReadsAsARedLight) {
+TEST(Features, APathPastTheEndOfALaneThatEndsReadsAsARedLightAndMerges) {
   // ab_0 without its connection: it ends at x = 50 beside ab_1, which goes on (an
   // acceleration lane). bc's lanes both end at x = 105, the edge of the network.
   std::string net = two_edge_net();
@@ -249,6 +252,29 @@ TEST(Features, APathPastTheEndOfALaneThatEndsReadsAsARedLight) {
   // The lane that goes on runs into the network's edge: no stop there.
   for (int n = 0; n < f.path_points; ++n) EXPECT_EQ(f.path(1, n, PathFeature::kStop), 0.0f) << n;
   EXPECT_EQ(f.path_info[kPathInfo + PathInfo::kStop], 0.0f);
+  // The own path merges into ab_1 / bc_1 (3.2 m to the left, 2.9 m in the target frame)
+  // over the last 25 m before the end (2.5 s at 10 m/s): on ab_0 up to x = 25, on the lane
+  // that goes on from x = 50, in between moving across, never backwards.
+  EXPECT_NEAR(f.path(0, 0, PathFeature::kY), -0.3, 1e-3);
+  EXPECT_NEAR(f.path(0, 1, PathFeature::kY), -0.3, 0.02);  // x = 22 (smoothed)
+  for (int n = 18; n < f.path_points; ++n) {
+    EXPECT_NEAR(f.path(0, n, PathFeature::kY), 2.9, 0.02) << n;  // x >= 56
+  }
+  for (int n = 1; n < f.path_points; ++n) {
+    EXPECT_GE(f.path(0, n, PathFeature::kY), f.path(0, n - 1, PathFeature::kY) - 1e-4) << n;
+    EXPECT_GT(f.path(0, n, PathFeature::kX), f.path(0, n - 1, PathFeature::kX)) << n;
+  }
+  // The most it moves across in one 2 m step: a cosine over 25 m, 2.9 pi / 2 / 12.5 per
+  // metre, 0.73 m per step at its middle.
+  for (int n = 1; n < f.path_points; ++n) {
+    EXPECT_LE(f.path(0, n, PathFeature::kY) - f.path(0, n - 1, PathFeature::kY), 0.75) << n;
+  }
+  // Room beside each path (lanes 3.2 m wide, less the 0.5 m margin): ab_0 has ab_1 on its
+  // left and nothing on its right; ab_1 and bc_1 have a lane on their right.
+  EXPECT_NEAR(f.path_info[PathInfo::kRoomLeft], 1.6 + 3.2 - 0.5, 1e-4);
+  EXPECT_NEAR(f.path_info[PathInfo::kRoomRight], 1.6 - 0.5, 1e-4);
+  EXPECT_NEAR(f.path_info[kPathInfo + PathInfo::kRoomLeft], 1.6 - 0.5, 1e-4);
+  EXPECT_NEAR(f.path_info[kPathInfo + PathInfo::kRoomRight], 1.6 + 3.2 - 0.5, 1e-4);
 }
 
 TEST(Features, TrafficLightsAndLeadersReachLanesAndPaths) {

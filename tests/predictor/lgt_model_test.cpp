@@ -376,6 +376,22 @@ torch::Tensor one_path(double radius, double offset) {
   return p;
 }
 
+// One path's info [1, 1, kPathInfo]: its kind, the target's offset from it, no fork, and
+// the room on either side (no bound unless given).
+torch::Tensor lane_info(double kind, double offset, double room_left_m = kUnboundedRoomM,
+                        double room_right_m = kUnboundedRoomM) {
+  auto info = torch::zeros({1, 1, kPathInfo});
+  auto a = info.accessor<float, 3>();
+  a[0][0][PathInfo::kKind] = static_cast<float>(kind);
+  a[0][0][PathInfo::kOffset] = static_cast<float>(offset);
+  a[0][0][PathInfo::kPrior] = 1.0f;
+  a[0][0][PathInfo::kStopM] = 300.0f;
+  a[0][0][PathInfo::kLeaderM] = 300.0f;
+  a[0][0][PathInfo::kRoomLeft] = static_cast<float>(room_left_m);
+  a[0][0][PathInfo::kRoomRight] = static_cast<float>(room_right_m);
+  return info;
+}
+
 TEST(LgtDecoder, LaneModesAreSmoothAndStayNearTheirPathWhateverTheRawValues) {
   // Raw values far outside anything trained, a straight path the target is 3.5 m off
   // (a lane change) and a 30 m radius bend: the progress never reverses, the offset from
@@ -389,7 +405,7 @@ TEST(LgtDecoder, LaneModesAreSmoothAndStayNearTheirPathWhateverTheRawValues) {
   for (double v0 : {0.0, 8.0, 25.0}) {
     const auto raw = torch::randn({1, 1, J, detail::decoder_outputs(o)}) * 10.0;
     const auto speed = torch::tensor({static_cast<float>(v0)});
-    const auto info = torch::tensor({{{1.0f, static_cast<float>(d0), 1.0f}}});
+    const auto info = lane_info(1.0, d0);
     const auto traj = detail::decode_lane(raw, one_path(0.0, d0), info, speed, o);
     ASSERT_EQ(traj.sizes(), torch::IntArrayRef({1, J, 60, 2}));
     const auto p = torch::cat({torch::zeros({1, J, 1, 2}), traj}, 2).to(torch::kDouble);
@@ -414,23 +430,44 @@ TEST(LgtDecoder, LaneModesAreSmoothAndStayNearTheirPathWhateverTheRawValues) {
     const auto raw = torch::randn({1, 1, J, detail::decoder_outputs(o)}) * 10.0;
     auto stop = raw.clone();
     stop.slice(-1, 0, o.decoder_knots).fill_(-50.0);  // full braking from 0: stays at 0
-    const auto info = torch::tensor({{{1.0f, static_cast<float>(d0), 1.0f}}});
+    const auto info = lane_info(1.0, d0);
     const auto traj = detail::decode_lane(stop, one_path(0.0, d0), info, torch::tensor({0.0f}), o);
     EXPECT_LE(traj.abs().max().item<double>(), 1e-5);
   }
   // On a bend the modes follow it: every point within the offset bound of the arc.
   constexpr double R = 30.0;
   const auto raw = torch::randn({1, 1, J, detail::decoder_outputs(o)}) * 10.0;
-  const auto info = torch::tensor({{{0.0f, 0.0f, 1.0f}}});
+  const auto info = lane_info(0.0, 0.0);
   const auto traj = detail::decode_lane(raw, one_path(R, 0.0), info, torch::tensor({12.0f}), o);
   const auto r = (traj - torch::tensor({0.0f, static_cast<float>(R)})).norm(2, -1);
   EXPECT_LE((r - R).abs().max().item<double>(), o.max_lateral_offset_m + 0.05);
 }
 
+TEST(LgtDecoder, LaneModesKeepToTheRoomBesideThePath) {
+  // A straight path with 0.4 m of room on the left and 1.0 m on the right: whatever the
+  // raw values, the learned offset stays within it (2 m without a bound).
+  LgtModelOptions o;
+  torch::manual_seed(11);
+  const int64_t J = 64;
+  const double left = 0.4, right = 1.0;
+  for (double v0 : {5.0, 15.0, 25.0}) {
+    const auto raw = torch::randn({1, 1, J, detail::decoder_outputs(o)}) * 10.0;
+    const auto speed = torch::tensor({static_cast<float>(v0)});
+    const auto y =
+        detail::decode_lane(raw, one_path(0.0, 0.0), lane_info(0.0, 0.0, left, right), speed, o)
+            .select(-1, 1);
+    EXPECT_LE(y.max().item<double>(), left + 1e-5) << "v0 " << v0;
+    EXPECT_GE(y.min().item<double>(), -right - 1e-5) << "v0 " << v0;
+    const auto free =
+        detail::decode_lane(raw, one_path(0.0, 0.0), lane_info(0.0, 0.0), speed, o).select(-1, 1);
+    EXPECT_GT(free.abs().max().item<double>(), 1.5) << "v0 " << v0 << ": the test needs offsets";
+  }
+}
+
 TEST(LgtDecoder, ZeroLaneOutputFollowsThePathAtTheCurrentSpeed) {
   LgtModelOptions o;
   const auto raw = torch::zeros({1, 1, 1, detail::decoder_outputs(o)});
-  const auto info = torch::tensor({{{0.0f, 0.0f, 1.0f}}});
+  const auto info = lane_info(0.0, 0.0);
   const auto traj = detail::decode_lane(raw, one_path(0.0, 0.0), info, torch::tensor({10.0f}), o);
   for (int i = 0; i < 60; ++i) {
     EXPECT_NEAR(traj[0][0][i][0].item<double>(), 1.0 * (i + 1), 1e-3) << i;

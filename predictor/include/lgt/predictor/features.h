@@ -67,7 +67,8 @@ inline constexpr int kRelationKinds = 6;
 //   2 speed_limit_mps   of the lane under the point (0 beyond the known lanes)
 //   3 stop              the lane under the point has a red (1) or amber (0.5) light; 1
 //                       also past the end of a lane that ends beside one that goes on (an
-//                       acceleration lane, a lane drop), where the path leaves the road
+//                       acceleration lane, a lane drop), where the path merges into that
+//                       lane (it must change lanes there, or stop)
 inline constexpr int kPathFeatures = 4;
 struct PathFeature {
   enum : int { kX, kY, kSpeedLimit, kStop, kCount };
@@ -86,7 +87,15 @@ static_assert(PathFeature::kCount == kPathFeatures);
 //   6 leader_speed_mps  ... and its speed along the path (0 when none)
 //   7 blink_left        the target's left turn signal at t = 0 (1 on, 0 off), the same for
 //   8 blink_right       all its paths: SUMO signals the next turn and lane change
-inline constexpr int kPathInfo = 9;
+//   9 room_left_m       how far the lane decoder's learned offset may take the centre to
+//  10 room_right_m      the left / right of the path: the least, over the lanes of the
+//                       path's first speed x 6 s + 60 m, of half the lane's width plus the
+//                       width of its neighbour on that side, less kRoomMarginM (not an
+//                       input of the network)
+inline constexpr int kPathInfo = 11;
+inline constexpr double kRoomMarginM = 0.5;
+// room_left_m / room_right_m of shards written before they existed: no bound.
+inline constexpr float kUnboundedRoomM = 1e3f;
 struct PathInfo {
   enum : int {
     kKind,
@@ -98,6 +107,8 @@ struct PathInfo {
     kLeaderSpeed,
     kBlinkLeft,
     kBlinkRight,
+    kRoomLeft,
+    kRoomRight,
     kCount
   };
 };
