@@ -289,21 +289,25 @@ bool Painter::signals(const maps::LaneGraph& graph, const ForecastScene& scene) 
   return drawn;
 }
 
+bool Painter::on_picture(const core::VehicleState& v) const {
+  const double len = std::max(v.length_m, 4.0 / view_.px_per_m());
+  const double wid = std::max(v.width_m, 2.5 / view_.px_per_m());
+  const Vec2 c = px(v.center_m);
+  const double reach = 0.5 * std::hypot(len, wid) * view_.px_per_m() + m(0.6, 3.0) + 2.0;
+  return c.x() >= -reach && c.y() >= -reach && c.x() <= view_.width() + reach &&
+         c.y() <= view_.height() + reach;
+}
+
 void Painter::vehicles(const ForecastScene& scene, bool target_only, bool skip_target) {
   for (const core::VehicleState& v : scene.vehicles) {
     const bool is_target = !scene.target_id.empty() && v.id == scene.target_id;
     if ((target_only && !is_target) || (skip_target && is_target)) continue;
+    // Off-picture vehicles are skipped: a view of a town shows few of its vehicles, and every
+    // triangle costs llvmpipe set-up time even when it is clipped away.
+    if (!on_picture(v)) continue;
     // Boxes keep a minimum on-screen size so that far views still show every vehicle.
     const double len = std::max(v.length_m, 4.0 / view_.px_per_m());
     const double wid = std::max(v.width_m, 2.5 / view_.px_per_m());
-    // Off-picture vehicles are skipped: a view of a town shows few of its vehicles, and every
-    // triangle costs llvmpipe set-up time even when it is clipped away.
-    const Vec2 c = px(v.center_m);
-    const double reach = 0.5 * std::hypot(len, wid) * view_.px_per_m() + m(0.6, 3.0) + 2.0;
-    if (c.x() < -reach || c.y() < -reach || c.x() > view_.width() + reach ||
-        c.y() > view_.height() + reach) {
-      continue;
-    }
     const Eigen::Vector2d d(std::cos(v.heading_rad), std::sin(v.heading_rad));
     const Eigen::Vector2d n(-d.y(), d.x());
     auto at = [&](double fl, double fw) {
@@ -636,23 +640,28 @@ void Painter::forecast_legend(const ForecastScene& scene, bool signals_drawn) {
          {},
          1});
   }
+  // Only what the picture shows: a scene's vehicles reach beyond its frame.
+  std::vector<const core::VehicleState*> shown;
+  for (const auto& v : scene.vehicles) {
+    if (on_picture(v)) shown.push_back(&v);
+  }
   bool seen[core::kNumAgentClasses] = {};
-  for (const auto& v : scene.vehicles) seen[static_cast<int>(v.cls)] = true;
+  for (const auto* v : shown) seen[static_cast<int>(v->cls)] = true;
   for (int c = 0; c < core::kNumAgentClasses; ++c) {
     if (!seen[c]) continue;
     const auto cls = static_cast<core::AgentClass>(c);
     rows.push_back({class_name(cls), Swatch::kBox, class_color(cls), palette::kOutline, 1});
   }
   bool any_driven = false;
-  for (const auto& v : scene.vehicles) {
-    any_driven = any_driven || std::find(scene.driven_ids.begin(), scene.driven_ids.end(), v.id) !=
+  for (const auto* v : shown) {
+    any_driven = any_driven || std::find(scene.driven_ids.begin(), scene.driven_ids.end(), v->id) !=
                                    scene.driven_ids.end();
   }
   if (any_driven) {
     rows.push_back({"driven by the predictor", Swatch::kBox, rgb(0xFFFFFF), palette::kDriven, 1});
   }
-  if (std::any_of(scene.vehicles.begin(), scene.vehicles.end(),
-                  [](const core::VehicleState& v) { return v.blinkers != 0; })) {
+  if (std::any_of(shown.begin(), shown.end(),
+                  [](const core::VehicleState* v) { return v->blinkers != 0; })) {
     rows.push_back({"turn signal on", Swatch::kBox, palette::kBlinker, palette::kOutline, 1});
   }
   if (signals_drawn) {

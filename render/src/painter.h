@@ -41,6 +41,9 @@ class Painter {
   Vec2 px(const Eigen::Vector2d& w) const { return view_.to_pixel(w); }
   std::vector<Vec2> px(const std::vector<Eigen::Vector2d>& w) const;
   double m(double metres, double min_px) const;  // metres -> pixels, at least min_px
+  // Whether v's box (at its minimum on-screen size) reaches into the picture: vehicles()
+  // draws only these, and the legend names only what they show.
+  bool on_picture(const core::VehicleState& v) const;
   void border(const std::vector<Eigen::Vector2d>& world_line, maps::LaneMark mark, double our_side);
   void arrows(const maps::LaneGraph& graph, const std::vector<maps::SegmentId>& visible);
   // A text label with a translucent box; avoids earlier labels. Returns false if it was

@@ -132,6 +132,42 @@ TEST(SceneRenderer, ATurnSignalLightsItsSideOfTheBox) {
   EXPECT_GT(both.second, 4u);
 }
 
+// The legend names what the picture shows: a blinking motorcycle of the scene outside the
+// frame gets neither a class row nor a turn-signal row (their swatches are the only
+// pixels of those colours in a picture of vehicles and legend alone).
+TEST(SceneRenderer, TheLegendNamesOnlyWhatThePictureShows) {
+  SceneRenderer r(512, 512);
+  const auto g = demo_graph();
+  auto sc = demo_scene();
+  for (const auto& v : sc.vehicles) {
+    ASSERT_NE(v.cls, core::AgentClass::kMotorcycle) << "the test needs a class the scene lacks";
+    ASSERT_EQ(v.blinkers, 0) << v.id;
+  }
+  const View view = r.view_of(ViewKind::kScene, g, sc, 120.0);
+  Layers layers = nothing_but_vehicles();
+  layers.legend = true;
+  const auto pixels = [](const Image& img, Rgba c) {
+    std::size_t n = 0;
+    for (int y = 0; y < img.height; ++y) {
+      for (int x = 0; x < img.width; ++x) n += channel_diff(img.at(x, y), c) < 8 ? 1 : 0;
+    }
+    return n;
+  };
+  core::VehicleState moto = sc.vehicles[0];
+  moto.id = "moto";
+  moto.cls = core::AgentClass::kMotorcycle;
+  moto.blinkers = core::kLeftBlinker;
+  moto.center_m += Eigen::Vector2d(1000.0, 0.0);  // far outside the 120 m frame
+  sc.vehicles.push_back(moto);
+  const Image outside = r.render(g, sc, view, layers);
+  EXPECT_EQ(pixels(outside, class_color(core::AgentClass::kMotorcycle)), 0u);
+  EXPECT_EQ(pixels(outside, palette::kBlinker), 0u);
+  sc.vehicles.back().center_m = sc.vehicles[0].center_m + Eigen::Vector2d(0.0, 8.0);  // in it
+  const Image inside = r.render(g, sc, view, layers);
+  EXPECT_GT(pixels(inside, class_color(core::AgentClass::kMotorcycle)), 20u);
+  EXPECT_GT(pixels(inside, palette::kBlinker), 8u);
+}
+
 TEST(SceneRenderer, EmptySceneIsBackgroundOnly) {
   SceneRenderer r(200, 120);
   const maps::LaneGraph empty;
