@@ -94,6 +94,35 @@ constexpr int kPathSmoothingPasses = 4;
 constexpr double kMergeSeconds = 2.5;
 constexpr double kMergeMinM = 20.0;
 
+// Whether p is on a lane of g: within half its width plus `margin_m` of its centerline.
+bool on_lanes(const maps::LaneGraph& g, const Eigen::Vector2d& p, double margin_m) {
+  for (const maps::SegmentId id : g.near(p, 4.0 + margin_m)) {
+    if (g.distance_to(id, p) <= 0.5 * g.segment(id).width_m + margin_m) return true;
+  }
+  return false;
+}
+
+// Whether the lane decoder's move onto a neighbour's path stays on the lanes: the target's
+// offset from the path fades out along a cosine over the first max(16 m, 3 s x speed) of
+// it (lgt_model.cpp, the progress clock). Where the neighbour's lane parts from the
+// target's (an exit that bends away at its gore) that move crosses the ground between
+// them: the lane change came too late, and no future of the target follows that path.
+bool lane_change_stays_on_lanes(const maps::LaneGraph& g, const internal::Polyline& line, double s0,
+                                double offset_m, double speed_mps) {
+  constexpr double kMarginM = 0.25;
+  const double fade_m = std::max(16.0, 3.0 * speed_mps);
+  const auto at = [&](double d) {
+    const double w = 0.5 * (1.0 + std::cos(3.14159265358979323846 * std::min(1.0, d / fade_m)));
+    const Eigen::Vector2d dir = line.direction(s0 + d);
+    return Eigen::Vector2d(line.at(s0 + d) + w * offset_m * Eigen::Vector2d(-dir.y(), dir.x()));
+  };
+  if (!on_lanes(g, at(0.0), kMarginM)) return true;  // off the lanes already: nothing to tell
+  for (double d = 2.0; d < fade_m; d += 2.0) {
+    if (!on_lanes(g, at(d), kMarginM)) return false;
+  }
+  return true;
+}
+
 // Path feature "stop" of a segment: 1 red, 0.5 amber, 0 otherwise.
 float stop_level(const LaneSignals& signals, maps::SegmentId id) {
   if (id < 0 || static_cast<std::size_t>(id) >= signals.size()) return 0.0f;
@@ -225,6 +254,11 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
         const double s0 = bl.line.project(v.center_m);
         const Eigen::Vector2d dir = bl.line.direction(s0);
         const Eigen::Vector2d rel = v.center_m - bl.line.at(s0);
+        const double offset = dir.x() * rel.y() - dir.y() * rel.x();
+        if (kind != PathKind::kOwnLane &&
+            !lane_change_stays_on_lanes(graph, bl.line, s0, offset, v.speed_mps)) {
+          continue;
+        }
         // Past the end of a lane that ends beside one that goes on (an acceleration lane, a
         // lane drop) it reads as a red light, and the path merges into that lane over the
         // last kMergeSeconds at the target's speed before the end (at least kMergeMinM).
@@ -256,8 +290,7 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
         }
         add(
             kind, [&](double d) { return line.at(s0 + d); },
-            [&](double d) { return bl.limit_at(s0 + d); }, stop,
-            dir.x() * rel.y() - dir.y() * rel.x(), b.probability, bounds);
+            [&](double d) { return bl.limit_at(s0 + d); }, stop, offset, b.probability, bounds);
       }
     }
   }

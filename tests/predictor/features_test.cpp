@@ -225,6 +225,58 @@ TEST(Features, EveryPathCarriesTheTargetsTurnSignals) {
   EXPECT_EQ(blinkers(sim::kLeftBlinker | sim::kRightBlinker), (P{{1.f, 1.f}, {1.f, 1.f}}));
 }
 
+// A two-lane road whose right lane becomes an exit at x = 50, bending away to the south
+// east; the left lane goes on east.
+std::string exit_net() {
+  return R"(<?xml version="1.0" encoding="UTF-8"?>
+<net version="1.9">
+  <location netOffset="0.00,0.00" convBoundary="0,-40,150,10" projParameter="!"/>
+  <edge id="ab" from="a" to="b">
+    <lane id="ab_0" index="0" speed="30.00" length="50.00" shape="0,0 50,0"/>
+    <lane id="ab_1" index="1" speed="30.00" length="50.00" shape="0,3.2 50,3.2"/>
+  </edge>
+  <edge id="bc" from="b" to="c">
+    <lane id="bc_0" index="0" speed="30.00" length="100.00" shape="50,3.2 150,3.2"/>
+  </edge>
+  <edge id="bd" from="b" to="d">
+    <lane id="bd_0" index="0" speed="30.00" length="56.57" shape="50,0 90,-40"/>
+  </edge>
+  <connection from="ab" to="bc" fromLane="1" toLane="0"/>
+  <connection from="ab" to="bd" fromLane="0" toLane="0"/>
+</net>
+)";
+}
+
+TEST(Features, ALaneChangeThatWouldCrossTheGoreIsNoCandidate) {
+  // On ab_1 beside the exit lane ab_0: at 25 m/s from x = 40 the move onto the exit's path
+  // (its offset fading over 75 m) would still be half across where the exit has bent away
+  // south: no candidate. At 5 m/s from x = 5 (16 m) it is done long before the gore.
+  maps::LaneGraphOptions o;
+  o.max_segment_length_m = 25.0;
+  const auto g = maps::build_lane_graph_from_string(exit_net(), o, "exit_net");
+  const auto kinds = [&](double x, double speed) {
+    Scene sc = scene();
+    for (auto& v : sc.snap.vehicles) {
+      if (v.id != "t") continue;
+      v.center_m = {x, 3.2};
+      v.velocity_mps = {speed, 0.0};
+      v.speed_mps = speed;
+      v.lane_id = "ab_1";
+      v.length_m = 5.0;
+      v.lane_pos_m = x + 2.5;
+    }
+    const auto f = build_features(sc.snap, sc.history, g, "t");
+    std::vector<float> out;
+    for (int m = 0; m < f.num_paths; ++m)
+      out.push_back(f.path_info[m * kPathInfo + PathInfo::kKind]);
+    return out;
+  };
+  const float own = static_cast<float>(PathKind::kOwnLane);
+  const float right = static_cast<float>(PathKind::kRightLane);
+  EXPECT_EQ(kinds(40.0, 25.0), (std::vector<float>{own}));
+  EXPECT_EQ(kinds(5.0, 5.0), (std::vector<float>{own, right}));
+}
+
 TEST(Features, APathPastTheEndOfALaneThatEndsReadsAsARedLightAndMerges) {
   // ab_0 without its connection: it ends at x = 50 beside ab_1, which goes on (an
   // acceleration lane). bc's lanes both end at x = 105, the edge of the network.
