@@ -90,9 +90,10 @@ TEST_F(Training, ResumeContinuesAndTheBudgetStops) {
   ASSERT_EQ(b.history.size(), 5u);
   EXPECT_DOUBLE_EQ(b.history[2].train_loss, a.history[2].train_loss);
   EXPECT_GT(b.elapsed_s, a.elapsed_s);
-  // A budget already used up: no further epoch, a clean return.
+  // A budget already used up: no further epoch, a clean return. (Half of what was used:
+  // b.elapsed_s / 60 * 60 can round to just above b.elapsed_s, a budget with room left.)
   o.epochs = 50;
-  o.max_minutes = b.elapsed_s / 60.0;
+  o.max_minutes = 0.5 * b.elapsed_s / 60.0;
   const auto c = train_lgt(o, data, data);
   EXPECT_EQ(c.epochs_done, 5);
   EXPECT_TRUE(c.stopped_by_time);
