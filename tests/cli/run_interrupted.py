@@ -29,15 +29,15 @@ def start(folder, *extra):
                             start_new_session=True)
 
 
-def wait_for_grades(proc, folder, timeout_s=120):
-    """Until graded rows reach the disk (the temporary graded.csv outgrows its header)."""
+def wait_for_grades(proc, folder, timeout_s=120, min_bytes=4096):
+    """Until graded rows reach the disk (the temporary graded.csv outgrows min_bytes)."""
     deadline = time.time() + timeout_s
     while time.time() < deadline:
         if proc.poll() is not None:
             sys.exit("run ended (exit %d) before the signal; stderr:\n%s"
                      % (proc.returncode, proc.stderr.read()))
         tmp = glob.glob(os.path.join(folder, "graded.csv.tmp.*"))
-        if tmp and os.path.getsize(tmp[0]) > 4096:
+        if tmp and os.path.getsize(tmp[0]) > min_bytes:
             return
         time.sleep(0.05)
     proc.kill()
@@ -90,9 +90,12 @@ with open(os.path.join(folder, "metrics.json")) as f:
 print("SIGKILL: left only %d temporary file(s); the next run removed them" % len(left))
 
 # A second signal exits at once: while 200 pictures wait to be drawn, nothing is finished.
+# Enough rows first (~100 bytes each) that 200 pictures are due: with the first few dozen
+# graded, their pictures were drawn and the folder finished before a second signal that a
+# loaded machine delayed.
 folder = os.path.join(out, "twice")
 proc = start(folder, "--snapshots", "--snapshot-worst", "200", "--snapshot-size", "512")
-wait_for_grades(proc, folder)
+wait_for_grades(proc, folder, min_bytes=65536)
 proc.send_signal(signal.SIGTERM)
 time.sleep(0.05)
 proc.send_signal(signal.SIGTERM)
