@@ -303,6 +303,10 @@ void LaneGraph::build_index() {
   grid_.clear();
   grid_cols_ = grid_rows_ = 0;
   bounds_lo_ = bounds_hi_ = Point2::Zero();
+  max_half_width_m_ = 0.0;
+  for (const LaneSegment& s : segments_) {
+    max_half_width_m_ = std::max(max_half_width_m_, 0.5 * s.width_m);
+  }
   if (segments_.empty()) return;
   Point2 lo = Point2::Constant(std::numeric_limits<double>::infinity());
   Point2 hi = -lo;
@@ -418,6 +422,13 @@ std::vector<SegmentId> LaneGraph::nearest(const Point2& p, std::size_t k) const 
       return hits;
     }
   }
+}
+
+std::optional<SegmentId> LaneGraph::lane_under(const Point2& p, double tolerance_m) const {
+  for (const SegmentId id : near(p, max_half_width_m_ + tolerance_m)) {
+    if (distance_to(id, p) <= 0.5 * segments_[id].width_m + tolerance_m) return id;
+  }
+  return std::nullopt;
 }
 
 double LaneGraph::distance_to(SegmentId id, const Point2& p) const {

@@ -94,14 +94,6 @@ constexpr int kPathSmoothingPasses = 4;
 constexpr double kMergeSeconds = 2.5;
 constexpr double kMergeMinM = 20.0;
 
-// Whether p is on a lane of g: within half its width plus `margin_m` of its centerline.
-bool on_lanes(const maps::LaneGraph& g, const Eigen::Vector2d& p, double margin_m) {
-  for (const maps::SegmentId id : g.near(p, 4.0 + margin_m)) {
-    if (g.distance_to(id, p) <= 0.5 * g.segment(id).width_m + margin_m) return true;
-  }
-  return false;
-}
-
 // Whether the lane decoder's move onto a neighbour's path stays on the lanes: the target's
 // offset from the path fades out along a cosine over the first max(16 m, 3 s x speed) of
 // it (lgt_model.cpp, the progress clock). Where the neighbour's lane parts from the
@@ -116,9 +108,9 @@ bool lane_change_stays_on_lanes(const maps::LaneGraph& g, const internal::Polyli
     const Eigen::Vector2d dir = line.direction(s0 + d);
     return Eigen::Vector2d(line.at(s0 + d) + w * offset_m * Eigen::Vector2d(-dir.y(), dir.x()));
   };
-  if (!on_lanes(g, at(0.0), kMarginM)) return true;  // off the lanes already: nothing to tell
+  if (!g.lane_under(at(0.0), kMarginM)) return true;  // off the lanes already: nothing to tell
   for (double d = 2.0; d < fade_m; d += 2.0) {
-    if (!on_lanes(g, at(d), kMarginM)) return false;
+    if (!g.lane_under(at(d), kMarginM)) return false;
   }
   return true;
 }
@@ -268,13 +260,11 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
           if (i < 0) return lane_ends ? 1.0f : 0.0f;
           return signals == nullptr ? 0.0f : stop_level(*signals, b.segments[i]);
         };
-        const internal::Polyline line =
-            lane_ends ? internal::merged_line(
-                            graph, b, bl.line,
-                            std::max(s0, bl.line.length() -
-                                             std::max(kMergeMinM, kMergeSeconds * v.speed_mps)),
-                            length)
-                      : bl.line;
+        const auto merged = internal::merged_line(
+            graph, b, bl.line,
+            std::max(s0, bl.line.length() - std::max(kMergeMinM, kMergeSeconds * v.speed_mps)),
+            length);
+        const internal::Polyline& line = merged ? *merged : bl.line;
         Bounds bounds = unbounded;
         for (std::size_t i = 0; i < b.segments.size(); ++i) {
           const double from = bl.segment_start_m[i];

@@ -173,29 +173,25 @@ BranchLine branch_line(const maps::LaneGraph& g, const Branch& b) {
   return out;
 }
 
-bool lane_ends_beside_another(const maps::LaneGraph& g, maps::SegmentId last) {
+std::optional<maps::SegmentId> lane_that_goes_on(const maps::LaneGraph& g, maps::SegmentId last) {
   const auto& seg = g.segment(last);
-  if (!seg.successors.empty()) return false;
-  const auto goes_on = [&](const std::optional<maps::SegmentId>& n) {
-    return n && !g.segment(*n).successors.empty();
-  };
-  return goes_on(seg.left) || goes_on(seg.right);
+  if (!seg.successors.empty()) return std::nullopt;
+  for (const auto& n : {seg.left, seg.right}) {
+    if (n && !g.segment(*n).successors.empty()) return n;
+  }
+  return std::nullopt;
 }
 
-Polyline merged_line(const maps::LaneGraph& g, const Branch& b, const Polyline& line, double from_s,
-                     double reach_m) {
-  if (b.segments.empty() || line.pts.size() < 2 ||
-      !lane_ends_beside_another(g, b.segments.back())) {
-    return line;
-  }
-  const auto& last = g.segment(b.segments.back());
-  const bool left = last.left && !g.segment(*last.left).successors.empty();
-  const maps::SegmentId onto_id = left ? *last.left : *last.right;
+std::optional<Polyline> merged_line(const maps::LaneGraph& g, const Branch& b, const Polyline& line,
+                                    double from_s, double reach_m) {
+  if (b.segments.empty() || line.pts.size() < 2) return std::nullopt;
+  const auto onto_id = lane_that_goes_on(g, b.segments.back());
+  if (!onto_id) return std::nullopt;
   const auto onto_branches =
-      enumerate_branches(g, onto_id, reach_m + g.segment(onto_id).length_m, 1);
-  if (onto_branches.empty()) return line;
+      enumerate_branches(g, *onto_id, reach_m + g.segment(*onto_id).length_m, 1);
+  if (onto_branches.empty()) return std::nullopt;
   const Polyline onto = branch_line(g, onto_branches.front()).line;
-  if (onto.pts.size() < 2) return line;
+  if (onto.pts.size() < 2) return std::nullopt;
   const double end = line.length();
   const double start = std::clamp(from_s, 0.0, end);
   Polyline out;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "lgt/maps/lane_graph.h"
@@ -62,18 +63,22 @@ struct BranchLine {
 };
 BranchLine branch_line(const maps::LaneGraph& g, const Branch& b);
 
-// True when segment `last` has no successor while a lateral neighbour has one: a lane that
-// ends, whose vehicles must change lanes (an acceleration lane, a lane drop; not the edge
-// of the network, where all lanes end). SUMO stops a vehicle with its front bumper there.
-bool lane_ends_beside_another(const maps::LaneGraph& g, maps::SegmentId last);
+// When segment `last` has no successor while a lateral neighbour has one (a lane that
+// ends, whose vehicles must change lanes: an acceleration lane, a lane drop; not the edge
+// of the network, where all lanes end), that neighbour, the left one when both go on.
+// SUMO stops a vehicle that has not changed lanes with its front bumper at the end.
+std::optional<maps::SegmentId> lane_that_goes_on(const maps::LaneGraph& g, maps::SegmentId last);
+inline bool lane_ends_beside_another(const maps::LaneGraph& g, maps::SegmentId last) {
+  return lane_that_goes_on(g, last).has_value();
+}
 
 // For a branch whose last lane ends beside one that goes on: its line merged into that
 // lane, the way a driver who has not changed lanes yet must. The line as it is up to
 // `from_s`, then moved across along a cosine onto the neighbour's line (the neighbour and
 // its most probable successors, on for `reach_m` beyond the end) so that it is on it at
-// the end, then the neighbour's line on from there. The left neighbour when both go on.
-// Returns the line unchanged for any other branch.
-Polyline merged_line(const maps::LaneGraph& g, const Branch& b, const Polyline& line, double from_s,
-                     double reach_m);
+// the end, then the neighbour's line on from there. None for any other branch (its line
+// stays as it is).
+std::optional<Polyline> merged_line(const maps::LaneGraph& g, const Branch& b, const Polyline& line,
+                                    double from_s, double reach_m);
 
 }  // namespace lgt::predictor::internal

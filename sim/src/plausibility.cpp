@@ -109,10 +109,6 @@ PlausibilityChecker::PlausibilityChecker(PlausibilityLimits limits, const maps::
       throw InputError("plausibility class limits must be positive");
     }
   }
-  if (graph_ == nullptr) return;
-  for (const auto& s : graph_->segments()) {
-    max_reach_m_ = std::max(max_reach_m_, 0.5 * s.width_m + limits_.off_road_tolerance_m);
-  }
 }
 
 bool PlausibilityChecker::on_road(const Vector2d& p, maps::SegmentId* hint,
@@ -132,11 +128,8 @@ bool PlausibilityChecker::on_road(const Vector2d& p, maps::SegmentId* hint,
     const double m = inside_by(*hint);
     if (m >= 0.0) return found(*hint, m);
   }
-  for (const maps::SegmentId id : graph_->near(p, max_reach_m_)) {
-    const double m = inside_by(id);
-    if (m >= 0.0) return found(id, m);
-  }
-  return false;
+  const auto id = graph_->lane_under(p, limits_.off_road_tolerance_m);
+  return id && found(*id, inside_by(*id));
 }
 
 TrajectoryPlausibility PlausibilityChecker::check(const std::optional<Vector2d>& origin,

@@ -233,6 +233,13 @@ TEST(LaneGraph, SpatialIndexMatchesBruteForce) {
   EXPECT_DOUBLE_EQ(c.distance_to(c.pieces_of("e1_0")[0], Point2(10, 4)), 4.0);
   EXPECT_DOUBLE_EQ(c.distance_to(c.pieces_of("e1_0")[0], Point2(-3, -4)), 5.0);
   EXPECT_THROW(c.distance_to(-1, Point2::Zero()), MapError);
+  // The lane under a point: within half the 3.2 m width plus the tolerance of e1_0 (y = 0;
+  // e1_1 is at y = 3.2), none beyond.
+  const auto under = c.lane_under(Point2(10, -1.8), 0.25);
+  ASSERT_TRUE(under.has_value());
+  EXPECT_EQ(c.segment(*under).sumo_lane, "e1_0");
+  EXPECT_FALSE(c.lane_under(Point2(10, -1.9), 0.25).has_value());
+  EXPECT_FALSE(LaneGraph().lane_under(Point2::Zero(), 1.0).has_value());
 }
 
 TEST(LaneGraph, Summary) {

@@ -140,6 +140,9 @@ class LaneGraph {
   std::vector<SegmentId> nearest(const Point2& p, std::size_t k) const;
   // Distance from p to a segment's centerline polyline.
   double distance_to(SegmentId id, const Point2& p) const;
+  // The nearest segment whose corridor holds p: p within half its width plus tolerance_m
+  // of its centerline. None when p is off every lane.
+  std::optional<SegmentId> lane_under(const Point2& p, double tolerance_m) const;
 
   // Axis-aligned bounds of all centerlines: {min, max}.
   std::pair<Point2, Point2> bounds() const;
@@ -155,6 +158,7 @@ class LaneGraph {
   Point2 bounds_lo_ = Point2::Zero(), bounds_hi_ = Point2::Zero();
   Point2 grid_origin_ = Point2::Zero();
   double grid_cell_m_ = 25.0;
+  double max_half_width_m_ = 0.0;  // the widest segment's half width
   int grid_cols_ = 0, grid_rows_ = 0;
 };
 

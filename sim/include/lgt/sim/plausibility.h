@@ -85,7 +85,6 @@ class PlausibilityChecker {
  private:
   PlausibilityLimits limits_;
   const maps::LaneGraph* graph_ = nullptr;
-  double max_reach_m_ = 0.0;  // the largest half width plus tolerance of the graph
 };
 
 // One graded forecast: every mode the scorer grades (the top 6 by probability, in that
