@@ -60,12 +60,15 @@ if [ "${RECIPE_STOP:-}" = data ]; then
 fi
 
 echo "recipe: 3/4 training -> $run/lgt.pt" >&2
+# One process takes no --ranks (its range starts at 2).
+ranks=()
+[ "${RANKS:-2}" -gt 1 ] && ranks=(--ranks "${RANKS:-2}")
 resume=()
 [ -f "$run/lgt.pt" ] && resume=(--resume)
 "$lgt" train --data "$data" -o "$run/lgt.pt" "${resume[@]}" --decoder lane --cls-loss ce \
   --epochs "${EPOCHS:-20}" --max-minutes "${TRAIN_MINUTES:-105}" --lr-final 3e-5 \
   --lr-decay-at 0.6 --keep-fraction 0.5 --max-per-shard 15000 --max-val-samples 3000 \
-  --seed 1 -j 1 --ranks "${RANKS:-2}" --log-every 100
+  --seed 1 -j 1 "${ranks[@]}" --log-every 100
 
 best="$run/lgt.best.pt"
 if [ "${FINETUNE_MINUTES:-0}" != 0 ]; then
@@ -75,7 +78,7 @@ if [ "${FINETUNE_MINUTES:-0}" != 0 ]; then
   "$lgt" train --data "$data" -o "$run/ft.pt" "${start[@]}" --epochs 5 \
     --max-minutes "$FINETUNE_MINUTES" --lr 2e-4 --lr-final 3e-5 --lr-decay-at 0.6 \
     --keep-fraction 0.3 --max-per-shard 10000 --max-val-samples 3000 --seed 2 -j 1 \
-    --log-every 200
+    "${ranks[@]}" --log-every 200
   best="$run/ft.best.pt"
 fi
 
@@ -89,7 +92,7 @@ if [ "${FINETUNE_MINUTES:-0}" != 0 ] && [ "${FINETUNE2_MINUTES:-60}" != 0 ]; the
   "$lgt" train --data "$data" -o "$run/ft2.pt" "${start[@]}" --epochs 8 \
     --max-minutes "${FINETUNE2_MINUTES:-60}" --lr 2e-4 --lr-final 3e-5 --lr-decay-at 0.6 \
     --keep-fraction 0.15 --max-per-shard 5000 --max-val-samples 3000 --seed 3 -j 1 \
-    --log-every 200
+    "${ranks[@]}" --log-every 200
   best="$run/ft2.best.pt"
 fi
 
