@@ -36,7 +36,10 @@ int run(const RenderArgs& a) {
   const maps::LaneGraph graph = maps::build_lane_graph(rec.net_file.string());
   render::SceneRenderer renderer(a.size, a.size);
   const auto kind = a.view == "target" ? render::ViewKind::kTarget : render::ViewKind::kScene;
-  const render::View view = renderer.view_of(kind, graph, rec.scene, a.extent_m);
+  render::View view = renderer.view_of(kind, graph, rec.scene, a.extent_m);
+  if (kind == render::ViewKind::kTarget) {
+    view = render::SceneRenderer::showing_future(view, rec.scene);
+  }
   std::string out = a.out;
   if (out.empty()) {
     char t[32];
@@ -68,7 +71,9 @@ void add(CLI::App& app) {
   cmd->add_option("--view", opts->view,
                   "target: centred on the vehicle, its heading up; scene: the whole map")
       ->capture_default_str();
-  cmd->add_option("--extent", opts->extent_m, "metres across the target view")
+  cmd->add_option("--extent", opts->extent_m,
+                  "metres across the target view (at least: it widens to show where the truth and "
+                  "every mode end)")
       ->capture_default_str();
   cmd->add_option("-o,--out", opts->out, "output PNG (default: <vehicle>_<t0>.png)");
   cmd->callback([opts] { exit_code() = run(*opts); });

@@ -217,6 +217,38 @@ View SceneRenderer::view_of(ViewKind kind, const maps::LaneGraph& graph, const F
   return View::fit(lo, hi, w, h);
 }
 
+View SceneRenderer::showing_future(const View& view, const ForecastScene& scene) {
+  constexpr double kMarginFrac = 0.04;  // View::fit's
+  const double w = view.width(), h = view.height();
+  const double margin = kMarginFrac * std::min(w, h);
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = Eigen::Vector2d::Constant(-1e300);
+  const auto add = [&](const Eigen::Vector2d& world) {
+    if (!world.allFinite()) return;
+    const Eigen::Vector2d p = view.to_pixel(world);
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  };
+  for (const auto& v : scene.vehicles) {
+    if (v.id == scene.target_id) add(v.center_m);
+  }
+  for (const auto& p : scene.truth) add(p);
+  for (const auto& mode : scene.modes) {
+    for (const auto& p : mode) add(p);
+  }
+  if (!(lo.x() <= hi.x())) return view;  // nothing to frame
+  if (lo.x() >= margin && lo.y() >= margin && hi.x() <= w - margin && hi.y() <= h - margin) {
+    return view;
+  }
+  // The box in the view's pixels, at the view's scale; the new scale fits it into the
+  // free area, never closer in than the view was.
+  const Eigen::Vector2d size = (hi - lo).cwiseMax(Eigen::Vector2d(1.0, 1.0));
+  const double shrink =
+      std::min({1.0, (w - 2.0 * margin) / size.x(), (h - 2.0 * margin) / size.y()});
+  const Eigen::Vector2d centre = view.to_world(0.5 * (lo + hi));
+  return View::centered(centre, view.rotation_rad() + M_PI / 2.0,
+                        std::min(w, h) / (view.px_per_m() * shrink), view.width(), view.height());
+}
+
 const Image& SceneRenderer::render(const maps::LaneGraph& graph, const ForecastScene& scene,
                                    const View& view, const Layers& layers) {
   if (scene.modes.size() != scene.probabilities.size()) {

@@ -82,7 +82,8 @@ SnapshotWriter::SnapshotWriter(const fs::path& run_dir, SnapshotOptions options)
 SnapshotWriter::~SnapshotWriter() = default;
 
 fs::path SnapshotWriter::write(const maps::LaneGraph& graph, const ForecastScene& scene) {
-  const View view = renderer_->view_of(options_.view, graph, scene, options_.extent_m);
+  View view = renderer_->view_of(options_.view, graph, scene, options_.extent_m);
+  if (options_.view == ViewKind::kTarget) view = SceneRenderer::showing_future(view, scene);
   const std::string file =
       snapshot_file_stem(scene.target_id) + "_" + fmt("%.1f", scene.time_s) + ".png";
   fs::path path = folder_ / file;

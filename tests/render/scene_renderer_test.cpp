@@ -220,6 +220,48 @@ TEST(SceneRenderer, TargetViewPutsTheHeadingUp) {
   EXPECT_EQ(img.at(60, 100), class_color(core::AgentClass::kBicycle));
 }
 
+TEST(SceneRenderer, AFutureBeyondTheTargetViewWidensItHeadingKept) {
+  SceneRenderer r(200, 100);
+  ForecastScene sc;
+  sc.target_id = "t";
+  core::VehicleState t;
+  t.id = "t";
+  t.center_m = {100.0, 50.0};
+  t.heading_rad = M_PI / 2.0;  // driving north at motorway speed
+  sc.vehicles = {t};
+  for (int i = 1; i <= 60; ++i) sc.truth.emplace_back(100.0, 50.0 + 3.3 * i);  // 198 m ahead
+  sc.modes = {sc.truth, sc.truth};
+  for (auto& p : sc.modes[1]) p.x() += 6.0;  // two lanes to the right
+  sc.probabilities = {0.5, 0.5};
+  const View near = r.view_of(ViewKind::kTarget, maps::LaneGraph{}, sc, 50.0);  // 2 px/m
+  const View wide = SceneRenderer::showing_future(near, sc);
+  EXPECT_DOUBLE_EQ(wide.rotation_rad(), near.rotation_rad());
+  EXPECT_LT(wide.px_per_m(), near.px_per_m());
+  const double margin = 0.04 * 100;
+  std::vector<Eigen::Vector2d> framed = {t.center_m, sc.modes[1].back()};
+  framed.insert(framed.end(), sc.truth.begin(), sc.truth.end());
+  for (const auto& p : framed) {
+    const Eigen::Vector2d px = wide.to_pixel(p);
+    EXPECT_GE(px.x(), margin - 1e-6);
+    EXPECT_LE(px.x(), 200 - margin + 1e-6);
+    EXPECT_GE(px.y(), margin - 1e-6);
+    EXPECT_LE(px.y(), 100 - margin + 1e-6);
+  }
+  // The target still drives up the picture: its end is above its start.
+  EXPECT_LT(wide.to_pixel(sc.truth.back()).y(), wide.to_pixel(t.center_m).y());
+  // The 198 m along the heading fill the free height (92 px), not more.
+  EXPECT_NEAR(wide.px_per_m(), 92.0 / 198.0, 1e-6);
+
+  // A future that fits leaves the view as it was.
+  ForecastScene slow = sc;
+  for (auto* m : {&slow.truth, &slow.modes[0], &slow.modes[1]}) {
+    for (auto& p : *m) p = t.center_m + 0.1 * (p - t.center_m);
+  }
+  const View same = SceneRenderer::showing_future(near, slow);
+  EXPECT_DOUBLE_EQ(same.px_per_m(), near.px_per_m());
+  EXPECT_TRUE(same.to_pixel(t.center_m).isApprox(near.to_pixel(t.center_m)));
+}
+
 TEST(SceneRenderer, TextIsDrawn) {
   SceneRenderer r(400, 300);
   const auto g = demo_graph();

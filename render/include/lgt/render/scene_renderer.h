@@ -123,6 +123,11 @@ class SceneRenderer {
   // vehicles and trajectories instead.
   View view_of(ViewKind kind, const maps::LaneGraph& graph, const ForecastScene& scene,
                double extent_m = 160.0) const;
+  // A target view zoomed out and shifted, its heading kept, until the target, its true
+  // future and every mode lie inside with the margin View::fit leaves; unchanged when they
+  // already do. At motorway speed a 6 s future runs 200 m ahead, past a 160 m view's edge:
+  // snapshots and `lgt render` frame with this so the picture shows where the futures end.
+  static View showing_future(const View& view, const ForecastScene& scene);
 
   // One forecast picture. Throws lgt::Error when modes and probabilities differ in count.
   // The picture is the renderer's own frame buffer, not a copy: it stays valid until the
