@@ -13,12 +13,13 @@
 # training processes of one LibTorch thread each, default 2: on this 2-core machine 1.7x the
 # samples/s of one process, where a second LibTorch thread gave 1.1x; each rank holds its
 # half of the shards, up to 11.7 GB at loading: RANKS=1 below ~24 GB), FINETUNE_MINUTES (a
-# second stage from the first stage's best weights at a lower rate, 5 epochs of the same
-# data; default 0 = none), FINETUNE2_MINUTES (a third stage from the second's best weights
-# on seed 3's 15 % of the shards; default 60 when there is a second stage, 0 = none). The
-# second version of the weights was trained in three one-process stages (130 + 80 + 60 min);
-# the shipped weights are this script's defaults, run once: 1 h 57 min wall for shards,
-# training and evaluation on the 2-core machine (predictor/README.md, "Training recipe").
+# second stage from the first stage's best weights at a lower rate, up to 5 epochs of 30 %
+# of the shards; default 25, 0 = none), FINETUNE2_MINUTES (a third stage from the second's
+# best weights on seed 3's 15 % of the shards; default 0 = none). The second version of the
+# weights was trained in three one-process stages (130 + 80 + 60 min); the shipped weights
+# are this script's defaults: the first stage took 1 h 57 min wall for shards, training and
+# evaluation on the 2-core machine, the fine-tuning 35 min with collecting its shards again
+# (predictor/README.md, "Training recipe"); a fresh run collects once, about 2 h 26 min.
 # RECIPE_STOP=data (stop after step 2: scenarios and shards only, as
 # scripts/lgt_ablation.sh uses them).
 set -euo pipefail
@@ -71,18 +72,18 @@ resume=()
   --seed 1 -j 1 "${ranks[@]}" --log-every 100
 
 best="$run/lgt.best.pt"
-if [ "${FINETUNE_MINUTES:-0}" != 0 ]; then
+if [ "${FINETUNE_MINUTES:-25}" != 0 ]; then
   echo "recipe: 3b/4 fine-tuning from $best -> $run/ft.pt" >&2
   start=(--init "$best")
   [ -f "$run/ft.pt" ] && start=(--resume)  # continues the fine-tuning, not the first stage
   "$lgt" train --data "$data" -o "$run/ft.pt" "${start[@]}" --epochs 5 \
-    --max-minutes "$FINETUNE_MINUTES" --lr 2e-4 --lr-final 3e-5 --lr-decay-at 0.6 \
+    --max-minutes "${FINETUNE_MINUTES:-25}" --lr 2e-4 --lr-final 3e-5 --lr-decay-at 0.6 \
     --keep-fraction 0.3 --max-per-shard 10000 --max-val-samples 3000 --seed 2 -j 1 \
     "${ranks[@]}" --log-every 200
   best="$run/ft.best.pt"
 fi
 
-if [ "${FINETUNE_MINUTES:-0}" != 0 ] && [ "${FINETUNE2_MINUTES:-60}" != 0 ]; then
+if [ "${FINETUNE_MINUTES:-25}" != 0 ] && [ "${FINETUNE2_MINUTES:-0}" != 0 ]; then
   # A third stage on a different half of the shards (seed 3's draw of 15 %), again from
   # the best weights with a fresh optimizer: on validation minFDE6 1.343 -> 1.326, MR6
   # 0.152 -> 0.137 (predictor/README.md, "Training recipe").
@@ -90,7 +91,7 @@ if [ "${FINETUNE_MINUTES:-0}" != 0 ] && [ "${FINETUNE2_MINUTES:-60}" != 0 ]; the
   start=(--init "$best")
   [ -f "$run/ft2.pt" ] && start=(--resume)
   "$lgt" train --data "$data" -o "$run/ft2.pt" "${start[@]}" --epochs 8 \
-    --max-minutes "${FINETUNE2_MINUTES:-60}" --lr 2e-4 --lr-final 3e-5 --lr-decay-at 0.6 \
+    --max-minutes "${FINETUNE2_MINUTES}" --lr 2e-4 --lr-final 3e-5 --lr-decay-at 0.6 \
     --keep-fraction 0.15 --max-per-shard 5000 --max-val-samples 3000 --seed 3 -j 1 \
     "${ranks[@]}" --log-every 200
   best="$run/ft2.best.pt"
