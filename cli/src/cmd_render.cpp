@@ -68,8 +68,10 @@ void add(CLI::App& app) {
       ->required();
   cmd->add_option("--size", opts->size, "picture width = height, px (1..8192)")
       ->capture_default_str();
-  cmd->add_option("--view", opts->view,
-                  "target: centred on the vehicle, its heading up; scene: the whole map")
+  cmd->add_option(
+         "--view", opts->view,
+         "target: the vehicle, its heading up, with its truth and modes in the frame; scene: the "
+         "whole map")
       ->capture_default_str();
   cmd->add_option("--extent", opts->extent_m,
                   "metres across the target view (at least: it widens to show where the truth and "

@@ -170,8 +170,10 @@ void add_run_options(CLI::App* cmd, RunArgs& a) {
       ->capture_default_str()
       ->check(CLI::Range(16, 8192))
       ->group(snap);
-  cmd->add_option("--snapshot-view", a.snapshot_view,
-                  "target: centred on the vehicle, its heading up; scene: the whole network")
+  cmd->add_option(
+         "--snapshot-view", a.snapshot_view,
+         "target: the vehicle, its heading up, with its truth and modes in the frame; scene: "
+         "the whole network")
       ->capture_default_str()
       ->check(CLI::IsMember({"target", "scene"}))
       ->group(snap);
