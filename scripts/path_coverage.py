@@ -4,7 +4,8 @@ the LGT lane decoder on a dataset (a mode can leave its path by at most 2 m).
 
     scripts/path_coverage.py [--every N] SHARD.lgtds ...
 
-Reads dataset shards of format version 3 (lgt collect) and prints per shard the number of
+Reads dataset shards of format versions 3 to 5 (lgt collect; they differ in the number of
+values per path after the seven read here) and prints per shard the number of
 samples looked at (every Nth, default 10), the mean number of candidate paths, the share
 of samples whose endpoint is more than 1, 2 and 4 m from every path, and how often the
 own-lane path has a red or amber light, or another vehicle, within 50 m ahead.
@@ -17,8 +18,8 @@ def samples(path, every):
     if data[:8] != b'LGTDSHRD':
         raise SystemExit(f'{path}: not an lgt dataset shard')
     version, n = struct.unpack_from('<II', data, 8)
-    if version != 3:
-        raise SystemExit(f'{path}: format version {version}, this script reads version 3')
+    if version not in (3, 4, 5):
+        raise SystemExit(f'{path}: format version {version}, this script reads versions 3 to 5')
     head = json.loads(data[16:16 + n])
     pos = 16 + n
     for i in range(head['count']):
@@ -37,9 +38,11 @@ def samples(path, every):
         M, N = struct.unpack_from('<II', rec, p)
         p += 12
         pts = struct.unpack_from(f'<{M * N * 4}f', rec, p)
-        info = struct.unpack_from(f'<{M * 7}f', rec, p + 4 * M * N * 4)
+        # The own-lane path's first seven values: kind, offset, prior, stop distance and
+        # aspect, leader distance and speed (versions 4 and 5 append more).
+        info = struct.unpack_from('<7f', rec, p + 4 * M * N * 4) if M else (0.0,) * 3 + (1e9,) * 4
         yield end, [[(pts[(m * N + k) * 4], pts[(m * N + k) * 4 + 1]) for k in range(N)]
-                    for m in range(M)], info[:7]
+                    for m in range(M)], info
 
 
 def distance(q, line):

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # real_scenarios_test.sh LGT BUILDER: scripts/real_scenarios.sh builds rw_rilsa1 (the
-# smallest real network) into a temporary folder, a rerun skips it, and `lgt collect` on the
-# built sumocfg writes a shard with samples.  Exits 77 (CTest SKIP_RETURN_CODE) when
+# smallest real network) into a temporary folder, a rerun skips it, `lgt collect` on the
+# built sumocfg writes a shard with samples, and scripts/path_coverage.py reads that shard.  Exits 77 (CTest SKIP_RETURN_CODE) when
 # sumo-tools is not installed: the builder cannot be tested then, which must not pass.
 set -euo pipefail
 lgt="$1"; builder="$2"
@@ -28,4 +28,11 @@ shard="$tmp/data/train/rw_rilsa1-s1-x1.lgtds"
 [[ -s $shard ]] || { ls -R "$tmp/data"; fail "no shard $shard"; }
 n="$(sed -n 's/.*rw_rilsa1-s1-x1\.lgtds: \([0-9]*\) samples.*/\1/p' "$tmp/collect.err")"
 [[ ${n:-0} -gt 0 ]] || { cat "$tmp/collect.err"; fail "shard has no samples"; }
-echo "real scenarios ok: rw_rilsa1 built, rerun skipped, $n samples in 60 s"
+# scripts/path_coverage.py reads the shard this build writes (it once refused any version
+# but 3): one row for the shard, every sample counted, at least one path per sample.
+cover="$(dirname "$builder")/path_coverage.py"
+row="$(python3 "$cover" --every 1 "$shard" | tail -n 1)" || fail "path_coverage.py failed"
+[[ $row == "$shard | $n | "* ]] || fail "path_coverage.py: expected '$shard | $n | ...', got '$row'"
+paths="$(echo "$row" | cut -d'|' -f3 | tr -d ' ')"
+awk -v p="$paths" 'BEGIN { exit !(p >= 1) }' || fail "path_coverage.py: $paths paths per sample"
+echo "real scenarios ok: rw_rilsa1 built, rerun skipped, $n samples in 60 s, path coverage read"
