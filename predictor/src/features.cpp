@@ -232,6 +232,10 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
     constexpr int kPerNeighbour = 2;
     const int neighbours = static_cast<int>(starts.size()) - 1;
     const double reach_m = std::min(N * step, v.speed_mps * 6.0 + 60.0);
+    // A centre behind the start of its lane (the front has just entered it) lies on the
+    // pieces it came from, often a junction's curve: the own lane's paths begin there.
+    const std::vector<maps::SegmentId> behind =
+        internal::pieces_behind(graph, *seg, 0.5 * v.length_m - v.lane_pos_m, v.center_m);
     for (const auto& [kind, start] : starts) {
       const int room = opt.max_paths - out.num_paths;
       const int quota = kind == PathKind::kOwnLane
@@ -239,8 +243,10 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
                             : kPerNeighbour;
       if (room <= 0) break;
       const double needed_m = reach_m + graph.segment(start).length_m;
-      for (const auto& b : internal::enumerate_branches(
-               graph, start, needed_m, static_cast<std::size_t>(std::min(room, quota)))) {
+      const std::size_t lead = kind == PathKind::kOwnLane ? behind.size() : 0;
+      for (auto b : internal::enumerate_branches(graph, start, needed_m,
+                                                 static_cast<std::size_t>(std::min(room, quota)))) {
+        b.segments.insert(b.segments.begin(), behind.begin(), behind.begin() + lead);
         const internal::BranchLine bl = internal::branch_line(graph, b);
         if (bl.line.pts.size() < 2) continue;
         const double s0 = bl.line.project(v.center_m);
@@ -258,6 +264,7 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
         const auto stop = [&](double d) {
           const int i = bl.segment_at(s0 + d);
           if (i < 0) return lane_ends ? 1.0f : 0.0f;
+          if (static_cast<std::size_t>(i) < lead) return 0.0f;  // the front has passed its light
           return signals == nullptr ? 0.0f : stop_level(*signals, b.segments[i]);
         };
         const auto merged = internal::merged_line(
@@ -266,7 +273,7 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
             length);
         const internal::Polyline& line = merged ? *merged : bl.line;
         Bounds bounds = unbounded;
-        for (std::size_t i = 0; i < b.segments.size(); ++i) {
+        for (std::size_t i = lead; i < b.segments.size(); ++i) {  // not behind the front
           const double from = bl.segment_start_m[i];
           const double to =
               i + 1 < b.segments.size() ? bl.segment_start_m[i + 1] : bl.line.length();

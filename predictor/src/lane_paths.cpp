@@ -158,6 +158,30 @@ int BranchLine::segment_at(double s) const {
   return index;
 }
 
+std::vector<maps::SegmentId> pieces_behind(const maps::LaneGraph& g, maps::SegmentId start,
+                                           double behind_m, const Vector2d& centre) {
+  constexpr int kMaxPieces = 3;
+  constexpr double kReachM = 2.0;
+  const auto gap = [&](maps::SegmentId p) {
+    return g.distance_to(p, centre) - 0.5 * g.segment(p).width_m;
+  };
+  std::vector<maps::SegmentId> chain;
+  double nearest = 1e18;
+  maps::SegmentId cur = start;
+  while (behind_m > 0.0 && static_cast<int>(chain.size()) < kMaxPieces) {
+    const auto& preds = g.segment(cur).predecessors;
+    if (preds.empty()) break;
+    cur = *std::min_element(preds.begin(), preds.end(),
+                            [&](maps::SegmentId a, maps::SegmentId b) { return gap(a) < gap(b); });
+    chain.push_back(cur);
+    nearest = std::min(nearest, gap(cur));
+    behind_m -= g.segment(cur).length_m;
+  }
+  if (nearest > kReachM) return {};  // the centre is on none of them
+  std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
 BranchLine branch_line(const maps::LaneGraph& g, const Branch& b) {
   BranchLine out;
   Polyline raw;

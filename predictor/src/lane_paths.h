@@ -47,6 +47,14 @@ struct Branch {
 std::vector<Branch> enumerate_branches(const maps::LaneGraph& g, maps::SegmentId start,
                                        double needed_m, std::size_t max_branches);
 
+// The pieces upstream of `start` that hold a point `behind_m` before its beginning, upstream
+// first: a vehicle whose front has just entered a lane has its centre on the lane it came
+// from, often a junction's curve, which a path from `start` alone extends straight back.
+// Each step takes the predecessor whose centerline is nearest to `centre`; at most three
+// pieces, and none unless one of them passes within half its width + 2 m of the centre.
+std::vector<maps::SegmentId> pieces_behind(const maps::LaneGraph& g, maps::SegmentId start,
+                                           double behind_m, const Eigen::Vector2d& centre);
+
 // Corner cutting passes applied to every branch polyline.
 inline constexpr int kSmoothingPasses = 2;
 

@@ -84,5 +84,63 @@ TEST(LanePaths, ABranchEndsOnceItIsLongEnough) {
   EXPECT_TRUE(enumerate_branches(g, 0, 100.0, 0).empty());
 }
 
+// A left turn: `in` east along y = 0 to x = 50, the junction piece `:j` a quarter circle of
+// radius 10 about (50, 10), `out` north along x = 60; `:k` comes into `out` from the east
+// (a right turn from x = 70), the other way onto the same lane.
+maps::LaneGraph left_turn() {
+  std::vector<maps::LaneSegment> s(4);
+  const auto piece = [&](int id, const char* lane, std::vector<Vector2d> line) {
+    auto& p = s[static_cast<std::size_t>(id)];
+    p.id = id;
+    p.sumo_lane = lane;
+    p.centerline = std::move(line);
+    p.length_m = 0.0;
+    for (std::size_t i = 1; i < p.centerline.size(); ++i) {
+      p.length_m += (p.centerline[i] - p.centerline[i - 1]).norm();
+    }
+    p.width_m = 3.2;
+    p.speed_limit_mps = 13.9;
+  };
+  std::vector<Vector2d> arc, arc_k;
+  for (int i = 0; i <= 9; ++i) {
+    const double a = -M_PI / 2 + (M_PI / 2) * i / 9.0;
+    arc.emplace_back(50.0 + 10.0 * std::cos(a), 10.0 + 10.0 * std::sin(a));
+    arc_k.emplace_back(70.0 - 10.0 * std::cos(a), 10.0 + 10.0 * std::sin(a));
+  }
+  piece(0, "in_0", {Vector2d(0, 0), Vector2d(50, 0)});
+  piece(1, ":j_0", arc);
+  piece(2, "out_0", {Vector2d(60, 10), Vector2d(60, 110)});
+  piece(3, ":k_0", arc_k);
+  s[0].successors = {1};
+  s[1].predecessors = {0};
+  s[1].successors = {2};
+  s[3].successors = {2};
+  s[2].predecessors = {3, 1};
+  return maps::LaneGraph(s, {}, false);
+}
+
+TEST(LanePaths, ACentreBehindItsLaneStartLiesOnThePiecesItCameFrom) {
+  const auto g = left_turn();
+  // A 16.5 m articulated truck whose front is 0.25 m into `out`: its centre 8 m back along
+  // the curve.
+  const double a = -M_PI / 2 + (M_PI / 2) * (1.0 - 8.0 / (10.0 * M_PI / 2));
+  const Vector2d centre(50.0 + 10.0 * std::cos(a), 10.0 + 10.0 * std::sin(a));
+  const auto behind = pieces_behind(g, 2, 8.0, centre);
+  ASSERT_EQ(behind.size(), 1u);
+  EXPECT_EQ(behind[0], 1);  // :j, the turn it is on, not :k
+  // Further back than the curve is long: the lane before it too, upstream first.
+  EXPECT_EQ(pieces_behind(g, 2, 20.0, centre), (std::vector<maps::SegmentId>{0, 1}));
+  EXPECT_TRUE(pieces_behind(g, 2, 0.0, centre).empty());            // the centre on its own lane
+  EXPECT_TRUE(pieces_behind(g, 2, 8.0, Vector2d(20, 60)).empty());  // on neither turn
+  // The path from the curve passes under the centre; `out` alone, extended straight back,
+  // misses it by 10 m x (1 - cos 0.8) = 3 m.
+  const auto gap = [&](std::vector<maps::SegmentId> segments) {
+    const Polyline line = branch_line(g, Branch{std::move(segments), 0.0, 1.0}).line;
+    return (line.at(line.project(centre)) - centre).norm();
+  };
+  EXPECT_LT(gap({1, 2}), 0.3);
+  EXPECT_GT(gap({2}), 2.5);
+}
+
 }  // namespace
 }  // namespace lgt::predictor::internal
