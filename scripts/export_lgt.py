@@ -63,10 +63,10 @@ _FLOAT_OPTIONS = [
 MODEL_OPTIONS = {**{k: int for k in _INT_OPTIONS}, **{k: float for k in _FLOAT_OPTIONS},
                  "decoder": str, "path_sampling": str,
                  "use_rpe_bias": bool, "use_spd": bool, "use_local_attention": bool,
-                 "turn_signals": bool}
+                 "turn_signals": bool, "traffic_ahead": bool}
 # Options added after the first lane-decoder checkpoints: what those checkpoints did.
 MODEL_OPTION_DEFAULTS = {"mode_path_min_p": 0.02, "path_sampling": "uniform",
-                         "turn_signals": False}
+                         "turn_signals": False, "traffic_ahead": False}
 
 # What lgt's TorchScript path builds the scenes with (FeatureOptions' defaults, features.h;
 # TorchScriptModuleForecaster in predictor/torch/lgt_runtime.cpp). -p lgt builds them with
@@ -447,6 +447,7 @@ class LgtModule(nn.Module):
         self.mode_path_min_p = float(o["mode_path_min_p"])
         self.near_sampling = o["path_sampling"] == "near"
         self.turn_signals = o["turn_signals"]
+        self.traffic_ahead = o["traffic_ahead"]
         self.use_local_attention = bool(o["use_local_attention"])
         self.a2l_neighbors = o["a2l_neighbors"]
         self.l2a_neighbors = o["l2a_neighbors"]
@@ -474,7 +475,8 @@ class LgtModule(nn.Module):
         self.l2a = layers(o["l2a_layers"])
         self.a2a = layers(o["a2a_layers"])
         # The target's two turn signals follow the path's inputs when the model reads them.
-        self.path_encoder = Mlp(PATH_ENCODER_INPUTS + (2 if self.turn_signals else 0), d, d)
+        self.path_encoder = Mlp(PATH_ENCODER_INPUTS + (2 if self.turn_signals else 0) +
+                                (8 if self.traffic_ahead else 0), d, d)
         self.path_context = TransformerLayer(d, heads, ffn)
         n_out = o["decoder_knots"] + LATERAL_CONTROLS
         self.path_header = Mlp(2 * d, 2 * d, o["path_profiles"] * (n_out + 1))
@@ -582,9 +584,14 @@ class LgtModule(nn.Module):
             [1.0 / 3.5, 1.0, 1.0 / 50.0, 1.0, 1.0 / 50.0, 1.0 / 15.0], dtype=torch.float32)
         near = torch.exp(-torch.stack([path_info[:, :, 3], path_info[:, :, 5]], -1)
                          .clamp_min(0) / 15.0)
-        if not self.turn_signals:
-            return torch.cat([pts, kind, rest, near], -1)
-        return torch.cat([pts, kind, rest, near, path_info[:, :, 7:9]], -1)
+        parts = [pts, kind, rest, near]
+        if self.turn_signals:
+            parts.append(path_info[:, :, 7:9])
+        if self.traffic_ahead:
+            # path_info 11-18: per stretch ahead the vehicles / 4 and the slowest speed / 15
+            scale = torch.tensor([0.25, 1.0 / 15.0], dtype=torch.float32).repeat(4)
+            parts.append(path_info[:, :, 11:19] * scale)
+        return torch.cat(parts, -1)
 
     def step_speeds(self, accel_raw: Tensor, v0: Tensor) -> Tensor:
         """Mean speed over each step from v0 under the bounded acceleration knots."""

@@ -34,6 +34,10 @@ int run(TrainArgs& a) {
   if (a.no_spd) o.model.use_spd = false;
   if (a.no_local) o.model.use_local_attention = false;
   if (!a.path_sampling.empty()) o.model.path_sampling = o.init_path_sampling = a.path_sampling;
+  if (!a.traffic_ahead.empty()) {
+    o.model.traffic_ahead = a.traffic_ahead == "on";
+    o.init_traffic_ahead = a.traffic_ahead;
+  }
   if (a.launch_ranks > 0) return launch_local_ranks(a.launch_ranks, o.checkpoint);
   InterruptGuard guard("lgt train");
   o.stop = &guard.flag();

@@ -220,20 +220,26 @@ Sample decode_record(Reader& rd) {
                        std::to_string(rd.base + rd.pos) + ")");
     }
     rd.get_array(f.paths, std::size_t(f.num_paths) * f.path_points * kPathFeatures, "paths");
-    if (rd.version >= 5) {
+    if (rd.version >= 6) {
       rd.get_array(f.path_info, std::size_t(f.num_paths) * kPathInfo, "path info");
     } else {
-      // Version 4 has no room (read as no bound), version 3 neither the turn signals (read
-      // as off).
-      const int old_count = rd.version >= 4 ? PathInfo::kRoomLeft : PathInfo::kBlinkLeft;
+      // Version 5 has no traffic ahead (read as empty bins), version 4 no room either (read
+      // as no bound), version 3 neither the turn signals (read as off).
+      const int old_count = rd.version >= 5   ? PathInfo::kAheadFirst
+                            : rd.version >= 4 ? PathInfo::kRoomLeft
+                                              : PathInfo::kBlinkLeft;
       std::vector<float> old;
       rd.get_array(old, std::size_t(f.num_paths) * old_count, "path info");
       f.path_info.assign(std::size_t(f.num_paths) * kPathInfo, 0.0f);
       for (int m = 0; m < f.num_paths; ++m) {
         float* dst = f.path_info.data() + std::ptrdiff_t(m) * kPathInfo;
         std::copy_n(old.begin() + std::ptrdiff_t(m) * old_count, old_count, dst);
-        dst[PathInfo::kRoomLeft] = kUnboundedRoomM;
-        dst[PathInfo::kRoomRight] = kUnboundedRoomM;
+        if (rd.version < 5) {
+          dst[PathInfo::kRoomLeft] = kUnboundedRoomM;
+          dst[PathInfo::kRoomRight] = kUnboundedRoomM;
+        }
+        for (int k = 0; k < kAheadBins; ++k)
+          dst[PathInfo::kAheadFirst + 2 * k + 1] = kNoTrafficSpeedMps;
       }
     }
   }

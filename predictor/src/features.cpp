@@ -165,11 +165,90 @@ std::pair<double, double> leader_on(const SceneFeatures& out, int m, double leng
   return {best, speed};
 }
 
+// A vehicle of the snapshot near enough to be on one of the target's paths (target frame).
+struct Nearby {
+  Eigen::Vector2d centre, heading, velocity;
+};
+
+std::vector<Nearby> vehicles_near(const sim::SceneSnapshot& snapshot,
+                                  const sim::VehicleState& target, const Frame& frame,
+                                  double radius_m) {
+  std::vector<Nearby> out;
+  for (const auto& v : snapshot.vehicles) {
+    if (&v == &target || (v.center_m - target.center_m).squaredNorm() > radius_m * radius_m) {
+      continue;
+    }
+    out.push_back({frame.point(v.center_m),
+                   frame.vector(Eigen::Vector2d(std::cos(v.heading_rad), std::sin(v.heading_rad))),
+                   frame.vector(v.velocity_mps)});
+  }
+  return out;
+}
+
+// Path info "traffic ahead" of path m (points already in out.paths): per arc-length bin,
+// the vehicles on the path (as leader_on judges it, but over the whole snapshot) and the
+// slowest one's speed along the path.
+void traffic_ahead(const SceneFeatures& out, int m, const std::vector<Nearby>& near, float* dst) {
+  constexpr double kLateralM = 1.6, kMinCos = 0.7;
+  constexpr int kCoarse = 4;  // points; the fine search looks this far either side
+  const int N = out.path_points;
+  const auto point = [&](int n) {
+    return Eigen::Vector2d(out.path(m, n, PathFeature::kX), out.path(m, n, PathFeature::kY));
+  };
+  Eigen::Vector2d lo = point(0), hi = point(0);
+  for (int n = 1; n < N; ++n) {
+    lo = lo.cwiseMin(point(n));
+    hi = hi.cwiseMax(point(n));
+  }
+  lo.array() -= kLateralM;
+  hi.array() += kLateralM;
+  int count[kAheadBins] = {};
+  float slowest[kAheadBins];
+  std::fill_n(slowest, kAheadBins, kNoTrafficSpeedMps);
+  for (const Nearby& v : near) {
+    if ((v.centre.array() < lo.array()).any() || (v.centre.array() > hi.array()).any()) continue;
+    int nearest = 0;
+    double nearest_d2 = (point(0) - v.centre).squaredNorm();
+    for (int n = kCoarse; n < N; n += kCoarse) {
+      const double d2 = (point(n) - v.centre).squaredNorm();
+      if (d2 < nearest_d2) {
+        nearest_d2 = d2;
+        nearest = n;
+      }
+    }
+    const int from = std::max(0, nearest - kCoarse), to = std::min(N - 1, nearest + kCoarse);
+    for (int n = from; n <= to; ++n) {
+      const double d2 = (point(n) - v.centre).squaredNorm();
+      if (d2 < nearest_d2) {
+        nearest_d2 = d2;
+        nearest = n;
+      }
+    }
+    if (nearest < 1 || nearest_d2 > kLateralM * kLateralM) continue;
+    const double arc = nearest * out.path_spacing_m;
+    const int bin = static_cast<int>(
+        std::upper_bound(kAheadBinEndM, kAheadBinEndM + kAheadBins, arc) - kAheadBinEndM);
+    if (bin >= kAheadBins) continue;
+    const int n1 = std::min(nearest + 1, N - 1), n0 = n1 - 1;
+    Eigen::Vector2d dir = point(n1) - point(n0);
+    if (dir.norm() < 1e-9) continue;
+    dir.normalize();
+    if (dir.dot(v.heading) < kMinCos) continue;
+    ++count[bin];
+    slowest[bin] = std::min(slowest[bin], static_cast<float>(std::max(0.0, dir.dot(v.velocity))));
+  }
+  for (int k = 0; k < kAheadBins; ++k) {
+    dst[2 * k] = static_cast<float>(count[k]);
+    dst[2 * k + 1] = slowest[k];
+  }
+}
+
 // The lane decoder's candidate paths: successor paths of the target's lane (the most
 // probable first) and of its left and right neighbours; straight ahead when the target is
 // on no known lane.
 void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::LaneGraph& graph,
-                const Frame& frame, const FeatureOptions& opt, const LaneSignals* signals) {
+                const Frame& frame, const FeatureOptions& opt, const LaneSignals* signals,
+                const std::vector<Nearby>& near) {
   const int N = opt.path_points;
   const double step = opt.path_spacing_m;
   out.path_points = N;
@@ -219,6 +298,9 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
     out.path_info.push_back((v.blinkers & sim::kRightBlinker) != 0 ? 1.0f : 0.0f);
     out.path_info.push_back(static_cast<float>(bounds.room_left_m));
     out.path_info.push_back(static_cast<float>(bounds.room_right_m));
+    out.path_info.resize(out.path_info.size() + 2 * kAheadBins);
+    traffic_ahead(out, out.num_paths, near,
+                  out.path_info.data() + out.path_info.size() - 2 * kAheadBins);
     ++out.num_paths;
   };
   const auto seg = graph.size() > 0 && !v.lane_id.empty()
@@ -475,7 +557,11 @@ SceneFeatures build_features(const sim::SceneSnapshot& snapshot, const sim::Hist
       }
     }
   }
-  if (opt.max_paths > 0) fill_paths(out, *target, graph, frame, opt, signals);
+  if (opt.max_paths > 0) {
+    const double reach_m = opt.path_points * opt.path_spacing_m + 2.0;
+    fill_paths(out, *target, graph, frame, opt, signals,
+               vehicles_near(snapshot, *target, frame, reach_m));
+  }
   return out;
 }
 

@@ -189,6 +189,7 @@ std::string to_json_string(const LgtModelOptions& o) {
   X(mode_path_min_p)
   X(path_sampling)
   X(turn_signals)
+  X(traffic_ahead)
 #undef X
   return j.dump();
 }
@@ -223,6 +224,10 @@ LgtModelOptions model_options_from_json(const std::string& s) {
     o.turn_signals = false;
     if (j.contains("turn_signals")) {
       read_field(j, "turn_signals", o.turn_signals, "LGT model options");
+    }
+    o.traffic_ahead = false;
+    if (j.contains("traffic_ahead")) {
+      read_field(j, "traffic_ahead", o.traffic_ahead, "LGT model options");
     }
   }
   o.validate();

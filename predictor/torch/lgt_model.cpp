@@ -428,9 +428,11 @@ torch::nn::ModuleList make_layers(torch::nn::Module& parent, const char* name, i
 constexpr int64_t kPathKinds = 4;
 // The rest of path_info (offset, prior, stop distance and light, leader distance and
 // speed) plus the two distances once more as exp(-d / 15 m), sharp where braking matters,
-// and the target's two turn signals when the model reads them (o.turn_signals).
+// the target's two turn signals when the model reads them (o.turn_signals), and the
+// traffic ahead (o.traffic_ahead: per bin the count / 4 and the slowest speed / 15 m/s).
 int64_t path_encoder_inputs(const LgtModelOptions& o) {
-  return kPathSamples * kPathFeatures + kPathKinds + 6 + 2 + (o.turn_signals ? 2 : 0);
+  return kPathSamples * kPathFeatures + kPathKinds + 6 + 2 + (o.turn_signals ? 2 : 0) +
+         (o.traffic_ahead ? 2 * kAheadBins : 0);
 }
 
 torch::Tensor path_encoder_input(const LgtBatch& b, const LgtModelOptions& o) {
@@ -451,9 +453,15 @@ torch::Tensor path_encoder_input(const LgtBatch& b, const LgtModelOptions& o) {
                                              -1)
                                     .clamp_min(0) /
                                15.0);
-  if (!o.turn_signals) return torch::cat({pts, kind, rest, near}, -1);
-  const auto blinkers = b.path_info.slice(-1, PathInfo::kBlinkLeft, PathInfo::kBlinkRight + 1);
-  return torch::cat({pts, kind, rest, near, blinkers}, -1);
+  std::vector<torch::Tensor> parts = {pts, kind, rest, near};
+  if (o.turn_signals) {
+    parts.push_back(b.path_info.slice(-1, PathInfo::kBlinkLeft, PathInfo::kBlinkRight + 1));
+  }
+  if (o.traffic_ahead) {
+    const auto scale = torch::tensor({0.25, 1.0 / 15.0}, torch::kFloat).repeat({kAheadBins});
+    parts.push_back(b.path_info.slice(-1, PathInfo::kAheadFirst, PathInfo::kCount) * scale);
+  }
+  return torch::cat(parts, -1);
 }
 
 TransformerLayer layer_at(const torch::nn::ModuleList& list, size_t i) {
@@ -517,6 +525,29 @@ LgtModelImpl::LgtModelImpl(const LgtModelOptions& o) : options(o) {
   } else {
     for (int k = 0; k < o.modes; ++k) header->push_back(Mlp(D, 2 * D, decoder_outputs(o) + 1));
   }
+}
+
+LgtModel with_traffic_ahead(LgtModel& model) {
+  LgtModelOptions o = model->options;
+  TORCH_CHECK(o.decoder == "lane" && !o.traffic_ahead,
+              "with_traffic_ahead: needs a lane-decoder model without the input");
+  o.traffic_ahead = true;
+  LgtModel wider(o);
+  torch::NoGradGuard no_grad;
+  const auto from = model->named_parameters(), to = wider->named_parameters();
+  for (const auto& item : from) {
+    torch::Tensor dst = to[item.key()];
+    const torch::Tensor& src = item.value();
+    if (item.key() == "path_encoder.fc1.weight") {
+      dst.zero_();
+      dst.slice(1, 0, src.size(1)).copy_(src);  // the new inputs come last
+    } else {
+      dst.copy_(src);
+    }
+  }
+  const auto from_buffers = model->named_buffers(), to_buffers = wider->named_buffers();
+  for (const auto& item : from_buffers) to_buffers[item.key()].copy_(item.value());
+  return wider;
 }
 
 LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {

@@ -164,6 +164,11 @@ struct LgtModelImpl : torch::nn::Module {
 };
 TORCH_MODULE(LgtModel);
 
+// A copy of a lane-decoder model without the traffic-ahead input that reads it: the same
+// weights, the path encoder's first layer widened by zero columns for the new inputs, so
+// it forecasts exactly as the model it came from until training moves them.
+LgtModel with_traffic_ahead(LgtModel& model);
+
 // ---- loss ----------------------------------------------------------------------------
 
 struct LossParts {

@@ -629,6 +629,20 @@ TrainResult train_with_torch(const TrainOptions& opt, const std::vector<Sample>&
       model->options.path_sampling = opt.init_path_sampling;
       log("init: path points sampled '" + opt.init_path_sampling + "' instead of the checkpoint's");
     }
+    if (opt.init_traffic_ahead == "off" && meta.model.traffic_ahead) {
+      throw InputError("training: --init " + opt.init +
+                       " reads the traffic ahead; a fine-tune cannot take an input away");
+    }
+    if (opt.init_traffic_ahead == "on" && !meta.model.traffic_ahead) {
+      if (meta.model.decoder != "lane") {
+        throw InputError("training: --init " + opt.init +
+                         ": the traffic ahead is an input of the " +
+                         "lane decoder, this checkpoint's is '" + meta.model.decoder + "'");
+      }
+      model = detail::with_traffic_ahead(model);
+      meta.model = model->options;
+      log("init: the path encoder reads the traffic ahead too (new inputs, zero weights)");
+    }
     log("init: starting from the weights of " + opt.init);
   } else {
     opt.model.validate();

@@ -94,10 +94,11 @@ TEST_F(Shards, BrokenShardsGiveAClearInputError) {
   EXPECT_THROW(find_shards(path("nothing-here")), InputError);
 }
 
-// Shards of older versions: 4 (before the room, path info 9 numbers per path) reads with
-// no bound, 3 (before the turn signals too, 7 numbers) also with the signals
-// off. Made from a current shard of one record: path info ends the record, so an older
-// record is the current one less the last numbers of each path.
+// Shards of older versions: 5 (before the traffic ahead, path info 11 numbers per path)
+// reads with empty bins, 4 (before the room too, 9 numbers) also with no bound, 3 (before
+// the turn signals too, 7 numbers) also with the signals off. Made from a current shard of one
+// record: path info ends the record, so an older record is the current one less the last numbers of
+// each path.
 TEST_F(Shards, OlderShardsReadWithTheNewerPathInfoNeutral) {
   auto sample = test::synthetic_sample(1, 3, 2, 1);
   const int M = sample.features.num_paths;
@@ -107,6 +108,7 @@ TEST_F(Shards, OlderShardsReadWithTheNewerPathInfoNeutral) {
     info[PathInfo::kBlinkLeft] = 1;
     info[PathInfo::kRoomLeft] = 1.5f;
     info[PathInfo::kRoomRight] = 4.5f;
+    for (int k = 0; k < 2 * kAheadBins; ++k) info[PathInfo::kAheadFirst + k] = 3.0f + k;
   }
   write_shard(path("new.lgtds"), {sample}, FeatureOptions{}, "train");
   std::ifstream in(path("new.lgtds"), std::ios::binary);
@@ -147,7 +149,8 @@ TEST_F(Shards, OlderShardsReadWithTheNewerPathInfoNeutral) {
     std::ofstream(file, std::ios::binary) << out;
     return read_shard(file);
   };
-  for (const auto& [version, keep] : {std::pair<std::uint32_t, int>{4, PathInfo::kRoomLeft},
+  for (const auto& [version, keep] : {std::pair<std::uint32_t, int>{5, PathInfo::kAheadFirst},
+                                      std::pair<std::uint32_t, int>{4, PathInfo::kRoomLeft},
                                       std::pair<std::uint32_t, int>{3, PathInfo::kBlinkLeft}}) {
     const auto out = older(version, keep);
     ASSERT_EQ(out.size(), 1u);
@@ -155,7 +158,12 @@ TEST_F(Shards, OlderShardsReadWithTheNewerPathInfoNeutral) {
     for (int m = 0; m < M; ++m) {
       for (int k = 0; k < kPathInfo; ++k) {
         float want = k < keep ? sample.features.path_info[m * kPathInfo + k] : 0.0f;
-        if (k == PathInfo::kRoomLeft || k == PathInfo::kRoomRight) want = kUnboundedRoomM;
+        if (version < 5 && (k == PathInfo::kRoomLeft || k == PathInfo::kRoomRight)) {
+          want = kUnboundedRoomM;
+        }
+        if (k >= PathInfo::kAheadFirst && (k - PathInfo::kAheadFirst) % 2 == 1) {
+          want = kNoTrafficSpeedMps;  // an empty bin: no vehicle, nobody slower
+        }
         EXPECT_EQ(out[0].features.path_info[m * kPathInfo + k], want)
             << "version " << version << " path " << m << " " << k;
       }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
@@ -382,6 +383,41 @@ TEST(Features, TrafficLightsAndLeadersReachLanesAndPaths) {
   const auto dark = build_features(sc.snap, sc.history, g, "t");
   EXPECT_FLOAT_EQ(dark.path_info[PathInfo::kStopM], 300.0f);
   EXPECT_FLOAT_EQ(dark.path_info[PathInfo::kStop], 0.0f);
+}
+
+TEST(Features, TrafficAheadCountsTheWholeSnapshotPerStretchOfThePath) {
+  const auto g = graph();
+  auto sc = scene();
+  put_target_on_ab0(sc);  // centre x = 20: a vehicle at x is about x - 20 m along its path
+  const auto add = [&](const char* id, double x, double y, double heading, double v) {
+    sc.snap.vehicles.push_back(vehicle(id, x, y, heading, v));
+  };
+  add("near", 45.0, 0.0, 0.0, 5.0);       // own path, 25 m: [0, 40)
+  add("mid", 80.0, 0.0, 0.0, 9.0);        // 60 m: [40, 80)
+  add("far", 200.0, 0.0, 0.0, 12.0);      // 180 m: [160, 300), beyond the scene's 50 m
+  add("farther", 230.0, 0.0, 0.0, 6.0);   // 210 m: the same stretch, slower
+  add("past_end", 330.0, 0.0, 0.0, 1.0);  // 310 m: beyond the path
+  add("oncoming", 150.0, 0.0, 3.14159, 10.0);
+  add("beside", 150.0, 3.2, 0.0, 11.0);  // 130 m along the left lane: [80, 160) there only
+  const auto f = build_features(sc.snap, sc.history, g, "t");
+  ASSERT_EQ(f.num_paths, 2);
+  const auto bins = [&](int m) {
+    std::vector<float> out(f.path_info.begin() + m * kPathInfo + PathInfo::kAheadFirst,
+                           f.path_info.begin() + m * kPathInfo + PathInfo::kCount);
+    return out;
+  };
+  const float none = kNoTrafficSpeedMps;
+  EXPECT_EQ(bins(0), (std::vector<float>{1, 5, 1, 9, 0, none, 2, 6}));
+  // The left path: "late" (10 m, 3 m/s at 0.1 rad) and "o" (32 m, 8 m/s), then "beside".
+  const auto left = bins(1);
+  ASSERT_EQ(left.size(), 8u);
+  EXPECT_EQ(left[0], 2.0f);
+  EXPECT_NEAR(left[1], 3.0 * std::cos(0.1), 1e-4);
+  EXPECT_EQ(std::vector<float>(left.begin() + 2, left.end()),
+            (std::vector<float>{0, none, 1, 11, 0, none}));
+  // The leader is still the nearest of the scene's agents: "near", 25 m ahead.
+  EXPECT_NEAR(f.path_info[PathInfo::kLeaderM], 25.0, 1.01);
+  EXPECT_NEAR(f.path_info[PathInfo::kLeaderSpeed], 5.0, 1e-4);
 }
 
 TEST(Features, RotationIntoTheTargetFrame) {

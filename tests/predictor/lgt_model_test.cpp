@@ -595,6 +595,66 @@ TEST(LgtDecoder, OnlyAModelThatReadsTurnSignalsSeesThem) {
   }
 }
 
+TEST(LgtDecoder, TrafficAheadIsSavedAndOlderCheckpointsDidNotReadIt) {
+  LgtModelOptions o;
+  EXPECT_TRUE(o.traffic_ahead);  // new models read it
+  auto j = nlohmann::json::parse(to_json_string(o));
+  EXPECT_TRUE(model_options_from_json(j.dump()).traffic_ahead);
+  j.erase("traffic_ahead");  // a checkpoint written before the option
+  EXPECT_FALSE(model_options_from_json(j.dump()).traffic_ahead);
+}
+
+// A queue on every path reaches the confidences of a model that reads the traffic ahead.
+// A model without the input, widened for it, forecasts exactly as before (queue or not)
+// until training moves its new weights, and then it sees the queue.
+TEST(LgtDecoder, AModelWidenedForTheTrafficAheadStartsWhereItWas) {
+  auto o = small_options();
+  const auto s = scenes();
+  auto queued = s;
+  for (auto& x : queued) {
+    for (int m = 0; m < x.features.num_paths; ++m) {
+      float* bin = x.features.path_info.data() + m * kPathInfo + PathInfo::kAheadFirst;
+      bin[4] = 6.0f;  // six vehicles 80-160 m ahead ...
+      bin[5] = 0.5f;  // ... the slowest nearly stopped
+    }
+  }
+  const auto confidences = [](LgtModel& m, const detail::LgtBatch& b) {
+    torch::NoGradGuard g;
+    m->eval();
+    return m->forward(b).confidences;
+  };
+  o.traffic_ahead = false;
+  torch::manual_seed(0);
+  LgtModel before(o);
+  auto with = o;
+  with.traffic_ahead = true;
+  EXPECT_EQ((confidences(before, batch_of(queued, o)) - confidences(before, batch_of(s, o)))
+                .abs()
+                .max()
+                .item<double>(),
+            0.0);
+  LgtModel wider = detail::with_traffic_ahead(before);
+  ASSERT_TRUE(wider->options.traffic_ahead);
+  EXPECT_EQ((confidences(wider, batch_of(queued, with)) - confidences(before, batch_of(s, o)))
+                .abs()
+                .max()
+                .item<double>(),
+            0.0);
+  EXPECT_EQ(
+      (run(wider, batch_of(queued, with)) - run(before, batch_of(s, o))).abs().max().item<double>(),
+      0.0);
+  {
+    torch::NoGradGuard g;
+    wider->named_parameters()["path_encoder.fc1.weight"].normal_();  // "trained"
+  }
+  EXPECT_GT((confidences(wider, batch_of(queued, with)) - confidences(wider, batch_of(s, with)))
+                .abs()
+                .max()
+                .item<double>(),
+            1e-5);
+  EXPECT_THROW(detail::with_traffic_ahead(wider), c10::Error);  // it reads it already
+}
+
 // A 150-point path at 2 m with an 8 m stretch at 5 m/s (a right turn's junction lane) at
 // 30-38 m and a red light at 60 m: evenly spread points (every ~21 m) see neither.
 TEST(LgtDecoder, NearSamplingSeesAShortSlowStretchAndAStop) {

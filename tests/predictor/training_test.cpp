@@ -125,6 +125,27 @@ TEST_F(Training, InitStartsFromTheWeightsWithAFreshClock) {
   EXPECT_THROW(train_lgt(f, data, data), InputError);
 }
 
+// A fine-tune that adds the traffic-ahead input to a checkpoint without it: the tuned
+// checkpoint reads it; taking it away again is refused.
+TEST_F(Training, InitCanAddTheTrafficAheadButNotTakeItAway) {
+  const auto data = tiny_set();
+  auto o = tiny_options((dir_ / "base.pt").string());
+  o.model.traffic_ahead = false;
+  o.epochs = 1;
+  train_lgt(o, data, data);
+  EXPECT_FALSE(LgtForecaster(o.checkpoint).model_options().traffic_ahead);
+  auto f = tiny_options((dir_ / "tuned.pt").string());
+  f.init = o.checkpoint;
+  f.epochs = 1;
+  f.init_traffic_ahead = "on";
+  EXPECT_EQ(train_lgt(f, data, data).epochs_done, 1);
+  EXPECT_TRUE(LgtForecaster(f.checkpoint).model_options().traffic_ahead);
+  auto g = tiny_options((dir_ / "again.pt").string());
+  g.init = f.checkpoint;
+  g.init_traffic_ahead = "off";
+  EXPECT_THROW(train_lgt(g, data, data), InputError);
+}
+
 TEST_F(Training, AStopSavesTheEpochSoFarWithoutValidationOrANewBest) {
   const auto data = tiny_set();
   auto o = tiny_options((dir_ / "stopped.pt").string());

@@ -40,10 +40,11 @@ struct Sample {
 
 // 2 added the candidate paths, 3 the traffic lights (lane and path features) and the
 // leader on each path, 4 the target's turn signals (path info), 5 the room beside each
-// path (path info) and paths that merge where their lane ends; version 4 is read with no
+// path (path info) and paths that merge where their lane ends, 6 the traffic ahead on each
+// path (path info); version 5 is read with empty traffic bins, version 4 also with no
 // bound on the room, version 3 also with the turn signals off, older shards are refused
 // (their features do not fit the model).
-inline constexpr std::uint32_t kShardVersion = 5;
+inline constexpr std::uint32_t kShardVersion = 6;
 inline constexpr std::uint32_t kOldestShardVersion = 3;
 inline constexpr const char* kShardExtension = ".lgtds";
 

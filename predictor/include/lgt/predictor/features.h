@@ -92,7 +92,17 @@ static_assert(PathFeature::kCount == kPathFeatures);
 //                       path's first speed x 6 s + 60 m, of half the lane's width plus the
 //                       width of its neighbour on that side, less kRoomMarginM (not an
 //                       input of the network)
-inline constexpr int kPathInfo = 11;
+//  11-18 traffic ahead  per arc-length bin of the path ahead, [0, 40), [40, 80), [80, 160),
+//                       [160, 300) m (kAheadBinEndM): how many vehicles of the whole
+//                       snapshot are on the path there (box centre within 1.6 m of it,
+//                       heading along it), then the slowest one's speed along the path
+//                       (kNoTrafficSpeedMps when the bin is empty); bin 0's pair first.
+//                       It reaches past the scene's agents (50 m): a queue 150 m ahead
+//                       of a car at 30 m/s decides its next 6 s
+inline constexpr int kAheadBins = 4;
+inline constexpr double kAheadBinEndM[kAheadBins] = {40.0, 80.0, 160.0, 300.0};
+inline constexpr float kNoTrafficSpeedMps = 40.0f;
+inline constexpr int kPathInfo = 11 + 2 * kAheadBins;
 inline constexpr double kRoomMarginM = 0.5;
 // room_left_m / room_right_m of shards written before they existed: no bound.
 inline constexpr float kUnboundedRoomM = 1e3f;
@@ -109,7 +119,8 @@ struct PathInfo {
     kBlinkRight,
     kRoomLeft,
     kRoomRight,
-    kCount
+    kAheadFirst,  // kAheadFirst + 2 k: count in bin k; + 2 k + 1: its slowest speed
+    kCount = kAheadFirst + 2 * kAheadBins
   };
 };
 static_assert(PathInfo::kCount == kPathInfo);

@@ -72,6 +72,8 @@ struct LgtModelOptions {
                                           // strongest stop around it; README: measured worse)
   bool turn_signals = true;               // "lane": the path encoder sees the target's turn signals
                                           // (path info); checkpoints before the option did not
+  bool traffic_ahead = true;              // "lane": the path encoder sees the traffic ahead on
+                                          // each path (path info 11-18); nor did those before it
   // Fixed input scaling (inputs are raw metres / m/s).
   double pos_scale_m = 50.0;
   double vel_scale_mps = 20.0;

@@ -34,6 +34,10 @@ struct TrainOptions {
   // With `init`: the lane decoder's path_sampling for the fine-tune instead of the
   // checkpoint's ("" = keep it); a new model takes model.path_sampling.
   std::string init_path_sampling;
+  // With `init`: "on" gives a lane-decoder checkpoint without the traffic-ahead input that
+  // input (its path encoder widened by zero weights); "off" refuses one that has it (an
+  // input cannot be taken away); "" keeps the checkpoint's.
+  std::string init_traffic_ahead;
   int epochs = 30;
   double max_minutes = 0.0;  // > 0: save and stop cleanly once this much training time is used
   int batch_size = 64;
