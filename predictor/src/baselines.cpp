@@ -162,17 +162,28 @@ class LaneFollowing final : public Predictor {
     // The vehicle's speed factor: how fast it drives relative to its own lane's limit.
     const double start_limit = g.segment(*seg).speed_limit_mps;
     const double factor = start_limit > 0.0 ? std::max(1.0, v.speed_mps / start_limit) : 1.0;
-    for (const auto& b : enumerate_branches(g, *seg, needed_m, kModes)) {
+    // A centre still behind the start of its lane (the front has just left a junction)
+    // lies on the pieces it came from: the paths begin there, as LGT's do. SUMO drives by
+    // the lane under the front, so those pieces' limits and bends do not count.
+    const std::vector<maps::SegmentId> behind =
+        internal::pieces_behind(g, *seg, 0.5 * v.length_m - v.lane_pos_m, v.center_m);
+    for (auto b : enumerate_branches(g, *seg, needed_m, kModes)) {
+      b.segments.insert(b.segments.begin(), behind.begin(), behind.end());
+      const std::size_t lead = behind.size();
       const internal::BranchLine bl = internal::branch_line(g, b);
       const Polyline& line = bl.line;
       if (line.pts.size() < 2) continue;
       std::vector<SpeedCap> caps;
-      for (std::size_t i = 0; i < bl.segment_start_m.size(); ++i) {
+      for (std::size_t i = lead; i < bl.segment_start_m.size(); ++i) {
         const double limit = bl.speed_limit_mps[i];
         caps.push_back({bl.segment_start_m[i], limit > 0.0 ? factor * limit : v.speed_mps});
       }
       const double s0 = line.project(v.center_m);
       caps.front().start_m = std::min(caps.front().start_m, s0);  // s0 < 0: before the lane
+      std::vector<SpeedCap> bends = bend_caps(line);
+      bends.erase(bends.begin(),
+                  std::lower_bound(bends.begin(), bends.end(), bl.segment_start_m[lead],
+                                   [](const SpeedCap& c, double at) { return c.start_m < at; }));
       // A lane that ends beside one that goes on: SUMO stops the vehicle with its front
       // bumper at the end unless it changes lanes first; the follower stops there (held
       // there when braking at kBrakeMps2 cannot make it), never running off the road.
@@ -180,8 +191,7 @@ class LaneFollowing final : public Predictor {
                                ? std::max(s0, line.length() - 0.5 * v.length_m)
                                : 1e18;
       if (end_m < 1e18) caps = tighter_of(caps, {{end_m, 0.0}});
-      std::vector<double> along =
-          progress_along(tighter_of(caps, bend_caps(line)), s0, v.speed_mps);
+      std::vector<double> along = progress_along(tighter_of(caps, bends), s0, v.speed_mps);
       for (double& s : along) s = std::min(s, end_m);
       // Start from where the vehicle is and blend into the centerline over 3 s, along a
       // cosine so that the blend adds no step in velocity where it ends (a linear blend

@@ -182,6 +182,40 @@ TEST(LaneFollowingPlausibility, AVehicleWhoseCentreIsBehindItsLaneStartKeepsItsS
   EXPECT_LT(max_second_difference_mps2(v.center_m, f.modes[0]), 1e-6);
 }
 
+TEST(LaneFollowingPlausibility, ATruckLeavingATurnFollowsTheCurveItsCentreIsOn) {
+  // A 12 m truck at 10 m/s, its front 0.5 m into out_0: its centre is 5.5 m back on the
+  // turn (radius 8 m round (0, -8)), heading along the curve. The mode goes on along the
+  // curve from there at its speed; it used to start from out_0 extended straight back,
+  // 1.8 m beside the truck, leaving straight down (39 degrees off its heading) and sliding
+  // across over 3 s.
+  const maps::LaneGraph g = junction();
+  const double a = (0.5 * kPi * 8.0 - 5.5) / 8.0;  // angle round the turn's centre
+  VehicleState v;
+  v.id = "truck";
+  v.length_m = 12.0;
+  v.center_m = {8.0 * std::sin(a), -8.0 + 8.0 * std::cos(a)};
+  const Vector2d heading(std::cos(a), -std::sin(a));
+  v.velocity_mps = 10.0 * heading;
+  v.speed_mps = 10.0;
+  v.heading_rad = std::atan2(heading.y(), heading.x());
+  v.lane_id = "out_0";
+  v.road_id = "out";
+  v.lane_pos_m = 0.5;
+  const Forecast f = follow(g, v);
+  ASSERT_EQ(f.modes.size(), 1u);
+  const auto& m = f.modes[0];
+  // The first 1 m chord of an 8 m radius turns 1/16 rad off the tangent.
+  const Vector2d first = (m[0] - v.center_m).normalized();
+  EXPECT_GT(first.dot(heading), std::cos(0.1));
+  for (int k = 1; k <= 4; ++k) {  // 4 m along, still on the turn
+    EXPECT_NEAR((m[k - 1] - Vector2d(0.0, -8.0)).norm(), 8.0, 0.1) << "step " << k;
+  }
+  // The turn's 6.5 m/s limit and its bend are behind the front: no braking for them.
+  EXPECT_NEAR((m[9] - m[8]).norm(), 10.0 * kForecastStepS, 0.02);
+  EXPECT_NEAR(m[59].x(), 8.0, 1e-6);  // on out_0 by then
+  EXPECT_FALSE(PlausibilityChecker({}, &g).check(v.center_m, m, AgentClass::kTruck).off_road);
+}
+
 TEST(LaneFollowingPlausibility, AStartOffsetIsBlendedOutWithoutAKink) {
   // 1 m beside the centerline: back on it after 3 s along a cosine, its largest second
   // difference 1 m * pi² / (2 * 3²) = 0.55 m/s² (a linear blend stepped by 3.3 m/s² at 3 s).
