@@ -634,9 +634,9 @@ class LgtModule(nn.Module):
         room_right = path_info[:, :, 10].clamp(0.0, self.max_lateral_offset_m).view(bsz, m, 1, 1)
         control = torch.where(t_lat > 0, t_lat * room_left, t_lat * room_right)
         learned = (basis * control.unsqueeze(3)).sum(-1)
-        d0 = path_info[:, :, 1].view(bsz, m, 1, 1)
-        offset = d0 * fade + learned
-        return (centre + offset.unsqueeze(-1) * normal).reshape(bsz, m * j, h, 2)
+        start = paths[:, :, 0, 0:2].reshape(bsz, m, 1, 1, 2)  # the own offset: a fixed vector
+        return (centre + learned.unsqueeze(-1) * normal - fade.unsqueeze(-1) * start).reshape(
+            bsz, m * j, h, 2)
 
     def select_modes(self, traj: Tensor, conf: Tensor, valid: Tensor) -> Tuple[Tensor, Tensor]:
         """select_modes (lgt_model.cpp), then the probabilities lgt reports for its output:

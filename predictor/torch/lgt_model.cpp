@@ -356,9 +356,13 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
   const auto control = torch::where(t_lat > 0, t_lat * room(PathInfo::kRoomLeft),
                                     t_lat * room(PathInfo::kRoomRight));
   const auto learned = (basis * control.unsqueeze(3)).sum(-1);  // [B,M,J,H]
-  const auto d0 = path_info.select(-1, PathInfo::kOffset).view({B, M, 1, 1});
-  const auto offset = d0 * fade + learned;  // [B,M,J,H]
-  return (centre + offset.unsqueeze(-1) * normal).reshape({B, M * J, H, 2});
+  // The target's own offset is the step from its path's first point to where it is (the
+  // frame origin), kept as that vector while it fades. Carried along the path's normal
+  // instead, it swung with the path: a truck 2-3 m off a corner's centerline swung off
+  // the road within 0.3 s while its offset had barely faded.
+  const auto start = pos.select(2, 0).reshape({B, M, 1, 1, 2});
+  return (centre + learned.unsqueeze(-1) * normal - fade.unsqueeze(-1) * start)
+      .reshape({B, M * J, H, 2});
 }
 
 int64_t decoder_outputs(const LgtModelOptions& o) {

@@ -475,6 +475,27 @@ TEST(LgtDecoder, ZeroLaneOutputFollowsThePathAtTheCurrentSpeed) {
   }
 }
 
+TEST(LgtDecoder, EveryModeStartsAtTheTargetWhereverItsPathStarts) {
+  // A path along +x that starts 1 m behind and 2 m right of the target (its first point
+  // is no perpendicular foot: a path begun upstream, or merged, then smoothed). The modes
+  // leave from the target at its speed; with the offset carried along the path's normal
+  // they began 1 m behind it (a standstill for the first step, then a jump).
+  LgtModelOptions o;
+  auto path = one_path(0.0, 2.0);
+  path.select(-1, 0) -= 1.0;
+  const auto raw = torch::zeros({1, 1, 1, detail::decoder_outputs(o)});
+  const auto traj = detail::decode_lane(raw, path, lane_info(0.0, 2.0), torch::tensor({10.0f}), o);
+  EXPECT_NEAR(traj[0][0][0][0].item<double>(), 1.0, 0.01);
+  EXPECT_NEAR(traj[0][0][0][1].item<double>(), 0.0, 0.01);
+  // 1 m a step along the path; the offset's 1 m along it fades out with the rest, over
+  // 3 s along a cosine (at most pi / 2 x 1 m / 3 s = 0.052 m a step), not in one jump.
+  for (int i = 1; i < 60; ++i) {
+    EXPECT_NEAR((traj[0][0][i] - traj[0][0][i - 1])[0].item<double>(), 1.0, 0.053) << i;
+  }
+  EXPECT_NEAR(traj[0][0][59][0].item<double>(), 59.0, 1e-3);  // on the path by 6 s
+  EXPECT_NEAR(traj[0][0][59][1].item<double>(), -2.0, 1e-5);
+}
+
 TEST(LgtDecoder, SelectionMergesCandidatesThatEndTogether) {
   // Five candidates (one padding): 0 and 2 end 1 m apart (merged into the more probable
   // 0), 1 and 3 elsewhere. Two modes asked: 0 (with 2's probability) and 1; 3 is dropped
@@ -597,7 +618,8 @@ TEST(LgtDecoder, OnlyAModelThatReadsTurnSignalsSeesThem) {
 
 TEST(LgtDecoder, TrafficAheadIsSavedAndOlderCheckpointsDidNotReadIt) {
   LgtModelOptions o;
-  EXPECT_TRUE(o.traffic_ahead);  // new models read it
+  EXPECT_FALSE(o.traffic_ahead);  // new models read it only when asked
+  o.traffic_ahead = true;
   auto j = nlohmann::json::parse(to_json_string(o));
   EXPECT_TRUE(model_options_from_json(j.dump()).traffic_ahead);
   j.erase("traffic_ahead");  // a checkpoint written before the option
