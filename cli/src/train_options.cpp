@@ -63,7 +63,7 @@ void add_train_options(CLI::App* cmd, TrainArgs& a) {
                   "lane decoder: whether the path encoder reads the traffic ahead on each path\n"
                   "(vehicles and the slowest speed per stretch, up to 300 m); with --init, on\n"
                   "gives a checkpoint without it the input, starting from zero weights (default:\n"
-                  "on, or the checkpoint's)")
+                  "off, or the checkpoint's; predictor/README.md has what it measured)")
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--cls-loss", o.loss.cls_loss,
                   "confidence loss: ce (cross-entropy against the best mode) or margin (the "

@@ -72,8 +72,10 @@ struct LgtModelOptions {
                                           // strongest stop around it; README: measured worse)
   bool turn_signals = true;               // "lane": the path encoder sees the target's turn signals
                                           // (path info); checkpoints before the option did not
-  bool traffic_ahead = true;              // "lane": the path encoder sees the traffic ahead on
-                                          // each path (path info 11-18); nor did those before it
+  bool traffic_ahead = false;             // "lane": the path encoder sees the traffic ahead on
+                                          // each path (path info 11-18); off by default: a
+                                          // fine-tune with it did better on validation and
+                                          // worse on the held-out networks (predictor/README.md)
   // Fixed input scaling (inputs are raw metres / m/s).
   double pos_scale_m = 50.0;
   double vel_scale_mps = 20.0;
