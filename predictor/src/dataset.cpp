@@ -238,8 +238,9 @@ Sample decode_record(Reader& rd) {
           dst[PathInfo::kRoomLeft] = kUnboundedRoomM;
           dst[PathInfo::kRoomRight] = kUnboundedRoomM;
         }
-        for (int k = 0; k < kAheadBins; ++k)
+        for (int k = 0; k < kAheadBins; ++k) {
           dst[PathInfo::kAheadFirst + 2 * k + 1] = kNoTrafficSpeedMps;
+        }
       }
     }
   }

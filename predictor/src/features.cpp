@@ -237,7 +237,7 @@ void traffic_ahead(const SceneFeatures& out, int m, const std::vector<Nearby>& n
     ++count[bin];
     slowest[bin] = std::min(slowest[bin], static_cast<float>(std::max(0.0, dir.dot(v.velocity))));
   }
-  for (int k = 0; k < kAheadBins; ++k) {
+  for (std::size_t k = 0; k < static_cast<std::size_t>(kAheadBins); ++k) {
     dst[2 * k] = static_cast<float>(count[k]);
     dst[2 * k + 1] = slowest[k];
   }
@@ -298,9 +298,10 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
     out.path_info.push_back((v.blinkers & sim::kRightBlinker) != 0 ? 1.0f : 0.0f);
     out.path_info.push_back(static_cast<float>(bounds.room_left_m));
     out.path_info.push_back(static_cast<float>(bounds.room_right_m));
-    out.path_info.resize(out.path_info.size() + 2 * kAheadBins);
+    constexpr std::size_t kAheadValues = std::size_t{2} * kAheadBins;
+    out.path_info.resize(out.path_info.size() + kAheadValues);
     traffic_ahead(out, out.num_paths, near,
-                  out.path_info.data() + out.path_info.size() - 2 * kAheadBins);
+                  out.path_info.data() + out.path_info.size() - kAheadValues);
     ++out.num_paths;
   };
   const auto seg = graph.size() > 0 && !v.lane_id.empty()
