@@ -179,10 +179,19 @@ LaneGraphOptions options_from(const json& o, const Reader& r) {
 std::string to_av2_json(const LaneGraph& graph) {
   json segments = json::object();
   for (const LaneSegment& s : graph.segments()) segments[std::to_string(s.id)] = segment_json(s);
+  // The junction outlines as AV2 drivable areas (ids 0.., points with z = 0).
+  json areas = json::object();
+  for (std::size_t k = 0; k < graph.junction_areas().size(); ++k) {
+    json boundary = json::array();
+    for (const Point2& p : graph.junction_areas()[k]) {
+      boundary.push_back({{"x", p.x()}, {"y", p.y()}, {"z", 0.0}});
+    }
+    areas[std::to_string(k)] = {{"id", k}, {"area_boundary", std::move(boundary)}};
+  }
   const LaneGraphOptions& o = graph.options();
   json doc{
       {"lane_segments", std::move(segments)},
-      {"drivable_areas", json::object()},
+      {"drivable_areas", std::move(areas)},
       {"pedestrian_crossings", json::object()},
       {"lgt",
        {{"format", "lgt-av2-map"},
@@ -256,7 +265,22 @@ LaneGraph from_av2_json(const std::string& json_text, const std::string& source)
   if (const auto bad = validate_lane_graph(segments, options); !bad.empty()) {
     internal::throw_problems(source, bad);
   }
-  return LaneGraph(std::move(segments), options, lefthand);
+  // Drivable areas: junction outlines (maps written before them have none).
+  std::vector<std::vector<Point2>> areas;
+  if (doc.contains("drivable_areas")) {
+    const json& da = doc["drivable_areas"];
+    if (!da.is_object()) top.fail("'drivable_areas' is not an object");
+    for (const auto& [key, value] : da.items()) {
+      const Reader r(source, "drivable area " + key);
+      areas.push_back(r.points(value, "area_boundary"));
+      for (const Point2& p : areas.back()) {
+        if (!p.allFinite()) r.fail("a point is not finite");
+      }
+    }
+  }
+  LaneGraph graph(std::move(segments), options, lefthand);
+  graph.set_junction_areas(std::move(areas));
+  return graph;
 }
 
 LaneGraph read_av2_json(const std::string& path) {

@@ -291,7 +291,9 @@ LaneGraph build_lane_graph_from_string(const std::string& net_xml, const LaneGra
   if (const auto bad = validate_lane_graph(assembly.segments, options); !bad.empty()) {
     internal::throw_problems(source_name, bad);
   }
-  return LaneGraph(std::move(assembly.segments), options, net.lefthand);
+  LaneGraph graph(std::move(assembly.segments), options, net.lefthand);
+  graph.set_junction_areas(net.junction_shapes);
+  return graph;
 }
 
 }  // namespace lgt::maps

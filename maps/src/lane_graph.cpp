@@ -442,4 +442,48 @@ double LaneGraph::distance_to(SegmentId id, const Point2& p) const {
 
 std::pair<Point2, Point2> LaneGraph::bounds() const { return {bounds_lo_, bounds_hi_}; }
 
+void LaneGraph::set_junction_areas(std::vector<std::vector<Point2>> areas) {
+  junction_areas_.clear();
+  junction_boxes_.clear();
+  for (auto& a : areas) {
+    const bool finite =
+        std::all_of(a.begin(), a.end(), [](const Point2& p) { return p.allFinite(); });
+    if (a.size() < 3 || !finite) continue;  // no area to speak of
+    Point2 lo = a.front(), hi = a.front();
+    for (const auto& p : a) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    junction_boxes_.emplace_back(lo, hi);
+    junction_areas_.push_back(std::move(a));
+  }
+}
+
+bool LaneGraph::in_junction_area(const Point2& p, double tolerance_m) const {
+  for (std::size_t k = 0; k < junction_areas_.size(); ++k) {
+    const auto& [lo, hi] = junction_boxes_[k];
+    if ((p.array() < lo.array() - tolerance_m).any() ||
+        (p.array() > hi.array() + tolerance_m).any()) {
+      continue;
+    }
+    const auto& a = junction_areas_[k];
+    bool inside = false;  // even-odd rule: crossings of a ray towards +x
+    double nearest2 = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0, j = a.size() - 1; i < a.size(); j = i++) {
+      const Point2& u = a[i];
+      const Point2& v = a[j];
+      if ((u.y() > p.y()) != (v.y() > p.y()) &&
+          p.x() < u.x() + (p.y() - u.y()) * (v.x() - u.x()) / (v.y() - u.y())) {
+        inside = !inside;
+      }
+      const Point2 d = v - u;
+      const double len2 = d.squaredNorm();
+      const double t = len2 > 0.0 ? std::clamp((p - u).dot(d) / len2, 0.0, 1.0) : 0.0;
+      nearest2 = std::min(nearest2, (u + t * d - p).squaredNorm());
+    }
+    if (inside || nearest2 <= tolerance_m * tolerance_m) return true;
+  }
+  return false;
+}
+
 }  // namespace lgt::maps

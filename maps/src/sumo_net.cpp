@@ -204,6 +204,14 @@ SumoNet parse_sumo_net(const std::string& xml, const std::string& source) {
   // Where each edge and lane id was first defined: a second definition would silently
   // merge or shadow the first in the graph.
   std::unordered_map<std::string, std::string> edge_at, lane_at;
+  // Junction outlines are optional (SUMO writes them, hand-made nets often have none); one
+  // that does not parse or has fewer than 3 points is left out, not an error.
+  for (const pugi::xml_node j : root.children("junction")) {
+    std::vector<Point2> shape;
+    if (parse_shape(j.attribute("shape").value(), shape) && shape.size() >= 3) {
+      net.junction_shapes.push_back(std::move(shape));
+    }
+  }
   for (const pugi::xml_node e : root.children("edge")) {
     SumoEdge edge;
     edge.id = e.attribute("id").value();

@@ -41,6 +41,9 @@ struct SumoNet {
   bool lefthand = false;
   std::vector<SumoEdge> edges;
   std::vector<SumoConnection> connections;
+  // The outline of each junction that has one (at least 3 points; SUMO's `shape`): the
+  // ground vehicles drive over between lanes, with or without internal lanes.
+  std::vector<std::vector<Point2>> junction_shapes;
 };
 
 // Parses the net XML text. Throws lgt::InputError naming source (and the lane or connection)

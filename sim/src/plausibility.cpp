@@ -129,7 +129,14 @@ bool PlausibilityChecker::on_road(const Vector2d& p, maps::SegmentId* hint,
     if (m >= 0.0) return found(*hint, m);
   }
   const auto id = graph_->lane_under(p, limits_.off_road_tolerance_m);
-  return id && found(*id, inside_by(*id));
+  if (id) return found(*id, inside_by(*id));
+  // Between the lanes of a junction (a long vehicle's centre in a turn, or a net without
+  // internal lanes, whose vehicles cross the junction on no lane at all).
+  if (graph_->in_junction_area(p, limits_.off_road_tolerance_m)) {
+    if (margin_m != nullptr) *margin_m = -1.0;  // no corridor to skip points by
+    return true;
+  }
+  return false;
 }
 
 TrajectoryPlausibility PlausibilityChecker::check(const std::optional<Vector2d>& origin,

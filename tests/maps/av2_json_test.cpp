@@ -42,6 +42,7 @@ void expect_same_graph(const LaneGraph& a, const LaneGraph& b) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a.segments()[i], b.segments()[i]) << a.segments()[i].sumo_lane;
   }
+  EXPECT_EQ(a.junction_areas(), b.junction_areas());  // as AV2 drivable areas
 }
 
 std::string message_of(const std::string& text) {
@@ -64,6 +65,14 @@ TEST_F(Av2Json, WriteThenReadGivesTheIdenticalGraph) {
                                                              {"three_lane_lefthand.net.xml", odd},
                                                              {"lane_types.net.xml", {}}}) {
     const LaneGraph g = build_lane_graph(fixture(net), options);
+    // grid3's 9 junctions have outlines (its 6 internal junctions none); lane_types' dead
+    // ends are 2-point lines, no area.
+    if (net == "grid3_priority.net.xml") {
+      EXPECT_EQ(g.junction_areas().size(), 9u);
+    }
+    if (net == "lane_types.net.xml") {
+      EXPECT_TRUE(g.junction_areas().empty());
+    }
     write_av2_json(g, path("lanes.json"));
     expect_same_graph(g, read_av2_json(path("lanes.json")));
   }

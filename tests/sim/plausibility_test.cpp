@@ -206,6 +206,35 @@ TEST(Plausibility, APointOffTheLanesIsOffRoad) {
   EXPECT_FALSE(beside.yaw);
 }
 
+// A junction's outline is ground vehicles drive over between lanes: a long vehicle's centre
+// in a turn, or a net without internal lanes, whose vehicles cross on no lane at all. The
+// lane ends at x = 250; a square junction outline from x = 250 to 270 beyond it.
+TEST(Plausibility, APointInAJunctionOutlineIsOnTheRoad) {
+  maps::LaneGraph graph = straight_lane();
+  const PlausibilityChecker checker({}, &graph);
+  EXPECT_FALSE(checker.on_road({260.0, 5.0}));
+  graph.set_junction_areas({{{250.0, -10.0}, {270.0, -10.0}, {270.0, 10.0}, {250.0, 10.0}}});
+  EXPECT_TRUE(checker.on_road({260.0, 5.0}));   // inside
+  EXPECT_TRUE(checker.on_road({270.4, 0.0}));   // within the 0.5 m tolerance of its edge
+  EXPECT_FALSE(checker.on_road({270.6, 0.0}));  // beyond it
+  EXPECT_FALSE(checker.on_road({240.0, 5.0}));  // beside the lane, outside the outline
+  // A trajectory that leaves the lane's end into the junction stays on the road; one that
+  // goes on past the junction does not.
+  const auto into = checker.check(Vector2d(200.0, 0.0),
+                                  sampled([](double t) { return Vector2d(200.0 + 10.0 * t, 0.0); }),
+                                  AgentClass::kCar);
+  EXPECT_FALSE(into.off_road);
+  const auto past = checker.check(Vector2d(200.0, 0.0),
+                                  sampled([](double t) { return Vector2d(200.0 + 15.0 * t, 0.0); }),
+                                  AgentClass::kCar);
+  EXPECT_TRUE(past.off_road);  // x = 290 at 6 s
+  // Outlines with fewer than 3 points or a non-finite one are no area.
+  graph.set_junction_areas(
+      {{{250.0, -10.0}, {270.0, 10.0}}, {{250.0, -10.0}, {270.0, -10.0}, {270.0, std::nan("")}}});
+  EXPECT_TRUE(graph.junction_areas().empty());
+  EXPECT_FALSE(checker.on_road({260.0, 5.0}));
+}
+
 TEST(Plausibility, CheckForecastRanksModesAndKeepsTheTopSix) {
   // Eight modes; mode 7 is the most probable, modes 0 and 1 the least and are dropped.
   std::vector<Path> modes(8, straight(10.0));

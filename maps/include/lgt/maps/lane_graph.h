@@ -147,9 +147,19 @@ class LaneGraph {
   // Axis-aligned bounds of all centerlines: {min, max}.
   std::pair<Point2, Point2> bounds() const;
 
+  // Junction outlines (polygons, metres): ground between lanes that vehicles drive over,
+  // with or without internal lanes. From a SUMO net's junction shapes, or an AV2 map's
+  // drivable areas; none for graphs made without them.
+  void set_junction_areas(std::vector<std::vector<Point2>> areas);
+  const std::vector<std::vector<Point2>>& junction_areas() const { return junction_areas_; }
+  // Whether p lies inside a junction outline or within tolerance_m of one.
+  bool in_junction_area(const Point2& p, double tolerance_m) const;
+
  private:
   void build_index();
   std::vector<LaneSegment> segments_;
+  std::vector<std::vector<Point2>> junction_areas_;
+  std::vector<std::pair<Point2, Point2>> junction_boxes_;  // bounding box of each area
   LaneGraphOptions options_;
   bool lefthand_ = false;
   // see lane_graph.cpp

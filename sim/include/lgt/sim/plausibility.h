@@ -12,7 +12,8 @@
 //   |turn| / s above 1 / min_turn_radius_m of the class, or a lateral acceleration v² |turn|
 //   / s (v = s / (j 0.1 s)) above its max_lateral_accel_mps2.
 // - off_road: some point p_1..p_60 is farther from every lane centerline of the lane graph
-//   than half that lane's width plus off_road_tolerance_m.
+//   than half that lane's width plus off_road_tolerance_m, and farther than that outside
+//   every junction outline (LaneGraph::in_junction_area).
 // - wiggle_rad: the mean |turn angle| between consecutive displacements, over the turns
 //   whose two displacements are at least min_step_m long (undefined when there is none).
 // Without p0 (`lgt score` without tracks) the trajectory starts at p1: one second
