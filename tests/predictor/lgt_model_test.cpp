@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "lgt/maps/error.h"
 #include "lgt/predictor/lgt_predictor.h"
@@ -60,6 +61,21 @@ torch::Tensor run(LgtModel& m, const detail::LgtBatch& b) {
   torch::NoGradGuard g;
   m->eval();
   return m->forward(b).trajectories;
+}
+
+torch::Tensor confidences(LgtModel& m, const detail::LgtBatch& b) {
+  torch::NoGradGuard g;
+  m->eval();
+  return m->forward(b).confidences;
+}
+
+// The scenes with `set` applied to every path's info (a pointer to its kPathInfo values).
+template <typename F>
+std::vector<Sample> with_path_info(std::vector<Sample> scenes, F set) {
+  for (auto& x : scenes) {
+    for (int m = 0; m < x.features.num_paths; ++m) set(x.features.path_info.data() + m * kPathInfo);
+  }
+  return scenes;
 }
 
 TEST(LgtModel, OutputShapes) {
@@ -577,13 +593,22 @@ TEST(LgtDecoder, PathSamplingIsSavedAndOlderCheckpointsSampledUniformly) {
   EXPECT_THROW(model_options_from_json(j.dump()), InputError);
 }
 
-TEST(LgtDecoder, TurnSignalsAreSavedAndOlderCheckpointsDidNotReadThem) {
-  LgtModelOptions o;
-  EXPECT_TRUE(o.turn_signals);  // new models read them
-  auto j = nlohmann::json::parse(to_json_string(o));
-  EXPECT_TRUE(model_options_from_json(j.dump()).turn_signals);
-  j.erase("turn_signals");  // a checkpoint written before the option
-  EXPECT_FALSE(model_options_from_json(j.dump()).turn_signals);
+// Inputs added after the first lane-decoder checkpoints: saved, and off for a checkpoint
+// written before the option. New models read the turn signals, the traffic ahead only
+// when asked.
+TEST(LgtDecoder, LaterInputsAreSavedAndOlderCheckpointsDidNotReadThem) {
+  using Field = bool LgtModelOptions::*;
+  for (const auto& [name, field, by_default] :
+       {std::tuple<const char*, Field, bool>{"turn_signals", &LgtModelOptions::turn_signals, true},
+        {"traffic_ahead", &LgtModelOptions::traffic_ahead, false}}) {
+    LgtModelOptions o;
+    EXPECT_EQ(o.*field, by_default) << name;
+    o.*field = true;
+    auto j = nlohmann::json::parse(to_json_string(o));
+    EXPECT_TRUE(model_options_from_json(j.dump()).*field) << name;
+    j.erase(name);
+    EXPECT_FALSE(model_options_from_json(j.dump()).*field) << name;
+  }
 }
 
 // The blinkers reach the confidences of a model that reads them and nothing of one that
@@ -591,17 +616,7 @@ TEST(LgtDecoder, TurnSignalsAreSavedAndOlderCheckpointsDidNotReadThem) {
 TEST(LgtDecoder, OnlyAModelThatReadsTurnSignalsSeesThem) {
   auto o = small_options();
   const auto s = scenes();
-  auto blinking = s;
-  for (auto& x : blinking) {
-    for (int m = 0; m < x.features.num_paths; ++m) {
-      x.features.path_info[m * kPathInfo + PathInfo::kBlinkRight] = 1.0f;
-    }
-  }
-  const auto confidences = [](LgtModel& m, const detail::LgtBatch& b) {
-    torch::NoGradGuard g;
-    m->eval();
-    return m->forward(b).confidences;
-  };
+  const auto blinking = with_path_info(s, [](float* info) { info[PathInfo::kBlinkRight] = 1.0f; });
   for (const bool reads : {true, false}) {
     o.turn_signals = reads;
     torch::manual_seed(0);
@@ -616,35 +631,16 @@ TEST(LgtDecoder, OnlyAModelThatReadsTurnSignalsSeesThem) {
   }
 }
 
-TEST(LgtDecoder, TrafficAheadIsSavedAndOlderCheckpointsDidNotReadIt) {
-  LgtModelOptions o;
-  EXPECT_FALSE(o.traffic_ahead);  // new models read it only when asked
-  o.traffic_ahead = true;
-  auto j = nlohmann::json::parse(to_json_string(o));
-  EXPECT_TRUE(model_options_from_json(j.dump()).traffic_ahead);
-  j.erase("traffic_ahead");  // a checkpoint written before the option
-  EXPECT_FALSE(model_options_from_json(j.dump()).traffic_ahead);
-}
-
 // A queue on every path reaches the confidences of a model that reads the traffic ahead.
 // A model without the input, widened for it, forecasts exactly as before (queue or not)
 // until training moves its new weights, and then it sees the queue.
 TEST(LgtDecoder, AModelWidenedForTheTrafficAheadStartsWhereItWas) {
   auto o = small_options();
   const auto s = scenes();
-  auto queued = s;
-  for (auto& x : queued) {
-    for (int m = 0; m < x.features.num_paths; ++m) {
-      float* bin = x.features.path_info.data() + m * kPathInfo + PathInfo::kAheadFirst;
-      bin[4] = 6.0f;  // six vehicles 80-160 m ahead ...
-      bin[5] = 0.5f;  // ... the slowest nearly stopped
-    }
-  }
-  const auto confidences = [](LgtModel& m, const detail::LgtBatch& b) {
-    torch::NoGradGuard g;
-    m->eval();
-    return m->forward(b).confidences;
-  };
+  const auto queued = with_path_info(s, [](float* info) {
+    info[PathInfo::kAheadFirst + 4] = 6.0f;  // six vehicles 80-160 m ahead ...
+    info[PathInfo::kAheadFirst + 5] = 0.5f;  // ... the slowest nearly stopped
+  });
   o.traffic_ahead = false;
   torch::manual_seed(0);
   LgtModel before(o);
