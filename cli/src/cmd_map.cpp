@@ -53,9 +53,10 @@ void add(CLI::App& app) {
       "map",
       "Convert a SUMO network (.net.xml) into the lane graph the predictor uses and write it\n"
       "as Argoverse 2 map JSON (lane_segments with centerlines, boundaries, lane marks,\n"
-      "neighbours, predecessors and successors, plus an \"lgt\" extension that makes the file\n"
-      "read back into the identical graph). Prints a summary: segment counts by kind, lanes\n"
-      "with lane-change prohibitions, dead ends, connected components, bounds, time taken.");
+      "neighbours, predecessors and successors; drivable_areas with the junction outlines;\n"
+      "plus an \"lgt\" extension that makes the file read back into the identical graph).\n"
+      "Prints a summary: segment counts by kind, lanes with lane-change prohibitions, dead\n"
+      "ends, connected components, junction areas, bounds, time taken.");
   cmd->add_option("net", args->net, "SUMO network file (.net.xml), e.g. from netconvert")
       ->required();
   cmd->add_option("-o,--out", args->out,

@@ -51,6 +51,7 @@ LaneGraphSummary summarize(const LaneGraph& graph) {
   for (SegmentId i = 0; i < static_cast<SegmentId>(graph.size()); ++i) {
     out.components += components.find(i) == i ? 1 : 0;
   }
+  out.junction_areas = graph.junction_areas().size();
   std::tie(out.min, out.max) = graph.bounds();
   return out;
 }
@@ -70,6 +71,8 @@ void print_summary(std::FILE* out, const std::string& net, const std::string& wr
   std::fprintf(out, "  dead ends           %zu segments without successors\n", s.dead_ends);
   std::fprintf(out, "  components          %zu (connected by successor and neighbour links)\n",
                s.components);
+  std::fprintf(out, "  junction areas      %zu outlines (road for the off-road check)\n",
+               s.junction_areas);
   std::fprintf(out, "  bounds              x %.1f .. %.1f m, y %.1f .. %.1f m%s\n", s.min.x(),
                s.max.x(), s.min.y(), s.max.y(), g.lefthand() ? " (lefthand net)" : "");
   std::fprintf(out,

@@ -252,6 +252,10 @@ TEST(LaneGraph, Summary) {
   EXPECT_EQ(s.dead_ends, 2u);                      // q3, r1
   EXPECT_EQ(s.components, 1u);                     // joined by the neighbour links
   EXPECT_EQ(s.max, Point2(165, 3.2));
+  EXPECT_EQ(s.junction_areas, 0u);  // made without outlines
+  LaneGraph g = chain();
+  g.set_junction_areas({{Point2(0, 0), Point2(1, 0), Point2(0, 1)}});
+  EXPECT_EQ(summarize(g).junction_areas, 1u);
 }
 
 TEST(LaneGraph, EmptyGraphAndBadConstruction) {

@@ -18,6 +18,8 @@ struct LaneGraphSummary {
   std::size_t lanes_with_change_prohibition = 0;
   std::size_t dead_ends = 0;   // segments without successors
   std::size_t components = 0;  // weakly connected, over successor and neighbour links
+  std::size_t junction_areas =
+      0;  // LaneGraph::junction_areas(): outlines the off-road check counts as road
   Point2 min = Point2::Zero(), max = Point2::Zero();  // LaneGraph::bounds()
 };
 
