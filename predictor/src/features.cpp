@@ -128,11 +128,27 @@ float stop_level(const LaneSignals& signals, maps::SegmentId id) {
   }
 }
 
-// The nearest other agent ahead on path m (whose points are already in out.paths): its
-// box centre within half a lane of the path, heading along it. Returns (arc length, speed
-// along the path), or (length, 0) when there is none.
+// A vehicle counts as on path m (whose points are already in out.paths) when its box
+// centre is within half a lane of a path point past the first and it heads along the path
+// there: the leader and the traffic ahead judge it so.
+constexpr double kOnPathLateralM = 1.6, kOnPathMinCos = 0.7;
+
+// The path's unit direction at its point `nearest` (the one nearest the vehicle) when a
+// vehicle heading along `heading` (a unit vector) heads along the path; nullopt otherwise.
+std::optional<Eigen::Vector2d> heading_along(const SceneFeatures& out, int m, int nearest,
+                                             const Eigen::Vector2d& heading) {
+  const int n1 = std::min(nearest + 1, out.path_points - 1), n0 = n1 - 1;
+  Eigen::Vector2d dir(out.path(m, n1, PathFeature::kX) - out.path(m, n0, PathFeature::kX),
+                      out.path(m, n1, PathFeature::kY) - out.path(m, n0, PathFeature::kY));
+  if (dir.norm() < 1e-9) return std::nullopt;
+  dir.normalize();
+  if (dir.dot(heading) < kOnPathMinCos) return std::nullopt;
+  return dir;
+}
+
+// The nearest other agent ahead on path m: (arc length, speed along the path), or
+// (length, 0) when there is none.
 std::pair<double, double> leader_on(const SceneFeatures& out, int m, double length) {
-  constexpr double kLateralM = 1.6, kMinCos = 0.7;
   const int N = out.path_points, T = out.history_steps;
   double best = length, speed = 0.0;
   for (int a = 1; a < out.num_agents; ++a) {
@@ -140,7 +156,7 @@ std::pair<double, double> leader_on(const SceneFeatures& out, int m, double leng
     const Eigen::Vector2d p(out.agent(a, T - 1, AgentFeature::kX),
                             out.agent(a, T - 1, AgentFeature::kY));
     int nearest = -1;
-    double nearest_d2 = kLateralM * kLateralM;
+    double nearest_d2 = kOnPathLateralM * kOnPathLateralM;
     for (int n = 0; n < N; ++n) {
       const double d2 =
           (Eigen::Vector2d(out.path(m, n, PathFeature::kX), out.path(m, n, PathFeature::kY)) - p)
@@ -151,16 +167,12 @@ std::pair<double, double> leader_on(const SceneFeatures& out, int m, double leng
       }
     }
     if (nearest < 1 || nearest * out.path_spacing_m >= best) continue;
-    const int n1 = std::min(nearest + 1, N - 1), n0 = n1 - 1;
-    Eigen::Vector2d dir(out.path(m, n1, PathFeature::kX) - out.path(m, n0, PathFeature::kX),
-                        out.path(m, n1, PathFeature::kY) - out.path(m, n0, PathFeature::kY));
-    if (dir.norm() < 1e-9) continue;
-    dir.normalize();
     const double h = out.agent(a, T - 1, AgentFeature::kHeading);
-    if (dir.dot(Eigen::Vector2d(std::cos(h), std::sin(h))) < kMinCos) continue;
+    const auto dir = heading_along(out, m, nearest, Eigen::Vector2d(std::cos(h), std::sin(h)));
+    if (!dir) continue;
     best = nearest * out.path_spacing_m;
-    speed = dir.dot(Eigen::Vector2d(out.agent(a, T - 1, AgentFeature::kVx),
-                                    out.agent(a, T - 1, AgentFeature::kVy)));
+    speed = dir->dot(Eigen::Vector2d(out.agent(a, T - 1, AgentFeature::kVx),
+                                     out.agent(a, T - 1, AgentFeature::kVy)));
   }
   return {best, speed};
 }
@@ -185,11 +197,10 @@ std::vector<Nearby> vehicles_near(const sim::SceneSnapshot& snapshot,
   return out;
 }
 
-// Path info "traffic ahead" of path m (points already in out.paths): per arc-length bin,
-// the vehicles on the path (as leader_on judges it, but over the whole snapshot) and the
-// slowest one's speed along the path.
+// Path info "traffic ahead" of path m: per arc-length bin, the vehicles of the whole
+// snapshot on the path (judged as for the leader) and the slowest one's speed along it.
+// The nearest point is found coarse to fine: the snapshot can hold hundreds of vehicles.
 void traffic_ahead(const SceneFeatures& out, int m, const std::vector<Nearby>& near, float* dst) {
-  constexpr double kLateralM = 1.6, kMinCos = 0.7;
   constexpr int kCoarse = 4;  // points; the fine search looks this far either side
   const int N = out.path_points;
   const auto point = [&](int n) {
@@ -200,8 +211,8 @@ void traffic_ahead(const SceneFeatures& out, int m, const std::vector<Nearby>& n
     lo = lo.cwiseMin(point(n));
     hi = hi.cwiseMax(point(n));
   }
-  lo.array() -= kLateralM;
-  hi.array() += kLateralM;
+  lo.array() -= kOnPathLateralM;  // a vehicle outside the path's box is on none of it
+  hi.array() += kOnPathLateralM;
   int count[kAheadBins] = {};
   float slowest[kAheadBins];
   std::fill_n(slowest, kAheadBins, kNoTrafficSpeedMps);
@@ -224,18 +235,15 @@ void traffic_ahead(const SceneFeatures& out, int m, const std::vector<Nearby>& n
         nearest = n;
       }
     }
-    if (nearest < 1 || nearest_d2 > kLateralM * kLateralM) continue;
+    if (nearest < 1 || nearest_d2 > kOnPathLateralM * kOnPathLateralM) continue;
     const double arc = nearest * out.path_spacing_m;
     const int bin = static_cast<int>(
         std::upper_bound(kAheadBinEndM, kAheadBinEndM + kAheadBins, arc) - kAheadBinEndM);
     if (bin >= kAheadBins) continue;
-    const int n1 = std::min(nearest + 1, N - 1), n0 = n1 - 1;
-    Eigen::Vector2d dir = point(n1) - point(n0);
-    if (dir.norm() < 1e-9) continue;
-    dir.normalize();
-    if (dir.dot(v.heading) < kMinCos) continue;
+    const auto dir = heading_along(out, m, nearest, v.heading);
+    if (!dir) continue;
     ++count[bin];
-    slowest[bin] = std::min(slowest[bin], static_cast<float>(std::max(0.0, dir.dot(v.velocity))));
+    slowest[bin] = std::min(slowest[bin], static_cast<float>(std::max(0.0, dir->dot(v.velocity))));
   }
   for (std::size_t k = 0; k < static_cast<std::size_t>(kAheadBins); ++k) {
     dst[2 * k] = static_cast<float>(count[k]);
