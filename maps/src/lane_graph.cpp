@@ -365,6 +365,15 @@ void LaneGraph::build_index() {
   }
 }
 
+std::array<int, 4> LaneGraph::cells_of(const Point2& lo, const Point2& hi) const {
+  const auto cell = [&](double v, double origin, int count) {
+    return static_cast<int>(
+        std::clamp(std::floor((v - origin) / grid_cell_m_), 0.0, static_cast<double>(count - 1)));
+  };
+  return {cell(lo.x(), grid_origin_.x(), grid_cols_), cell(hi.x(), grid_origin_.x(), grid_cols_),
+          cell(lo.y(), grid_origin_.y(), grid_rows_), cell(hi.y(), grid_origin_.y(), grid_rows_)};
+}
+
 std::vector<SegmentId> LaneGraph::near(const Point2& p, double radius_m) const {
   std::vector<SegmentId> out;
   if (grid_.empty() || !(radius_m >= 0.0) || !p.allFinite()) return out;
@@ -372,14 +381,7 @@ std::vector<SegmentId> LaneGraph::near(const Point2& p, double radius_m) const {
       (p.array() - radius_m > bounds_hi_.array()).any()) {
     return out;
   }
-  const auto lo_cell = [&](double v, double origin, int count) {
-    return static_cast<int>(
-        std::clamp(std::floor((v - origin) / grid_cell_m_), 0.0, static_cast<double>(count - 1)));
-  };
-  const int x0 = lo_cell(p.x() - radius_m, grid_origin_.x(), grid_cols_);
-  const int x1 = lo_cell(p.x() + radius_m, grid_origin_.x(), grid_cols_);
-  const int y0 = lo_cell(p.y() - radius_m, grid_origin_.y(), grid_rows_);
-  const int y1 = lo_cell(p.y() + radius_m, grid_origin_.y(), grid_rows_);
+  const auto [x0, x1, y0, y1] = cells_of(p.array() - radius_m, p.array() + radius_m);
   for (int cy = y0; cy <= y1; ++cy) {
     for (int cx = x0; cx <= x1; ++cx) {
       const auto& cell = grid_[static_cast<std::size_t>(cy) * grid_cols_ + cx];
@@ -457,14 +459,27 @@ void LaneGraph::set_junction_areas(std::vector<std::vector<Point2>> areas) {
     junction_boxes_.emplace_back(lo, hi);
     junction_areas_.push_back(std::move(a));
   }
+  // Listed in the lane grid's cells: a point off every lane looks at the areas near it only.
+  junction_grid_.assign(grid_.size(), {});
+  if (grid_.empty()) return;
+  for (std::size_t k = 0; k < junction_boxes_.size(); ++k) {
+    const auto [x0, x1, y0, y1] = cells_of(junction_boxes_[k].first, junction_boxes_[k].second);
+    for (int cy = y0; cy <= y1; ++cy) {
+      for (int cx = x0; cx <= x1; ++cx) {
+        junction_grid_[static_cast<std::size_t>(cy) * grid_cols_ + cx].push_back(
+            static_cast<int>(k));
+      }
+    }
+  }
 }
 
 bool LaneGraph::in_junction_area(const Point2& p, double tolerance_m) const {
-  for (std::size_t k = 0; k < junction_areas_.size(); ++k) {
+  if (junction_areas_.empty() || !p.allFinite()) return false;
+  const auto inside_or_near = [&](std::size_t k) {
     const auto& [lo, hi] = junction_boxes_[k];
     if ((p.array() < lo.array() - tolerance_m).any() ||
         (p.array() > hi.array() + tolerance_m).any()) {
-      continue;
+      return false;
     }
     const auto& a = junction_areas_[k];
     bool inside = false;  // even-odd rule: crossings of a ray towards +x
@@ -481,7 +496,21 @@ bool LaneGraph::in_junction_area(const Point2& p, double tolerance_m) const {
       const double t = len2 > 0.0 ? std::clamp((p - u).dot(d) / len2, 0.0, 1.0) : 0.0;
       nearest2 = std::min(nearest2, (u + t * d - p).squaredNorm());
     }
-    if (inside || nearest2 <= tolerance_m * tolerance_m) return true;
+    return inside || nearest2 <= tolerance_m * tolerance_m;
+  };
+  if (grid_.empty()) {  // a graph without lanes has no grid: look at every area
+    for (std::size_t k = 0; k < junction_areas_.size(); ++k) {
+      if (inside_or_near(k)) return true;
+    }
+    return false;
+  }
+  const auto [x0, x1, y0, y1] = cells_of(p.array() - tolerance_m, p.array() + tolerance_m);
+  for (int cy = y0; cy <= y1; ++cy) {
+    for (int cx = x0; cx <= x1; ++cx) {
+      for (const int k : junction_grid_[static_cast<std::size_t>(cy) * grid_cols_ + cx]) {
+        if (inside_or_near(static_cast<std::size_t>(k))) return true;
+      }
+    }
   }
   return false;
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -157,9 +158,12 @@ class LaneGraph {
 
  private:
   void build_index();
+  // The cell range of grid_ that [lo, hi] meets (clamped to the grid): x0, x1, y0, y1.
+  std::array<int, 4> cells_of(const Point2& lo, const Point2& hi) const;
   std::vector<LaneSegment> segments_;
   std::vector<std::vector<Point2>> junction_areas_;
   std::vector<std::pair<Point2, Point2>> junction_boxes_;  // bounding box of each area
+  std::vector<std::vector<int>> junction_grid_;  // per cell of grid_: the areas whose box meets it
   LaneGraphOptions options_;
   bool lefthand_ = false;
   // see lane_graph.cpp
