@@ -101,7 +101,7 @@ PlausibilityChecker::PlausibilityChecker(PlausibilityLimits limits, const maps::
     : limits_(limits), graph_(graph) {
   if (!(limits_.max_accel_mps2 > 0.0) || !(limits_.min_step_m > 0.0) ||
       !(limits_.min_chord_m > 0.0) || limits_.max_chord_steps < 1 ||
-      !(limits_.off_road_tolerance_m >= 0.0)) {
+      !(limits_.off_road_tolerance_m >= 0.0) || limits_.off_road_return_steps < 0) {
     throw InputError("plausibility limits must be positive");
   }
   for (const auto& c : limits_.classes) {
@@ -163,7 +163,19 @@ TrajectoryPlausibility PlausibilityChecker::check(const std::optional<Vector2d>&
     maps::SegmentId hint = -1;
     Vector2d anchor = Vector2d::Zero();
     double margin = -1.0;
-    for (const auto& p : points) {
+    // From off the road at p0 (a long vehicle's centre in a sharp turn): the points before
+    // the first one back on are skipped, at most off_road_return_steps of them.
+    std::size_t first = 0;
+    if (origin && !on_road(*origin)) {
+      const auto lead = static_cast<std::size_t>(limits_.off_road_return_steps);
+      while (first < points.size() && first <= lead && !on_road(points[first], &hint, &margin)) {
+        ++first;
+      }
+      if (first > lead || first == points.size()) t.off_road = true;  // not back in time
+      margin = -1.0;  // the point back on is checked again below, as the anchor
+    }
+    for (std::size_t k = first; k < points.size() && !t.off_road; ++k) {
+      const Vector2d& p = points[k];
       if (margin >= 0.0 && (p - anchor).norm() <= margin) continue;
       if (!on_road(p, &hint, &margin)) {
         t.off_road = true;

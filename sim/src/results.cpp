@@ -148,6 +148,7 @@ nlohmann::json plausibility_json(const RunPlausibility& p, const PlausibilityLim
             {"min_chord_m", limits.min_chord_m},
             {"max_chord_steps", limits.max_chord_steps},
             {"off_road_tolerance_m", limits.off_road_tolerance_m},
+            {"off_road_return_steps", limits.off_road_return_steps},
             {"from_t0_position", from_t0_position},
             {"classes", classes}}}};
 }

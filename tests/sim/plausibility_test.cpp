@@ -206,6 +206,45 @@ TEST(Plausibility, APointOffTheLanesIsOffRoad) {
   EXPECT_FALSE(beside.yaw);
 }
 
+// A trajectory from off the road (a long vehicle's centre outside the lanes in a sharp
+// turn) counts from its first point back on, when at most off_road_return_steps (10) come
+// before it. Along the straight lane at 10 m/s, 3 m beside it (off) for the first `off`
+// points, then on the centerline; `again` puts one later point off the road.
+TEST(Plausibility, ATrajectoryFromOffTheRoadCountsFromItsReturn) {
+  const maps::LaneGraph graph = straight_lane();
+  const PlausibilityChecker checker({}, &graph);
+  const Vector2d beside(0.0, 3.0);
+  ASSERT_FALSE(checker.on_road(beside));
+  const auto back_after = [](int off, int again = -1) {
+    Path p = straight(10.0);
+    for (int k = 0; k < off; ++k) p[k].y() = 3.0;
+    if (again >= 0) p[again].y() = 3.0;
+    return p;
+  };
+  const auto off_road = [&](const std::optional<Vector2d>& origin, const Path& p,
+                            const PlausibilityChecker& c) {
+    return c.check(origin, p, AgentClass::kCar).off_road;
+  };
+  EXPECT_FALSE(off_road(beside, back_after(4), checker));   // p5 on
+  EXPECT_FALSE(off_road(beside, back_after(10), checker));  // p11 on: 10 points before it
+  EXPECT_TRUE(off_road(beside, back_after(11), checker));   // p12: too late
+  EXPECT_TRUE(off_road(beside, back_after(60), checker));   // never back
+  EXPECT_TRUE(off_road(beside, back_after(4, 30), checker));  // back, then off again at p31
+  // From a p0 on the road, and without p0, every point counts.
+  EXPECT_TRUE(off_road(kOrigin, back_after(1), checker));
+  EXPECT_TRUE(off_road(std::nullopt, back_after(1), checker));
+  EXPECT_FALSE(off_road(std::nullopt, back_after(0), checker));
+  // With 0 steps p1 must be on the road: the definition before the lead-in.
+  PlausibilityLimits strict;
+  strict.off_road_return_steps = 0;
+  const PlausibilityChecker old(strict, &graph);
+  EXPECT_FALSE(off_road(beside, back_after(0), old));
+  EXPECT_TRUE(off_road(beside, back_after(1), old));
+  // Fewer points than the lead-in allows, none of them back on: off the road.
+  EXPECT_TRUE(off_road(beside, Path(3, Vector2d(1.0, 3.0)), checker));
+  EXPECT_FALSE(off_road(beside, {Vector2d(1.0, 3.0), Vector2d(2.0, 0.0)}, checker));
+}
+
 // A junction's outline is ground vehicles drive over between lanes: a long vehicle's centre
 // in a turn, or a net without internal lanes, whose vehicles cross on no lane at all. The
 // lane ends at x = 250; a square junction outline from x = 250 to 270 beyond it.
@@ -328,6 +367,9 @@ TEST(Plausibility, BadInputIsRejected) {
   PlausibilityLimits l;
   l.max_accel_mps2 = 0.0;
   EXPECT_THROW(PlausibilityChecker{l}, InputError);
+  PlausibilityLimits lead;
+  lead.off_road_return_steps = -1;
+  EXPECT_THROW(PlausibilityChecker{lead}, InputError);
 }
 
 }  // namespace

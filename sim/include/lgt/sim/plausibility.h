@@ -13,7 +13,11 @@
 //   / s (v = s / (j 0.1 s)) above its max_lateral_accel_mps2.
 // - off_road: some point p_1..p_60 is farther from every lane centerline of the lane graph
 //   than half that lane's width plus off_road_tolerance_m, and farther than that outside
-//   every junction outline (LaneGraph::in_junction_area).
+//   every junction outline (LaneGraph::in_junction_area). When p0 itself is off the road
+//   (SUMO puts a long vehicle's centre half a length behind its front along the heading,
+//   outside the lanes in a sharp turn), the points before the first one back on do not
+//   count, if at most off_road_return_steps of them come before it; leaving again later
+//   counts. Without p0 every point counts.
 // - wiggle_rad: the mean |turn angle| between consecutive displacements, over the turns
 //   whose two displacements are at least min_step_m long (undefined when there is none).
 // Without p0 (`lgt score` without tracks) the trajectory starts at p1: one second
@@ -51,6 +55,7 @@ struct PlausibilityLimits {
   double min_chord_m = 1.0;  // yaw: the heading change is measured between chords this long
   int max_chord_steps = 10;  // ... of at most this many 0.1 s steps (slower: not measured)
   double off_road_tolerance_m = 0.5;
+  int off_road_return_steps = 10;  // 1 s: how long a trajectory from off the road may take back
   std::array<ClassLimits, kNumAgentClasses> classes = default_class_limits();
 };
 
