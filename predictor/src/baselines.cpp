@@ -178,7 +178,7 @@ class LaneFollowing final : public Predictor {
         const double limit = bl.speed_limit_mps[i];
         caps.push_back({bl.segment_start_m[i], limit > 0.0 ? factor * limit : v.speed_mps});
       }
-      const double s0 = line.project(v.center_m);
+      const double s0 = bl.project_up_to(v.center_m, lead);
       caps.front().start_m = std::min(caps.front().start_m, s0);  // s0 < 0: before the lane
       std::vector<SpeedCap> bends = bend_caps(line);
       bends.erase(bends.begin(),

@@ -340,7 +340,7 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
         b.segments.insert(b.segments.begin(), behind.begin(), behind.begin() + lead);
         const internal::BranchLine bl = internal::branch_line(graph, b);
         if (bl.line.pts.size() < 2) continue;
-        const double s0 = bl.line.project(v.center_m);
+        const double s0 = bl.project_up_to(v.center_m, lead);
         const Eigen::Vector2d dir = bl.line.direction(s0);
         const Eigen::Vector2d rel = v.center_m - bl.line.at(s0);
         const double offset = dir.x() * rel.y() - dir.y() * rel.x();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lgt::predictor::internal {
 
@@ -46,12 +47,14 @@ Vector2d Polyline::direction(double d) const {
   return dir.norm() > 1e-9 ? Vector2d(dir.normalized()) : Vector2d(1.0, 0.0);
 }
 
-double Polyline::project(const Vector2d& p) const {
+double Polyline::project(const Vector2d& p, double up_to_s) const {
   double best = 1e18, best_s = 0.0;
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+  for (std::size_t i = 0; i + 1 < pts.size() && (i == 0 || s[i] < up_to_s); ++i) {
     const Vector2d ab = pts[i + 1] - pts[i];
     const double len2 = std::max(1e-12, ab.squaredNorm());
-    const double a = std::clamp((p - pts[i]).dot(ab) / len2, i == 0 ? -1e9 : 0.0, 1.0);
+    // The piece's share before up_to_s (the first piece is always searched).
+    const double upper = std::clamp((up_to_s - s[i]) / std::sqrt(len2), 0.0, 1.0);
+    const double a = std::clamp((p - pts[i]).dot(ab) / len2, i == 0 ? -1e9 : 0.0, upper);
     const double d = (pts[i] + a * ab - p).squaredNorm();
     if (d < best) {
       best = d;
@@ -156,6 +159,12 @@ int BranchLine::segment_at(double s) const {
     index = static_cast<int>(i);
   }
   return index;
+}
+
+double BranchLine::project_up_to(const Vector2d& p, std::size_t piece) const {
+  const double up_to = piece + 1 < segment_start_m.size() ? segment_start_m[piece + 1]
+                                                          : std::numeric_limits<double>::infinity();
+  return line.project(p, up_to);
 }
 
 std::vector<maps::SegmentId> pieces_behind(const maps::LaneGraph& g, maps::SegmentId start,

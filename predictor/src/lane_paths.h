@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -24,7 +25,9 @@ struct Polyline {
   Eigen::Vector2d direction(double d) const;
   // Arc length of the point of the polyline nearest to p; negative for a point behind the
   // start (the first piece extended backwards), so that the distance to it stays lateral.
-  double project(const Eigen::Vector2d& p) const;
+  // Only the line up to arc length `up_to_s` is searched (the result is at most that).
+  double project(const Eigen::Vector2d& p,
+                 double up_to_s = std::numeric_limits<double>::infinity()) const;
   // Chaikin's corner cutting, `iterations` times (the end points stay): each corner of a
   // lane polyline becomes a gentle bend, so a vehicle following it does not swing its
   // heading at every vertex. Resampled to 10 points per piece, the lane graph's centerlines
@@ -68,6 +71,11 @@ struct BranchLine {
   // Index into the branch's segments of the one under arc length s (0 before the start),
   // -1 beyond the end of the line.
   int segment_at(double s) const;
+  // Where p projects onto the line up to the end of segment `piece` (the one the vehicle
+  // is on). A branch can come back over the same lane (a U-turn onto the opposite lane, a
+  // U-turn at its far end, back onto the vehicle's own lane), and a projection onto the
+  // whole line could pick that second pass, equally near, and start the path there.
+  double project_up_to(const Eigen::Vector2d& p, std::size_t piece) const;
 };
 BranchLine branch_line(const maps::LaneGraph& g, const Branch& b);
 

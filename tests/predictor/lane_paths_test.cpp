@@ -142,5 +142,54 @@ TEST(LanePaths, ACentreBehindItsLaneStartLiesOnThePiecesItCameFrom) {
   EXPECT_GT(gap({2}), 2.5);
 }
 
+// A dead-end loop: `own` east along y = 0 for 100 m, a U-turn onto `back` (west along
+// y = 6.4), a U-turn at its far end onto `again`, east along y = 0.05 (a return leg over the
+// vehicle's own lane, 5 cm to the left of it), which ends. Every piece 3.2 m wide.
+maps::LaneGraph dead_end_loop() {
+  std::vector<maps::LaneSegment> s(5);
+  const auto piece = [&](int id, const char* lane, std::vector<Vector2d> line) {
+    auto& p = s[static_cast<std::size_t>(id)];
+    p.id = id;
+    p.sumo_lane = lane;
+    p.centerline = std::move(line);
+    for (std::size_t i = 1; i < p.centerline.size(); ++i) {
+      p.length_m += (p.centerline[i] - p.centerline[i - 1]).norm();
+    }
+    p.width_m = 3.2;
+    p.speed_limit_mps = 13.9;
+    if (id > 0) {
+      p.predecessors = {id - 1};
+      s[static_cast<std::size_t>(id - 1)].successors = {id};
+    }
+  };
+  std::vector<Vector2d> east_turn, west_turn;
+  for (int i = 0; i <= 9; ++i) {
+    const double a = -M_PI / 2 + M_PI * i / 9.0;
+    east_turn.emplace_back(100.0 + 3.2 * std::cos(a), 3.2 + 3.2 * std::sin(a));
+    west_turn.emplace_back(-3.175 * std::cos(a), 3.225 - 3.175 * std::sin(a));
+  }
+  piece(0, "own_0", {Vector2d(0, 0), Vector2d(100, 0)});
+  piece(1, ":east_0", east_turn);
+  piece(2, "back_0", {Vector2d(100, 6.4), Vector2d(0, 6.4)});
+  piece(3, ":west_0", west_turn);
+  piece(4, "again_0", {Vector2d(0, 0.05), Vector2d(100, 0.05)});
+  return maps::LaneGraph(s, {}, false);
+}
+
+TEST(LanePaths, AVehicleProjectsOntoItsOwnPieceNotWhereTheBranchComesBackOverIt) {
+  const auto g = dead_end_loop();
+  const BranchLine bl = branch_line(g, Branch{{0, 1, 2, 3, 4}, 0.0, 1.0});
+  const Vector2d centre(40.0, 0.1);
+  // The whole line's nearest point is on the return leg, some 250 m on: a path from there
+  // has a few metres of lane left before it runs straight on past the dead end.
+  EXPECT_GT(bl.line.project(centre), 200.0);
+  const double s0 = bl.project_up_to(centre, 0);
+  EXPECT_NEAR(s0, 40.0, 0.5);
+  EXPECT_LT((bl.line.at(s0) - centre).norm(), 0.15);
+  // Past the end of the piece it stops there; the last piece searches the whole line.
+  EXPECT_NEAR(bl.project_up_to(Vector2d(150.0, 0.0), 0), bl.segment_start_m[1], 1e-9);
+  EXPECT_GT(bl.project_up_to(centre, 4), 200.0);
+}
+
 }  // namespace
 }  // namespace lgt::predictor::internal
