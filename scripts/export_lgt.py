@@ -609,8 +609,12 @@ class LgtModule(nn.Module):
         """raw [B, M, J, knots + 5] -> [B, M * J, H, 2] (lgt_model.cpp, decode_lane)."""
         bsz, m, j, n = raw.shape[0], raw.shape[1], raw.shape[2], self.decoder_knots
         h = self.horizon_steps
-        v = self.step_speeds(raw[:, :, :, 0:n], speed.view(bsz, 1, 1, 1))
-        s = torch.cumsum(v * self.step_s, -1)
+        free_v = self.step_speeds(raw[:, :, :, 0:n], speed.view(bsz, 1, 1, 1))
+        # path_info 19 = PathInfo::kEndM: progress stops where the lanes end at the network's
+        # edge, and the speed that drives the progress clock is the one that stops there
+        end_m = path_info[:, :, 19].clamp_min(0.0).view(bsz, m, 1, 1)
+        s = torch.minimum(torch.cumsum(free_v * self.step_s, -1), end_m)
+        v = (s - torch.cat([torch.zeros_like(s[:, :, :, 0:1]), s[:, :, :, 0:h - 1]], -1)) / self.step_s
         pos = paths[:, :, :, 0:2]
         ahead = torch.cat([pos[:, :, 1:], pos[:, :, -1:] * 2 - pos[:, :, -2:-1]], 2)
         behind = torch.cat([pos[:, :, 0:1] * 2 - pos[:, :, 1:2], pos[:, :, 0:-1]], 2)

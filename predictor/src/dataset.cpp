@@ -220,12 +220,14 @@ Sample decode_record(Reader& rd) {
                        std::to_string(rd.base + rd.pos) + ")");
     }
     rd.get_array(f.paths, std::size_t(f.num_paths) * f.path_points * kPathFeatures, "paths");
-    if (rd.version >= 6) {
+    if (rd.version >= 7) {
       rd.get_array(f.path_info, std::size_t(f.num_paths) * kPathInfo, "path info");
     } else {
-      // Version 5 has no traffic ahead (read as empty bins), version 4 no room either (read
-      // as no bound), version 3 neither the turn signals (read as off).
-      const int old_count = rd.version >= 5   ? PathInfo::kAheadFirst
+      // Version 6 has no path ends (read as lanes that go on), version 5 no traffic ahead
+      // either (read as empty bins), version 4 no room (read as no bound), version 3 neither
+      // the turn signals (read as off).
+      const int old_count = rd.version >= 6   ? PathInfo::kEndM
+                            : rd.version >= 5 ? PathInfo::kAheadFirst
                             : rd.version >= 4 ? PathInfo::kRoomLeft
                                               : PathInfo::kBlinkLeft;
       std::vector<float> old;
@@ -238,9 +240,12 @@ Sample decode_record(Reader& rd) {
           dst[PathInfo::kRoomLeft] = kUnboundedRoomM;
           dst[PathInfo::kRoomRight] = kUnboundedRoomM;
         }
-        for (int k = 0; k < kAheadBins; ++k) {
-          dst[PathInfo::kAheadFirst + 2 * k + 1] = kNoTrafficSpeedMps;
+        if (rd.version < 6) {
+          for (int k = 0; k < kAheadBins; ++k) {
+            dst[PathInfo::kAheadFirst + 2 * k + 1] = kNoTrafficSpeedMps;
+          }
         }
+        dst[PathInfo::kEndM] = kNoEndM;
       }
     }
   }

@@ -265,6 +265,7 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
   const double length = N * step;
   struct Bounds {
     double room_left_m, room_right_m;
+    double end_m = kNoEndM;  // where the lanes end with nothing to go on to
   };
   const Bounds unbounded{kUnboundedRoomM, kUnboundedRoomM};
   const auto add = [&](PathKind kind, const std::function<Eigen::Vector2d(double)>& at,
@@ -310,6 +311,7 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
     out.path_info.resize(out.path_info.size() + kAheadValues);
     traffic_ahead(out, out.num_paths, near,
                   out.path_info.data() + out.path_info.size() - kAheadValues);
+    out.path_info.push_back(static_cast<float>(std::min<double>(bounds.end_m, kNoEndM)));
     ++out.num_paths;
   };
   const auto seg = graph.size() > 0 && !v.lane_id.empty()
@@ -358,10 +360,11 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
           if (static_cast<std::size_t>(i) < lead) return 0.0f;  // the front has passed its light
           return signals == nullptr ? 0.0f : stop_level(*signals, b.segments[i]);
         };
+        bool merged_ends = false;
         const auto merged = internal::merged_line(
             graph, b, bl.line,
             std::max(s0, bl.line.length() - std::max(kMergeMinM, kMergeSeconds * v.speed_mps)),
-            length);
+            length, &merged_ends);
         const internal::Polyline& line = merged ? *merged : bl.line;
         Bounds bounds = unbounded;
         for (std::size_t i = lead; i < b.segments.size(); ++i) {  // not behind the front
@@ -375,6 +378,11 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
           };
           bounds.room_left_m = std::min(bounds.room_left_m, beside(lane.left));
           bounds.room_right_m = std::min(bounds.room_right_m, beside(lane.right));
+        }
+        // The edge of the network (or a dead end): the lanes end and no lane beside goes on,
+        // or the lanes a path merges into end so.
+        if (merged ? merged_ends : graph.segment(b.segments.back()).successors.empty()) {
+          bounds.end_m = std::max(0.0, line.length() - s0);
         }
         add(
             kind, [&](double d) { return line.at(s0 + d); },

@@ -216,7 +216,7 @@ std::optional<maps::SegmentId> lane_that_goes_on(const maps::LaneGraph& g, maps:
 }
 
 std::optional<Polyline> merged_line(const maps::LaneGraph& g, const Branch& b, const Polyline& line,
-                                    double from_s, double reach_m) {
+                                    double from_s, double reach_m, bool* ends) {
   if (b.segments.empty() || line.pts.size() < 2) return std::nullopt;
   const auto onto_id = lane_that_goes_on(g, b.segments.back());
   if (!onto_id) return std::nullopt;
@@ -225,6 +225,9 @@ std::optional<Polyline> merged_line(const maps::LaneGraph& g, const Branch& b, c
   if (onto_branches.empty()) return std::nullopt;
   const Polyline onto = branch_line(g, onto_branches.front()).line;
   if (onto.pts.size() < 2) return std::nullopt;
+  if (ends != nullptr) {
+    *ends = g.segment(onto_branches.front().segments.back()).successors.empty();
+  }
   const double end = line.length();
   const double start = std::clamp(from_s, 0.0, end);
   Polyline out;

@@ -93,8 +93,9 @@ inline bool lane_ends_beside_another(const maps::LaneGraph& g, maps::SegmentId l
 // `from_s`, then moved across along a cosine onto the neighbour's line (the neighbour and
 // its most probable successors, on for `reach_m` beyond the end) so that it is on it at
 // the end, then the neighbour's line on from there. None for any other branch (its line
-// stays as it is).
+// stays as it is). `ends` (out, may be null): whether the lanes it merges into end within
+// reach with nothing to go on to (the edge of the network), where the merged line ends.
 std::optional<Polyline> merged_line(const maps::LaneGraph& g, const Branch& b, const Polyline& line,
-                                    double from_s, double reach_m);
+                                    double from_s, double reach_m, bool* ends = nullptr);
 
 }  // namespace lgt::predictor::internal

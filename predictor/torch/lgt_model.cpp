@@ -326,8 +326,14 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
               "lane decoder: paths must be [B, M, N, ", kPathFeatures, "]");
   TORCH_CHECK(path_info.dim() == 3 && path_info.size(2) == kPathInfo,
               "lane decoder: path_info must be [B, M, ", kPathInfo, "]");
-  const auto v = step_speeds(raw.slice(-1, 0, n), speed.view({B, 1, 1, 1}), o);  // [B,M,J,H]
-  const auto s = torch::cumsum(v * kStepS, -1);
+  const auto free_v = step_speeds(raw.slice(-1, 0, n), speed.view({B, 1, 1, 1}), o);  // [B,M,J,H]
+  // Progress stops where the path's lanes end at the edge of the network
+  // (PathInfo::kEndM): a vehicle there leaves, it does not drive on straight off the road.
+  // The speed that drives the progress clock below is the one that stops there.
+  const auto end_m = path_info.select(-1, PathInfo::kEndM).clamp_min(0.0).view({B, M, 1, 1});
+  const auto s = torch::minimum(torch::cumsum(free_v * kStepS, -1), end_m);
+  const auto v = (s - torch::cat({torch::zeros_like(s.slice(-1, 0, 1)), s.slice(-1, 0, -1)}, -1)) /
+                 kStepS;
   const auto pos = paths.slice(-1, PathFeature::kX, PathFeature::kY + 1);  // [B,M,N,2]
   // Unit tangents per point (central differences), for the normal of the offset.
   const auto ahead = torch::cat({pos.slice(2, 1), pos.slice(2, -1) * 2 - pos.slice(2, -2, -1)}, 2);
@@ -463,7 +469,7 @@ torch::Tensor path_encoder_input(const LgtBatch& b, const LgtModelOptions& o) {
   }
   if (o.traffic_ahead) {
     const auto scale = torch::tensor({0.25, 1.0 / 15.0}, torch::kFloat).repeat({kAheadBins});
-    parts.push_back(b.path_info.slice(-1, PathInfo::kAheadFirst, PathInfo::kCount) * scale);
+    parts.push_back(b.path_info.slice(-1, PathInfo::kAheadFirst, PathInfo::kEndM) * scale);
   }
   return torch::cat(parts, -1);
 }

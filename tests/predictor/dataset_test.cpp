@@ -94,8 +94,8 @@ TEST_F(Shards, BrokenShardsGiveAClearInputError) {
   EXPECT_THROW(find_shards(path("nothing-here")), InputError);
 }
 
-// Shards of older versions: 5 (before the traffic ahead, path info 11 numbers per path)
-// reads with empty bins, 4 (before the room too, 9 numbers) also with no bound, 3 (before
+// Shards of older versions: 6 (before the path ends, path info 19 numbers per path) reads
+// with lanes that go on, 5 (before the traffic ahead, 11 numbers) also with empty bins, 4 (before the room too, 9 numbers) also with no bound, 3 (before
 // the turn signals too, 7 numbers) also with the signals off. Made from a current shard of one
 // record: path info ends the record, so an older record is the current one less the last numbers of
 // each path.
@@ -109,6 +109,7 @@ TEST_F(Shards, OlderShardsReadWithTheNewerPathInfoNeutral) {
     info[PathInfo::kRoomLeft] = 1.5f;
     info[PathInfo::kRoomRight] = 4.5f;
     for (int k = 0; k < 2 * kAheadBins; ++k) info[PathInfo::kAheadFirst + k] = 3.0f + k;
+    info[PathInfo::kEndM] = 42.0f;
   }
   write_shard(path("new.lgtds"), {sample}, FeatureOptions{}, "train");
   std::ifstream in(path("new.lgtds"), std::ios::binary);
@@ -149,7 +150,8 @@ TEST_F(Shards, OlderShardsReadWithTheNewerPathInfoNeutral) {
     std::ofstream(file, std::ios::binary) << out;
     return read_shard(file);
   };
-  for (const auto& [version, keep] : {std::pair<std::uint32_t, int>{5, PathInfo::kAheadFirst},
+  for (const auto& [version, keep] : {std::pair<std::uint32_t, int>{6, PathInfo::kEndM},
+                                      std::pair<std::uint32_t, int>{5, PathInfo::kAheadFirst},
                                       std::pair<std::uint32_t, int>{4, PathInfo::kRoomLeft},
                                       std::pair<std::uint32_t, int>{3, PathInfo::kBlinkLeft}}) {
     const auto out = older(version, keep);
@@ -161,9 +163,11 @@ TEST_F(Shards, OlderShardsReadWithTheNewerPathInfoNeutral) {
         if (version < 5 && (k == PathInfo::kRoomLeft || k == PathInfo::kRoomRight)) {
           want = kUnboundedRoomM;
         }
-        if (k >= PathInfo::kAheadFirst && (k - PathInfo::kAheadFirst) % 2 == 1) {
+        if (version < 6 && k >= PathInfo::kAheadFirst && k < PathInfo::kEndM &&
+            (k - PathInfo::kAheadFirst) % 2 == 1) {
           want = kNoTrafficSpeedMps;  // an empty bin: no vehicle, nobody slower
         }
+        if (k == PathInfo::kEndM) want = kNoEndM;  // lanes that go on
         EXPECT_EQ(out[0].features.path_info[m * kPathInfo + k], want)
             << "version " << version << " path " << m << " " << k;
       }

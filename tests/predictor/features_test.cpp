@@ -188,14 +188,18 @@ TEST(Features, CandidatePathsFollowTheLanesFromTheTarget) {
   EXPECT_NEAR(f.path(0, 5, PathFeature::kSpeedLimit), 13.89, 1e-3);
   EXPECT_NEAR(f.path(0, 16, PathFeature::kSpeedLimit), 8.0, 1e-3);  // x = 52
   EXPECT_NEAR(f.path(1, 10, PathFeature::kY), 2.9, 1e-3);
-  // Beyond the known lanes the paths go straight on.
+  // Beyond the known lanes the paths go straight on, and each carries where its lanes end
+  // with nothing to go on to: bc ends the network at x = 105, 85 m on.
   EXPECT_NEAR(f.path(0, 149, PathFeature::kX), 298.0, 0.5);
   EXPECT_NEAR(f.path(0, 149, PathFeature::kY), -0.3, 1e-3);
+  EXPECT_NEAR(f.path_info[PathInfo::kEndM], 85.0, 0.1);
+  EXPECT_NEAR(f.path_info[kPathInfo + PathInfo::kEndM], 85.0, 0.1);
   // Without a lane (an unknown id): one straight path along the heading.
   for (auto& v : sc.snap.vehicles) v.lane_id = v.id == "t" ? "nowhere_0" : v.lane_id;
   const auto lost = build_features(sc.snap, sc.history, g, "t");
   ASSERT_EQ(lost.num_paths, 1);
   EXPECT_EQ(lost.path_info[PathInfo::kKind], static_cast<float>(PathKind::kStraight));
+  EXPECT_EQ(lost.path_info[PathInfo::kEndM], kNoEndM);
   EXPECT_NEAR(lost.path(0, 3, PathFeature::kX), 6.0, 1e-4);
   EXPECT_NEAR(lost.path(0, 3, PathFeature::kY), 0.0, 1e-4);
   // And none when the options ask for none.
@@ -305,6 +309,10 @@ TEST(Features, APathPastTheEndOfALaneThatEndsReadsAsARedLightAndMerges) {
   // The lane that goes on runs into the network's edge: no stop there.
   for (int n = 0; n < f.path_points; ++n) EXPECT_EQ(f.path(1, n, PathFeature::kStop), 0.0f) << n;
   EXPECT_EQ(f.path_info[kPathInfo + PathInfo::kStop], 0.0f);
+  // Both paths end there, 85 m on (the merged one a little later: it moves across).
+  EXPECT_NEAR(f.path_info[kPathInfo + PathInfo::kEndM], 85.0, 0.1);
+  EXPECT_GT(f.path_info[PathInfo::kEndM], 85.0);
+  EXPECT_LT(f.path_info[PathInfo::kEndM], 85.5);
   // The own path merges into ab_1 / bc_1 (3.2 m to the left, 2.9 m in the target frame)
   // over the last 25 m before the end (2.5 s at 10 m/s): on ab_0 up to x = 25, on the lane
   // that goes on from x = 50, in between moving across, never backwards.
@@ -403,7 +411,7 @@ TEST(Features, TrafficAheadCountsTheWholeSnapshotPerStretchOfThePath) {
   ASSERT_EQ(f.num_paths, 2);
   const auto bins = [&](int m) {
     std::vector<float> out(f.path_info.begin() + m * kPathInfo + PathInfo::kAheadFirst,
-                           f.path_info.begin() + m * kPathInfo + PathInfo::kCount);
+                           f.path_info.begin() + m * kPathInfo + PathInfo::kEndM);
     return out;
   };
   const float none = kNoTrafficSpeedMps;

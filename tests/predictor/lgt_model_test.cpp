@@ -392,8 +392,8 @@ torch::Tensor one_path(double radius, double offset) {
   return p;
 }
 
-// One path's info [1, 1, kPathInfo]: its kind, the target's offset from it, no fork, and
-// the room on either side (no bound unless given).
+// One path's info [1, 1, kPathInfo]: its kind, the target's offset from it, no fork, the
+// room on either side (no bound unless given), lanes that go on.
 torch::Tensor lane_info(double kind, double offset, double room_left_m = kUnboundedRoomM,
                         double room_right_m = kUnboundedRoomM) {
   auto info = torch::zeros({1, 1, kPathInfo});
@@ -405,6 +405,7 @@ torch::Tensor lane_info(double kind, double offset, double room_left_m = kUnboun
   a[0][0][PathInfo::kLeaderM] = 300.0f;
   a[0][0][PathInfo::kRoomLeft] = static_cast<float>(room_left_m);
   a[0][0][PathInfo::kRoomRight] = static_cast<float>(room_right_m);
+  a[0][0][PathInfo::kEndM] = kNoEndM;
   return info;
 }
 
@@ -489,6 +490,41 @@ TEST(LgtDecoder, ZeroLaneOutputFollowsThePathAtTheCurrentSpeed) {
     EXPECT_NEAR(traj[0][0][i][0].item<double>(), 1.0 * (i + 1), 1e-3) << i;
     EXPECT_NEAR(traj[0][0][i][1].item<double>(), 0.0, 1e-5) << i;
   }
+}
+
+TEST(LgtDecoder, ModesStopWhereThePathsLanesEndAtTheEdgeOfTheNetwork) {
+  // At 10 m/s along +x, 2 m left of a path whose lanes end 25.5 m on: the modes stop at
+  // x = 25.5 (between two of the path's points), and the target's own offset, which fades
+  // with the distance driven there, stops fading too. With kNoEndM nothing changes.
+  LgtModelOptions o;
+  torch::manual_seed(3);
+  const auto raw = torch::randn({1, 1, 16, detail::decoder_outputs(o)});
+  auto ends = lane_info(0.0, 2.0);
+  ends[0][0][PathInfo::kEndM] = 25.5f;
+  const auto speed = torch::tensor({10.0f});
+  auto path = one_path(0.0, 2.0);
+  const auto stopped = detail::decode_lane(raw, path, ends, speed, o);
+  const auto free = detail::decode_lane(raw, path, lane_info(0.0, 2.0), speed, o);
+  const auto x = stopped.select(-1, 0), y = stopped.select(-1, 1);
+  EXPECT_LE(x.max().item<double>(), 25.5 + 1e-4);
+  EXPECT_GE((x.diff(1, -1)).min().item<double>(), -1e-6);
+  // Modes that reached the end by 5 s stand there: no sideways drift once they stop.
+  const auto reached = (x.select(-1, 49) > 25.5 - 1e-3);
+  ASSERT_GT(reached.sum().item<int64_t>(), 0) << "the test needs modes that reach the end";
+  const auto last_second = y.slice(-1, 49).amax(-1) - y.slice(-1, 49).amin(-1);
+  EXPECT_LE(last_second.masked_select(reached).max().item<double>(), 1e-5);
+  // Where the free modes had not reached the end yet, the two are the same.
+  const auto before = free.select(-1, 0) < 25.5 - 1e-3;
+  EXPECT_LE((stopped - free).norm(2, -1).masked_select(before).max().item<double>(), 1e-4);
+  EXPECT_GT(free.select(-1, 0).max().item<double>(), 40.0);  // without an end they go on
+  // A vehicle at the end stands.
+  ends[0][0][PathInfo::kEndM] = 0.0f;
+  EXPECT_LE((detail::decode_lane(raw, path, ends, speed, o) -
+             torch::tensor({0.0f, 0.0f}))
+                .abs()
+                .max()
+                .item<double>(),
+            1e-5);
 }
 
 TEST(LgtDecoder, EveryModeStartsAtTheTargetWhereverItsPathStarts) {

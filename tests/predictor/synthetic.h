@@ -93,12 +93,13 @@ inline Sample synthetic_sample(unsigned seed, int agents = 12, int cols = 8, int
       f.paths.push_back(0.f);  // no light
     }
     // No light, no leader (both distances are the path's length), no turn signal, room for
-    // a lane on either side, no traffic ahead.
+    // a lane on either side, no traffic ahead, lanes that go on.
     f.path_info.insert(f.path_info.end(), {float(static_cast<int>(kind)), offset, prior, 300.f, 0.f,
                                            300.f, 0.f, 0.f, 0.f, 4.5f, 4.5f});
     for (int k = 0; k < kAheadBins; ++k) {
       f.path_info.insert(f.path_info.end(), {0.f, kNoTrafficSpeedMps});
     }
+    f.path_info.push_back(kNoEndM);
     ++f.num_paths;
   };
   add_path(PathKind::kOwnLane, 0.f, 0.5f, false, 0.f);

@@ -99,13 +99,20 @@ static_assert(PathFeature::kCount == kPathFeatures);
 //                       (kNoTrafficSpeedMps when the bin is empty); bin 0's pair first.
 //                       It reaches past the scene's agents (50 m): a queue 150 m ahead
 //                       of a car at 30 m/s decides its next 6 s
+//  19 end_m             arc length to where the path's lanes end with nothing to go on to
+//                       (the edge of the network, a dead end; kNoEndM when they go on or
+//                       merge into a lane that does): the lane decoder's progress stops
+//                       there. No true future passes it, since a vehicle that leaves the
+//                       network within 6 s is no sample (not an input of the network)
 inline constexpr int kAheadBins = 4;
 inline constexpr double kAheadBinEndM[kAheadBins] = {40.0, 80.0, 160.0, 300.0};
 inline constexpr float kNoTrafficSpeedMps = 40.0f;
-inline constexpr int kPathInfo = 11 + 2 * kAheadBins;
+inline constexpr int kPathInfo = 12 + 2 * kAheadBins;
 inline constexpr double kRoomMarginM = 0.5;
 // room_left_m / room_right_m of shards written before they existed: no bound.
 inline constexpr float kUnboundedRoomM = 1e3f;
+// end_m of a path whose lanes go on (and of shards written before it existed).
+inline constexpr float kNoEndM = 1e3f;
 struct PathInfo {
   enum : int {
     kKind,
@@ -120,7 +127,8 @@ struct PathInfo {
     kRoomLeft,
     kRoomRight,
     kAheadFirst,  // kAheadFirst + 2 k: count in bin k; + 2 k + 1: its slowest speed
-    kCount = kAheadFirst + 2 * kAheadBins
+    kEndM = kAheadFirst + 2 * kAheadBins,
+    kCount
   };
 };
 static_assert(PathInfo::kCount == kPathInfo);
