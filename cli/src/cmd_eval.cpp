@@ -18,12 +18,15 @@ namespace fs = std::filesystem;
 struct EvalArgs {
   predictor::EvalOptions eval;
   std::string json_out;
+  std::string samples_out;
   bool quiet = false;
 };
 
 int run(EvalArgs a) {
   a.eval.progress = !a.quiet;
   prepare_output_file("--json", a.json_out);  // before minutes of evaluation
+  prepare_output_file("--samples-csv", a.samples_out);
+  a.eval.per_sample = !a.samples_out.empty();
   const predictor::EvalReport report = predictor::evaluate_open_loop(a.eval);
   predictor::print_eval_report(std::cout, report, a.eval.data.front());
   if (!a.json_out.empty()) {
@@ -35,6 +38,10 @@ int run(EvalArgs a) {
     j["manifest"]["every"] = a.eval.every;
     write_file_atomic(a.json_out, j.dump(2) + "\n");
     std::cout << "\nwrote " << a.json_out << "\n";
+  }
+  if (!a.samples_out.empty()) {
+    write_file_atomic(a.samples_out, predictor::samples_csv(report));
+    std::cout << (a.json_out.empty() ? "\n" : "") << "wrote " << a.samples_out << "\n";
   }
   return 0;
 }
@@ -59,6 +66,11 @@ void add(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--json", a->json_out, "also write the metrics as JSON (atomically)");
+  cmd->add_option("--samples-csv", a->samples_out,
+                  "also write one row per predictor and sample (scenario, vehicle, time, "
+                  "manoeuvre, its metrics, the best and the most probable mode's error along "
+                  "and across the truth, off-road modes; docs/formats.md), to find the "
+                  "samples a predictor misses");
   cmd->add_option("--max-samples", a->eval.max_samples,
                   "evaluate at most this many samples (0 = all)");
   cmd->add_option("--every", a->eval.every,

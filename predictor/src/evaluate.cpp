@@ -49,9 +49,59 @@ class Networks {
   std::map<std::string, Network> networks_;  // nodes stay put: checkers point at graphs
 };
 
+// A mode's final error against the truth's end, along the truth's direction over its last
+// metre (positive: the mode ends ahead, too fast) and across it (positive: to its left); in
+// the target frame at t0 when the truth moves less than a metre.
+std::pair<double, double> end_error(const std::vector<Eigen::Vector2d>& mode,
+                                    const std::vector<Eigen::Vector2d>& truth, double heading) {
+  const Eigen::Vector2d end = truth.back();
+  Eigen::Vector2d dir(std::cos(heading), std::sin(heading));
+  for (auto it = truth.rbegin(); it != truth.rend(); ++it) {
+    if ((end - *it).norm() >= 1.0) {
+      dir = (end - *it).normalized();
+      break;
+    }
+  }
+  const Eigen::Vector2d e = mode.back() - end;
+  return {e.dot(dir), dir.x() * e.y() - dir.y() * e.x()};
+}
+
+// One row of --samples-csv (kSampleCsvHeader).
+std::string sample_row(const std::string& predictor, const Sample& s,
+                       const std::vector<std::vector<Eigen::Vector2d>>& modes,
+                       const std::vector<double>& probabilities,
+                       const std::vector<Eigen::Vector2d>& truth, const sim::ForecastScore& sc,
+                       const sim::ForecastPlausibility& p) {
+  const auto ranked = sim::ranked_modes(probabilities, sim::kGradedModes);
+  int best_rank = -1;
+  for (std::size_t k = 0; k < ranked.size(); ++k) {
+    if (ranked[k] == sc.best_mode) best_rank = static_cast<int>(k) + 1;
+  }
+  const double heading = s.features.heading_rad;
+  const auto best = end_error(modes.at(static_cast<std::size_t>(sc.best_mode)), truth, heading);
+  const auto top = end_error(modes.at(static_cast<std::size_t>(ranked.front())), truth, heading);
+  int off = 0;
+  for (const auto& m : p.modes) off += m.off_road_checked && m.off_road ? 1 : 0;
+  const char* truth_off = !p.truth.off_road_checked ? "" : p.truth.off_road ? "1" : "0";
+  char num[64];
+  std::snprintf(num, sizeof(num), ",%g,%.1f,", s.meta.scale, s.meta.time_s);
+  std::string row = predictor + "," + s.meta.scenario + "," + std::to_string(s.meta.seed) + num +
+                    s.meta.vehicle_id + "," + sim::to_string(s.meta.cls) + "," + maneuver_of(s);
+  std::snprintf(num, sizeof(num), ",%.3f,", s.meta.speed_mps);
+  row += num + s.meta.lane_id + ",";
+  char buf[256];
+  std::snprintf(buf, sizeof(buf),
+                "%zu,%.4f,%.4f,%.4f,%d,%.4f,%.4f,%d,%.4f,%d,%.3f,%.3f,%.3f,%.3f,%d,%s\n",
+                ranked.size(), sc.min_ade6, sc.min_fde6, sc.brier_min_fde6, sc.miss6 ? 1 : 0,
+                sc.min_ade1, sc.min_fde1, sc.miss1 ? 1 : 0, sc.p_best, best_rank, best.first,
+                best.second, top.first, top.second, off, truth_off);
+  return row + buf;
+}
+
 // Grades one forecast of a sample: AV2 metrics, plausibility from the sample's t0 position
 // (off-road when the checker has the lane graph), calibration.
-void add(EvalScores& r, const Sample& s, const std::vector<std::vector<Eigen::Vector2d>>& modes,
+void add(EvalScores& r, const std::string& predictor, bool per_sample, const Sample& s,
+         const std::vector<std::vector<Eigen::Vector2d>>& modes,
          const std::vector<double>& probabilities, const std::vector<Eigen::Vector2d>& truth,
          const sim::PlausibilityChecker& checker) {
   const sim::ForecastScore sc = sim::score_forecast(modes, probabilities, truth);
@@ -64,12 +114,13 @@ void add(EvalScores& r, const Sample& s, const std::vector<std::vector<Eigen::Ve
   r.plausibility.add(p);
   r.plausibility_by_scenario[s.meta.scenario].add(p);
   r.calibration.add(probabilities, sc.best_mode);
+  if (per_sample) r.sample_rows.push_back(sample_row(predictor, s, modes, probabilities, truth, sc, p));
 }
 
 // Forecasts every sample from its own prebuilt features in batches of 256 (the LGT network,
 // a TorchScript module) and grades them; `label` names the predictor in the progress line.
 template <typename Forecaster>
-void grade_batched(EvalScores& r, Forecaster& fc, const std::string& label,
+void grade_batched(EvalScores& r, Forecaster& fc, const std::string& label, bool per_sample,
                    const std::vector<Sample>& samples, Networks& networks,
                    core::Progress& progress) {
   constexpr std::size_t kBatch = 256;
@@ -80,7 +131,7 @@ void grade_batched(EvalScores& r, Forecaster& fc, const std::string& label,
     const auto out = fc.forecast(scenes);
     for (std::size_t i = start; i < end; ++i) {
       const auto& f = out[i - start];
-      add(r, samples[i], f.modes, f.probabilities, truth_world(samples[i]),
+      add(r, label, per_sample, samples[i], f.modes, f.probabilities, truth_world(samples[i]),
           *networks.find(samples[i].meta.net_file, false).checker);
     }
     progress.update(double(end) / samples.size(), label + " " + std::to_string(end) + " samples");
@@ -94,19 +145,20 @@ void grade_lgt(EvalScores& r, const std::vector<Sample>& samples, const EvalOpti
   po.mode_nms_m = o.mode_nms_m;
   po.mode_path_min_p = o.mode_path_min_p;
   LgtForecaster fc(model, po);
-  grade_batched(r, fc, "lgt", samples, networks, progress);
+  grade_batched(r, fc, "lgt", o.per_sample, samples, networks, progress);
 }
 
 // A TorchScript module (-p torchscript:FILE) gets each sample's own features, as LGT does.
 void grade_torchscript(EvalScores& r, const std::string& name, const std::vector<Sample>& samples,
                        const EvalOptions& o, Networks& networks, core::Progress& progress) {
   TorchScriptForecaster fc(name.substr(name.find(':') + 1), o.threads);
-  grade_batched(r, fc, "torchscript", samples, networks, progress);
+  grade_batched(r, fc, name, o.per_sample, samples, networks, progress);
 }
 
 // A baseline sees the scene rebuilt from the sample and the scenario's lane graph.
-void grade_baseline(EvalScores& r, const std::string& name, const std::vector<Sample>& samples,
-                    Networks& networks, core::Progress& progress) {
+void grade_baseline(EvalScores& r, const std::string& name, bool per_sample,
+                    const std::vector<Sample>& samples, Networks& networks,
+                    core::Progress& progress) {
   std::unique_ptr<Predictor> p;
   if (name == "cv") {
     p = make_constant_velocity();
@@ -126,7 +178,8 @@ void grade_baseline(EvalScores& r, const std::string& name, const std::vector<Sa
     req.graph = &*net.graph;
     req.targets = {s.meta.vehicle_id};
     const auto out = p->predict(req);
-    add(r, s, out.at(0).modes, out.at(0).probabilities, scene.truth_world, *net.checker);
+    add(r, name, per_sample, s, out.at(0).modes, out.at(0).probabilities, scene.truth_world,
+        *net.checker);
     if (i % 500 == 0) {
       progress.update(double(i) / samples.size(), name + " " + std::to_string(i) + " samples");
     }
@@ -210,12 +263,20 @@ EvalReport evaluate_open_loop(const EvalOptions& o) {
       if (!fs::is_regular_file(path)) throw InputError(path + ": TorchScript module not found");
       grade_torchscript(r, name, samples, o, networks, progress);
     } else {
-      grade_baseline(r, name, samples, networks, progress);
+      grade_baseline(r, name, o.per_sample, samples, networks, progress);
     }
     progress.done();
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   return report;
+}
+
+std::string samples_csv(const EvalReport& report) {
+  std::string out = std::string(kSampleCsvHeader) + "\n";
+  for (const auto& name : report.predictors) {
+    for (const auto& row : report.scores.at(name).sample_rows) out += row;
+  }
+  return out;
 }
 
 nlohmann::json to_json(const EvalReport& report) {

@@ -4,7 +4,8 @@ exported here from Python (Debian's python3-torch; exit 77 = skipped without it)
 
 1. A scripted constant-velocity module reproduces the built-in cv baseline's metrics (to
    float32 rounding).
-2. `lgt eval -p torchscript:FILE` grades it on shards like the built-in cv.
+2. `lgt eval -p torchscript:FILE` grades it on shards like the built-in cv; its
+   `--samples-csv` has a row per predictor and sample whose means are the metrics.
 3. A traced three-mode module (0.8x, 1x, 1.2x the speed) is graded with its modes: its
    minFDE6 is at most cv's (one of its modes is cv's), its minFDE1 is cv's (the 1x mode has
    the highest score).
@@ -105,15 +106,32 @@ data = os.path.join(out, "data")
 subprocess.run([lgt, "collect", cfg, "--end", "45", "-q", "-o", data, "--test", ""], check=True,
                stdout=subprocess.DEVNULL)
 ev = os.path.join(out, "eval.json")
+rows_csv = os.path.join(out, "samples.csv")
 p = subprocess.run([lgt, "eval", os.path.join(data, "train"), "-q", "--json", ev, "-p",
-                    "cv,torchscript:" + os.path.join(out, "cv.pt")], capture_output=True,
-                   text=True, timeout=300)
+                    "cv,torchscript:" + os.path.join(out, "cv.pt"), "--samples-csv", rows_csv],
+                   capture_output=True, text=True, timeout=300)
 assert p.returncode == 0, p.stderr[-2000:]
 with open(ev) as f:
     preds = json.load(f)["predictors"]
 a, b = preds["cv"]["overall"], preds["torchscript:" + os.path.join(out, "cv.pt")]["overall"]
 assert a["count"] == b["count"] > 0 and abs(a["min_fde6"] - b["min_fde6"]) < 1e-5, (a, b)
 print("ok: lgt eval -p torchscript:cv.pt = cv on %d samples" % a["count"])
+import csv
+with open(rows_csv) as f:
+    rows = list(csv.DictReader(f))
+assert len(rows) == 2 * a["count"], (len(rows), a["count"])
+for name, summary in preds.items():
+    mine = [r for r in rows if r["predictor"] == name]
+    assert len(mine) == a["count"], (name, len(mine))
+    mean = lambda k: sum(float(r[k]) for r in mine) / len(mine)
+    for key, col in (("min_fde6", "min_fde6"), ("mr6", "miss6"), ("min_fde1", "min_fde1")):
+        assert abs(mean(col) - summary["overall"][key]) < 1e-3, (name, key, mean(col), summary)
+    assert all(r["modes"] == "1" and r["best_rank"] == "1" for r in mine)  # one mode
+    # The best mode's end error, along and across the truth, is its minFDE.
+    for r in mine[:50]:
+        e = (float(r["best_along_m"]) ** 2 + float(r["best_across_m"]) ** 2) ** 0.5
+        assert abs(e - float(r["min_fde6"])) < 2e-3, r
+print("ok: --samples-csv: %d rows, their means are the metrics" % len(rows))
 
 # lgt suite: the module beside the built-in cv, named after its file.
 with open(os.path.join(out, "suite.json"), "w") as f:

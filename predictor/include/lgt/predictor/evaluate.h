@@ -27,6 +27,7 @@ struct EvalOptions {
   double mode_nms_m = -1.0;             // < 0: the checkpoint's
   double mode_path_min_p = -1.0;        // < 0: the checkpoint's
   bool progress = true;                 // a progress line on stderr
+  bool per_sample = false;              // keep a row per sample (EvalScores::sample_rows)
 };
 
 // What one predictor scored.
@@ -37,7 +38,15 @@ struct EvalScores {
   std::map<std::string, sim::RunPlausibility> plausibility_by_scenario;
   sim::CalibrationAccumulator calibration;
   double seconds = 0.0;
+  // With EvalOptions::per_sample: one CSV row per sample (kSampleCsvHeader's columns).
+  std::vector<std::string> sample_rows;
 };
+
+// The columns of `lgt eval --samples-csv` (docs/formats.md, "Per-sample evaluation").
+inline constexpr const char* kSampleCsvHeader =
+    "predictor,scenario,seed,scale,time_s,vehicle_id,class,maneuver,speed_mps,lane_id,modes,"
+    "min_ade6,min_fde6,brier_min_fde6,miss6,min_ade1,min_fde1,miss1,p_best,best_rank,"
+    "best_along_m,best_across_m,top_along_m,top_across_m,modes_off_road,truth_off_road";
 
 struct EvalReport {
   std::size_t samples = 0;
@@ -59,6 +68,8 @@ EvalReport evaluate_open_loop(const EvalOptions& options);
 // {"predictors": {name: {"overall", "by_scenario", "by_class", "by_maneuver",
 // "plausibility", "plausibility_by_scenario", "calibration", "seconds"}}} (docs/formats.md).
 nlohmann::json to_json(const EvalReport& report);
+// Every predictor's sample rows under kSampleCsvHeader, in the order of report.predictors.
+std::string samples_csv(const EvalReport& report);
 // The tables `lgt eval` prints: Table I columns, by scenario, by manoeuvre, plausibility,
 // calibration. `data` names where the samples came from.
 void print_eval_report(std::ostream& os, const EvalReport& report, const std::string& data);
