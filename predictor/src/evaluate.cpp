@@ -109,8 +109,9 @@ void add(EvalScores& r, const std::string& predictor, bool per_sample, const Sam
   r.by_scenario[s.meta.scenario].add(sc);
   r.by_class[sim::to_string(s.meta.cls)].add(sc);
   r.by_maneuver[maneuver_of(s)].add(sc);
-  const auto p =
-      sim::check_forecast(checker, s.features.origin_m, modes, probabilities, truth, s.meta.cls);
+  const auto p = sim::check_forecast(checker, s.features.origin_m, modes, probabilities, truth,
+                                     s.meta.cls,
+                                     sim::VehicleBody{s.meta.length_m, s.features.heading_rad});
   r.plausibility.add(p);
   r.plausibility_by_scenario[s.meta.scenario].add(p);
   r.calibration.add(probabilities, sc.best_mode);

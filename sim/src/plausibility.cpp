@@ -141,7 +141,8 @@ bool PlausibilityChecker::on_road(const Vector2d& p, maps::SegmentId* hint,
 
 TrajectoryPlausibility PlausibilityChecker::check(const std::optional<Vector2d>& origin,
                                                   const std::vector<Vector2d>& points,
-                                                  AgentClass cls) const {
+                                                  AgentClass cls,
+                                                  const std::optional<VehicleBody>& body) const {
   if (points.empty()) throw InputError("plausibility: a trajectory without points");
   std::vector<Vector2d> pts;
   pts.reserve(points.size() + 1);
@@ -163,25 +164,50 @@ TrajectoryPlausibility PlausibilityChecker::check(const std::optional<Vector2d>&
     maps::SegmentId hint = -1;
     Vector2d anchor = Vector2d::Zero();
     double margin = -1.0;
-    // From off the road at p0 (a long vehicle's centre in a sharp turn): the points before
-    // the first one back on are skipped, at most off_road_return_steps of them.
+    // A vehicle with a body: its heading at each point, the last 0.1 s displacement at
+    // least min_step_m long (at p0, or while slower, the heading before it).
+    const double half = body && body->length_m > 0.0 ? 0.5 * body->length_m : 0.0;
+    std::vector<Vector2d> heading;
+    Vector2d h0 = Vector2d::Zero();
+    if (half > 0.0) {
+      h0 = Vector2d(std::cos(body->heading_rad), std::sin(body->heading_rad));
+      Vector2d h = h0;
+      heading.reserve(points.size());
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        const Vector2d& from = k > 0 ? points[k - 1] : origin ? *origin : points[k];
+        const Vector2d d = points[k] - from;
+        if (d.norm() >= limits_.min_step_m) h = d.normalized();
+        heading.push_back(h);
+      }
+    }
+    // SUMO puts a long vehicle's centre on the chord between its front and its back, both
+    // on its lanes: in a sharp turn outside them. Such a centre is on the road when both
+    // ends of the box along its heading are.
+    const auto spans_road = [&](const Vector2d& p, const Vector2d& h) {
+      return half > 0.0 && on_road(p + half * h) && on_road(p - half * h);
+    };
+    // From a centre off the road at p0 (a long vehicle's in a sharp turn): the points before
+    // the first one whose centre is back on are skipped, at most off_road_return_steps of
+    // them. Not back in time: every point counts, and one whose box spans no road is off.
     std::size_t first = 0;
     if (origin && !on_road(*origin)) {
       const auto lead = static_cast<std::size_t>(limits_.off_road_return_steps);
-      while (first < points.size() && first <= lead && !on_road(points[first], &hint, &margin)) {
-        ++first;
+      while (first < points.size() && first <= lead && !on_road(points[first])) ++first;
+      if (first > lead || first == points.size()) {
+        first = 0;
+        if (half == 0.0) t.off_road = true;
       }
-      if (first > lead || first == points.size()) t.off_road = true;  // not back in time
-      margin = -1.0;  // the point back on is checked again below, as the anchor
     }
     for (std::size_t k = first; k < points.size() && !t.off_road; ++k) {
       const Vector2d& p = points[k];
       if (margin >= 0.0 && (p - anchor).norm() <= margin) continue;
-      if (!on_road(p, &hint, &margin)) {
-        t.off_road = true;
-        break;
+      if (on_road(p, &hint, &margin)) {
+        anchor = p;
+        continue;
       }
-      anchor = p;
+      margin = -1.0;  // no corridor around p to skip the next points by
+      if (spans_road(p, half > 0.0 ? heading[k] : h0)) continue;
+      t.off_road = true;
     }
   }
   return t;
@@ -191,16 +217,17 @@ ForecastPlausibility check_forecast(const PlausibilityChecker& checker,
                                     const std::optional<Vector2d>& origin,
                                     const std::vector<std::vector<Vector2d>>& modes,
                                     const std::vector<double>& probabilities,
-                                    const std::vector<Vector2d>& truth, AgentClass cls) {
+                                    const std::vector<Vector2d>& truth, AgentClass cls,
+                                    const std::optional<VehicleBody>& body) {
   if (modes.empty() || modes.size() != probabilities.size()) {
     throw InputError("plausibility: " + std::to_string(modes.size()) + " modes but " +
                      std::to_string(probabilities.size()) + " probabilities");
   }
   ForecastPlausibility f;
   for (const int k : ranked_modes(probabilities, kGradedModes)) {
-    f.modes.push_back(checker.check(origin, modes[k], cls));
+    f.modes.push_back(checker.check(origin, modes[k], cls, body));
   }
-  f.truth = checker.check(origin, truth, cls);
+  f.truth = checker.check(origin, truth, cls, body);
   return f;
 }
 

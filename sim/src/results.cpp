@@ -52,27 +52,41 @@ std::string t0_text_of(const std::string& scenario_id) {
 
 using ForecastKey = std::pair<std::string, std::string>;  // scenario_id, track_id
 
-// The t0 position of each wanted forecast, from tracks.csv rows (time_s, track_id, x, y).
-std::map<ForecastKey, Eigen::Vector2d> read_origins(const std::string& tracks_csv,
-                                                    const std::vector<ForecastKey>& wanted) {
+// The vehicle of a forecast at t0, from its tracks.csv row.
+struct Origin {
+  Eigen::Vector2d position;
+  std::optional<VehicleBody> body;  // length and heading, for the off-road check of its centre
+};
+
+// The t0 state of each wanted forecast, from tracks.csv rows (time_s, track_id, class, x, y,
+// and when the file has them, as lgt writes it, heading_rad and length_m).
+std::map<ForecastKey, Origin> read_origins(const std::string& tracks_csv,
+                                           const std::vector<ForecastKey>& wanted) {
   std::map<std::pair<std::string, std::string>, std::vector<std::string>> by_time;  // t0, id
   for (const auto& key : wanted) by_time[{t0_text_of(key.first), key.second}].push_back(key.first);
-  // Only the positions are needed: time_s,track_id,class,x,y and anything after them.
+  // time_s,track_id,class,x,y and anything after them.
   const auto& all = core::tracks_columns();
   core::CsvReader in(tracks_csv, {all.begin(), all.begin() + 5}, core::CsvReader::Header::kPrefix,
                      "cannot open tracks file");
-  std::map<ForecastKey, Eigen::Vector2d> out;
+  const bool with_body = in.header_size() >= 7;  // heading_rad, length_m
+  std::map<ForecastKey, Origin> out;
   while (in.next()) {
     const auto& cols = in.fields();
-    if (cols.size() < 5) {
-      throw InputError(in.where() + ": expected time_s,track_id,class,x,y,..., found " +
-                       std::to_string(cols.size()) + " columns");
+    if (cols.size() < (with_body ? 7u : 5u)) {
+      throw InputError(in.where() + ": expected " +
+                       (with_body ? "time_s,track_id,class,x,y,heading_rad,length_m,..."
+                                  : "time_s,track_id,class,x,y,...") +
+                       ", found " + std::to_string(cols.size()) + " columns");
     }
     const auto it = by_time.find({std::string(cols[0]), std::string(cols[1])});
     if (it == by_time.end()) continue;
     const std::string where = in.where();
-    const Eigen::Vector2d p(parse_coordinate(cols[3], where), parse_coordinate(cols[4], where));
-    for (const auto& scenario_id : it->second) out[{scenario_id, std::string(cols[1])}] = p;
+    Origin o{{parse_coordinate(cols[3], where), parse_coordinate(cols[4], where)}, std::nullopt};
+    if (with_body) {
+      o.body = VehicleBody{parse_coordinate(cols[6], where), parse_coordinate(cols[5], where)};
+      if (o.body->length_m < 0.0) throw InputError(where + ": negative length_m");
+    }
+    for (const auto& scenario_id : it->second) out[{scenario_id, std::string(cols[1])}] = o;
   }
   for (const auto& key : wanted) {
     if (out.count(key) == 0) {
@@ -338,7 +352,7 @@ ExternalScoreResult score_files(const std::string& forecasts_csv, const std::str
     }
   }
 
-  std::map<ForecastKey, Eigen::Vector2d> origins;
+  std::map<ForecastKey, Origin> origins;
   if (!options.tracks_csv.empty()) {
     std::vector<ForecastKey> wanted;
     for (const auto& [key, f] : forecasts) {
@@ -370,8 +384,13 @@ ExternalScoreResult score_files(const std::string& forecasts_csv, const std::str
                        key.first + " track " + key.second + ": " + e.what());
     }
     g.truth = it->second.pts;
-    if (!origins.empty()) g.origin_m = origins.at(key);
-    g.plausibility = check_forecast(checker, g.origin_m, f.modes, f.probabilities, g.truth, g.cls);
+    std::optional<VehicleBody> body;
+    if (!origins.empty()) {
+      g.origin_m = origins.at(key).position;
+      body = origins.at(key).body;
+    }
+    g.plausibility =
+        check_forecast(checker, g.origin_m, f.modes, f.probabilities, g.truth, g.cls, body);
     g.forecast = std::move(f);
     r.metrics.add(g);
     r.graded.push_back(std::move(g));

@@ -125,7 +125,7 @@ void Scorer::submit(Forecast forecast, const VehicleState& vehicle) {
     track.first_step = t0;
     track.append(t0, vehicle);
   }
-  track.pending.push_back({std::move(forecast), vehicle.cls, t0});
+  track.pending.push_back({std::move(forecast), vehicle.cls, t0, vehicle.length_m});
   ++pending_count_;
 }
 
@@ -172,7 +172,7 @@ GradedForecast Scorer::grade(const Track& track, Pending&& p) const {
   g.score = score_forecast(p.forecast.modes, p.forecast.probabilities, g.truth);
   g.origin_m = start.center_m;
   g.plausibility = check_forecast(checker_, g.origin_m, p.forecast.modes, p.forecast.probabilities,
-                                  g.truth, g.cls);
+                                  g.truth, g.cls, VehicleBody{p.length_m, start.heading_rad});
   g.forecast = std::move(p.forecast);
   return g;
 }

@@ -245,6 +245,52 @@ TEST(Plausibility, ATrajectoryFromOffTheRoadCountsFromItsReturn) {
   EXPECT_FALSE(off_road(beside, {Vector2d(1.0, 3.0), Vector2d(2.0, 0.0)}, checker));
 }
 
+// SUMO puts a vehicle's centre on the chord between its front and its back, both on its
+// lanes. A 12 m truck on a ring lane of radius 9 m (3.2 m wide): its centre runs on a circle
+// of sqrt(9^2 - 6^2) = 6.7 m, 2.3 m inside the centerline, beyond the 1.6 + 0.5 m a centre
+// may be off it. Its box ends along its heading are on the ring: on the road when the body
+// is known. A car whose centre leaves the road straight on has its front off it too.
+TEST(Plausibility, ALongVehiclesCentreOnTheChordOfATurnIsOnTheRoad) {
+  maps::LaneSegment ring;
+  ring.id = 0;
+  ring.sumo_lane = "ring_0";
+  ring.width_m = 3.2;
+  constexpr double R = 9.0;
+  for (int i = 0; i <= 72; ++i) {
+    const double a = 2.0 * M_PI * i / 72.0;
+    ring.centerline.push_back({R * std::cos(a), R * std::sin(a)});
+  }
+  ring.length_m = 2.0 * M_PI * R;
+  const maps::LaneGraph graph({ring}, {}, false);
+  const PlausibilityChecker checker({}, &graph);
+  const double r = std::sqrt(R * R - 36.0);
+  const auto on_circle = [](double radius) {  // counter-clockwise at 3 m/s from angle 0
+    return [radius](double t) {
+      const double a = 3.0 * t / radius;
+      return Vector2d(radius * std::cos(a), radius * std::sin(a));
+    };
+  };
+  const auto on_chord = on_circle(r);
+  const Path truck = sampled(on_chord);
+  const Vector2d p0 = on_chord(0.0);
+  ASSERT_FALSE(checker.on_road(p0));
+  const VehicleBody body{12.0, M_PI / 2};  // heading along the chord: +y at angle 0
+  EXPECT_FALSE(checker.check(p0, truck, AgentClass::kTruck, body).off_road);
+  EXPECT_TRUE(checker.check(p0, truck, AgentClass::kTruck).off_road);  // the centre alone
+  // A 5 m car on a circle of 6 m: its box ends 9 - sqrt(6^2 + 2.5^2) = 2.5 m inside the
+  // ring, off the road (on the truck's circle they would be 1.84 m inside, on it).
+  EXPECT_TRUE(checker
+                  .check(Vector2d(6.0, 0.0), sampled(on_circle(6.0)), AgentClass::kCar,
+                         VehicleBody{5.0, M_PI / 2})
+                  .off_road);
+  EXPECT_FALSE(checker.check(p0, truck, AgentClass::kCar, VehicleBody{5.0, M_PI / 2}).off_road);
+  // Straight on from the ring's rightmost point, along +y: its front leaves with it.
+  const Path straight_off = sampled([&](double t) { return Vector2d(R, 5.0 * t); });
+  EXPECT_TRUE(checker.check(Vector2d(R, 0.0), straight_off, AgentClass::kCar,
+                            VehicleBody{5.0, M_PI / 2})
+                  .off_road);
+}
+
 // A junction's outline is ground vehicles drive over between lanes: a long vehicle's centre
 // in a turn, or a net without internal lanes, whose vehicles cross on no lane at all. The
 // lane ends at x = 250; a square junction outline from x = 250 to 270 beyond it.

@@ -13,7 +13,10 @@
 //   / s (v = s / (j 0.1 s)) above its max_lateral_accel_mps2.
 // - off_road: some point p_1..p_60 is farther from every lane centerline of the lane graph
 //   than half that lane's width plus off_road_tolerance_m, and farther than that outside
-//   every junction outline (LaneGraph::in_junction_area). When p0 itself is off the road
+//   every junction outline (LaneGraph::in_junction_area); for a vehicle whose body is known
+//   (VehicleBody), a point whose two box ends along its heading are both on the road is on
+//   it (SUMO puts a long vehicle's centre on the chord between its front and back, both on
+//   its lanes: in a sharp turn outside them). When p0 itself is off the road
 //   (SUMO puts a long vehicle's centre half a length behind its front along the heading,
 //   outside the lanes in a sharp turn), the points before the first one back on do not
 //   count, if at most off_road_return_steps of them come before it; leaving again later
@@ -59,6 +62,13 @@ struct PlausibilityLimits {
   std::array<ClassLimits, kNumAgentClasses> classes = default_class_limits();
 };
 
+// The vehicle a trajectory is of, for the off-road check of its centre: its length and its
+// heading at p0 (as VehicleState::heading_rad: 0 = +x, counter-clockwise).
+struct VehicleBody {
+  double length_m = 0.0;
+  double heading_rad = 0.0;
+};
+
 // One trajectory's verdict (see the top of this file).
 struct TrajectoryPlausibility {
   bool accel_10hz = false, accel_2hz = false, yaw = false, off_road = false;
@@ -77,7 +87,8 @@ class PlausibilityChecker {
   // points: the 60 points after p0 (any count >= 1 works). Throws lgt::InputError on a
   // non-finite point.
   TrajectoryPlausibility check(const std::optional<Eigen::Vector2d>& origin,
-                               const std::vector<Eigen::Vector2d>& points, AgentClass cls) const;
+                               const std::vector<Eigen::Vector2d>& points, AgentClass cls,
+                               const std::optional<VehicleBody>& body = std::nullopt) const;
   // True when p is within half a lane width plus the tolerance of some lane of the graph.
   // `hint` (in/out, may be null) is the lane found for the previous point of a trajectory:
   // it is tried first. `margin_m` (out, may be null): how far inside that lane's corridor
@@ -104,7 +115,8 @@ ForecastPlausibility check_forecast(const PlausibilityChecker& checker,
                                     const std::optional<Eigen::Vector2d>& origin,
                                     const std::vector<std::vector<Eigen::Vector2d>>& modes,
                                     const std::vector<double>& probabilities,
-                                    const std::vector<Eigen::Vector2d>& truth, AgentClass cls);
+                                    const std::vector<Eigen::Vector2d>& truth, AgentClass cls,
+                                    const std::optional<VehicleBody>& body = std::nullopt);
 
 // Shares over the trajectories added (fractions in [0, 1]); off_road over those checked
 // against a lane graph (nullopt when none was); wiggle mean and median over the

@@ -101,6 +101,7 @@ class Scorer {
     Forecast forecast;
     AgentClass cls;
     std::int64_t t0_step;
+    double length_m;  // the vehicle's, for the off-road check of its centre
   };
   struct Track {
     std::vector<TrackPoint> points;  // points[i] is the state at step first_step + i
