@@ -54,7 +54,7 @@ class Networks {
 // the target frame at t0 when the truth moves less than a metre.
 std::pair<double, double> end_error(const std::vector<Eigen::Vector2d>& mode,
                                     const std::vector<Eigen::Vector2d>& truth, double heading) {
-  const Eigen::Vector2d end = truth.back();
+  const Eigen::Vector2d& end = truth.back();
   Eigen::Vector2d dir(std::cos(heading), std::sin(heading));
   for (auto it = truth.rbegin(); it != truth.rend(); ++it) {
     if ((end - *it).norm() >= 1.0) {
@@ -109,13 +109,15 @@ void add(EvalScores& r, const std::string& predictor, bool per_sample, const Sam
   r.by_scenario[s.meta.scenario].add(sc);
   r.by_class[sim::to_string(s.meta.cls)].add(sc);
   r.by_maneuver[maneuver_of(s)].add(sc);
-  const auto p = sim::check_forecast(checker, s.features.origin_m, modes, probabilities, truth,
-                                     s.meta.cls,
-                                     sim::VehicleBody{s.meta.length_m, s.features.heading_rad});
+  const auto p =
+      sim::check_forecast(checker, s.features.origin_m, modes, probabilities, truth, s.meta.cls,
+                          sim::VehicleBody{s.meta.length_m, s.features.heading_rad});
   r.plausibility.add(p);
   r.plausibility_by_scenario[s.meta.scenario].add(p);
   r.calibration.add(probabilities, sc.best_mode);
-  if (per_sample) r.sample_rows.push_back(sample_row(predictor, s, modes, probabilities, truth, sc, p));
+  if (per_sample) {
+    r.sample_rows.push_back(sample_row(predictor, s, modes, probabilities, truth, sc, p));
+  }
 }
 
 // Forecasts every sample from its own prebuilt features in batches of 256 (the LGT network,

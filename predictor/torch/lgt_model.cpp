@@ -332,8 +332,8 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
   // The speed that drives the progress clock below is the one that stops there.
   const auto end_m = path_info.select(-1, PathInfo::kEndM).clamp_min(0.0).view({B, M, 1, 1});
   const auto s = torch::minimum(torch::cumsum(free_v * kStepS, -1), end_m);
-  const auto v = (s - torch::cat({torch::zeros_like(s.slice(-1, 0, 1)), s.slice(-1, 0, -1)}, -1)) /
-                 kStepS;
+  const auto v =
+      (s - torch::cat({torch::zeros_like(s.slice(-1, 0, 1)), s.slice(-1, 0, -1)}, -1)) / kStepS;
   const auto pos = paths.slice(-1, PathFeature::kX, PathFeature::kY + 1);  // [B,M,N,2]
   // Unit tangents per point (central differences), for the normal of the offset.
   const auto ahead = torch::cat({pos.slice(2, 1), pos.slice(2, -1) * 2 - pos.slice(2, -2, -1)}, 2);

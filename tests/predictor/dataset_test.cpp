@@ -95,10 +95,10 @@ TEST_F(Shards, BrokenShardsGiveAClearInputError) {
 }
 
 // Shards of older versions: 6 (before the path ends, path info 19 numbers per path) reads
-// with lanes that go on, 5 (before the traffic ahead, 11 numbers) also with empty bins, 4 (before the room too, 9 numbers) also with no bound, 3 (before
-// the turn signals too, 7 numbers) also with the signals off. Made from a current shard of one
-// record: path info ends the record, so an older record is the current one less the last numbers of
-// each path.
+// with lanes that go on, 5 (before the traffic ahead, 11 numbers) also with empty bins, 4 (before
+// the room too, 9 numbers) also with no bound, 3 (before the turn signals too, 7 numbers) also with
+// the signals off. Made from a current shard of one record: path info ends the record, so an older
+// record is the current one less the last numbers of each path.
 TEST_F(Shards, OlderShardsReadWithTheNewerPathInfoNeutral) {
   auto sample = test::synthetic_sample(1, 3, 2, 1);
   const int M = sample.features.num_paths;

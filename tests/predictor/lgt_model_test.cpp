@@ -519,8 +519,7 @@ TEST(LgtDecoder, ModesStopWhereThePathsLanesEndAtTheEdgeOfTheNetwork) {
   EXPECT_GT(free.select(-1, 0).max().item<double>(), 40.0);  // without an end they go on
   // A vehicle at the end stands.
   ends[0][0][PathInfo::kEndM] = 0.0f;
-  EXPECT_LE((detail::decode_lane(raw, path, ends, speed, o) -
-             torch::tensor({0.0f, 0.0f}))
+  EXPECT_LE((detail::decode_lane(raw, path, ends, speed, o) - torch::tensor({0.0f, 0.0f}))
                 .abs()
                 .max()
                 .item<double>(),

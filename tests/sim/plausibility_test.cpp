@@ -225,10 +225,10 @@ TEST(Plausibility, ATrajectoryFromOffTheRoadCountsFromItsReturn) {
                             const PlausibilityChecker& c) {
     return c.check(origin, p, AgentClass::kCar).off_road;
   };
-  EXPECT_FALSE(off_road(beside, back_after(4), checker));   // p5 on
-  EXPECT_FALSE(off_road(beside, back_after(10), checker));  // p11 on: 10 points before it
-  EXPECT_TRUE(off_road(beside, back_after(11), checker));   // p12: too late
-  EXPECT_TRUE(off_road(beside, back_after(60), checker));   // never back
+  EXPECT_FALSE(off_road(beside, back_after(4), checker));     // p5 on
+  EXPECT_FALSE(off_road(beside, back_after(10), checker));    // p11 on: 10 points before it
+  EXPECT_TRUE(off_road(beside, back_after(11), checker));     // p12: too late
+  EXPECT_TRUE(off_road(beside, back_after(60), checker));     // never back
   EXPECT_TRUE(off_road(beside, back_after(4, 30), checker));  // back, then off again at p31
   // From a p0 on the road, and without p0, every point counts.
   EXPECT_TRUE(off_road(kOrigin, back_after(1), checker));
@@ -286,9 +286,9 @@ TEST(Plausibility, ALongVehiclesCentreOnTheChordOfATurnIsOnTheRoad) {
   EXPECT_FALSE(checker.check(p0, truck, AgentClass::kCar, VehicleBody{5.0, M_PI / 2}).off_road);
   // Straight on from the ring's rightmost point, along +y: its front leaves with it.
   const Path straight_off = sampled([&](double t) { return Vector2d(R, 5.0 * t); });
-  EXPECT_TRUE(checker.check(Vector2d(R, 0.0), straight_off, AgentClass::kCar,
-                            VehicleBody{5.0, M_PI / 2})
-                  .off_road);
+  EXPECT_TRUE(
+      checker.check(Vector2d(R, 0.0), straight_off, AgentClass::kCar, VehicleBody{5.0, M_PI / 2})
+          .off_road);
 }
 
 // A junction's outline is ground vehicles drive over between lanes: a long vehicle's centre
