@@ -192,7 +192,10 @@ class LaneFollowing final : public Predictor {
                                : 1e18;
       if (end_m < 1e18) caps = tighter_of(caps, {{end_m, 0.0}});
       std::vector<double> along = progress_along(tighter_of(caps, bends), s0, v.speed_mps);
-      for (double& s : along) s = std::min(s, end_m);
+      // The edge of the network (the lanes end, none beside goes on): the vehicle leaves
+      // there, as LGT's modes end there; it does not drive on straight off the road.
+      const double edge_m = g.segment(b.segments.back()).successors.empty() ? line.length() : 1e18;
+      for (double& s : along) s = std::min({s, end_m, std::max(s0, edge_m)});
       // Start from where the vehicle is and blend into the centerline over 3 s, along a
       // cosine so that the blend adds no step in velocity where it ends (a linear blend
       // did: a kink at 3 s).

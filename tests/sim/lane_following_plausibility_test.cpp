@@ -257,5 +257,21 @@ TEST(LaneFollowingPlausibility, StopsAtTheEndOfAnAccelerationLane) {
   EXPECT_LE(max_second_difference_mps2(v.center_m, m), 4.5 + 0.1);
 }
 
+TEST(LaneFollowingPlausibility, EndsAtTheEdgeOfTheNetwork) {
+  // in_0 ends the network at x = 0 (no successor, no lane beside): a vehicle 30 m before
+  // it at 12 m/s leaves the network there; its mode ends at the lane's end, on the road,
+  // instead of driving on straight beyond it. Before reaching the end it drives as before.
+  std::vector<maps::LaneSegment> s = {piece(0, "in_0", line({-100, 0}, {0, 0}), 13.89)};
+  const maps::LaneGraph g(s, {}, false);
+  const VehicleState v = on_approach(-30.0, 0.0, 12.0);
+  const Forecast f = follow(g, v);
+  ASSERT_EQ(f.modes.size(), 1u);
+  const auto& m = f.modes[0];
+  for (const auto& p : m) EXPECT_LE(p.x(), 1e-9);
+  EXPECT_NEAR(m.back().x(), 0.0, 1e-6);
+  EXPECT_NEAR(m[9].x(), -30.0 + 12.0, 0.2);  // 1 s on, at its speed
+  EXPECT_FALSE(PlausibilityChecker({}, &g).check(v.center_m, m, AgentClass::kCar).off_road);
+}
+
 }  // namespace
 }  // namespace lgt::sim
