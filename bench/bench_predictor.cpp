@@ -125,12 +125,13 @@ Sample synthetic_sample(std::mt19937& rng, int agents = scene_agents(),
       f.paths.push_back(0.f);
     }
     // No light, no leader, no turn signal, a lane of room either side, no traffic ahead,
-    // lanes that go on.
+    // lanes that go on, a 4.5 m car.
     f.path_info.insert(f.path_info.end(), {m < 4 ? 0.f : 1.f, -y0, 0.5f, 300.f, 0.f, 300.f, 0.f,
                                            0.f, 0.f, 4.5f, 4.5f});
     for (int k = 0; k < kAheadBins; ++k)
       f.path_info.insert(f.path_info.end(), {0.f, kNoTrafficSpeedMps});
     f.path_info.push_back(kNoEndM);
+    f.path_info.push_back(4.5f);
     ++f.num_paths;
   }
   for (int t = 1; t <= 60; ++t) {

@@ -401,12 +401,15 @@ def cubic_bspline(x: Tensor) -> Tensor:
     return torch.where(a < 1.0, inner, outer)
 
 
-def lookup(table: Tensor, idx: Tensor) -> Tensor:
+def lookup(table: Tensor, idx: Tensor, extend: bool = False) -> Tensor:
     """table [B, M, N, 2] at fractional indices idx [B, M, J, H] (linear, clamped to the
-    table) -> [B, M, J, H, 2]."""
+    table, or with `extend` its first and last piece extended) -> [B, M, J, H, 2]."""
     n = table.shape[2]
     i0 = idx.floor().clamp(0, n - 2)
-    f = (idx - i0).clamp(0.0, 1.0).unsqueeze(-1)
+    f = idx - i0
+    if not extend:
+        f = f.clamp(0.0, 1.0)
+    f = f.unsqueeze(-1)
     src = table.unsqueeze(2).expand(table.shape[0], table.shape[1], idx.shape[2], n, 2)
     return gather_rows(src, i0) * (1.0 - f) + gather_rows(src, i0 + 1) * f
 
@@ -621,8 +624,13 @@ class LgtModule(nn.Module):
         tangent_raw = ahead - behind
         tangent = tangent_raw / tangent_raw.norm(2, -1, True).clamp_min(1e-6)
         idx = s / self.path_spacing_m
-        centre = lookup(pos, idx)
-        direction = lookup(tangent, idx)
+        # path_info 20 = PathInfo::kLengthM: the centre on the chord between the front and
+        # the back (the path at s + L/2 and s - L/2), heading along it
+        half = (path_info[:, :, 20].clamp(0.0, 30.0) * (0.5 / self.path_spacing_m)).view(bsz, m, 1, 1)
+        front = lookup(pos, idx + half, True)
+        back = lookup(pos, idx - half, True)
+        centre = 0.5 * (front + back)
+        direction = torch.where(half.unsqueeze(-1) > 0.0, front - back, lookup(tangent, idx))
         direction = direction / direction.norm(2, -1, True).clamp_min(1e-6)
         normal = torch.stack([-direction[:, :, :, :, 1], direction[:, :, :, :, 0]], -1)
         du = torch.clamp_max(v / self.lateral_unit_m, 1.0 / self.lateral_unit_s) * self.step_s
@@ -638,7 +646,8 @@ class LgtModule(nn.Module):
         room_right = path_info[:, :, 10].clamp(0.0, self.max_lateral_offset_m).view(bsz, m, 1, 1)
         control = torch.where(t_lat > 0, t_lat * room_left, t_lat * room_right)
         learned = (basis * control.unsqueeze(3)).sum(-1)
-        start = paths[:, :, 0, 0:2].reshape(bsz, m, 1, 1, 2)  # the own offset: a fixed vector
+        half0 = half.expand(bsz, m, 1, 1)  # the own offset: a fixed vector from the chord at s = 0
+        start = 0.5 * (lookup(pos, half0, True) + lookup(pos, -half0, True))
         return (centre + learned.unsqueeze(-1) * normal - fade.unsqueeze(-1) * start).reshape(
             bsz, m * j, h, 2)
 

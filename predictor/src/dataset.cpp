@@ -223,9 +223,9 @@ Sample decode_record(Reader& rd) {
     if (rd.version >= 7) {
       rd.get_array(f.path_info, std::size_t(f.num_paths) * kPathInfo, "path info");
     } else {
-      // Version 6 has no path ends (read as lanes that go on), version 5 no traffic ahead
-      // either (read as empty bins), version 4 no room (read as no bound), version 3 neither
-      // the turn signals (read as off).
+      // Version 6 has no path ends (read as lanes that go on) and no length (the sample's),
+      // version 5 no traffic ahead either (read as empty bins), version 4 no room (read as
+      // no bound), version 3 neither the turn signals (read as off).
       const int old_count = rd.version >= 6   ? PathInfo::kEndM
                             : rd.version >= 5 ? PathInfo::kAheadFirst
                             : rd.version >= 4 ? PathInfo::kRoomLeft
@@ -246,6 +246,7 @@ Sample decode_record(Reader& rd) {
           }
         }
         dst[PathInfo::kEndM] = kNoEndM;
+        dst[PathInfo::kLengthM] = static_cast<float>(std::max(0.0, s.meta.length_m));
       }
     }
   }

@@ -312,6 +312,7 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
     traffic_ahead(out, out.num_paths, near,
                   out.path_info.data() + out.path_info.size() - kAheadValues);
     out.path_info.push_back(static_cast<float>(std::min<double>(bounds.end_m, kNoEndM)));
+    out.path_info.push_back(static_cast<float>(std::max(0.0, v.length_m)));
     ++out.num_paths;
   };
   const auto seg = graph.size() > 0 && !v.lane_id.empty()

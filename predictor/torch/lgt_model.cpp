@@ -286,6 +286,7 @@ torch::Tensor decode_bezier(const torch::Tensor& raw, const torch::Tensor& veloc
 // curvature in u, and with du/dt <= 1 / 1.5 s and d2u/dt2 <= a / 8 m the lateral
 // acceleration it adds (see the decoder test).
 constexpr double kLateralUnitM = 8.0;
+constexpr double kMaxChordM = 30.0;  // longer "vehicles" (a train of trailers) count as this
 constexpr double kLateralUnitS = 1.5;
 constexpr double kFadeUnits = 2.0;
 constexpr int64_t kLateralControls = 5;  // u <= 6 s / 1.5 s = 4, the last control at 6
@@ -299,11 +300,11 @@ torch::Tensor cubic_bspline(const torch::Tensor& x) {
 }
 
 // Values of `table` [B, M, N, 2] at fractional indices idx [B, M, J, H] (linear, clamped to
-// the table) -> [B, M, J, H, 2].
-torch::Tensor lookup(const torch::Tensor& table, const torch::Tensor& idx) {
+// the table, or with `extend` the first and last piece extended straight) -> [B, M, J, H, 2].
+torch::Tensor lookup(const torch::Tensor& table, const torch::Tensor& idx, bool extend = false) {
   const int64_t N = table.size(2), J = idx.size(2), H = idx.size(3);
   const auto i0 = idx.floor().clamp(0, N - 2);
-  const auto f = (idx - i0).clamp(0.0, 1.0).unsqueeze(-1);
+  const auto f = (extend ? idx - i0 : (idx - i0).clamp(0.0, 1.0)).unsqueeze(-1);
   const auto src = table.unsqueeze(2).expand({table.size(0), table.size(1), J, N, 2});
   const auto at = [&](const torch::Tensor& i) {
     return src.gather(3, i.to(torch::kLong).unsqueeze(-1).expand({i.size(0), i.size(1), J, H, 2}));
@@ -342,8 +343,17 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
   const auto tangent_raw = ahead - behind;
   const auto tangent = tangent_raw / tangent_raw.norm(2, -1, true).clamp_min(1e-6);
   const auto idx = s / o.path_spacing_m;
-  const auto centre = lookup(pos, idx);  // [B,M,J,H,2]
-  auto dir = lookup(tangent, idx);
+  // SUMO puts a vehicle's centre on the chord between its front and its back, both on its
+  // lanes: in a turn inside the lane's curve (a 12 m truck on a 9 m radius 2.3 m inside,
+  // its centre moving on along the chord while the lane has turned). The mode's centre is
+  // the midpoint of the path at s + L/2 and s - L/2 (the path extended straight behind its
+  // first point) and it heads along that chord; with L = 0 it is on the path.
+  const auto half =
+      (path_info.select(-1, PathInfo::kLengthM).clamp(0.0, kMaxChordM) * (0.5 / o.path_spacing_m))
+          .view({B, M, 1, 1});
+  const auto front = lookup(pos, idx + half, true), back = lookup(pos, idx - half, true);
+  const auto centre = 0.5 * (front + back);  // [B,M,J,H,2]
+  auto dir = torch::where(half.unsqueeze(-1) > 0.0, front - back, lookup(tangent, idx));
   dir = dir / dir.norm(2, -1, true).clamp_min(1e-6);
   const auto normal = torch::stack({-dir.select(-1, 1), dir.select(-1, 0)}, -1);
   // Offset: the target's own, faded out along a cosine, plus the learned one, both over
@@ -366,7 +376,8 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
   // frame origin), kept as that vector while it fades. Carried along the path's normal
   // instead, it swung with the path: a truck 2-3 m off a corner's centerline swung off
   // the road within 0.3 s while its offset had barely faded.
-  const auto start = pos.select(2, 0).reshape({B, M, 1, 1, 2});
+  const auto half0 = half.expand({B, M, 1, 1});
+  const auto start = 0.5 * (lookup(pos, half0, true) + lookup(pos, -half0, true));  // at s = 0
   return (centre + learned.unsqueeze(-1) * normal - fade.unsqueeze(-1) * start)
       .reshape({B, M * J, H, 2});
 }

@@ -94,11 +94,12 @@ TEST_F(Shards, BrokenShardsGiveAClearInputError) {
   EXPECT_THROW(find_shards(path("nothing-here")), InputError);
 }
 
-// Shards of older versions: 6 (before the path ends, path info 19 numbers per path) reads
-// with lanes that go on, 5 (before the traffic ahead, 11 numbers) also with empty bins, 4 (before
-// the room too, 9 numbers) also with no bound, 3 (before the turn signals too, 7 numbers) also with
-// the signals off. Made from a current shard of one record: path info ends the record, so an older
-// record is the current one less the last numbers of each path.
+// Shards of older versions: 6 (before the path ends and the target's length, path info 19
+// numbers per path) reads with lanes that go on and the sample's length, 5 (before the traffic
+// ahead, 11 numbers) also with empty bins, 4 (before the room too, 9 numbers) also with no bound, 3
+// (before the turn signals too, 7 numbers) also with the signals off. Made from a current shard of
+// one record: path info ends the record, so an older record is the current one less the last
+// numbers of each path.
 TEST_F(Shards, OlderShardsReadWithTheNewerPathInfoNeutral) {
   auto sample = test::synthetic_sample(1, 3, 2, 1);
   const int M = sample.features.num_paths;
@@ -168,6 +169,7 @@ TEST_F(Shards, OlderShardsReadWithTheNewerPathInfoNeutral) {
           want = kNoTrafficSpeedMps;  // an empty bin: no vehicle, nobody slower
         }
         if (k == PathInfo::kEndM) want = kNoEndM;  // lanes that go on
+        if (k == PathInfo::kLengthM) want = static_cast<float>(sample.meta.length_m);
         EXPECT_EQ(out[0].features.path_info[m * kPathInfo + k], want)
             << "version " << version << " path " << m << " " << k;
       }

@@ -526,6 +526,30 @@ TEST(LgtDecoder, ModesStopWhereThePathsLanesEndAtTheEdgeOfTheNetwork) {
             1e-5);
 }
 
+TEST(LgtDecoder, ALongVehiclesCentreRunsOnTheChordOfItsPath) {
+  // A left arc of radius 30 m from the target. A 12 m truck's centre, the midpoint of its
+  // front and back on the path, runs on a circle of sqrt(30^2 - 6^2) = 29.39 m once its own
+  // offset (the step from the path onto that circle, 0.61 m) has faded; without a length
+  // the centre stays on the path. Both modes start at the target (the truck's turning in at
+  // half the rate: its back is still on the straight behind the path's start).
+  LgtModelOptions o;
+  constexpr double R = 30.0;
+  const auto raw = torch::zeros({1, 1, 1, detail::decoder_outputs(o)});
+  const auto radius = [&](double length_m) {
+    auto info = lane_info(0.0, 0.0);
+    info[0][0][PathInfo::kLengthM] = static_cast<float>(length_m);
+    const auto traj = detail::decode_lane(raw, one_path(R, 0.0), info, torch::tensor({10.0f}), o);
+    EXPECT_LT((traj[0][0][0] - torch::tensor({1.0f, 0.0f})).norm().item<double>(), 0.15)
+        << length_m;  // 0.1 s on
+    return (traj[0][0] - torch::tensor({0.0f, static_cast<float>(R)})).norm(2, -1);
+  };
+  const auto truck = radius(12.0), car = radius(0.0);
+  for (int k = 35; k < 60; ++k) {  // past the fade (3 s at 10 m/s)
+    EXPECT_NEAR(truck[k].item<double>(), std::sqrt(R * R - 36.0), 0.03) << k;
+    EXPECT_NEAR(car[k].item<double>(), R, 0.03) << k;
+  }
+}
+
 TEST(LgtDecoder, EveryModeStartsAtTheTargetWhereverItsPathStarts) {
   // A path along +x that starts 1 m behind and 2 m right of the target (its first point
   // is no perpendicular foot: a path begun upstream, or merged, then smoothed). The modes

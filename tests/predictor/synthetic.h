@@ -93,13 +93,14 @@ inline Sample synthetic_sample(unsigned seed, int agents = 12, int cols = 8, int
       f.paths.push_back(0.f);  // no light
     }
     // No light, no leader (both distances are the path's length), no turn signal, room for
-    // a lane on either side, no traffic ahead, lanes that go on.
+    // a lane on either side, no traffic ahead, lanes that go on, a 4.5 m car.
     f.path_info.insert(f.path_info.end(), {float(static_cast<int>(kind)), offset, prior, 300.f, 0.f,
                                            300.f, 0.f, 0.f, 0.f, 4.5f, 4.5f});
     for (int k = 0; k < kAheadBins; ++k) {
       f.path_info.insert(f.path_info.end(), {0.f, kNoTrafficSpeedMps});
     }
     f.path_info.push_back(kNoEndM);
+    f.path_info.push_back(4.5f);  // the target's length
     ++f.num_paths;
   };
   add_path(PathKind::kOwnLane, 0.f, 0.5f, false, 0.f);

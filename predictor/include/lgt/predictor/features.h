@@ -104,10 +104,13 @@ static_assert(PathFeature::kCount == kPathFeatures);
 //                       merge into a lane that does): the lane decoder's progress stops
 //                       there. No true future passes it, since a vehicle that leaves the
 //                       network within 6 s is no sample (not an input of the network)
+//  20 length_m          the target's length, the same for all its paths: the lane decoder
+//                       puts its centre on the chord between its front and back on the path,
+//                       as SUMO does (not an input of the network)
 inline constexpr int kAheadBins = 4;
 inline constexpr double kAheadBinEndM[kAheadBins] = {40.0, 80.0, 160.0, 300.0};
 inline constexpr float kNoTrafficSpeedMps = 40.0f;
-inline constexpr int kPathInfo = 12 + 2 * kAheadBins;
+inline constexpr int kPathInfo = 13 + 2 * kAheadBins;
 inline constexpr double kRoomMarginM = 0.5;
 // room_left_m / room_right_m of shards written before they existed: no bound.
 inline constexpr float kUnboundedRoomM = 1e3f;
@@ -128,6 +131,7 @@ struct PathInfo {
     kRoomRight,
     kAheadFirst,  // kAheadFirst + 2 k: count in bin k; + 2 k + 1: its slowest speed
     kEndM = kAheadFirst + 2 * kAheadBins,
+    kLengthM,
     kCount
   };
 };
