@@ -625,10 +625,17 @@ class LgtModule(nn.Module):
         tangent = tangent_raw / tangent_raw.norm(2, -1, True).clamp_min(1e-6)
         idx = s / self.path_spacing_m
         # path_info 20 = PathInfo::kLengthM: the centre on the chord between the front and
-        # the back (the path at s + L/2 and s - L/2), heading along it
+        # the back (the path at s + L/2 and s - L/2, behind the path's first point on the
+        # heading line through it), heading along it
         half = (path_info[:, :, 20].clamp(0.0, 30.0) * (0.5 / self.path_spacing_m)).view(bsz, m, 1, 1)
         front = lookup(pos, idx + half, True)
-        back = lookup(pos, idx - half, True)
+        # behind the path's first point: on the line along the heading (the frame's x axis)
+        behind_idx = idx - half
+        first = paths[:, :, 0, 0:2].reshape(bsz, m, 1, 1, 2)
+        heading = torch.tensor([1.0, 0.0], dtype=raw.dtype).view(1, 1, 1, 1, 2)
+        back = torch.where(behind_idx.unsqueeze(-1) < 0.0,
+                           first + (behind_idx * self.path_spacing_m).unsqueeze(-1) * heading,
+                           lookup(pos, behind_idx))
         centre = 0.5 * (front + back)
         direction = torch.where(half.unsqueeze(-1) > 0.0, front - back, lookup(tangent, idx))
         direction = direction / direction.norm(2, -1, True).clamp_min(1e-6)
@@ -647,7 +654,8 @@ class LgtModule(nn.Module):
         control = torch.where(t_lat > 0, t_lat * room_left, t_lat * room_right)
         learned = (basis * control.unsqueeze(3)).sum(-1)
         half0 = half.expand(bsz, m, 1, 1)  # the own offset: a fixed vector from the chord at s = 0
-        start = 0.5 * (lookup(pos, half0, True) + lookup(pos, -half0, True))
+        start = 0.5 * (lookup(pos, half0, True) + first
+                       - (half0 * self.path_spacing_m).unsqueeze(-1) * heading)
         return (centre + learned.unsqueeze(-1) * normal - fade.unsqueeze(-1) * start).reshape(
             bsz, m * j, h, 2)
 

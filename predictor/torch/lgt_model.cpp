@@ -346,12 +346,21 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
   // SUMO puts a vehicle's centre on the chord between its front and its back, both on its
   // lanes: in a turn inside the lane's curve (a 12 m truck on a 9 m radius 2.3 m inside,
   // its centre moving on along the chord while the lane has turned). The mode's centre is
-  // the midpoint of the path at s + L/2 and s - L/2 (the path extended straight behind its
-  // first point) and it heads along that chord; with L = 0 it is on the path.
+  // the midpoint of the path at s + L/2 and s - L/2 and it heads along that chord; with
+  // L = 0 it is on the path.
   const auto half =
       (path_info.select(-1, PathInfo::kLengthM).clamp(0.0, kMaxChordM) * (0.5 / o.path_spacing_m))
           .view({B, M, 1, 1});
-  const auto front = lookup(pos, idx + half, true), back = lookup(pos, idx - half, true);
+  // Behind the path's first point the back is on the lanes the vehicle came from, which the
+  // path does not hold: it is taken on the line along the vehicle's heading (the frame's x
+  // axis) through that point, where SUMO puts it at t = 0 (the heading is the chord).
+  const auto behind_idx = idx - half;
+  const auto first = pos.select(2, 0).reshape({B, M, 1, 1, 2});
+  const auto heading = torch::tensor({1.0f, 0.0f}, raw.options()).view({1, 1, 1, 1, 2});
+  const auto front = lookup(pos, idx + half, true);
+  const auto back = torch::where(behind_idx.unsqueeze(-1) < 0.0,
+                                 first + (behind_idx * o.path_spacing_m).unsqueeze(-1) * heading,
+                                 lookup(pos, behind_idx));
   const auto centre = 0.5 * (front + back);  // [B,M,J,H,2]
   auto dir = torch::where(half.unsqueeze(-1) > 0.0, front - back, lookup(tangent, idx));
   dir = dir / dir.norm(2, -1, true).clamp_min(1e-6);
@@ -372,12 +381,14 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
   const auto control = torch::where(t_lat > 0, t_lat * room(PathInfo::kRoomLeft),
                                     t_lat * room(PathInfo::kRoomRight));
   const auto learned = (basis * control.unsqueeze(3)).sum(-1);  // [B,M,J,H]
-  // The target's own offset is the step from its path's first point to where it is (the
-  // frame origin), kept as that vector while it fades. Carried along the path's normal
-  // instead, it swung with the path: a truck 2-3 m off a corner's centerline swung off
-  // the road within 0.3 s while its offset had barely faded.
+  // The target's own offset is the step from its chord's midpoint at s = 0 (the back on the
+  // heading line, the front on the path at L/2) to where it is (the frame origin), kept as
+  // that vector while it fades. Carried along the path's normal instead, it swung with the
+  // path: a truck 2-3 m off a corner's centerline swung off the road within 0.3 s while
+  // its offset had barely faded.
   const auto half0 = half.expand({B, M, 1, 1});
-  const auto start = 0.5 * (lookup(pos, half0, true) + lookup(pos, -half0, true));  // at s = 0
+  const auto start =
+      0.5 * (lookup(pos, half0, true) + first - (half0 * o.path_spacing_m).unsqueeze(-1) * heading);
   return (centre + learned.unsqueeze(-1) * normal - fade.unsqueeze(-1) * start)
       .reshape({B, M * J, H, 2});
 }

@@ -529,7 +529,7 @@ TEST(LgtDecoder, ModesStopWhereThePathsLanesEndAtTheEdgeOfTheNetwork) {
 TEST(LgtDecoder, ALongVehiclesCentreRunsOnTheChordOfItsPath) {
   // A left arc of radius 30 m from the target. A 12 m truck's centre, the midpoint of its
   // front and back on the path, runs on a circle of sqrt(30^2 - 6^2) = 29.39 m once its own
-  // offset (the step from the path onto that circle, 0.61 m) has faded; without a length
+  // offset (the step from the chord at s = 0 to the target) has faded; without a length
   // the centre stays on the path. Both modes start at the target (the truck's turning in at
   // half the rate: its back is still on the straight behind the path's start).
   LgtModelOptions o;
