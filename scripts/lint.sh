@@ -37,7 +37,7 @@ tidy=()
 for f in "${files[@]}"; do
   case "$f" in
     core/src/*.cpp|maps/src/*.cpp|sim/src/*.cpp|render/src/*.cpp|render/loop/src/*.cpp|\
-    scenarios/src/*.cpp|predictor/src/*.cpp|cli/src/*.cpp) ;;
+    scenarios/src/*.cpp|predictor/src/*.cpp|predictor/torch/*.cpp|cli/src/*.cpp) ;;
     *) continue ;;
   esac
   case "$f" in

@@ -568,7 +568,7 @@ LgtModel with_traffic_ahead(LgtModel& model) {
   torch::NoGradGuard no_grad;
   const auto from = model->named_parameters(), to = wider->named_parameters();
   for (const auto& item : from) {
-    torch::Tensor dst = to[item.key()];
+    const torch::Tensor& dst = to[item.key()];
     const torch::Tensor& src = item.value();
     if (item.key() == "path_encoder.fc1.weight") {
       dst.zero_();

@@ -324,7 +324,8 @@ void TorchScriptModuleForecaster::forward(const std::vector<const SceneFeatures*
       mode.reserve(sim::kHorizonSteps);
       const float* m = tp + (i * K + k) * sim::kHorizonSteps * 2;
       for (int t = 0; t < sim::kHorizonSteps; ++t) {
-        mode.push_back(to_world_frame(*part[i], Eigen::Vector2d(m[2 * t], m[2 * t + 1])));
+        const std::ptrdiff_t at = std::ptrdiff_t{2} * t;
+        mode.push_back(to_world_frame(*part[i], Eigen::Vector2d(m[at], m[at + 1])));
       }
       f.modes.push_back(std::move(mode));
       f.probabilities.push_back(pp[i * K + k]);
