@@ -84,22 +84,27 @@ TEST(LanePaths, ABranchEndsOnceItIsLongEnough) {
   EXPECT_TRUE(enumerate_branches(g, 0, 100.0, 0).empty());
 }
 
+// A lane piece of 3.2 m and 13.9 m/s along `line`, its length measured, unlinked.
+maps::LaneSegment lane_piece(int id, const char* lane, std::vector<Vector2d> line) {
+  maps::LaneSegment p;
+  p.id = id;
+  p.sumo_lane = lane;
+  p.centerline = std::move(line);
+  for (std::size_t i = 1; i < p.centerline.size(); ++i) {
+    p.length_m += (p.centerline[i] - p.centerline[i - 1]).norm();
+  }
+  p.width_m = 3.2;
+  p.speed_limit_mps = 13.9;
+  return p;
+}
+
 // A left turn: `in` east along y = 0 to x = 50, the junction piece `:j` a quarter circle of
 // radius 10 about (50, 10), `out` north along x = 60; `:k` comes into `out` from the east
 // (a right turn from x = 70), the other way onto the same lane.
 maps::LaneGraph left_turn() {
   std::vector<maps::LaneSegment> s(4);
   const auto piece = [&](int id, const char* lane, std::vector<Vector2d> line) {
-    auto& p = s[static_cast<std::size_t>(id)];
-    p.id = id;
-    p.sumo_lane = lane;
-    p.centerline = std::move(line);
-    p.length_m = 0.0;
-    for (std::size_t i = 1; i < p.centerline.size(); ++i) {
-      p.length_m += (p.centerline[i] - p.centerline[i - 1]).norm();
-    }
-    p.width_m = 3.2;
-    p.speed_limit_mps = 13.9;
+    s[static_cast<std::size_t>(id)] = lane_piece(id, lane, std::move(line));
   };
   std::vector<Vector2d> arc, arc_k;
   for (int i = 0; i <= 9; ++i) {
@@ -149,14 +154,7 @@ maps::LaneGraph dead_end_loop() {
   std::vector<maps::LaneSegment> s(5);
   const auto piece = [&](int id, const char* lane, std::vector<Vector2d> line) {
     auto& p = s[static_cast<std::size_t>(id)];
-    p.id = id;
-    p.sumo_lane = lane;
-    p.centerline = std::move(line);
-    for (std::size_t i = 1; i < p.centerline.size(); ++i) {
-      p.length_m += (p.centerline[i] - p.centerline[i - 1]).norm();
-    }
-    p.width_m = 3.2;
-    p.speed_limit_mps = 13.9;
+    p = lane_piece(id, lane, std::move(line));
     if (id > 0) {
       p.predecessors = {id - 1};
       s[static_cast<std::size_t>(id - 1)].successors = {id};
