@@ -164,27 +164,24 @@ TrajectoryPlausibility PlausibilityChecker::check(const std::optional<Vector2d>&
     maps::SegmentId hint = -1;
     Vector2d anchor = Vector2d::Zero();
     double margin = -1.0;
-    // A vehicle with a body: its heading at each point, the last 0.1 s displacement at
-    // least min_step_m long (at p0, or while slower, the heading before it).
-    const double half = body && body->length_m > 0.0 ? 0.5 * body->length_m : 0.0;
-    std::vector<Vector2d> heading;
-    Vector2d h0 = Vector2d::Zero();
-    if (half > 0.0) {
-      h0 = Vector2d(std::cos(body->heading_rad), std::sin(body->heading_rad));
-      Vector2d h = h0;
-      heading.reserve(points.size());
-      for (std::size_t k = 0; k < points.size(); ++k) {
-        const Vector2d& from = k > 0 ? points[k - 1] : origin ? *origin : points[k];
-        const Vector2d d = points[k] - from;
-        if (d.norm() >= limits_.min_step_m) h = d.normalized();
-        heading.push_back(h);
-      }
-    }
     // SUMO puts a long vehicle's centre on the chord between its front and its back, both
-    // on its lanes: in a sharp turn outside them. Such a centre is on the road when both
-    // ends of the box along its heading are.
-    const auto spans_road = [&](const Vector2d& p, const Vector2d& h) {
-      return half > 0.0 && on_road(p + half * h) && on_road(p - half * h);
+    // on its lanes: in a sharp turn outside them. Such a centre (point k) is on the road
+    // when both ends of the box along its heading are: the last 0.1 s displacement up to
+    // it at least min_step_m long (before any, the vehicle's heading at p0). Only points
+    // whose centre is off the road ask, so the heading is found then.
+    const double half = body && body->length_m > 0.0 ? 0.5 * body->length_m : 0.0;
+    const auto spans_road = [&](std::size_t k) {
+      if (half == 0.0) return false;
+      Vector2d h(std::cos(body->heading_rad), std::sin(body->heading_rad));
+      for (std::size_t j = k + 1; j-- > 0;) {
+        const Vector2d& from = j > 0 ? points[j - 1] : origin ? *origin : points[j];
+        const Vector2d d = points[j] - from;
+        if (d.norm() >= limits_.min_step_m) {
+          h = d.normalized();
+          break;
+        }
+      }
+      return on_road(points[k] + half * h) && on_road(points[k] - half * h);
     };
     // From a centre off the road at p0 (a long vehicle's in a sharp turn): the points before
     // the first one whose centre is back on are skipped, at most off_road_return_steps of
@@ -206,7 +203,7 @@ TrajectoryPlausibility PlausibilityChecker::check(const std::optional<Vector2d>&
         continue;
       }
       margin = -1.0;  // no corridor around p to skip the next points by
-      if (spans_road(p, half > 0.0 ? heading[k] : h0)) continue;
+      if (spans_road(k)) continue;
       t.off_road = true;
     }
   }
