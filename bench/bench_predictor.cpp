@@ -228,6 +228,8 @@ void BM_LgtPredictTick(benchmark::State& state) {
   const std::string shipped = std::string(LGT_SOURCE_DIR) + "/predictor/models/lgt_default.pt";
   LgtPredictorOptions po;
   po.threads = env_int("LGT_BENCH_THREADS", po.threads);
+  // LGT_BENCH_MODE_SELECT=paths|medoids: the lane decoder's mode selection to time.
+  if (const char* v = std::getenv("LGT_BENCH_MODE_SELECT")) po.mode_select = v;
   auto predictor =
       make_lgt_predictor(std::filesystem::exists(shipped) ? shipped : bench_checkpoint(), po);
   PredictionRequest req;

@@ -12,8 +12,9 @@ predictor/torch/lgt_model.cpp op for op (the same tensor operations in the same 
 LibTorch's kernels give the same float32 results), reads the checkpoint container
 (predictor/README.md, "Checkpoints"), loads every parameter by name and saves the
 scripted module. Its forward() follows the TorchScript plugin contract (docs/plugins.md):
-the network, the lane decoder and select_modes (paths first, then the greedy merge of
-candidates ending near a more probable one), returning the six selected trajectories and
+the network, the lane decoder and select_modes (by the checkpoint's mode_select: the
+greedy medoids, or paths first and the greedy merge of candidates ending near a more
+probable one), returning the six selected trajectories and
 as scores the logarithms (float64) of the probabilities -p lgt reports for them, which
 lgt computes as the float32 softmax of select_modes' log-probabilities. lgt's softmax of
 these scores gives those probabilities to float64 rounding, renormalised (float32's sum
@@ -58,15 +59,17 @@ _INT_OPTIONS = [
 _FLOAT_OPTIONS = [
     "max_accel_mps2", "max_decel_mps2", "max_lat_accel_mps2", "max_curvature_per_m",
     "path_spacing_m", "max_lateral_offset_m", "mode_nms_m", "mode_path_min_p", "pos_scale_m",
-    "vel_scale_mps",
+    "vel_scale_mps", "mode_miss_cost_m",
 ]
 MODEL_OPTIONS = {**{k: int for k in _INT_OPTIONS}, **{k: float for k in _FLOAT_OPTIONS},
-                 "decoder": str, "path_sampling": str,
+                 "decoder": str, "path_sampling": str, "mode_select": str,
                  "use_rpe_bias": bool, "use_spd": bool, "use_local_attention": bool,
                  "turn_signals": bool, "traffic_ahead": bool}
 # Options added after the first lane-decoder checkpoints: what those checkpoints did.
+# The mode selection is an inference choice: a checkpoint without it gets lgt's default.
 MODEL_OPTION_DEFAULTS = {"mode_path_min_p": 0.02, "path_sampling": "uniform",
-                         "turn_signals": False, "traffic_ahead": False}
+                         "turn_signals": False, "traffic_ahead": False,
+                         "mode_select": "medoids", "mode_miss_cost_m": 8.0}
 
 # What lgt's TorchScript path builds the scenes with (FeatureOptions' defaults, features.h;
 # TorchScriptModuleForecaster in predictor/torch/lgt_runtime.cpp). -p lgt builds them with
@@ -448,6 +451,8 @@ class LgtModule(nn.Module):
         self.path_spacing_m = float(o["path_spacing_m"])
         self.mode_nms_m = float(o["mode_nms_m"])
         self.mode_path_min_p = float(o["mode_path_min_p"])
+        self.medoids = o["mode_select"] == "medoids"
+        self.mode_miss_cost_m = float(o["mode_miss_cost_m"])
         self.near_sampling = o["path_sampling"] == "near"
         self.turn_signals = o["turn_signals"]
         self.traffic_ahead = o["traffic_ahead"]
@@ -659,6 +664,43 @@ class LgtModule(nn.Module):
         return (centre + learned.unsqueeze(-1) * normal - fade.unsqueeze(-1) * start).reshape(
             bsz, m * j, h, 2)
 
+    def choose_medoids(self, pb: Tensor, vb: List[bool], eb: Tensor, order: List[int],
+                       k: int) -> Tuple[List[int], List[int]]:
+        """choose_medoids (lgt_model.cpp) on float64 tensors: pb [C] probabilities, eb [C, 2]
+        endings. The greedy step's sums are tensor sums here and sequential there, which
+        can differ in the last bit; the distances, costs and ties are the same."""
+        cand: List[int] = []
+        for i in order:
+            if vb[i]:
+                cand.append(i)
+        n = len(cand)
+        owner = [-1] * pb.shape[0]
+        if n == 0:
+            return [], owner
+        idx = torch.tensor(cand, dtype=torch.long)
+        e = eb.index_select(0, idx)
+        p = pb.index_select(0, idx).view(n, 1)
+        dx = e[:, 0].view(n, 1) - e[:, 0].view(1, n)
+        dy = e[:, 1].view(n, 1) - e[:, 1].view(1, n)
+        dist = (dx * dx + dy * dy).sqrt()
+        cost = torch.where(dist > self.mode_nms_m, dist + self.mode_miss_cost_m, dist)
+        nearest = torch.full([n, 1], math.inf, dtype=torch.float64)
+        taken = torch.zeros([n], dtype=torch.bool)
+        picked: List[int] = []
+        for _ in range(min(k, n)):
+            sums = (p * torch.minimum(nearest, cost)).sum(0)
+            sums = torch.where(taken, torch.full_like(sums, math.inf), sums)
+            best = int(torch.argmin(sums).item())
+            taken[best] = True
+            picked.append(best)
+            nearest = torch.minimum(nearest, cost[:, best].view(n, 1))
+        # Each valid candidate to its nearest mode (ties: the one chosen first).
+        own = torch.argmin(dist.index_select(1, torch.tensor(picked, dtype=torch.long)), 1)
+        own_l: List[int] = own.tolist()
+        for i in range(n):
+            owner[cand[i]] = cand[picked[own_l[i]]]
+        return [cand[m] for m in picked], owner
+
     def select_modes(self, traj: Tensor, conf: Tensor, valid: Tensor) -> Tuple[Tensor, Tensor]:
         """select_modes (lgt_model.cpp), then the probabilities lgt reports for its output:
         the K = 6 trajectories [B, K, H, 2] and the logarithms of those probabilities."""
@@ -677,6 +719,21 @@ class LgtModule(nn.Module):
         for b in range(bsz):
             pb, vb, eb = probs[b], valids[b], ends[b]
             order = orders[b]
+            if self.medoids:
+                chosen, owner = self.choose_medoids(prob_t[b].to(torch.float64), vb,
+                                                    traj[b, :, h - 1].to(torch.float64),
+                                                    order, k)
+                mass = [0.0] * c
+                total = 0.0
+                for i in range(c):
+                    if owner[i] >= 0 and vb[i]:
+                        mass[owner[i]] += pb[i]
+                        total += pb[i]
+                lp = [math.log(max(1e-12, mass[q] / max(1e-12, total))) for q in chosen]
+                unfilled = k - len(chosen)
+                picks.append(chosen + [chosen[0] if len(chosen) > 0 else 0] * unfilled)
+                log_probs.append(lp + [-1e9] * unfilled)
+                continue
             if self.mode_path_min_p <= 1.0:
                 # Paths first: the most probable candidate of every path carrying at least
                 # mode_path_min_p goes ahead of the others (both groups in order).

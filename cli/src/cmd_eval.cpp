@@ -86,6 +86,16 @@ void add(CLI::App& app) {
                   "candidate among the modes before any path gets a second (0..2; above 1 = "
                   "by probability only; default: the checkpoint's)")
       ->check(finite_in(0.0, 2.0));
+  cmd->add_option("--mode-select", a->eval.mode_select,
+                  "lane decoder: how the six modes are chosen from the candidates: medoids "
+                  "(least expected distance to the nearest mode, a miss costing "
+                  "--mode-miss-cost more) or paths (each likely path first, then by "
+                  "probability, merging endings within --mode-nms; default: the checkpoint's)")
+      ->check(CLI::IsMember({"medoids", "paths"}));
+  cmd->add_option("--mode-miss-cost", a->eval.mode_miss_cost_m,
+                  "medoids: what a candidate ending more than --mode-nms from every mode "
+                  "costs on top of its distance (m, 0..100; default: the checkpoint's)")
+      ->check(finite_in(0.0, 100.0));
   cmd->add_flag("-q,--quiet", a->quiet, "no progress line");
   cmd->callback([a] { exit_code() = run(*a); });
 }

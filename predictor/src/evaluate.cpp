@@ -147,6 +147,8 @@ void grade_lgt(EvalScores& r, const std::vector<Sample>& samples, const EvalOpti
   po.threads = o.threads;
   po.mode_nms_m = o.mode_nms_m;
   po.mode_path_min_p = o.mode_path_min_p;
+  po.mode_select = o.mode_select;
+  po.mode_miss_cost_m = o.mode_miss_cost_m;
   LgtForecaster fc(model, po);
   grade_batched(r, fc, "lgt", o.per_sample, samples, networks, progress);
 }

@@ -156,6 +156,13 @@ void LgtModelOptions::validate() const {
   if (!(mode_path_min_p >= 0) || !std::isfinite(mode_path_min_p)) {
     throw InputError("LGT options: mode_path_min_p must be finite and >= 0");
   }
+  if (mode_select != "medoids" && mode_select != "paths") {
+    throw InputError("LGT options: mode_select must be 'medoids' or 'paths', got '" + mode_select +
+                     "'");
+  }
+  if (!(mode_miss_cost_m >= 0) || !std::isfinite(mode_miss_cost_m)) {
+    throw InputError("LGT options: mode_miss_cost_m must be finite and >= 0");
+  }
   if (path_sampling != "uniform" && path_sampling != "near") {
     throw InputError("LGT options: path_sampling must be 'uniform' or 'near', got '" +
                      path_sampling + "'");
@@ -187,6 +194,8 @@ std::string to_json_string(const LgtModelOptions& o) {
   LGT_DECODER_FIELDS(X)
   LGT_LANE_FIELDS(X)
   X(mode_path_min_p)
+  X(mode_select)
+  X(mode_miss_cost_m)
   X(path_sampling)
   X(turn_signals)
   X(traffic_ahead)
@@ -215,6 +224,13 @@ LgtModelOptions model_options_from_json(const std::string& s) {
     // default.
     if (j.contains("mode_path_min_p")) {
       read_field(j, "mode_path_min_p", o.mode_path_min_p, "LGT model options");
+    }
+    // So is the selection itself: a checkpoint without it gets today's default.
+    if (j.contains("mode_select")) {
+      read_field(j, "mode_select", o.mode_select, "LGT model options");
+    }
+    if (j.contains("mode_miss_cost_m")) {
+      read_field(j, "mode_miss_cost_m", o.mode_miss_cost_m, "LGT model options");
     }
     // Checkpoints before the option saw evenly spread path points.
     if (j.contains("path_sampling")) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <sstream>
@@ -671,6 +672,118 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
 
 // ---- mode selection --------------------------------------------------------------------
 
+namespace {
+
+// Candidate c's ending (its last point), for one sample's candidates.
+using Ends = std::vector<Eigen::Vector2d>;
+
+// mode_select "paths": the most probable candidate of every path that carries at least
+// mode_path_min_p of the probability goes ahead of every other candidate, so a likely turn
+// is not crowded out by speed variants of the most likely path (candidate c is profile
+// c % J of path c / J); then greedily, a candidate ending within mode_nms_m of a chosen one
+// is merged into it (its owner). `order` is by probability, descending.
+void choose_paths_first(const float* pb, const bool* vb, const Ends& end,
+                        std::vector<int64_t> order, int64_t K, const LgtModelOptions& o,
+                        std::vector<int64_t>& chosen, std::vector<int64_t>& owner) {
+  const auto C = static_cast<int64_t>(order.size());
+  const int64_t J = std::max<int64_t>(1, o.path_profiles);
+  if (o.mode_path_min_p <= 1.0) {
+    std::vector<double> path_mass(static_cast<std::size_t>((C + J - 1) / J), 0.0);
+    std::vector<char> path_seen(path_mass.size(), 0);
+    for (int64_t c = 0; c < C; ++c) {
+      if (vb[c]) path_mass[static_cast<std::size_t>(c / J)] += pb[c];
+    }
+    auto split = order.begin();
+    for (auto it = order.begin(); it != order.end(); ++it) {
+      const auto m = static_cast<std::size_t>(*it / J);
+      if (!path_seen[m] && vb[*it] && path_mass[m] >= o.mode_path_min_p) {
+        path_seen[m] = 1;
+        std::rotate(split, it, it + 1);  // keeps both groups in probability order
+        ++split;
+      }
+    }
+  }
+  const double r2 = o.mode_nms_m * o.mode_nms_m;
+  for (const int64_t c : order) {
+    if (!vb[c]) continue;
+    for (const int64_t q : chosen) {
+      if ((end[c] - end[q]).squaredNorm() < r2) {
+        owner[c] = q;
+        break;
+      }
+    }
+    if (owner[c] < 0 && static_cast<int64_t>(chosen.size()) < K) {
+      owner[c] = c;
+      chosen.push_back(c);
+    }
+  }
+  // Fewer distinct endings than K: the most probable merged ones fill the rest.
+  for (const int64_t c : order) {
+    if (static_cast<int64_t>(chosen.size()) >= K) break;
+    if (vb[c] && owner[c] >= 0 && owner[c] != c) {
+      owner[c] = c;
+      chosen.push_back(c);
+    }
+  }
+}
+
+// mode_select "medoids": the K candidates that make the expected cost of the nearest mode
+// least, the candidates' probabilities taken as where the future ends. The cost of
+// candidate c for mode m is the distance between their endings, + mode_miss_cost_m when it
+// is over mode_nms_m (the miss radius), so a likely cluster gets one mode at its centre
+// and the probability left far from every mode gets one of its own. Greedy: each step
+// adds the candidate that lowers the sum most (ties: the more probable). Every valid
+// candidate is then owned by its nearest mode (ties: the one chosen first).
+void choose_medoids(const float* pb, const bool* vb, const Ends& end,
+                    const std::vector<int64_t>& order, int64_t K, const LgtModelOptions& o,
+                    std::vector<int64_t>& chosen, std::vector<int64_t>& owner) {
+  std::vector<int64_t> cand;  // the valid candidates, most probable first
+  for (const int64_t c : order) {
+    if (vb[c]) cand.push_back(c);
+  }
+  const std::size_t n = cand.size();
+  if (n == 0) return;
+  std::vector<double> dist(n * n), cost(n * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      const double d = (end[cand[i]] - end[cand[j]]).norm();
+      dist[i * n + j] = d;
+      cost[i * n + j] = d > o.mode_nms_m ? d + o.mode_miss_cost_m : d;
+    }
+  }
+  std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
+  std::vector<char> taken(n, 0);
+  std::vector<std::size_t> picked;
+  while (static_cast<int64_t>(picked.size()) < K && picked.size() < n) {
+    std::size_t best = n;
+    double best_sum = std::numeric_limits<double>::infinity();
+    for (std::size_t m = 0; m < n; ++m) {
+      if (taken[m]) continue;
+      double sum = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        sum += pb[cand[i]] * std::min(nearest[i], cost[i * n + m]);
+      }
+      if (best == n || sum < best_sum) {
+        best = m;
+        best_sum = sum;
+      }
+    }
+    taken[best] = 1;
+    picked.push_back(best);
+    for (std::size_t i = 0; i < n; ++i) nearest[i] = std::min(nearest[i], cost[i * n + best]);
+  }
+  for (const std::size_t m : picked) chosen.push_back(cand[m]);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t own = picked.front();
+    for (const std::size_t m : picked) {
+      if (dist[i * n + m] < dist[i * n + own]) own = m;
+    }
+    owner[cand[i]] = cand[own];
+  }
+}
+
+}  // namespace
+
 LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o) {
   if (o.decoder != "lane") return out;
   const auto traj = out.trajectories.detach().contiguous();
@@ -688,69 +801,30 @@ LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o
   float* st = sel.trajectories.data_ptr<float>();
   float* sc = sel.confidences.data_ptr<float>();
   bool* sv = sel.mode_valid.data_ptr<bool>();
-  const double r2 = o.mode_nms_m * o.mode_nms_m;
   std::vector<int64_t> order(C), chosen, owner(C);
   std::vector<double> mass(C);
-  const int64_t J = std::max<int64_t>(1, o.path_profiles);
-  std::vector<double> path_mass(static_cast<std::size_t>((C + J - 1) / J));
-  std::vector<char> path_seen(path_mass.size());
+  Ends end(C);
   for (int64_t b = 0; b < B; ++b) {
     const float* pb = pp + b * C;
-    const auto end = [&](int64_t c) {
+    const bool* vb = vp + b * C;
+    for (int64_t c = 0; c < C; ++c) {
       const float* e = tp + ((b * C + c) * H + H - 1) * 2;
-      return Eigen::Vector2d(e[0], e[1]);
-    };
+      end[c] = Eigen::Vector2d(e[0], e[1]);
+    }
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](int64_t x, int64_t y) { return pb[x] > pb[y]; });
     chosen.clear();
     std::fill(owner.begin(), owner.end(), -1);
-    // Paths first: the most probable candidate of every path that carries at least
-    // mode_path_min_p of the probability goes ahead of every other candidate, so a likely
-    // turn is not crowded out by speed variants of the most likely path (candidate c is
-    // profile c % J of path c / J).
-    if (o.mode_path_min_p <= 1.0) {
-      std::fill(path_mass.begin(), path_mass.end(), 0.0);
-      std::fill(path_seen.begin(), path_seen.end(), char{0});
-      for (int64_t c = 0; c < C; ++c) {
-        if (vp[b * C + c]) path_mass[static_cast<std::size_t>(c / J)] += pb[c];
-      }
-      std::vector<int64_t>::iterator split = order.begin();
-      for (auto it = order.begin(); it != order.end(); ++it) {
-        const auto m = static_cast<std::size_t>(*it / J);
-        if (!path_seen[m] && vp[b * C + *it] && path_mass[m] >= o.mode_path_min_p) {
-          path_seen[m] = 1;
-          std::rotate(split, it, it + 1);  // keeps both groups in probability order
-          ++split;
-        }
-      }
-    }
-    // Greedy: a candidate ending near a chosen one is merged into it (its owner).
-    for (const int64_t c : order) {
-      if (!vp[b * C + c]) continue;
-      for (const int64_t q : chosen) {
-        if ((end(c) - end(q)).squaredNorm() < r2) {
-          owner[c] = q;
-          break;
-        }
-      }
-      if (owner[c] < 0 && static_cast<int64_t>(chosen.size()) < K) {
-        owner[c] = c;
-        chosen.push_back(c);
-      }
-    }
-    // Fewer distinct endings than K: the most probable merged ones fill the rest.
-    for (const int64_t c : order) {
-      if (static_cast<int64_t>(chosen.size()) >= K) break;
-      if (vp[b * C + c] && owner[c] >= 0 && owner[c] != c) {
-        owner[c] = c;
-        chosen.push_back(c);
-      }
+    if (o.mode_select == "paths") {
+      choose_paths_first(pb, vb, end, order, K, o, chosen, owner);
+    } else {
+      choose_medoids(pb, vb, end, order, K, o, chosen, owner);
     }
     for (const int64_t q : chosen) mass[q] = 0.0;
     double total = 0.0;
     for (int64_t c = 0; c < C; ++c) {
-      if (owner[c] >= 0 && vp[b * C + c]) {
+      if (owner[c] >= 0 && vb[c]) {
         mass[owner[c]] += pb[c];
         total += pb[c];
       }

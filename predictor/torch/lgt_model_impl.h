@@ -136,10 +136,13 @@ struct LgtOutput {
   torch::Tensor mode_valid;    // [B, K] bool; undefined = all valid
 };
 
-// The forecast's `k` modes from the model output: for the lane decoder, the most probable
-// valid candidates, a candidate ending within o.mode_nms_m of a more probable chosen one
-// merged into it (its probability added); other decoders' output unchanged. The result's
-// confidences are log-probabilities (softmax gives the merged, renormalised ones).
+// The forecast's `k` modes from the model output. For the lane decoder, chosen among the
+// valid candidates by o.mode_select: "medoids", the k that make the expected cost of the
+// nearest mode least, each candidate's probability added to its nearest mode's; "paths",
+// each likely path's best candidate first, then the most probable, a candidate ending
+// within o.mode_nms_m of a chosen one merged into it (its probability added). Other
+// decoders' output unchanged. The result's confidences are log-probabilities (softmax
+// gives the merged, renormalised ones).
 LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o);
 
 // The points of each candidate path the path encoder sees (o.path_sampling), [B, M, 15, 4].

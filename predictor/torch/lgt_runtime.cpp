@@ -88,6 +88,14 @@ TorchLgtForecaster::TorchLgtForecaster(const std::string& path,
     model_options_.mode_path_min_p = options.mode_path_min_p;
     model_options_.validate();
   }
+  if (!options.mode_select.empty()) {
+    model_options_.mode_select = options.mode_select;
+    model_options_.validate();
+  }
+  if (options.mode_miss_cost_m >= 0.0) {
+    model_options_.mode_miss_cost_m = options.mode_miss_cost_m;
+    model_options_.validate();
+  }
   features_ = options.override_feature_options ? ck.meta.model.feature_options(options.features)
                                                : ck.meta.model.feature_options(ck.meta.features);
   options_ = options;

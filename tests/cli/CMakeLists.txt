@@ -82,6 +82,7 @@ cli_test(cli_run_out_is_file 2 "exists and is not a folder" ${LGT} run ${SCN}/ci
 cli_test(cli_map_out_is_folder 2 "-o .*: is a folder; give a file name" ${LGT} map ${SCN}/ci_small/ci_small.net.xml -o ${DATA})
 cli_test(cli_map_png_is_folder 2 "--png .*: is a folder; give a file name" ${LGT} map ${SCN}/ci_small/ci_small.net.xml --png ${DATA})
 # Refused before any sample is evaluated (a missing shard would be the first error otherwise).
+cli_test(cli_eval_mode_select_unknown 2 "--mode-select: nearest not in \\{medoids,paths\\}" ${LGT} eval ${DATA}/no_such_shard.lgtds --mode-select nearest)
 cli_test(cli_eval_json_is_folder 2 "--json .*: is a folder; give a file name" ${LGT} eval ${DATA}/no_such_shard.lgtds --json ${DATA})
 # 6, 10: -o reuse and --overwrite; a run SUMO stops after loading leaves no folder.
 add_test(NAME cli_run_folder_reuse_and_failure

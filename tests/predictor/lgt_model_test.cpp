@@ -576,6 +576,7 @@ TEST(LgtDecoder, SelectionMergesCandidatesThatEndTogether) {
   // 0), 1 and 3 elsewhere. Two modes asked: 0 (with 2's probability) and 1; 3 is dropped
   // and the kept probabilities renormalised.
   LgtModelOptions o;
+  o.mode_select = "paths";
   detail::LgtOutput out;
   out.trajectories = torch::zeros({1, 5, 60, 2});
   const float ends[5][2] = {{50, 0}, {30, 10}, {51, 0}, {0, 40}, {50, 0}};
@@ -606,6 +607,7 @@ TEST(LgtDecoder, SelectionTakesEachLikelyPathBeforeASecondProfileOfAny) {
   // Three paths of two profiles each (candidate c = profile c % 2 of path c / 2), all
   // ending apart. Path probabilities 0.7, 0.25, 0.05.
   LgtModelOptions o;
+  o.mode_select = "paths";
   o.path_profiles = 2;
   detail::LgtOutput out;
   out.trajectories = torch::zeros({1, 6, 60, 2});
@@ -626,6 +628,81 @@ TEST(LgtDecoder, SelectionTakesEachLikelyPathBeforeASecondProfileOfAny) {
   o.mode_path_min_p = 0.02;
   const auto p = torch::softmax(detail::select_modes(out, 3, o).confidences, -1);
   EXPECT_NEAR(p[0][1].item<double>(), 0.2 / 0.64, 1e-5);
+}
+
+// Candidates ending on a line at x = 0, 3, 6, 9 (probabilities 0.3, 0.25, 0.2, 0.15) and
+// one far away at x = 30 (0.1), and a padding slot; two modes asked. Expected cost of the
+// nearest mode with a miss (over 2 m) costing 8 m more, for one mode at x:
+//   0: 0.25 * 11 + 0.2 * 14 + 0.15 * 17 + 0.1 * 38 = 11.9;  3: 0.3 * 11 + 0.2 * 11 +
+//   0.15 * 14 + 0.1 * 35 = 11.1;  6: 11.8;  9: 13.7;  30: 30.9  -> x = 3 first.
+// Then, from the costs to x = 3 (11, 0, 11, 14, 35), adding 0 saves 0.3 * 11 = 3.3,
+// 6 saves 2.2 + 0.45 + 0.3 = 2.95, 9 saves 2.1 + 0.6 = 2.7, 30 saves 0.1 * 35 = 3.5.
+TEST(LgtDecoder, MedoidsPutOneModeInALikelyClusterAndOneOnTheProbabilityFarFromIt) {
+  LgtModelOptions o;
+  EXPECT_EQ(o.mode_select, "medoids");
+  o.mode_miss_cost_m = 8.0;
+  o.mode_nms_m = 2.0;
+  detail::LgtOutput out;
+  out.trajectories = torch::zeros({1, 6, 60, 2});
+  const float xs[6] = {0, 3, 6, 9, 30, 3};
+  for (int c = 0; c < 6; ++c) out.trajectories[0][c][59][0] = xs[c];
+  out.confidences = torch::log(torch::tensor({{0.3f, 0.25f, 0.2f, 0.15f, 0.1f, 5.0f}}));
+  out.mode_valid = torch::tensor({{true, true, true, true, true, false}});
+  const auto sel = detail::select_modes(out, 2, o);
+  ASSERT_EQ(sel.trajectories.size(1), 2);
+  EXPECT_FLOAT_EQ(sel.trajectories[0][0][59][0].item<float>(), 3.f);
+  EXPECT_FLOAT_EQ(sel.trajectories[0][1][59][0].item<float>(), 30.f);
+  // Every candidate's probability goes to its nearest mode: 0, 3, 6, 9 to x = 3.
+  const auto p = torch::softmax(sel.confidences, -1);
+  EXPECT_NEAR(p[0][0].item<double>(), 0.9, 1e-5);
+  EXPECT_NEAR(p[0][1].item<double>(), 0.1, 1e-5);
+  // The paths-first selection, for comparison: the two most probable, 3 m apart.
+  o.mode_select = "paths";
+  const auto old = detail::select_modes(out, 2, o);
+  EXPECT_FLOAT_EQ(old.trajectories[0][0][59][0].item<float>(), 0.f);
+  EXPECT_FLOAT_EQ(old.trajectories[0][1][59][0].item<float>(), 3.f);
+}
+
+// Fewer valid candidates than modes asked: each is a mode, two that end together share
+// the probability by the first chosen, and no padding slot is a mode.
+TEST(LgtDecoder, MedoidsWithFewerCandidatesThanModesKeepEveryValidOne) {
+  LgtModelOptions o;
+  detail::LgtOutput out;
+  out.trajectories = torch::zeros({1, 4, 60, 2});
+  out.trajectories[0][0][59][0] = 20.f;
+  out.trajectories[0][1][59][0] = 20.f;  // the same ending as candidate 0
+  out.trajectories[0][2][59][1] = 15.f;
+  out.confidences = torch::log(torch::tensor({{0.5f, 0.3f, 0.2f, 1.0f}}));
+  out.mode_valid = torch::tensor({{true, true, true, false}});
+  const auto sel = detail::select_modes(out, 4, o);
+  EXPECT_EQ(sel.mode_valid.sum().item<int64_t>(), 3);
+  EXPECT_FALSE(sel.mode_valid[0][3].item<bool>());
+  const auto p = torch::softmax(sel.confidences, -1);
+  EXPECT_NEAR(p.masked_select(sel.mode_valid).sum().item<double>(), 1.0, 1e-5);
+  EXPECT_NEAR(p[0][0].item<double>(), 0.8, 1e-5);  // 0 and 1 in one place, 0 chosen first
+  EXPECT_NEAR(p[0][1].item<double>(), 0.2, 1e-5);
+  EXPECT_LT(p[0][2].item<double>(), 1e-6);
+  // Nothing valid: nothing chosen.
+  out.mode_valid = torch::zeros({1, 4}, torch::kBool);
+  EXPECT_EQ(detail::select_modes(out, 4, o).mode_valid.sum().item<int64_t>(), 0);
+}
+
+TEST(LgtDecoder, TheModeSelectionIsSavedAndOlderCheckpointsGetTheDefault) {
+  LgtModelOptions o;
+  o.mode_select = "paths";
+  o.mode_miss_cost_m = 3.5;
+  auto j = nlohmann::json::parse(to_json_string(o));
+  EXPECT_EQ(model_options_from_json(j.dump()).mode_select, "paths");
+  EXPECT_DOUBLE_EQ(model_options_from_json(j.dump()).mode_miss_cost_m, 3.5);
+  j.erase("mode_select");  // a checkpoint written before the option
+  j.erase("mode_miss_cost_m");
+  EXPECT_EQ(model_options_from_json(j.dump()).mode_select, "medoids");
+  EXPECT_DOUBLE_EQ(model_options_from_json(j.dump()).mode_miss_cost_m, 8.0);
+  j["mode_select"] = "nearest";
+  EXPECT_THROW(model_options_from_json(j.dump()), InputError);
+  j["mode_select"] = "medoids";
+  j["mode_miss_cost_m"] = -1.0;
+  EXPECT_THROW(model_options_from_json(j.dump()), InputError);
 }
 
 TEST(LgtDecoder, ThePathsFirstThresholdIsSavedAndDefaultsForOlderCheckpoints) {

@@ -26,6 +26,8 @@ struct EvalOptions {
   int threads = 1;                      // LibTorch threads
   double mode_nms_m = -1.0;             // < 0: the checkpoint's
   double mode_path_min_p = -1.0;        // < 0: the checkpoint's
+  std::string mode_select;              // "": the checkpoint's
+  double mode_miss_cost_m = -1.0;       // < 0: the checkpoint's
   bool progress = true;                 // a progress line on stderr
   bool per_sample = false;              // keep a row per sample (EvalScores::sample_rows)
 };

@@ -61,8 +61,16 @@ struct LgtModelOptions {
   double path_spacing_m = 2.0;            // ... this far apart
   int path_profiles = 6;                  // "lane": speed/offset profiles per path
   double max_lateral_offset_m = 2.0;      // "lane": learned offset from the path, |d| limit
+  std::string mode_select = "medoids";    // "lane": how the forecast's modes are chosen from
+                                          // the candidates: "medoids" (the expected cost of
+                                          // the nearest mode, below, made least) or "paths"
+                                          // (paths first, then a greedy merge; before
+                                          // 2026-12-24); predictor/README.md
+  double mode_miss_cost_m = 8.0;          // "medoids": cost of a candidate = the distance
+                                          // between endings, + this when over mode_nms_m
   double mode_nms_m = 2.0;                // "lane": candidates ending closer than this to a
-                                          // more probable one are merged into it
+                                          // more probable one are merged into it ("paths");
+                                          // the miss radius of "medoids"
   double mode_path_min_p = 0.02;          // "lane": a path with at least this probability gets
                                           // its best candidate among the modes before any
                                           // second candidate of a path; > 1: by probability only

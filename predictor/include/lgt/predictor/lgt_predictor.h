@@ -24,6 +24,11 @@ struct LgtPredictorOptions {
   // The lane decoder's paths-first threshold (LgtModelOptions::mode_path_min_p); < 0: the
   // checkpoint's (`lgt eval --mode-paths` tunes it on validation).
   double mode_path_min_p = -1.0;
+  // How the lane decoder chooses its modes (LgtModelOptions::mode_select, "medoids" or
+  // "paths"); empty: the checkpoint's. The medoids' miss cost (mode_miss_cost_m); < 0: the
+  // checkpoint's.
+  std::string mode_select;
+  double mode_miss_cost_m = -1.0;
 };
 
 // Batched forward passes on prebuilt features (used by the predictor and by `lgt eval`).
