@@ -59,6 +59,11 @@ void add_train_options(CLI::App* cmd, TrainArgs& a) {
                   "spread); with --init it replaces the checkpoint's (default: uniform, or the\n"
                   "checkpoint's)")
       ->check(CLI::IsMember({"near", "uniform"}));
+  cmd->add_option("--path-profiles", a.path_profiles,
+                  "lane decoder: speed/offset profiles per candidate path; with --init, more than\n"
+                  "the checkpoint's adds twins of its profiles, nudged apart (default: 6, or the\n"
+                  "checkpoint's)")
+      ->check(CLI::Range(1, 64));
   cmd->add_option("--traffic-ahead", a.traffic_ahead,
                   "lane decoder: whether the path encoder reads the traffic ahead on each path\n"
                   "(vehicles and the slowest speed per stretch, up to 300 m); with --init, on\n"

@@ -583,6 +583,39 @@ LgtModel with_traffic_ahead(LgtModel& model) {
   return wider;
 }
 
+LgtModel with_more_profiles(LgtModel& model, int profiles) {
+  LgtModelOptions o = model->options;
+  const int J = o.path_profiles;
+  TORCH_CHECK(o.decoder == "lane" && profiles > J,
+              "with_more_profiles: needs a lane-decoder model with fewer profiles");
+  o.path_profiles = profiles;
+  o.validate();
+  LgtModel wider(o);
+  torch::NoGradGuard no_grad;
+  const int64_t n1 = decoder_outputs(o) + 1;  // per profile: the knots, the offsets, confidence
+  const auto from = model->named_parameters(), to = wider->named_parameters();
+  for (const auto& item : from) {
+    const torch::Tensor& dst = to[item.key()];
+    const torch::Tensor& src = item.value();
+    if (item.key() == "path_header.fc2.weight" || item.key() == "path_header.fc2.bias") {
+      for (int j = 0; j < profiles; ++j) {
+        auto rows = dst.slice(0, j * n1, (j + 1) * n1);
+        rows.copy_(src.slice(0, (j % J) * n1, (j % J + 1) * n1));
+        if (j >= J && item.key() == "path_header.fc2.bias") {
+          const double sign = j % 2 == 0 ? 1.0 : -1.0;
+          rows.slice(0, 0, o.decoder_knots)
+              .add_(sign * kTwinKnotShift * static_cast<double>(j / J));
+        }
+      }
+    } else {
+      dst.copy_(src);
+    }
+  }
+  const auto from_buffers = model->named_buffers(), to_buffers = wider->named_buffers();
+  for (const auto& item : from_buffers) to_buffers[item.key()].copy_(item.value());
+  return wider;
+}
+
 LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
   const auto& o = options;
   const int64_t D = o.d_model, T = o.history_steps, P = o.lane_points;

@@ -172,6 +172,14 @@ TORCH_MODULE(LgtModel);
 // it forecasts exactly as the model it came from until training moves them.
 LgtModel with_traffic_ahead(LgtModel& model);
 
+// A copy of a lane-decoder model with `profiles` (more than its own J) profiles per path:
+// new profile j is a twin of profile j % J, its acceleration knots' biases moved by
+// kTwinKnotShift (raw units; the sign alternates with j, the shift grows with j / J), so
+// twins start apart and winner-takes-all training can pull them apart further. Every
+// other weight is copied.
+inline constexpr double kTwinKnotShift = 0.03;
+LgtModel with_more_profiles(LgtModel& model, int profiles);
+
 // ---- loss ----------------------------------------------------------------------------
 
 struct LossParts {

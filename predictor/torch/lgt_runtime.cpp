@@ -652,6 +652,18 @@ TrainResult train_with_torch(const TrainOptions& opt, const std::vector<Sample>&
       meta.model = model->options;
       log("init: the path encoder reads the traffic ahead too (new inputs, zero weights)");
     }
+    if (opt.init_path_profiles > 0 && opt.init_path_profiles != meta.model.path_profiles) {
+      if (meta.model.decoder != "lane" || opt.init_path_profiles < meta.model.path_profiles) {
+        throw InputError("training: --init " + opt.init + ": --path-profiles " +
+                         std::to_string(opt.init_path_profiles) +
+                         " must be more than the checkpoint's " +
+                         std::to_string(meta.model.path_profiles) + " (lane decoder only)");
+      }
+      model = detail::with_more_profiles(model, opt.init_path_profiles);
+      meta.model = model->options;
+      log("init: " + std::to_string(meta.model.path_profiles) +
+          " profiles per path, the new ones twins of the checkpoint's");
+    }
     log("init: starting from the weights of " + opt.init);
   } else {
     opt.model.validate();

@@ -809,6 +809,40 @@ TEST(LgtDecoder, AModelWidenedForTheTrafficAheadStartsWhereItWas) {
   EXPECT_THROW(detail::with_traffic_ahead(wider), c10::Error);  // it reads it already
 }
 
+// A model given twice the profiles keeps its own candidates; each new one is a
+// twin of one of them, on the same path, with the same confidence, and ends elsewhere along
+// it (its acceleration knots nudged). More profiles than before only.
+TEST(LgtDecoder, AModelGivenMoreProfilesKeepsItsOwnAndAddsTwinsApart) {
+  const auto o = small_options();
+  const auto s = scenes();
+  torch::manual_seed(0);
+  LgtModel before(o);
+  const int J = o.path_profiles;
+  LgtModel wider = detail::with_more_profiles(before, 2 * J);
+  ASSERT_EQ(wider->options.path_profiles, 2 * J);
+  torch::NoGradGuard g;
+  before->eval();
+  wider->eval();
+  const auto a = before->forward(batch_of(s, o));
+  const auto b = wider->forward(batch_of(s, wider->options));
+  const int64_t B = a.trajectories.size(0), M = a.trajectories.size(1) / J;
+  const auto ta = a.trajectories.view({B, M, J, 60, 2});
+  const auto tb = b.trajectories.view({B, M, 2 * J, 60, 2});
+  const auto ca = a.confidences.view({B, M, J}), cb = b.confidences.view({B, M, 2 * J});
+  // (A wider output layer may round its sums differently: float32 noise only.)
+  EXPECT_LT((tb.slice(2, 0, J) - ta).abs().max().item<double>(), 1e-4);
+  EXPECT_LT((cb.slice(2, 0, J) - ca).abs().max().item<double>(), 1e-5);
+  EXPECT_LT((cb.slice(2, J, 2 * J) - ca).abs().max().item<double>(), 1e-5);
+  // The twins of valid candidates end apart from the candidate they copy, by less than a
+  // few metres.
+  const auto valid = a.mode_valid.view({B, M, J});
+  const auto gap = (tb.slice(2, J, 2 * J).select(3, 59) - ta.select(3, 59)).norm(2, -1);
+  const auto g_valid = gap.masked_select(valid);
+  EXPECT_GT(g_valid.min().item<double>(), 1e-3);
+  EXPECT_LT(g_valid.max().item<double>(), 10.0);
+  EXPECT_THROW(detail::with_more_profiles(wider, J), c10::Error);
+}
+
 // A 150-point path at 2 m with an 8 m stretch at 5 m/s (a right turn's junction lane) at
 // 30-38 m and a red light at 60 m: evenly spread points (every ~21 m) see neither.
 TEST(LgtDecoder, NearSamplingSeesAShortSlowStretchAndAStop) {
