@@ -122,7 +122,11 @@ def targets(ev, runs):
         return f'{100 * v:.1f} %'
 
     def off_road(modes):
-        return f"{100 * modes['off_road_share']:.2f} %" if modes else '-'
+        if not modes:
+            return '-'
+        # The count too: shares of a few modes in 10^5 all print as 0.00 %.
+        n = round(modes['off_road_share'] * modes['off_road_count'])
+        return f"{100 * modes['off_road_share']:.4f} % ({n} of {modes['off_road_count']})"
 
     rows = [
         ('minFDE6 ≥ 30 % below the better baseline, each network',
