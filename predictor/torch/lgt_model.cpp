@@ -603,8 +603,8 @@ LgtModel with_more_profiles(LgtModel& model, int profiles) {
         rows.copy_(src.slice(0, (j % J) * n1, (j % J + 1) * n1));
         if (j >= J && item.key() == "path_header.fc2.bias") {
           const double sign = j % 2 == 0 ? 1.0 : -1.0;
-          rows.slice(0, 0, o.decoder_knots)
-              .add_(sign * kTwinKnotShift * static_cast<double>(j / J));
+          const int generation = j / J;  // 1 for the first twins, 2 for the next ...
+          rows.slice(0, 0, o.decoder_knots).add_(sign * kTwinKnotShift * generation);
         }
       }
     } else {
