@@ -463,6 +463,9 @@ class LgtModule(nn.Module):
         self.knot_weights = knot_interpolation(o["decoder_knots"], o["horizon_steps"])
         # The constants above, as attributes for TorchScript (it reads no global numbers).
         self.step_s = STEP_S
+        self.trail_points = 16  # kTrailPoints, kTrailJumpM, kTrailSmoothing (lgt_model_impl.h)
+        self.trail_jump_m = 1.0
+        self.trail_smoothing = 4
         self.lateral_unit_m = LATERAL_UNIT_M
         self.lateral_unit_s = LATERAL_UNIT_S
         self.fade_units = FADE_UNITS
@@ -551,7 +554,9 @@ class LgtModule(nn.Module):
         y = self.path_header(torch.cat([p, target.unsqueeze(1).expand(bsz, m, d)], -1)) \
             .view(bsz, m, j, n + 1)
         speed = agents[:, 0, t_steps - 1, 6:8].norm(2, -1)
-        traj = self.decode_lane(y[:, :, :, 0:n], paths, path_info, speed)
+        # path_info 20 = PathInfo::kLengthM, the same on every path of a target
+        trail = self.front_trail(agents, path_info[:, 0, 20])
+        traj = self.decode_lane(y[:, :, :, 0:n], paths, path_info, speed, trail)
         valid = path_mask.unsqueeze(2).expand(bsz, m, j).reshape(bsz, m * j)
         conf = y[:, :, :, n].reshape(bsz, m * j).masked_fill(valid.logical_not(), -1e9)
         return traj, conf, valid
@@ -612,8 +617,46 @@ class LgtModule(nn.Module):
         v_start = torch.cat([v0.expand_as(v_end)[:, :, :, 0:1], v_end[:, :, :, 0:h - 1]], -1)
         return 0.5 * (v_start + v_end)
 
+    def front_trail(self, agents: Tensor, length: Tensor) -> Tensor:
+        """The way the target's front came, [B, 16, 2] (lgt_model.cpp, front_trail)."""
+        bsz, t = agents.shape[0], agents.shape[2]
+        q_n = self.trail_points
+        own = agents[:, 0].flip([1])  # newest first
+        h = own[:, :, 5]  # AgentFeature::kHeading
+        unit = torch.stack([torch.cos(h), torch.sin(h)], -1)
+        half = (0.5 * length.clamp(0.0, 30.0)).view(bsz, 1, 1)
+        front = own[:, :, 0:2] + half * unit
+        obs = own[:, :, 2] > 0.5  # AgentFeature::kObserved
+        step = front[:, 0:t - 1] - front[:, 1:]
+        u_new = unit[:, 0:t - 1]
+        side = (step[:, :, 0] * u_new[:, :, 1] - step[:, :, 1] * u_new[:, :, 0]).abs()
+        good = obs[:, 0:t - 1] & obs[:, 1:] & (side < self.trail_jump_m)
+        kept = torch.cumprod(good.to(torch.float32), 1)
+        last = kept.sum(1).to(torch.long)
+        gi = last.view(bsz, 1, 1).expand(bsz, 1, 2)
+        k = torch.arange(t + 1, dtype=torch.float32).view(1, t + 1, 1)
+        beyond = (k - last.to(torch.float32).view(bsz, 1, 1)).clamp_min(0.0)
+        front = torch.where(beyond > 0.0,
+                            front.gather(1, gi) - 1000.0 * beyond * unit.gather(1, gi),
+                            torch.cat([front, front[:, t - 1:]], 1))
+        seg = (front[:, 1:] - front[:, 0:t]).norm(2, -1)
+        sigma = torch.cat([torch.zeros(bsz, 1, dtype=torch.float32), torch.cumsum(seg, 1)], 1)
+        q = (torch.arange(q_n, dtype=torch.float32) * self.path_spacing_m).view(1, q_n) \
+            .expand(bsz, q_n).contiguous()
+        hi = torch.searchsorted(sigma.contiguous(), q, out_int32=False, right=True).clamp(1, t)
+        lo = hi - 1
+        s_lo = sigma.gather(1, lo)
+        s_hi = sigma.gather(1, hi)
+        f = ((q - s_lo) / (s_hi - s_lo).clamp_min(1e-6)).clamp(0.0, 1.0).unsqueeze(-1)
+        trail = front.gather(1, lo.unsqueeze(-1).expand(bsz, q_n, 2)) * (1.0 - f) \
+            + front.gather(1, hi.unsqueeze(-1).expand(bsz, q_n, 2)) * f
+        for _ in range(self.trail_smoothing):
+            inner = 0.25 * trail[:, 0:q_n - 2] + 0.5 * trail[:, 1:q_n - 1] + 0.25 * trail[:, 2:]
+            trail = torch.cat([trail[:, 0:1], inner, trail[:, q_n - 1:]], 1)
+        return trail
+
     def decode_lane(self, raw: Tensor, paths: Tensor, path_info: Tensor,
-                    speed: Tensor) -> Tensor:
+                    speed: Tensor, trail: Tensor) -> Tensor:
         """raw [B, M, J, knots + 5] -> [B, M * J, H, 2] (lgt_model.cpp, decode_lane)."""
         bsz, m, j, n = raw.shape[0], raw.shape[1], raw.shape[2], self.decoder_knots
         h = self.horizon_steps
@@ -630,16 +673,17 @@ class LgtModule(nn.Module):
         tangent = tangent_raw / tangent_raw.norm(2, -1, True).clamp_min(1e-6)
         idx = s / self.path_spacing_m
         # path_info 20 = PathInfo::kLengthM: the centre on the chord between the front and
-        # the back (the path at s + L/2 and s - L/2, behind the path's first point on the
-        # heading line through it), heading along it
+        # the back (the path at s + L/2 and s - L/2, behind the path's first point along the
+        # front's trail), heading along it
         half = (path_info[:, :, 20].clamp(0.0, 30.0) * (0.5 / self.path_spacing_m)).view(bsz, m, 1, 1)
         front = lookup(pos, idx + half, True)
-        # behind the path's first point: on the line along the heading (the frame's x axis)
         behind_idx = idx - half
         first = paths[:, :, 0, 0:2].reshape(bsz, m, 1, 1, 2)
-        heading = torch.tensor([1.0, 0.0], dtype=raw.dtype).view(1, 1, 1, 1, 2)
+        # behind the path's first point the back follows the shape of the front's trail
+        table = trail.view(bsz, 1, self.trail_points, 2).expand(bsz, m, self.trail_points, 2)
+        h2 = half.expand_as(idx)
         back = torch.where(behind_idx.unsqueeze(-1) < 0.0,
-                           first + (behind_idx * self.path_spacing_m).unsqueeze(-1) * heading,
+                           first + lookup(table, 2.0 * h2 - idx, True) - lookup(table, h2, True),
                            lookup(pos, behind_idx))
         centre = 0.5 * (front + back)
         direction = torch.where(half.unsqueeze(-1) > 0.0, front - back, lookup(tangent, idx))
@@ -659,8 +703,9 @@ class LgtModule(nn.Module):
         control = torch.where(t_lat > 0, t_lat * room_left, t_lat * room_right)
         learned = (basis * control.unsqueeze(3)).sum(-1)
         half0 = half.expand(bsz, m, 1, 1)  # the own offset: a fixed vector from the chord at s = 0
-        start = 0.5 * (lookup(pos, half0, True) + first
-                       - (half0 * self.path_spacing_m).unsqueeze(-1) * heading)
+        zero0 = torch.zeros_like(half0)
+        start = 0.5 * (lookup(pos, half0, True)
+                       + (first + lookup(table, 2.0 * half0 - zero0, True) - lookup(table, half0, True)))
         return (centre + learned.unsqueeze(-1) * normal - fade.unsqueeze(-1) * start).reshape(
             bsz, m * j, h, 2)
 

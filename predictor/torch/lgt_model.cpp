@@ -315,9 +315,61 @@ torch::Tensor lookup(const torch::Tensor& table, const torch::Tensor& idx, bool 
 
 }  // namespace
 
+torch::Tensor front_trail(const torch::Tensor& agents, const torch::Tensor& length,
+                          const LgtModelOptions& o) {
+  const int64_t B = agents.size(0), T = agents.size(2);
+  const auto own = agents.select(1, 0).flip({1});  // [B, T, 8], newest first
+  const auto h = own.select(-1, AgentFeature::kHeading);
+  const auto unit = torch::stack({torch::cos(h), torch::sin(h)}, -1);  // [B, T, 2]
+  const auto half = (0.5 * length.clamp(0.0, kMaxChordM)).view({B, 1, 1});
+  auto front = own.slice(-1, AgentFeature::kX, AgentFeature::kY + 1) + half * unit;
+  // A step counts while both ends are observed and it moved less than kTrailJumpM sideways;
+  // the trail is the newest run of such steps.
+  const auto obs = own.select(-1, AgentFeature::kObserved) > 0.5;
+  const auto step = front.slice(1, 0, T - 1) - front.slice(1, 1);  // newer - older
+  const auto u_new = unit.slice(1, 0, T - 1);
+  const auto side =
+      (step.select(-1, 0) * u_new.select(-1, 1) - step.select(-1, 1) * u_new.select(-1, 0)).abs();
+  const auto good = obs.slice(1, 0, T - 1) & obs.slice(1, 1) & (side < kTrailJumpM);
+  const auto kept = torch::cumprod(good.to(torch::kFloat), 1);  // [B, T - 1]
+  const auto last = kept.sum(1).to(torch::kLong);               // index of the oldest point
+  // Beyond it the trail goes on straight back along the heading there, in steps of 1000 m
+  // (one more point than the history, so there always is a step beyond).
+  const auto at_last = [&](const torch::Tensor& x) {
+    return x.gather(1, last.view({B, 1, 1}).expand({B, 1, 2}));
+  };
+  const auto k = torch::arange(T + 1, agents.options()).view({1, T + 1, 1});
+  const auto beyond = (k - last.to(torch::kFloat).view({B, 1, 1})).clamp_min(0.0);
+  front = torch::where(beyond > 0.0, at_last(front) - 1000.0 * beyond * at_last(unit),
+                       torch::cat({front, front.slice(1, T - 1)}, 1));      // [B, T + 1, 2]
+  const auto seg = (front.slice(1, 1) - front.slice(1, 0, T)).norm(2, -1);  // [B, T]
+  const auto sigma = torch::cat({torch::zeros({B, 1}, agents.options()), torch::cumsum(seg, 1)}, 1);
+  // Resampled every path_spacing_m: linear between the two points around each distance.
+  const auto q = (torch::arange(kTrailPoints, agents.options()) * o.path_spacing_m)
+                     .view({1, kTrailPoints})
+                     .expand({B, kTrailPoints})
+                     .contiguous();
+  const auto hi = torch::searchsorted(sigma.contiguous(), q, false, true).clamp(1, T);
+  const auto lo = hi - 1;
+  const auto s_lo = sigma.gather(1, lo), s_hi = sigma.gather(1, hi);
+  const auto f = ((q - s_lo) / (s_hi - s_lo).clamp_min(1e-6)).clamp(0.0, 1.0).unsqueeze(-1);
+  const auto pick = [&](const torch::Tensor& i) {
+    return front.gather(1, i.unsqueeze(-1).expand({B, kTrailPoints, 2}));
+  };
+  auto trail = pick(lo) * (1.0 - f) + pick(hi) * f;
+  // Smoothed as the paths are (binomial passes, the ends kept): the lanes' polylines have
+  // corners a back that follows them would turn at within a step.
+  for (int pass = 0; pass < kTrailSmoothing; ++pass) {
+    const auto inner = 0.25 * trail.slice(1, 0, kTrailPoints - 2) +
+                       0.5 * trail.slice(1, 1, kTrailPoints - 1) + 0.25 * trail.slice(1, 2);
+    trail = torch::cat({trail.slice(1, 0, 1), inner, trail.slice(1, kTrailPoints - 1)}, 1);
+  }
+  return trail;
+}
+
 torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
                           const torch::Tensor& path_info, const torch::Tensor& speed,
-                          const LgtModelOptions& o) {
+                          const LgtModelOptions& o, const torch::Tensor& trail) {
   const int64_t B = raw.size(0), M = raw.size(1), J = raw.size(2), n = o.decoder_knots;
   const int64_t H = o.horizon_steps;
   const int64_t n_lat = kLateralControls;
@@ -353,14 +405,24 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
       (path_info.select(-1, PathInfo::kLengthM).clamp(0.0, kMaxChordM) * (0.5 / o.path_spacing_m))
           .view({B, M, 1, 1});
   // Behind the path's first point the back is on the lanes the vehicle came from, which the
-  // path does not hold: it is taken on the line along the vehicle's heading (the frame's x
-  // axis) through that point, where SUMO puts it at t = 0 (the heading is the chord).
+  // path does not hold. With a trail (the way the front came) the back is the path's first
+  // point plus the trail's shape there: the step from the trail at L/2 behind the front
+  // (about where the path begins) to the trail at L - s, so it bends where the front bent
+  // (a 16 m vehicle leaving a turn still has its back on the turn's curve) and joins the
+  // path where it begins. Without one: on the line along the vehicle's heading (the frame's
+  // x axis), where SUMO puts it at t = 0 (the heading is the chord).
   const auto behind_idx = idx - half;
   const auto first = pos.select(2, 0).reshape({B, M, 1, 1, 2});
   const auto heading = torch::tensor({1.0f, 0.0f}, raw.options()).view({1, 1, 1, 1, 2});
   const auto front = lookup(pos, idx + half, true);
-  const auto back = torch::where(behind_idx.unsqueeze(-1) < 0.0,
-                                 first + (behind_idx * o.path_spacing_m).unsqueeze(-1) * heading,
+  // The back behind the path's start at `behind` (<= 0) path steps, progress index `at`.
+  const auto back_behind = [&](const torch::Tensor& behind, const torch::Tensor& at) {
+    if (!trail.defined()) return first + (behind * o.path_spacing_m).unsqueeze(-1) * heading;
+    const auto table = trail.view({B, 1, kTrailPoints, 2}).expand({B, M, kTrailPoints, 2});
+    const auto h2 = half.expand_as(at);
+    return first + lookup(table, 2.0 * h2 - at, true) - lookup(table, h2, true);
+  };
+  const auto back = torch::where(behind_idx.unsqueeze(-1) < 0.0, back_behind(behind_idx, idx),
                                  lookup(pos, behind_idx));
   const auto centre = 0.5 * (front + back);  // [B,M,J,H,2]
   auto dir = torch::where(half.unsqueeze(-1) > 0.0, front - back, lookup(tangent, idx));
@@ -389,7 +451,7 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
   // its offset had barely faded.
   const auto half0 = half.expand({B, M, 1, 1});
   const auto start =
-      0.5 * (lookup(pos, half0, true) + first - (half0 * o.path_spacing_m).unsqueeze(-1) * heading);
+      0.5 * (lookup(pos, half0, true) + back_behind(-half0, torch::zeros_like(half0)));
   return (centre + learned.unsqueeze(-1) * normal - fade.unsqueeze(-1) * start)
       .reshape({B, M * J, H, 2});
 }
@@ -685,7 +747,10 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
                            .slice(-1, AgentFeature::kVx, AgentFeature::kVy + 1)
                            .norm(2, -1);
     LgtOutput out;
-    out.trajectories = decode_lane(y.slice(-1, 0, n), batch.paths, batch.path_info, speed, o);
+    // The target's length is in every path's info (the same for all; 0 = none).
+    const auto length = batch.path_info.select(1, 0).select(-1, PathInfo::kLengthM);
+    out.trajectories = decode_lane(y.slice(-1, 0, n), batch.paths, batch.path_info, speed, o,
+                                   front_trail(batch.agents, length, o));
     out.mode_valid = batch.path_mask.unsqueeze(2).expand({B, M, J}).reshape({B, M * J});
     out.confidences =
         y.select(-1, n).reshape({B, M * J}).masked_fill(out.mode_valid.logical_not(), -1e9);

@@ -125,9 +125,22 @@ torch::Tensor decode_trajectories(const torch::Tensor& raw, const torch::Tensor&
 // own (path_info offset) and fades out, plus a learned smooth offset bounded by the room
 // beside the path (path_info room_left_m / room_right_m) and max_lateral_offset_m; both
 // are functions of the distance driven, so a stopped vehicle does not move sideways (see
-// lgt_model.cpp).
+// lgt_model.cpp). `trail` [B, Q, 2] (front_trail) is the way the front came, where a long
+// vehicle's back still is; undefined = straight back along the heading.
 torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
                           const torch::Tensor& path_info, const torch::Tensor& speed,
+                          const LgtModelOptions& o, const torch::Tensor& trail = {});
+
+// The way the target's front came, from its history (agents [B, A, T, 8], the target
+// first) and length [B]: points every o.path_spacing_m behind the front at t = 0 along the
+// front's past positions (centre + half the length along the heading), kTrailPoints of
+// them [B, kTrailPoints, 2]. Where the history ends, or breaks (an unobserved step, or a
+// sideways step of over kTrailJumpM in 0.1 s: SUMO's lane change moves the whole vehicle
+// at once), it goes on straight along the heading there.
+inline constexpr int64_t kTrailPoints = 16;  // 30 m at 2 m: half of the longest chord and more
+inline constexpr double kTrailJumpM = 1.0;
+inline constexpr int kTrailSmoothing = 4;  // binomial passes, as the candidate paths get
+torch::Tensor front_trail(const torch::Tensor& agents, const torch::Tensor& length,
                           const LgtModelOptions& o);
 
 struct LgtOutput {

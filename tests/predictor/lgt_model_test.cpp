@@ -1,6 +1,7 @@
 // The LGT network itself: shapes, ablation switches, gradients, loss, checkpoints.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -548,6 +549,123 @@ TEST(LgtDecoder, ALongVehiclesCentreRunsOnTheChordOfItsPath) {
     EXPECT_NEAR(truck[k].item<double>(), std::sqrt(R * R - 36.0), 0.03) << k;
     EXPECT_NEAR(car[k].item<double>(), R, 0.03) << k;
   }
+}
+
+// The target's history [1, 1, 50, 8] from front positions (x, y) and headings per step,
+// oldest first, for a vehicle of length L: the centre is half a length behind the front.
+torch::Tensor history_of(const std::vector<std::array<double, 3>>& fronts, double L) {
+  auto a = torch::zeros({1, 1, 50, kAgentFeatures});
+  auto acc = a.accessor<float, 4>();
+  const int n = static_cast<int>(fronts.size());
+  for (int i = 0; i < n; ++i) {
+    const int t = 50 - n + i;
+    const auto& [x, y, h] = fronts[i];
+    acc[0][0][t][AgentFeature::kX] = static_cast<float>(x - 0.5 * L * std::cos(h));
+    acc[0][0][t][AgentFeature::kY] = static_cast<float>(y - 0.5 * L * std::sin(h));
+    acc[0][0][t][AgentFeature::kHeading] = static_cast<float>(h);
+    acc[0][0][t][AgentFeature::kObserved] = 1.0f;
+  }
+  return a;
+}
+
+// A 16 m vehicle whose front came up the y axis and turned onto +x at (-2, 0), 0.5 m per
+// step, and is now at (8, 0). The trail is the front's way back, every 2 m: 10 m along -x,
+// then down the y axis as far as the history goes (24.5 m back) and on straight; a
+// sideways jump (a lane change) ends it, and it goes on straight along the heading there.
+TEST(LgtDecoder, TheFrontsTrailFollowsItsWayBackAndStopsAtALaneChange) {
+  LgtModelOptions o;
+  const double L = 16.0;
+  std::vector<std::array<double, 3>> fronts;
+  for (int i = 0; i <= 40; ++i) fronts.push_back({-2.0, -20.0 + 0.5 * i, M_PI / 2});
+  for (int i = 1; i <= 20; ++i) fronts.push_back({-2.0 + 0.5 * i, 0.0, 0.0});
+  fronts.erase(fronts.begin(), fronts.end() - 50);
+  const auto trail = detail::front_trail(history_of(fronts, L), torch::tensor({float(L)}), o);
+  ASSERT_EQ(trail.sizes(), torch::IntArrayRef({1, detail::kTrailPoints, 2}));
+  // 50 steps of 0.5 m reach 24.5 m back: 10 m along x, then 14.5 m down y, then straight
+  // on down (the heading there).
+  const auto at = [&](int q) {
+    return std::pair{trail[0][q][0].item<double>(), trail[0][q][1].item<double>()};
+  };
+  const double x0 = -2.0 + 10.0;  // the front now
+  std::vector<std::array<double, 2>> want;
+  for (int q = 0; q < detail::kTrailPoints; ++q) {
+    const double d = 2.0 * q;
+    want.push_back(d <= 10.0 ? std::array<double, 2>{x0 - d, 0.0}
+                             : std::array<double, 2>{-2.0, -(d - 10.0)});
+  }
+  for (int pass = 0; pass < detail::kTrailSmoothing; ++pass) {  // the corner smoothed
+    auto w = want;
+    for (std::size_t q = 1; q + 1 < want.size(); ++q) {
+      for (int c = 0; c < 2; ++c)
+        w[q][c] = 0.25 * want[q - 1][c] + 0.5 * want[q][c] + 0.25 * want[q + 1][c];
+    }
+    want = w;
+  }
+  for (int q = 0; q < detail::kTrailPoints; ++q) {
+    const auto [x, y] = at(q);
+    EXPECT_NEAR(x, want[q][0], 1e-4) << q;
+    EXPECT_NEAR(y, want[q][1], 1e-4) << q;
+  }
+  // A lane change 4 m back (a sideways step of 3.2 m): the trail beyond it is the straight
+  // line along the heading there.
+  auto changed = fronts;
+  for (std::size_t i = 0; i + 8 < changed.size(); ++i) changed[i][1] -= 3.2;
+  const auto t2 = detail::front_trail(history_of(changed, L), torch::tensor({float(L)}), o);
+  for (int q = 0; q < detail::kTrailPoints; ++q) {
+    EXPECT_NEAR(t2[0][q][0].item<double>(), x0 - 2.0 * q, 1e-4) << q;
+    EXPECT_NEAR(t2[0][q][1].item<double>(), 0.0, 1e-4) << q;
+  }
+  // No history but the present: straight back along the heading.
+  std::vector<std::array<double, 3>> now{fronts.back()};
+  const auto t3 = detail::front_trail(history_of(now, L), torch::tensor({float(L)}), o);
+  EXPECT_NEAR(t3[0][5][0].item<double>(), x0 - 10.0, 1e-4);
+  EXPECT_NEAR(t3[0][5][1].item<double>(), 0.0, 1e-4);
+}
+
+// Along a straight history the trail changes nothing; after a turn a long vehicle's back
+// stays on the turn, so its first steps head along the chord to it, not along the road
+// ahead; a vehicle without a length is not moved by it.
+TEST(LgtDecoder, ALongVehiclesBackFollowsTheWayItsFrontCame) {
+  LgtModelOptions o;
+  torch::manual_seed(5);
+  const int64_t J = 6;
+  const double L = 16.0;
+  const auto raw = torch::randn({1, 1, J, detail::decoder_outputs(o)});
+  auto info = lane_info(0.0, 0.0);
+  info[0][0][PathInfo::kLengthM] = static_cast<float>(L);
+  const auto path = one_path(0.0, 0.0);
+  const auto speed = torch::tensor({5.0f});
+  const auto length = torch::tensor({float(L)});
+  std::vector<std::array<double, 3>> straight, turned;
+  for (int i = 0; i < 50; ++i) straight.push_back({8.0 - 0.5 * (49 - i), 0.0, 0.0});
+  const auto plain = detail::decode_lane(raw, path, info, speed, o);
+  const auto same = detail::decode_lane(raw, path, info, speed, o,
+                                        detail::front_trail(history_of(straight, L), length, o));
+  EXPECT_LT((plain - same).abs().max().item<double>(), 1e-4);
+  // The front came up from -y and turned onto +x at x = 2 (6 m ago).
+  for (int i = 0; i <= 37; ++i) turned.push_back({2.0, -18.5 + 0.5 * i, M_PI / 2});
+  for (int i = 1; i <= 12; ++i) turned.push_back({2.0 + 0.5 * i, 0.0, 0.0});
+  const auto bent = detail::decode_lane(raw, path, info, speed, o,
+                                        detail::front_trail(history_of(turned, L), length, o));
+  // Every mode starts at the target. The centre moves at the mean of its front's and its
+  // back's velocities: the front along +x, the back still up the y axis, so at about 45
+  // degrees (along +x only on the heading line): at 5 m/s after 0.5 s about 1.25 m up and
+  // 1.25 m along instead of 2.5 m along.
+  for (int64_t j = 0; j < J; ++j) {
+    const double x0 = bent[0][j][0][0].item<double>(), y0 = bent[0][j][0][1].item<double>();
+    EXPECT_LT(std::hypot(x0, y0), 0.6) << j;
+    EXPECT_GT(bent[0][j][4][1].item<double>(), plain[0][j][4][1].item<double>() + 0.8) << j;
+    EXPECT_LT(bent[0][j][4][0].item<double>(), plain[0][j][4][0].item<double>() - 0.5) << j;
+  }
+  // Without a length the centre is on the path: no back, no trail.
+  info[0][0][PathInfo::kLengthM] = 0.0f;
+  EXPECT_LT((detail::decode_lane(raw, path, info, speed, o) -
+             detail::decode_lane(raw, path, info, speed, o,
+                                 detail::front_trail(history_of(turned, 0.0), length * 0, o)))
+                .abs()
+                .max()
+                .item<double>(),
+            1e-5);
 }
 
 TEST(LgtDecoder, EveryModeStartsAtTheTargetWhereverItsPathStarts) {
