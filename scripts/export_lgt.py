@@ -466,6 +466,7 @@ class LgtModule(nn.Module):
         self.trail_points = 16  # kTrailPoints, kTrailJumpM, kTrailSmoothing (lgt_model_impl.h)
         self.trail_jump_m = 1.0
         self.trail_smoothing = 4
+        self.trail_min_length_m = 8.0
         self.lateral_unit_m = LATERAL_UNIT_M
         self.lateral_unit_s = LATERAL_UNIT_S
         self.fade_units = FADE_UNITS
@@ -653,7 +654,10 @@ class LgtModule(nn.Module):
         for _ in range(self.trail_smoothing):
             inner = 0.25 * trail[:, 0:q_n - 2] + 0.5 * trail[:, 1:q_n - 1] + 0.25 * trail[:, 2:]
             trail = torch.cat([trail[:, 0:1], inner, trail[:, q_n - 1:]], 1)
-        return trail
+        # shorter vehicles keep the straight line back along the heading
+        straight = torch.stack([half.view(bsz, 1) - q, torch.zeros_like(q)], -1)
+        longer = (length >= self.trail_min_length_m).view(bsz, 1, 1)
+        return torch.where(longer, trail, straight)
 
     def decode_lane(self, raw: Tensor, paths: Tensor, path_info: Tensor,
                     speed: Tensor, trail: Tensor) -> Tensor:

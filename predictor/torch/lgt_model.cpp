@@ -364,7 +364,11 @@ torch::Tensor front_trail(const torch::Tensor& agents, const torch::Tensor& leng
                        0.5 * trail.slice(1, 1, kTrailPoints - 1) + 0.25 * trail.slice(1, 2);
     trail = torch::cat({trail.slice(1, 0, 1), inner, trail.slice(1, kTrailPoints - 1)}, 1);
   }
-  return trail;
+  // Shorter vehicles keep the straight line back along the heading (README: measured).
+  const auto straight =
+      torch::stack({half.view({B, 1}) - q, torch::zeros_like(q)}, -1);  // [B, Q, 2]
+  const auto longer = (length >= kTrailMinLengthM).view({B, 1, 1});
+  return torch::where(longer, trail, straight);
 }
 
 torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,

@@ -136,10 +136,12 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
 // front's past positions (centre + half the length along the heading), kTrailPoints of
 // them [B, kTrailPoints, 2]. Where the history ends, or breaks (an unobserved step, or a
 // sideways step of over kTrailJumpM in 0.1 s: SUMO's lane change moves the whole vehicle
-// at once), it goes on straight along the heading there.
+// at once), it goes on straight along the heading there. A vehicle shorter than
+// kTrailMinLengthM gets the straight line back along its heading at t = 0.
 inline constexpr int64_t kTrailPoints = 16;  // 30 m at 2 m: half of the longest chord and more
 inline constexpr double kTrailJumpM = 1.0;
-inline constexpr int kTrailSmoothing = 4;  // binomial passes, as the candidate paths get
+inline constexpr int kTrailSmoothing = 4;        // binomial passes, as the candidate paths get
+inline constexpr double kTrailMinLengthM = 8.0;  // shorter: the straight line back
 torch::Tensor front_trail(const torch::Tensor& agents, const torch::Tensor& length,
                           const LgtModelOptions& o);
 

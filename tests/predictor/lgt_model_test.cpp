@@ -615,6 +615,12 @@ TEST(LgtDecoder, TheFrontsTrailFollowsItsWayBackAndStopsAtALaneChange) {
     EXPECT_NEAR(t2[0][q][0].item<double>(), x0 - 2.0 * q, 1e-4) << q;
     EXPECT_NEAR(t2[0][q][1].item<double>(), 0.0, 1e-4) << q;
   }
+  // A car (shorter than kTrailMinLengthM) keeps the straight line back along the heading.
+  const auto t4 = detail::front_trail(history_of(fronts, 5.0), torch::tensor({5.0f}), o);
+  for (int q = 0; q < detail::kTrailPoints; ++q) {
+    EXPECT_NEAR(t4[0][q][0].item<double>(), 2.5 - 2.0 * q, 1e-5) << q;
+    EXPECT_NEAR(t4[0][q][1].item<double>(), 0.0, 1e-6) << q;
+  }
   // No history but the present: straight back along the heading.
   std::vector<std::array<double, 3>> now{fronts.back()};
   const auto t3 = detail::front_trail(history_of(now, L), torch::tensor({float(L)}), o);
