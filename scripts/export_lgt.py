@@ -463,7 +463,8 @@ class LgtModule(nn.Module):
         self.knot_weights = knot_interpolation(o["decoder_knots"], o["horizon_steps"])
         # The constants above, as attributes for TorchScript (it reads no global numbers).
         self.step_s = STEP_S
-        self.trail_points = 16  # kTrailPoints, kTrailJumpM, kTrailSmoothing (lgt_model_impl.h)
+        # trail_points, kTrailJumpM, kTrailSmoothing, kTrailMinLengthM (lgt_model_impl.h)
+        self.trail_points = int(math.ceil(30.0 / self.path_spacing_m)) + 1
         self.trail_jump_m = 1.0
         self.trail_smoothing = 4
         self.trail_min_length_m = 8.0

@@ -315,9 +315,13 @@ torch::Tensor lookup(const torch::Tensor& table, const torch::Tensor& idx, bool 
 
 }  // namespace
 
+int64_t trail_points(const LgtModelOptions& o) {
+  return static_cast<int64_t>(std::ceil(kMaxChordM / o.path_spacing_m)) + 1;
+}
+
 torch::Tensor front_trail(const torch::Tensor& agents, const torch::Tensor& length,
                           const LgtModelOptions& o) {
-  const int64_t B = agents.size(0), T = agents.size(2);
+  const int64_t B = agents.size(0), T = agents.size(2), Q = trail_points(o);
   const auto own = agents.select(1, 0).flip({1});  // [B, T, 8], newest first
   const auto h = own.select(-1, AgentFeature::kHeading);
   const auto unit = torch::stack({torch::cos(h), torch::sin(h)}, -1);  // [B, T, 2]
@@ -345,24 +349,24 @@ torch::Tensor front_trail(const torch::Tensor& agents, const torch::Tensor& leng
   const auto seg = (front.slice(1, 1) - front.slice(1, 0, T)).norm(2, -1);  // [B, T]
   const auto sigma = torch::cat({torch::zeros({B, 1}, agents.options()), torch::cumsum(seg, 1)}, 1);
   // Resampled every path_spacing_m: linear between the two points around each distance.
-  const auto q = (torch::arange(kTrailPoints, agents.options()) * o.path_spacing_m)
-                     .view({1, kTrailPoints})
-                     .expand({B, kTrailPoints})
+  const auto q = (torch::arange(Q, agents.options()) * o.path_spacing_m)
+                     .view({1, Q})
+                     .expand({B, Q})
                      .contiguous();
   const auto hi = torch::searchsorted(sigma.contiguous(), q, false, true).clamp(1, T);
   const auto lo = hi - 1;
   const auto s_lo = sigma.gather(1, lo), s_hi = sigma.gather(1, hi);
   const auto f = ((q - s_lo) / (s_hi - s_lo).clamp_min(1e-6)).clamp(0.0, 1.0).unsqueeze(-1);
   const auto pick = [&](const torch::Tensor& i) {
-    return front.gather(1, i.unsqueeze(-1).expand({B, kTrailPoints, 2}));
+    return front.gather(1, i.unsqueeze(-1).expand({B, Q, 2}));
   };
   auto trail = pick(lo) * (1.0 - f) + pick(hi) * f;
   // Smoothed as the paths are (binomial passes, the ends kept): the lanes' polylines have
   // corners a back that follows them would turn at within a step.
   for (int pass = 0; pass < kTrailSmoothing; ++pass) {
-    const auto inner = 0.25 * trail.slice(1, 0, kTrailPoints - 2) +
-                       0.5 * trail.slice(1, 1, kTrailPoints - 1) + 0.25 * trail.slice(1, 2);
-    trail = torch::cat({trail.slice(1, 0, 1), inner, trail.slice(1, kTrailPoints - 1)}, 1);
+    const auto inner =
+        0.25 * trail.slice(1, 0, Q - 2) + 0.5 * trail.slice(1, 1, Q - 1) + 0.25 * trail.slice(1, 2);
+    trail = torch::cat({trail.slice(1, 0, 1), inner, trail.slice(1, Q - 1)}, 1);
   }
   // Shorter vehicles keep the straight line back along the heading (README: measured).
   const auto straight =
@@ -422,7 +426,8 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
   // The back behind the path's start at `behind` (<= 0) path steps, progress index `at`.
   const auto back_behind = [&](const torch::Tensor& behind, const torch::Tensor& at) {
     if (!trail.defined()) return first + (behind * o.path_spacing_m).unsqueeze(-1) * heading;
-    const auto table = trail.view({B, 1, kTrailPoints, 2}).expand({B, M, kTrailPoints, 2});
+    const int64_t Q = trail.size(1);
+    const auto table = trail.view({B, 1, Q, 2}).expand({B, M, Q, 2});
     const auto h2 = half.expand_as(at);
     return first + lookup(table, 2.0 * h2 - at, true) - lookup(table, h2, true);
   };
@@ -874,6 +879,7 @@ void choose_medoids(const float* pb, const bool* vb, const Ends& end,
     picked.push_back(best);
     for (std::size_t i = 0; i < n; ++i) nearest[i] = std::min(nearest[i], cost[i * n + best]);
   }
+  if (picked.empty()) return;  // k = 0
   for (const std::size_t m : picked) chosen.push_back(cand[m]);
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t own = picked.front();

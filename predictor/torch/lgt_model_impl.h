@@ -133,12 +133,13 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
 
 // The way the target's front came, from its history (agents [B, A, T, 8], the target
 // first) and length [B]: points every o.path_spacing_m behind the front at t = 0 along the
-// front's past positions (centre + half the length along the heading), kTrailPoints of
-// them [B, kTrailPoints, 2]. Where the history ends, or breaks (an unobserved step, or a
+// front's past positions (centre + half the length along the heading), trail_points(o) of
+// them [B, trail_points(o), 2]. Where the history ends, or breaks (an unobserved step, or a
 // sideways step of over kTrailJumpM in 0.1 s: SUMO's lane change moves the whole vehicle
 // at once), it goes on straight along the heading there. A vehicle shorter than
 // kTrailMinLengthM gets the straight line back along its heading at t = 0.
-inline constexpr int64_t kTrailPoints = 16;  // 30 m at 2 m: half of the longest chord and more
+// As many as reach the longest chord (30 m; 16 points at the default 2 m).
+int64_t trail_points(const LgtModelOptions& o);
 inline constexpr double kTrailJumpM = 1.0;
 inline constexpr int kTrailSmoothing = 4;        // binomial passes, as the candidate paths get
 inline constexpr double kTrailMinLengthM = 8.0;  // shorter: the straight line back

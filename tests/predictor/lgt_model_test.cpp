@@ -580,7 +580,7 @@ TEST(LgtDecoder, TheFrontsTrailFollowsItsWayBackAndStopsAtALaneChange) {
   for (int i = 1; i <= 20; ++i) fronts.push_back({-2.0 + 0.5 * i, 0.0, 0.0});
   fronts.erase(fronts.begin(), fronts.end() - 50);
   const auto trail = detail::front_trail(history_of(fronts, L), torch::tensor({float(L)}), o);
-  ASSERT_EQ(trail.sizes(), torch::IntArrayRef({1, detail::kTrailPoints, 2}));
+  ASSERT_EQ(trail.sizes(), torch::IntArrayRef({1, detail::trail_points(o), 2}));
   // 50 steps of 0.5 m reach 24.5 m back: 10 m along x, then 14.5 m down y, then straight
   // on down (the heading there).
   const auto at = [&](int q) {
@@ -588,7 +588,7 @@ TEST(LgtDecoder, TheFrontsTrailFollowsItsWayBackAndStopsAtALaneChange) {
   };
   const double x0 = -2.0 + 10.0;  // the front now
   std::vector<std::array<double, 2>> want;
-  for (int q = 0; q < detail::kTrailPoints; ++q) {
+  for (int q = 0; q < detail::trail_points(o); ++q) {
     const double d = 2.0 * q;
     want.push_back(d <= 10.0 ? std::array<double, 2>{x0 - d, 0.0}
                              : std::array<double, 2>{-2.0, -(d - 10.0)});
@@ -601,7 +601,7 @@ TEST(LgtDecoder, TheFrontsTrailFollowsItsWayBackAndStopsAtALaneChange) {
     }
     want = w;
   }
-  for (int q = 0; q < detail::kTrailPoints; ++q) {
+  for (int q = 0; q < detail::trail_points(o); ++q) {
     const auto [x, y] = at(q);
     EXPECT_NEAR(x, want[q][0], 1e-4) << q;
     EXPECT_NEAR(y, want[q][1], 1e-4) << q;
@@ -611,16 +611,22 @@ TEST(LgtDecoder, TheFrontsTrailFollowsItsWayBackAndStopsAtALaneChange) {
   auto changed = fronts;
   for (std::size_t i = 0; i + 8 < changed.size(); ++i) changed[i][1] -= 3.2;
   const auto t2 = detail::front_trail(history_of(changed, L), torch::tensor({float(L)}), o);
-  for (int q = 0; q < detail::kTrailPoints; ++q) {
+  for (int q = 0; q < detail::trail_points(o); ++q) {
     EXPECT_NEAR(t2[0][q][0].item<double>(), x0 - 2.0 * q, 1e-4) << q;
     EXPECT_NEAR(t2[0][q][1].item<double>(), 0.0, 1e-4) << q;
   }
   // A car (shorter than kTrailMinLengthM) keeps the straight line back along the heading.
   const auto t4 = detail::front_trail(history_of(fronts, 5.0), torch::tensor({5.0f}), o);
-  for (int q = 0; q < detail::kTrailPoints; ++q) {
+  for (int q = 0; q < detail::trail_points(o); ++q) {
     EXPECT_NEAR(t4[0][q][0].item<double>(), 2.5 - 2.0 * q, 1e-5) << q;
     EXPECT_NEAR(t4[0][q][1].item<double>(), 0.0, 1e-6) << q;
   }
+  // At a finer path spacing the trail still reaches the longest chord (30 m).
+  LgtModelOptions fine;
+  fine.path_spacing_m = 1.0;
+  EXPECT_EQ(detail::trail_points(fine), 31);
+  EXPECT_EQ(detail::front_trail(history_of(fronts, L), torch::tensor({float(L)}), fine).size(1),
+            31);
   // No history but the present: straight back along the heading.
   std::vector<std::array<double, 3>> now{fronts.back()};
   const auto t3 = detail::front_trail(history_of(now, L), torch::tensor({float(L)}), o);
@@ -806,6 +812,8 @@ TEST(LgtDecoder, MedoidsWithFewerCandidatesThanModesKeepEveryValidOne) {
   EXPECT_NEAR(p[0][0].item<double>(), 0.8, 1e-5);  // 0 and 1 in one place, 0 chosen first
   EXPECT_NEAR(p[0][1].item<double>(), 0.2, 1e-5);
   EXPECT_LT(p[0][2].item<double>(), 1e-6);
+  // No mode asked: none given.
+  EXPECT_EQ(detail::select_modes(out, 0, o).mode_valid.numel(), 0);
   // Nothing valid: nothing chosen.
   out.mode_valid = torch::zeros({1, 4}, torch::kBool);
   EXPECT_EQ(detail::select_modes(out, 4, o).mode_valid.sum().item<int64_t>(), 0);
