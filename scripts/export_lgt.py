@@ -751,78 +751,75 @@ class LgtModule(nn.Module):
             owner[cand[i]] = cand[picked[own_l[i]]]
         return [cand[m] for m in picked], owner
 
+    def choose_paths_first(self, pb: List[float], vb: List[bool], eb: List[List[float]],
+                           order: List[int], k: int) -> Tuple[List[int], List[int]]:
+        """choose_paths_first (lgt_model.cpp): each likely path's best candidate first, then
+        greedily, a candidate ending within mode_nms_m of a chosen one merged into it."""
+        c = len(pb)
+        per_path = max(1, self.path_profiles)
+        r2 = self.mode_nms_m * self.mode_nms_m
+        if self.mode_path_min_p <= 1.0:
+            # Paths first: the most probable candidate of every path carrying at least
+            # mode_path_min_p goes ahead of the others (both groups in order).
+            path_mass = [0.0] * ((c + per_path - 1) // per_path)
+            for i in range(c):
+                if vb[i]:
+                    path_mass[i // per_path] += pb[i]
+            seen = [False] * len(path_mass)
+            first: List[int] = []
+            rest: List[int] = []
+            for i in order:
+                path = i // per_path
+                if not seen[path] and vb[i] and path_mass[path] >= self.mode_path_min_p:
+                    seen[path] = True
+                    first.append(i)
+                else:
+                    rest.append(i)
+            order = first + rest
+        # Greedy: a candidate ending near a chosen one is merged into it (its owner).
+        owner = [-1] * c
+        chosen: List[int] = []
+        for i in order:
+            if not vb[i]:
+                continue
+            for q in chosen:
+                dx, dy = eb[i][0] - eb[q][0], eb[i][1] - eb[q][1]
+                if dx * dx + dy * dy < r2:
+                    owner[i] = q
+                    break
+            if owner[i] < 0 and len(chosen) < k:
+                owner[i] = i
+                chosen.append(i)
+        # Fewer distinct endings than K: the most probable merged ones fill the rest.
+        for i in order:
+            if len(chosen) >= k:
+                break
+            if vb[i] and owner[i] >= 0 and owner[i] != i:
+                owner[i] = i
+                chosen.append(i)
+        return chosen, owner
+
     def select_modes(self, traj: Tensor, conf: Tensor, valid: Tensor) -> Tuple[Tensor, Tensor]:
         """select_modes (lgt_model.cpp), then the probabilities lgt reports for its output:
         the K = 6 trajectories [B, K, H, 2] and the logarithms of those probabilities."""
         bsz, c, h = traj.shape[0], traj.shape[1], traj.shape[2]
         k = min(self.modes, c)
-        per_path = max(1, self.path_profiles)
-        r2 = self.mode_nms_m * self.mode_nms_m
         prob_t = torch.softmax(conf, -1)
         # std::stable_sort by descending probability = a stable ascending sort of -p.
         orders: List[List[int]] = torch.sort(-prob_t, dim=-1, stable=True)[1].tolist()
         probs: List[List[float]] = prob_t.to(torch.float64).tolist()
         valids: List[List[bool]] = valid.tolist()
-        ends: List[List[List[float]]] = traj[:, :, h - 1].to(torch.float64).tolist()
+        ends = traj[:, :, h - 1].to(torch.float64)
+        probs64 = prob_t.to(torch.float64)
         picks: List[List[int]] = []
         log_probs: List[List[float]] = []
         for b in range(bsz):
-            pb, vb, eb = probs[b], valids[b], ends[b]
-            order = orders[b]
+            pb, vb = probs[b], valids[b]
             if self.medoids:
-                chosen, owner = self.choose_medoids(prob_t[b].to(torch.float64), vb,
-                                                    traj[b, :, h - 1].to(torch.float64),
-                                                    order, k)
-                mass = [0.0] * c
-                total = 0.0
-                for i in range(c):
-                    if owner[i] >= 0 and vb[i]:
-                        mass[owner[i]] += pb[i]
-                        total += pb[i]
-                lp = [math.log(max(1e-12, mass[q] / max(1e-12, total))) for q in chosen]
-                unfilled = k - len(chosen)
-                picks.append(chosen + [chosen[0] if len(chosen) > 0 else 0] * unfilled)
-                log_probs.append(lp + [-1e9] * unfilled)
-                continue
-            if self.mode_path_min_p <= 1.0:
-                # Paths first: the most probable candidate of every path carrying at least
-                # mode_path_min_p goes ahead of the others (both groups in order).
-                path_mass = [0.0] * ((c + per_path - 1) // per_path)
-                for i in range(c):
-                    if vb[i]:
-                        path_mass[i // per_path] += pb[i]
-                seen = [False] * len(path_mass)
-                first: List[int] = []
-                rest: List[int] = []
-                for i in order:
-                    path = i // per_path
-                    if not seen[path] and vb[i] and path_mass[path] >= self.mode_path_min_p:
-                        seen[path] = True
-                        first.append(i)
-                    else:
-                        rest.append(i)
-                order = first + rest
-            # Greedy: a candidate ending near a chosen one is merged into it (its owner).
-            owner = [-1] * c
-            chosen: List[int] = []
-            for i in order:
-                if not vb[i]:
-                    continue
-                for q in chosen:
-                    dx, dy = eb[i][0] - eb[q][0], eb[i][1] - eb[q][1]
-                    if dx * dx + dy * dy < r2:
-                        owner[i] = q
-                        break
-                if owner[i] < 0 and len(chosen) < k:
-                    owner[i] = i
-                    chosen.append(i)
-            # Fewer distinct endings than K: the most probable merged ones fill the rest.
-            for i in order:
-                if len(chosen) >= k:
-                    break
-                if vb[i] and owner[i] >= 0 and owner[i] != i:
-                    owner[i] = i
-                    chosen.append(i)
+                chosen, owner = self.choose_medoids(probs64[b], vb, ends[b], orders[b], k)
+            else:
+                eb: List[List[float]] = ends[b].tolist()
+                chosen, owner = self.choose_paths_first(pb, vb, eb, orders[b], k)
             mass = [0.0] * c
             total = 0.0
             for i in range(c):
