@@ -687,8 +687,9 @@ class LgtModule(nn.Module):
         # behind the path's first point the back follows the shape of the front's trail
         table = trail.view(bsz, 1, self.trail_points, 2).expand(bsz, m, self.trail_points, 2)
         h2 = half.expand_as(idx)
+        trail_half = lookup(table, half, True)  # one point per path
         back = torch.where(behind_idx.unsqueeze(-1) < 0.0,
-                           first + lookup(table, 2.0 * h2 - idx, True) - lookup(table, h2, True),
+                           first + lookup(table, 2.0 * h2 - idx, True) - trail_half,
                            lookup(pos, behind_idx))
         centre = 0.5 * (front + back)
         direction = torch.where(half.unsqueeze(-1) > 0.0, front - back, lookup(tangent, idx))

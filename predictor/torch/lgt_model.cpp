@@ -428,8 +428,8 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
     if (!trail.defined()) return first + (behind * o.path_spacing_m).unsqueeze(-1) * heading;
     const int64_t Q = trail.size(1);
     const auto table = trail.view({B, 1, Q, 2}).expand({B, M, Q, 2});
-    const auto h2 = half.expand_as(at);
-    return first + lookup(table, 2.0 * h2 - at, true) - lookup(table, h2, true);
+    // The trail at L/2 is one point per path: looked up once, not per profile and step.
+    return first + lookup(table, 2.0 * half.expand_as(at) - at, true) - lookup(table, half, true);
   };
   const auto back = torch::where(behind_idx.unsqueeze(-1) < 0.0, back_behind(behind_idx, idx),
                                  lookup(pos, behind_idx));
