@@ -230,6 +230,8 @@ void BM_LgtPredictTick(benchmark::State& state) {
   po.threads = env_int("LGT_BENCH_THREADS", po.threads);
   // LGT_BENCH_MODE_SELECT=paths|medoids: the lane decoder's mode selection to time.
   if (const char* v = std::getenv("LGT_BENCH_MODE_SELECT")) po.mode_select = v;
+  // LGT_BENCH_KEEP_OFF_ROAD=1: no road check of the modes (LgtPredictorOptions).
+  po.keep_off_road_modes = env_int("LGT_BENCH_KEEP_OFF_ROAD", 0) != 0;
   auto predictor =
       make_lgt_predictor(std::filesystem::exists(shipped) ? shipped : bench_checkpoint(), po);
   PredictionRequest req;

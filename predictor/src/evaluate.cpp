@@ -120,6 +120,18 @@ void add(EvalScores& r, const std::string& predictor, bool per_sample, const Sam
   }
 }
 
+// LGT drops modes off the road (LgtForecaster::forecast); a TorchScript module chooses its own.
+std::vector<Forecast> forecast_on_roads(LgtForecaster& fc,
+                                        const std::vector<const SceneFeatures*>& scenes,
+                                        const std::vector<const sim::PlausibilityChecker*>& roads) {
+  return fc.forecast(scenes, roads);
+}
+std::vector<Forecast> forecast_on_roads(TorchScriptForecaster& fc,
+                                        const std::vector<const SceneFeatures*>& scenes,
+                                        const std::vector<const sim::PlausibilityChecker*>&) {
+  return fc.forecast(scenes);
+}
+
 // Forecasts every sample from its own prebuilt features in batches of 256 (the LGT network,
 // a TorchScript module) and grades them; `label` names the predictor in the progress line.
 template <typename Forecaster>
@@ -130,8 +142,12 @@ void grade_batched(EvalScores& r, Forecaster& fc, const std::string& label, bool
   for (std::size_t start = 0; start < samples.size(); start += kBatch) {
     std::vector<const SceneFeatures*> scenes;
     const std::size_t end = std::min(samples.size(), start + kBatch);
-    for (std::size_t i = start; i < end; ++i) scenes.push_back(&samples[i].features);
-    const auto out = fc.forecast(scenes);
+    std::vector<const sim::PlausibilityChecker*> roads;
+    for (std::size_t i = start; i < end; ++i) {
+      scenes.push_back(&samples[i].features);
+      roads.push_back(&*networks.find(samples[i].meta.net_file, false).checker);
+    }
+    const auto out = forecast_on_roads(fc, scenes, roads);
     for (std::size_t i = start; i < end; ++i) {
       const auto& f = out[i - start];
       add(r, label, per_sample, samples[i], f.modes, f.probabilities, truth_world(samples[i]),
@@ -149,6 +165,7 @@ void grade_lgt(EvalScores& r, const std::vector<Sample>& samples, const EvalOpti
   po.mode_path_min_p = o.mode_path_min_p;
   po.mode_select = o.mode_select;
   po.mode_miss_cost_m = o.mode_miss_cost_m;
+  po.keep_off_road_modes = o.keep_off_road_modes;
   LgtForecaster fc(model, po);
   grade_batched(r, fc, "lgt", o.per_sample, samples, networks, progress);
 }

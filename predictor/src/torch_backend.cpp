@@ -92,8 +92,14 @@ const LgtModelOptions& LgtForecaster::model_options() const {
 const FeatureOptions& LgtForecaster::feature_options() const {
   return impl_->backend->feature_options();
 }
-std::vector<Forecast> LgtForecaster::forecast(const std::vector<const SceneFeatures*>& scenes) {
-  return impl_->backend->forecast(scenes);
+std::vector<Forecast> LgtForecaster::forecast(
+    const std::vector<const SceneFeatures*>& scenes,
+    const std::vector<const sim::PlausibilityChecker*>& roads) {
+  if (!roads.empty() && roads.size() != scenes.size()) {
+    throw Error("LgtForecaster: " + std::to_string(roads.size()) + " road checks for " +
+                std::to_string(scenes.size()) + " scenes");
+  }
+  return impl_->backend->forecast(scenes, roads);
 }
 
 struct TorchScriptForecaster::Impl {
@@ -110,7 +116,7 @@ const FeatureOptions& TorchScriptForecaster::feature_options() const {
 }
 std::vector<Forecast> TorchScriptForecaster::forecast(
     const std::vector<const SceneFeatures*>& scenes) {
-  return impl_->backend->forecast(scenes);
+  return impl_->backend->forecast(scenes, {});
 }
 
 std::unique_ptr<Predictor> make_lgt_predictor(const std::string& checkpoint_path,

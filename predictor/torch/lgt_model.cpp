@@ -1,9 +1,11 @@
 // The LGT network (paper section III), its loss and its checkpoint container.
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <sstream>
@@ -892,7 +894,8 @@ void choose_medoids(const float* pb, const bool* vb, const Ends& end,
 
 }  // namespace
 
-LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o) {
+LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o,
+                       const CandidateFilter* keep) {
   if (o.decoder != "lane") return out;
   const auto traj = out.trajectories.detach().contiguous();
   const auto prob = torch::softmax(out.confidences.detach(), -1).contiguous();
@@ -911,10 +914,12 @@ LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o
   bool* sv = sel.mode_valid.data_ptr<bool>();
   std::vector<int64_t> order(C), chosen, owner(C);
   std::vector<double> mass(C);
+  const auto usable = std::make_unique<bool[]>(static_cast<std::size_t>(C));
   Ends end(C);
   for (int64_t b = 0; b < B; ++b) {
     const float* pb = pp + b * C;
-    const bool* vb = vp + b * C;
+    const bool* vb = usable.get();
+    std::copy(vp + b * C, vp + (b + 1) * C, usable.get());
     for (int64_t c = 0; c < C; ++c) {
       const float* e = tp + ((b * C + c) * H + H - 1) * 2;
       end[c] = Eigen::Vector2d(e[0], e[1]);
@@ -922,12 +927,35 @@ LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](int64_t x, int64_t y) { return pb[x] > pb[y]; });
-    chosen.clear();
-    std::fill(owner.begin(), owner.end(), -1);
-    if (o.mode_select == "paths") {
-      choose_paths_first(pb, vb, end, order, K, o, chosen, owner);
-    } else {
-      choose_medoids(pb, vb, end, order, K, o, chosen, owner);
+    const auto choose = [&] {
+      chosen.clear();
+      std::fill(owner.begin(), owner.end(), -1);
+      if (o.mode_select == "paths") {
+        choose_paths_first(pb, vb, end, order, K, o, chosen, owner);
+      } else {
+        choose_medoids(pb, vb, end, order, K, o, chosen, owner);
+      }
+    };
+    choose();
+    if (keep != nullptr && *keep) {
+      const auto kept = [&](int64_t c) { return (*keep)(b, tp + (b * C + c) * H * 2, H); };
+      bool dropped = false;
+      for (const int64_t q : chosen) {
+        if (!kept(q)) {
+          usable[static_cast<std::size_t>(q)] = false;
+          dropped = true;
+        }
+      }
+      if (dropped) {
+        bool any = false;
+        for (int64_t c = 0; c < C; ++c) {
+          auto& u = usable[static_cast<std::size_t>(c)];
+          if (u && std::find(chosen.begin(), chosen.end(), c) == chosen.end()) u = kept(c);
+          any = any || u;
+        }
+        if (!any) std::copy(vp + b * C, vp + (b + 1) * C, usable.get());
+        choose();
+      }
     }
     for (const int64_t q : chosen) mass[q] = 0.0;
     double total = 0.0;

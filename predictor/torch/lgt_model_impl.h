@@ -5,6 +5,7 @@
 
 #include <torch/torch.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -159,7 +160,16 @@ struct LgtOutput {
 // within o.mode_nms_m of a chosen one merged into it (its probability added). Other
 // decoders' output unchanged. The result's confidences are log-probabilities (softmax
 // gives the merged, renormalised ones).
-LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o);
+//
+// `keep` (may be null): keep(b, xy, steps) says whether sample b's candidate with the
+// target-frame points xy[steps][2] may be a mode (LgtForecaster: it stays on the road).
+// When a chosen mode may not, it and every other candidate of that sample that may not are
+// dropped and the choice is made again among the rest, whose probabilities are renormalised
+// (the forecast given that the vehicle stays on the road); when none may, the sample's
+// choice is the one without `keep`.
+using CandidateFilter = std::function<bool(int64_t, const float*, int64_t)>;
+LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o,
+                       const CandidateFilter* keep = nullptr);
 
 // The points of each candidate path the path encoder sees (o.path_sampling), [B, M, 15, 4].
 torch::Tensor sampled_path_points(const LgtBatch& b, const LgtModelOptions& o);

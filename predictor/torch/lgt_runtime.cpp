@@ -20,6 +20,7 @@
 #include "lgt/predictor/torch_backend.h"
 #include "lgt/predictor/train.h"
 #include "lgt/sim/metrics.h"
+#include "lgt/sim/plausibility.h"
 #include "lgt_model_impl.h"
 
 // c10d's Gloo process group (Debian's libtorch is built with it; its headers need gloo's,
@@ -63,7 +64,9 @@ class TorchLgtForecaster final : public ForecasterBackend {
   TorchLgtForecaster(const std::string& path, const LgtPredictorOptions& options);
   const LgtModelOptions& model_options() const override { return model_options_; }
   const FeatureOptions& feature_options() const override { return features_; }
-  std::vector<Forecast> forecast(const std::vector<const SceneFeatures*>& scenes) override;
+  std::vector<Forecast> forecast(
+      const std::vector<const SceneFeatures*>& scenes,
+      const std::vector<const sim::PlausibilityChecker*>& roads) override;
 
  private:
   detail::LgtModel model_{nullptr};
@@ -139,16 +142,35 @@ void to_forecasts(const detail::LgtOutput& out, const std::vector<const SceneFea
 }  // namespace
 
 std::vector<Forecast> TorchLgtForecaster::forecast(
-    const std::vector<const SceneFeatures*>& scenes) {
+    const std::vector<const SceneFeatures*>& scenes,
+    const std::vector<const sim::PlausibilityChecker*>& roads) {
   std::vector<Forecast> out;
   out.reserve(scenes.size());
   c10::InferenceMode guard;
   const std::size_t chunk = static_cast<std::size_t>(options_.max_batch);
+  const bool check_roads = !options_.keep_off_road_modes && !roads.empty();
+  std::vector<Eigen::Vector2d> world;
   for (std::size_t start = 0; start < scenes.size(); start += chunk) {
     const std::vector<const SceneFeatures*> part(
         scenes.begin() + start, scenes.begin() + std::min(scenes.size(), start + chunk));
+    // A candidate stays on the road by the off-road check's own rule, from the target's
+    // box centre at t = 0 and with its body when the length is known.
+    const detail::CandidateFilter on_road = [&](int64_t b, const float* xy, int64_t steps) {
+      const sim::PlausibilityChecker* road = roads[start + static_cast<std::size_t>(b)];
+      if (road == nullptr || !road->has_graph()) return true;
+      const SceneFeatures& f = *part[static_cast<std::size_t>(b)];
+      world.clear();
+      for (int64_t t = 0; t < steps; ++t) {
+        world.push_back(to_world_frame(f, Eigen::Vector2d(xy[2 * t], xy[2 * t + 1])));
+      }
+      const double length = f.num_paths > 0 ? f.path_info[PathInfo::kLengthM] : 0.0;
+      std::optional<sim::VehicleBody> body;
+      if (length > 0.0) body = sim::VehicleBody{length, f.heading_rad};
+      return !road->leaves_road(f.origin_m, world, body);
+    };
     const auto batch = detail::collate(part, model_options_);
-    to_forecasts(detail::select_modes(model_->forward(batch), model_options_.modes, model_options_),
+    to_forecasts(detail::select_modes(model_->forward(batch), model_options_.modes, model_options_,
+                                      check_roads ? &on_road : nullptr),
                  part, out);
   }
   return out;
@@ -178,7 +200,9 @@ class FeaturePredictor final : public Predictor {
     }
     std::vector<const SceneFeatures*> ptrs;
     for (const auto& f : feats) ptrs.push_back(&f);
-    auto out = forecaster_.forecast(ptrs);
+    const sim::PlausibilityChecker road({}, r.graph);
+    auto out = forecaster_.forecast(
+        ptrs, std::vector<const sim::PlausibilityChecker*>(ptrs.size(), &road));
     for (std::size_t i = 0; i < out.size(); ++i) {
       out[i].vehicle_id = r.targets[i];
       out[i].time_s = r.snapshot->time_s;
@@ -216,7 +240,10 @@ class TorchScriptModuleForecaster final : public ForecasterBackend {
   TorchScriptModuleForecaster(const std::string& path, int threads);
   const LgtModelOptions& model_options() const override { return model; }
   const FeatureOptions& feature_options() const override { return features; }
-  std::vector<Forecast> forecast(const std::vector<const SceneFeatures*>& scenes) override;
+  // The module chooses its own modes: no road check.
+  std::vector<Forecast> forecast(
+      const std::vector<const SceneFeatures*>& scenes,
+      const std::vector<const sim::PlausibilityChecker*>& roads) override;
 
  private:
   std::string path;
@@ -251,7 +278,8 @@ TorchScriptModuleForecaster::TorchScriptModuleForecaster(const std::string& modu
 }
 
 std::vector<Forecast> TorchScriptModuleForecaster::forecast(
-    const std::vector<const SceneFeatures*>& scenes) {
+    const std::vector<const SceneFeatures*>& scenes,
+    const std::vector<const sim::PlausibilityChecker*>& /*roads*/) {
   constexpr std::size_t kChunk = 512;
   std::vector<Forecast> out;
   out.reserve(scenes.size());

@@ -139,6 +139,64 @@ bool PlausibilityChecker::on_road(const Vector2d& p, maps::SegmentId* hint,
   return false;
 }
 
+bool PlausibilityChecker::leaves_road(const std::optional<Vector2d>& origin,
+                                      const std::vector<Vector2d>& points,
+                                      const std::optional<VehicleBody>& body) const {
+  if (!has_graph()) return false;
+  for (const auto& p : points) {
+    if (!p.allFinite()) return true;
+  }
+  bool off = false;
+  // A point within `margin` of the last point checked is inside the same lane's corridor
+  // (the triangle inequality): only the others are looked up.
+  maps::SegmentId hint = -1;
+  Vector2d anchor = Vector2d::Zero();
+  double margin = -1.0;
+  // SUMO puts a long vehicle's centre on the chord between its front and its back, both
+  // on its lanes: in a sharp turn outside them. Such a centre (point k) is on the road
+  // when both ends of the box along its heading are: the last 0.1 s displacement up to
+  // it at least min_step_m long (before any, the vehicle's heading at p0). Only points
+  // whose centre is off the road ask, so the heading is found then.
+  const double half = body && body->length_m > 0.0 ? 0.5 * body->length_m : 0.0;
+  const auto spans_road = [&](std::size_t k) {
+    if (half == 0.0) return false;
+    Vector2d h(std::cos(body->heading_rad), std::sin(body->heading_rad));
+    for (std::size_t j = k + 1; j-- > 0;) {
+      const Vector2d& from = j > 0 ? points[j - 1] : origin ? *origin : points[j];
+      const Vector2d d = points[j] - from;
+      if (d.norm() >= limits_.min_step_m) {
+        h = d.normalized();
+        break;
+      }
+    }
+    return on_road(points[k] + half * h) && on_road(points[k] - half * h);
+  };
+  // From a centre off the road at p0 (a long vehicle's in a sharp turn): the points before
+  // the first one whose centre is back on are skipped, at most off_road_return_steps of
+  // them. Not back in time: every point counts, and one whose box spans no road is off.
+  std::size_t first = 0;
+  if (origin && !on_road(*origin)) {
+    const auto lead = static_cast<std::size_t>(limits_.off_road_return_steps);
+    while (first < points.size() && first <= lead && !on_road(points[first])) ++first;
+    if (first > lead || first == points.size()) {
+      first = 0;
+      if (half == 0.0) off = true;
+    }
+  }
+  for (std::size_t k = first; k < points.size() && !off; ++k) {
+    const Vector2d& p = points[k];
+    if (margin >= 0.0 && (p - anchor).norm() <= margin) continue;
+    if (on_road(p, &hint, &margin)) {
+      anchor = p;
+      continue;
+    }
+    margin = -1.0;  // no corridor around p to skip the next points by
+    if (spans_road(k)) continue;
+    off = true;
+  }
+  return off;
+}
+
 TrajectoryPlausibility PlausibilityChecker::check(const std::optional<Vector2d>& origin,
                                                   const std::vector<Vector2d>& points,
                                                   AgentClass cls,
@@ -159,53 +217,7 @@ TrajectoryPlausibility PlausibilityChecker::check(const std::optional<Vector2d>&
   t.wiggle_rad = wiggle_of(pts, limits_.min_step_m);
   if (has_graph()) {
     t.off_road_checked = true;
-    // A point within `margin` of the last point checked is inside the same lane's corridor
-    // (the triangle inequality): only the others are looked up.
-    maps::SegmentId hint = -1;
-    Vector2d anchor = Vector2d::Zero();
-    double margin = -1.0;
-    // SUMO puts a long vehicle's centre on the chord between its front and its back, both
-    // on its lanes: in a sharp turn outside them. Such a centre (point k) is on the road
-    // when both ends of the box along its heading are: the last 0.1 s displacement up to
-    // it at least min_step_m long (before any, the vehicle's heading at p0). Only points
-    // whose centre is off the road ask, so the heading is found then.
-    const double half = body && body->length_m > 0.0 ? 0.5 * body->length_m : 0.0;
-    const auto spans_road = [&](std::size_t k) {
-      if (half == 0.0) return false;
-      Vector2d h(std::cos(body->heading_rad), std::sin(body->heading_rad));
-      for (std::size_t j = k + 1; j-- > 0;) {
-        const Vector2d& from = j > 0 ? points[j - 1] : origin ? *origin : points[j];
-        const Vector2d d = points[j] - from;
-        if (d.norm() >= limits_.min_step_m) {
-          h = d.normalized();
-          break;
-        }
-      }
-      return on_road(points[k] + half * h) && on_road(points[k] - half * h);
-    };
-    // From a centre off the road at p0 (a long vehicle's in a sharp turn): the points before
-    // the first one whose centre is back on are skipped, at most off_road_return_steps of
-    // them. Not back in time: every point counts, and one whose box spans no road is off.
-    std::size_t first = 0;
-    if (origin && !on_road(*origin)) {
-      const auto lead = static_cast<std::size_t>(limits_.off_road_return_steps);
-      while (first < points.size() && first <= lead && !on_road(points[first])) ++first;
-      if (first > lead || first == points.size()) {
-        first = 0;
-        if (half == 0.0) t.off_road = true;
-      }
-    }
-    for (std::size_t k = first; k < points.size() && !t.off_road; ++k) {
-      const Vector2d& p = points[k];
-      if (margin >= 0.0 && (p - anchor).norm() <= margin) continue;
-      if (on_road(p, &hint, &margin)) {
-        anchor = p;
-        continue;
-      }
-      margin = -1.0;  // no corridor around p to skip the next points by
-      if (spans_road(k)) continue;
-      t.off_road = true;
-    }
+    t.off_road = leaves_road(origin, points, body);
   }
   return t;
 }

@@ -6,10 +6,13 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <tuple>
+#include <vector>
 
 #include "lgt/maps/error.h"
 #include "lgt/predictor/lgt_predictor.h"
+#include "lgt/sim/plausibility.h"
 #include "lgt_model_impl.h"
 #include "synthetic.h"
 
@@ -819,6 +822,50 @@ TEST(LgtDecoder, MedoidsWithFewerCandidatesThanModesKeepEveryValidOne) {
   EXPECT_EQ(detail::select_modes(out, 4, o).mode_valid.sum().item<int64_t>(), 0);
 }
 
+// A candidate the filter rejects (off the road) gives way: when a chosen mode is rejected,
+// every rejected candidate of the sample is dropped, the modes are chosen again from the
+// rest and their probabilities renormalised; the filter sees each candidate once; a sample
+// with nothing kept keeps its choice without the filter.
+TEST(LgtDecoder, ModesTheFilterRejectsGiveWayToTheNextCandidates) {
+  LgtModelOptions o;
+  detail::LgtOutput out;
+  out.trajectories = torch::zeros({2, 4, 60, 2});
+  const float xs[4] = {0, 10, 20, 30};
+  for (int b = 0; b < 2; ++b) {
+    for (int c = 0; c < 4; ++c) out.trajectories[b][c][59][0] = xs[c];
+  }
+  out.confidences = torch::log(torch::tensor({{0.4f, 0.3f, 0.2f, 0.1f}, {0.4f, 0.3f, 0.2f, 0.1f}}));
+  out.mode_valid = torch::ones({2, 4}, torch::kBool);
+  std::vector<int> calls(8, 0);
+  // Sample 0: candidates ending at x = 10 and 30 are off the road. Sample 1: all are.
+  const detail::CandidateFilter keep = [&](int64_t b, const float* xy, int64_t steps) {
+    EXPECT_EQ(steps, 60);
+    const float x = xy[2 * 59];
+    ++calls[static_cast<std::size_t>(b * 4 + static_cast<int64_t>(x / 10))];
+    return b == 0 && (x == 0.f || x == 20.f);
+  };
+  const auto sel = detail::select_modes(out, 2, o, &keep);
+  EXPECT_FLOAT_EQ(sel.trajectories[0][0][59][0].item<float>(), 0.f);
+  EXPECT_FLOAT_EQ(sel.trajectories[0][1][59][0].item<float>(), 20.f);
+  const auto p = torch::softmax(sel.confidences, -1);
+  EXPECT_NEAR(p[0][0].item<double>(), 0.4 / 0.6, 1e-5);
+  EXPECT_NEAR(p[0][1].item<double>(), 0.2 / 0.6, 1e-5);
+  for (int c = 0; c < 4; ++c) EXPECT_EQ(calls[static_cast<std::size_t>(c)], 1) << c;
+  // Sample 1: nothing stays, so the forecast is the one without the filter.
+  const auto plain = detail::select_modes(out, 2, o);
+  EXPECT_TRUE(torch::equal(sel.trajectories[1], plain.trajectories[1]));
+  EXPECT_TRUE(torch::allclose(sel.confidences[1], plain.confidences[1]));
+  // Nothing rejected among the chosen: the filter changes nothing and sees only them.
+  std::fill(calls.begin(), calls.end(), 0);
+  const detail::CandidateFilter all = [&](int64_t b, const float* xy, int64_t) {
+    ++calls[static_cast<std::size_t>(b * 4 + static_cast<int64_t>(xy[2 * 59] / 10))];
+    return true;
+  };
+  const auto same = detail::select_modes(out, 2, o, &all);
+  EXPECT_TRUE(torch::equal(same.trajectories, plain.trajectories));
+  EXPECT_EQ(std::accumulate(calls.begin(), calls.end(), 0), 4);
+}
+
 TEST(LgtDecoder, TheModeSelectionIsSavedAndOlderCheckpointsGetTheDefault) {
   LgtModelOptions o;
   o.mode_select = "paths";
@@ -1059,6 +1106,58 @@ TEST_F(Checkpoints, SaveThenLoadGivesIdenticalOutputs) {
   EXPECT_NEAR(sum, 1.0, 1e-5);
   EXPECT_EQ(f[0].modes.size(), 6u);
   EXPECT_EQ(f[0].modes[0].size(), 60u);
+}
+
+// The forecaster's road check: on a road that is only the target's own straight lane
+// (3.2 m wide, so the left turn and the lane changes leave it), a model with random
+// weights forecasts some modes off it; with the check, none of its modes leaves it, and
+// the probabilities still sum to 1. A scene with no road check keeps its forecast.
+TEST_F(Checkpoints, TheRoadCheckReplacesModesThatLeaveTheRoad) {
+  const auto o = small_options();
+  ASSERT_EQ(o.decoder, "lane");
+  torch::manual_seed(3);
+  LgtModel m(o);
+  detail::CheckpointMeta meta;
+  meta.model = o;
+  detail::save_checkpoint(path("road.pt"), m, nullptr, meta);
+  maps::LaneSegment lane;
+  lane.id = 0;
+  lane.sumo_lane = "e_0";
+  lane.width_m = 3.2;
+  for (int i = 0; i < 10; ++i) lane.centerline.emplace_back(-50.0 + 450.0 * i / 9.0, 0.0);
+  lane.length_m = 450.0;
+  const maps::LaneGraph graph({lane}, {}, false);
+  const sim::PlausibilityChecker road({}, &graph);
+  const auto s = scenes();
+  const std::vector<const SceneFeatures*> in = {&s[0].features, &s[1].features};
+  const auto leaving = [&](const Forecast& f) {
+    int n = 0;
+    for (const auto& mode : f.modes) {
+      n += road.leaves_road(Eigen::Vector2d::Zero(), mode, sim::VehicleBody{4.5, 0.0}) ? 1 : 0;
+    }
+    return n;
+  };
+  LgtForecaster fc(path("road.pt"));
+  const auto plain = fc.forecast(in);
+  const auto checked = fc.forecast(in, {&road, nullptr});
+  ASSERT_EQ(checked.size(), 2u);
+  EXPECT_GT(leaving(plain[0]), 0);
+  EXPECT_EQ(leaving(checked[0]), 0);
+  EXPECT_EQ(checked[0].modes.size(), 6u);
+  double sum = 0.0;
+  for (const double p : checked[0].probabilities) sum += p;
+  EXPECT_NEAR(sum, 1.0, 1e-5);
+  ASSERT_EQ(checked[1].modes.size(), plain[1].modes.size());
+  for (std::size_t k = 0; k < plain[1].modes.size(); ++k) {
+    EXPECT_EQ(checked[1].modes[k], plain[1].modes[k]);
+    EXPECT_DOUBLE_EQ(checked[1].probabilities[k], plain[1].probabilities[k]);
+  }
+  // Kept when asked to, and a road check per scene or none.
+  LgtPredictorOptions keep;
+  keep.keep_off_road_modes = true;
+  LgtForecaster kept(path("road.pt"), keep);
+  EXPECT_EQ(leaving(kept.forecast(in, {&road, &road})[0]), leaving(plain[0]));
+  EXPECT_THROW(fc.forecast(in, {&road}), Error);
 }
 
 std::string expect_input_error(const std::string& p) {

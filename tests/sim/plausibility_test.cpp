@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "lgt/maps/error.h"
 #include "lgt/sim/forecast.h"
@@ -243,6 +244,19 @@ TEST(Plausibility, ATrajectoryFromOffTheRoadCountsFromItsReturn) {
   // Fewer points than the lead-in allows, none of them back on: off the road.
   EXPECT_TRUE(off_road(beside, Path(3, Vector2d(1.0, 3.0)), checker));
   EXPECT_FALSE(off_road(beside, {Vector2d(1.0, 3.0), Vector2d(2.0, 0.0)}, checker));
+  // leaves_road, the decoder's check, is check()'s verdict alone.
+  for (const int off : {0, 4, 10, 11, 60}) {
+    for (const auto& origin : {std::optional<Vector2d>(beside), std::optional<Vector2d>(kOrigin),
+                               std::optional<Vector2d>()}) {
+      EXPECT_EQ(checker.leaves_road(origin, back_after(off)),
+                off_road(origin, back_after(off), checker))
+          << off;
+    }
+  }
+  Path bad = straight(10.0);
+  bad[7].x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(checker.leaves_road(kOrigin, bad));
+  EXPECT_FALSE(PlausibilityChecker().leaves_road(beside, back_after(60)));  // no lane graph
 }
 
 // SUMO puts a vehicle's centre on the chord between its front and its back, both on its

@@ -9,6 +9,10 @@
 #include "lgt/predictor/lgt_options.h"
 #include "lgt/predictor/predictor.h"
 
+namespace lgt::sim {
+class PlausibilityChecker;
+}  // namespace lgt::sim
+
 namespace lgt::predictor {
 
 struct LgtPredictorOptions {
@@ -29,6 +33,10 @@ struct LgtPredictorOptions {
   // checkpoint's.
   std::string mode_select;
   double mode_miss_cost_m = -1.0;
+  // Whether a lane decoder's candidate that leaves the road may be a mode: false (the
+  // default), candidates the road check of LgtForecaster::forecast finds off the road are
+  // dropped in favour of the others; true keeps them (`lgt eval --off-road-modes keep`).
+  bool keep_off_road_modes = false;
 };
 
 // Batched forward passes on prebuilt features (used by the predictor and by `lgt eval`).
@@ -46,7 +54,15 @@ class LgtForecaster {
   // One forward pass (under c10::InferenceMode) per max_batch scenes. Forecasts are in
   // the world frame (each scene's origin/heading), probabilities = softmax(confidences),
   // modes sorted by probability, vehicle_id / time_s left empty for the caller.
-  std::vector<Forecast> forecast(const std::vector<const SceneFeatures*>& scenes);
+  // roads: empty, or one road check per scene (null: none for that scene). With one, a
+  // lane decoder's mode that the check finds off the road (sim::PlausibilityChecker's
+  // off-road rule, the scene's origin, heading and target length as its p0 and body) is
+  // replaced: that candidate and the sample's other off-road ones are dropped and the
+  // modes chosen again from the rest, their probabilities renormalised. When every
+  // candidate is off the road (a vehicle on no lane), nothing is dropped. Throws lgt::Error
+  // when roads has another size than scenes.
+  std::vector<Forecast> forecast(const std::vector<const SceneFeatures*>& scenes,
+                                 const std::vector<const sim::PlausibilityChecker*>& roads = {});
 
  private:
   struct Impl;

@@ -13,6 +13,10 @@
 #include "lgt/predictor/lgt_options.h"
 #include "lgt/predictor/predictor.h"
 
+namespace lgt::sim {
+class PlausibilityChecker;
+}  // namespace lgt::sim
+
 namespace lgt::predictor {
 
 struct LgtPredictorOptions;
@@ -27,7 +31,10 @@ class ForecasterBackend {
   virtual ~ForecasterBackend() = default;
   virtual const LgtModelOptions& model_options() const = 0;
   virtual const FeatureOptions& feature_options() const = 0;
-  virtual std::vector<Forecast> forecast(const std::vector<const SceneFeatures*>& scenes) = 0;
+  // roads: empty, or one road check per scene (LgtForecaster::forecast).
+  virtual std::vector<Forecast> forecast(
+      const std::vector<const SceneFeatures*>& scenes,
+      const std::vector<const sim::PlausibilityChecker*>& roads) = 0;
 };
 
 class TorchBackend {

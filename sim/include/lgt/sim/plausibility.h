@@ -89,6 +89,11 @@ class PlausibilityChecker {
   TrajectoryPlausibility check(const std::optional<Eigen::Vector2d>& origin,
                                const std::vector<Eigen::Vector2d>& points, AgentClass cls,
                                const std::optional<VehicleBody>& body = std::nullopt) const;
+  // The off-road verdict of check() alone (false without a lane graph; true for a
+  // non-finite point), for a decoder that drops modes leaving the road.
+  bool leaves_road(const std::optional<Eigen::Vector2d>& origin,
+                   const std::vector<Eigen::Vector2d>& points,
+                   const std::optional<VehicleBody>& body = std::nullopt) const;
   // True when p is within half a lane width plus the tolerance of some lane of the graph.
   // `hint` (in/out, may be null) is the lane found for the previous point of a trajectory:
   // it is tried first. `margin_m` (out, may be null): how far inside that lane's corridor
