@@ -132,6 +132,7 @@ Sample synthetic_sample(std::mt19937& rng, int agents = scene_agents(),
       f.path_info.insert(f.path_info.end(), {0.f, kNoTrafficSpeedMps});
     f.path_info.push_back(kNoEndM);
     f.path_info.push_back(4.5f);
+    f.path_info.push_back(300.f);  // no junction to give way at
     ++f.num_paths;
   }
   for (int t = 1; t <= 60; ++t) {

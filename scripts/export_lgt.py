@@ -64,11 +64,12 @@ _FLOAT_OPTIONS = [
 MODEL_OPTIONS = {**{k: int for k in _INT_OPTIONS}, **{k: float for k in _FLOAT_OPTIONS},
                  "decoder": str, "path_sampling": str, "mode_select": str,
                  "use_rpe_bias": bool, "use_spd": bool, "use_local_attention": bool,
-                 "turn_signals": bool, "traffic_ahead": bool}
+                 "turn_signals": bool, "traffic_ahead": bool, "junction_priority": bool}
 # Options added after the first lane-decoder checkpoints: what those checkpoints did.
 # The mode selection is an inference choice: a checkpoint without it gets lgt's default.
 MODEL_OPTION_DEFAULTS = {"mode_path_min_p": 0.02, "path_sampling": "uniform",
                          "turn_signals": False, "traffic_ahead": False,
+                         "junction_priority": False,
                          "mode_select": "medoids", "mode_miss_cost_m": 8.0}
 
 # What lgt's TorchScript path builds the scenes with (FeatureOptions' defaults, features.h;
@@ -456,6 +457,7 @@ class LgtModule(nn.Module):
         self.near_sampling = o["path_sampling"] == "near"
         self.turn_signals = o["turn_signals"]
         self.traffic_ahead = o["traffic_ahead"]
+        self.junction_priority = o["junction_priority"]
         self.use_local_attention = bool(o["use_local_attention"])
         self.a2l_neighbors = o["a2l_neighbors"]
         self.l2a_neighbors = o["l2a_neighbors"]
@@ -489,7 +491,8 @@ class LgtModule(nn.Module):
         self.a2a = layers(o["a2a_layers"])
         # The target's two turn signals follow the path's inputs when the model reads them.
         self.path_encoder = Mlp(PATH_ENCODER_INPUTS + (2 if self.turn_signals else 0) +
-                                (8 if self.traffic_ahead else 0), d, d)
+                                (8 if self.traffic_ahead else 0) +
+                                (2 if self.junction_priority else 0), d, d)
         self.path_context = TransformerLayer(d, heads, ffn)
         n_out = o["decoder_knots"] + LATERAL_CONTROLS
         self.path_header = Mlp(2 * d, 2 * d, o["path_profiles"] * (n_out + 1))
@@ -606,6 +609,11 @@ class LgtModule(nn.Module):
             # path_info 11-18: per stretch ahead the vehicles / 4 and the slowest speed / 15
             scale = torch.tensor([0.25, 1.0 / 15.0], dtype=torch.float32).repeat(4)
             parts.append(path_info[:, :, 11:19] * scale)
+        if self.junction_priority:
+            # path_info 21 = PathInfo::kYieldM: where the path first gives way, / 50 m and as
+            # exp(-d / 15 m)
+            dist = path_info[:, :, 21].clamp_min(0.0)
+            parts.append(torch.stack([dist / 50.0, torch.exp(-dist / 15.0)], -1))
         return torch.cat(parts, -1)
 
     def step_speeds(self, accel_raw: Tensor, v0: Tensor) -> Tensor:

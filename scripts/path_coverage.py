@@ -4,7 +4,7 @@ the LGT lane decoder on a dataset (a mode can leave its path by at most 2 m).
 
     scripts/path_coverage.py [--every N] SHARD.lgtds ...
 
-Reads dataset shards of format versions 3 to 7 (lgt collect; they differ in the number of
+Reads dataset shards of format versions 3 to 8 (lgt collect; they differ in the number of
 values per path after the seven read here) and prints per shard the number of
 samples looked at (every Nth, default 10), the mean number of candidate paths, the share
 of samples whose endpoint is more than 1, 2 and 4 m from every path, and how often the
@@ -18,8 +18,8 @@ def samples(path, every):
     if data[:8] != b'LGTDSHRD':
         raise SystemExit(f'{path}: not an lgt dataset shard')
     version, n = struct.unpack_from('<II', data, 8)
-    if version not in (3, 4, 5, 6, 7):
-        raise SystemExit(f'{path}: format version {version}, this script reads versions 3 to 7')
+    if version not in (3, 4, 5, 6, 7, 8):
+        raise SystemExit(f'{path}: format version {version}, this script reads versions 3 to 8')
     head = json.loads(data[16:16 + n])
     pos = 16 + n
     for i in range(head['count']):
@@ -39,7 +39,7 @@ def samples(path, every):
         p += 12
         pts = struct.unpack_from(f'<{M * N * 4}f', rec, p)
         # The own-lane path's first seven values: kind, offset, prior, stop distance and
-        # aspect, leader distance and speed (versions 4 to 7 append more).
+        # aspect, leader distance and speed (versions 4 to 8 append more).
         info = struct.unpack_from('<7f', rec, p + 4 * M * N * 4) if M else (0.0,) * 3 + (1e9,) * 4
         yield end, [[(pts[(m * N + k) * 4], pts[(m * N + k) * 4 + 1]) for k in range(N)]
                     for m in range(M)], info

@@ -39,6 +39,10 @@ int run(TrainArgs& a) {
     o.model.traffic_ahead = a.traffic_ahead == "on";
     o.init_traffic_ahead = a.traffic_ahead;
   }
+  if (!a.junction_priority.empty()) {
+    o.model.junction_priority = a.junction_priority == "on";
+    o.init_junction_priority = a.junction_priority;
+  }
   if (a.launch_ranks > 0) return launch_local_ranks(a.launch_ranks, o.checkpoint);
   InterruptGuard guard("lgt train");
   o.stop = &guard.flag();

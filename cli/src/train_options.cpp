@@ -70,6 +70,12 @@ void add_train_options(CLI::App* cmd, TrainArgs& a) {
                   "gives a checkpoint without it the input, starting from zero weights (default:\n"
                   "off, or the checkpoint's; predictor/README.md has what it measured)")
       ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--junction-priority", a.junction_priority,
+                  "lane decoder: whether the path encoder reads the distance to the first\n"
+                  "junction ahead where the path must give way (a minor road, right before left,\n"
+                  "a stop sign); with --init, on gives a checkpoint without it the input, from\n"
+                  "zero weights (default: off, or the checkpoint's)")
+      ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--cls-loss", o.loss.cls_loss,
                   "confidence loss: ce (cross-entropy against the best mode) or margin (the "
                   "paper's)")

@@ -86,7 +86,8 @@ json segment_json(const LaneSegment& s) {
         {"width_m", s.width_m},
         {"length_m", s.length_m},
         {"start_m", s.start_m},
-        {"speed_limit_mps", s.speed_limit_mps}}},
+        {"speed_limit_mps", s.speed_limit_mps},
+        {"yields", s.yields}}},
   };
 }
 
@@ -259,6 +260,7 @@ LaneGraph from_av2_json(const std::string& json_text, const std::string& source)
     s.length_m = r.get<double>(x, "length_m");
     s.start_m = r.get<double>(x, "start_m");
     s.speed_limit_mps = r.get<double>(x, "speed_limit_mps");
+    s.yields = x.contains("yields") && r.get<bool>(x, "yields");  // maps written before: none
     seen[s.id] = true;
     segments[s.id] = std::move(s);
   }

@@ -162,6 +162,11 @@ void link_connections(const SumoNet& net, Assembly& a, internal::Problems& probl
     }
     const LaneRef* via = a.find(c.via_lane);
     link(source, via);
+    if (via != nullptr && !c.signalised && c.state.size() == 1 &&
+        std::string("m=swZ").find(c.state[0]) != std::string::npos &&
+        edges.at(c.from_edge)->function != EdgeFunction::kInternal) {
+      for (SegmentId s = via->first; s <= via->last(); ++s) a.segments[s].yields = true;
+    }
     if (edges.at(c.from_edge)->function != EdgeFunction::kInternal) {
       via_fallbacks.emplace_back(via, target);
     }

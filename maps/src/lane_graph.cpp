@@ -95,7 +95,7 @@ class SubsetMarks {
 bool operator==(const LaneSegment& a, const LaneSegment& b) {
   return a.id == b.id && a.sumo_lane == b.sumo_lane && a.piece == b.piece && a.type == b.type &&
          a.is_intersection == b.is_intersection && a.centerline == b.centerline &&
-         a.width_m == b.width_m && a.length_m == b.length_m &&
+         a.width_m == b.width_m && a.length_m == b.length_m && a.yields == b.yields &&
          a.speed_limit_mps == b.speed_limit_mps && a.successors == b.successors &&
          a.predecessors == b.predecessors && a.left == b.left && a.right == b.right &&
          a.left_mark == b.left_mark && a.right_mark == b.right_mark && a.start_m == b.start_m;

@@ -258,6 +258,8 @@ SumoNet parse_sumo_net(const std::string& xml, const std::string& source) {
     con.from_edge = c.attribute("from").value();
     con.to_edge = c.attribute("to").value();
     con.via_lane = c.attribute("via").value();
+    con.state = c.attribute("state").value();
+    con.signalised = !std::string(c.attribute("tl").value()).empty();
     if (con.from_edge.empty() || con.to_edge.empty() ||
         !parse_int(c.attribute("fromLane").value(), con.from_lane) ||
         !parse_int(c.attribute("toLane").value(), con.to_lane)) {

@@ -35,6 +35,8 @@ struct SumoEdge {
 struct SumoConnection {
   std::string from_edge, to_edge, via_lane;  // via_lane empty when absent
   int from_lane = 0, to_lane = 0;
+  std::string state;        // SUMO's link state (M, m, =, s, w, Z, G, ...); may be empty
+  bool signalised = false;  // has a traffic light (tl)
 };
 
 struct SumoNet {

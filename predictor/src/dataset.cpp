@@ -220,13 +220,14 @@ Sample decode_record(Reader& rd) {
                        std::to_string(rd.base + rd.pos) + ")");
     }
     rd.get_array(f.paths, std::size_t(f.num_paths) * f.path_points * kPathFeatures, "paths");
-    if (rd.version >= 7) {
+    if (rd.version >= 8) {
       rd.get_array(f.path_info, std::size_t(f.num_paths) * kPathInfo, "path info");
     } else {
-      // Version 6 has no path ends (read as lanes that go on) and no length (the sample's),
+      // Version 7 has no yield distance (read as none on the path), version 6 no path ends (read as lanes that go on) and no length (the sample's),
       // version 5 no traffic ahead either (read as empty bins), version 4 no room (read as
       // no bound), version 3 neither the turn signals (read as off).
-      const int old_count = rd.version >= 6   ? PathInfo::kEndM
+      const int old_count = rd.version >= 7   ? PathInfo::kYieldM
+                            : rd.version >= 6 ? PathInfo::kEndM
                             : rd.version >= 5 ? PathInfo::kAheadFirst
                             : rd.version >= 4 ? PathInfo::kRoomLeft
                                               : PathInfo::kBlinkLeft;
@@ -245,8 +246,11 @@ Sample decode_record(Reader& rd) {
             dst[PathInfo::kAheadFirst + 2 * k + 1] = kNoTrafficSpeedMps;
           }
         }
-        dst[PathInfo::kEndM] = kNoEndM;
-        dst[PathInfo::kLengthM] = static_cast<float>(std::max(0.0, s.meta.length_m));
+        if (rd.version < 7) {
+          dst[PathInfo::kEndM] = kNoEndM;
+          dst[PathInfo::kLengthM] = static_cast<float>(std::max(0.0, s.meta.length_m));
+        }
+        dst[PathInfo::kYieldM] = static_cast<float>(f.path_points * f.path_spacing_m);
       }
     }
   }

@@ -271,7 +271,7 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
   const auto add = [&](PathKind kind, const std::function<Eigen::Vector2d(double)>& at,
                        const std::function<double(double)>& limit,
                        const std::function<float(double)>& stop, double offset, double prior,
-                       const Bounds& bounds) {
+                       const Bounds& bounds, double yield_m) {
     for (int n = 0; n < N; ++n) pts[n] = at(n * step);
     // Binomial smoothing, the end points fixed: the lane graph's centerlines keep corners of
     // 10-20 degrees at some joins even after corner cutting, and a mode that follows a
@@ -313,6 +313,7 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
                   out.path_info.data() + out.path_info.size() - kAheadValues);
     out.path_info.push_back(static_cast<float>(std::min<double>(bounds.end_m, kNoEndM)));
     out.path_info.push_back(static_cast<float>(std::max(0.0, v.length_m)));
+    out.path_info.push_back(static_cast<float>(yield_m));
     ++out.num_paths;
   };
   const auto seg = graph.size() > 0 && !v.lane_id.empty()
@@ -385,9 +386,20 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
         if (merged ? merged_ends : graph.segment(b.segments.back()).successors.empty()) {
           bounds.end_m = std::max(0.0, line.length() - s0);
         }
+        // The first junction lane ahead that must give way (not behind the front).
+        double yield_m = length;
+        for (std::size_t i = lead; i < b.segments.size(); ++i) {
+          if (!graph.segment(b.segments[i]).yields) continue;
+          const double to =
+              i + 1 < b.segments.size() ? bl.segment_start_m[i + 1] : bl.line.length();
+          if (to <= s0) continue;
+          yield_m = std::clamp(bl.segment_start_m[i] - s0, 0.0, length);
+          break;
+        }
         add(
             kind, [&](double d) { return line.at(s0 + d); },
-            [&](double d) { return bl.limit_at(s0 + d); }, stop, offset, b.probability, bounds);
+            [&](double d) { return bl.limit_at(s0 + d); }, stop, offset, b.probability, bounds,
+            yield_m);
       }
     }
   }
@@ -395,7 +407,8 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
     const Eigen::Vector2d dir(std::cos(v.heading_rad), std::sin(v.heading_rad));
     add(
         PathKind::kStraight, [&](double d) { return Eigen::Vector2d(v.center_m + d * dir); },
-        [&](double) { return v.speed_mps; }, [](double) { return 0.0f; }, 0.0, 1.0, unbounded);
+        [&](double) { return v.speed_mps; }, [](double) { return 0.0f; }, 0.0, 1.0, unbounded,
+        length);
   }
 }
 

@@ -199,6 +199,7 @@ std::string to_json_string(const LgtModelOptions& o) {
   X(path_sampling)
   X(turn_signals)
   X(traffic_ahead)
+  X(junction_priority)
 #undef X
   return j.dump();
 }
@@ -244,6 +245,10 @@ LgtModelOptions model_options_from_json(const std::string& s) {
     o.traffic_ahead = false;
     if (j.contains("traffic_ahead")) {
       read_field(j, "traffic_ahead", o.traffic_ahead, "LGT model options");
+    }
+    o.junction_priority = false;
+    if (j.contains("junction_priority")) {
+      read_field(j, "junction_priority", o.junction_priority, "LGT model options");
     }
   }
   o.validate();

@@ -535,10 +535,12 @@ constexpr int64_t kPathKinds = 4;
 // The rest of path_info (offset, prior, stop distance and light, leader distance and
 // speed) plus the two distances once more as exp(-d / 15 m), sharp where braking matters,
 // the target's two turn signals when the model reads them (o.turn_signals), and the
-// traffic ahead (o.traffic_ahead: per bin the count / 4 and the slowest speed / 15 m/s).
+// traffic ahead (o.traffic_ahead: per bin the count / 4 and the slowest speed / 15 m/s),
+// and the distance to the first junction lane that gives way (o.junction_priority: / 50 m
+// and as exp(-d / 15 m)).
 int64_t path_encoder_inputs(const LgtModelOptions& o) {
   return kPathSamples * kPathFeatures + kPathKinds + 6 + 2 + (o.turn_signals ? 2 : 0) +
-         (o.traffic_ahead ? 2 * kAheadBins : 0);
+         (o.traffic_ahead ? 2 * kAheadBins : 0) + (o.junction_priority ? 2 : 0);
 }
 
 torch::Tensor path_encoder_input(const LgtBatch& b, const LgtModelOptions& o) {
@@ -566,6 +568,10 @@ torch::Tensor path_encoder_input(const LgtBatch& b, const LgtModelOptions& o) {
   if (o.traffic_ahead) {
     const auto scale = torch::tensor({0.25, 1.0 / 15.0}, torch::kFloat).repeat({kAheadBins});
     parts.push_back(b.path_info.slice(-1, PathInfo::kAheadFirst, PathInfo::kEndM) * scale);
+  }
+  if (o.junction_priority) {
+    const auto d = b.path_info.select(-1, PathInfo::kYieldM).clamp_min(0);
+    parts.push_back(torch::stack({d / 50.0, torch::exp(-d / 15.0)}, -1));
   }
   return torch::cat(parts, -1);
 }
@@ -633,11 +639,15 @@ LgtModelImpl::LgtModelImpl(const LgtModelOptions& o) : options(o) {
   }
 }
 
-LgtModel with_traffic_ahead(LgtModel& model) {
+namespace {
+
+// The model with the path encoder's first layer widened by zero weights for inputs that
+// come last (what `flag` switches on), so it forecasts exactly as before.
+LgtModel with_new_path_inputs(LgtModel& model, bool LgtModelOptions::*flag, const char* what) {
   LgtModelOptions o = model->options;
-  TORCH_CHECK(o.decoder == "lane" && !o.traffic_ahead,
-              "with_traffic_ahead: needs a lane-decoder model without the input");
-  o.traffic_ahead = true;
+  TORCH_CHECK(o.decoder == "lane" && !(o.*flag), what,
+              ": needs a lane-decoder model without the input");
+  o.*flag = true;
   LgtModel wider(o);
   torch::NoGradGuard no_grad;
   const auto from = model->named_parameters(), to = wider->named_parameters();
@@ -654,6 +664,20 @@ LgtModel with_traffic_ahead(LgtModel& model) {
   const auto from_buffers = model->named_buffers(), to_buffers = wider->named_buffers();
   for (const auto& item : from_buffers) to_buffers[item.key()].copy_(item.value());
   return wider;
+}
+
+}  // namespace
+
+LgtModel with_traffic_ahead(LgtModel& model) {
+  // Its inputs come before the junction priority's: only for a model without that.
+  TORCH_CHECK(!model->options.junction_priority,
+              "with_traffic_ahead: the model reads the junction priority already");
+  return with_new_path_inputs(model, &LgtModelOptions::traffic_ahead, "with_traffic_ahead");
+}
+
+LgtModel with_junction_priority(LgtModel& model) {
+  return with_new_path_inputs(model, &LgtModelOptions::junction_priority,
+                              "with_junction_priority");
 }
 
 LgtModel with_more_profiles(LgtModel& model, int profiles) {

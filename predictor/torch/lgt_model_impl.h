@@ -197,6 +197,8 @@ TORCH_MODULE(LgtModel);
 // weights, the path encoder's first layer widened by zero columns for the new inputs, so
 // it forecasts exactly as the model it came from until training moves them.
 LgtModel with_traffic_ahead(LgtModel& model);
+// The same for the junction priority (o.junction_priority, path info 21).
+LgtModel with_junction_priority(LgtModel& model);
 
 // A copy of a lane-decoder model with `profiles` (more than its own J) profiles per path:
 // new profile j is a twin of profile j % J, its acceleration knots' biases moved by

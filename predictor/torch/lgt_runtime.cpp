@@ -680,6 +680,20 @@ TrainResult train_with_torch(const TrainOptions& opt, const std::vector<Sample>&
       meta.model = model->options;
       log("init: the path encoder reads the traffic ahead too (new inputs, zero weights)");
     }
+    if (opt.init_junction_priority == "off" && meta.model.junction_priority) {
+      throw InputError("training: --init " + opt.init +
+                       " reads the junction priority; a fine-tune cannot take an input away");
+    }
+    if (opt.init_junction_priority == "on" && !meta.model.junction_priority) {
+      if (meta.model.decoder != "lane") {
+        throw InputError("training: --init " + opt.init +
+                         ": the junction priority is an input of the lane decoder, this " +
+                         "checkpoint's is '" + meta.model.decoder + "'");
+      }
+      model = detail::with_junction_priority(model);
+      meta.model = model->options;
+      log("init: the path encoder reads the junction priority too (new inputs, zero weights)");
+    }
     if (opt.init_path_profiles > 0 && opt.init_path_profiles != meta.model.path_profiles) {
       if (meta.model.decoder != "lane" || opt.init_path_profiles < meta.model.path_profiles) {
         throw InputError("training: --init " + opt.init + ": --path-profiles " +

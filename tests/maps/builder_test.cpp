@@ -114,6 +114,39 @@ TEST(Builder, ConnectionsChainThroughInternalLanes) {
   expect_invariants(g);
 }
 
+// A junction lane entered by a link that gives way yields (m minor, = right before left,
+// s stop, w all-way stop, Z zipper); a major link's, an unsignalised off one's and a
+// signalised one's (its light says it) do not, nor the lanes before and after.
+TEST(Builder, JunctionLanesEnteredByLinksThatGiveWayYield) {
+  std::string edges, connections;
+  const std::vector<std::pair<std::string, std::string>> links = {
+      {"m", ""}, {"=", ""}, {"s", ""}, {"w", ""}, {"Z", ""}, {"M", ""}, {"o", ""}, {"m", "j"}};
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    const std::string i = std::to_string(k), y = std::to_string(10.0 * k);
+    edges += "<edge id=\":b" + i + "\" function=\"internal\"><lane id=\":b" + i +
+             "_0\" index=\"0\" speed=\"8\" length=\"5\" shape=\"100," + y + " 105," + y +
+             "\"/></edge>\n<edge id=\"in" + i + "\" from=\"a\" to=\"b\"><lane id=\"in" + i +
+             "_0\" index=\"0\" speed=\"13.89\" length=\"20\" shape=\"80," + y + " 100," + y +
+             "\"/></edge>\n<edge id=\"out" + i + "\" from=\"b\" to=\"c\"><lane id=\"out" + i +
+             "_0\" index=\"0\" speed=\"13.89\" length=\"20\" shape=\"105," + y + " 125," + y +
+             "\"/></edge>\n";
+    connections += "<connection from=\"in" + i + "\" to=\"out" + i +
+                   "\" fromLane=\"0\" toLane=\"0\" via=\":b" + i + "_0\" state=\"" +
+                   links[k].first + "\"" +
+                   (links[k].second.empty() ? "" : " tl=\"" + links[k].second + "\" linkIndex=\"0\"") +
+                   "/>\n<connection from=\":b" + i + "\" to=\"out" + i +
+                   "\" fromLane=\"0\" toLane=\"0\" state=\"m\"/>\n";
+  }
+  const LaneGraph g = build_lane_graph_from_string(net(edges + connections));
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    const std::string i = std::to_string(k);
+    const bool want = k < 5;
+    EXPECT_EQ(only_piece(g, ":b" + i + "_0").yields, want) << links[k].first << links[k].second;
+    EXPECT_FALSE(only_piece(g, "in" + i + "_0").yields);
+    EXPECT_FALSE(only_piece(g, "out" + i + "_0").yields);
+  }
+}
+
 // Change permissions -> marks (right-hand). Edge ab has an opposite edge ba; cd has none.
 //
 //   ba_0 <────────────────────

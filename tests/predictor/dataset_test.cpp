@@ -94,7 +94,8 @@ TEST_F(Shards, BrokenShardsGiveAClearInputError) {
   EXPECT_THROW(find_shards(path("nothing-here")), InputError);
 }
 
-// Shards of older versions: 6 (before the path ends and the target's length, path info 19
+// Shards of older versions: 7 (before the yield distance, 21 numbers per path) reads with
+// no yield on the path, 6 (before the path ends and the target's length, path info 19
 // numbers per path) reads with lanes that go on and the sample's length, 5 (before the traffic
 // ahead, 11 numbers) also with empty bins, 4 (before the room too, 9 numbers) also with no bound, 3
 // (before the turn signals too, 7 numbers) also with the signals off. Made from a current shard of
@@ -111,6 +112,7 @@ TEST_F(Shards, OlderShardsReadWithTheNewerPathInfoNeutral) {
     info[PathInfo::kRoomRight] = 4.5f;
     for (int k = 0; k < 2 * kAheadBins; ++k) info[PathInfo::kAheadFirst + k] = 3.0f + k;
     info[PathInfo::kEndM] = 42.0f;
+    info[PathInfo::kYieldM] = 17.0f;
   }
   write_shard(path("new.lgtds"), {sample}, FeatureOptions{}, "train");
   std::ifstream in(path("new.lgtds"), std::ios::binary);
@@ -151,7 +153,8 @@ TEST_F(Shards, OlderShardsReadWithTheNewerPathInfoNeutral) {
     std::ofstream(file, std::ios::binary) << out;
     return read_shard(file);
   };
-  for (const auto& [version, keep] : {std::pair<std::uint32_t, int>{6, PathInfo::kEndM},
+  for (const auto& [version, keep] : {std::pair<std::uint32_t, int>{7, PathInfo::kYieldM},
+                                      std::pair<std::uint32_t, int>{6, PathInfo::kEndM},
                                       std::pair<std::uint32_t, int>{5, PathInfo::kAheadFirst},
                                       std::pair<std::uint32_t, int>{4, PathInfo::kRoomLeft},
                                       std::pair<std::uint32_t, int>{3, PathInfo::kBlinkLeft}}) {
@@ -168,8 +171,11 @@ TEST_F(Shards, OlderShardsReadWithTheNewerPathInfoNeutral) {
             (k - PathInfo::kAheadFirst) % 2 == 1) {
           want = kNoTrafficSpeedMps;  // an empty bin: no vehicle, nobody slower
         }
-        if (k == PathInfo::kEndM) want = kNoEndM;  // lanes that go on
-        if (k == PathInfo::kLengthM) want = static_cast<float>(sample.meta.length_m);
+        if (version < 7 && k == PathInfo::kEndM) want = kNoEndM;  // lanes that go on
+        if (version < 7 && k == PathInfo::kLengthM) {
+          want = static_cast<float>(sample.meta.length_m);
+        }
+        if (k == PathInfo::kYieldM) want = 300.0f;  // no yield on the path (150 x 2 m)
         EXPECT_EQ(out[0].features.path_info[m * kPathInfo + k], want)
             << "version " << version << " path " << m << " " << k;
       }

@@ -208,6 +208,37 @@ TEST(Features, CandidatePathsFollowTheLanesFromTheTarget) {
   EXPECT_EQ(build_features(sc.snap, sc.history, g, "t", none).num_paths, 0);
 }
 
+// The junction lane :b_0_0 entered by a minor link: the own path gives way there, 30 m
+// ahead of the target's centre (x = 20 -> 50); the left lane's path, which joins bc
+// without a junction lane, has none (its length, 300 m). A major link: none either.
+TEST(Features, EveryPathCarriesTheDistanceToWhereItGivesWay) {
+  maps::LaneGraphOptions o;
+  o.max_segment_length_m = 25.0;
+  std::string net = two_edge_net();
+  const std::string major = R"(via=":b_0_0"/>)";
+  const auto at = net.find(major);
+  ASSERT_NE(at, std::string::npos);
+  net.replace(at, major.size(), R"(via=":b_0_0" state="m"/>)");
+  const auto g = maps::build_lane_graph_from_string(net, o, "minor_net");
+  auto sc = scene();
+  put_target_on_ab0(sc);
+  const auto f = build_features(sc.snap, sc.history, g, "t");
+  ASSERT_EQ(f.num_paths, 2);
+  EXPECT_NEAR(f.path_info[PathInfo::kYieldM], 30.0, 1e-3);
+  EXPECT_FLOAT_EQ(f.path_info[kPathInfo + PathInfo::kYieldM], 300.0f);
+  const auto plain = build_features(sc.snap, sc.history, graph(), "t");
+  EXPECT_FLOAT_EQ(plain.path_info[PathInfo::kYieldM], 300.0f);
+  // On the junction lane itself: 0.
+  for (auto& v : sc.snap.vehicles) {
+    if (v.id != "t") continue;
+    v.lane_id = ":b_0_0";
+    v.lane_pos_m = 4.0;
+    v.center_m = {52.5, 0.0};
+    v.length_m = 3.0;
+  }
+  EXPECT_FLOAT_EQ(build_features(sc.snap, sc.history, g, "t").path_info[PathInfo::kYieldM], 0.0f);
+}
+
 TEST(Features, EveryPathCarriesTheTargetsTurnSignals) {
   const auto g = graph();
   auto sc = scene();

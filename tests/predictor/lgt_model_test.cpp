@@ -915,7 +915,8 @@ TEST(LgtDecoder, LaterInputsAreSavedAndOlderCheckpointsDidNotReadThem) {
   using Field = bool LgtModelOptions::*;
   for (const auto& [name, field, by_default] :
        {std::tuple<const char*, Field, bool>{"turn_signals", &LgtModelOptions::turn_signals, true},
-        {"traffic_ahead", &LgtModelOptions::traffic_ahead, false}}) {
+        {"traffic_ahead", &LgtModelOptions::traffic_ahead, false},
+        {"junction_priority", &LgtModelOptions::junction_priority, false}}) {
     LgtModelOptions o;
     EXPECT_EQ(o.*field, by_default) << name;
     o.*field = true;
@@ -986,6 +987,41 @@ TEST(LgtDecoder, AModelWidenedForTheTrafficAheadStartsWhereItWas) {
                 .item<double>(),
             1e-5);
   EXPECT_THROW(detail::with_traffic_ahead(wider), c10::Error);  // it reads it already
+}
+
+// The same for the junction priority: a give-way 20 m ahead on every path changes nothing
+// until the new weights move, and then it reaches the confidences. Traffic ahead cannot be
+// added after it (its inputs come first).
+TEST(LgtDecoder, AModelWidenedForTheJunctionPriorityStartsWhereItWas) {
+  auto o = small_options();
+  const auto s = scenes();
+  const auto yielding = with_path_info(s, [](float* info) { info[PathInfo::kYieldM] = 20.0f; });
+  torch::manual_seed(0);
+  LgtModel before(o);
+  LgtModel wider = detail::with_junction_priority(before);
+  ASSERT_TRUE(wider->options.junction_priority);
+  const auto with = wider->options;
+  EXPECT_EQ((run(wider, batch_of(yielding, with)) - run(before, batch_of(s, o)))
+                .abs()
+                .max()
+                .item<double>(),
+            0.0);
+  EXPECT_EQ((confidences(wider, batch_of(yielding, with)) - confidences(before, batch_of(s, o)))
+                .abs()
+                .max()
+                .item<double>(),
+            0.0);
+  {
+    torch::NoGradGuard g;
+    wider->named_parameters()["path_encoder.fc1.weight"].normal_();  // "trained"
+  }
+  EXPECT_GT((confidences(wider, batch_of(yielding, with)) - confidences(wider, batch_of(s, with)))
+                .abs()
+                .max()
+                .item<double>(),
+            1e-5);
+  EXPECT_THROW(detail::with_junction_priority(wider), c10::Error);  // it reads it already
+  EXPECT_THROW(detail::with_traffic_ahead(wider), c10::Error);
 }
 
 // A model given twice the profiles keeps its own candidates; each new one is a

@@ -100,7 +100,8 @@ inline Sample synthetic_sample(unsigned seed, int agents = 12, int cols = 8, int
       f.path_info.insert(f.path_info.end(), {0.f, kNoTrafficSpeedMps});
     }
     f.path_info.push_back(kNoEndM);
-    f.path_info.push_back(4.5f);  // the target's length
+    f.path_info.push_back(4.5f);   // the target's length
+    f.path_info.push_back(300.f);  // no junction to give way at
     ++f.num_paths;
   };
   add_path(PathKind::kOwnLane, 0.f, 0.5f, false, 0.f);

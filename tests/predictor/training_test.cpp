@@ -146,6 +146,25 @@ TEST_F(Training, InitCanAddTheTrafficAheadButNotTakeItAway) {
   EXPECT_THROW(train_lgt(g, data, data), InputError);
 }
 
+// The same for the junction priority.
+TEST_F(Training, InitCanAddTheJunctionPriorityButNotTakeItAway) {
+  const auto data = tiny_set();
+  auto o = tiny_options((dir_ / "base.pt").string());
+  o.epochs = 1;
+  train_lgt(o, data, data);
+  EXPECT_FALSE(LgtForecaster(o.checkpoint).model_options().junction_priority);
+  auto f = tiny_options((dir_ / "tuned.pt").string());
+  f.init = o.checkpoint;
+  f.epochs = 1;
+  f.init_junction_priority = "on";
+  EXPECT_EQ(train_lgt(f, data, data).epochs_done, 1);
+  EXPECT_TRUE(LgtForecaster(f.checkpoint).model_options().junction_priority);
+  auto g = tiny_options((dir_ / "again.pt").string());
+  g.init = f.checkpoint;
+  g.init_junction_priority = "off";
+  EXPECT_THROW(train_lgt(g, data, data), InputError);
+}
+
 TEST_F(Training, AStopSavesTheEpochSoFarWithoutValidationOrANewBest) {
   const auto data = tiny_set();
   auto o = tiny_options((dir_ / "stopped.pt").string());

@@ -126,7 +126,7 @@ def test_the_callable_sees_the_documented_batch():
     b = seen["agents"][0][0]
     assert seen["agents"] == ((b, seen["agents"][0][1], 50, 8), np.float32)
     assert seen["lanes"][0][2:] == (10, 11) and seen["agent_mask"][1] == bool
-    assert seen["paths"][0][2:] == (150, 4) and seen["path_info"][0][2] == 21
+    assert seen["paths"][0][2:] == (150, 4) and seen["path_info"][0][2] == 22
     assert seen["origin"] == ((b, 2), np.float64) and seen["heading"][0] == (b,)
     assert seen["lateral"][1] == np.int64 and seen["relations"][0][1] == 6
 

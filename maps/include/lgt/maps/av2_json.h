@@ -4,7 +4,8 @@
 //      "left_lane_boundary", "right_lane_boundary", "centerline": [{"x","y","z"}, ...],
 //      "left_lane_mark_type", "right_lane_mark_type", "left_neighbor_id", "right_neighbor_id",
 //      "predecessors", "successors",
-//      "lgt": {"sumo_lane", "piece", "width_m", "length_m", "start_m", "speed_limit_mps"}}},
+//      "lgt": {"sumo_lane", "piece", "width_m", "length_m", "start_m", "speed_limit_mps",
+//              "yields" (read as false when absent)}}},
 //    "drivable_areas": {}, "pedestrian_crossings": {},
 //    "lgt": {"format": "lgt-av2-map", "version": 1, "lefthand", "options": {...}}}
 //

@@ -67,6 +67,11 @@ struct LaneSegment {
   // Position along the SUMO lane (SUMO's lane coordinate, metres) where this piece starts;
   // the piece covers [start_m, start_m + length_m].
   double start_m = 0.0;
+  // A junction lane entered by a link without a signal that must give way (SUMO's link
+  // state m minor, = equal (right before left), s stop, w all-way stop, Z zipper): a
+  // vehicle about to enter it waits for crossing traffic. False for signalised links (their
+  // lights say it) and in networks without junction lanes.
+  bool yields = false;
 };
 bool operator==(const LaneSegment& a, const LaneSegment& b);
 inline bool operator!=(const LaneSegment& a, const LaneSegment& b) { return !(a == b); }

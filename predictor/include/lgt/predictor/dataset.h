@@ -44,7 +44,7 @@ struct Sample {
 // path (path info); version 5 is read with empty traffic bins, version 4 also with no
 // bound on the room, version 3 also with the turn signals off, older shards are refused
 // (their features do not fit the model).
-inline constexpr std::uint32_t kShardVersion = 7;
+inline constexpr std::uint32_t kShardVersion = 8;
 inline constexpr std::uint32_t kOldestShardVersion = 3;
 inline constexpr const char* kShardExtension = ".lgtds";
 

@@ -107,10 +107,15 @@ static_assert(PathFeature::kCount == kPathFeatures);
 //  20 length_m          the target's length, the same for all its paths: the lane decoder
 //                       puts its centre on the chord between its front and back on the path,
 //                       as SUMO does (not an input of the network)
+//  21 yield_m           arc length to the first junction lane ahead that the path enters by
+//                       a link that must give way (maps::LaneSegment::yields: a minor road,
+//                       right before left, a stop sign; no signal), the path's length
+//                       (path_points x spacing) when there is none; pieces behind the front
+//                       do not count. Read by models with junction_priority
 inline constexpr int kAheadBins = 4;
 inline constexpr double kAheadBinEndM[kAheadBins] = {40.0, 80.0, 160.0, 300.0};
 inline constexpr float kNoTrafficSpeedMps = 40.0f;
-inline constexpr int kPathInfo = 13 + 2 * kAheadBins;
+inline constexpr int kPathInfo = 14 + 2 * kAheadBins;
 inline constexpr double kRoomMarginM = 0.5;
 // room_left_m / room_right_m of shards written before they existed: no bound.
 inline constexpr float kUnboundedRoomM = 1e3f;
@@ -132,6 +137,7 @@ struct PathInfo {
     kAheadFirst,  // kAheadFirst + 2 k: count in bin k; + 2 k + 1: its slowest speed
     kEndM = kAheadFirst + 2 * kAheadBins,
     kLengthM,
+    kYieldM,
     kCount
   };
 };

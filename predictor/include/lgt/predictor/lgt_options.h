@@ -84,6 +84,9 @@ struct LgtModelOptions {
                                           // each path (path info 11-18); off by default: a
                                           // fine-tune with it did better on validation and
                                           // worse on the held-out networks (predictor/README.md)
+  bool junction_priority = false;         // "lane": the path encoder sees the distance to the
+                                          // first junction lane ahead that must give way (path
+                                          // info 21); checkpoints before the option did not
   // Fixed input scaling (inputs are raw metres / m/s).
   double pos_scale_m = 50.0;
   double vel_scale_mps = 20.0;

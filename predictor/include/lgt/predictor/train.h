@@ -38,6 +38,8 @@ struct TrainOptions {
   // input (its path encoder widened by zero weights); "off" refuses one that has it (an
   // input cannot be taken away); "" keeps the checkpoint's.
   std::string init_traffic_ahead;
+  // The same for the junction priority (LgtModelOptions::junction_priority).
+  std::string init_junction_priority;
   // With `init`: more profiles per candidate path than the checkpoint's (new ones start as
   // twins of the old, detail::with_more_profiles); 0 keeps the checkpoint's.
   int init_path_profiles = 0;
