@@ -53,10 +53,12 @@ cli_test(cli_run_serial 0 "all +[1-9][0-9]* " ${LGT} run ${SCN}/ci_small/ci_smal
 # Pictures every N seconds are drawn while the run grades (an OSMesa context per thread:
 # such runs stay on one thread; this once crashed when they did not).
 cli_test(cli_run_snapshot_every 0 "snapshots: [1-9][0-9]* pictures" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lane --end 90 --snapshot-every 20 --snapshot-size 256 -q --overwrite -o ${OUT}/snapshot_every)
-# libgomp reads OMP_WAIT_POLICY before main(): lgt sets PASSIVE earlier still (predictor's
-# .preinit_array), so its OpenMP threads sleep instead of spinning; a user's choice stands.
-cli_test(cli_omp_passive_by_default 0 "OMP_WAIT_POLICY = .PASSIVE." env -u OMP_WAIT_POLICY OMP_DISPLAY_ENV=true ${LGT} --version)
-cli_test(cli_omp_user_policy_kept 0 "OMP_WAIT_POLICY = .ACTIVE." env OMP_WAIT_POLICY=ACTIVE OMP_DISPLAY_ENV=true ${LGT} --version)
+# libgomp reads OMP_WAIT_POLICY before main(): without a policy lgt execs itself with
+# PASSIVE (core/omp_policy.h), so its OpenMP threads sleep instead of spinning; a user's
+# choice stands. libgomp prints PASSIVE for an unset policy too: the spin count tells them
+# apart (0 passive, 300000 unset, 30000000000 active).
+cli_test(cli_omp_passive_by_default 0 "GOMP_SPINCOUNT = .0." env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT OMP_DISPLAY_ENV=verbose ${LGT} --version)
+cli_test(cli_omp_user_policy_kept 0 "GOMP_SPINCOUNT = .30000000000." env -u GOMP_SPINCOUNT OMP_WAIT_POLICY=ACTIVE OMP_DISPLAY_ENV=verbose ${LGT} --version)
 
 # Issue 11: silently wrong results and exit codes, each pinned.
 # 1, 5: huge coordinates, a file without its header, a row twice: exit 2 with file:line.
