@@ -149,7 +149,6 @@ std::vector<Forecast> TorchLgtForecaster::forecast(
   c10::InferenceMode guard;
   const std::size_t chunk = static_cast<std::size_t>(options_.max_batch);
   const bool check_roads = !options_.keep_off_road_modes && !roads.empty();
-  std::vector<Eigen::Vector2d> world;
   for (std::size_t start = 0; start < scenes.size(); start += chunk) {
     const std::vector<const SceneFeatures*> part(
         scenes.begin() + start, scenes.begin() + std::min(scenes.size(), start + chunk));
@@ -159,7 +158,8 @@ std::vector<Forecast> TorchLgtForecaster::forecast(
       const sim::PlausibilityChecker* road = roads[start + static_cast<std::size_t>(b)];
       if (road == nullptr || !road->has_graph()) return true;
       const SceneFeatures& f = *part[static_cast<std::size_t>(b)];
-      world.clear();
+      std::vector<Eigen::Vector2d> world;
+      world.reserve(static_cast<std::size_t>(steps));
       for (int64_t t = 0; t < steps; ++t) {
         world.push_back(to_world_frame(f, Eigen::Vector2d(xy[2 * t], xy[2 * t + 1])));
       }
@@ -671,6 +671,11 @@ TrainResult train_with_torch(const TrainOptions& opt, const std::vector<Sample>&
                        " reads the traffic ahead; a fine-tune cannot take an input away");
     }
     if (opt.init_traffic_ahead == "on" && !meta.model.traffic_ahead) {
+      if (meta.model.junction_priority) {
+        throw InputError("training: --init " + opt.init +
+                         " reads the junction priority; the traffic ahead cannot be added after "
+                         "it (train a model with both from scratch)");
+      }
       if (meta.model.decoder != "lane") {
         throw InputError("training: --init " + opt.init +
                          ": the traffic ahead is an input of the " +

@@ -35,7 +35,7 @@ struct LgtPredictorOptions {
   double mode_miss_cost_m = -1.0;
   // Whether a lane decoder's candidate that leaves the road may be a mode: false (the
   // default), candidates the road check of LgtForecaster::forecast finds off the road are
-  // dropped in favour of the others; true keeps them (`lgt eval --off-road-modes keep`).
+  // dropped in favour of the others; true keeps them (`lgt eval --keep-off-road-modes`).
   bool keep_off_road_modes = false;
 };
 
