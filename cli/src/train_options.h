@@ -12,11 +12,11 @@ struct TrainArgs {
   std::string data;  // folder with train/ and val/
   predictor::TrainData shards;
   bool no_rpe_bias = false, no_spd = false, no_local = false;
-  std::string path_sampling;  // "" = the default (new model) or the checkpoint's (--init)
-  std::string traffic_ahead;  // "on" / "off"; "" = off (new model) or the checkpoint's (--init)
+  std::string path_sampling;      // "" = the default (new model) or the checkpoint's (--init)
+  std::string traffic_ahead;      // "on" / "off"; "" = off (new model) or the checkpoint's (--init)
   std::string junction_priority;  // the same
-  int path_profiles = 0;      // 0 = the default (new model) or the checkpoint's (--init)
-  int launch_ranks = 0;       // --ranks: start this many local ranks (train_launcher.h)
+  int path_profiles = 0;          // 0 = the default (new model) or the checkpoint's (--init)
+  int launch_ranks = 0;           // --ranks: start this many local ranks (train_launcher.h)
   predictor::TrainOptions options;
 };
 

@@ -223,9 +223,10 @@ Sample decode_record(Reader& rd) {
     if (rd.version >= 8) {
       rd.get_array(f.path_info, std::size_t(f.num_paths) * kPathInfo, "path info");
     } else {
-      // Version 7 has no yield distance (read as none on the path), version 6 no path ends (read as lanes that go on) and no length (the sample's),
-      // version 5 no traffic ahead either (read as empty bins), version 4 no room (read as
-      // no bound), version 3 neither the turn signals (read as off).
+      // Version 7 has no yield distance (read as none on the path), version 6 no path ends (read as
+      // lanes that go on) and no length (the sample's), version 5 no traffic ahead either (read as
+      // empty bins), version 4 no room (read as no bound), version 3 neither the turn signals (read
+      // as off).
       const int old_count = rd.version >= 7   ? PathInfo::kYieldM
                             : rd.version >= 6 ? PathInfo::kEndM
                             : rd.version >= 5 ? PathInfo::kAheadFirst

@@ -676,8 +676,7 @@ LgtModel with_traffic_ahead(LgtModel& model) {
 }
 
 LgtModel with_junction_priority(LgtModel& model) {
-  return with_new_path_inputs(model, &LgtModelOptions::junction_priority,
-                              "with_junction_priority");
+  return with_new_path_inputs(model, &LgtModelOptions::junction_priority, "with_junction_priority");
 }
 
 LgtModel with_more_profiles(LgtModel& model, int profiles) {

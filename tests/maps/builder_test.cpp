@@ -130,12 +130,12 @@ TEST(Builder, JunctionLanesEnteredByLinksThatGiveWayYield) {
              "\"/></edge>\n<edge id=\"out" + i + "\" from=\"b\" to=\"c\"><lane id=\"out" + i +
              "_0\" index=\"0\" speed=\"13.89\" length=\"20\" shape=\"105," + y + " 125," + y +
              "\"/></edge>\n";
-    connections += "<connection from=\"in" + i + "\" to=\"out" + i +
-                   "\" fromLane=\"0\" toLane=\"0\" via=\":b" + i + "_0\" state=\"" +
-                   links[k].first + "\"" +
-                   (links[k].second.empty() ? "" : " tl=\"" + links[k].second + "\" linkIndex=\"0\"") +
-                   "/>\n<connection from=\":b" + i + "\" to=\"out" + i +
-                   "\" fromLane=\"0\" toLane=\"0\" state=\"m\"/>\n";
+    connections +=
+        "<connection from=\"in" + i + "\" to=\"out" + i +
+        "\" fromLane=\"0\" toLane=\"0\" via=\":b" + i + "_0\" state=\"" + links[k].first + "\"" +
+        (links[k].second.empty() ? "" : " tl=\"" + links[k].second + "\" linkIndex=\"0\"") +
+        "/>\n<connection from=\":b" + i + "\" to=\"out" + i +
+        "\" fromLane=\"0\" toLane=\"0\" state=\"m\"/>\n";
   }
   const LaneGraph g = build_lane_graph_from_string(net(edges + connections));
   for (std::size_t k = 0; k < links.size(); ++k) {
