@@ -666,39 +666,34 @@ TrainResult train_with_torch(const TrainOptions& opt, const std::vector<Sample>&
       model->options.path_sampling = opt.init_path_sampling;
       log("init: path points sampled '" + opt.init_path_sampling + "' instead of the checkpoint's");
     }
-    if (opt.init_traffic_ahead == "off" && meta.model.traffic_ahead) {
-      throw InputError("training: --init " + opt.init +
-                       " reads the traffic ahead; a fine-tune cannot take an input away");
-    }
-    if (opt.init_traffic_ahead == "on" && !meta.model.traffic_ahead) {
-      if (meta.model.junction_priority) {
-        throw InputError("training: --init " + opt.init +
-                         " reads the junction priority; the traffic ahead cannot be added after "
-                         "it (train a model with both from scratch)");
+    // A lane-decoder input the checkpoint lacks: "on" widens its path encoder by zero
+    // weights (the forecasts stay what they were), "off" refuses a checkpoint that has it.
+    const auto add_input = [&](const std::string& choice, bool has, const std::string& what,
+                               detail::LgtModel (*widen)(detail::LgtModel&)) {
+      if (choice == "off" && has) {
+        throw InputError("training: --init " + opt.init + " reads the " + what +
+                         "; a fine-tune cannot take an input away");
       }
+      if (choice != "on" || has) return;
       if (meta.model.decoder != "lane") {
-        throw InputError("training: --init " + opt.init +
-                         ": the traffic ahead is an input of the " +
-                         "lane decoder, this checkpoint's is '" + meta.model.decoder + "'");
+        throw InputError("training: --init " + opt.init + ": the " + what +
+                         " is an input of the lane decoder, this checkpoint's is '" +
+                         meta.model.decoder + "'");
       }
-      model = detail::with_traffic_ahead(model);
+      model = widen(model);
       meta.model = model->options;
-      log("init: the path encoder reads the traffic ahead too (new inputs, zero weights)");
-    }
-    if (opt.init_junction_priority == "off" && meta.model.junction_priority) {
+      log("init: the path encoder reads the " + what + " too (new inputs, zero weights)");
+    };
+    if (opt.init_traffic_ahead == "on" && !meta.model.traffic_ahead &&
+        meta.model.junction_priority) {
       throw InputError("training: --init " + opt.init +
-                       " reads the junction priority; a fine-tune cannot take an input away");
+                       " reads the junction priority; the traffic ahead cannot be added after "
+                       "it (train a model with both from scratch)");
     }
-    if (opt.init_junction_priority == "on" && !meta.model.junction_priority) {
-      if (meta.model.decoder != "lane") {
-        throw InputError("training: --init " + opt.init +
-                         ": the junction priority is an input of the lane decoder, this " +
-                         "checkpoint's is '" + meta.model.decoder + "'");
-      }
-      model = detail::with_junction_priority(model);
-      meta.model = model->options;
-      log("init: the path encoder reads the junction priority too (new inputs, zero weights)");
-    }
+    add_input(opt.init_traffic_ahead, meta.model.traffic_ahead, "traffic ahead",
+              &detail::with_traffic_ahead);
+    add_input(opt.init_junction_priority, meta.model.junction_priority, "junction priority",
+              &detail::with_junction_priority);
     if (opt.init_path_profiles > 0 && opt.init_path_profiles != meta.model.path_profiles) {
       if (meta.model.decoder != "lane" || opt.init_path_profiles < meta.model.path_profiles) {
         throw InputError("training: --init " + opt.init + ": --path-profiles " +

@@ -125,44 +125,36 @@ TEST_F(Training, InitStartsFromTheWeightsWithAFreshClock) {
   EXPECT_THROW(train_lgt(f, data, data), InputError);
 }
 
-// A fine-tune that adds the traffic-ahead input to a checkpoint without it: the tuned
-// checkpoint reads it; taking it away again is refused.
-TEST_F(Training, InitCanAddTheTrafficAheadButNotTakeItAway) {
-  const auto data = tiny_set();
-  auto o = tiny_options((dir_ / "base.pt").string());
-  o.model.traffic_ahead = false;
+// A fine-tune that adds an input (`init` "on") to a checkpoint without it: the tuned
+// checkpoint reads it; taking it away again ("off") is refused.
+void expect_init_adds_but_cannot_remove(const fs::path& dir, const std::vector<Sample>& data,
+                                        bool LgtModelOptions::*input,
+                                        std::string TrainOptions::*init) {
+  auto o = tiny_options((dir / "base.pt").string());
+  o.model.*input = false;
   o.epochs = 1;
   train_lgt(o, data, data);
-  EXPECT_FALSE(LgtForecaster(o.checkpoint).model_options().traffic_ahead);
-  auto f = tiny_options((dir_ / "tuned.pt").string());
+  EXPECT_FALSE(LgtForecaster(o.checkpoint).model_options().*input);
+  auto f = tiny_options((dir / "tuned.pt").string());
   f.init = o.checkpoint;
   f.epochs = 1;
-  f.init_traffic_ahead = "on";
+  f.*init = "on";
   EXPECT_EQ(train_lgt(f, data, data).epochs_done, 1);
-  EXPECT_TRUE(LgtForecaster(f.checkpoint).model_options().traffic_ahead);
-  auto g = tiny_options((dir_ / "again.pt").string());
+  EXPECT_TRUE(LgtForecaster(f.checkpoint).model_options().*input);
+  auto g = tiny_options((dir / "again.pt").string());
   g.init = f.checkpoint;
-  g.init_traffic_ahead = "off";
+  g.*init = "off";
   EXPECT_THROW(train_lgt(g, data, data), InputError);
 }
 
-// The same for the junction priority.
+TEST_F(Training, InitCanAddTheTrafficAheadButNotTakeItAway) {
+  expect_init_adds_but_cannot_remove(dir_, tiny_set(), &LgtModelOptions::traffic_ahead,
+                                     &TrainOptions::init_traffic_ahead);
+}
+
 TEST_F(Training, InitCanAddTheJunctionPriorityButNotTakeItAway) {
-  const auto data = tiny_set();
-  auto o = tiny_options((dir_ / "base.pt").string());
-  o.epochs = 1;
-  train_lgt(o, data, data);
-  EXPECT_FALSE(LgtForecaster(o.checkpoint).model_options().junction_priority);
-  auto f = tiny_options((dir_ / "tuned.pt").string());
-  f.init = o.checkpoint;
-  f.epochs = 1;
-  f.init_junction_priority = "on";
-  EXPECT_EQ(train_lgt(f, data, data).epochs_done, 1);
-  EXPECT_TRUE(LgtForecaster(f.checkpoint).model_options().junction_priority);
-  auto g = tiny_options((dir_ / "again.pt").string());
-  g.init = f.checkpoint;
-  g.init_junction_priority = "off";
-  EXPECT_THROW(train_lgt(g, data, data), InputError);
+  expect_init_adds_but_cannot_remove(dir_, tiny_set(), &LgtModelOptions::junction_priority,
+                                     &TrainOptions::init_junction_priority);
 }
 
 TEST_F(Training, AStopSavesTheEpochSoFarWithoutValidationOrANewBest) {
