@@ -59,6 +59,8 @@ cli_test(cli_run_snapshot_every 0 "snapshots: [1-9][0-9]* pictures" ${LGT} run $
 # apart (0 passive, 300000 unset, 30000000000 active).
 cli_test(cli_omp_passive_by_default 0 "GOMP_SPINCOUNT = .0." env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT OMP_DISPLAY_ENV=verbose ${LGT} --version)
 cli_test(cli_omp_user_policy_kept 0 "GOMP_SPINCOUNT = .30000000000." env -u GOMP_SPINCOUNT OMP_WAIT_POLICY=ACTIVE OMP_DISPLAY_ENV=verbose ${LGT} --version)
+# scripts/test.sh sets the policy for the suite; one real run goes through the exec.
+cli_test(cli_omp_reexec_run 0 "all +[1-9][0-9]* .*GOMP_SPINCOUNT = .0." env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT OMP_DISPLAY_ENV=verbose ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p cv --end 30 -q --overwrite -o ${OUT}/omp_reexec)
 
 # Issue 11: silently wrong results and exit codes, each pinned.
 # 1, 5: huge coordinates, a file without its header, a row twice: exit 2 with file:line.
