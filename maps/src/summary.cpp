@@ -42,7 +42,12 @@ LaneGraphSummary summarize(const LaneGraph& graph) {
     out.bike += s.type == LaneType::kBike ? 1 : 0;
     if (prohibits_change(s)) prohibited.insert(s.sumo_lane);
     out.dead_ends += s.successors.empty() ? 1 : 0;
-    for (SegmentId v : s.successors) components.join(s.id, v);
+    for (SegmentId v : s.successors) {
+      components.join(s.id, v);
+      const LaneSegment& next = graph.segment(v);
+      out.links_without_junction_lane +=
+          !s.is_intersection && !next.is_intersection && next.sumo_lane != s.sumo_lane ? 1 : 0;
+    }
     if (s.left) components.join(s.id, *s.left);
     if (s.right) components.join(s.id, *s.right);
   }
@@ -69,6 +74,12 @@ void print_summary(std::FILE* out, const std::string& net, const std::string& wr
   std::fprintf(out, "  lane-change limits  %zu SUMO lanes may not change to a neighbour\n",
                s.lanes_with_change_prohibition);
   std::fprintf(out, "  dead ends           %zu segments without successors\n", s.dead_ends);
+  if (s.links_without_junction_lane > 0) {
+    std::fprintf(out,
+                 "  no junction lanes   %zu links from lane to lane (built with "
+                 "--no-internal-links?): SUMO's vehicles jump those junctions in one step\n",
+                 s.links_without_junction_lane);
+  }
   std::fprintf(out, "  components          %zu (connected by successor and neighbour links)\n",
                s.components);
   std::fprintf(out, "  junction areas      %zu outlines (road for the off-road check)\n",

@@ -15,6 +15,7 @@
 #include "lgt/core/run_files.h"
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/builder.h"
+#include "lgt/maps/summary.h"
 #include "lgt/predictor/factory.h"
 #include "lgt/scenarios/events_file.h"
 #include "lgt/scenarios/plot.h"
@@ -157,6 +158,15 @@ ScenarioRun::ScenarioRun(RunRequest request) : impl_(std::make_unique<Impl>()) {
   m.predictor_name = m.predictor->name();
   m.drive = drive_selection_of(rq, m.graph, m.net);
   if (!rq.events_file.empty()) m.events = read_events_file(rq.events_file);
+  if (rq.log) {
+    const std::size_t jumps = maps::summarize(m.graph).links_without_junction_lane;
+    if (jumps > 0) {
+      *rq.log << "lgt run: note: " << m.net << " has " << jumps
+              << " lane-to-lane links without a junction lane (--no-internal-links?): SUMO's "
+                 "vehicles jump those junctions in one step, which the shipped LGT weights "
+                 "never saw; expect larger errors there\n";
+    }
+  }
   if (rq.log && rq.predictor == "default" && m.predictor->name() != "lgt") {
     *rq.log << "lgt run: note: no shipped LGT weights at " << predictor::default_model_path()
             << "; forecasting with the lane-following baseline\n";

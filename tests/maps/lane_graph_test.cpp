@@ -252,7 +252,19 @@ TEST(LaneGraph, Summary) {
   EXPECT_EQ(s.dead_ends, 2u);                      // q3, r1
   EXPECT_EQ(s.components, 1u);                     // joined by the neighbour links
   EXPECT_EQ(s.max, Point2(165, 3.2));
-  EXPECT_EQ(s.junction_areas, 0u);  // made without outlines
+  EXPECT_EQ(s.junction_areas, 0u);               // made without outlines
+  EXPECT_EQ(s.links_without_junction_lane, 0u);  // e1_0 reaches e2_0 through :j_0_0
+  // The same junction without its lane (netconvert --no-internal-links): e1_0 -> e2_0.
+  const LaneGraph bare = build_lane_graph_from_string(net(R"(
+  <edge id="e1" from="a" to="j">
+    <lane id="e1_0" index="0" speed="13.89" length="100.00" shape="0,0 100,0"/>
+  </edge>
+  <edge id="e2" from="j" to="b">
+    <lane id="e2_0" index="0" speed="13.89" length="60.00" shape="105,0 165,0"/>
+  </edge>
+  <connection from="e1" to="e2" fromLane="0" toLane="0"/>
+)"));
+  EXPECT_EQ(summarize(bare).links_without_junction_lane, 1u);
   LaneGraph g = chain();
   g.set_junction_areas({{Point2(0, 0), Point2(1, 0), Point2(0, 1)}});
   EXPECT_EQ(summarize(g).junction_areas, 1u);

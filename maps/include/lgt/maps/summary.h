@@ -16,7 +16,11 @@ struct LaneGraphSummary {
   std::size_t vehicle = 0, bus = 0, bike = 0;  // segments by LaneType
   // SUMO lanes with a same-direction neighbour they may not change to (kSolid/kSolidDashed).
   std::size_t lanes_with_change_prohibition = 0;
-  std::size_t dead_ends = 0;   // segments without successors
+  std::size_t dead_ends = 0;  // segments without successors
+  // Successor links from one SUMO lane straight to another, neither a junction lane: a
+  // junction without internal lanes (a net built with --no-internal-links), which SUMO's
+  // vehicles cross in one step, jumping the gap. 0 where every junction has its lanes.
+  std::size_t links_without_junction_lane = 0;
   std::size_t components = 0;  // weakly connected, over successor and neighbour links
   std::size_t junction_areas =
       0;  // LaneGraph::junction_areas(): outlines the off-road check counts as road
