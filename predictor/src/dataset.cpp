@@ -15,6 +15,7 @@
 #include "lgt/maps/atomic_file.h"
 #include "lgt/maps/builder.h"
 #include "lgt/maps/error.h"
+#include "lgt/maps/summary.h"
 #include "lgt/predictor/lgt_options.h"
 #include "lgt/sim/session.h"
 
@@ -586,6 +587,13 @@ CollectRunResult collect_run(const CollectRunOptions& o) {
   so.end_s = o.end_s;
   sim::Session session(so);
   const maps::LaneGraph graph = maps::build_lane_graph(session.net_file());
+  if (const std::size_t jumps = maps::summarize(graph).links_without_junction_lane; jumps > 0) {
+    std::fprintf(stderr,
+                 "collect: note: %s has %zu lane-to-lane links without a junction lane "
+                 "(--no-internal-links?): its vehicles jump those junctions in one step, "
+                 "which no network with junction lanes shows\n",
+                 session.net_file().c_str(), jumps);
+  }
   SampleMeta base;
   base.scenario = o.scenario;
   base.net_file = session.net_file();

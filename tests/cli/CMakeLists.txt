@@ -25,6 +25,7 @@ cli_test(cli_run_no_vehicles 0 "all +0 " ${LGT} run ${DATA}/no_vehicles.sumocfg 
 # A net without junction lanes (netgenerate --no-internal-links): a note, and the run goes on.
 cli_test(cli_run_no_internal_links 0 "all +[1-9].*note: .*no_internal.net.xml has 8 lane-to-lane links without a junction lane" ${LGT} run ${DATA}/no_internal.sumocfg -p cv -q --overwrite -o ${OUT}/no_internal)
 cli_test(cli_map_no_internal_links 0 "no junction lanes +8 links" ${LGT} map ${DATA}/no_internal.net.xml)
+cli_test(cli_collect_no_internal_links 0 "note: .*no_internal.net.xml has 8 lane-to-lane links without a junction lane" ${LGT} collect ${DATA}/no_internal.sumocfg --end 30 -q -o ${OUT}/no_internal_data)
 # The table ends with the plausibility rows (modes, most probable, truth) and calibration.
 cli_test(cli_run_ci_small 0 "modes \\(top 6\\).*most probable.*truth.*calibration: ECE.*results: .*ci_small" ${LGT} run ${SCN}/ci_small/ci_small.sumocfg -p lane --save-forecasts -q --overwrite -o ${OUT}/ci_small)
 # liblgt_torch.so (LibTorch) is loaded only when a network is needed: cv runs without it,
