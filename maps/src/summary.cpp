@@ -61,6 +61,15 @@ LaneGraphSummary summarize(const LaneGraph& graph) {
   return out;
 }
 
+std::string junction_lane_note(const LaneGraph& graph, const std::string& net) {
+  const std::size_t n = summarize(graph).links_without_junction_lane;
+  if (n == 0) return "";
+  return net + " has " + std::to_string(n) +
+         " lane-to-lane links without a junction lane (--no-internal-links?): SUMO's vehicles "
+         "jump those junctions in one step, which the networks LGT was trained on never show; "
+         "expect larger errors there";
+}
+
 void print_summary(std::FILE* out, const std::string& net, const std::string& written,
                    const LaneGraph& g, double build_s, double write_s) {
   const LaneGraphSummary s = summarize(g);

@@ -587,12 +587,8 @@ CollectRunResult collect_run(const CollectRunOptions& o) {
   so.end_s = o.end_s;
   sim::Session session(so);
   const maps::LaneGraph graph = maps::build_lane_graph(session.net_file());
-  if (const std::size_t jumps = maps::summarize(graph).links_without_junction_lane; jumps > 0) {
-    std::fprintf(stderr,
-                 "collect: note: %s has %zu lane-to-lane links without a junction lane "
-                 "(--no-internal-links?): its vehicles jump those junctions in one step, "
-                 "which no network with junction lanes shows\n",
-                 session.net_file().c_str(), jumps);
+  if (const std::string note = maps::junction_lane_note(graph, session.net_file()); !note.empty()) {
+    std::fprintf(stderr, "collect: note: %s\n", note.c_str());
   }
   SampleMeta base;
   base.scenario = o.scenario;

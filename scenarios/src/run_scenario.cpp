@@ -158,14 +158,8 @@ ScenarioRun::ScenarioRun(RunRequest request) : impl_(std::make_unique<Impl>()) {
   m.predictor_name = m.predictor->name();
   m.drive = drive_selection_of(rq, m.graph, m.net);
   if (!rq.events_file.empty()) m.events = read_events_file(rq.events_file);
-  if (rq.log) {
-    const std::size_t jumps = maps::summarize(m.graph).links_without_junction_lane;
-    if (jumps > 0) {
-      *rq.log << "lgt run: note: " << m.net << " has " << jumps
-              << " lane-to-lane links without a junction lane (--no-internal-links?): SUMO's "
-                 "vehicles jump those junctions in one step, which the shipped LGT weights "
-                 "never saw; expect larger errors there\n";
-    }
+  if (const std::string note = maps::junction_lane_note(m.graph, m.net); rq.log && !note.empty()) {
+    *rq.log << "lgt run: note: " << note << "\n";
   }
   if (rq.log && rq.predictor == "default" && m.predictor->name() != "lgt") {
     *rq.log << "lgt run: note: no shipped LGT weights at " << predictor::default_model_path()

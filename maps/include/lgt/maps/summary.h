@@ -29,6 +29,11 @@ struct LaneGraphSummary {
 
 LaneGraphSummary summarize(const LaneGraph& graph);
 
+// For a graph with links_without_junction_lane: one sentence for the user that `net` has
+// them and what that means for forecasts ("" when it has none); lgt run and lgt collect
+// print it as a note.
+std::string junction_lane_note(const LaneGraph& graph, const std::string& net);
+
 // The summary `lgt map` prints: `net` converted to `written` ("" = not written), the counts
 // above, the graph's options and the build and write times.
 void print_summary(std::FILE* out, const std::string& net, const std::string& written,
