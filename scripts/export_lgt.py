@@ -727,7 +727,8 @@ class LgtModule(nn.Module):
                        k: int) -> Tuple[List[int], List[int]]:
         """choose_medoids (lgt_model.cpp) on float64 tensors: pb [C] probabilities, eb [C, 2]
         endings. The greedy step's sums are tensor sums here and sequential there, which
-        can differ in the last bit; the distances, costs and ties are the same."""
+        can differ in the last bit; both round them to 1e-9 before comparing, so the
+        distances, costs and ties are the same."""
         cand: List[int] = []
         for i in order:
             if vb[i]:
@@ -748,6 +749,7 @@ class LgtModule(nn.Module):
         picked: List[int] = []
         for _ in range(min(k, n)):
             sums = (p * torch.minimum(nearest, cost)).sum(0)
+            sums = torch.round(sums * 1e9) * 1e-9  # as lgt rounds its sequential sums
             sums = torch.where(taken, torch.full_like(sums, math.inf), sums)
             best = int(torch.argmin(sums).item())
             taken[best] = True

@@ -895,6 +895,10 @@ void choose_medoids(const float* pb, const bool* vb, const Ends& end,
       for (std::size_t i = 0; i < n; ++i) {
         sum += pb[cand[i]] * std::min(nearest[i], cost[i * n + m]);
       }
+      // Rounded to 1e-9 (m x probability), so that sums added in another order (the
+      // TorchScript mirror's tensor sums) make the same choice: near-equal sums are ties,
+      // which go to the more probable candidate.
+      sum = std::nearbyint(sum * 1e9) * 1e-9;
       if (best == n || sum < best_sum) {
         best = m;
         best_sum = sum;
