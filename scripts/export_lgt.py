@@ -54,7 +54,7 @@ _INT_OPTIONS = [
     "ain_layers", "lane_points", "ne_patch_steps", "ne_layers", "lgt_layers", "a2l_layers",
     "l2l_layers", "l2a_layers", "a2a_layers", "a2a_neighbors", "a2l_neighbors",
     "l2a_neighbors", "ct_hidden", "modes", "horizon_steps", "decoder_knots", "max_paths",
-    "path_points", "path_profiles",
+    "path_points", "path_profiles", "rule_profiles",
 ]
 _FLOAT_OPTIONS = [
     "max_accel_mps2", "max_decel_mps2", "max_lat_accel_mps2", "max_curvature_per_m",
@@ -69,7 +69,7 @@ MODEL_OPTIONS = {**{k: int for k in _INT_OPTIONS}, **{k: float for k in _FLOAT_O
 # The mode selection is an inference choice: a checkpoint without it gets lgt's default.
 MODEL_OPTION_DEFAULTS = {"mode_path_min_p": 0.02, "path_sampling": "uniform",
                          "turn_signals": False, "traffic_ahead": False,
-                         "junction_priority": False,
+                         "junction_priority": False, "rule_profiles": 0,
                          "mode_select": "medoids", "mode_miss_cost_m": 8.0}
 
 # What lgt's TorchScript path builds the scenes with (FeatureOptions' defaults, features.h;
@@ -418,6 +418,12 @@ def lookup(table: Tensor, idx: Tensor, extend: bool = False) -> Tensor:
     return gather_rows(src, i0) * (1.0 - f) + gather_rows(src, i0 + 1) * f
 
 
+def path_limit_at(limit: Tensor, arc: Tensor, spacing: float) -> Tensor:
+    """The speed limit of the path point under arc [B, M, R] (limit [B, M, N])."""
+    k = (arc / spacing).floor().clamp(0, limit.shape[2] - 1).to(torch.long)
+    return limit.gather(2, k.view(arc.shape[0], arc.shape[1], -1)).view(arc.shape)
+
+
 def gather_rows(src: Tensor, i: Tensor) -> Tensor:
     """src [B, M, J, N, 2] at the (whole-numbered) indices i [B, M, J, H] of dimension 3."""
     index = i.to(torch.long).unsqueeze(-1)
@@ -441,6 +447,7 @@ class LgtModule(nn.Module):
         self.lane_points = o["lane_points"]
         self.path_points = o["path_points"]
         self.path_profiles = o["path_profiles"]
+        self.rule_profiles = o["rule_profiles"]
         self.decoder_knots = o["decoder_knots"]
         self.horizon_steps = o["horizon_steps"]
         self.modes = o["modes"]
@@ -465,6 +472,7 @@ class LgtModule(nn.Module):
         self.knot_weights = knot_interpolation(o["decoder_knots"], o["horizon_steps"])
         # The constants above, as attributes for TorchScript (it reads no global numbers).
         self.step_s = STEP_S
+        self.rule_dawdle_gain = 0.75  # kRuleDawdleGain
         # trail_points, kTrailJumpM, kTrailSmoothing, kTrailMinLengthM (lgt_model_impl.h)
         self.trail_points = int(math.ceil(30.0 / self.path_spacing_m)) + 1
         self.trail_jump_m = 1.0
@@ -496,6 +504,10 @@ class LgtModule(nn.Module):
         self.path_context = TransformerLayer(d, heads, ffn)
         n_out = o["decoder_knots"] + LATERAL_CONTROLS
         self.path_header = Mlp(2 * d, 2 * d, o["path_profiles"] * (n_out + 1))
+        # rule_header: per path, the rule profiles' confidences relative to the path's own
+        self.has_rules = self.rule_profiles > 0
+        self.rule_header = nn.Linear(2 * d, max(1, self.rule_profiles)) if self.has_rules \
+            else nn.Identity()
 
     def forward(self, batch: Dict[str, Tensor]) -> Tuple[Tensor, Tensor]:
         traj, conf, valid = self.network(batch)
@@ -561,9 +573,23 @@ class LgtModule(nn.Module):
         speed = agents[:, 0, t_steps - 1, 6:8].norm(2, -1)
         # path_info 20 = PathInfo::kLengthM, the same on every path of a target
         trail = self.front_trail(agents, path_info[:, 0, 20])
-        traj = self.decode_lane(y[:, :, :, 0:n], paths, path_info, speed, trail)
-        valid = path_mask.unsqueeze(2).expand(bsz, m, j).reshape(bsz, m * j)
-        conf = y[:, :, :, n].reshape(bsz, m * j).masked_fill(valid.logical_not(), -1e9)
+        traj = self.decode_lane(y[:, :, :, 0:n], paths, path_info, speed, trail, None)
+        conf = y[:, :, :, n]
+        if self.has_rules:
+            # the rule's candidates follow each path's own (lgt_model.cpp, forward)
+            r, h = self.rule_profiles, self.horizon_steps
+            rule = self.decode_lane(torch.zeros(bsz, m, r, n, dtype=y.dtype), paths, path_info,
+                                    speed, trail, self.rule_speeds(agents, paths, path_info,
+                                                                   path_mask))
+            traj = torch.cat([traj.view(bsz, m, j, h, 2), rule.view(bsz, m, r, h, 2)], 2) \
+                .view(bsz, m * (j + r), h, 2)
+            own = torch.logsumexp(conf, -1, True)
+            rule_conf = own + self.rule_header(
+                torch.cat([p, target.unsqueeze(1).expand(bsz, m, d)], -1))
+            conf = torch.cat([conf, rule_conf], -1)
+        per_path = conf.shape[-1]
+        valid = path_mask.unsqueeze(2).expand(bsz, m, per_path).reshape(bsz, m * per_path)
+        conf = conf.reshape(bsz, m * per_path).masked_fill(valid.logical_not(), -1e9)
         return traj, conf, valid
 
     def sampled_path_points(self, paths: Tensor) -> Tensor:
@@ -668,12 +694,89 @@ class LgtModule(nn.Module):
         longer = (length >= self.trail_min_length_m).view(bsz, 1, 1)
         return torch.where(longer, trail, straight)
 
+    def rule_speeds(self, agents: Tensor, paths: Tensor, path_info: Tensor,
+                    path_mask: Tensor) -> Tensor:
+        """SUMO's car-following rule along each path, [B, M, R, H] (lgt_model.cpp)."""
+        bsz, m, n_pts = paths.shape[0], paths.shape[1], paths.shape[2]
+        h, t_steps, r = self.horizon_steps, agents.shape[2], self.rule_profiles
+        last = agents[:, 0, t_steps - 1]
+        v0 = last[:, 6:8].norm(2, -1)
+        cls = last[:, 4].round().clamp(0, 5).to(torch.long)
+        # SUMO's default acceleration / deceleration / top speed by class
+        f32 = torch.float32
+        accel = torch.tensor([2.6, 1.2, 1.3, 6.0, 1.2, 2.6], dtype=f32).index_select(0, cls)
+        decel = torch.tensor([4.5, 4.0, 4.0, 10.0, 3.0, 4.5], dtype=f32).index_select(0, cls)
+        top = torch.tensor([1e3, 1e3, 1e3, 1e3, 5.56, 1e3], dtype=f32).index_select(0, cls)
+        before = agents[:, 0, max(0, t_steps - 11)]
+        steady = (before[:, 2] > 0.5) & ((before[:, 6:8].norm(2, -1) - v0).abs() < 0.3)
+        # path_info 20 kLengthM, 3 kStopM, 4 kStop, 5 kLeaderM, 6 kLeaderSpeed
+        half = 0.5 * path_info[:, :, 20].clamp(0.0, 30.0)
+        limit = paths[:, :, :, 2]
+        limit = torch.where(limit > 0.0, limit, torch.full_like(limit, 1e3))
+        spacing = self.path_spacing_m
+
+        half3 = half.unsqueeze(-1).expand(bsz, m, r)
+        lim0 = path_limit_at(limit, half3, spacing)
+        leader_m = path_info[:, :, 5].unsqueeze(-1).expand(bsz, m, r)
+        leader_v = path_info[:, :, 6].unsqueeze(-1).expand(bsz, m, r)
+        path_len = spacing * float(n_pts - 1)
+        has_leader = (leader_m > 0.0) & (leader_m < path_len - 1.0)
+        v0_3 = v0.view(bsz, 1, 1).expand(bsz, m, r)
+        free_road = has_leader.logical_not() | (leader_m > 80.0) | (leader_v > v0_3 + 1.0)
+        own_ok = steady.view(bsz, 1, 1).expand(bsz, m, r) & free_road & (lim0 < 999.0) \
+            & (v0_3 > 0.6 * lim0)
+        own = torch.where(own_ok, (v0_3 / lim0).clamp(0.7, 1.4), torch.ones_like(v0_3))
+        variant = torch.arange(r, dtype=torch.float32).view(1, 1, r).expand(bsz, m, r)
+        factor = torch.where(variant == 1.0, torch.ones_like(own), own)
+        gain = torch.where(variant == 2.0, torch.zeros_like(own),
+                           torch.full_like(own, self.rule_dawdle_gain))
+        a3 = accel.view(bsz, 1, 1).expand(bsz, m, r)
+        b3 = decel.view(bsz, 1, 1).expand(bsz, m, r)
+        top3 = top.view(bsz, 1, 1).expand(bsz, m, r)
+        stop_m = path_info[:, :, 3].unsqueeze(-1).expand(bsz, m, r)
+        light = path_info[:, :, 4].unsqueeze(-1).expand(bsz, m, r)
+        red = (light > 0.99) | ((light > 0.4) & (v0_3 * v0_3 / (2.0 * b3) < stop_m - half3))
+        arc = (torch.arange(n_pts, dtype=torch.float32) * spacing).view(1, 1, 1, n_pts)
+        lim4 = factor.unsqueeze(-1) * limit.unsqueeze(2)
+        budget = lim4 * lim4 + 2.0 * b3.unsqueeze(-1) * arc
+        budget = torch.cummin(budget.flip([-1]), -1)[0].flip([-1])
+        budget = torch.cat([budget, torch.full_like(budget[:, :, :, 0:1], 1e12)], -1)
+        tb = 1.0 * b3
+        s = torch.zeros(bsz, m, r, dtype=torch.float32)
+        v = v0_3.clone()
+        out: List[Tensor] = []
+        for t in range(h):
+            front = s + half3
+            nxt = torch.minimum(v + gain * a3 * self.step_s,
+                                torch.maximum(v, factor * path_limit_at(limit, front, spacing)))
+            nxt = torch.minimum(nxt, top3)
+            ahead = ((front / spacing).floor() + 1.0).clamp(0, n_pts).to(torch.long)
+            left = budget.gather(-1, ahead.unsqueeze(-1)).squeeze(-1) - 2.0 * b3 * front
+            nxt = torch.minimum(nxt, left.clamp_min(0.0).sqrt())
+            stop_v = torch.sqrt(2.0 * b3 * (stop_m - front - 1.0).clamp_min(0.0))
+            nxt = torch.where(red, torch.minimum(nxt, stop_v), nxt)
+            # Krauss (tau 1 s) behind the leader: 2.5 m minimum gap + its half (5 m long)
+            gap = (leader_m + leader_v * (float(t) * self.step_s) - s - half3 - 5.0) \
+                .clamp_min(0.0)
+            safe = -tb + torch.sqrt(tb * tb + leader_v * leader_v + 2.0 * b3 * gap)
+            nxt = torch.where(has_leader, torch.minimum(nxt, safe), nxt)
+            nxt = torch.maximum(nxt, (v - 9.0 * self.step_s).clamp_min(0.0))
+            out.append(nxt)
+            s = s + nxt * self.step_s
+            v = nxt
+        speeds = torch.stack(out, -1)
+        return torch.where(path_mask.view(bsz, m, 1, 1), speeds, torch.zeros_like(speeds))
+
     def decode_lane(self, raw: Tensor, paths: Tensor, path_info: Tensor,
-                    speed: Tensor, trail: Tensor) -> Tensor:
-        """raw [B, M, J, knots + 5] -> [B, M * J, H, 2] (lgt_model.cpp, decode_lane)."""
+                    speed: Tensor, trail: Tensor, free_speeds: Optional[Tensor]) -> Tensor:
+        """raw [B, M, J, knots + 5] -> [B, M * J, H, 2] (lgt_model.cpp, decode_lane);
+        free_speeds [B, M, J, H], when given, replaces the knots' speeds (the rule)."""
         bsz, m, j, n = raw.shape[0], raw.shape[1], raw.shape[2], self.decoder_knots
         h = self.horizon_steps
-        free_v = self.step_speeds(raw[:, :, :, 0:n], speed.view(bsz, 1, 1, 1))
+        if free_speeds is None:
+            free_v = self.step_speeds(raw[:, :, :, 0:n], speed.view(bsz, 1, 1, 1))
+        else:
+            free_v = free_speeds
         # path_info 19 = PathInfo::kEndM: progress stops where the lanes end at the network's
         # edge, and the speed that drives the progress clock is the one that stops there
         end_m = path_info[:, :, 19].clamp_min(0.0).view(bsz, m, 1, 1)
@@ -767,7 +870,7 @@ class LgtModule(nn.Module):
         """choose_paths_first (lgt_model.cpp): each likely path's best candidate first, then
         greedily, a candidate ending within mode_nms_m of a chosen one merged into it."""
         c = len(pb)
-        per_path = max(1, self.path_profiles)
+        per_path = max(1, self.path_profiles + self.rule_profiles)
         r2 = self.mode_nms_m * self.mode_nms_m
         if self.mode_path_min_p <= 1.0:
             # Paths first: the most probable candidate of every path carrying at least

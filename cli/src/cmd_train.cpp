@@ -35,6 +35,7 @@ int run(TrainArgs& a) {
   if (a.no_local) o.model.use_local_attention = false;
   if (!a.path_sampling.empty()) o.model.path_sampling = o.init_path_sampling = a.path_sampling;
   if (a.path_profiles > 0) o.model.path_profiles = o.init_path_profiles = a.path_profiles;
+  if (a.rule_profiles >= 0) o.model.rule_profiles = o.init_rule_profiles = a.rule_profiles;
   if (!a.traffic_ahead.empty()) {
     o.model.traffic_ahead = a.traffic_ahead == "on";
     o.init_traffic_ahead = a.traffic_ahead;

@@ -16,6 +16,7 @@ struct TrainArgs {
   std::string traffic_ahead;      // "on" / "off"; "" = off (new model) or the checkpoint's (--init)
   std::string junction_priority;  // the same
   int path_profiles = 0;          // 0 = the default (new model) or the checkpoint's (--init)
+  int rule_profiles = -1;         // < 0 = the default (new model) or the checkpoint's (--init)
   int launch_ranks = 0;           // --ranks: start this many local ranks (train_launcher.h)
   predictor::TrainOptions options;
 };

@@ -145,6 +145,10 @@ void LgtModelOptions::validate() const {
         "LGT options: max_paths must be in [1, 64], path_points in [2, 4096], path_profiles in "
         "[1, 64]");
   }
+  if (rule_profiles < 0 || rule_profiles > 3 || (rule_profiles > 0 && decoder != "lane")) {
+    throw InputError(
+        "LGT options: rule_profiles must be in [0, 3], and 0 without the lane decoder");
+  }
   for (double v : {path_spacing_m, max_lateral_offset_m}) {
     if (!(v > 0) || !std::isfinite(v)) {
       throw InputError("LGT options: path_spacing_m and max_lateral_offset_m must be finite, > 0");
@@ -200,6 +204,7 @@ std::string to_json_string(const LgtModelOptions& o) {
   X(turn_signals)
   X(traffic_ahead)
   X(junction_priority)
+  X(rule_profiles)
 #undef X
   return j.dump();
 }
@@ -249,6 +254,10 @@ LgtModelOptions model_options_from_json(const std::string& s) {
     o.junction_priority = false;
     if (j.contains("junction_priority")) {
       read_field(j, "junction_priority", o.junction_priority, "LGT model options");
+    }
+    o.rule_profiles = 0;
+    if (j.contains("rule_profiles")) {
+      read_field(j, "rule_profiles", o.rule_profiles, "LGT model options");
     }
   }
   o.validate();

@@ -379,7 +379,8 @@ torch::Tensor front_trail(const torch::Tensor& agents, const torch::Tensor& leng
 
 torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
                           const torch::Tensor& path_info, const torch::Tensor& speed,
-                          const LgtModelOptions& o, const torch::Tensor& trail) {
+                          const LgtModelOptions& o, const torch::Tensor& trail,
+                          const torch::Tensor& free_speeds) {
   const int64_t B = raw.size(0), M = raw.size(1), J = raw.size(2), n = o.decoder_knots;
   const int64_t H = o.horizon_steps;
   const int64_t n_lat = kLateralControls;
@@ -390,7 +391,9 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
               "lane decoder: paths must be [B, M, N, ", kPathFeatures, "]");
   TORCH_CHECK(path_info.dim() == 3 && path_info.size(2) == kPathInfo,
               "lane decoder: path_info must be [B, M, ", kPathInfo, "]");
-  const auto free_v = step_speeds(raw.slice(-1, 0, n), speed.view({B, 1, 1, 1}), o);  // [B,M,J,H]
+  const auto free_v = free_speeds.defined()
+                          ? free_speeds
+                          : step_speeds(raw.slice(-1, 0, n), speed.view({B, 1, 1, 1}), o);
   // Progress stops where the path's lanes end at the edge of the network
   // (PathInfo::kEndM): a vehicle there leaves, it does not drive on straight off the road.
   // The speed that drives the progress clock below is the one that stops there.
@@ -465,6 +468,97 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
       0.5 * (lookup(pos, half0, true) + back_behind(-half0, torch::zeros_like(half0)));
   return (centre + learned.unsqueeze(-1) * normal - fade.unsqueeze(-1) * start)
       .reshape({B, M * J, H, 2});
+}
+
+torch::Tensor rule_speeds(const LgtBatch& batch, const LgtModelOptions& o) {
+  const int64_t B = batch.size(), M = batch.paths.size(1), N = batch.paths.size(2);
+  const int64_t H = o.horizon_steps, T = batch.agents.size(2), R = o.rule_profiles;
+  const auto opts = batch.paths.options();
+  const auto last = batch.agents.select(1, 0).select(1, T - 1);  // [B, 8]
+  const auto speed_of = [](const torch::Tensor& a) {
+    return a.slice(-1, AgentFeature::kVx, AgentFeature::kVy + 1).norm(2, -1);
+  };
+  const auto v0 = speed_of(last);  // [B]
+  // SUMO's default acceleration / deceleration / top speed by class (car, bus, truck,
+  // motorcycle, bicycle, other = car).
+  const auto cls = last.select(-1, AgentFeature::kType).round().clamp(0, 5).to(torch::kLong);
+  const auto accel = torch::tensor({2.6f, 1.2f, 1.3f, 6.0f, 1.2f, 2.6f}, opts).index_select(0, cls);
+  const auto decel =
+      torch::tensor({4.5f, 4.0f, 4.0f, 10.0f, 3.0f, 4.5f}, opts).index_select(0, cls);
+  const auto top = torch::tensor({1e3f, 1e3f, 1e3f, 1e3f, 5.56f, 1e3f}, opts).index_select(0, cls);
+  // Kept its speed over the last second.
+  const auto before = batch.agents.select(1, 0).select(1, std::max<int64_t>(0, T - 11));
+  const auto steady = (before.select(-1, AgentFeature::kObserved) > 0.5)
+                          .logical_and((speed_of(before) - v0).abs() < 0.3);       // [B]
+  const auto info = [&](int field) { return batch.path_info.select(-1, field); };  // [B, M]
+  const auto half = 0.5 * info(PathInfo::kLengthM).clamp(0.0, kMaxChordM);
+  // Limits per path point; 0 (beyond the known lanes) is no limit.
+  auto limit = batch.paths.select(-1, PathFeature::kSpeedLimit);  // [B, M, N]
+  limit = torch::where(limit > 0.0, limit, torch::full_like(limit, 1e3));
+  const double spacing = o.path_spacing_m;
+  const auto limit_at = [&](const torch::Tensor& arc) {  // arc [B, M, R] -> [B, M, R]
+    const auto k = (arc / spacing).floor().clamp(0, N - 1).to(torch::kLong);
+    return limit.gather(2, k.view({B, M, -1})).view(arc.sizes());
+  };
+  const auto bm = [&](const torch::Tensor& x) { return x.view({B, 1, 1}).expand({B, M, R}); };
+  const auto half3 = half.unsqueeze(-1).expand({B, M, R});
+  const auto lim0 = limit_at(half3);
+  const auto leader_m = info(PathInfo::kLeaderM).unsqueeze(-1).expand({B, M, R});
+  const auto leader_v = info(PathInfo::kLeaderSpeed).unsqueeze(-1).expand({B, M, R});
+  const double path_len = spacing * static_cast<double>(N - 1);
+  const auto has_leader = (leader_m > 0.0).logical_and(leader_m < path_len - 1.0);
+  const auto v0_3 = bm(v0);
+  const auto free_road =
+      has_leader.logical_not().logical_or(leader_m > 80.0).logical_or(leader_v > v0_3 + 1.0);
+  const auto own_ok =
+      bm(steady).logical_and(free_road).logical_and(lim0 < 999.0).logical_and(v0_3 > 0.6 * lim0);
+  const auto own = torch::where(own_ok, (v0_3 / lim0).clamp(0.7, 1.4), torch::ones_like(v0_3));
+  // Variants along the last dimension: 0 own factor, 1 factor 1, 2 own factor, no gain.
+  const auto variant = torch::arange(R, opts).view({1, 1, R}).expand({B, M, R});
+  const auto factor = torch::where(variant == 1.0, torch::ones_like(own), own);
+  const auto gain =
+      torch::where(variant == 2.0, torch::zeros_like(own), torch::full_like(own, kRuleDawdleGain));
+  const auto a3 = bm(accel), b3 = bm(decel), top3 = bm(top);
+  const auto stop_m = info(PathInfo::kStopM).unsqueeze(-1).expand({B, M, R});
+  const auto light = info(PathInfo::kStop).unsqueeze(-1).expand({B, M, R});
+  const auto red =
+      (light > 0.99)
+          .logical_or((light > 0.4).logical_and(v0_3 * v0_3 / (2.0 * b3) < stop_m - half3));
+  // Braking for each slower limit ahead: v^2 <= lim_k^2 + 2 b (s_k - x) for every path
+  // point k ahead of the front x, i.e. v^2 <= min over k > x / spacing of (lim_k^2 +
+  // 2 b s_k), a suffix minimum, less 2 b x.
+  const auto arc = (torch::arange(N, opts) * spacing).view({1, 1, 1, N});
+  const auto lim4 = factor.unsqueeze(-1) * limit.unsqueeze(2);  // [B, M, R, N]
+  auto budget = lim4 * lim4 + 2.0 * b3.unsqueeze(-1) * arc;
+  budget = std::get<0>(torch::cummin(budget.flip(-1), -1)).flip(-1);
+  budget = torch::cat({budget, torch::full_like(budget.slice(-1, 0, 1), 1e12)}, -1);
+  const double tb_tau = 1.0, gap_less = 2.5 + 2.5;  // Krauss tau; min gap + leader's half
+  auto s = torch::zeros({B, M, R}, opts), v = v0_3.clone();
+  std::vector<torch::Tensor> out;
+  out.reserve(static_cast<std::size_t>(H));
+  for (int64_t t = 0; t < H; ++t) {
+    const auto front = s + half3;
+    auto next = torch::minimum(v + gain * a3 * kStepS, torch::maximum(v, factor * limit_at(front)));
+    next = torch::minimum(next, top3);
+    const auto ahead = ((front / spacing).floor() + 1.0).clamp(0, N).to(torch::kLong);
+    const auto left = budget.gather(-1, ahead.unsqueeze(-1)).squeeze(-1) - 2.0 * b3 * front;
+    next = torch::minimum(next, left.clamp_min(0.0).sqrt());
+    const auto stop_v = torch::sqrt(2.0 * b3 * (stop_m - front - 1.0).clamp_min(0.0));
+    next = torch::where(red, torch::minimum(next, stop_v), next);
+    const auto gap =
+        (leader_m + leader_v * (static_cast<double>(t) * kStepS) - s - half3 - gap_less)
+            .clamp_min(0.0);
+    const auto tb = tb_tau * b3;
+    const auto safe = -tb + torch::sqrt(tb * tb + leader_v * leader_v + 2.0 * b3 * gap);
+    next = torch::where(has_leader, torch::minimum(next, safe), next);
+    next = torch::maximum(next, (v - 9.0 * kStepS).clamp_min(0.0));
+    out.push_back(next);
+    s = s + next * kStepS;
+    v = next;
+  }
+  const auto valid = batch.path_mask.view({B, M, 1, 1});
+  const auto speeds = torch::stack(out, -1);  // [B, M, R, H]
+  return torch::where(valid, speeds, torch::zeros_like(speeds));
 }
 
 int64_t decoder_outputs(const LgtModelOptions& o) {
@@ -634,6 +728,9 @@ LgtModelImpl::LgtModelImpl(const LgtModelOptions& o) : options(o) {
     path_context = register_module("path_context", TransformerLayer(D, o.heads, ffn));
     path_header = register_module("path_header",
                                   Mlp(2 * D, 2 * D, o.path_profiles * (decoder_outputs(o) + 1)));
+    if (o.rule_profiles > 0) {
+      rule_header = register_module("rule_header", torch::nn::Linear(2 * D, o.rule_profiles));
+    }
   } else {
     for (int k = 0; k < o.modes; ++k) header->push_back(Mlp(D, 2 * D, decoder_outputs(o) + 1));
   }
@@ -677,6 +774,23 @@ LgtModel with_traffic_ahead(LgtModel& model) {
 
 LgtModel with_junction_priority(LgtModel& model) {
   return with_new_path_inputs(model, &LgtModelOptions::junction_priority, "with_junction_priority");
+}
+
+LgtModel with_rule_profiles(LgtModel& model, int profiles) {
+  LgtModelOptions o = model->options;
+  TORCH_CHECK(o.decoder == "lane" && o.rule_profiles == 0 && profiles > 0,
+              "with_rule_profiles: needs a lane-decoder model without rule profiles");
+  o.rule_profiles = profiles;
+  o.validate();
+  LgtModel wider(o);
+  torch::NoGradGuard no_grad;
+  const auto from = model->named_parameters(), to = wider->named_parameters();
+  for (const auto& item : from) to[item.key()].copy_(item.value());
+  wider->rule_header->weight.zero_();
+  wider->rule_header->bias.fill_(std::log(kRuleInitShare / profiles));
+  const auto from_buffers = model->named_buffers(), to_buffers = wider->named_buffers();
+  for (const auto& item : from_buffers) to_buffers[item.key()].copy_(item.value());
+  return wider;
 }
 
 LgtModel with_more_profiles(LgtModel& model, int profiles) {
@@ -785,9 +899,27 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
     const auto length = batch.path_info.select(1, 0).select(-1, PathInfo::kLengthM);
     out.trajectories = decode_lane(y.slice(-1, 0, n), batch.paths, batch.path_info, speed, o,
                                    front_trail(batch.agents, length, o));
-    out.mode_valid = batch.path_mask.unsqueeze(2).expand({B, M, J}).reshape({B, M * J});
+    auto conf = y.select(-1, n);  // [B, M, J]
+    if (o.rule_profiles > 0) {
+      // The rule's candidates follow each path's own, so candidate c is still profile
+      // c % (J + R) of path c / (J + R).
+      const int64_t R = o.rule_profiles, H = o.horizon_steps;
+      const auto rule =
+          decode_lane(torch::zeros({B, M, R, n}, y.options()), batch.paths, batch.path_info, speed,
+                      o, front_trail(batch.agents, length, o), rule_speeds(batch, o));
+      out.trajectories =
+          torch::cat({out.trajectories.view({B, M, J, H, 2}), rule.view({B, M, R, H, 2})}, 2)
+              .view({B, M * (J + R), H, 2});
+      const auto own = torch::logsumexp(conf, -1, true);  // [B, M, 1]
+      const auto rule_conf =
+          own + rule_header(torch::cat({p, target.unsqueeze(1).expand({B, M, D})}, -1));
+      conf = torch::cat({conf, rule_conf}, -1);
+    }
+    const int64_t per_path = conf.size(-1);
+    out.mode_valid =
+        batch.path_mask.unsqueeze(2).expand({B, M, per_path}).reshape({B, M * per_path});
     out.confidences =
-        y.select(-1, n).reshape({B, M * J}).masked_fill(out.mode_valid.logical_not(), -1e9);
+        conf.reshape({B, M * per_path}).masked_fill(out.mode_valid.logical_not(), -1e9);
     return out;
   }
   // Header: one MLP per mode on the target agent's feature, then the decoder.
@@ -818,7 +950,7 @@ void choose_paths_first(const float* pb, const bool* vb, const Ends& end,
                         std::vector<int64_t> order, int64_t K, const LgtModelOptions& o,
                         std::vector<int64_t>& chosen, std::vector<int64_t>& owner) {
   const auto C = static_cast<int64_t>(order.size());
-  const int64_t J = std::max<int64_t>(1, o.path_profiles);
+  const int64_t J = std::max<int64_t>(1, o.path_profiles + o.rule_profiles);
   if (o.mode_path_min_p <= 1.0) {
     std::vector<double> path_mass(static_cast<std::size_t>((C + J - 1) / J), 0.0);
     std::vector<char> path_seen(path_mass.size(), 0);

@@ -127,10 +127,12 @@ torch::Tensor decode_trajectories(const torch::Tensor& raw, const torch::Tensor&
 // beside the path (path_info room_left_m / room_right_m) and max_lateral_offset_m; both
 // are functions of the distance driven, so a stopped vehicle does not move sideways (see
 // lgt_model.cpp). `trail` [B, Q, 2] (front_trail) is the way the front came, where a long
-// vehicle's back still is; undefined = straight back along the heading.
+// vehicle's back still is; undefined = straight back along the heading. `free_speeds`
+// [B, M, J, T'], when given, replaces the speeds from the knots (the rule profiles).
 torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
                           const torch::Tensor& path_info, const torch::Tensor& speed,
-                          const LgtModelOptions& o, const torch::Tensor& trail = {});
+                          const LgtModelOptions& o, const torch::Tensor& trail = {},
+                          const torch::Tensor& free_speeds = {});
 
 // The way the target's front came, from its history (agents [B, A, T, 8], the target
 // first) and length [B]: points every o.path_spacing_m behind the front at t = 0 along the
@@ -190,6 +192,9 @@ struct LgtModelImpl : torch::nn::Module {
   Mlp path_encoder{nullptr};
   TransformerLayer path_context{nullptr};
   Mlp path_header{nullptr};
+  // With rule_profiles R > 0: per path, R confidences of the rule's candidates, relative
+  // to the path's own (the log-sum-exp of its profiles' confidences).
+  torch::nn::Linear rule_header{nullptr};
 };
 TORCH_MODULE(LgtModel);
 
@@ -207,6 +212,27 @@ LgtModel with_junction_priority(LgtModel& model);
 // other weight is copied.
 inline constexpr double kTwinKnotShift = 0.03;
 LgtModel with_more_profiles(LgtModel& model, int profiles);
+
+// A copy of a lane-decoder model without rule profiles with `profiles` of them: every
+// weight copied, the rule header's weights zero and its bias log(kRuleInitShare /
+// profiles), so each path's rule candidates start with that share of the path's
+// probability (relative to its learned ones) until training moves them.
+inline constexpr double kRuleInitShare = 0.1;
+LgtModel with_rule_profiles(LgtModel& model, int profiles);
+
+// SUMO's car-following rule (Krauss, its default) driven along each candidate path:
+// speeds [B, M, R, T'] (the speed after each 0.1 s step, which SUMO's Euler update moves
+// the vehicle by) for R = o.rule_profiles variants. From the target's speed, with its
+// class's default acceleration and deceleration: accelerate (x kRuleDawdleGain, SUMO's
+// mean dawdling) up to the speed factor x the limit under the front, never above what
+// lets it reach each slower limit ahead at that point braking at the deceleration, stop
+// 1 m before a red light (or an amber one it can stop for), keep Krauss's safe speed
+// behind the path's leader (assumed 5 m long, at its speed), brake at most 9 m/s^2.
+// Variant 0: the vehicle's own speed factor (its speed / the limit, when it has kept its
+// speed for 1 s with nobody close ahead; else 1); 1: the factor 1; 2: variant 0 without
+// accelerating. Paths that are not valid get speed 0.
+inline constexpr double kRuleDawdleGain = 0.75;
+torch::Tensor rule_speeds(const LgtBatch& batch, const LgtModelOptions& o);
 
 // ---- loss ----------------------------------------------------------------------------
 

@@ -156,15 +156,18 @@ TEST(LgtModel, WithoutBTheRelationWeightsAreAbsent) {
 }
 
 TEST(LgtModel, GradientsReachEveryParameter) {
-  // Every parameter is connected to the outputs ...
-  const auto o = small_options();
-  LgtModel m(o);
-  const auto s = scenes();
-  const auto out = m->forward(batch_of(s, o));
-  (out.trajectories.sum() + out.confidences.sum()).backward();
-  for (const auto& p : m->named_parameters(true)) {
-    ASSERT_TRUE(p.value().grad().defined()) << p.key();
-    EXPECT_GT(p.value().grad().abs().sum().item<double>(), 0.0) << p.key();
+  // Every parameter is connected to the outputs (with the rule profiles' header too) ...
+  for (const int rules : {0, 3}) {
+    auto o = small_options();
+    o.rule_profiles = rules;
+    LgtModel m(o);
+    const auto s = scenes();
+    const auto out = m->forward(batch_of(s, o));
+    (out.trajectories.sum() + out.confidences.sum()).backward();
+    for (const auto& p : m->named_parameters(true)) {
+      ASSERT_TRUE(p.value().grad().defined()) << p.key();
+      EXPECT_GT(p.value().grad().abs().sum().item<double>(), 0.0) << p.key();
+    }
   }
 }
 
@@ -1056,6 +1059,156 @@ TEST(LgtDecoder, AModelGivenMoreProfilesKeepsItsOwnAndAddsTwinsApart) {
   EXPECT_GT(g_valid.min().item<double>(), 1e-3);
   EXPECT_LT(g_valid.max().item<double>(), 10.0);
   EXPECT_THROW(detail::with_more_profiles(wider, J), c10::Error);
+}
+
+// One target driving along +x at `speed` for the whole history (so it kept its speed),
+// of class `cls`, with one path: one_path(0, 0) at `limit` m/s and `info`.
+detail::LgtBatch rule_batch(double speed, double limit, const torch::Tensor& info,
+                            lgt::core::AgentClass cls = lgt::core::AgentClass::kCar) {
+  detail::LgtBatch b;
+  b.agents = torch::zeros({1, 1, 50, kAgentFeatures});
+  auto a = b.agents.accessor<float, 4>();
+  for (int t = 0; t < 50; ++t) {
+    a[0][0][t][AgentFeature::kX] = static_cast<float>(speed * 0.1 * (t - 49));
+    a[0][0][t][AgentFeature::kObserved] = 1.0f;
+    a[0][0][t][AgentFeature::kType] = static_cast<float>(static_cast<int>(cls));
+    a[0][0][t][AgentFeature::kVx] = static_cast<float>(speed);
+  }
+  b.paths = one_path(0.0, 0.0);
+  b.paths.select(-1, PathFeature::kSpeedLimit).fill_(static_cast<float>(limit));
+  b.path_info = info;
+  b.path_mask = torch::ones({1, 1}, torch::kBool);
+  return b;
+}
+
+// Distance driven [R] by each rule variant over the 6 s.
+torch::Tensor rule_distance(const detail::LgtBatch& b, const LgtModelOptions& o) {
+  return detail::rule_speeds(b, o).select(0, 0).select(0, 0).sum(-1) * 0.1;
+}
+
+TEST(LgtRule, ACarAcceleratesAtSumosMeanRateToItsOwnFactorOfTheLimit) {
+  LgtModelOptions o;
+  o.rule_profiles = 3;
+  // Cruising at 11 m/s on a 10 m/s road (its factor 1.1) with nothing ahead: variants 0
+  // and 2 hold 11 m/s (variant 1, the factor 1, slows to the limit).
+  auto d = rule_distance(rule_batch(11.0, 10.0, lane_info(0.0, 0.0)), o);
+  EXPECT_NEAR(d[0].item<double>(), 66.0, 1e-3);
+  EXPECT_NEAR(d[2].item<double>(), 66.0, 1e-3);
+  EXPECT_LT(d[1].item<double>(), 66.0 - 5.0);
+  // At 4 m/s on a 14 m/s road (not near the limit: the factor 1): 2.6 x 0.75 m/s^2 until
+  // 14 m/s, v(t_k) = min(4 + 0.195 k, 14); variant 2 holds 4 m/s.
+  double expect = 0.0;
+  for (int k = 1; k <= 60; ++k) expect += 0.1 * std::min(4.0 + 0.195 * k, 14.0);
+  d = rule_distance(rule_batch(4.0, 14.0, lane_info(0.0, 0.0)), o);
+  EXPECT_NEAR(d[0].item<double>(), expect, 1e-2);
+  EXPECT_NEAR(d[1].item<double>(), d[0].item<double>(), 1e-4);
+  EXPECT_NEAR(d[2].item<double>(), 24.0, 1e-3);
+  // A truck accelerates at half the rate (1.3): 4 + 0.0975 k stays below 14.
+  d = rule_distance(rule_batch(4.0, 14.0, lane_info(0.0, 0.0), lgt::core::AgentClass::kTruck), o);
+  EXPECT_NEAR(d[0].item<double>(), 24.0 + 0.00975 * 1830.0, 1e-2);
+}
+
+TEST(LgtRule, ItBrakesForASlowerLimitAheadAndStopsAtARedLight) {
+  LgtModelOptions o;
+  o.rule_profiles = 3;
+  // 14 m/s on a 14 m/s road that drops to 5 m/s from 60 m on: never faster than the
+  // braking curve v^2 <= 25 + 2 x 4.5 x d before it, about 5 m/s on the slow stretch.
+  auto b = rule_batch(14.0, 14.0, lane_info(0.0, 0.0));
+  b.paths.select(-1, PathFeature::kSpeedLimit).slice(2, 30).fill_(5.0f);
+  auto v = detail::rule_speeds(b, o).select(0, 0).select(0, 0);  // [R, H]
+  for (int r = 0; r < 3; ++r) {
+    double s = 0.0;
+    for (int t = 0; t < 60; ++t) {
+      const double vt = v[r][t].item<double>();
+      const double room = 60.0 - s;
+      if (room > 0) {
+        EXPECT_LE(vt * vt, 25.0 + 9.0 * room + 1e-2) << r << " " << t;
+      }
+      if (s >= 62.0) {
+        EXPECT_LE(vt, 5.5) << r << " " << t;
+      }
+      s += 0.1 * vt;
+    }
+    EXPECT_GT(s, 62.0);                        // and it drives on
+    EXPECT_LT(v[r][59].item<double>(), 5.25);  // it holds the speed it has at the point
+  }
+  // A red light 40 m ahead: it stops about 1 m short of it (a 0.1 s step may overshoot
+  // by centimetres), and stays.
+  auto info = lane_info(0.0, 0.0);
+  info[0][0][PathInfo::kStopM] = 40.0f;
+  info[0][0][PathInfo::kStop] = 1.0f;
+  const auto d = rule_distance(rule_batch(12.0, 14.0, info), o);
+  for (int r = 0; r < 3; ++r) {
+    EXPECT_LE(d[r].item<double>(), 39.1);
+    EXPECT_GT(d[r].item<double>(), 37.0);
+  }
+  // An amber light it cannot stop for (12^2 / 9 = 16 m > 10 m): it drives through.
+  info[0][0][PathInfo::kStopM] = 10.0f;
+  info[0][0][PathInfo::kStop] = 0.5f;
+  EXPECT_GT(rule_distance(rule_batch(12.0, 14.0, info), o)[0].item<double>(), 60.0);
+}
+
+TEST(LgtRule, ItKeepsASafeGapBehindTheLeaderAndAnInvalidPathGetsNothing) {
+  LgtModelOptions o;
+  o.rule_profiles = 3;
+  // A stopped leader 30 m ahead (centre to centre) of a 5 m car at 10 m/s: Krauss's safe
+  // speed slows it to a crawl at least the minimum gap (2.5 m) behind the leader's back.
+  auto info = lane_info(0.0, 0.0);
+  info[0][0][PathInfo::kLeaderM] = 30.0f;
+  info[0][0][PathInfo::kLeaderSpeed] = 0.0f;
+  info[0][0][PathInfo::kLengthM] = 5.0f;
+  const auto v = detail::rule_speeds(rule_batch(10.0, 14.0, info), o).select(0, 0).select(0, 0);
+  const auto d = v.sum(-1) * 0.1;
+  for (int r = 0; r < 3; ++r) {
+    EXPECT_LE(d[r].item<double>(), 30.0 - 2.5 - 2.5 - 2.5 + 1e-3);
+    EXPECT_LT(v[r][59].item<double>(), 0.5);
+  }
+  // A leader at the same speed far enough ahead: no braking.
+  info[0][0][PathInfo::kLeaderSpeed] = 10.0f;
+  info[0][0][PathInfo::kLeaderM] = 60.0f;
+  EXPECT_NEAR(rule_distance(rule_batch(10.0, 10.0, info), o)[0].item<double>(), 60.0, 1e-3);
+  auto b = rule_batch(10.0, 10.0, lane_info(0.0, 0.0));
+  b.path_mask.fill_(false);
+  EXPECT_EQ(detail::rule_speeds(b, o).abs().max().item<double>(), 0.0);
+}
+
+TEST(LgtRule, AModelGivenRuleProfilesKeepsItsOwnAndGivesThemATenthOfEachPath) {
+  const auto o = small_options();
+  const auto s = scenes();
+  torch::manual_seed(0);
+  LgtModel before(o);
+  LgtModel wider = detail::with_rule_profiles(before, 3);
+  ASSERT_EQ(wider->options.rule_profiles, 3);
+  torch::NoGradGuard g;
+  before->eval();
+  wider->eval();
+  const auto a = before->forward(batch_of(s, o));
+  const auto b = wider->forward(batch_of(s, wider->options));
+  const int J = o.path_profiles;
+  const int64_t B = a.trajectories.size(0), M = a.trajectories.size(1) / J;
+  ASSERT_EQ(b.trajectories.size(1), M * (J + 3));
+  const auto ta = a.trajectories.view({B, M, J, 60, 2});
+  const auto tb = b.trajectories.view({B, M, J + 3, 60, 2});
+  EXPECT_LT((tb.slice(2, 0, J) - ta).abs().max().item<double>(), 1e-5);
+  // Per valid path: the three rule candidates hold a tenth of the path's own probability.
+  const auto pa = torch::softmax(a.confidences, -1).view({B, M, J});
+  const auto pb = torch::softmax(b.confidences, -1).view({B, M, J + 3});
+  const auto valid = a.mode_valid.view({B, M, J}).select(2, 0);
+  const auto own = pb.slice(2, 0, J).sum(-1), rule = pb.slice(2, J).sum(-1);
+  EXPECT_LT((rule - 0.1 * own).abs().masked_select(valid).max().item<double>(), 1e-5);
+  EXPECT_LT((own * 1.1 - pa.sum(-1)).abs().masked_select(valid).max().item<double>(), 1e-5);
+  // The rule candidates start at the target and are drivable: no sideways jump, no
+  // reversing along +x on these straight-ish scenes' paths.
+  const auto start = tb.slice(2, J).select(3, 0).norm(2, -1);
+  EXPECT_LT(start.masked_select(valid.unsqueeze(-1).expand({B, M, 3})).max().item<double>(), 3.0);
+  EXPECT_THROW(detail::with_rule_profiles(wider, 3), c10::Error);
+  // The option round-trips, and a checkpoint without it had none.
+  auto j = nlohmann::json::parse(to_json_string(wider->options));
+  EXPECT_EQ(model_options_from_json(j.dump()).rule_profiles, 3);
+  j.erase("rule_profiles");
+  EXPECT_EQ(model_options_from_json(j.dump()).rule_profiles, 0);
+  j["rule_profiles"] = 4;
+  EXPECT_THROW(model_options_from_json(j.dump()), InputError);
 }
 
 // A 150-point path at 2 m with an 8 m stretch at 5 m/s (a right turn's junction lane) at

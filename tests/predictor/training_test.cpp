@@ -157,6 +157,24 @@ TEST_F(Training, InitCanAddTheJunctionPriorityButNotTakeItAway) {
                                      &TrainOptions::init_junction_priority);
 }
 
+TEST_F(Training, InitCanAddRuleProfilesOnce) {
+  const auto data = tiny_set();
+  auto o = tiny_options((dir_ / "base.pt").string());
+  o.epochs = 1;
+  train_lgt(o, data, data);
+  EXPECT_EQ(LgtForecaster(o.checkpoint).model_options().rule_profiles, 0);
+  auto f = tiny_options((dir_ / "tuned.pt").string());
+  f.init = o.checkpoint;
+  f.epochs = 2;
+  f.init_rule_profiles = 3;
+  EXPECT_EQ(train_lgt(f, data, data).epochs_done, 2);
+  EXPECT_EQ(LgtForecaster(f.checkpoint).model_options().rule_profiles, 3);
+  auto g = tiny_options((dir_ / "again.pt").string());
+  g.init = f.checkpoint;
+  g.init_rule_profiles = 2;  // it has 3 already
+  EXPECT_THROW(train_lgt(g, data, data), InputError);
+}
+
 TEST_F(Training, AStopSavesTheEpochSoFarWithoutValidationOrANewBest) {
   const auto data = tiny_set();
   auto o = tiny_options((dir_ / "stopped.pt").string());

@@ -87,6 +87,12 @@ struct LgtModelOptions {
   bool junction_priority = false;         // "lane": the path encoder sees the distance to the
                                           // first junction lane ahead that must give way (path
                                           // info 21); checkpoints before the option did not
+  int rule_profiles = 0;                  // "lane": per path, this many candidates (0..3)
+                                          // driven by SUMO's car-following rule (the
+                                          // vehicle's speed factor, the limits, lights and
+                                          // leader on the path; rule_speeds in
+                                          // lgt_model_impl.h), each with a learned
+                                          // confidence; checkpoints before it had none
   // Fixed input scaling (inputs are raw metres / m/s).
   double pos_scale_m = 50.0;
   double vel_scale_mps = 20.0;

@@ -43,6 +43,9 @@ struct TrainOptions {
   // With `init`: more profiles per candidate path than the checkpoint's (new ones start as
   // twins of the old, detail::with_more_profiles); 0 keeps the checkpoint's.
   int init_path_profiles = 0;
+  // With `init`: rule profiles per path for a checkpoint without them
+  // (detail::with_rule_profiles); -1 keeps the checkpoint's.
+  int init_rule_profiles = -1;
   int epochs = 30;
   double max_minutes = 0.0;  // > 0: save and stop cleanly once this much training time is used
   int batch_size = 64;
