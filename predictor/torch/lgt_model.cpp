@@ -897,16 +897,16 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
     LgtOutput out;
     // The target's length is in every path's info (the same for all; 0 = none).
     const auto length = batch.path_info.select(1, 0).select(-1, PathInfo::kLengthM);
-    out.trajectories = decode_lane(y.slice(-1, 0, n), batch.paths, batch.path_info, speed, o,
-                                   front_trail(batch.agents, length, o));
+    const auto trail = front_trail(batch.agents, length, o);
+    out.trajectories =
+        decode_lane(y.slice(-1, 0, n), batch.paths, batch.path_info, speed, o, trail);
     auto conf = y.select(-1, n);  // [B, M, J]
     if (o.rule_profiles > 0) {
       // The rule's candidates follow each path's own, so candidate c is still profile
       // c % (J + R) of path c / (J + R).
       const int64_t R = o.rule_profiles, H = o.horizon_steps;
-      const auto rule =
-          decode_lane(torch::zeros({B, M, R, n}, y.options()), batch.paths, batch.path_info, speed,
-                      o, front_trail(batch.agents, length, o), rule_speeds(batch, o));
+      const auto rule = decode_lane(torch::zeros({B, M, R, n}, y.options()), batch.paths,
+                                    batch.path_info, speed, o, trail, rule_speeds(batch, o));
       out.trajectories =
           torch::cat({out.trajectories.view({B, M, J, H, 2}), rule.view({B, M, R, H, 2})}, 2)
               .view({B, M * (J + R), H, 2});
