@@ -226,7 +226,11 @@ void BM_LgtPredictTick(benchmark::State& state) {
     history.push(s);
     now = s;
   }
-  const std::string shipped = std::string(LGT_SOURCE_DIR) + "/predictor/models/lgt_default.pt";
+  // LGT_BENCH_MODEL=CKPT: another checkpoint than the shipped one (to compare weights).
+  const char* model_env = std::getenv("LGT_BENCH_MODEL");
+  const std::string shipped =
+      model_env != nullptr ? std::string(model_env)
+                           : std::string(LGT_SOURCE_DIR) + "/predictor/models/lgt_default.pt";
   LgtPredictorOptions po;
   po.threads = env_int("LGT_BENCH_THREADS", po.threads);
   // LGT_BENCH_MODE_SELECT=paths|medoids: the lane decoder's mode selection to time.
