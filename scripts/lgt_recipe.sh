@@ -74,7 +74,9 @@ resume=()
 best="$run/lgt.best.pt"
 if [ "${FINETUNE_MINUTES:-25}" != 0 ]; then
   echo "recipe: 3b/4 fine-tuning from $best -> $run/ft.pt" >&2
-  start=(--init "$best")
+  # The fine-tuning adds the rule profiles: per path, three candidates driven by SUMO's
+  # car-following rule, with learned confidences (predictor/README.md, "Rule profiles").
+  start=(--init "$best" --rule-profiles 3)
   [ -f "$run/ft.pt" ] && start=(--resume)  # continues the fine-tuning, not the first stage
   "$lgt" train --data "$data" -o "$run/ft.pt" "${start[@]}" --epochs 5 \
     --max-minutes "${FINETUNE_MINUTES:-25}" --lr 2e-4 --lr-final 3e-5 --lr-decay-at 0.6 \
