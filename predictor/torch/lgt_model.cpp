@@ -470,7 +470,18 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
       .reshape({B, M * J, H, 2});
 }
 
-torch::Tensor rule_speeds(const LgtBatch& batch, const LgtModelOptions& o) {
+namespace {
+
+// What the rule's steps read, per path and variant [B, M, R] (the budget [B, M, R, N + 1],
+// the limits [B, M, N]): everything of rule_speeds but its 60 steps.
+struct RuleSetup {
+  int64_t B, M, N, H, R;
+  double spacing;
+  torch::Tensor half3, factor, gain, a3, b3, top3, stop_m, red, leader_m, leader_v, has_leader,
+      v0_3, limit, budget;
+};
+
+RuleSetup rule_setup(const LgtBatch& batch, const LgtModelOptions& o) {
   const int64_t B = batch.size(), M = batch.paths.size(1), N = batch.paths.size(2);
   const int64_t H = o.horizon_steps, T = batch.agents.size(2), R = o.rule_profiles;
   const auto opts = batch.paths.options();
@@ -532,7 +543,39 @@ torch::Tensor rule_speeds(const LgtBatch& batch, const LgtModelOptions& o) {
   auto budget = lim4 * lim4 + 2.0 * b3.unsqueeze(-1) * arc;
   budget = std::get<0>(torch::cummin(budget.flip(-1), -1)).flip(-1);
   budget = torch::cat({budget, torch::full_like(budget.slice(-1, 0, 1), 1e12)}, -1);
-  const double tb_tau = 1.0, gap_less = 2.5 + 2.5;  // Krauss tau; min gap + leader's half
+  return {B,  M,    N,      H,   R,        spacing,  half3,      factor, gain,  a3,
+          b3, top3, stop_m, red, leader_m, leader_v, has_leader, v0_3,   limit, budget};
+}
+
+constexpr double kRuleTauS = 1.0;            // Krauss's tau
+constexpr double kRuleGapLessM = 2.5 + 2.5;  // the minimum gap + the leader's half (5 m long)
+
+}  // namespace
+
+torch::Tensor rule_speeds_reference(const LgtBatch& batch, const LgtModelOptions& o) {
+  const RuleSetup u = rule_setup(batch, o);
+  const int64_t B = u.B, M = u.M, N = u.N, H = u.H, R = u.R;
+  const double spacing = u.spacing;
+  const auto& half3 = u.half3;
+  const auto& factor = u.factor;
+  const auto& gain = u.gain;
+  const auto& a3 = u.a3;
+  const auto& b3 = u.b3;
+  const auto& top3 = u.top3;
+  const auto& stop_m = u.stop_m;
+  const auto& red = u.red;
+  const auto& leader_m = u.leader_m;
+  const auto& leader_v = u.leader_v;
+  const auto& has_leader = u.has_leader;
+  const auto& v0_3 = u.v0_3;
+  const auto& limit = u.limit;
+  const auto& budget = u.budget;
+  const auto opts = u.half3.options();
+  const auto limit_at = [&](const torch::Tensor& arc) {  // arc [B, M, R] -> [B, M, R]
+    const auto k = (arc / spacing).floor().clamp(0, N - 1).to(torch::kLong);
+    return limit.gather(2, k.view({B, M, -1})).view(arc.sizes());
+  };
+  const double tb_tau = kRuleTauS, gap_less = kRuleGapLessM;
   auto s = torch::zeros({B, M, R}, opts), v = v0_3.clone();
   std::vector<torch::Tensor> out;
   out.reserve(static_cast<std::size_t>(H));
@@ -559,6 +602,84 @@ torch::Tensor rule_speeds(const LgtBatch& batch, const LgtModelOptions& o) {
   const auto valid = batch.path_mask.view({B, M, 1, 1});
   const auto speeds = torch::stack(out, -1);  // [B, M, R, H]
   return torch::where(valid, speeds, torch::zeros_like(speeds));
+}
+
+torch::Tensor rule_speeds(const LgtBatch& batch, const LgtModelOptions& o) {
+  const RuleSetup u = rule_setup(batch, o);
+  const int64_t B = u.B, M = u.M, N = u.N, H = u.H, R = u.R;
+  const double spacing = u.spacing, tb_tau = kRuleTauS, gap_less = kRuleGapLessM;
+  const auto opts = u.half3.options();
+  // The steps, one valid path and variant at a time: the same float operations in the
+  // same order as the tensor form (rule_speeds_reference, which the TorchScript mirror
+  // runs), so the same bits, for a tenth of the time (no operation overhead, no work on
+  // invalid paths).
+  const auto F = [](const torch::Tensor& x) { return x.contiguous(); };
+  const auto c_half = F(u.half3), c_factor = F(u.factor), c_gain = F(u.gain), c_a = F(u.a3);
+  const auto c_b = F(u.b3);
+  const auto c_top = F(u.top3), c_stop = F(u.stop_m), c_red = F(u.red), c_lm = F(u.leader_m);
+  const auto c_lv = F(u.leader_v), c_lead = F(u.has_leader), c_v0 = F(u.v0_3);
+  const auto c_limit = F(u.limit);
+  const auto c_budget = F(u.budget), c_mask = F(batch.path_mask);
+  const float* p_half = c_half.data_ptr<float>();
+  const float* p_factor = c_factor.data_ptr<float>();
+  const float* p_gain = c_gain.data_ptr<float>();
+  const float* p_a = c_a.data_ptr<float>();
+  const float* p_b = c_b.data_ptr<float>();
+  const float* p_top = c_top.data_ptr<float>();
+  const float* p_stop = c_stop.data_ptr<float>();
+  const bool* p_red = c_red.data_ptr<bool>();
+  const float* p_lm = c_lm.data_ptr<float>();
+  const float* p_lv = c_lv.data_ptr<float>();
+  const bool* p_lead = c_lead.data_ptr<bool>();
+  const float* p_v0 = c_v0.data_ptr<float>();
+  const float* p_limit = c_limit.data_ptr<float>();
+  const float* p_budget = c_budget.data_ptr<float>();
+  const bool* p_mask = c_mask.data_ptr<bool>();
+  auto speeds = torch::zeros({B, M, R, H}, opts);
+  float* out = speeds.data_ptr<float>();
+  // The scalars as the tensor operations see them: converted to float first.
+  const auto fstep = static_cast<float>(kStepS), fspacing = static_cast<float>(spacing);
+  const auto fgap = static_cast<float>(gap_less), fbrake = static_cast<float>(9.0 * kStepS);
+  const auto ftau = static_cast<float>(tb_tau);
+  const auto last_point = static_cast<float>(N - 1), points = static_cast<float>(N);
+  for (int64_t path = 0; path < B * M; ++path) {
+    if (!p_mask[path]) continue;
+    const float* lim = p_limit + path * N;
+    for (int64_t r = 0; r < R; ++r) {
+      const int64_t i = path * R + r;
+      const float* bud = p_budget + i * (N + 1);
+      const float half = p_half[i], factor_i = p_factor[i], top_i = p_top[i];
+      const float acc = p_gain[i] * p_a[i] * fstep;
+      const float two_b = 2.0f * p_b[i], tb = ftau * p_b[i];
+      const float lm = p_lm[i], lv = p_lv[i], stop = p_stop[i];
+      float s_i = 0.0f, v = p_v0[i];
+      float* o_i = out + i * H;
+      for (int64_t t = 0; t < H; ++t) {
+        const float front = s_i + half;
+        const float k = std::floor(front / fspacing);
+        const float under = lim[static_cast<int64_t>(std::clamp(k, 0.0f, last_point))];
+        float next = std::min(v + acc, std::max(v, factor_i * under));
+        next = std::min(next, top_i);
+        const float left =
+            bud[static_cast<int64_t>(std::clamp(k + 1.0f, 0.0f, points))] - two_b * front;
+        next = std::min(next, std::sqrt(std::max(left, 0.0f)));
+        if (p_red[i]) {
+          next = std::min(next, std::sqrt(two_b * std::max(stop - front - 1.0f, 0.0f)));
+        }
+        if (p_lead[i]) {
+          const float ahead_t = static_cast<float>(static_cast<double>(t) * kStepS);
+          const float gap = std::max(lm + lv * ahead_t - s_i - half - fgap, 0.0f);
+          const float safe = -tb + std::sqrt(tb * tb + lv * lv + two_b * gap);
+          next = std::min(next, safe);
+        }
+        next = std::max(next, std::max(v - fbrake, 0.0f));
+        o_i[t] = next;
+        s_i = s_i + next * fstep;
+        v = next;
+      }
+    }
+  }
+  return speeds;
 }
 
 int64_t decoder_outputs(const LgtModelOptions& o) {

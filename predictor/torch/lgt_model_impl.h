@@ -233,6 +233,9 @@ LgtModel with_rule_profiles(LgtModel& model, int profiles);
 // accelerating. Paths that are not valid get speed 0.
 inline constexpr double kRuleDawdleGain = 0.75;
 torch::Tensor rule_speeds(const LgtBatch& batch, const LgtModelOptions& o);
+// The same as tensor operations over every path at once, as the TorchScript mirror runs
+// it (scripts/export_lgt.py): rule_speeds gives the same bits (tested), faster.
+torch::Tensor rule_speeds_reference(const LgtBatch& batch, const LgtModelOptions& o);
 
 // ---- loss ----------------------------------------------------------------------------
 

@@ -1172,6 +1172,38 @@ TEST(LgtRule, ItKeepsASafeGapBehindTheLeaderAndAnInvalidPathGetsNothing) {
   EXPECT_EQ(detail::rule_speeds(b, o).abs().max().item<double>(), 0.0);
 }
 
+TEST(LgtRule, TheLoopGivesTheTensorFormsBitsOnRandomScenes) {
+  // rule_speeds runs the steps one path at a time; the TorchScript mirror runs the tensor
+  // form (rule_speeds_reference). The same float operations in the same order: the same
+  // bits, whatever the speeds, limits, lights, leaders, classes and lengths.
+  LgtModelOptions o;
+  o.rule_profiles = 3;
+  torch::manual_seed(11);
+  const int64_t B = 40, M = 10, N = 150, T = 50;
+  detail::LgtBatch b;
+  b.agents = torch::zeros({B, 1, T, kAgentFeatures});
+  b.agents.select(-1, AgentFeature::kObserved).fill_(1.0f);
+  b.agents.select(-1, AgentFeature::kObserved).slice(0, 0, 5).slice(2, 0, 45).fill_(0.0f);
+  b.agents.select(-1, AgentFeature::kVx).copy_(torch::rand({B, 1, 1}) * 35.0);
+  b.agents.select(-1, AgentFeature::kVx).slice(0, 0, 20).slice(2, T - 1).mul_(1.01);
+  b.agents.select(-1, AgentFeature::kType).copy_(torch::randint(0, 6, {B, 1, 1}));
+  b.paths = torch::zeros({B, M, N, kPathFeatures});
+  b.paths.select(-1, PathFeature::kSpeedLimit)
+      .copy_(torch::randint(0, 4, {B, M, N / 30}).repeat_interleave(30, -1) * 11.0);
+  b.path_info = torch::zeros({B, M, kPathInfo});
+  auto info = [&](int f) { return b.path_info.select(-1, f); };
+  info(PathInfo::kLengthM).copy_(torch::rand({B, 1}) * 18.0);
+  info(PathInfo::kStopM).copy_(torch::rand({B, M}) * 300.0);
+  info(PathInfo::kStop).copy_(torch::randint(0, 3, {B, M}) * 0.5);
+  info(PathInfo::kLeaderM).copy_(torch::rand({B, M}) * 320.0);
+  info(PathInfo::kLeaderSpeed).copy_(torch::rand({B, M}) * 30.0);
+  b.path_mask = torch::rand({B, M}) > 0.3;
+  const auto fast = detail::rule_speeds(b, o), ref = detail::rule_speeds_reference(b, o);
+  ASSERT_EQ(fast.sizes(), ref.sizes());
+  EXPECT_TRUE(torch::equal(fast, ref)) << (fast - ref).abs().max().item<double>();
+  EXPECT_GT(fast.abs().sum().item<double>(), 0.0);
+}
+
 TEST(LgtRule, AModelGivenRuleProfilesKeepsItsOwnAndGivesThemATenthOfEachPath) {
   const auto o = small_options();
   const auto s = scenes();
