@@ -733,9 +733,16 @@ class LgtModule(nn.Module):
         a3 = accel.view(bsz, 1, 1).expand(bsz, m, r)
         b3 = decel.view(bsz, 1, 1).expand(bsz, m, r)
         top3 = top.view(bsz, 1, 1).expand(bsz, m, r)
-        stop_m = path_info[:, :, 3].unsqueeze(-1).expand(bsz, m, r)
+        light_m = path_info[:, :, 3].unsqueeze(-1).expand(bsz, m, r)
         light = path_info[:, :, 4].unsqueeze(-1).expand(bsz, m, r)
-        red = (light > 0.99) | ((light > 0.4) & (v0_3 * v0_3 / (2.0 * b3) < stop_m - half3))
+        red_light = (light > 0.99) | ((light > 0.4) & (v0_3 * v0_3 / (2.0 * b3) < light_m - half3))
+        # variant 3 gives way: it stops before path_info 21 (yield_m) if it can
+        yield_m = path_info[:, :, 21].unsqueeze(-1).expand(bsz, m, r)
+        gives_way = (variant == 3.0) & (yield_m < path_len - 1.0) \
+            & (v0_3 * v0_3 / (2.0 * b3) < yield_m - half3)
+        red = red_light | gives_way
+        stop_m = torch.where(gives_way, torch.where(red_light, torch.minimum(light_m, yield_m),
+                                                     yield_m), light_m)
         arc = (torch.arange(n_pts, dtype=torch.float32) * spacing).view(1, 1, 1, n_pts)
         lim4 = factor.unsqueeze(-1) * limit.unsqueeze(2)
         budget = lim4 * lim4 + 2.0 * b3.unsqueeze(-1) * arc

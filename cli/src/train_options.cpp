@@ -65,12 +65,12 @@ void add_train_options(CLI::App* cmd, TrainArgs& a) {
                   "checkpoint's)")
       ->check(CLI::Range(1, 64));
   cmd->add_option("--rule-profiles", a.rule_profiles,
-                  "lane decoder: per candidate path, this many more candidates (0-3) driven by\n"
+                  "lane decoder: per candidate path, this many more candidates (0-4) driven by\n"
                   "SUMO's car-following rule (the vehicle's speed factor, the limits, lights and\n"
                   "leader on the path), each with a learned confidence; with --init, a checkpoint\n"
                   "without them gets them, starting at 10 % of each path's probability (default:\n"
                   "0, or the checkpoint's)")
-      ->check(CLI::Range(0, 3));
+      ->check(CLI::Range(0, 4));
   cmd->add_option("--traffic-ahead", a.traffic_ahead,
                   "lane decoder: whether the path encoder reads the traffic ahead on each path\n"
                   "(vehicles and the slowest speed per stretch, up to 300 m); with --init, on\n"

@@ -145,9 +145,9 @@ void LgtModelOptions::validate() const {
         "LGT options: max_paths must be in [1, 64], path_points in [2, 4096], path_profiles in "
         "[1, 64]");
   }
-  if (rule_profiles < 0 || rule_profiles > 3 || (rule_profiles > 0 && decoder != "lane")) {
+  if (rule_profiles < 0 || rule_profiles > 4 || (rule_profiles > 0 && decoder != "lane")) {
     throw InputError(
-        "LGT options: rule_profiles must be in [0, 3], and 0 without the lane decoder");
+        "LGT options: rule_profiles must be in [0, 4], and 0 without the lane decoder");
   }
   for (double v : {path_spacing_m, max_lateral_offset_m}) {
     if (!(v > 0) || !std::isfinite(v)) {

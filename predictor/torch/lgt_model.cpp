@@ -524,17 +524,27 @@ RuleSetup rule_setup(const LgtBatch& batch, const LgtModelOptions& o) {
   const auto own_ok =
       bm(steady).logical_and(free_road).logical_and(lim0 < 999.0).logical_and(v0_3 > 0.6 * lim0);
   const auto own = torch::where(own_ok, (v0_3 / lim0).clamp(0.7, 1.4), torch::ones_like(v0_3));
-  // Variants along the last dimension: 0 own factor, 1 factor 1, 2 own factor, no gain.
+  // Variants along the last dimension: 0 own factor, 1 factor 1, 2 own factor, no gain,
+  // 3 own factor, giving way (below).
   const auto variant = torch::arange(R, opts).view({1, 1, R}).expand({B, M, R});
   const auto factor = torch::where(variant == 1.0, torch::ones_like(own), own);
   const auto gain =
       torch::where(variant == 2.0, torch::zeros_like(own), torch::full_like(own, kRuleDawdleGain));
   const auto a3 = bm(accel), b3 = bm(decel), top3 = bm(top);
-  const auto stop_m = info(PathInfo::kStopM).unsqueeze(-1).expand({B, M, R});
+  const auto light_m = info(PathInfo::kStopM).unsqueeze(-1).expand({B, M, R});
   const auto light = info(PathInfo::kStop).unsqueeze(-1).expand({B, M, R});
-  const auto red =
-      (light > 0.99)
-          .logical_or((light > 0.4).logical_and(v0_3 * v0_3 / (2.0 * b3) < stop_m - half3));
+  const auto can_stop = [&](const torch::Tensor& at) {
+    return v0_3 * v0_3 / (2.0 * b3) < at - half3;
+  };
+  const auto red_light = (light > 0.99).logical_or((light > 0.4).logical_and(can_stop(light_m)));
+  // Variant 3 stops where the path enters a junction lane that must give way (yield_m), if
+  // it can: SUMO's vehicle on a minor road waits there while another has the right of way.
+  const auto yield_m = info(PathInfo::kYieldM).unsqueeze(-1).expand({B, M, R});
+  const auto gives_way =
+      (variant == 3.0).logical_and(yield_m < path_len - 1.0).logical_and(can_stop(yield_m));
+  const auto red = red_light.logical_or(gives_way);
+  const auto stop_m = torch::where(
+      gives_way, torch::where(red_light, torch::minimum(light_m, yield_m), yield_m), light_m);
   // Braking for each slower limit ahead: v^2 <= lim_k^2 + 2 b (s_k - x) for every path
   // point k ahead of the front x, i.e. v^2 <= min over k > x / spacing of (lim_k^2 +
   // 2 b s_k), a suffix minimum, less 2 b x.
@@ -899,16 +909,22 @@ LgtModel with_junction_priority(LgtModel& model) {
 
 LgtModel with_rule_profiles(LgtModel& model, int profiles) {
   LgtModelOptions o = model->options;
-  TORCH_CHECK(o.decoder == "lane" && o.rule_profiles == 0 && profiles > 0,
-              "with_rule_profiles: needs a lane-decoder model without rule profiles");
+  const int before = o.rule_profiles;
+  TORCH_CHECK(o.decoder == "lane" && profiles > before,
+              "with_rule_profiles: needs a lane-decoder model with fewer rule profiles");
   o.rule_profiles = profiles;
   o.validate();
   LgtModel wider(o);
   torch::NoGradGuard no_grad;
   const auto from = model->named_parameters(), to = wider->named_parameters();
-  for (const auto& item : from) to[item.key()].copy_(item.value());
   wider->rule_header->weight.zero_();
   wider->rule_header->bias.fill_(std::log(kRuleInitShare / profiles));
+  for (const auto& item : from) {
+    const torch::Tensor& src = item.value();
+    torch::Tensor dst = to[item.key()];
+    if (item.key().rfind("rule_header.", 0) == 0) dst = dst.slice(0, 0, before);  // its own
+    dst.copy_(src);
+  }
   const auto from_buffers = model->named_buffers(), to_buffers = wider->named_buffers();
   for (const auto& item : from_buffers) to_buffers[item.key()].copy_(item.value());
   return wider;

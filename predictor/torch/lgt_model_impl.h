@@ -213,10 +213,11 @@ LgtModel with_junction_priority(LgtModel& model);
 inline constexpr double kTwinKnotShift = 0.03;
 LgtModel with_more_profiles(LgtModel& model, int profiles);
 
-// A copy of a lane-decoder model without rule profiles with `profiles` of them: every
-// weight copied, the rule header's weights zero and its bias log(kRuleInitShare /
-// profiles), so each path's rule candidates start with that share of the path's
-// probability (relative to its learned ones) until training moves them.
+// A copy of a lane-decoder model with fewer rule profiles than `profiles`: every weight
+// copied (its own rule profiles' rows of the rule header too); the new rows' weights zero
+// and their bias log(kRuleInitShare / profiles): without rule profiles before, each path's
+// rule candidates start with that share of the path's probability (relative to its
+// learned ones) until training moves them.
 inline constexpr double kRuleInitShare = 0.1;
 LgtModel with_rule_profiles(LgtModel& model, int profiles);
 
@@ -230,7 +231,9 @@ LgtModel with_rule_profiles(LgtModel& model, int profiles);
 // behind the path's leader (assumed 5 m long, at its speed), brake at most 9 m/s^2.
 // Variant 0: the vehicle's own speed factor (its speed / the limit, when it has kept its
 // speed for 1 s with nobody close ahead; else 1); 1: the factor 1; 2: variant 0 without
-// accelerating. Paths that are not valid get speed 0.
+// accelerating; 3: variant 0 stopping 1 m before the first junction lane ahead that the
+// path enters by a link that must give way (PathInfo::kYieldM), if it can stop there.
+// Paths that are not valid get speed 0.
 inline constexpr double kRuleDawdleGain = 0.75;
 torch::Tensor rule_speeds(const LgtBatch& batch, const LgtModelOptions& o);
 // The same as tensor operations over every path at once, as the TorchScript mirror runs

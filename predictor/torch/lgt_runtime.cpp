@@ -707,17 +707,16 @@ TrainResult train_with_torch(const TrainOptions& opt, const std::vector<Sample>&
           " profiles per path, the new ones twins of the checkpoint's");
     }
     if (opt.init_rule_profiles >= 0 && opt.init_rule_profiles != meta.model.rule_profiles) {
-      if (meta.model.decoder != "lane" || meta.model.rule_profiles > 0 ||
-          opt.init_rule_profiles == 0) {
+      if (meta.model.decoder != "lane" || opt.init_rule_profiles < meta.model.rule_profiles) {
         throw InputError("training: --init " + opt.init + ": --rule-profiles " +
                          std::to_string(opt.init_rule_profiles) +
-                         " needs a lane-decoder checkpoint without rule profiles (it has " +
-                         std::to_string(meta.model.rule_profiles) + ")");
+                         " must be more than the checkpoint's " +
+                         std::to_string(meta.model.rule_profiles) + " (lane decoder only)");
       }
       model = detail::with_rule_profiles(model, opt.init_rule_profiles);
       meta.model = model->options;
       log("init: " + std::to_string(meta.model.rule_profiles) +
-          " rule profiles per path, at first 10 % of each path's probability");
+          " rule profiles per path, the new ones from zero weights");
     }
     log("init: starting from the weights of " + opt.init);
   } else {

@@ -1148,6 +1148,27 @@ TEST(LgtRule, ItBrakesForASlowerLimitAheadAndStopsAtARedLight) {
   EXPECT_GT(rule_distance(rule_batch(12.0, 14.0, info), o)[0].item<double>(), 60.0);
 }
 
+TEST(LgtRule, TheFourthVariantGivesWayWhereThePathMustAndOnlyIfItCanStop) {
+  LgtModelOptions o;
+  o.rule_profiles = 4;
+  // A give-way junction lane 40 m ahead: variant 3 stops about 1 m before it, the others
+  // drive on at 12 m/s.
+  auto info = lane_info(0.0, 0.0);
+  info[0][0][PathInfo::kYieldM] = 40.0f;
+  auto d = rule_distance(rule_batch(12.0, 14.0, info), o);
+  EXPECT_LE(d[3].item<double>(), 39.1);
+  EXPECT_GT(d[3].item<double>(), 37.0);
+  for (int r = 0; r < 3; ++r) EXPECT_GT(d[r].item<double>(), 60.0) << r;
+  // 10 m ahead at 12 m/s it cannot stop (16 m): it drives on like variant 0.
+  info[0][0][PathInfo::kYieldM] = 10.0f;
+  d = rule_distance(rule_batch(12.0, 14.0, info), o);
+  EXPECT_NEAR(d[3].item<double>(), d[0].item<double>(), 1e-6);
+  // No give-way ahead (yield_m = the path's length): the same as variant 0.
+  info[0][0][PathInfo::kYieldM] = 300.0f;
+  d = rule_distance(rule_batch(12.0, 14.0, info), o);
+  EXPECT_NEAR(d[3].item<double>(), d[0].item<double>(), 1e-6);
+}
+
 TEST(LgtRule, ItKeepsASafeGapBehindTheLeaderAndAnInvalidPathGetsNothing) {
   LgtModelOptions o;
   o.rule_profiles = 3;
@@ -1177,7 +1198,7 @@ TEST(LgtRule, TheLoopGivesTheTensorFormsBitsOnRandomScenes) {
   // form (rule_speeds_reference). The same float operations in the same order: the same
   // bits, whatever the speeds, limits, lights, leaders, classes and lengths.
   LgtModelOptions o;
-  o.rule_profiles = 3;
+  o.rule_profiles = 4;
   torch::manual_seed(11);
   const int64_t B = 40, M = 10, N = 150, T = 50;
   detail::LgtBatch b;
@@ -1197,6 +1218,7 @@ TEST(LgtRule, TheLoopGivesTheTensorFormsBitsOnRandomScenes) {
   info(PathInfo::kStop).copy_(torch::randint(0, 3, {B, M}) * 0.5);
   info(PathInfo::kLeaderM).copy_(torch::rand({B, M}) * 320.0);
   info(PathInfo::kLeaderSpeed).copy_(torch::rand({B, M}) * 30.0);
+  info(PathInfo::kYieldM).copy_(torch::rand({B, M}) * 320.0);
   b.path_mask = torch::rand({B, M}) > 0.3;
   const auto fast = detail::rule_speeds(b, o), ref = detail::rule_speeds_reference(b, o);
   ASSERT_EQ(fast.sizes(), ref.sizes());
@@ -1234,12 +1256,24 @@ TEST(LgtRule, AModelGivenRuleProfilesKeepsItsOwnAndGivesThemATenthOfEachPath) {
   const auto start = tb.slice(2, J).select(3, 0).norm(2, -1);
   EXPECT_LT(start.masked_select(valid.unsqueeze(-1).expand({B, M, 3})).max().item<double>(), 3.0);
   EXPECT_THROW(detail::with_rule_profiles(wider, 3), c10::Error);
+  // A fourth profile later: the three keep their candidates and confidences.
+  LgtModel four = detail::with_rule_profiles(wider, 4);
+  const auto c = four->forward(batch_of(s, four->options));
+  const auto tc = c.trajectories.view({B, M, J + 4, 60, 2});
+  EXPECT_LT((tc.slice(2, 0, J + 3) - tb).abs().max().item<double>(), 1e-5);
+  const auto cb = b.confidences.view({B, M, J + 3}), cc = c.confidences.view({B, M, J + 4});
+  EXPECT_LT((cc.slice(2, 0, J + 3) - cb)
+                .abs()
+                .masked_select(valid.unsqueeze(-1).expand({B, M, J + 3}))
+                .max()
+                .item<double>(),
+            1e-5);
   // The option round-trips, and a checkpoint without it had none.
   auto j = nlohmann::json::parse(to_json_string(wider->options));
   EXPECT_EQ(model_options_from_json(j.dump()).rule_profiles, 3);
   j.erase("rule_profiles");
   EXPECT_EQ(model_options_from_json(j.dump()).rule_profiles, 0);
-  j["rule_profiles"] = 4;
+  j["rule_profiles"] = 5;
   EXPECT_THROW(model_options_from_json(j.dump()), InputError);
 }
 

@@ -87,7 +87,7 @@ struct LgtModelOptions {
   bool junction_priority = false;         // "lane": the path encoder sees the distance to the
                                           // first junction lane ahead that must give way (path
                                           // info 21); checkpoints before the option did not
-  int rule_profiles = 0;                  // "lane": per path, this many candidates (0..3)
+  int rule_profiles = 0;                  // "lane": per path, this many candidates (0..4)
                                           // driven by SUMO's car-following rule (the
                                           // vehicle's speed factor, the limits, lights and
                                           // leader on the path; rule_speeds in
