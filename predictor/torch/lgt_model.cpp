@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -871,27 +872,36 @@ namespace {
 
 // The model with the path encoder's first layer widened by zero weights for inputs that
 // come last (what `flag` switches on), so it forecasts exactly as before.
+// A model of options `o` (validated) with `model`'s weights: `copy(name, src, dst)` puts
+// each of its parameters into the new model's (a wider one where the options add to it;
+// the new model's own initial values stand wherever it writes nothing), then its buffers.
+using CopyParameter =
+    std::function<void(const std::string&, const torch::Tensor&, const torch::Tensor&)>;
+LgtModel rebuilt_with(LgtModel& model, const LgtModelOptions& o, const CopyParameter& copy) {
+  o.validate();
+  LgtModel wider(o);
+  torch::NoGradGuard no_grad;
+  const auto from = model->named_parameters(), to = wider->named_parameters();
+  for (const auto& item : from) copy(item.key(), item.value(), to[item.key()]);
+  const auto from_buffers = model->named_buffers(), to_buffers = wider->named_buffers();
+  for (const auto& item : from_buffers) to_buffers[item.key()].copy_(item.value());
+  return wider;
+}
+
 LgtModel with_new_path_inputs(LgtModel& model, bool LgtModelOptions::*flag, const char* what) {
   LgtModelOptions o = model->options;
   TORCH_CHECK(o.decoder == "lane" && !(o.*flag), what,
               ": needs a lane-decoder model without the input");
   o.*flag = true;
-  LgtModel wider(o);
-  torch::NoGradGuard no_grad;
-  const auto from = model->named_parameters(), to = wider->named_parameters();
-  for (const auto& item : from) {
-    const torch::Tensor& dst = to[item.key()];
-    const torch::Tensor& src = item.value();
-    if (item.key() == "path_encoder.fc1.weight") {
-      dst.zero_();
-      dst.slice(1, 0, src.size(1)).copy_(src);  // the new inputs come last
-    } else {
-      dst.copy_(src);
-    }
-  }
-  const auto from_buffers = model->named_buffers(), to_buffers = wider->named_buffers();
-  for (const auto& item : from_buffers) to_buffers[item.key()].copy_(item.value());
-  return wider;
+  return rebuilt_with(
+      model, o, [](const std::string& key, const torch::Tensor& src, const torch::Tensor& dst) {
+        if (key == "path_encoder.fc1.weight") {
+          dst.zero_();
+          dst.slice(1, 0, src.size(1)).copy_(src);  // the new inputs come last
+        } else {
+          dst.copy_(src);
+        }
+      });
 }
 
 }  // namespace
@@ -913,20 +923,14 @@ LgtModel with_rule_profiles(LgtModel& model, int profiles) {
   TORCH_CHECK(o.decoder == "lane" && profiles > before,
               "with_rule_profiles: needs a lane-decoder model with fewer rule profiles");
   o.rule_profiles = profiles;
-  o.validate();
-  LgtModel wider(o);
-  torch::NoGradGuard no_grad;
-  const auto from = model->named_parameters(), to = wider->named_parameters();
-  wider->rule_header->weight.zero_();
-  wider->rule_header->bias.fill_(std::log(kRuleInitShare / profiles));
-  for (const auto& item : from) {
-    const torch::Tensor& src = item.value();
-    torch::Tensor dst = to[item.key()];
-    if (item.key().rfind("rule_header.", 0) == 0) dst = dst.slice(0, 0, before);  // its own
-    dst.copy_(src);
-  }
-  const auto from_buffers = model->named_buffers(), to_buffers = wider->named_buffers();
-  for (const auto& item : from_buffers) to_buffers[item.key()].copy_(item.value());
+  LgtModel wider = rebuilt_with(
+      model, o, [&](const std::string& key, const torch::Tensor& src, const torch::Tensor& dst) {
+        // Its own rows of the rule header; the new ones are set below.
+        (key.rfind("rule_header.", 0) == 0 ? dst.slice(0, 0, before) : dst).copy_(src);
+      });
+  torch::NoGradGuard no_grad;  // the new rows
+  wider->rule_header->weight.slice(0, before).zero_();
+  wider->rule_header->bias.slice(0, before).fill_(std::log(kRuleInitShare / profiles));
   return wider;
 }
 
@@ -936,31 +940,23 @@ LgtModel with_more_profiles(LgtModel& model, int profiles) {
   TORCH_CHECK(o.decoder == "lane" && profiles > J,
               "with_more_profiles: needs a lane-decoder model with fewer profiles");
   o.path_profiles = profiles;
-  o.validate();
-  LgtModel wider(o);
-  torch::NoGradGuard no_grad;
   const int64_t n1 = decoder_outputs(o) + 1;  // per profile: the knots, the offsets, confidence
-  const auto from = model->named_parameters(), to = wider->named_parameters();
-  for (const auto& item : from) {
-    const torch::Tensor& dst = to[item.key()];
-    const torch::Tensor& src = item.value();
-    if (item.key() == "path_header.fc2.weight" || item.key() == "path_header.fc2.bias") {
-      for (int j = 0; j < profiles; ++j) {
-        auto rows = dst.slice(0, j * n1, (j + 1) * n1);
-        rows.copy_(src.slice(0, (j % J) * n1, (j % J + 1) * n1));
-        if (j >= J && item.key() == "path_header.fc2.bias") {
-          const double sign = j % 2 == 0 ? 1.0 : -1.0;
-          const int generation = j / J;  // 1 for the first twins, 2 for the next ...
-          rows.slice(0, 0, o.decoder_knots).add_(sign * kTwinKnotShift * generation);
+  return rebuilt_with(
+      model, o, [&](const std::string& key, const torch::Tensor& src, const torch::Tensor& dst) {
+        if (key == "path_header.fc2.weight" || key == "path_header.fc2.bias") {
+          for (int j = 0; j < profiles; ++j) {
+            auto rows = dst.slice(0, j * n1, (j + 1) * n1);
+            rows.copy_(src.slice(0, (j % J) * n1, (j % J + 1) * n1));
+            if (j >= J && key == "path_header.fc2.bias") {
+              const double sign = j % 2 == 0 ? 1.0 : -1.0;
+              const int generation = j / J;  // 1 for the first twins, 2 for the next ...
+              rows.slice(0, 0, o.decoder_knots).add_(sign * kTwinKnotShift * generation);
+            }
+          }
+        } else {
+          dst.copy_(src);
         }
-      }
-    } else {
-      dst.copy_(src);
-    }
-  }
-  const auto from_buffers = model->named_buffers(), to_buffers = wider->named_buffers();
-  for (const auto& item : from_buffers) to_buffers[item.key()].copy_(item.value());
-  return wider;
+      });
 }
 
 LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {

@@ -694,30 +694,27 @@ TrainResult train_with_torch(const TrainOptions& opt, const std::vector<Sample>&
               &detail::with_traffic_ahead);
     add_input(opt.init_junction_priority, meta.model.junction_priority, "junction priority",
               &detail::with_junction_priority);
-    if (opt.init_path_profiles > 0 && opt.init_path_profiles != meta.model.path_profiles) {
-      if (meta.model.decoder != "lane" || opt.init_path_profiles < meta.model.path_profiles) {
-        throw InputError("training: --init " + opt.init + ": --path-profiles " +
-                         std::to_string(opt.init_path_profiles) +
-                         " must be more than the checkpoint's " +
-                         std::to_string(meta.model.path_profiles) + " (lane decoder only)");
+    // More profiles per path than the checkpoint's (`wanted` < 0: keep its own).
+    const auto add_profiles = [&](int wanted, int LgtModelOptions::*count, const char* flag,
+                                  detail::LgtModel (*widen)(detail::LgtModel&, int),
+                                  const char* what) {
+      const int have = meta.model.*count;
+      if (wanted < 0 || wanted == have) return;
+      if (meta.model.decoder != "lane" || wanted < have) {
+        throw InputError("training: --init " + opt.init + ": " + flag + " " +
+                         std::to_string(wanted) + " must be more than the checkpoint's " +
+                         std::to_string(have) + " (lane decoder only)");
       }
-      model = detail::with_more_profiles(model, opt.init_path_profiles);
+      model = widen(model, wanted);
       meta.model = model->options;
-      log("init: " + std::to_string(meta.model.path_profiles) +
-          " profiles per path, the new ones twins of the checkpoint's");
-    }
-    if (opt.init_rule_profiles >= 0 && opt.init_rule_profiles != meta.model.rule_profiles) {
-      if (meta.model.decoder != "lane" || opt.init_rule_profiles < meta.model.rule_profiles) {
-        throw InputError("training: --init " + opt.init + ": --rule-profiles " +
-                         std::to_string(opt.init_rule_profiles) +
-                         " must be more than the checkpoint's " +
-                         std::to_string(meta.model.rule_profiles) + " (lane decoder only)");
-      }
-      model = detail::with_rule_profiles(model, opt.init_rule_profiles);
-      meta.model = model->options;
-      log("init: " + std::to_string(meta.model.rule_profiles) +
-          " rule profiles per path, the new ones from zero weights");
-    }
+      log("init: " + std::to_string(wanted) + what);
+    };
+    add_profiles(opt.init_path_profiles > 0 ? opt.init_path_profiles : -1,
+                 &LgtModelOptions::path_profiles, "--path-profiles", &detail::with_more_profiles,
+                 " profiles per path, the new ones twins of the checkpoint's");
+    add_profiles(opt.init_rule_profiles, &LgtModelOptions::rule_profiles, "--rule-profiles",
+                 &detail::with_rule_profiles,
+                 " rule profiles per path, the new ones from zero weights");
     log("init: starting from the weights of " + opt.init);
   } else {
     opt.model.validate();
