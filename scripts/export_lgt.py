@@ -64,12 +64,14 @@ _FLOAT_OPTIONS = [
 MODEL_OPTIONS = {**{k: int for k in _INT_OPTIONS}, **{k: float for k in _FLOAT_OPTIONS},
                  "decoder": str, "path_sampling": str, "mode_select": str,
                  "use_rpe_bias": bool, "use_spd": bool, "use_local_attention": bool,
-                 "turn_signals": bool, "traffic_ahead": bool, "junction_priority": bool}
+                 "turn_signals": bool, "traffic_ahead": bool, "junction_priority": bool,
+                 "rule_leader_trend": bool}
 # Options added after the first lane-decoder checkpoints: what those checkpoints did.
 # The mode selection is an inference choice: a checkpoint without it gets lgt's default.
 MODEL_OPTION_DEFAULTS = {"mode_path_min_p": 0.02, "path_sampling": "uniform",
                          "turn_signals": False, "traffic_ahead": False,
                          "junction_priority": False, "rule_profiles": 0,
+                         "rule_leader_trend": True,
                          "mode_select": "medoids", "mode_miss_cost_m": 8.0}
 
 # What lgt's TorchScript path builds the scenes with (FeatureOptions' defaults, features.h;
@@ -448,6 +450,7 @@ class LgtModule(nn.Module):
         self.path_points = o["path_points"]
         self.path_profiles = o["path_profiles"]
         self.rule_profiles = o["rule_profiles"]
+        self.rule_leader_trend = bool(o["rule_leader_trend"])
         self.decoder_knots = o["decoder_knots"]
         self.horizon_steps = o["horizon_steps"]
         self.modes = o["modes"]
@@ -748,9 +751,36 @@ class LgtModule(nn.Module):
         budget = lim4 * lim4 + 2.0 * b3.unsqueeze(-1) * arc
         budget = torch.cummin(budget.flip([-1]), -1)[0].flip([-1])
         budget = torch.cat([budget, torch.full_like(budget[:, :, :, 0:1], 1e12)], -1)
+        # the leader's trend: the agent within 1.6 m of the leader's path point and its
+        # speed change over the last second (10 steps), kept until it stops or reaches the
+        # factor x the limit under it
+        leader_a = torch.zeros(bsz, m, r, dtype=torch.float32)
+        leader_top = torch.full((bsz, m, r), 1e3, dtype=torch.float32)
+        if self.rule_leader_trend:
+            k = (path_info[:, :, 5] / spacing).round().clamp(0, n_pts - 1).to(torch.long)
+            at = paths[:, :, :, 0:2].gather(2, k.view(bsz, m, 1, 1).expand(bsz, m, 1, 2)) \
+                .squeeze(2)
+            now = agents[:, :, t_steps - 1]
+            then = agents[:, :, max(0, t_steps - 11)]
+            seen = (now[:, :, 2] > 0.5) & (then[:, :, 2] > 0.5) \
+                & (torch.arange(now.shape[1]) > 0)
+            d2 = (at.unsqueeze(2) - now[:, :, 0:2].unsqueeze(1)).pow(2).sum(-1)
+            d2 = torch.where(seen.unsqueeze(1).expand_as(d2), d2, torch.full_like(d2, 1e9))
+            nearest = d2.min(-1)
+            change = (now[:, :, 6:8].norm(2, -1) - then[:, :, 6:8].norm(2, -1)) \
+                / (self.step_s * 10.0)
+            trend = change.gather(1, nearest[1]).view(bsz, m)
+            trend = torch.where(nearest[0] < 1.6 * 1.6, trend, torch.zeros_like(trend))
+            leader_a = trend.unsqueeze(-1).expand(bsz, m, r).contiguous()
+            leader_top = torch.maximum(leader_v, factor * path_limit_at(limit, leader_m, spacing)) \
+                .contiguous()
         tb = 1.0 * b3
         s = torch.zeros(bsz, m, r, dtype=torch.float32)
         v = v0_3.clone()
+        l_pos = leader_m.clone()
+        l_v = leader_v.clone()
+        l_a = leader_a * self.step_s
+        l_top = leader_top.clamp_min(0.0)
         out: List[Tensor] = []
         for t in range(h):
             front = s + half3
@@ -763,14 +793,22 @@ class LgtModule(nn.Module):
             stop_v = torch.sqrt(2.0 * b3 * (stop_m - front - 1.0).clamp_min(0.0))
             nxt = torch.where(red, torch.minimum(nxt, stop_v), nxt)
             # Krauss (tau 1 s) behind the leader: 2.5 m minimum gap + its half (5 m long)
-            gap = (leader_m + leader_v * (float(t) * self.step_s) - s - half3 - 5.0) \
-                .clamp_min(0.0)
-            safe = -tb + torch.sqrt(tb * tb + leader_v * leader_v + 2.0 * b3 * gap)
+            if self.rule_leader_trend:
+                gap = (l_pos - s - half3 - 5.0).clamp_min(0.0)
+                v_l = l_v
+            else:
+                gap = (leader_m + leader_v * (float(t) * self.step_s) - s - half3 - 5.0) \
+                    .clamp_min(0.0)
+                v_l = leader_v
+            safe = -tb + torch.sqrt(tb * tb + v_l * v_l + 2.0 * b3 * gap)
             nxt = torch.where(has_leader, torch.minimum(nxt, safe), nxt)
             nxt = torch.maximum(nxt, (v - 9.0 * self.step_s).clamp_min(0.0))
             out.append(nxt)
             s = s + nxt * self.step_s
             v = nxt
+            if self.rule_leader_trend:
+                l_pos = l_pos + l_v * self.step_s
+                l_v = torch.minimum((l_v + l_a).clamp_min(0.0), l_top)
         speeds = torch.stack(out, -1)
         return torch.where(path_mask.view(bsz, m, 1, 1), speeds, torch.zeros_like(speeds))
 

@@ -100,6 +100,10 @@ void add(CLI::App& app) {
                 "lane decoder: keep candidates that leave the road among the modes (by "
                 "default lgt drops them, by the off-road check on the scenario's lane graph, "
                 "and chooses from the rest)");
+  cmd->add_option("--rule-leader-trend", a->eval.rule_leader_trend,
+                  "rule profiles: whether the rule's leader keeps the speed change of its last "
+                  "second instead of its speed (on/off; default: the checkpoint's)")
+      ->check(CLI::IsMember({"on", "off"}));
   cmd->add_flag("-q,--quiet", a->quiet, "no progress line");
   cmd->callback([a] { exit_code() = run(*a); });
 }

@@ -44,6 +44,10 @@ int run(TrainArgs& a) {
     o.model.junction_priority = a.junction_priority == "on";
     o.init_junction_priority = a.junction_priority;
   }
+  if (!a.rule_leader_trend.empty()) {
+    o.model.rule_leader_trend = a.rule_leader_trend == "on";
+    o.init_rule_leader_trend = a.rule_leader_trend;
+  }
   if (a.launch_ranks > 0) return launch_local_ranks(a.launch_ranks, o.checkpoint);
   InterruptGuard guard("lgt train");
   o.stop = &guard.flag();

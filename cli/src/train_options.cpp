@@ -83,6 +83,12 @@ void add_train_options(CLI::App* cmd, TrainArgs& a) {
                   "a stop sign); with --init, on gives a checkpoint without it the input, from\n"
                   "zero weights (default: off, or the checkpoint's)")
       ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--rule-leader-trend", a.rule_leader_trend,
+                  "rule profiles: whether the rule's leader keeps the speed change of its last\n"
+                  "second (braking to a stop, speeding up) instead of its speed; with --init it\n"
+                  "replaces the checkpoint's, on or off (no new weights; default: on, or the\n"
+                  "checkpoint's)")
+      ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--cls-loss", o.loss.cls_loss,
                   "confidence loss: ce (cross-entropy against the best mode) or margin (the "
                   "paper's)")

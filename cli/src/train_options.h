@@ -15,6 +15,7 @@ struct TrainArgs {
   std::string path_sampling;      // "" = the default (new model) or the checkpoint's (--init)
   std::string traffic_ahead;      // "on" / "off"; "" = off (new model) or the checkpoint's (--init)
   std::string junction_priority;  // the same
+  std::string rule_leader_trend;  // the same (no input: the rule's leader, for either)
   int path_profiles = 0;          // 0 = the default (new model) or the checkpoint's (--init)
   int rule_profiles = -1;         // < 0 = the default (new model) or the checkpoint's (--init)
   int launch_ranks = 0;           // --ranks: start this many local ranks (train_launcher.h)

@@ -166,6 +166,7 @@ void grade_lgt(EvalScores& r, const std::vector<Sample>& samples, const EvalOpti
   po.mode_select = o.mode_select;
   po.mode_miss_cost_m = o.mode_miss_cost_m;
   po.keep_off_road_modes = o.keep_off_road_modes;
+  po.rule_leader_trend = o.rule_leader_trend;
   LgtForecaster fc(model, po);
   grade_batched(r, fc, "lgt", o.per_sample, samples, networks, progress);
 }

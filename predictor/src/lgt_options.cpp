@@ -205,6 +205,7 @@ std::string to_json_string(const LgtModelOptions& o) {
   X(traffic_ahead)
   X(junction_priority)
   X(rule_profiles)
+  X(rule_leader_trend)
 #undef X
   return j.dump();
 }
@@ -258,6 +259,10 @@ LgtModelOptions model_options_from_json(const std::string& s) {
     o.rule_profiles = 0;
     if (j.contains("rule_profiles")) {
       read_field(j, "rule_profiles", o.rule_profiles, "LGT model options");
+    }
+    // The rule's physics, not a learned input: a checkpoint before it gets today's default.
+    if (j.contains("rule_leader_trend")) {
+      read_field(j, "rule_leader_trend", o.rule_leader_trend, "LGT model options");
     }
   }
   o.validate();

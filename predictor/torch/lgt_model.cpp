@@ -473,13 +473,18 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
 
 namespace {
 
+// The leader's trend: its speed change over this many history steps (1 s), for the agent
+// within this distance of the leader's path point (kOnPathLateralM of features.cpp).
+constexpr int64_t kRuleTrendSteps = 10;
+constexpr double kRuleOnPathM = 1.6;
+
 // What the rule's steps read, per path and variant [B, M, R] (the budget [B, M, R, N + 1],
 // the limits [B, M, N]): everything of rule_speeds but its 60 steps.
 struct RuleSetup {
   int64_t B, M, N, H, R;
   double spacing;
   torch::Tensor half3, factor, gain, a3, b3, top3, stop_m, red, leader_m, leader_v, has_leader,
-      v0_3, limit, budget;
+      v0_3, limit, budget, leader_a, leader_top;
 };
 
 RuleSetup rule_setup(const LgtBatch& batch, const LgtModelOptions& o) {
@@ -554,8 +559,36 @@ RuleSetup rule_setup(const LgtBatch& batch, const LgtModelOptions& o) {
   auto budget = lim4 * lim4 + 2.0 * b3.unsqueeze(-1) * arc;
   budget = std::get<0>(torch::cummin(budget.flip(-1), -1)).flip(-1);
   budget = torch::cat({budget, torch::full_like(budget.slice(-1, 0, 1), 1e12)}, -1);
-  return {B,  M,    N,      H,   R,        spacing,  half3,      factor, gain,  a3,
-          b3, top3, stop_m, red, leader_m, leader_v, has_leader, v0_3,   limit, budget};
+  // The leader's trend (rule_leader_trend): the agent at the leader's point of the path
+  // (within kOnPathLateralM of it, as features.cpp finds the leader) and the change of its
+  // speed over the last second, kept until it stops or reaches the factor x the limit under
+  // it. 0 (the speed kept) without the option, or when no agent was seen there a second ago.
+  auto leader_a = torch::zeros({B, M, R}, opts);
+  auto leader_top = torch::full({B, M, R}, 1e3, opts);
+  if (o.rule_leader_trend) {
+    constexpr int64_t kSteps = kRuleTrendSteps;
+    const auto k = (info(PathInfo::kLeaderM) / spacing).round().clamp(0, N - 1).to(torch::kLong);
+    const auto xy = batch.paths.slice(-1, PathFeature::kX, PathFeature::kY + 1);  // [B,M,N,2]
+    const auto at = xy.gather(2, k.view({B, M, 1, 1}).expand({B, M, 1, 2})).squeeze(2);
+    const auto now = batch.agents.select(2, T - 1);  // [B, A, 8]
+    const auto then = batch.agents.select(2, std::max<int64_t>(0, T - 1 - kSteps));
+    const auto seen = (now.select(-1, AgentFeature::kObserved) > 0.5)
+                          .logical_and(then.select(-1, AgentFeature::kObserved) > 0.5)
+                          .logical_and(torch::arange(now.size(1), batch.agents.device()) > 0);
+    auto d2 = (at.unsqueeze(2) - now.slice(-1, AgentFeature::kX, AgentFeature::kY + 1).unsqueeze(1))
+                  .pow(2)
+                  .sum(-1);  // [B, M, A]
+    d2 = torch::where(seen.unsqueeze(1).expand_as(d2), d2, torch::full_like(d2, 1e9));
+    const auto [nearest_d2, who] = d2.min(-1);  // [B, M]
+    const auto change = (speed_of(now) - speed_of(then)) / (kStepS * static_cast<double>(kSteps));
+    auto trend = change.gather(1, who).view({B, M});
+    trend = torch::where(nearest_d2 < kRuleOnPathM * kRuleOnPathM, trend, torch::zeros_like(trend));
+    leader_a = trend.unsqueeze(-1).expand({B, M, R}).contiguous();
+    leader_top = torch::maximum(leader_v, factor * limit_at(leader_m)).contiguous();
+  }
+  return {B,          M,    N,     H,      R,        spacing,   half3,    factor,
+          gain,       a3,   b3,    top3,   stop_m,   red,       leader_m, leader_v,
+          has_leader, v0_3, limit, budget, leader_a, leader_top};
 }
 
 constexpr double kRuleTauS = 1.0;            // Krauss's tau
@@ -588,6 +621,8 @@ torch::Tensor rule_speeds_reference(const LgtBatch& batch, const LgtModelOptions
   };
   const double tb_tau = kRuleTauS, gap_less = kRuleGapLessM;
   auto s = torch::zeros({B, M, R}, opts), v = v0_3.clone();
+  auto l_pos = leader_m.clone(), l_v = leader_v.clone();  // the leader with its trend
+  const auto l_a = u.leader_a * kStepS, l_top = u.leader_top.clamp_min(0.0);
   std::vector<torch::Tensor> out;
   out.reserve(static_cast<std::size_t>(H));
   for (int64_t t = 0; t < H; ++t) {
@@ -600,15 +635,22 @@ torch::Tensor rule_speeds_reference(const LgtBatch& batch, const LgtModelOptions
     const auto stop_v = torch::sqrt(2.0 * b3 * (stop_m - front - 1.0).clamp_min(0.0));
     next = torch::where(red, torch::minimum(next, stop_v), next);
     const auto gap =
-        (leader_m + leader_v * (static_cast<double>(t) * kStepS) - s - half3 - gap_less)
-            .clamp_min(0.0);
+        o.rule_leader_trend
+            ? (l_pos - s - half3 - gap_less).clamp_min(0.0)
+            : (leader_m + leader_v * (static_cast<double>(t) * kStepS) - s - half3 - gap_less)
+                  .clamp_min(0.0);
+    const auto& v_l = o.rule_leader_trend ? l_v : leader_v;
     const auto tb = tb_tau * b3;
-    const auto safe = -tb + torch::sqrt(tb * tb + leader_v * leader_v + 2.0 * b3 * gap);
+    const auto safe = -tb + torch::sqrt(tb * tb + v_l * v_l + 2.0 * b3 * gap);
     next = torch::where(has_leader, torch::minimum(next, safe), next);
     next = torch::maximum(next, (v - 9.0 * kStepS).clamp_min(0.0));
     out.push_back(next);
     s = s + next * kStepS;
     v = next;
+    if (o.rule_leader_trend) {
+      l_pos = l_pos + l_v * kStepS;
+      l_v = torch::minimum((l_v + l_a).clamp_min(0.0), l_top);
+    }
   }
   const auto valid = batch.path_mask.view({B, M, 1, 1});
   const auto speeds = torch::stack(out, -1);  // [B, M, R, H]
@@ -630,6 +672,10 @@ torch::Tensor rule_speeds(const LgtBatch& batch, const LgtModelOptions& o) {
   const auto c_top = F(u.top3), c_stop = F(u.stop_m), c_red = F(u.red), c_lm = F(u.leader_m);
   const auto c_lv = F(u.leader_v), c_lead = F(u.has_leader), c_v0 = F(u.v0_3);
   const auto c_limit = F(u.limit);
+  const bool trend = o.rule_leader_trend;
+  const auto c_la = F(u.leader_a), c_ltop = F(u.leader_top);
+  const float* p_la = c_la.data_ptr<float>();
+  const float* p_ltop = c_ltop.data_ptr<float>();
   const auto c_budget = F(u.budget), c_mask = F(batch.path_mask);
   const float* p_half = c_half.data_ptr<float>();
   const float* p_factor = c_factor.data_ptr<float>();
@@ -664,6 +710,8 @@ torch::Tensor rule_speeds(const LgtBatch& batch, const LgtModelOptions& o) {
       const float two_b = 2.0f * p_b[i], tb = ftau * p_b[i];
       const float lm = p_lm[i], lv = p_lv[i], stop = p_stop[i];
       float s_i = 0.0f, v = p_v0[i];
+      float l_pos = lm, l_v = lv;  // the leader with its trend
+      const float l_a = p_la[i] * fstep, l_top = std::max(p_ltop[i], 0.0f);
       float* o_i = out + i * H;
       for (int64_t t = 0; t < H; ++t) {
         const float front = s_i + half;
@@ -678,10 +726,21 @@ torch::Tensor rule_speeds(const LgtBatch& batch, const LgtModelOptions& o) {
           next = std::min(next, std::sqrt(two_b * std::max(stop - front - 1.0f, 0.0f)));
         }
         if (p_lead[i]) {
-          const float ahead_t = static_cast<float>(static_cast<double>(t) * kStepS);
-          const float gap = std::max(lm + lv * ahead_t - s_i - half - fgap, 0.0f);
-          const float safe = -tb + std::sqrt(tb * tb + lv * lv + two_b * gap);
+          float gap, v_l;
+          if (trend) {
+            gap = std::max(l_pos - s_i - half - fgap, 0.0f);
+            v_l = l_v;
+          } else {
+            const float ahead_t = static_cast<float>(static_cast<double>(t) * kStepS);
+            gap = std::max(lm + lv * ahead_t - s_i - half - fgap, 0.0f);
+            v_l = lv;
+          }
+          const float safe = -tb + std::sqrt(tb * tb + v_l * v_l + two_b * gap);
           next = std::min(next, safe);
+        }
+        if (trend) {
+          l_pos = l_pos + l_v * fstep;
+          l_v = std::min(std::max(l_v + l_a, 0.0f), l_top);
         }
         next = std::max(next, std::max(v - fbrake, 0.0f));
         o_i[t] = next;

@@ -99,6 +99,15 @@ TorchLgtForecaster::TorchLgtForecaster(const std::string& path,
     model_options_.mode_miss_cost_m = options.mode_miss_cost_m;
     model_options_.validate();
   }
+  if (!options.rule_leader_trend.empty()) {
+    if (options.rule_leader_trend == "on" && model_options_.rule_profiles == 0) {
+      throw InputError(path +
+                       ": the rule's leader trend asked for, but the checkpoint has no "
+                       "rule profiles");
+    }
+    model_options_.rule_leader_trend = options.rule_leader_trend == "on";
+    model_->options.rule_leader_trend = model_options_.rule_leader_trend;
+  }
   features_ = options.override_feature_options ? ck.meta.model.feature_options(options.features)
                                                : ck.meta.model.feature_options(ck.meta.features);
   options_ = options;
@@ -715,6 +724,17 @@ TrainResult train_with_torch(const TrainOptions& opt, const std::vector<Sample>&
     add_profiles(opt.init_rule_profiles, &LgtModelOptions::rule_profiles, "--rule-profiles",
                  &detail::with_rule_profiles,
                  " rule profiles per path, the new ones from zero weights");
+    if (!opt.init_rule_leader_trend.empty()) {
+      const bool on = opt.init_rule_leader_trend == "on";
+      if (on && meta.model.rule_profiles == 0) {
+        throw InputError("training: --init " + opt.init +
+                         ": --rule-leader-trend on needs rule profiles (--rule-profiles)");
+      }
+      if (on != meta.model.rule_leader_trend) {
+        meta.model.rule_leader_trend = model->options.rule_leader_trend = on;
+        log(std::string("init: the rule's leader ") + (on ? "keeps its trend" : "keeps its speed"));
+      }
+    }
     log("init: starting from the weights of " + opt.init);
   } else {
     opt.model.validate();

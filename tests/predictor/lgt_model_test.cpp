@@ -1193,12 +1193,73 @@ TEST(LgtRule, ItKeepsASafeGapBehindTheLeaderAndAnInvalidPathGetsNothing) {
   EXPECT_EQ(detail::rule_speeds(b, o).abs().max().item<double>(), 0.0);
 }
 
+// rule_batch with a second agent, the leader, at `at` m on the path (its box centre), that
+// drove at `then` m/s a second ago and drives at `now` (its speed changed evenly).
+detail::LgtBatch with_leader(detail::LgtBatch b, double at, double then, double now) {
+  const auto target = b.agents;
+  b.agents = torch::zeros({1, 2, 50, kAgentFeatures});
+  b.agents.slice(1, 0, 1).copy_(target);
+  auto a = b.agents.accessor<float, 4>();
+  for (int t = 39; t < 50; ++t) {
+    const double back = 0.1 * (49 - t);  // seconds before t = 0
+    const double v = now - (now - then) * back;
+    a[0][1][t][AgentFeature::kX] = static_cast<float>(at - 0.5 * (now + v) * back);
+    a[0][1][t][AgentFeature::kObserved] = 1.0f;
+    a[0][1][t][AgentFeature::kVx] = static_cast<float>(v);
+  }
+  b.path_info[0][0][PathInfo::kLeaderM] = static_cast<float>(at);
+  b.path_info[0][0][PathInfo::kLeaderSpeed] = static_cast<float>(now);
+  return b;
+}
+
+TEST(LgtRule, WithTheLeadersTrendItStopsBehindABrakingLeaderAndFollowsOneThatGoes) {
+  LgtModelOptions o;
+  o.rule_profiles = 3;
+  auto info = lane_info(0.0, 0.0);
+  info[0][0][PathInfo::kLengthM] = 5.0f;
+  // A leader 30 m ahead braking from 10 to 8 m/s over the last second (-2 m/s^2): with its
+  // trend it stops after 4 s, at 30 + 0.1 (8 + 7.8 + ... + 0.2) = 46.4 m, and the 5 m car
+  // at 10 m/s behind it closes up to the minimum gap (2.5 m) behind its back, 2.5 m
+  // behind its centre, and no closer, slowing to a crawl (Krauss's safe speed with tau 1 s
+  // is still about 1 m/s a metre short of the gap); kept at 8 m/s (the option off) the
+  // leader lets it drive on.
+  const auto braking = with_leader(rule_batch(10.0, 14.0, info), 30.0, 10.0, 8.0);
+  EXPECT_TRUE(o.rule_leader_trend);  // the default
+  o.rule_leader_trend = false;
+  const auto kept = rule_distance(braking, o);
+  o.rule_leader_trend = true;
+  const auto v = detail::rule_speeds(braking, o).select(0, 0).select(0, 0);
+  const auto d = v.sum(-1) * 0.1;
+  for (int r = 0; r < 3; ++r) {
+    EXPECT_LE(d[r].item<double>(), 46.4 - 2.5 - 2.5 - 2.5 + 1e-3) << r;
+    EXPECT_GT(d[r].item<double>(), 46.4 - 2.5 - 2.5 - 2.5 - 3.0) << r;
+    EXPECT_LT(v[r][59].item<double>(), 1.5) << r;
+    EXPECT_GT(kept[r].item<double>(), 50.0) << r;
+  }
+  // A stopped car 10 m behind a leader that set off (0 -> 2 m/s in the last second) sets
+  // off behind it; with the leader kept at 2 m/s it creeps.
+  const auto going = with_leader(rule_batch(0.0, 14.0, info), 10.0, 0.0, 2.0);
+  const auto follows = rule_distance(going, o);
+  o.rule_leader_trend = false;
+  const auto creeps = rule_distance(going, o);
+  for (int r : {0, 1}) {
+    EXPECT_GT(follows[r].item<double>(), creeps[r].item<double>() + 10.0) << r;
+  }
+  // No agent at the leader's point a second ago: its speed is kept, as without the option.
+  auto unseen = braking;
+  unseen.agents.select(1, 1).slice(0, 39, 40).select(-1, AgentFeature::kObserved).fill_(0.0f);
+  const auto off = rule_distance(unseen, o);
+  o.rule_leader_trend = true;
+  EXPECT_LT((rule_distance(unseen, o) - off).abs().max().item<double>(), 1e-3);
+}
+
 TEST(LgtRule, TheLoopGivesTheTensorFormsBitsOnRandomScenes) {
   // rule_speeds runs the steps one path at a time; the TorchScript mirror runs the tensor
   // form (rule_speeds_reference). The same float operations in the same order: the same
   // bits, whatever the speeds, limits, lights, leaders, classes and lengths.
   LgtModelOptions o;
   o.rule_profiles = 4;
+  o.rule_leader_trend = false;  // the leader at its speed first
   torch::manual_seed(11);
   const int64_t B = 40, M = 10, N = 150, T = 50;
   detail::LgtBatch b;
@@ -1224,6 +1285,21 @@ TEST(LgtRule, TheLoopGivesTheTensorFormsBitsOnRandomScenes) {
   ASSERT_EQ(fast.sizes(), ref.sizes());
   EXPECT_TRUE(torch::equal(fast, ref)) << (fast - ref).abs().max().item<double>();
   EXPECT_GT(fast.abs().sum().item<double>(), 0.0);
+  // With the leader's trend: the paths' points all lie at the origin, so three more agents
+  // within 2 m of it, at random speeds now and a second ago, are the leaders of most paths.
+  auto agents = torch::zeros({B, 4, T, kAgentFeatures});
+  agents.slice(1, 0, 1).copy_(b.agents);
+  auto others = agents.slice(1, 1);
+  others.select(-1, AgentFeature::kObserved).fill_(1.0f);
+  others.select(-1, AgentFeature::kObserved).slice(0, 0, 8).slice(2, 0, T - 5).fill_(0.0f);
+  others.select(-1, AgentFeature::kX).copy_((torch::rand({B, 3, 1}) - 0.5) * 4.0);
+  others.select(-1, AgentFeature::kY).copy_((torch::rand({B, 3, 1}) - 0.5) * 4.0);
+  others.select(-1, AgentFeature::kVx).copy_(torch::rand({B, 3, T}) * 30.0);
+  b.agents = agents;
+  o.rule_leader_trend = true;
+  const auto fast_t = detail::rule_speeds(b, o), ref_t = detail::rule_speeds_reference(b, o);
+  EXPECT_TRUE(torch::equal(fast_t, ref_t)) << (fast_t - ref_t).abs().max().item<double>();
+  EXPECT_FALSE(torch::equal(fast_t, fast));  // the trend changed something
 }
 
 TEST(LgtRule, AModelGivenRuleProfilesKeepsItsOwnAndGivesThemATenthOfEachPath) {
@@ -1275,6 +1351,13 @@ TEST(LgtRule, AModelGivenRuleProfilesKeepsItsOwnAndGivesThemATenthOfEachPath) {
   EXPECT_EQ(model_options_from_json(j.dump()).rule_profiles, 0);
   j["rule_profiles"] = 5;
   EXPECT_THROW(model_options_from_json(j.dump()), InputError);
+  // So does the leader's trend, and a checkpoint without it gets today's default (on).
+  auto trend = wider->options;
+  trend.rule_leader_trend = false;
+  j = nlohmann::json::parse(to_json_string(trend));
+  EXPECT_FALSE(model_options_from_json(j.dump()).rule_leader_trend);
+  j.erase("rule_leader_trend");
+  EXPECT_TRUE(model_options_from_json(j.dump()).rule_leader_trend);
 }
 
 // A 150-point path at 2 m with an 8 m stretch at 5 m/s (a right turn's junction lane) at

@@ -173,6 +173,32 @@ TEST_F(Training, InitCanAddRuleProfilesOnce) {
   g.init = f.checkpoint;
   g.init_rule_profiles = 2;  // it has 3 already
   EXPECT_THROW(train_lgt(g, data, data), InputError);
+  // The rule's leader trend (on by default): switched off and on again with --init (no
+  // weights of its own), and refused for a checkpoint without rule profiles.
+  EXPECT_TRUE(LgtForecaster(f.checkpoint).model_options().rule_leader_trend);
+  auto h = tiny_options((dir_ / "kept.pt").string());
+  h.init = f.checkpoint;
+  h.epochs = 1;
+  h.init_rule_leader_trend = "off";
+  EXPECT_EQ(train_lgt(h, data, data).epochs_done, 1);
+  EXPECT_FALSE(LgtForecaster(h.checkpoint).model_options().rule_leader_trend);
+  auto k = tiny_options((dir_ / "trend.pt").string());
+  k.init = h.checkpoint;
+  k.epochs = 1;
+  k.init_rule_leader_trend = "on";
+  train_lgt(k, data, data);
+  EXPECT_TRUE(LgtForecaster(k.checkpoint).model_options().rule_leader_trend);
+  auto none = tiny_options((dir_ / "none.pt").string());
+  none.init = o.checkpoint;
+  none.init_rule_leader_trend = "on";
+  EXPECT_THROW(train_lgt(none, data, data), InputError);
+  // At inference (lgt eval --rule-leader-trend) likewise.
+  LgtPredictorOptions po;
+  po.rule_leader_trend = "off";
+  EXPECT_FALSE(LgtForecaster(f.checkpoint, po).model_options().rule_leader_trend);
+  po.rule_leader_trend = "on";
+  EXPECT_TRUE(LgtForecaster(h.checkpoint, po).model_options().rule_leader_trend);
+  EXPECT_THROW(LgtForecaster(o.checkpoint, po), InputError);
 }
 
 TEST_F(Training, AStopSavesTheEpochSoFarWithoutValidationOrANewBest) {

@@ -29,6 +29,7 @@ struct EvalOptions {
   std::string mode_select;              // "": the checkpoint's
   double mode_miss_cost_m = -1.0;       // < 0: the checkpoint's
   bool keep_off_road_modes = false;     // LgtPredictorOptions::keep_off_road_modes
+  std::string rule_leader_trend;        // LgtPredictorOptions::rule_leader_trend
   bool progress = true;                 // a progress line on stderr
   bool per_sample = false;              // keep a row per sample (EvalScores::sample_rows)
 };

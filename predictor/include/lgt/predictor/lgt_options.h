@@ -93,6 +93,12 @@ struct LgtModelOptions {
                                           // leader on the path; rule_speeds in
                                           // lgt_model_impl.h), each with a learned
                                           // confidence; checkpoints before it had none
+  bool rule_leader_trend = true;          // with rule_profiles: the rule's leader keeps the
+                                          // speed change of its last second (braking to a
+                                          // stop, speeding up to the limit) instead of its
+                                          // speed. The rule is not learned: checkpoints
+                                          // written before the option get it too
+                                          // (predictor/README.md, "The leader's trend")
   // Fixed input scaling (inputs are raw metres / m/s).
   double pos_scale_m = 50.0;
   double vel_scale_mps = 20.0;

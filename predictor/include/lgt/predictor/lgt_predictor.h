@@ -37,6 +37,9 @@ struct LgtPredictorOptions {
   // default), candidates the road check of LgtForecaster::forecast finds off the road are
   // dropped in favour of the others; true keeps them (`lgt eval --keep-off-road-modes`).
   bool keep_off_road_modes = false;
+  // Whether the rule profiles' leader keeps its trend (LgtModelOptions::rule_leader_trend):
+  // "on" / "off", "" the checkpoint's (`lgt eval --rule-leader-trend` compares the two).
+  std::string rule_leader_trend;
 };
 
 // Batched forward passes on prebuilt features (used by the predictor and by `lgt eval`).

@@ -46,6 +46,9 @@ struct TrainOptions {
   // With `init`: rule profiles per path for a checkpoint without them
   // (detail::with_rule_profiles); -1 keeps the checkpoint's.
   int init_rule_profiles = -1;
+  // With `init`: "on" / "off" replaces the checkpoint's rule_leader_trend (no weights
+  // change); "" keeps it.
+  std::string init_rule_leader_trend;
   int epochs = 30;
   double max_minutes = 0.0;  // > 0: save and stop cleanly once this much training time is used
   int batch_size = 64;
