@@ -59,7 +59,7 @@ _INT_OPTIONS = [
 _FLOAT_OPTIONS = [
     "max_accel_mps2", "max_decel_mps2", "max_lat_accel_mps2", "max_curvature_per_m",
     "path_spacing_m", "max_lateral_offset_m", "mode_nms_m", "mode_path_min_p", "pos_scale_m",
-    "vel_scale_mps", "mode_miss_cost_m",
+    "vel_scale_mps", "mode_miss_cost_m", "mode_min_gap_m",
 ]
 MODEL_OPTIONS = {**{k: int for k in _INT_OPTIONS}, **{k: float for k in _FLOAT_OPTIONS},
                  "decoder": str, "path_sampling": str, "mode_select": str,
@@ -72,7 +72,8 @@ MODEL_OPTION_DEFAULTS = {"mode_path_min_p": 0.02, "path_sampling": "uniform",
                          "turn_signals": False, "traffic_ahead": False,
                          "junction_priority": False, "rule_profiles": 0,
                          "rule_leader_trend": True,
-                         "mode_select": "medoids", "mode_miss_cost_m": 8.0}
+                         "mode_select": "medoids", "mode_miss_cost_m": 8.0,
+                         "mode_min_gap_m": 1.0}
 
 # What lgt's TorchScript path builds the scenes with (FeatureOptions' defaults, features.h;
 # TorchScriptModuleForecaster in predictor/torch/lgt_runtime.cpp). -p lgt builds them with
@@ -464,6 +465,7 @@ class LgtModule(nn.Module):
         self.mode_path_min_p = float(o["mode_path_min_p"])
         self.medoids = o["mode_select"] == "medoids"
         self.mode_miss_cost_m = float(o["mode_miss_cost_m"])
+        self.mode_min_gap_m = float(o["mode_min_gap_m"])
         self.near_sampling = o["path_sampling"] == "near"
         self.turn_signals = o["turn_signals"]
         self.traffic_ahead = o["traffic_ahead"]
@@ -894,13 +896,18 @@ class LgtModule(nn.Module):
         cost = torch.where(dist > self.mode_nms_m, dist + self.mode_miss_cost_m, dist)
         nearest = torch.full([n, 1], math.inf, dtype=torch.float64)
         taken = torch.zeros([n], dtype=torch.bool)
+        near_picked = torch.zeros([n], dtype=torch.bool)  # within mode_min_gap_m of a mode
         picked: List[int] = []
         for _ in range(min(k, n)):
             sums = (p * torch.minimum(nearest, cost)).sum(0)
             sums = torch.round(sums * 1e9) * 1e-9  # as lgt rounds its sequential sums
-            sums = torch.where(taken, torch.full_like(sums, math.inf), sums)
+            out_of_play = taken
+            if bool((taken.logical_not() & near_picked.logical_not()).any()):
+                out_of_play = taken | near_picked
+            sums = torch.where(out_of_play, torch.full_like(sums, math.inf), sums)
             best = int(torch.argmin(sums).item())
             taken[best] = True
+            near_picked = near_picked | (dist[:, best] < self.mode_min_gap_m)
             picked.append(best)
             nearest = torch.minimum(nearest, cost[:, best].view(n, 1))
         # Each valid candidate to its nearest mode (ties: the one chosen first).

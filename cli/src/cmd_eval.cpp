@@ -96,6 +96,10 @@ void add(CLI::App& app) {
                   "medoids: what a candidate ending more than --mode-nms from every mode "
                   "costs on top of its distance (m, 0..100; default: the checkpoint's)")
       ->check(finite_in(0.0, 100.0));
+  cmd->add_option("--mode-min-gap", a->eval.mode_min_gap_m,
+                  "medoids: no mode ends closer than this to a chosen one while a candidate "
+                  "farther from all is left (m, 0..50; 0 = none; default: the checkpoint's)")
+      ->check(finite_in(0.0, 50.0));
   cmd->add_flag("--keep-off-road-modes", a->eval.keep_off_road_modes,
                 "lane decoder: keep candidates that leave the road among the modes (by "
                 "default lgt drops them, by the off-road check on the scenario's lane graph, "

@@ -165,6 +165,7 @@ void grade_lgt(EvalScores& r, const std::vector<Sample>& samples, const EvalOpti
   po.mode_path_min_p = o.mode_path_min_p;
   po.mode_select = o.mode_select;
   po.mode_miss_cost_m = o.mode_miss_cost_m;
+  po.mode_min_gap_m = o.mode_min_gap_m;
   po.keep_off_road_modes = o.keep_off_road_modes;
   po.rule_leader_trend = o.rule_leader_trend;
   LgtForecaster fc(model, po);

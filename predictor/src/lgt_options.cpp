@@ -167,6 +167,9 @@ void LgtModelOptions::validate() const {
   if (!(mode_miss_cost_m >= 0) || !std::isfinite(mode_miss_cost_m)) {
     throw InputError("LGT options: mode_miss_cost_m must be finite and >= 0");
   }
+  if (!(mode_min_gap_m >= 0) || !std::isfinite(mode_min_gap_m)) {
+    throw InputError("LGT options: mode_min_gap_m must be finite and >= 0");
+  }
   if (path_sampling != "uniform" && path_sampling != "near") {
     throw InputError("LGT options: path_sampling must be 'uniform' or 'near', got '" +
                      path_sampling + "'");
@@ -200,6 +203,7 @@ std::string to_json_string(const LgtModelOptions& o) {
   X(mode_path_min_p)
   X(mode_select)
   X(mode_miss_cost_m)
+  X(mode_min_gap_m)
   X(path_sampling)
   X(turn_signals)
   X(traffic_ahead)
@@ -238,6 +242,9 @@ LgtModelOptions model_options_from_json(const std::string& s) {
     }
     if (j.contains("mode_miss_cost_m")) {
       read_field(j, "mode_miss_cost_m", o.mode_miss_cost_m, "LGT model options");
+    }
+    if (j.contains("mode_min_gap_m")) {
+      read_field(j, "mode_min_gap_m", o.mode_min_gap_m, "LGT model options");
     }
     // Checkpoints before the option saw evenly spread path points.
     if (j.contains("path_sampling")) {

@@ -1188,8 +1188,11 @@ void choose_paths_first(const float* pb, const bool* vb, const Ends& end,
 // candidate c for mode m is the distance between their endings, + mode_miss_cost_m when it
 // is over mode_nms_m (the miss radius), so a likely cluster gets one mode at its centre
 // and the probability left far from every mode gets one of its own. Greedy: each step
-// adds the candidate that lowers the sum most (ties: the more probable). Every valid
-// candidate is then owned by its nearest mode (ties: the one chosen first).
+// adds the candidate that lowers the sum most (ties: the more probable) among those
+// ending at least mode_min_gap_m from every chosen mode (all left when none does): six
+// medoids of one tight cluster (a waiting car) would split its probability six ways, where
+// one mode holds it and the others go to what else may happen. Every valid candidate is
+// then owned by its nearest mode (ties: the one chosen first).
 void choose_medoids(const float* pb, const bool* vb, const Ends& end,
                     const std::vector<int64_t>& order, int64_t K, const LgtModelOptions& o,
                     std::vector<int64_t>& chosen, std::vector<int64_t>& owner) {
@@ -1210,11 +1213,14 @@ void choose_medoids(const float* pb, const bool* vb, const Ends& end,
   std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
   std::vector<char> taken(n, 0);
   std::vector<std::size_t> picked;
+  std::vector<char> near_picked(n, 0);  // ends within mode_min_gap_m of a chosen mode
   while (static_cast<int64_t>(picked.size()) < K && picked.size() < n) {
     std::size_t best = n;
     double best_sum = std::numeric_limits<double>::infinity();
+    bool any_far = false;
+    for (std::size_t m = 0; m < n; ++m) any_far = any_far || (!taken[m] && !near_picked[m]);
     for (std::size_t m = 0; m < n; ++m) {
-      if (taken[m]) continue;
+      if (taken[m] || (any_far && near_picked[m])) continue;
       double sum = 0.0;
       for (std::size_t i = 0; i < n; ++i) {
         sum += pb[cand[i]] * std::min(nearest[i], cost[i * n + m]);
@@ -1230,6 +1236,9 @@ void choose_medoids(const float* pb, const bool* vb, const Ends& end,
     }
     taken[best] = 1;
     picked.push_back(best);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (dist[i * n + best] < o.mode_min_gap_m) near_picked[i] = 1;
+    }
     for (std::size_t i = 0; i < n; ++i) nearest[i] = std::min(nearest[i], cost[i * n + best]);
   }
   if (picked.empty()) return;  // k = 0

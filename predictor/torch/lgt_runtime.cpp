@@ -99,6 +99,10 @@ TorchLgtForecaster::TorchLgtForecaster(const std::string& path,
     model_options_.mode_miss_cost_m = options.mode_miss_cost_m;
     model_options_.validate();
   }
+  if (options.mode_min_gap_m >= 0.0) {
+    model_options_.mode_min_gap_m = options.mode_min_gap_m;
+    model_options_.validate();
+  }
   if (!options.rule_leader_trend.empty()) {
     if (options.rule_leader_trend == "on" && model_options_.rule_profiles == 0) {
       throw InputError(path +

@@ -799,6 +799,60 @@ TEST(LgtDecoder, MedoidsPutOneModeInALikelyClusterAndOneOnTheProbabilityFarFromI
   EXPECT_FLOAT_EQ(old.trajectories[0][1][59][0].item<float>(), 3.f);
 }
 
+// A tight cluster (a waiting car: endings at x = 0, 0.3, 0.6, a third of the probability
+// each) and three unlikely candidates far from it (x = 10, 20, 30, 0.001 each); three
+// modes. Without a least gap the greedy medoids split the cluster into three modes (adding
+// x = 0 to the mode at 0.3 saves 0.333 x 0.3 = 0.1, x = 30 only 0.001 x 37.7): each holds a
+// third, so brier-minFDE6 pays (1 - 1/3)^2 wherever the car ends. With the least gap of 1 m
+// the other two modes go to the far candidates and the cluster's mode holds its mass.
+TEST(LgtDecoder, MedoidsKeepATightClusterOnOneModeWithAMinimumGap) {
+  LgtModelOptions o;
+  EXPECT_DOUBLE_EQ(o.mode_min_gap_m, 1.0);
+  detail::LgtOutput out;
+  out.trajectories = torch::zeros({1, 6, 60, 2});
+  const float xs[6] = {0.0f, 0.3f, 0.6f, 10.0f, 20.0f, 30.0f};
+  for (int c = 0; c < 6; ++c) out.trajectories[0][c][59][0] = xs[c];
+  out.confidences = torch::log(torch::tensor({{0.333f, 0.334f, 0.333f, 0.001f, 0.001f, 0.001f}}));
+  out.mode_valid = torch::ones({1, 6}, torch::kBool);
+  const auto modes = [&](double gap) {
+    o.mode_min_gap_m = gap;
+    const auto sel = detail::select_modes(out, 3, o);
+    std::vector<std::pair<float, double>> m;  // (ending, probability)
+    const auto p = torch::softmax(sel.confidences, -1);
+    for (int k = 0; k < 3; ++k) {
+      m.emplace_back(sel.trajectories[0][k][59][0].item<float>(), p[0][k].item<double>());
+    }
+    std::sort(m.begin(), m.end());
+    return m;
+  };
+  const auto split = modes(0.0);
+  EXPECT_FLOAT_EQ(split[0].first, 0.0f);
+  EXPECT_FLOAT_EQ(split[1].first, 0.3f);
+  EXPECT_FLOAT_EQ(split[2].first, 0.6f);
+  EXPECT_NEAR(split[1].second, 0.334 / 1.003, 1e-5);
+  EXPECT_NEAR(split[2].second, (0.333 + 0.003) / 1.003, 1e-5);  // the far ones are nearest
+  // With it: x = 0.3 first, then 20 (saves 0.001 x (27.7 + 19.7)), then 30 (0.001 x 19.7
+  // against 10's 0.001 x 17.7); 10 is nearer to 0.3 than to 20.
+  const auto gapped = modes(1.0);
+  EXPECT_FLOAT_EQ(gapped[0].first, 0.3f);
+  EXPECT_FLOAT_EQ(gapped[1].first, 20.0f);
+  EXPECT_FLOAT_EQ(gapped[2].first, 30.0f);
+  EXPECT_NEAR(gapped[0].second, 1.001 / 1.003, 1e-5);
+  // Fewer far candidates than modes left: the rest come from the cluster, as without it.
+  out.mode_valid[0][4] = false;
+  out.mode_valid[0][5] = false;
+  o.mode_min_gap_m = 1.0;
+  EXPECT_EQ(detail::select_modes(out, 3, o).mode_valid.sum().item<int64_t>(), 3);
+  // Saved, and a checkpoint without it gets today's default; a negative one is refused.
+  auto j = nlohmann::json::parse(to_json_string(o));
+  j["mode_min_gap_m"] = 2.5;
+  EXPECT_DOUBLE_EQ(model_options_from_json(j.dump()).mode_min_gap_m, 2.5);
+  j.erase("mode_min_gap_m");
+  EXPECT_DOUBLE_EQ(model_options_from_json(j.dump()).mode_min_gap_m, 1.0);
+  j["mode_min_gap_m"] = -1.0;
+  EXPECT_THROW(model_options_from_json(j.dump()), InputError);
+}
+
 // Fewer valid candidates than modes asked: each is a mode, two that end together share
 // the probability by the first chosen, and no padding slot is a mode.
 TEST(LgtDecoder, MedoidsWithFewerCandidatesThanModesKeepEveryValidOne) {

@@ -28,6 +28,7 @@ struct EvalOptions {
   double mode_path_min_p = -1.0;        // < 0: the checkpoint's
   std::string mode_select;              // "": the checkpoint's
   double mode_miss_cost_m = -1.0;       // < 0: the checkpoint's
+  double mode_min_gap_m = -1.0;         // < 0: the checkpoint's
   bool keep_off_road_modes = false;     // LgtPredictorOptions::keep_off_road_modes
   std::string rule_leader_trend;        // LgtPredictorOptions::rule_leader_trend
   bool progress = true;                 // a progress line on stderr

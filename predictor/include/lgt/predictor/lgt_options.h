@@ -68,6 +68,10 @@ struct LgtModelOptions {
                                           // 2026-12-24); predictor/README.md
   double mode_miss_cost_m = 8.0;          // "medoids": cost of a candidate = the distance
                                           // between endings, + this when over mode_nms_m
+  double mode_min_gap_m = 1.0;            // "medoids": no mode ends closer than this to a
+                                          // chosen one while a candidate farther from all
+                                          // is left (a tight cluster keeps its probability
+                                          // on one mode); 0 = none, as before 2026-12-24
   double mode_nms_m = 2.0;                // "lane": candidates ending closer than this to a
                                           // more probable one are merged into it ("paths");
                                           // the miss radius of "medoids"

@@ -33,6 +33,7 @@ struct LgtPredictorOptions {
   // checkpoint's.
   std::string mode_select;
   double mode_miss_cost_m = -1.0;
+  double mode_min_gap_m = -1.0;  // the medoids' least gap (mode_min_gap_m); < 0: the checkpoint's
   // Whether a lane decoder's candidate that leaves the road may be a mode: false (the
   // default), candidates the road check of LgtForecaster::forecast finds off the road are
   // dropped in favour of the others; true keeps them (`lgt eval --keep-off-road-modes`).
