@@ -356,11 +356,20 @@ void fill_paths(SceneFeatures& out, const sim::VehicleState& v, const maps::Lane
         // lane drop) it reads as a red light, and the path merges into that lane over the
         // last kMergeSeconds at the target's speed before the end (at least kMergeMinM).
         const bool lane_ends = internal::lane_ends_beside_another(graph, b.segments.back());
+        // A point reads the light of every piece since the point before it: a junction lane
+        // shorter than the points' spacing (rw_ramp's ramp meter: 0.1 m) lies under none.
         const auto stop = [&](double d) {
           const int i = bl.segment_at(s0 + d);
           if (i < 0) return lane_ends ? 1.0f : 0.0f;
-          if (static_cast<std::size_t>(i) < lead) return 0.0f;  // the front has passed its light
-          return signals == nullptr ? 0.0f : stop_level(*signals, b.segments[i]);
+          if (signals == nullptr) return 0.0f;
+          const double since = d > 0.0 ? s0 + d - step : s0 + d;
+          float level = 0.0f;
+          // Pieces behind the front (j < lead): it has passed their lights.
+          for (int j = i; j >= 0 && static_cast<std::size_t>(j) >= lead; --j) {
+            level = std::max(level, stop_level(*signals, b.segments[static_cast<std::size_t>(j)]));
+            if (bl.segment_start_m[static_cast<std::size_t>(j)] <= since) break;
+          }
+          return level;
         };
         bool merged_ends = false;
         const auto merged = internal::merged_line(

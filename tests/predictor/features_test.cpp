@@ -424,6 +424,37 @@ TEST(Features, TrafficLightsAndLeadersReachLanesAndPaths) {
   EXPECT_FLOAT_EQ(dark.path_info[PathInfo::kStop], 0.0f);
 }
 
+// A signalled junction lane shorter than the path points' spacing (rw_ramp's ramp meter
+// has one of 0.1 m) lies under no point: the first point past it reads its light.
+TEST(Features, ALightOnAJunctionLaneShorterThanThePointSpacingReachesThePath) {
+  std::string net = two_edge_net();
+  const auto swap = [&](const std::string& from, const std::string& to) {
+    const auto at = net.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    net.replace(at, from.size(), to);
+  };
+  // ab_0 ends at x = 51, the junction lane runs to 51.1, bc from there: the own path's
+  // points lie at x = 20 + 2 n, none of them on it.
+  swap(R"(length="5.00" shape="50,0 55,0")", R"(length="0.10" shape="51,0 51.1,0")");
+  swap(R"(length="50.00" shape="0,0 50,0")", R"(length="51.00" shape="0,0 51,0")");
+  swap(R"(length="50.00" shape="55,0 105,0")", R"(length="53.90" shape="51.1,0 105,0")");
+  maps::LaneGraphOptions o;
+  o.max_segment_length_m = 25.0;
+  const auto g = maps::build_lane_graph_from_string(net, o, "short_junction_lane");
+  auto sc = scene();
+  put_target_on_ab0(sc);
+  sc.snap.signal_lanes =
+      std::make_shared<const std::vector<std::string>>(std::vector<std::string>{":b_0_0"});
+  sc.snap.signal_states = "r";
+  const auto f = build_features(sc.snap, sc.history, g, "t");
+  ASSERT_GE(f.num_paths, 1);
+  EXPECT_FLOAT_EQ(f.path(0, 15, PathFeature::kStop), 0.0f);  // x = 50
+  EXPECT_FLOAT_EQ(f.path(0, 16, PathFeature::kStop), 1.0f);  // x = 52, past the light
+  EXPECT_FLOAT_EQ(f.path(0, 17, PathFeature::kStop), 0.0f);  // x = 54
+  EXPECT_FLOAT_EQ(f.path_info[PathInfo::kStop], 1.0f);
+  EXPECT_NEAR(f.path_info[PathInfo::kStopM], 32.0, 1e-3);
+}
+
 TEST(Features, TrafficAheadCountsTheWholeSnapshotPerStretchOfThePath) {
   const auto g = graph();
   auto sc = scene();
