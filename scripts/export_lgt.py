@@ -59,7 +59,7 @@ _INT_OPTIONS = [
 _FLOAT_OPTIONS = [
     "max_accel_mps2", "max_decel_mps2", "max_lat_accel_mps2", "max_curvature_per_m",
     "path_spacing_m", "max_lateral_offset_m", "mode_nms_m", "mode_path_min_p", "pos_scale_m",
-    "vel_scale_mps", "mode_miss_cost_m", "mode_min_gap_m",
+    "vel_scale_mps", "mode_miss_cost_m", "mode_min_gap_m", "mode_temperature",
 ]
 MODEL_OPTIONS = {**{k: int for k in _INT_OPTIONS}, **{k: float for k in _FLOAT_OPTIONS},
                  "decoder": str, "path_sampling": str, "mode_select": str,
@@ -73,7 +73,7 @@ MODEL_OPTION_DEFAULTS = {"mode_path_min_p": 0.02, "path_sampling": "uniform",
                          "junction_priority": False, "rule_profiles": 0,
                          "rule_leader_trend": True,
                          "mode_select": "medoids", "mode_miss_cost_m": 8.0,
-                         "mode_min_gap_m": 1.0}
+                         "mode_min_gap_m": 1.0, "mode_temperature": 1.0}
 
 # What lgt's TorchScript path builds the scenes with (FeatureOptions' defaults, features.h;
 # TorchScriptModuleForecaster in predictor/torch/lgt_runtime.cpp). -p lgt builds them with
@@ -466,6 +466,7 @@ class LgtModule(nn.Module):
         self.medoids = o["mode_select"] == "medoids"
         self.mode_miss_cost_m = float(o["mode_miss_cost_m"])
         self.mode_min_gap_m = float(o["mode_min_gap_m"])
+        self.mode_temperature = float(o["mode_temperature"])
         self.near_sampling = o["path_sampling"] == "near"
         self.turn_signals = o["turn_signals"]
         self.traffic_ahead = o["traffic_ahead"]
@@ -992,6 +993,13 @@ class LgtModule(nn.Module):
                 if owner[i] >= 0 and vb[i]:
                     mass[owner[i]] += pb[i]
                     total += pb[i]
+            if self.mode_temperature != 1.0:  # tempered: (mass / total)^(1/T), renormalised
+                inv_t = 1.0 / self.mode_temperature
+                for q in chosen:
+                    mass[q] = max(1e-12, mass[q] / max(1e-12, total)) ** inv_t
+                total = 0.0
+                for q in chosen:
+                    total += mass[q]
             lp = [math.log(max(1e-12, mass[q] / max(1e-12, total))) for q in chosen]
             unfilled = k - len(chosen)
             picks.append(chosen + [chosen[0] if len(chosen) > 0 else 0] * unfilled)

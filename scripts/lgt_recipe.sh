@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The recipe of the shipped LGT weights: scenarios from sumo-tools' real networks, dataset
-# shards, training (resumable), open-loop evaluation on the held-out networks.
+# shards, training (resumable), the probabilities' temperature fitted on validation,
+# open-loop evaluation on the held-out networks.
 #
 #   scripts/lgt_recipe.sh [WORK_DIR]        (default: ./data/lgt-recipe)
 #
@@ -99,6 +100,11 @@ if [ "${FINETUNE_MINUTES:-25}" != 0 ] && [ "${FINETUNE2_MINUTES:-0}" != 0 ]; the
   best="$run/ft2.best.pt"
 fi
 
+# The modes' temperature, fitted on validation (about a minute): the shipped file.
+echo "recipe: calibrating $best on val/ -> $run/calibrated.pt" >&2
+"$lgt" calibrate "$data/val" -m "$best" --every 5 -o "$run/calibrated.pt" --overwrite \
+  --json "$run/calibrate.json"
+best="$run/calibrated.pt"
 echo "recipe: 4/4 evaluation on $test_nets -> $run/eval.json" >&2
 "$lgt" eval "$data/test" -m "$best" --every 5 --json "$run/eval.json"
 echo "recipe: done; ship with: cp $best predictor/models/lgt_default.pt" >&2

@@ -100,6 +100,11 @@ void add(CLI::App& app) {
                   "medoids: no mode ends closer than this to a chosen one while a candidate "
                   "farther from all is left (m, 0..50; 0 = none; default: the checkpoint's)")
       ->check(finite_in(0.0, 50.0));
+  cmd->add_option("--mode-temperature", a->eval.mode_temperature,
+                  "lane decoder: report the six modes' probabilities p as p^(1/T), "
+                  "normalised (T < 1 sharpens them; the modes and their order stay; "
+                  "0.05..20; default: the checkpoint's)")
+      ->check(finite_in(0.05, 20.0));
   cmd->add_flag("--keep-off-road-modes", a->eval.keep_off_road_modes,
                 "lane decoder: keep candidates that leave the road among the modes (by "
                 "default lgt drops them, by the off-road check on the scenario's lane graph, "

@@ -166,6 +166,7 @@ void grade_lgt(EvalScores& r, const std::vector<Sample>& samples, const EvalOpti
   po.mode_select = o.mode_select;
   po.mode_miss_cost_m = o.mode_miss_cost_m;
   po.mode_min_gap_m = o.mode_min_gap_m;
+  po.mode_temperature = o.mode_temperature;
   po.keep_off_road_modes = o.keep_off_road_modes;
   po.rule_leader_trend = o.rule_leader_trend;
   LgtForecaster fc(model, po);
@@ -259,7 +260,10 @@ std::string maneuver_of(const Sample& s) {
   return "stationary";
 }
 
-EvalReport evaluate_open_loop(const EvalOptions& o) {
+namespace {
+
+// The samples of o.data: every o.every-th of each shard, at most o.max_samples.
+std::vector<Sample> load_eval_samples(const EvalOptions& o, const char* command) {
   std::vector<Sample> samples;
   for (const auto& d : o.data) {
     for (const auto& shard : find_shards(d)) {
@@ -270,7 +274,14 @@ EvalReport evaluate_open_loop(const EvalOptions& o) {
       }
     }
   }
-  if (samples.empty()) throw InputError("eval: the shards hold no samples");
+  if (samples.empty()) throw InputError(std::string(command) + ": the shards hold no samples");
+  return samples;
+}
+
+}  // namespace
+
+EvalReport evaluate_open_loop(const EvalOptions& o) {
+  const std::vector<Sample> samples = load_eval_samples(o, "eval");
   EvalReport report;
   report.samples = samples.size();
   report.model = o.model.empty() ? default_model_path() : o.model;
@@ -390,6 +401,111 @@ void print_eval_report(std::ostream& os, const EvalReport& report, const std::st
     }
     os << "         " << bins << "\n";
   }
+}
+
+TemperatureFit fit_temperature(const std::vector<std::vector<double>>& probabilities,
+                               const std::vector<int>& best_mode,
+                               const std::vector<double>& min_fde6) {
+  const std::size_t n = probabilities.size();
+  if (n == 0) throw InputError("calibrate: no forecasts to fit the temperature on");
+  if (best_mode.size() != n || min_fde6.size() != n) {
+    throw InputError("calibrate: " + std::to_string(n) + " forecasts but " +
+                     std::to_string(best_mode.size()) + " best modes and " +
+                     std::to_string(min_fde6.size()) + " minFDE6 values");
+  }
+  TemperatureFit fit;
+  fit.samples = n;
+  const int steps =
+      static_cast<int>(std::lround((kTemperatureMax - kTemperatureMin) / kTemperatureStep));
+  std::vector<double> tempered;
+  for (int k = 0; k <= steps; ++k) {
+    TemperatureRow row;
+    row.temperature = kTemperatureMin + k * kTemperatureStep;
+    sim::CalibrationAccumulator cal;
+    double nll = 0.0, brier = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& p = probabilities[i];
+      double total = 0.0;
+      for (const double v : p) total += v;
+      tempered.assign(p.size(), 0.0);
+      double sum = 0.0;
+      for (std::size_t m = 0; m < p.size(); ++m) {
+        tempered[m] =
+            std::pow(std::max(1e-12, p[m] / std::max(1e-12, total)), 1.0 / row.temperature);
+        sum += tempered[m];
+      }
+      for (double& v : tempered) v /= sum;
+      const int b = best_mode[i];
+      if (b < 0 || static_cast<std::size_t>(b) >= p.size()) {
+        throw InputError("calibrate: forecast " + std::to_string(i) + " has best mode " +
+                         std::to_string(b) + " of " + std::to_string(p.size()));
+      }
+      const double pb = tempered[static_cast<std::size_t>(b)];
+      nll -= std::log(std::max(1e-12, pb));
+      brier += min_fde6[i] + (1.0 - pb) * (1.0 - pb);
+      cal.add(tempered, b);
+    }
+    row.nll = nll / double(n);
+    row.brier_min_fde6 = brier / double(n);
+    const auto c = cal.summary();
+    row.ece = c.ece;
+    row.top_ece = c.top_ece;
+    row.top_mean_p = c.top_mean_p;
+    row.top_best_freq = c.top_best_freq;
+    if (fit.rows.empty() || row.nll < fit.rows[fit.best].nll) fit.best = fit.rows.size();
+    fit.rows.push_back(row);
+  }
+  return fit;
+}
+
+TemperatureFit calibrate_temperature(const EvalOptions& o) {
+  LgtPredictorOptions po;
+  po.threads = o.threads;
+  po.mode_nms_m = o.mode_nms_m;
+  po.mode_path_min_p = o.mode_path_min_p;
+  po.mode_select = o.mode_select;
+  po.mode_miss_cost_m = o.mode_miss_cost_m;
+  po.mode_min_gap_m = o.mode_min_gap_m;
+  po.mode_temperature = 1.0;  // the fit starts from the owned masses
+  po.keep_off_road_modes = o.keep_off_road_modes;
+  po.rule_leader_trend = o.rule_leader_trend;
+  const std::string model = o.model.empty() ? default_model_path() : o.model;
+  LgtForecaster fc(model, po);
+  if (fc.model_options().decoder != "lane") {
+    throw InputError("calibrate: " + model + " has the '" + fc.model_options().decoder +
+                     "' decoder; only the lane decoder's probabilities take a temperature");
+  }
+  const double checkpoint_temperature = LgtForecaster(model, {}).model_options().mode_temperature;
+  const std::vector<Sample> samples = load_eval_samples(o, "calibrate");
+  Networks networks;
+  core::Progress progress(o.progress);
+  std::vector<std::vector<double>> probabilities;
+  std::vector<int> best;
+  std::vector<double> min_fde6;
+  constexpr std::size_t kBatch = 256;
+  for (std::size_t start = 0; start < samples.size(); start += kBatch) {
+    const std::size_t end = std::min(samples.size(), start + kBatch);
+    std::vector<const SceneFeatures*> scenes;
+    std::vector<const sim::PlausibilityChecker*> roads;
+    for (std::size_t i = start; i < end; ++i) {
+      scenes.push_back(&samples[i].features);
+      roads.push_back(&*networks.find(samples[i].meta.net_file, false).checker);
+    }
+    const auto out = fc.forecast(scenes, roads);
+    for (std::size_t i = start; i < end; ++i) {
+      const auto& f = out[i - start];
+      const auto sc = sim::score_forecast(f.modes, f.probabilities, truth_world(samples[i]));
+      probabilities.push_back(f.probabilities);
+      best.push_back(sc.best_mode);
+      min_fde6.push_back(sc.min_fde6);
+    }
+    progress.update(double(end) / samples.size(), "lgt " + std::to_string(end) + " samples");
+  }
+  progress.done();
+  TemperatureFit fit = fit_temperature(probabilities, best, min_fde6);
+  fit.model = model;
+  fit.checkpoint_temperature = checkpoint_temperature;
+  return fit;
 }
 
 }  // namespace lgt::predictor

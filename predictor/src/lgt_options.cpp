@@ -170,6 +170,9 @@ void LgtModelOptions::validate() const {
   if (!(mode_min_gap_m >= 0) || !std::isfinite(mode_min_gap_m)) {
     throw InputError("LGT options: mode_min_gap_m must be finite and >= 0");
   }
+  if (!(mode_temperature > 0) || !std::isfinite(mode_temperature)) {
+    throw InputError("LGT options: mode_temperature must be finite and > 0");
+  }
   if (path_sampling != "uniform" && path_sampling != "near") {
     throw InputError("LGT options: path_sampling must be 'uniform' or 'near', got '" +
                      path_sampling + "'");
@@ -204,6 +207,7 @@ std::string to_json_string(const LgtModelOptions& o) {
   X(mode_select)
   X(mode_miss_cost_m)
   X(mode_min_gap_m)
+  X(mode_temperature)
   X(path_sampling)
   X(turn_signals)
   X(traffic_ahead)
@@ -245,6 +249,9 @@ LgtModelOptions model_options_from_json(const std::string& s) {
     }
     if (j.contains("mode_min_gap_m")) {
       read_field(j, "mode_min_gap_m", o.mode_min_gap_m, "LGT model options");
+    }
+    if (j.contains("mode_temperature")) {
+      read_field(j, "mode_temperature", o.mode_temperature, "LGT model options");
     }
     // Checkpoints before the option saw evenly spread path points.
     if (j.contains("path_sampling")) {

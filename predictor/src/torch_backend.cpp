@@ -133,4 +133,9 @@ TrainResult train_lgt(const TrainOptions& options, const std::vector<Sample>& tr
   return torch_backend().train(options, train, val);
 }
 
+void write_checkpoint_with_temperature(const std::string& in, const std::string& out,
+                                       double temperature) {
+  torch_backend().write_checkpoint_with_temperature(in, out, temperature);
+}
+
 }  // namespace lgt::predictor

@@ -1325,6 +1325,15 @@ LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o
         total += pb[c];
       }
     }
+    if (o.mode_temperature != 1.0) {  // tempered: (mass / total)^(1/T), renormalised
+      double tempered = 0.0;
+      for (const int64_t q : chosen) {
+        mass[q] =
+            std::pow(std::max(1e-12, mass[q] / std::max(1e-12, total)), 1.0 / o.mode_temperature);
+        tempered += mass[q];
+      }
+      total = tempered;
+    }
     for (std::size_t i = 0; i < chosen.size(); ++i) {
       const int64_t q = chosen[i];
       std::memcpy(st + (b * K + static_cast<int64_t>(i)) * H * 2, tp + (b * C + q) * H * 2,
@@ -1396,42 +1405,12 @@ void put_block(std::string& s, const std::string& block) {
   s += block;
 }
 
-}  // namespace
+// The three blocks of a checkpoint file, its magic, version and checksum checked.
+struct Container {
+  std::string header, model, optimizer;
+};
 
-void save_checkpoint(const std::string& path, LgtModel& model, torch::optim::Optimizer* optimizer,
-                     const CheckpointMeta& meta) {
-  nlohmann::json header;
-  header["format"] = "lgt-checkpoint";
-  header["version"] = kCheckpointVersion;
-  header["model_options"] = nlohmann::json::parse(to_json_string(meta.model));
-  header["feature_options"] = nlohmann::json::parse(to_json_string(meta.features));
-  header["train_state"] = nlohmann::json::parse(meta.train_state_json);
-
-  std::ostringstream ms;
-  {
-    torch::serialize::OutputArchive ar;
-    for (const auto& p : model->named_parameters(true)) ar.write(p.key(), p.value().detach());
-    for (const auto& b : model->named_buffers(true)) ar.write(b.key(), b.value(), true);
-    ar.save_to(ms);
-  }
-  std::string optim;
-  if (optimizer != nullptr) {
-    std::ostringstream os;
-    torch::serialize::OutputArchive ar;
-    optimizer->save(ar);
-    ar.save_to(os);
-    optim = os.str();
-  }
-  std::string out(kMagic, sizeof(kMagic));
-  put<std::uint32_t>(out, kCheckpointVersion);
-  put_block(out, header.dump());
-  put_block(out, ms.str());
-  put_block(out, optim);
-  put<std::uint64_t>(out, fnv1a(out.data(), out.size()));
-  write_file_atomic(path, out);
-}
-
-LoadedCheckpoint load_checkpoint(const std::string& path) {
+Container read_container(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("checkpoint " + path + ": cannot open");
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -1465,15 +1444,66 @@ LoadedCheckpoint load_checkpoint(const std::string& path) {
     const std::size_t at = take(static_cast<std::size_t>(n), what);
     return std::string(data.data() + at, static_cast<std::size_t>(n));
   };
-  const std::string header_s = block("header");
-  const std::string model_s = block("model weights");
-  LoadedCheckpoint out;
-  out.optimizer_blob = block("optimizer state");
+  Container c;
+  c.header = block("header");
+  c.model = block("model weights");
+  c.optimizer = block("optimizer state");
   const std::size_t body = pos;
   std::uint64_t sum = 0;
   std::memcpy(&sum, data.data() + take(8, "checksum"), 8);
   if (pos != data.size()) throw bad("trailing bytes after the checksum");
   if (sum != fnv1a(data.data(), body)) throw bad("checksum mismatch (file corrupted)");
+  return c;
+}
+
+void write_container(const std::string& path, const Container& c) {
+  std::string out(kMagic, sizeof(kMagic));
+  put<std::uint32_t>(out, kCheckpointVersion);
+  put_block(out, c.header);
+  put_block(out, c.model);
+  put_block(out, c.optimizer);
+  put<std::uint64_t>(out, fnv1a(out.data(), out.size()));
+  write_file_atomic(path, out);
+}
+
+}  // namespace
+
+void save_checkpoint(const std::string& path, LgtModel& model, torch::optim::Optimizer* optimizer,
+                     const CheckpointMeta& meta) {
+  nlohmann::json header;
+  header["format"] = "lgt-checkpoint";
+  header["version"] = kCheckpointVersion;
+  header["model_options"] = nlohmann::json::parse(to_json_string(meta.model));
+  header["feature_options"] = nlohmann::json::parse(to_json_string(meta.features));
+  header["train_state"] = nlohmann::json::parse(meta.train_state_json);
+
+  std::ostringstream ms;
+  {
+    torch::serialize::OutputArchive ar;
+    for (const auto& p : model->named_parameters(true)) ar.write(p.key(), p.value().detach());
+    for (const auto& b : model->named_buffers(true)) ar.write(b.key(), b.value(), true);
+    ar.save_to(ms);
+  }
+  std::string optim;
+  if (optimizer != nullptr) {
+    std::ostringstream os;
+    torch::serialize::OutputArchive ar;
+    optimizer->save(ar);
+    ar.save_to(os);
+    optim = os.str();
+  }
+  write_container(path, Container{header.dump(), ms.str(), optim});
+}
+
+LoadedCheckpoint load_checkpoint(const std::string& path) {
+  const auto bad = [&](const std::string& what) {
+    return InputError("checkpoint " + path + ": " + what);
+  };
+  Container c = read_container(path);
+  const std::string& header_s = c.header;
+  const std::string& model_s = c.model;
+  LoadedCheckpoint out;
+  out.optimizer_blob = std::move(c.optimizer);
 
   nlohmann::json header;
   try {
@@ -1509,6 +1539,20 @@ LoadedCheckpoint load_checkpoint(const std::string& path) {
     throw bad(std::string("cannot read the weights: ") + e.what_without_backtrace());
   }
   return out;
+}
+
+void write_checkpoint_with_temperature(const std::string& in, const std::string& out, double t) {
+  if (!(t > 0) || !std::isfinite(t)) {
+    throw InputError("checkpoint " + out + ": the temperature must be finite and > 0");
+  }
+  LoadedCheckpoint ck = load_checkpoint(in);  // every check of a load, the weights included
+  ck.meta.model.mode_temperature = t;
+  ck.meta.model.validate();
+  Container c = read_container(in);
+  nlohmann::json header = nlohmann::json::parse(c.header);
+  header["model_options"] = nlohmann::json::parse(to_json_string(ck.meta.model));
+  c.header = header.dump();
+  write_container(out, c);
 }
 
 void load_optimizer_state(const std::string& path, const std::string& blob,

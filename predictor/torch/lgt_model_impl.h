@@ -273,6 +273,10 @@ struct LoadedCheckpoint {
 // Throws lgt::InputError (file name + what is wrong) for a missing, truncated, corrupted
 // or mismatched file.
 LoadedCheckpoint load_checkpoint(const std::string& path);
+// A copy of the checkpoint at `in` written to `out` (atomically) with its model options'
+// mode_temperature set to t; the weights and optimizer state are copied byte for byte.
+// Throws lgt::InputError as load_checkpoint does, or for a t that is not finite and > 0.
+void write_checkpoint_with_temperature(const std::string& in, const std::string& out, double t);
 void load_optimizer_state(const std::string& path, const std::string& blob,
                           torch::optim::Optimizer& optimizer);
 

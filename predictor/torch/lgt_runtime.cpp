@@ -103,6 +103,10 @@ TorchLgtForecaster::TorchLgtForecaster(const std::string& path,
     model_options_.mode_min_gap_m = options.mode_min_gap_m;
     model_options_.validate();
   }
+  if (options.mode_temperature > 0.0) {
+    model_options_.mode_temperature = options.mode_temperature;
+    model_options_.validate();
+  }
   if (!options.rule_leader_trend.empty()) {
     if (options.rule_leader_trend == "on" && model_options_.rule_profiles == 0) {
       throw InputError(path +
@@ -974,6 +978,10 @@ class Backend final : public TorchBackend {
   TrainResult train(const TrainOptions& options, const std::vector<Sample>& train,
                     const std::vector<Sample>& val) override {
     return train_with_torch(options, train, val);
+  }
+  void write_checkpoint_with_temperature(const std::string& in, const std::string& out,
+                                         double temperature) override {
+    detail::write_checkpoint_with_temperature(in, out, temperature);
   }
 };
 

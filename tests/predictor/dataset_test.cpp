@@ -225,6 +225,41 @@ TEST(Evaluate, TheManoeuvreComesFromTheTruthsLastMetre) {
   EXPECT_EQ(maneuver_of(test::synthetic_sample(1, 12, 8, 3, 0.01f)), "stationary");
 }
 
+// The log score's temperature: calibrated probabilities keep T = 1, under-confident ones
+// are sharpened to the grid's end, over-confident ones flattened to its other end.
+TEST(Evaluate, TheTemperatureFitFindsWhereTheProbabilitiesMeanWhatTheySay) {
+  // Mode 0 has p 0.75 and is the best 3 times in 4: calibrated.
+  const std::vector<std::vector<double>> calibrated(4, {0.75, 0.25});
+  const auto fit = fit_temperature(calibrated, {0, 0, 0, 1}, {1.0, 1.0, 1.0, 1.0});
+  EXPECT_EQ(fit.samples, 4u);
+  ASSERT_EQ(fit.rows.size(), 271u);
+  EXPECT_NEAR(fit.rows.front().temperature, 0.30, 1e-12);
+  EXPECT_NEAR(fit.rows.back().temperature, 3.00, 1e-12);
+  const auto& best = fit.rows[fit.best];
+  EXPECT_NEAR(best.temperature, 1.0, 1e-9);
+  EXPECT_NEAR(best.nll, -(3 * std::log(0.75) + std::log(0.25)) / 4, 1e-9);
+  EXPECT_NEAR(best.brier_min_fde6, 1.0 + (3 * 0.0625 + 0.5625) / 4, 1e-9);
+  EXPECT_NEAR(best.top_mean_p, 0.75, 1e-9);
+  EXPECT_NEAR(best.top_best_freq, 0.75, 1e-9);
+  EXPECT_NEAR(best.top_ece, 0.0, 1e-9);
+  // T = 0.5 squares them: 0.5625 / 0.625 = 0.9 for mode 0 (any scale given).
+  const auto& half = fit.rows[20];
+  EXPECT_NEAR(half.temperature, 0.5, 1e-12);
+  EXPECT_NEAR(half.top_mean_p, 0.9, 1e-9);
+  EXPECT_NEAR(half.nll, -(3 * std::log(0.9) + std::log(0.1)) / 4, 1e-9);
+  EXPECT_NEAR(fit_temperature({{3.0, 1.0}}, {0}, {0.0}).rows[20].top_mean_p, 0.9, 1e-9);
+  // Even odds, and mode 0 is always the best: sharpen as far as the grid goes.
+  EXPECT_NEAR(
+      fit_temperature({{0.5, 0.5}, {0.5, 0.5}}, {0, 0}, {0.0, 0.0}).rows.front().temperature, 0.30,
+      1e-12);
+  const auto sure = fit_temperature({{0.9, 0.1}, {0.9, 0.1}}, {0, 1}, {0.0, 0.0});
+  EXPECT_NEAR(sure.rows[sure.best].temperature, 3.00, 1e-12);
+  // Bad input.
+  EXPECT_THROW(fit_temperature({}, {}, {}), InputError);
+  EXPECT_THROW(fit_temperature(calibrated, {0, 0, 0}, {1.0, 1.0, 1.0, 1.0}), InputError);
+  EXPECT_THROW(fit_temperature({{0.5, 0.5}}, {2}, {0.0}), InputError);
+}
+
 TEST(Collector, SamplesOncePerSecondWithTheFullFuture) {
   const std::string net = R"(<?xml version="1.0" encoding="UTF-8"?>
 <net version="1.9">

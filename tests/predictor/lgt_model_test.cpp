@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <tuple>
@@ -853,6 +854,40 @@ TEST(LgtDecoder, MedoidsKeepATightClusterOnOneModeWithAMinimumGap) {
   EXPECT_THROW(model_options_from_json(j.dump()), InputError);
 }
 
+// The modes' temperature: the owned masses p (0.5, 0.3, 0.2 of three far-apart candidates)
+// are reported as p^(1/T) renormalised; the modes and their order stay.
+TEST(LgtDecoder, TheModeTemperatureTempersOnlyTheProbabilities) {
+  LgtModelOptions o;
+  EXPECT_DOUBLE_EQ(o.mode_temperature, 1.0);
+  detail::LgtOutput out;
+  out.trajectories = torch::zeros({1, 3, 60, 2});
+  for (int c = 0; c < 3; ++c) out.trajectories[0][c][59][0] = 10.0f * c;
+  out.confidences = torch::log(torch::tensor({{0.5f, 0.3f, 0.2f}}));
+  out.mode_valid = torch::ones({1, 3}, torch::kBool);
+  const auto plain = detail::select_modes(out, 3, o);
+  o.mode_temperature = 0.5;
+  const auto sharp = detail::select_modes(out, 3, o);
+  EXPECT_TRUE(torch::equal(plain.trajectories, sharp.trajectories));
+  const auto p = torch::softmax(sharp.confidences, -1);
+  EXPECT_NEAR(p[0][0].item<double>(), 0.25 / 0.38, 1e-6);
+  EXPECT_NEAR(p[0][1].item<double>(), 0.09 / 0.38, 1e-6);
+  EXPECT_NEAR(p[0][2].item<double>(), 0.04 / 0.38, 1e-6);
+  o.mode_temperature = 2.0;  // flatter: sqrt
+  const auto q = torch::softmax(detail::select_modes(out, 3, o).confidences, -1);
+  const double s = std::sqrt(0.5) + std::sqrt(0.3) + std::sqrt(0.2);
+  EXPECT_NEAR(q[0][0].item<double>(), std::sqrt(0.5) / s, 1e-6);
+  EXPECT_NEAR(q[0][2].item<double>(), std::sqrt(0.2) / s, 1e-6);
+  // Saved; a checkpoint without it keeps the masses; zero, negative and inf are refused.
+  auto j = nlohmann::json::parse(to_json_string(o));
+  EXPECT_DOUBLE_EQ(model_options_from_json(j.dump()).mode_temperature, 2.0);
+  j.erase("mode_temperature");
+  EXPECT_DOUBLE_EQ(model_options_from_json(j.dump()).mode_temperature, 1.0);
+  for (const double bad : {0.0, -1.0, std::numeric_limits<double>::infinity()}) {
+    j["mode_temperature"] = bad;
+    EXPECT_THROW(model_options_from_json(j.dump()), InputError) << bad;
+  }
+}
+
 // Fewer valid candidates than modes asked: each is a mode, two that end together share
 // the probability by the first chosen, and no padding slot is a mode.
 TEST(LgtDecoder, MedoidsWithFewerCandidatesThanModesKeepEveryValidOne) {
@@ -1563,6 +1598,48 @@ std::string expect_input_error(const std::string& p) {
   }
   ADD_FAILURE() << "no exception for " << p;
   return "";
+}
+
+// lgt calibrate's writer: the same weights and optimizer state, the temperature set, the
+// forecasts' modes the same and their probabilities tempered; bad input refused.
+TEST_F(Checkpoints, ATemperatureIsWrittenIntoACopyOfTheCheckpoint) {
+  const auto o = small_options();
+  LgtModel m(o);
+  torch::optim::Adam adam(m->parameters(), torch::optim::AdamOptions(1e-3));
+  const auto b = batch_of(scenes(), o);
+  adam.zero_grad();
+  m->train();
+  m->forward(b).confidences.sum().backward();
+  adam.step();
+  detail::CheckpointMeta meta;
+  meta.model = o;
+  detail::save_checkpoint(path("a.pt"), m, &adam, meta);
+  write_checkpoint_with_temperature(path("a.pt"), path("t.pt"), 0.7);
+  auto before = detail::load_checkpoint(path("a.pt"));
+  auto after = detail::load_checkpoint(path("t.pt"));
+  EXPECT_DOUBLE_EQ(after.meta.model.mode_temperature, 0.7);
+  auto same = after.meta.model;
+  same.mode_temperature = o.mode_temperature;
+  EXPECT_EQ(to_json_string(same), to_json_string(o));
+  EXPECT_FALSE(before.optimizer_blob.empty());
+  EXPECT_EQ(after.optimizer_blob, before.optimizer_blob);
+  EXPECT_TRUE(torch::equal(run(before.model, b), run(after.model, b)));
+  const auto s = scenes();
+  const auto f0 = LgtForecaster(path("a.pt")).forecast({&s[0].features});
+  const auto f1 = LgtForecaster(path("t.pt")).forecast({&s[0].features});
+  ASSERT_EQ(f0[0].modes.size(), f1[0].modes.size());
+  double sum = 0.0;
+  for (const double p : f0[0].probabilities) sum += std::pow(p, 1.0 / 0.7);
+  for (std::size_t k = 0; k < f0[0].modes.size(); ++k) {
+    EXPECT_EQ(f0[0].modes[k], f1[0].modes[k]) << k;
+    EXPECT_NEAR(f1[0].probabilities[k], std::pow(f0[0].probabilities[k], 1.0 / 0.7) / sum, 1e-5);
+  }
+  // In place, and again: the last one counts.
+  write_checkpoint_with_temperature(path("t.pt"), path("t.pt"), 1.25);
+  EXPECT_DOUBLE_EQ(detail::load_checkpoint(path("t.pt")).meta.model.mode_temperature, 1.25);
+  EXPECT_THROW(write_checkpoint_with_temperature(path("a.pt"), path("u.pt"), 0.0), InputError);
+  EXPECT_THROW(write_checkpoint_with_temperature(path("none.pt"), path("u.pt"), 1.0), InputError);
+  EXPECT_FALSE(fs::exists(path("u.pt")));
 }
 
 TEST_F(Checkpoints, BrokenFilesGiveAClearInputError) {

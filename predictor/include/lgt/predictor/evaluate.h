@@ -29,6 +29,7 @@ struct EvalOptions {
   std::string mode_select;              // "": the checkpoint's
   double mode_miss_cost_m = -1.0;       // < 0: the checkpoint's
   double mode_min_gap_m = -1.0;         // < 0: the checkpoint's
+  double mode_temperature = -1.0;       // <= 0: the checkpoint's
   bool keep_off_road_modes = false;     // LgtPredictorOptions::keep_off_road_modes
   std::string rule_leader_trend;        // LgtPredictorOptions::rule_leader_trend
   bool progress = true;                 // a progress line on stderr
@@ -69,6 +70,37 @@ std::string maneuver_of(const Sample& s);
 // Reads the shards and grades every predictor on the same samples. Throws lgt::InputError
 // for unreadable shards, no samples, an unknown predictor or a bad checkpoint.
 EvalReport evaluate_open_loop(const EvalOptions& options);
+
+// `lgt calibrate`: the temperature T of the lane decoder's mode probabilities (p ->
+// p^(1/T), renormalised over the six modes; LgtModelOptions::mode_temperature) that gives
+// the best mode, the min-FDE one, the highest mean log probability on the samples: the log
+// score, a proper score (brier-minFDE6 is not: it only ever gains from a surer top mode).
+struct TemperatureRow {
+  double temperature = 1.0;
+  double nll = 0.0;  // mean -ln p(best mode)
+  // As sim::CalibrationSummary's fields of the same names.
+  double ece = 0.0, top_ece = 0.0, top_mean_p = 0.0, top_best_freq = 0.0;
+  double brier_min_fde6 = 0.0;  // minFDE6 + (1 - p(best mode))^2, averaged
+};
+struct TemperatureFit {
+  std::size_t samples = 0;
+  std::string model;                    // the checkpoint used
+  double checkpoint_temperature = 1.0;  // what the checkpoint had (the fit starts from 1)
+  std::vector<TemperatureRow> rows;     // the grid's temperatures (below), ascending
+  std::size_t best = 0;                 // the row with the least nll (the first of equals)
+};
+// The grid: 0.30 to 3.00 in steps of 0.01.
+inline constexpr double kTemperatureMin = 0.30, kTemperatureMax = 3.00, kTemperatureStep = 0.01;
+// The fit on given forecasts: per sample its modes' probabilities (any scale, tempered
+// as given), the index of its best mode and its minFDE6. Throws lgt::InputError when
+// there are none or the sizes differ.
+TemperatureFit fit_temperature(const std::vector<std::vector<double>>& probabilities,
+                               const std::vector<int>& best_mode,
+                               const std::vector<double>& min_fde6);
+// Forecasts the samples of options.data (every, max_samples, threads, the mode options)
+// with the checkpoint's decoding at temperature 1 and fits on them. Throws lgt::InputError
+// as evaluate_open_loop does, and for a checkpoint whose decoder is not "lane".
+TemperatureFit calibrate_temperature(const EvalOptions& options);
 
 // {"predictors": {name: {"overall", "by_scenario", "by_class", "by_maneuver",
 // "plausibility", "plausibility_by_scenario", "calibration", "seconds"}}} (docs/formats.md).

@@ -72,6 +72,10 @@ struct LgtModelOptions {
                                           // chosen one while a candidate farther from all
                                           // is left (a tight cluster keeps its probability
                                           // on one mode); 0 = none, as before 2026-12-24
+  double mode_temperature = 1.0;          // "lane": the six modes' probabilities p are
+                                          // reported as p^(1/T), normalised (T < 1
+                                          // sharpens; the order and the modes stay); 1 =
+                                          // as chosen, as before 2026-12-24
   double mode_nms_m = 2.0;                // "lane": candidates ending closer than this to a
                                           // more probable one are merged into it ("paths");
                                           // the miss radius of "medoids"

@@ -33,7 +33,8 @@ struct LgtPredictorOptions {
   // checkpoint's.
   std::string mode_select;
   double mode_miss_cost_m = -1.0;
-  double mode_min_gap_m = -1.0;  // the medoids' least gap (mode_min_gap_m); < 0: the checkpoint's
+  double mode_min_gap_m = -1.0;    // the medoids' least gap (mode_min_gap_m); < 0: the checkpoint's
+  double mode_temperature = -1.0;  // the modes' probability temperature; <= 0: the checkpoint's
   // Whether a lane decoder's candidate that leaves the road may be a mode: false (the
   // default), candidates the road check of LgtForecaster::forecast finds off the road are
   // dropped in favour of the others; true keeps them (`lgt eval --keep-off-road-modes`).
@@ -72,6 +73,13 @@ class LgtForecaster {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// A copy of the LGT checkpoint `in` written to `out` (atomically; `out` may be `in`) whose
+// lane decoder reports its modes' probabilities at `temperature` (mode_temperature, `lgt
+// calibrate`); weights and optimizer state are copied byte for byte. Throws lgt::InputError
+// for a bad checkpoint (as LgtForecaster) or a temperature that is not finite and > 0.
+void write_checkpoint_with_temperature(const std::string& in, const std::string& out,
+                                       double temperature);
 
 // The Predictor: builds features for every target (build_features) and runs one batched
 // forward pass per predict() call. Throws lgt::InputError like LgtForecaster.

@@ -50,6 +50,8 @@ class TorchBackend {
                                                                     int threads) = 0;
   virtual TrainResult train(const TrainOptions& options, const std::vector<Sample>& train,
                             const std::vector<Sample>& val) = 0;
+  virtual void write_checkpoint_with_temperature(const std::string& in, const std::string& out,
+                                                 double temperature) = 0;
 };
 
 // liblgt_torch.so's backend, loaded once: $LGT_TORCH_LIBRARY if set, else beside the
