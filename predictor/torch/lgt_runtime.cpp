@@ -743,6 +743,14 @@ TrainResult train_with_torch(const TrainOptions& opt, const std::vector<Sample>&
         log(std::string("init: the rule's leader ") + (on ? "keeps its trend" : "keeps its speed"));
       }
     }
+    // A temperature fitted to the weights before (lgt calibrate) does not fit the new ones.
+    if (meta.model.mode_temperature != 1.0) {
+      char t[32];
+      std::snprintf(t, sizeof(t), "%.2f", meta.model.mode_temperature);
+      log("init: the modes' temperature " + std::string(t) + " of " + opt.init +
+          " reset to 1 (calibrate the new weights: lgt calibrate)");
+      meta.model.mode_temperature = model->options.mode_temperature = 1.0;
+    }
     log("init: starting from the weights of " + opt.init);
   } else {
     opt.model.validate();

@@ -107,6 +107,8 @@ TEST_F(Training, InitStartsFromTheWeightsWithAFreshClock) {
   auto o = tiny_options((dir_ / "base.pt").string());
   o.epochs = 20;
   const auto base = train_lgt(o, data, data);
+  // A calibrated base: the fine-tune's new weights start uncalibrated again.
+  write_checkpoint_with_temperature(o.checkpoint, o.checkpoint, 0.8);
   auto f = tiny_options((dir_ / "tuned.pt").string());
   f.init = o.checkpoint;
   f.epochs = 1;
@@ -118,6 +120,7 @@ TEST_F(Training, InitStartsFromTheWeightsWithAFreshClock) {
   EXPECT_LT(tuned.history[0].train_loss, 0.7 * base.history[0].train_loss)
       << base.history[0].train_loss << " -> " << tuned.history[0].train_loss;
   EXPECT_EQ(LgtForecaster(f.checkpoint).model_options().d_model, 32);
+  EXPECT_DOUBLE_EQ(LgtForecaster(f.checkpoint).model_options().mode_temperature, 1.0);
   f.resume = true;  // both at once: which one would be meant?
   EXPECT_THROW(train_lgt(f, data, data), InputError);
   f.resume = false;
