@@ -157,8 +157,8 @@ void grade_batched(EvalScores& r, Forecaster& fc, const std::string& label, bool
   }
 }
 
-void grade_lgt(EvalScores& r, const std::vector<Sample>& samples, const EvalOptions& o,
-               const std::string& model, Networks& networks, core::Progress& progress) {
+// The LGT forecaster's options as `lgt eval`'s (and `lgt calibrate`'s) command line sets them.
+LgtPredictorOptions lgt_options_of(const EvalOptions& o) {
   LgtPredictorOptions po;
   po.threads = o.threads;
   po.mode_nms_m = o.mode_nms_m;
@@ -169,7 +169,12 @@ void grade_lgt(EvalScores& r, const std::vector<Sample>& samples, const EvalOpti
   po.mode_temperature = o.mode_temperature;
   po.keep_off_road_modes = o.keep_off_road_modes;
   po.rule_leader_trend = o.rule_leader_trend;
-  LgtForecaster fc(model, po);
+  return po;
+}
+
+void grade_lgt(EvalScores& r, const std::vector<Sample>& samples, const EvalOptions& o,
+               const std::string& model, Networks& networks, core::Progress& progress) {
+  LgtForecaster fc(model, lgt_options_of(o));
   grade_batched(r, fc, "lgt", o.per_sample, samples, networks, progress);
 }
 
@@ -459,16 +464,8 @@ TemperatureFit fit_temperature(const std::vector<std::vector<double>>& probabili
 }
 
 TemperatureFit calibrate_temperature(const EvalOptions& o) {
-  LgtPredictorOptions po;
-  po.threads = o.threads;
-  po.mode_nms_m = o.mode_nms_m;
-  po.mode_path_min_p = o.mode_path_min_p;
-  po.mode_select = o.mode_select;
-  po.mode_miss_cost_m = o.mode_miss_cost_m;
-  po.mode_min_gap_m = o.mode_min_gap_m;
+  LgtPredictorOptions po = lgt_options_of(o);
   po.mode_temperature = 1.0;  // the fit starts from the owned masses
-  po.keep_off_road_modes = o.keep_off_road_modes;
-  po.rule_leader_trend = o.rule_leader_trend;
   const std::string model = o.model.empty() ? default_model_path() : o.model;
   LgtForecaster fc(model, po);
   if (fc.model_options().decoder != "lane") {
