@@ -17,7 +17,10 @@ void add_train_options(CLI::App* cmd, TrainArgs& a) {
   cmd->add_option("--init", o.init,
                   "fine-tune: start from this checkpoint's weights and model options (a fresh "
                   "optimizer, epoch count and clock), e.g. the shipped one on your own network");
-  cmd->add_option("--epochs", o.epochs, "epochs in total (a resumed run counts the earlier ones)")
+  cmd->add_option("--epochs", o.epochs,
+                  "epochs in total (a resumed run counts the earlier ones); 0 with --init: "
+                  "write the checkpoint as --init makes it (new rule profiles or inputs at "
+                  "their starting weights), untrained")
       ->capture_default_str();
   cmd->add_option("--max-minutes", o.max_minutes, "training time budget; 0 = none")
       ->capture_default_str();

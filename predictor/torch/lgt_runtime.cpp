@@ -627,8 +627,10 @@ TrainResult train_with_torch(const TrainOptions& opt, const std::vector<Sample>&
   };
   if (train.empty()) throw InputError("training: no training samples");
   if (opt.checkpoint.empty()) throw InputError("training: no checkpoint path given");
-  if (opt.batch_size <= 0 || opt.epochs <= 0) {
-    throw InputError("training: batch size and epochs must be > 0");
+  if (opt.batch_size <= 0 || opt.epochs < 0 || (opt.epochs == 0 && opt.init.empty())) {
+    throw InputError(
+        "training: batch size and epochs must be > 0 (epochs 0 only with --init: the "
+        "initialised checkpoint is written, untrained)");
   }
   if (opt.loss.cls_loss != "ce" && opt.loss.cls_loss != "margin") {
     throw InputError("training: cls_loss must be ce or margin, got '" + opt.loss.cls_loss + "'");
@@ -752,6 +754,19 @@ TrainResult train_with_torch(const TrainOptions& opt, const std::vector<Sample>&
       meta.model.mode_temperature = model->options.mode_temperature = 1.0;
     }
     log("init: starting from the weights of " + opt.init);
+    if (opt.epochs == 0) {  // the checkpoint as --init made it (widened, reset), untrained
+      nlohmann::json state;
+      state["epochs_done"] = 0;
+      state["elapsed_s"] = 0.0;
+      state["samples_seen"] = 0;
+      state["init"] = opt.init;
+      state["history"] = nlohmann::json::array();
+      meta.train_state_json = state.dump();
+      if (dp.rank() == 0) detail::save_checkpoint(opt.checkpoint, model, nullptr, meta);
+      log("init: 0 epochs: wrote the initialised, untrained model to " + opt.checkpoint);
+      result.parameter_hash = parameter_hash(model);
+      return result;
+    }
   } else {
     opt.model.validate();
     model = detail::LgtModel(opt.model);

@@ -121,6 +121,17 @@ TEST_F(Training, InitStartsFromTheWeightsWithAFreshClock) {
       << base.history[0].train_loss << " -> " << tuned.history[0].train_loss;
   EXPECT_EQ(LgtForecaster(f.checkpoint).model_options().d_model, 32);
   EXPECT_DOUBLE_EQ(LgtForecaster(f.checkpoint).model_options().mode_temperature, 1.0);
+  // 0 epochs: the checkpoint as --init makes it, untrained: the base's modes exactly.
+  auto z = tiny_options((dir_ / "zero.pt").string());
+  z.init = o.checkpoint;
+  z.epochs = 0;
+  EXPECT_EQ(train_lgt(z, data, data).epochs_done, 0);
+  const auto fb = LgtForecaster(o.checkpoint).forecast({&data[0].features});
+  const auto fz = LgtForecaster(z.checkpoint).forecast({&data[0].features});
+  EXPECT_EQ(fz[0].modes, fb[0].modes);
+  EXPECT_DOUBLE_EQ(LgtForecaster(z.checkpoint).model_options().mode_temperature, 1.0);
+  z.init.clear();  // nothing to write without --init
+  EXPECT_THROW(train_lgt(z, data, data), InputError);
   f.resume = true;  // both at once: which one would be meant?
   EXPECT_THROW(train_lgt(f, data, data), InputError);
   f.resume = false;
