@@ -42,6 +42,13 @@ void take_share(const DistributedOptions& d, TrainData& data) {
 
 ShardTrainResult train_on_shards(TrainOptions o, TrainData data) {
   take_share(o.distributed, data);
+  // --init with 0 epochs trains on nothing: one shard gives the feature options to check.
+  if (o.epochs == 0 && !o.init.empty() && !data.train.empty()) {
+    const auto shards = find_shards(data.train.front());
+    if (!shards.empty()) data.train = {shards.front()};
+    data.val.clear();
+    data.max_train_samples = 1;
+  }
   ShardTrainResult out;
   const auto t0 = std::chrono::steady_clock::now();
   FeatureOptions features;
