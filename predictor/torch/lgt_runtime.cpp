@@ -755,12 +755,14 @@ TrainResult train_with_torch(const TrainOptions& opt, const std::vector<Sample>&
     }
     log("init: starting from the weights of " + opt.init);
     if (opt.epochs == 0) {  // the checkpoint as --init made it (widened, reset), untrained
-      nlohmann::json state;
-      state["epochs_done"] = 0;
-      state["elapsed_s"] = 0.0;
-      state["samples_seen"] = 0;
-      state["init"] = opt.init;
-      state["history"] = nlohmann::json::array();
+      // Its training is the init's: that state is kept, with where it came from.
+      nlohmann::json state = nlohmann::json::object();
+      try {
+        state = nlohmann::json::parse(ck.meta.train_state_json);
+      } catch (const nlohmann::json::exception&) {
+      }
+      if (!state.is_object()) state = nlohmann::json::object();
+      state["untrained_init_from"] = opt.init;
       meta.train_state_json = state.dump();
       if (dp.rank() == 0) detail::save_checkpoint(opt.checkpoint, model, nullptr, meta);
       log("init: 0 epochs: wrote the initialised, untrained model to " + opt.checkpoint);
