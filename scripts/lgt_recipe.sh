@@ -100,6 +100,17 @@ if [ "${FINETUNE_MINUTES:-25}" != 0 ] && [ "${FINETUNE2_MINUTES:-0}" != 0 ]; the
   best="$run/ft2.best.pt"
 fi
 
+# The fourth rule variant, which gives way at priority junctions, added untrained: its
+# confidence head at zero weights, each path's variant at its starting tenth of the path's
+# probability (predictor/README.md, "A fourth rule variant that gives way"). Seconds: with
+# 0 epochs lgt train reads one shard and trains on nothing.
+if [ "${FINETUNE_MINUTES:-25}" != 0 ]; then
+  echo "recipe: adding the give-way rule variant to $best -> $run/giveway.pt" >&2
+  "$lgt" train --data "$data" -o "$run/giveway.pt" --init "$best" --rule-profiles 4 \
+    --epochs 0 -j 1
+  best="$run/giveway.pt"
+fi
+
 # The modes' temperature, fitted on validation (about a minute): the shipped file.
 echo "recipe: calibrating $best on val/ -> $run/calibrated.pt" >&2
 "$lgt" calibrate "$data/val" -m "$best" --every 5 -o "$run/calibrated.pt" --overwrite \
