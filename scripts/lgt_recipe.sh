@@ -20,7 +20,8 @@
 # weights was trained in three one-process stages (130 + 80 + 60 min); the shipped weights
 # are this script's defaults: the first stage took 1 h 57 min wall for shards, training and
 # evaluation on the 2-core machine, the fine-tuning 35 min with collecting its shards again
-# (predictor/README.md, "Training recipe"); a fresh run collects once, about 2 h 26 min.
+# (predictor/README.md, "Training recipe"); a fresh run collects once, about 2 h 26 min,
+# and 76 s more for the calibration (2026-12-24).
 # RECIPE_STOP=data (stop after step 2: scenarios and shards only, as
 # scripts/lgt_ablation.sh uses them).
 set -euo pipefail
