@@ -1,11 +1,13 @@
 #include "lgt/render/png.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <random>
+#include <string>
 
 #include "lgt/maps/error.h"
 
@@ -27,6 +29,13 @@ Image filled(int w, int h, ColorAt&& color_at) {
   return img;
 }
 
+// A temporary path of this test process: ctest runs the cases of this file as separate
+// processes side by side, and a shared name let one remove another's file.
+std::filesystem::path temp_path(const std::string& name) {
+  return std::filesystem::temp_directory_path() /
+         ("lgt_png_test_" + std::to_string(::getpid()) + "_" + name);
+}
+
 Image gradient(int w, int h) {
   return filled(w, h, [](int x, int y) {
     return std::array<std::uint8_t, 4>{static_cast<std::uint8_t>(x * 7),
@@ -37,7 +46,7 @@ Image gradient(int w, int h) {
 
 TEST(Png, RoundTripsPixelsTopRowFirst) {
   const Image img = gradient(37, 21);
-  const auto path = std::filesystem::temp_directory_path() / "lgt_png_roundtrip.png";
+  const auto path = temp_path("roundtrip.png");
   write_png(img, path);
   const Image back = read_png(path);
   EXPECT_EQ(back.width, 37);
@@ -49,7 +58,7 @@ TEST(Png, RoundTripsPixelsTopRowFirst) {
 Image decoded(const Image& img, const PngOptions& o, std::size_t* bytes = nullptr) {
   const std::vector<std::uint8_t> png = encode_png(img, o);
   if (bytes != nullptr) *bytes = png.size();
-  const auto path = std::filesystem::temp_directory_path() / "lgt_png_codec.png";
+  const auto path = temp_path("codec.png");
   {
     std::FILE* f = std::fopen(path.c_str(), "wb");
     std::fwrite(png.data(), 1, png.size(), f);
@@ -146,14 +155,14 @@ TEST(Png, KeepsAlphaWhenAsked) {
   img.rgba[3] = 17;
   PngOptions o;
   o.keep_alpha = true;
-  const auto path = std::filesystem::temp_directory_path() / "lgt_png_alpha.png";
+  const auto path = temp_path("alpha.png");
   write_png(img, path, o);
   EXPECT_EQ(read_png(path).rgba, img.rgba);
   std::filesystem::remove(path);
 }
 
 TEST(Png, WritesAtomicallyAndLeavesNoTemporaryFile) {
-  const auto dir = std::filesystem::temp_directory_path() / "lgt_png_atomic";
+  const auto dir = temp_path("atomic");
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   write_png(gradient(4, 4), dir / "a.png");
