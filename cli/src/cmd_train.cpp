@@ -12,6 +12,7 @@
 #include "lgt/maps/error.h"
 #include "lgt/predictor/lgt_options.h"
 #include "lgt/predictor/train.h"
+#include "run_common.h"
 #include "train_launcher.h"
 #include "train_options.h"
 
@@ -48,6 +49,8 @@ int run(TrainArgs& a) {
     o.model.rule_leader_trend = a.rule_leader_trend == "on";
     o.init_rule_leader_trend = a.rule_leader_trend;
   }
+  // Before the ranks start: their logs go beside the checkpoint, in a folder that may be new.
+  prepare_output_file("-o", o.checkpoint);
   if (a.launch_ranks > 0) return launch_local_ranks(a.launch_ranks, o.checkpoint);
   InterruptGuard guard("lgt train");
   o.stop = &guard.flag();

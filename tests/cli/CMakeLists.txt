@@ -92,6 +92,7 @@ cli_test(cli_map_png_is_folder 2 "--png .*: is a folder; give a file name" ${LGT
 # Refused before any sample is evaluated (a missing shard would be the first error otherwise).
 cli_test(cli_eval_mode_select_unknown 2 "--mode-select: nearest not in \\{medoids,paths\\}" ${LGT} eval ${DATA}/no_such_shard.lgtds --mode-select nearest)
 cli_test(cli_eval_json_is_folder 2 "--json .*: is a folder; give a file name" ${LGT} eval ${DATA}/no_such_shard.lgtds --json ${DATA})
+cli_test(cli_train_out_is_folder 2 "-o .*: is a folder; give a file name" ${LGT} train --data ${DATA} -o ${DATA})
 cli_test(cli_calibrate_needs_out 2 "-o/--out is required" ${LGT} calibrate ${DATA}/no_such_shard.lgtds)
 cli_test(cli_calibrate_out_exists 2 "--out .*score_truth.csv: exists; give --overwrite" ${LGT} calibrate ${DATA}/no_such_shard.lgtds -o ${DATA}/score_truth.csv)
 cli_test(cli_calibrate_roundtrip 0 "calibrate roundtrip ok" ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_roundtrip.sh ${LGT} ${SCN}/ci_small/ci_small.sumocfg)

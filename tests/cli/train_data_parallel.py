@@ -67,7 +67,7 @@ assert "data-parallel: 2 ranks; all-reduce" in ddp, ddp[-1500:]
 assert "epoch 2 done" not in rank1, "only rank 0 validates and reports epochs"
 print("ok: 2 ranks on equal shards = one process (hash %s, losses %s)" % (h0, ld))
 
-two_ckpt = os.path.join(out, "two.pt")
+two_ckpt = os.path.join(out, "new_folder", "two.pt")  # the ranks' logs go there too
 two = train("--train", os.path.join(data, "train"), "-o", two_ckpt, "--ranks", "2")
 t0, t1 = hashes(two).get("0"), hashes(open(two_ckpt + ".rank1.log").read()).get("1")
 assert t0 and t0 == t1, ("ranks on different shards differ", t0, t1)
