@@ -13,6 +13,7 @@
 #include "lgt/core/progress.h"
 #include "lgt/maps/builder.h"
 #include "lgt/predictor/factory.h"
+#include "lgt/predictor/lgt_options.h"
 #include "lgt/predictor/lgt_predictor.h"
 #include "lgt/predictor/predictor.h"
 #include "lgt/sim/results.h"
@@ -133,11 +134,11 @@ std::vector<Forecast> forecast_on_roads(TorchScriptForecaster& fc,
 }
 
 // Forecasts every sample from its own prebuilt features in batches of 256 (the LGT network,
-// a TorchScript module) and grades them; `label` names the predictor in the progress line.
-template <typename Forecaster>
-void grade_batched(EvalScores& r, Forecaster& fc, const std::string& label, bool per_sample,
-                   const std::vector<Sample>& samples, Networks& networks,
-                   core::Progress& progress) {
+// a TorchScript module) and hands each forecast to on_forecast(sample, forecast, its road
+// check); `label` names the predictor in the progress line.
+template <typename Forecaster, typename OnForecast>
+void forecast_batched(Forecaster& fc, const std::string& label, const std::vector<Sample>& samples,
+                      Networks& networks, core::Progress& progress, OnForecast&& on_forecast) {
   constexpr std::size_t kBatch = 256;
   for (std::size_t start = 0; start < samples.size(); start += kBatch) {
     std::vector<const SceneFeatures*> scenes;
@@ -149,12 +150,21 @@ void grade_batched(EvalScores& r, Forecaster& fc, const std::string& label, bool
     }
     const auto out = forecast_on_roads(fc, scenes, roads);
     for (std::size_t i = start; i < end; ++i) {
-      const auto& f = out[i - start];
-      add(r, label, per_sample, samples[i], f.modes, f.probabilities, truth_world(samples[i]),
-          *networks.find(samples[i].meta.net_file, false).checker);
+      on_forecast(samples[i], out[i - start], *roads[i - start]);
     }
     progress.update(double(end) / samples.size(), label + " " + std::to_string(end) + " samples");
   }
+}
+
+// forecast_batched, each forecast graded.
+template <typename Forecaster>
+void grade_batched(EvalScores& r, Forecaster& fc, const std::string& label, bool per_sample,
+                   const std::vector<Sample>& samples, Networks& networks,
+                   core::Progress& progress) {
+  forecast_batched(fc, label, samples, networks, progress,
+                   [&](const Sample& s, const Forecast& f, const sim::PlausibilityChecker& road) {
+                     add(r, label, per_sample, s, f.modes, f.probabilities, truth_world(s), road);
+                   });
 }
 
 // The LGT forecaster's options as `lgt eval`'s (and `lgt calibrate`'s) command line sets them.
@@ -432,14 +442,8 @@ TemperatureFit fit_temperature(const std::vector<std::vector<double>>& probabili
       const auto& p = probabilities[i];
       double total = 0.0;
       for (const double v : p) total += v;
-      tempered.assign(p.size(), 0.0);
-      double sum = 0.0;
-      for (std::size_t m = 0; m < p.size(); ++m) {
-        tempered[m] =
-            std::pow(std::max(1e-12, p[m] / std::max(1e-12, total)), 1.0 / row.temperature);
-        sum += tempered[m];
-      }
-      for (double& v : tempered) v /= sum;
+      tempered = p;
+      temper_probabilities(tempered, total, row.temperature);
       const int b = best_mode[i];
       if (b < 0 || static_cast<std::size_t>(b) >= p.size()) {
         throw InputError("calibrate: forecast " + std::to_string(i) + " has best mode " +
@@ -479,25 +483,13 @@ TemperatureFit calibrate_temperature(const EvalOptions& o) {
   std::vector<std::vector<double>> probabilities;
   std::vector<int> best;
   std::vector<double> min_fde6;
-  constexpr std::size_t kBatch = 256;
-  for (std::size_t start = 0; start < samples.size(); start += kBatch) {
-    const std::size_t end = std::min(samples.size(), start + kBatch);
-    std::vector<const SceneFeatures*> scenes;
-    std::vector<const sim::PlausibilityChecker*> roads;
-    for (std::size_t i = start; i < end; ++i) {
-      scenes.push_back(&samples[i].features);
-      roads.push_back(&*networks.find(samples[i].meta.net_file, false).checker);
-    }
-    const auto out = fc.forecast(scenes, roads);
-    for (std::size_t i = start; i < end; ++i) {
-      const auto& f = out[i - start];
-      const auto sc = sim::score_forecast(f.modes, f.probabilities, truth_world(samples[i]));
-      probabilities.push_back(f.probabilities);
-      best.push_back(sc.best_mode);
-      min_fde6.push_back(sc.min_fde6);
-    }
-    progress.update(double(end) / samples.size(), "lgt " + std::to_string(end) + " samples");
-  }
+  forecast_batched(fc, "lgt", samples, networks, progress,
+                   [&](const Sample& s, const Forecast& f, const sim::PlausibilityChecker&) {
+                     const auto sc = sim::score_forecast(f.modes, f.probabilities, truth_world(s));
+                     probabilities.push_back(f.probabilities);
+                     best.push_back(sc.best_mode);
+                     min_fde6.push_back(sc.min_fde6);
+                   });
   progress.done();
   TemperatureFit fit = fit_temperature(probabilities, best, min_fde6);
   fit.model = model;

@@ -1,5 +1,6 @@
 #include "lgt/predictor/lgt_options.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -313,6 +314,15 @@ FeatureOptions feature_options_from_json(const std::string& s) {
         "path_spacing_m finite and > 0");
   }
   return o;
+}
+
+void temper_probabilities(std::vector<double>& mass, double total, double t) {
+  double sum = 0.0;
+  for (double& m : mass) {
+    m = std::pow(std::max(1e-12, m / std::max(1e-12, total)), 1.0 / t);
+    sum += m;
+  }
+  for (double& m : mass) m /= sum;
 }
 
 }  // namespace lgt::predictor

@@ -1325,14 +1325,12 @@ LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o
         total += pb[c];
       }
     }
-    if (o.mode_temperature != 1.0) {  // tempered: (mass / total)^(1/T), renormalised
-      double tempered = 0.0;
-      for (const int64_t q : chosen) {
-        mass[q] =
-            std::pow(std::max(1e-12, mass[q] / std::max(1e-12, total)), 1.0 / o.mode_temperature);
-        tempered += mass[q];
-      }
-      total = tempered;
+    if (o.mode_temperature != 1.0) {
+      std::vector<double> chosen_mass;
+      for (const int64_t q : chosen) chosen_mass.push_back(mass[q]);
+      temper_probabilities(chosen_mass, total, o.mode_temperature);
+      for (std::size_t i = 0; i < chosen.size(); ++i) mass[chosen[i]] = chosen_mass[i];
+      total = 1.0;
     }
     for (std::size_t i = 0; i < chosen.size(); ++i) {
       const int64_t q = chosen[i];

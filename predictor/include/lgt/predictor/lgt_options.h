@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "lgt/predictor/features.h"
 
@@ -139,5 +140,10 @@ std::string to_json_string(const LgtModelOptions& o);
 LgtModelOptions model_options_from_json(const std::string& json);
 std::string to_json_string(const FeatureOptions& f);
 FeatureOptions feature_options_from_json(const std::string& json);
+
+// mode_temperature applied: each mass p (of `total`, their sum) becomes (p / total)^(1/t),
+// then all are renormalised to sum 1 (masses under 1e-12 of the total count as 1e-12). The
+// one form the lane decoder's modes and `lgt calibrate`'s fit both use.
+void temper_probabilities(std::vector<double>& mass, double total, double t);
 
 }  // namespace lgt::predictor
