@@ -316,6 +316,100 @@ torch::Tensor lookup(const torch::Tensor& table, const torch::Tensor& idx, bool 
   return at(i0) * (1.0 - f) + at(i0 + 1) * f;
 }
 
+// decode_lane's positions from the progress index on, one path at a time, for inference
+// (no gradients, float on the CPU): the same arithmetic as its tensor operations, which
+// make about 40 passes over [B, M, J, H, 2] and [B, M, J, H, 5] tensors (in a 200-vehicle
+// tick 70 ms of 240 at 2026-12-25's speed), in one. paths [B, M, N, F], half [B, M] (L/2
+// in path steps), idx / u / fade [B, M, J, H], control [B, M, J, C], trail [B, Q, 2] or
+// undefined -> [B, M * J, H, 2]. Equal to the tensor form within float rounding (tested).
+torch::Tensor lane_positions(const torch::Tensor& paths, const torch::Tensor& half,
+                             const torch::Tensor& idx, const torch::Tensor& u,
+                             const torch::Tensor& fade, const torch::Tensor& control,
+                             const torch::Tensor& trail, double spacing) {
+  const int64_t B = idx.size(0), M = idx.size(1), J = idx.size(2), H = idx.size(3);
+  const int64_t N = paths.size(2), F = paths.size(3), C = control.size(3);
+  TORCH_CHECK(N >= 2, "lane decoder: a path needs 2 points or more");
+  const auto p_c = paths.contiguous(), half_c = half.contiguous(), idx_c = idx.contiguous();
+  const auto u_c = u.contiguous(), fade_c = fade.contiguous(), control_c = control.contiguous();
+  const torch::Tensor trail_c = trail.defined() ? trail.contiguous() : torch::Tensor();
+  const int64_t Q = trail.defined() ? trail.size(1) : 0;
+  TORCH_CHECK(!trail.defined() || Q >= 2, "lane decoder: a trail needs 2 points or more");
+  auto out = torch::empty({B, M * J, H, 2}, idx.options());
+  const float* pp = p_c.data_ptr<float>();
+  const float* ph = half_c.data_ptr<float>();
+  const float* pi = idx_c.data_ptr<float>();
+  const float* pu = u_c.data_ptr<float>();
+  const float* pf = fade_c.data_ptr<float>();
+  const float* pc = control_c.data_ptr<float>();
+  const float* pt = trail.defined() ? trail_c.data_ptr<float>() : nullptr;
+  float* po = out.data_ptr<float>();
+  const auto sp = static_cast<float>(spacing);
+  using V = Eigen::Vector2f;
+  // lookup() of a table of `rows` points: linear, clamped to it or with `extend` the first
+  // and last piece extended. A NaN index (from NaN weights) reads the first piece and
+  // gives NaN, as the tensor form does, never memory outside the table.
+  const auto at = [](const V* table, int64_t rows, float x, bool extend) -> V {
+    float i0 = std::floor(x);
+    i0 = i0 >= 0.0f ? std::min(i0, static_cast<float>(rows - 2)) : 0.0f;
+    float f = x - i0;
+    if (!extend) f = std::clamp(f, 0.0f, 1.0f);
+    const auto k = static_cast<int64_t>(i0);
+    return table[k] * (1.0f - f) + table[k + 1] * f;
+  };
+  const auto bspline = [](float x) {  // cubic_bspline()
+    const float a = std::abs(x);
+    if (a < 1.0f) return 2.0f / 3.0f - a * a + 0.5f * a * a * a;
+    const float r = std::max(2.0f - a, 0.0f);
+    return r * r * r / 6.0f;
+  };
+  const auto unit = [](const V& d) -> V { return d / std::max(d.norm(), 1e-6f); };
+  at::parallel_for(0, B * M, 8, [&](int64_t begin, int64_t end) {
+    std::vector<V> pos(static_cast<std::size_t>(N)), tangent(pos.size());
+    std::vector<V> tr(static_cast<std::size_t>(Q));
+    for (int64_t bm = begin; bm < end; ++bm) {
+      const int64_t b = bm / M;
+      for (int64_t k = 0; k < N; ++k) {
+        const float* q = pp + (bm * N + k) * F;
+        pos[k] = V(q[PathFeature::kX], q[PathFeature::kY]);
+      }
+      for (int64_t k = 0; k < N; ++k) {
+        const V ahead = k + 1 < N ? pos[k + 1] : V(pos[N - 1] * 2.0f - pos[N - 2]);
+        const V behind = k > 0 ? pos[k - 1] : V(pos[0] * 2.0f - pos[1]);
+        tangent[k] = unit(ahead - behind);
+      }
+      for (int64_t k = 0; k < Q; ++k) tr[k] = V(pt[(b * Q + k) * 2], pt[(b * Q + k) * 2 + 1]);
+      const float hf = ph[bm];
+      const V trail_half = pt != nullptr ? at(tr.data(), Q, hf, true) : V::Zero();
+      // The back behind the path's start at `behind` (<= 0) path steps, progress index x.
+      const auto back_behind = [&](float behind, float x) -> V {
+        if (pt == nullptr) return pos[0] + V(behind * sp, 0.0f);
+        return pos[0] + at(tr.data(), Q, 2.0f * hf - x, true) - trail_half;
+      };
+      const V start = 0.5f * (at(pos.data(), N, hf, true) + back_behind(-hf, 0.0f));
+      for (int64_t j = 0; j < J; ++j) {
+        const int64_t row = bm * J + j;
+        const float* ctl = pc + row * C;
+        for (int64_t h = 0; h < H; ++h) {
+          const int64_t e = row * H + h;
+          const float x = pi[e];
+          const V front = at(pos.data(), N, x + hf, true);
+          const float bx = x - hf;
+          const V back = bx < 0.0f ? back_behind(bx, x) : at(pos.data(), N, bx, false);
+          const V dir = unit(hf > 0.0f ? V(front - back) : at(tangent.data(), N, x, false));
+          float learned = 0.0f;
+          for (int64_t c = 0; c < C; ++c) {
+            learned += bspline(pu[e] - static_cast<float>(c + 2)) * ctl[c];
+          }
+          const V p = 0.5f * (front + back) + learned * V(-dir.y(), dir.x()) - pf[e] * start;
+          po[2 * e] = p.x();
+          po[2 * e + 1] = p.y();
+        }
+      }
+    }
+  });
+  return out;
+}
+
 }  // namespace
 
 int64_t trail_points(const LgtModelOptions& o) {
@@ -402,13 +496,6 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
   const auto s = torch::minimum(torch::cumsum(free_v * kStepS, -1), end_m);
   const auto v =
       (s - torch::cat({torch::zeros_like(s.slice(-1, 0, 1)), s.slice(-1, 0, -1)}, -1)) / kStepS;
-  const auto pos = paths.slice(-1, PathFeature::kX, PathFeature::kY + 1);  // [B,M,N,2]
-  // Unit tangents per point (central differences), for the normal of the offset.
-  const auto ahead = torch::cat({pos.slice(2, 1), pos.slice(2, -1) * 2 - pos.slice(2, -2, -1)}, 2);
-  const auto behind =
-      torch::cat({pos.slice(2, 0, 1) * 2 - pos.slice(2, 1, 2), pos.slice(2, 0, -1)}, 2);
-  const auto tangent_raw = ahead - behind;
-  const auto tangent = tangent_raw / tangent_raw.norm(2, -1, true).clamp_min(1e-6);
   const auto idx = s / o.path_spacing_m;
   // SUMO puts a vehicle's centre on the chord between its front and its back, both on its
   // lanes: in a turn inside the lane's curve (a 12 m truck on a 9 m radius 2.3 m inside,
@@ -418,6 +505,30 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
   const auto half =
       (path_info.select(-1, PathInfo::kLengthM).clamp(0.0, kMaxChordM) * (0.5 / o.path_spacing_m))
           .view({B, M, 1, 1});
+  // Offset: the target's own, faded out along a cosine, plus the learned one, both over
+  // the progress clock u.
+  const auto u =
+      torch::cumsum(torch::clamp_max(v / kLateralUnitM, 1.0 / kLateralUnitS) * kStepS, -1);
+  const auto fade = torch::where(u < kFadeUnits, 0.5 * (1.0 + torch::cos(M_PI * u / kFadeUnits)),
+                                 torch::zeros_like(u));
+  // Bounded by the room beside the path on each side (PathInfo::kRoomLeft / kRoomRight).
+  const auto room = [&](int field) {
+    return path_info.select(-1, field).clamp(0.0, o.max_lateral_offset_m).view({B, M, 1, 1});
+  };
+  const auto t_lat = torch::tanh(raw.slice(-1, n, n + n_lat));
+  const auto control = torch::where(t_lat > 0, t_lat * room(PathInfo::kRoomLeft),
+                                    t_lat * room(PathInfo::kRoomRight));
+  if (!torch::GradMode::is_enabled() && raw.scalar_type() == torch::kFloat &&
+      raw.device().is_cpu()) {
+    return lane_positions(paths, half.view({B, M}), idx, u, fade, control, trail, o.path_spacing_m);
+  }
+  const auto pos = paths.slice(-1, PathFeature::kX, PathFeature::kY + 1);  // [B,M,N,2]
+  // Unit tangents per point (central differences), for the normal of the offset.
+  const auto ahead = torch::cat({pos.slice(2, 1), pos.slice(2, -1) * 2 - pos.slice(2, -2, -1)}, 2);
+  const auto behind =
+      torch::cat({pos.slice(2, 0, 1) * 2 - pos.slice(2, 1, 2), pos.slice(2, 0, -1)}, 2);
+  const auto tangent_raw = ahead - behind;
+  const auto tangent = tangent_raw / tangent_raw.norm(2, -1, true).clamp_min(1e-6);
   // Behind the path's first point the back is on the lanes the vehicle came from, which the
   // path does not hold. With a trail (the way the front came) the back is the path's first
   // point plus the trail's shape there: the step from the trail at L/2 behind the front
@@ -443,22 +554,9 @@ torch::Tensor decode_lane(const torch::Tensor& raw, const torch::Tensor& paths,
   auto dir = torch::where(half.unsqueeze(-1) > 0.0, front - back, lookup(tangent, idx));
   dir = dir / dir.norm(2, -1, true).clamp_min(1e-6);
   const auto normal = torch::stack({-dir.select(-1, 1), dir.select(-1, 0)}, -1);
-  // Offset: the target's own, faded out along a cosine, plus the learned one, both over
-  // the progress clock u.
-  const auto u =
-      torch::cumsum(torch::clamp_max(v / kLateralUnitM, 1.0 / kLateralUnitS) * kStepS, -1);
-  const auto fade = torch::where(u < kFadeUnits, 0.5 * (1.0 + torch::cos(M_PI * u / kFadeUnits)),
-                                 torch::zeros_like(u));
   const auto centres = torch::arange(n_lat, raw.options()) + 2.0;  // control points at 2L ...
   const auto basis = cubic_bspline(u.unsqueeze(-1) - centres);     // [B,M,J,H,n_lat]
-  // Bounded by the room beside the path on each side (PathInfo::kRoomLeft / kRoomRight).
-  const auto room = [&](int field) {
-    return path_info.select(-1, field).clamp(0.0, o.max_lateral_offset_m).view({B, M, 1, 1});
-  };
-  const auto t_lat = torch::tanh(raw.slice(-1, n, n + n_lat));
-  const auto control = torch::where(t_lat > 0, t_lat * room(PathInfo::kRoomLeft),
-                                    t_lat * room(PathInfo::kRoomRight));
-  const auto learned = (basis * control.unsqueeze(3)).sum(-1);  // [B,M,J,H]
+  const auto learned = (basis * control.unsqueeze(3)).sum(-1);     // [B,M,J,H]
   // The target's own offset is the step from its chord's midpoint at s = 0 (the back on the
   // heading line, the front on the path at L/2) to where it is (the frame origin), kept as
   // that vector while it fades. Carried along the path's normal instead, it swung with the
@@ -1092,6 +1190,7 @@ LgtOutput LgtModelImpl::forward(const LgtBatch& batch) {
     const auto trail = front_trail(batch.agents, length, o);
     out.trajectories =
         decode_lane(y.slice(-1, 0, n), batch.paths, batch.path_info, speed, o, trail);
+
     auto conf = y.select(-1, n);  // [B, M, J]
     if (o.rule_profiles > 0) {
       // The rule's candidates follow each path's own, so candidate c is still profile

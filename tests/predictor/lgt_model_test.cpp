@@ -417,6 +417,70 @@ torch::Tensor lane_info(double kind, double offset, double room_left_m = kUnboun
   return info;
 }
 
+TEST(LgtDecoder, InferenceGivesTheTensorFormsPositionsOnRandomPaths) {
+  // Without gradients decode_lane computes the positions one path at a time
+  // (lane_positions); with them, as tensor operations (training, the TorchScript mirror).
+  // Random curved paths, lengths (0 included: the centre on the path), progress past both
+  // ends, rooms, raw values and a trail or none: equal within float rounding.
+  LgtModelOptions o;
+  torch::manual_seed(12);
+  const int64_t B = 6, M = 5, J = 7, N = 150, Q = detail::trail_points(o);
+  auto paths = torch::zeros({B, M, N, kPathFeatures});
+  const auto heading = (torch::randn({B, M, N}) * 0.05).cumsum(-1);
+  paths.select(-1, PathFeature::kX).copy_((2.0 * heading.cos()).cumsum(-1) - 4.0);
+  paths.select(-1, PathFeature::kY).copy_((2.0 * heading.sin()).cumsum(-1));
+  auto info = torch::zeros({B, M, kPathInfo});
+  info.select(-1, PathInfo::kLengthM).copy_(torch::rand({B, 1}) * 20.0);
+  info.select(-1, PathInfo::kLengthM).select(0, 0).fill_(0.0f);
+  info.select(-1, PathInfo::kEndM).copy_(torch::rand({B, M}) * 400.0);
+  info.select(-1, PathInfo::kRoomLeft).copy_(torch::rand({B, M}) * 3.0);
+  info.select(-1, PathInfo::kRoomRight).copy_(torch::rand({B, M}) * 3.0);
+  const auto raw = torch::randn({B, M, J, detail::decoder_outputs(o)}) * 3.0;
+  const auto speed = torch::rand({B}) * 40.0;
+  const auto trail = torch::randn({B, Q, 2}).cumsum(1);
+  for (const bool with_trail : {false, true}) {
+    const auto t = with_trail ? trail : torch::Tensor();
+    ASSERT_TRUE(torch::GradMode::is_enabled());
+    const auto ref = detail::decode_lane(raw, paths, info, speed, o, t);
+    torch::Tensor fast;
+    {
+      torch::NoGradGuard g;
+      fast = detail::decode_lane(raw, paths, info, speed, o, t);
+    }
+    ASSERT_EQ(fast.sizes(), ref.sizes());
+    EXPECT_FALSE(torch::equal(ref, torch::zeros_like(ref)));
+    EXPECT_LT((fast - ref).abs().max().item<double>(), 1e-3) << "trail " << with_trail;
+    // Rounding only: a thousandth of a millimetre per metre from the origin.
+    EXPECT_LT(((fast - ref).abs() / (ref.abs() + 1.0)).max().item<double>(), 1e-5);
+  }
+  // NaN raw values (NaN weights) give NaN positions there, as the tensor form does, and
+  // read nothing outside the path.
+  auto bad = raw.clone();
+  bad[1][2][3][0] = std::numeric_limits<float>::quiet_NaN();
+  torch::NoGradGuard g;
+  const auto nan = detail::decode_lane(bad, paths, info, speed, o, trail).view({B, M, J, 60, 2});
+  EXPECT_TRUE(nan[1][2][3].isnan().all().item<bool>());
+  EXPECT_FALSE(nan[1][2][2].isnan().any().item<bool>());
+}
+
+TEST(LgtModel, ForwardWithoutGradientsGivesTheSameForecasts) {
+  // Inference computes the lane positions its own way (lane_positions); training's forward
+  // with gradients gives the same candidates, and the very same confidences.
+  auto o = small_options();
+  o.rule_profiles = 4;
+  const auto s = scenes();
+  torch::manual_seed(3);
+  LgtModel model(o);
+  model->eval();
+  const auto batch = batch_of(s, o);
+  const auto with_grad = model->forward(batch);
+  ASSERT_TRUE(with_grad.trajectories.requires_grad());
+  torch::NoGradGuard g;
+  const auto without = model->forward(batch);
+  EXPECT_LT((without.trajectories - with_grad.trajectories).abs().max().item<double>(), 1e-3);
+  EXPECT_TRUE(torch::equal(without.confidences, with_grad.confidences.detach()));
+}
+
 TEST(LgtDecoder, LaneModesAreSmoothAndStayNearTheirPathWhateverTheRawValues) {
   // Raw values far outside anything trained, a straight path the target is 3.5 m off
   // (a lane change) and a 30 m radius bend: the progress never reverses, the offset from
