@@ -57,7 +57,7 @@ def score_all(forecasts):
 def run(sumocfg, predictor="cv", seed=42, scale=1.0, end_s=None, predict_every_s=1.0,
         min_history_s=1.0):
     """The closed loop on a scenario, graded online: metrics.json's content (overall,
-    by_class, by_maneuver, by_horizon, unscorable, plausibility, ...) as a dict.
+    by_class, by_maneuver, by_history, by_horizon, unscorable, plausibility, ...) as a dict.
     One simulation per process at a time (libsumo)."""
     return json.loads(_lgt.run(str(sumocfg), predictor, seed, scale,
                                -1.0 if end_s is None else float(end_s), predict_every_s,

@@ -251,8 +251,9 @@ void compare_runs(const json& b, const json& n, const CompareOptions& o, Compare
   c.group("overall", pred, b.at("overall"), n.at("overall"), false);
   c.plausibility("overall", pred, b.value("plausibility", json::object()),
                  n.value("plausibility", json::object()));
-  for (const auto& [section, label] :
-       {std::pair<const char*, const char*>{"by_class", "class"}, {"by_maneuver", "maneuver"}}) {
+  for (const auto& [section, label] : {std::pair<const char*, const char*>{"by_class", "class"},
+                                       {"by_maneuver", "maneuver"},
+                                       {"by_history", "seen"}}) {
     const json gb = b.value(section, json::object()), gn = n.value(section, json::object());
     std::set<std::string> keys;
     for (const auto& [k, v] : gb.items()) keys.insert(k);

@@ -291,11 +291,12 @@ void write_run_report(const fs::path& run_dir) {
   for (const auto& k : core::metric::kForecast) h << "<th>" << k.label << "</th>";
   h << "</tr>\n";
   metric_rows(h, "all", all);
-  for (const char* group : {"by_class", "by_maneuver"}) {
+  for (const auto& [group, title] : {std::pair<const char*, const char*>{"by_class", "by class"},
+                                     {"by_maneuver", "by manoeuvre"},
+                                     {"by_history", "by how long the vehicle had been seen"}}) {
     const json g = metrics.value(group, json::object());
     if (g.empty()) continue;
-    h << "<tr class=\"group\"><td colspan=\"9\">"
-      << (std::string(group) == "by_class" ? "by class" : "by manoeuvre") << "</td></tr>\n";
+    h << "<tr class=\"group\"><td colspan=\"9\">" << title << "</td></tr>\n";
     for (const auto& [name, m] : g.items()) metric_rows(h, name, m);
   }
   h << "</table>\n<p class=\"meta\">Argoverse 2 definitions (docs/formats.md); a miss is a "

@@ -37,6 +37,7 @@ class Consumer {
            LoopResult& result)
       : forecast_(forecast),
         options_(options),
+        dt_(dt),
         end_s_(end_s),
         result_(result),
         scorer_(options.scenario, dt,
@@ -130,7 +131,8 @@ class Consumer {
         scorer_.not_graded(Unscorable::kDriven);  // it would be graded against itself
         continue;
       }
-      scorer_.submit(std::move(forecasts[i]), snap.vehicles[vi]);
+      scorer_.submit(std::move(forecasts[i]), snap.vehicles[vi],
+                     history_bin(history_.of(targets_[i]).size(), history_.capacity(), dt_));
     }
     result_.forecasts += targets_.size();
     result_.score_s += seconds_since(t);
@@ -138,6 +140,7 @@ class Consumer {
 
   const ForecastFn& forecast_;
   const LoopOptions& options_;
+  double dt_;
   double end_s_;
   LoopResult& result_;
   Scorer scorer_;

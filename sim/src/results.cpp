@@ -205,6 +205,12 @@ nlohmann::json to_json(const RunMetrics& m) {
       j["by_maneuver"][to_string(static_cast<Maneuver>(k))] = to_json(m.by_maneuver[k].summary());
     }
   }
+  j["by_history"] = nlohmann::json::object();
+  for (int h = 0; h < kNumHistoryBins; ++h) {
+    if (m.by_history[h].count() > 0) {
+      j["by_history"][to_string(static_cast<HistoryBin>(h))] = to_json(m.by_history[h].summary());
+    }
+  }
   j["unscorable"] = nlohmann::json::object();
   for (int u = 0; u < kNumUnscorable; ++u) {
     j["unscorable"][to_string(static_cast<Unscorable>(u))] = m.unscorable[u];
@@ -429,6 +435,16 @@ void print_metric_table(std::ostream& os, const RunMetrics& m) {
   for (int k = 0; k < kNumManeuvers; ++k) {
     if (m.by_maneuver[k].count() > 0) {
       row(std::string("  ") + to_string(static_cast<Maneuver>(k)), m.by_maneuver[k].summary());
+    }
+  }
+  // Only when the vehicles were not all seen for the whole window: a row that repeats "all"
+  // says nothing.
+  if (m.by_history[static_cast<int>(HistoryBin::kFull)].count() < m.overall.count()) {
+    for (int h = 0; h < kNumHistoryBins; ++h) {
+      if (m.by_history[h].count() > 0) {
+        row(std::string("  seen ") + to_string(static_cast<HistoryBin>(h)),
+            m.by_history[h].summary());
+      }
     }
   }
   os << "unscorable:";

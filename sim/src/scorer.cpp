@@ -47,6 +47,27 @@ bool maneuver_from_string(const std::string& s, Maneuver* out) {
   return false;
 }
 
+const char* to_string(HistoryBin h) {
+  switch (h) {
+    case HistoryBin::kUnder2s:
+      return "under_2s";
+    case HistoryBin::k2sToFull:
+      return "2s_to_full";
+    case HistoryBin::kFull:
+      return "full";
+  }
+  return "full";
+}
+
+HistoryBin history_bin(std::size_t points, std::size_t capacity, double step_s) {
+  if (points >= capacity) return HistoryBin::kFull;
+  // Seen for the time from its first observed step to t0: 21 points at 0.1 s are 2 s.
+  if (points < 2 || static_cast<double>(points - 1) * step_s < 2.0 - 1e-9) {
+    return HistoryBin::kUnder2s;
+  }
+  return HistoryBin::k2sToFull;
+}
+
 const char* to_string(Unscorable u) {
   switch (u) {
     case Unscorable::kLeftNetwork:
@@ -68,6 +89,7 @@ void RunMetrics::add(const GradedForecast& g) {
   by_horizon.add(g.score);
   by_class[static_cast<int>(g.cls)].add(g.score);
   by_maneuver[static_cast<int>(g.maneuver)].add(g.score);
+  by_history[static_cast<int>(g.history)].add(g.score);
   if (!g.plausibility.modes.empty()) plausibility.add(g.plausibility);
   if (g.score.best_mode >= 0) calibration.add(g.forecast.probabilities, g.score.best_mode);
 }
@@ -102,7 +124,7 @@ void Scorer::Track::append(std::int64_t step, const VehicleState& v) {
   last_seen_step = step;
 }
 
-void Scorer::submit(Forecast forecast, const VehicleState& vehicle) {
+void Scorer::submit(Forecast forecast, const VehicleState& vehicle, HistoryBin history) {
   if (forecast.modes.empty()) throw Error("forecast for " + vehicle.id + " has no modes");
   for (const auto& m : forecast.modes) {
     if (static_cast<int>(m.size()) != kHorizonSteps) {
@@ -125,7 +147,7 @@ void Scorer::submit(Forecast forecast, const VehicleState& vehicle) {
     track.first_step = t0;
     track.append(t0, vehicle);
   }
-  track.pending.push_back({std::move(forecast), vehicle.cls, t0, vehicle.length_m});
+  track.pending.push_back({std::move(forecast), vehicle.cls, history, t0, vehicle.length_m});
   ++pending_count_;
 }
 
@@ -158,6 +180,7 @@ GradedForecast Scorer::grade(const Track& track, Pending&& p) const {
   }
   g.scenario_id = make_scenario_id(scenario_, p.forecast.time_s);
   g.cls = p.cls;
+  g.history = p.history;
   const double turn = wrap_angle(last.heading_rad - start.heading_rad);
   const bool left_road = last.road_epoch != start.road_epoch;
   if (crossed_junction || (left_road && std::abs(turn) > kTurnThresholdRad)) {

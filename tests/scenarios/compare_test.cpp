@@ -123,6 +123,21 @@ TEST(Compare, RunsCompareOverallAndPerGroup) {
   EXPECT_FALSE(sc::compare_results(run(), run(), {}).regression());
 }
 
+TEST(Compare, HistoryGroupsAreComparedAndOnesOnlyOneSideHasAreNotes) {
+  auto base = run(), now = run();
+  base.doc["by_history"] = {{"under_2s", group(3.0, 0.3)}, {"full", group(4.0, 0.4)}};
+  now.doc["by_history"] = {{"under_2s", group(3.6, 0.3)}};  // +20 %, +0.6 m
+  const auto r = sc::compare_results(base, now, {});
+  ASSERT_TRUE(r.regression());
+  bool saw = false;
+  for (const auto& row : r.rows) saw |= row.scope == "seen under_2s";
+  EXPECT_TRUE(saw);
+  const auto text = sc::format_report(r, {}, "base", "new");
+  EXPECT_NE(text.find("seen full has forecasts only in BASE"), std::string::npos) << text;
+  // A run written before the groups: notes only.
+  EXPECT_FALSE(sc::compare_results(run(), base, {}).regression());
+}
+
 TEST(Compare, MismatchedInputsAreBadInput) {
   EXPECT_THROW(sc::compare_results(run(), suite(), {}), lgt::InputError);
   EXPECT_THROW(sc::compare_results(run("a"), run("b"), {}), lgt::InputError);

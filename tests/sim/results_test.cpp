@@ -210,7 +210,25 @@ TEST(Results, JsonHoldsEveryGroupAndTheUnscorableCounts) {
   EXPECT_EQ(j["overall"]["count"], 1);
   EXPECT_TRUE(j["by_class"].contains("truck"));
   EXPECT_TRUE(j["by_maneuver"].contains("turn_left"));
+  EXPECT_EQ(j["by_history"]["full"]["count"], 1);
+  EXPECT_FALSE(j["by_history"].contains("under_2s"));
   EXPECT_EQ(j["unscorable"]["teleported"], 3);
+}
+
+TEST(Results, TheTableShowsTheHistoryRowsOnlyWhenSomeVehiclesWereSeenLess) {
+  RunMetrics m;
+  m.add(make_graded("v1", 1.0, 0.1));
+  std::ostringstream all_full;
+  print_metric_table(all_full, m);
+  EXPECT_EQ(all_full.str().find("seen"), std::string::npos) << all_full.str();
+  GradedForecast young = make_graded("v2", 1.0, 0.1);
+  young.history = HistoryBin::kUnder2s;
+  m.add(young);
+  std::ostringstream mixed;
+  print_metric_table(mixed, m);
+  EXPECT_NE(mixed.str().find("  seen under_2s"), std::string::npos) << mixed.str();
+  EXPECT_NE(mixed.str().find("  seen full"), std::string::npos) << mixed.str();
+  EXPECT_EQ(mixed.str().find("2s_to_full"), std::string::npos) << mixed.str();
 }
 
 }  // namespace

@@ -53,6 +53,36 @@ TEST(Scorer, GradesWhenTheHorizonEndsAndNotBefore) {
   EXPECT_EQ(scorer.metrics().overall.count(), 1u);
 }
 
+TEST(Scorer, ForecastsAreGroupedByHowLongTheVehicleHadBeenSeen) {
+  // The bins at 0.1 s steps and a 50-step window: 11 and 20 points (seen 1.0 and 1.9 s)
+  // are under 2 s, 21 and 49 are 2 s up to the window, 50 the full window.
+  EXPECT_EQ(history_bin(11, 50, 0.1), HistoryBin::kUnder2s);
+  EXPECT_EQ(history_bin(20, 50, 0.1), HistoryBin::kUnder2s);
+  EXPECT_EQ(history_bin(21, 50, 0.1), HistoryBin::k2sToFull);
+  EXPECT_EQ(history_bin(49, 50, 0.1), HistoryBin::k2sToFull);
+  EXPECT_EQ(history_bin(50, 50, 0.1), HistoryBin::kFull);
+  EXPECT_EQ(history_bin(10, 10, 0.1), HistoryBin::kFull);  // a short window, full
+  EXPECT_EQ(history_bin(11, 50, 0.2), HistoryBin::k2sToFull);
+  EXPECT_EQ(history_bin(10, 50, 0.2), HistoryBin::kUnder2s);
+  // Three forecasts, one per bin, the under-2 s one 3 m off at 6 s (a miss).
+  Scorer scorer("test", 0.1);
+  scorer.submit(exact_forecast("a", 1.0, 10.0), car_at("a", 10.0), HistoryBin::kUnder2s);
+  scorer.submit(exact_forecast("b", 1.0, 10.0), car_at("b", 10.0), HistoryBin::k2sToFull);
+  scorer.submit(exact_forecast("c", 1.0, 10.0), car_at("c", 10.0));
+  for (int k = 1; k <= kHorizonSteps; ++k) {
+    const double x = 10.0 + k;
+    scorer.observe(at_step(10 + k, {car_at("a", x + 0.05 * k), car_at("b", x), car_at("c", x)}));
+  }
+  const auto& m = scorer.metrics();
+  ASSERT_EQ(m.overall.count(), 3u);
+  for (int h = 0; h < kNumHistoryBins; ++h) EXPECT_EQ(m.by_history[h].count(), 1u) << h;
+  const auto under = m.by_history[static_cast<int>(HistoryBin::kUnder2s)].summary();
+  EXPECT_NEAR(under.min_fde6, 3.0, 1e-9);
+  EXPECT_DOUBLE_EQ(under.mr6, 1.0);
+  EXPECT_DOUBLE_EQ(m.by_history[static_cast<int>(HistoryBin::kFull)].summary().mr6, 0.0);
+  EXPECT_STREQ(to_string(HistoryBin::k2sToFull), "2s_to_full");
+}
+
 TEST(Scorer, AVehicleThatLeavesIsUnscorableNotGraded) {
   Scorer scorer("test", 0.1);
   scorer.submit(exact_forecast("a", 0.0, 0.0), car_at("a", 0.0));

@@ -29,6 +29,17 @@ inline constexpr int kNumManeuvers = 5;
 const char* to_string(Maneuver m);
 bool maneuver_from_string(const std::string& s, Maneuver* out);
 
+// How long the vehicle had been seen when it was forecast: under 2 s, 2 s up to the full
+// history window, the full window (5 s at 10 Hz, what the predictor reads). Vehicles just
+// inserted are forecast from little history, and SUMO moves many of them as it will not
+// later (departSpeed "max" up to their own speed factor, lane changes at once).
+enum class HistoryBin : std::uint8_t { kUnder2s, k2sToFull, kFull };
+inline constexpr int kNumHistoryBins = 3;
+const char* to_string(HistoryBin h);
+// The bin of a history of `points` observed steps `step_s` apart (seen for (points - 1) x
+// step_s), out of a window of `capacity`.
+HistoryBin history_bin(std::size_t points, std::size_t capacity, double step_s);
+
 // Why a forecast could not be graded.
 // kDriven: the predictor drove the vehicle (LoopOptions::drive), so its own forecasts would
 // be graded against themselves.
@@ -40,6 +51,7 @@ struct GradedForecast {
   std::string scenario_id;  // "<scenario>@<t0>"
   AgentClass cls = AgentClass::kCar;
   Maneuver maneuver = Maneuver::kKeepLane;
+  HistoryBin history = HistoryBin::kFull;
   ForecastScore score;
   Forecast forecast;
   std::vector<Eigen::Vector2d> truth;       // kHorizonSteps points
@@ -48,7 +60,8 @@ struct GradedForecast {
   ForecastPlausibility plausibility;
 };
 
-// Aggregates over a run: overall, by class, by manoeuvre, plus unscorable counts; the
+// Aggregates over a run: overall, by class, by manoeuvre, by history, plus unscorable
+// counts; the
 // plausibility of the modes and of the truth, and the calibration of the probabilities
 // (both over the whole run).
 struct RunMetrics {
@@ -56,6 +69,7 @@ struct RunMetrics {
   HorizonAccumulator by_horizon;  // all graded forecasts, error at 1 ... 6 s
   std::array<MetricAccumulator, kNumAgentClasses> by_class;
   std::array<MetricAccumulator, kNumManeuvers> by_maneuver;
+  std::array<MetricAccumulator, kNumHistoryBins> by_history;
   std::array<std::size_t, kNumUnscorable> unscorable{};
   RunPlausibility plausibility;
   CalibrationAccumulator calibration;
@@ -74,8 +88,10 @@ class Scorer {
   Scorer(std::string scenario, double step_length_s,
          PlausibilityChecker checker = PlausibilityChecker());
 
-  // Queues a forecast made at snapshot time t0 for `vehicle` (its state at t0).
-  void submit(Forecast forecast, const VehicleState& vehicle);
+  // Queues a forecast made at snapshot time t0 for `vehicle` (its state at t0), seen for
+  // `history` when it was made.
+  void submit(Forecast forecast, const VehicleState& vehicle,
+              HistoryBin history = HistoryBin::kFull);
   // Feeds the state after one more step; returns the forecasts whose horizon ended now.
   std::vector<GradedForecast> observe(const SceneSnapshot& snapshot);
   // Counts a forecast that is not submitted, by cause (e.g. kDriven).
@@ -100,6 +116,7 @@ class Scorer {
   struct Pending {
     Forecast forecast;
     AgentClass cls;
+    HistoryBin history;
     std::int64_t t0_step;
     double length_m;  // the vehicle's, for the off-road check of its centre
   };
