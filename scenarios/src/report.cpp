@@ -297,6 +297,12 @@ void write_run_report(const fs::path& run_dir) {
     const json g = metrics.value(group, json::object());
     if (g.empty()) continue;
     h << "<tr class=\"group\"><td colspan=\"9\">" << title << "</td></tr>\n";
+    if (std::string(group) == "by_history") {  // youngest first (sim::HistoryBin), not by name
+      for (const char* name : {"under_2s", "2s_to_full", "full"}) {
+        if (g.contains(name)) metric_rows(h, name, g[name]);
+      }
+      continue;
+    }
     for (const auto& [name, m] : g.items()) metric_rows(h, name, m);
   }
   h << "</table>\n<p class=\"meta\">Argoverse 2 definitions (docs/formats.md); a miss is a "
