@@ -17,6 +17,7 @@
 #include "lgt/predictor/lgt_predictor.h"
 #include "lgt/predictor/predictor.h"
 #include "lgt/sim/results.h"
+#include "lgt/sim/scorer.h"
 
 namespace lgt::predictor {
 namespace {
@@ -99,6 +100,16 @@ std::string sample_row(const std::string& predictor, const Sample& s,
   return row + buf;
 }
 
+// How long the target had been seen at t0: its observed history steps, as lgt run bins them.
+sim::HistoryBin history_of(const Sample& s) {
+  const auto& f = s.features;
+  std::size_t observed = 0;
+  for (int t = 0; t < f.history_steps; ++t) {
+    if (f.agent(0, t, AgentFeature::kObserved) > 0.5f) ++observed;
+  }
+  return sim::history_bin(observed, static_cast<std::size_t>(f.history_steps), 0.1);
+}
+
 // Grades one forecast of a sample: AV2 metrics, plausibility from the sample's t0 position
 // (off-road when the checker has the lane graph), calibration.
 void add(EvalScores& r, const std::string& predictor, bool per_sample, const Sample& s,
@@ -110,6 +121,7 @@ void add(EvalScores& r, const std::string& predictor, bool per_sample, const Sam
   r.by_scenario[s.meta.scenario].add(sc);
   r.by_class[sim::to_string(s.meta.cls)].add(sc);
   r.by_maneuver[maneuver_of(s)].add(sc);
+  r.by_history[sim::to_string(history_of(s))].add(sc);
   const auto p =
       sim::check_forecast(checker, s.features.origin_m, modes, probabilities, truth, s.meta.cls,
                           sim::VehicleBody{s.meta.length_m, s.features.heading_rad});
@@ -338,6 +350,7 @@ nlohmann::json to_json(const EvalReport& report) {
     for (const auto& [k, v] : r.by_scenario) pj["by_scenario"][k] = sim::to_json(v.summary());
     for (const auto& [k, v] : r.by_class) pj["by_class"][k] = sim::to_json(v.summary());
     for (const auto& [k, v] : r.by_maneuver) pj["by_maneuver"][k] = sim::to_json(v.summary());
+    for (const auto& [k, v] : r.by_history) pj["by_history"][k] = sim::to_json(v.summary());
     pj["plausibility"] = sim::plausibility_json(r.plausibility, {}, true);
     for (const auto& [k, v] : r.plausibility_by_scenario) {
       auto e = sim::plausibility_json(v, {}, true);
@@ -380,6 +393,18 @@ void print_eval_report(std::ostream& os, const EvalReport& report, const std::st
       const auto m = acc.summary();
       say(os, "  %-6s %-12s n=%6zu  %.3f / %.3f / %.3f / %.3f / %.3f\n", name.c_str(), turn.c_str(),
           m.count, m.min_fde6, m.b_min_fde6, m.min_fde1, m.mr6, m.mr1);
+    }
+  }
+  os << "\nby how long the vehicle had been seen at t0 (minFDE6 / b-minFDE6 / minFDE1 / MR6 / "
+        "MR1):\n";
+  for (const auto& name : names) {
+    const auto& groups = report.scores.at(name).by_history;
+    for (int h = 0; h < sim::kNumHistoryBins; ++h) {
+      const auto it = groups.find(sim::to_string(static_cast<sim::HistoryBin>(h)));
+      if (it == groups.end()) continue;
+      const auto m = it->second.summary();
+      say(os, "  %-6s %-12s n=%6zu  %.3f / %.3f / %.3f / %.3f / %.3f\n", name.c_str(),
+          it->first.c_str(), m.count, m.min_fde6, m.b_min_fde6, m.min_fde1, m.mr6, m.mr1);
     }
   }
   // All graded modes and the most probable mode of each predictor, then the truth of the

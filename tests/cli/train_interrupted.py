@@ -2,7 +2,8 @@
 """train_interrupted.py LGT SUMOCFG OUT: `lgt train` stopped by SIGTERM.
 
 The run saves what it trained (no validation, at once), exits 143, and `--resume` accepts
-the checkpoint it left; `lgt eval` grades the shards with it (by manoeuvre too). A tiny dataset is collected first (the scenario's first 60 s).
+the checkpoint it left; `lgt eval` grades the shards with it (by manoeuvre and by how long
+each vehicle had been seen too). A tiny dataset is collected first (the scenario's first 60 s).
 """
 import os
 import shutil
@@ -52,7 +53,13 @@ assert r.returncode == 0, (r.returncode, r.stderr[-2000:])
 assert "by manoeuvre" in r.stdout, r.stdout
 import json
 report = json.load(open(ev))
+assert "by how long the vehicle had been seen" in r.stdout, r.stdout
 for name in ("lgt", "lane", "cv"):
     by = report["predictors"][name]["by_maneuver"]
     assert sum(v["count"] for v in by.values()) == report["manifest"]["samples"], by
+    seen = report["predictors"][name]["by_history"]
+    assert set(seen) <= {"under_2s", "2s_to_full", "full"}, seen
+    assert sum(v["count"] for v in seen.values()) == report["manifest"]["samples"], seen
+# In the first minute some vehicles are sampled within 2 s of entering.
+assert "under_2s" in report["predictors"]["lgt"]["by_history"], report["predictors"]["lgt"]
 print("interrupted training ok")

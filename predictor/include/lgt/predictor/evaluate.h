@@ -40,6 +40,8 @@ struct EvalOptions {
 struct EvalScores {
   sim::MetricAccumulator overall;
   std::map<std::string, sim::MetricAccumulator> by_scenario, by_class, by_maneuver;
+  // By how long the target had been seen at t0 (sim::HistoryBin's names).
+  std::map<std::string, sim::MetricAccumulator> by_history;
   sim::RunPlausibility plausibility;
   std::map<std::string, sim::RunPlausibility> plausibility_by_scenario;
   sim::CalibrationAccumulator calibration;
