@@ -439,7 +439,9 @@ void print_metric_table(std::ostream& os, const RunMetrics& m) {
   }
   // Only when the vehicles were not all seen for the whole window: a row that repeats "all"
   // says nothing.
-  if (m.by_history[static_cast<int>(HistoryBin::kFull)].count() < m.overall.count()) {
+  if (m.by_history[static_cast<int>(HistoryBin::kUnder2s)].count() +
+          m.by_history[static_cast<int>(HistoryBin::k2sToFull)].count() >
+      0) {
     for (int h = 0; h < kNumHistoryBins; ++h) {
       if (m.by_history[h].count() > 0) {
         row(std::string("  seen ") + to_string(static_cast<HistoryBin>(h)),

@@ -89,7 +89,7 @@ void RunMetrics::add(const GradedForecast& g) {
   by_horizon.add(g.score);
   by_class[static_cast<int>(g.cls)].add(g.score);
   by_maneuver[static_cast<int>(g.maneuver)].add(g.score);
-  by_history[static_cast<int>(g.history)].add(g.score);
+  if (g.history) by_history[static_cast<int>(*g.history)].add(g.score);
   if (!g.plausibility.modes.empty()) plausibility.add(g.plausibility);
   if (g.score.best_mode >= 0) calibration.add(g.forecast.probabilities, g.score.best_mode);
 }

@@ -204,10 +204,13 @@ TEST(Results, StaleTemporariesOfDeadWritersAreRemoved) {
 
 TEST(Results, JsonHoldsEveryGroupAndTheUnscorableCounts) {
   RunMetrics m;
-  m.add(make_graded("v1", 1.0, 0.1));
+  GradedForecast g = make_graded("v1", 1.0, 0.1);
+  g.history = HistoryBin::kFull;
+  m.add(g);
+  m.add(make_graded("v2", 1.0, 0.1));  // history not known (lgt score): in no group
   m.unscorable[static_cast<int>(Unscorable::kTeleported)] = 3;
   const auto j = to_json(m);
-  EXPECT_EQ(j["overall"]["count"], 1);
+  EXPECT_EQ(j["overall"]["count"], 2);
   EXPECT_TRUE(j["by_class"].contains("truck"));
   EXPECT_TRUE(j["by_maneuver"].contains("turn_left"));
   EXPECT_EQ(j["by_history"]["full"]["count"], 1);
@@ -217,7 +220,9 @@ TEST(Results, JsonHoldsEveryGroupAndTheUnscorableCounts) {
 
 TEST(Results, TheTableShowsTheHistoryRowsOnlyWhenSomeVehiclesWereSeenLess) {
   RunMetrics m;
-  m.add(make_graded("v1", 1.0, 0.1));
+  GradedForecast old = make_graded("v1", 1.0, 0.1);
+  old.history = HistoryBin::kFull;
+  m.add(old);
   std::ostringstream all_full;
   print_metric_table(all_full, m);
   EXPECT_EQ(all_full.str().find("seen"), std::string::npos) << all_full.str();

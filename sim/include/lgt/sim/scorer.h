@@ -30,9 +30,9 @@ const char* to_string(Maneuver m);
 bool maneuver_from_string(const std::string& s, Maneuver* out);
 
 // How long the vehicle had been seen when it was forecast: under 2 s, 2 s up to the full
-// history window, the full window (5 s at 10 Hz, what the predictor reads). Vehicles just
-// inserted are forecast from little history, and SUMO moves many of them as it will not
-// later (departSpeed "max" up to their own speed factor, lane changes at once).
+// history window, the full window (50 steps at 10 Hz, what the predictor reads). Vehicles
+// just inserted are forecast from little history; on the held-out motorway ramp they
+// missed 2-3 times as often as the others (results/lgt_eval.md).
 enum class HistoryBin : std::uint8_t { kUnder2s, k2sToFull, kFull };
 inline constexpr int kNumHistoryBins = 3;
 const char* to_string(HistoryBin h);
@@ -51,7 +51,7 @@ struct GradedForecast {
   std::string scenario_id;  // "<scenario>@<t0>"
   AgentClass cls = AgentClass::kCar;
   Maneuver maneuver = Maneuver::kKeepLane;
-  HistoryBin history = HistoryBin::kFull;
+  std::optional<HistoryBin> history;  // unset: not known (lgt score), in no history group
   ForecastScore score;
   Forecast forecast;
   std::vector<Eigen::Vector2d> truth;       // kHorizonSteps points
@@ -61,9 +61,8 @@ struct GradedForecast {
 };
 
 // Aggregates over a run: overall, by class, by manoeuvre, by history, plus unscorable
-// counts; the
-// plausibility of the modes and of the truth, and the calibration of the probabilities
-// (both over the whole run).
+// counts; the plausibility of the modes and of the truth, and the calibration of the
+// probabilities (both over the whole run).
 struct RunMetrics {
   MetricAccumulator overall;
   HorizonAccumulator by_horizon;  // all graded forecasts, error at 1 ... 6 s
