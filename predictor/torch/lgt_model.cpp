@@ -372,13 +372,18 @@ torch::Tensor lane_positions(const torch::Tensor& paths, const torch::Tensor& ha
         const float* q = pp + (bm * N + k) * F;
         pos[k] = V(q[PathFeature::kX], q[PathFeature::kY]);
       }
-      for (int64_t k = 0; k < N; ++k) {
-        const V ahead = k + 1 < N ? pos[k + 1] : V(pos[N - 1] * 2.0f - pos[N - 2]);
-        const V behind = k > 0 ? pos[k - 1] : V(pos[0] * 2.0f - pos[1]);
-        tangent[k] = unit(ahead - behind);
-      }
-      for (int64_t k = 0; k < Q; ++k) tr[k] = V(pt[(b * Q + k) * 2], pt[(b * Q + k) * 2 + 1]);
       const float hf = ph[bm];
+      // The tangents give the heading only where the chord does not (no length).
+      if (!(hf > 0.0f)) {
+        for (int64_t k = 0; k < N; ++k) {
+          const V ahead = k + 1 < N ? pos[k + 1] : V(pos[N - 1] * 2.0f - pos[N - 2]);
+          const V behind = k > 0 ? pos[k - 1] : V(pos[0] * 2.0f - pos[1]);
+          tangent[k] = unit(ahead - behind);
+        }
+      }
+      if (bm == begin || bm % M == 0) {  // the trail is the target's, shared by its paths
+        for (int64_t k = 0; k < Q; ++k) tr[k] = V(pt[(b * Q + k) * 2], pt[(b * Q + k) * 2 + 1]);
+      }
       const V trail_half = pt != nullptr ? at(tr.data(), Q, hf, true) : V::Zero();
       // The back behind the path's start at `behind` (<= 0) path steps, progress index x.
       const auto back_behind = [&](float behind, float x) -> V {
