@@ -223,17 +223,20 @@ TEST(Results, TheTableShowsTheHistoryRowsOnlyWhenSomeVehiclesWereSeenLess) {
   GradedForecast old = make_graded("v1", 1.0, 0.1);
   old.history = HistoryBin::kFull;
   m.add(old);
-  std::ostringstream all_full;
-  print_metric_table(all_full, m);
-  EXPECT_EQ(all_full.str().find("seen"), std::string::npos) << all_full.str();
+  const auto table = [&] {
+    std::ostringstream os;
+    print_metric_table(os, m);
+    return os.str();
+  };
+  const std::string all_full = table();
+  EXPECT_EQ(all_full.find("seen"), std::string::npos) << all_full;
   GradedForecast young = make_graded("v2", 1.0, 0.1);
   young.history = HistoryBin::kUnder2s;
   m.add(young);
-  std::ostringstream mixed;
-  print_metric_table(mixed, m);
-  EXPECT_NE(mixed.str().find("  seen under_2s"), std::string::npos) << mixed.str();
-  EXPECT_NE(mixed.str().find("  seen full"), std::string::npos) << mixed.str();
-  EXPECT_EQ(mixed.str().find("2s_to_full"), std::string::npos) << mixed.str();
+  const std::string mixed = table();
+  EXPECT_NE(mixed.find("  seen under_2s"), std::string::npos) << mixed;
+  EXPECT_NE(mixed.find("  seen full"), std::string::npos) << mixed;
+  EXPECT_EQ(mixed.find("2s_to_full"), std::string::npos) << mixed;
 }
 
 }  // namespace
