@@ -13,7 +13,7 @@ LibTorch's kernels give the same float32 results), reads the checkpoint containe
 (predictor/README.md, "Checkpoints"), loads every parameter by name and saves the
 scripted module. Its forward() follows the TorchScript plugin contract (docs/plugins.md):
 the network, the lane decoder and select_modes (by the checkpoint's mode_select: the
-greedy medoids, or paths first and the greedy merge of candidates ending near a more
+greedy medoids and their swaps, or paths first and the greedy merge of candidates ending near a more
 probable one), returning the six selected trajectories and
 as scores the logarithms (float64) of the probabilities -p lgt reports for them, which
 lgt computes as the float32 softmax of select_modes' log-probabilities. lgt's softmax of
@@ -54,7 +54,7 @@ _INT_OPTIONS = [
     "ain_layers", "lane_points", "ne_patch_steps", "ne_layers", "lgt_layers", "a2l_layers",
     "l2l_layers", "l2a_layers", "a2a_layers", "a2a_neighbors", "a2l_neighbors",
     "l2a_neighbors", "ct_hidden", "modes", "horizon_steps", "decoder_knots", "max_paths",
-    "path_points", "path_profiles", "rule_profiles",
+    "path_points", "path_profiles", "rule_profiles", "mode_swaps",
 ]
 _FLOAT_OPTIONS = [
     "max_accel_mps2", "max_decel_mps2", "max_lat_accel_mps2", "max_curvature_per_m",
@@ -73,7 +73,7 @@ MODEL_OPTION_DEFAULTS = {"mode_path_min_p": 0.02, "path_sampling": "uniform",
                          "junction_priority": False, "rule_profiles": 0,
                          "rule_leader_trend": True,
                          "mode_select": "medoids", "mode_miss_cost_m": 8.0,
-                         "mode_min_gap_m": 1.0, "mode_temperature": 1.0}
+                         "mode_min_gap_m": 1.0, "mode_swaps": 6, "mode_temperature": 1.0}
 
 # What lgt's TorchScript path builds the scenes with (FeatureOptions' defaults, features.h;
 # TorchScriptModuleForecaster in predictor/torch/lgt_runtime.cpp). -p lgt builds them with
@@ -466,6 +466,7 @@ class LgtModule(nn.Module):
         self.medoids = o["mode_select"] == "medoids"
         self.mode_miss_cost_m = float(o["mode_miss_cost_m"])
         self.mode_min_gap_m = float(o["mode_min_gap_m"])
+        self.mode_swaps = int(o["mode_swaps"])
         self.mode_temperature = float(o["mode_temperature"])
         self.near_sampling = o["path_sampling"] == "near"
         self.turn_signals = o["turn_signals"]
@@ -911,12 +912,57 @@ class LgtModule(nn.Module):
             near_picked = near_picked | (dist[:, best] < self.mode_min_gap_m)
             picked.append(best)
             nearest = torch.minimum(nearest, cost[:, best].view(n, 1))
+        picked = self.swap_medoids(p, dist, cost, picked, n)
         # Each valid candidate to its nearest mode (ties: the one chosen first).
         own = torch.argmin(dist.index_select(1, torch.tensor(picked, dtype=torch.long)), 1)
         own_l: List[int] = own.tolist()
         for i in range(n):
             owner[cand[i]] = cand[picked[own_l[i]]]
         return [cand[m] for m in picked], owner
+
+    def swap_medoids(self, p: Tensor, dist: Tensor, cost: Tensor, picked: List[int],
+                     n: int) -> List[int]:
+        """swap_medoids (lgt_model.cpp): at most mode_swaps single swaps of a mode for a
+        candidate that is no mode, each the one that lowers the expected cost most, while
+        one lowers it by more than 1e-6; a candidate comes in only at least mode_min_gap_m
+        from every other mode. Ties: the earlier mode, then the more probable candidate
+        (argmin's first index)."""
+        k = len(picked)
+        if self.mode_swaps <= 0 or n <= k:
+            return picked
+        for _ in range(self.mode_swaps):
+            cp = cost.index_select(1, torch.tensor(picked, dtype=torch.long))  # [n, K]
+            now = float((torch.round((p.view(n) * cp.min(1)[0]).sum() * 1e9) * 1e-9).item())
+            bar = now - 1e-6
+            out = -1
+            into = -1
+            free = torch.ones([n], dtype=torch.bool)
+            for q in picked:
+                free[q] = False
+            for slot in range(k):
+                others: List[int] = []
+                for i in range(k):
+                    if i != slot:
+                        others.append(picked[i])
+                rest = torch.full([n], math.inf, dtype=torch.float64)
+                if len(others) > 0:
+                    rest = cost.index_select(1, torch.tensor(others, dtype=torch.long)).min(1)[0]
+                ok = free
+                if len(others) > 0:
+                    ok = ok & (dist.index_select(1, torch.tensor(others, dtype=torch.long))
+                               >= self.mode_min_gap_m).all(1)
+                sums = (p * torch.minimum(rest.view(n, 1), cost)).sum(0)
+                sums = torch.round(sums * 1e9) * 1e-9
+                sums = torch.where(ok, sums, torch.full_like(sums, math.inf))
+                m = int(torch.argmin(sums).item())
+                if float(sums[m].item()) < bar:
+                    bar = float(sums[m].item())
+                    out = slot
+                    into = m
+            if out < 0:
+                break
+            picked[out] = into
+        return picked
 
     def choose_paths_first(self, pb: List[float], vb: List[bool], eb: List[List[float]],
                            order: List[int], k: int) -> Tuple[List[int], List[int]]:

@@ -100,6 +100,11 @@ void add(CLI::App& app) {
                   "medoids: no mode ends closer than this to a chosen one while a candidate "
                   "farther from all is left (m, 0..50; 0 = none; default: the checkpoint's)")
       ->check(finite_in(0.0, 50.0));
+  cmd->add_option("--mode-swaps", a->eval.mode_swaps,
+                  "medoids: after the greedy choice, at most this many swaps of a mode for "
+                  "another candidate, each the one that lowers the expected cost most (0..1000; "
+                  "0 = greedy only; default: the checkpoint's)")
+      ->check(CLI::Range(0, 1000));
   cmd->add_option("--mode-temperature", a->eval.mode_temperature,
                   "lane decoder: report the six modes' probabilities p as p^(1/T), "
                   "normalised (T < 1 sharpens them; the modes and their order stay; "

@@ -188,6 +188,7 @@ LgtPredictorOptions lgt_options_of(const EvalOptions& o) {
   po.mode_select = o.mode_select;
   po.mode_miss_cost_m = o.mode_miss_cost_m;
   po.mode_min_gap_m = o.mode_min_gap_m;
+  po.mode_swaps = o.mode_swaps;
   po.mode_temperature = o.mode_temperature;
   po.keep_off_road_modes = o.keep_off_road_modes;
   po.rule_leader_trend = o.rule_leader_trend;

@@ -171,6 +171,10 @@ void LgtModelOptions::validate() const {
   if (!(mode_min_gap_m >= 0) || !std::isfinite(mode_min_gap_m)) {
     throw InputError("LGT options: mode_min_gap_m must be finite and >= 0");
   }
+  if (mode_swaps < 0 || mode_swaps > 1000) {
+    throw InputError("LGT options: mode_swaps must be in [0, 1000], got " +
+                     std::to_string(mode_swaps));
+  }
   if (!(mode_temperature > 0) || !std::isfinite(mode_temperature)) {
     throw InputError("LGT options: mode_temperature must be finite and > 0");
   }
@@ -208,6 +212,7 @@ std::string to_json_string(const LgtModelOptions& o) {
   X(mode_select)
   X(mode_miss_cost_m)
   X(mode_min_gap_m)
+  X(mode_swaps)
   X(mode_temperature)
   X(path_sampling)
   X(turn_signals)
@@ -250,6 +255,9 @@ LgtModelOptions model_options_from_json(const std::string& s) {
     }
     if (j.contains("mode_min_gap_m")) {
       read_field(j, "mode_min_gap_m", o.mode_min_gap_m, "LGT model options");
+    }
+    if (j.contains("mode_swaps")) {
+      read_field(j, "mode_swaps", o.mode_swaps, "LGT model options");
     }
     if (j.contains("mode_temperature")) {
       read_field(j, "mode_temperature", o.mode_temperature, "LGT model options");

@@ -1287,6 +1287,77 @@ void choose_paths_first(const float* pb, const bool* vb, const Ends& end,
   }
 }
 
+// After the greedy medoids, up to mode_swaps single swaps (a mode for a candidate that is no
+// mode), each the one that lowers the expected cost most, while one lowers it by more than
+// 1e-6 (m x probability): the greedy steps never revisit a choice, and the first one (the
+// best single mode, often between two likely clusters) can be one that no good set of six
+// holds. A candidate comes in only at least mode_min_gap_m from every other mode. Sums
+// are rounded to 1e-9 as in the greedy steps; ties go to the earlier mode, then to the more
+// probable candidate. Each swap costs n x n: the cost of every candidate without mode k
+// comes from its least and second least cost over the modes.
+void swap_medoids(const float* pb, const std::vector<int64_t>& cand,
+                  const std::vector<double>& dist, const std::vector<double>& cost,
+                  const LgtModelOptions& o, std::vector<std::size_t>& picked,
+                  std::vector<char>& taken) {
+  const std::size_t n = cand.size(), K = picked.size();
+  if (o.mode_swaps <= 0 || n <= K) return;
+  std::vector<double> first(n), second(n);
+  std::vector<std::size_t> first_of(n);
+  std::vector<double> with_k(K);
+  const auto rounded = [](double v) { return std::nearbyint(v * 1e9) * 1e-9; };
+  for (int swap = 0; swap < o.mode_swaps; ++swap) {
+    double now = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      first[i] = second[i] = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < K; ++k) {
+        const double c = cost[i * n + picked[k]];
+        if (c < first[i]) {
+          second[i] = first[i];
+          first[i] = c;
+          first_of[i] = k;
+        } else if (c < second[i]) {
+          second[i] = c;
+        }
+      }
+      now += pb[cand[i]] * first[i];
+    }
+    double bar = rounded(now) - 1e-6;
+    std::size_t out = K, in = n;
+    for (std::size_t m = 0; m < n; ++m) {
+      if (taken[m]) continue;
+      // The expected cost with m in and mode k out, for every k in one pass: each candidate
+      // costs min(its cost to m, its least cost) unless k is its nearest mode, then
+      // min(its cost to m, its second least cost).
+      double common = 0.0;
+      std::fill(with_k.begin(), with_k.end(), 0.0);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double p = pb[cand[i]], c = cost[i * n + m];
+        const double kept = std::min(c, first[i]);
+        common += p * kept;
+        with_k[first_of[i]] += p * (std::min(c, second[i]) - kept);
+      }
+      for (std::size_t k = 0; k < K; ++k) {
+        bool apart = true;
+        for (std::size_t q = 0; q < K && apart; ++q) {
+          apart = q == k || dist[m * n + picked[q]] >= o.mode_min_gap_m;
+        }
+        if (!apart) continue;
+        const double sum = rounded(common + with_k[k]);
+        // The earlier mode, then the more probable candidate, on ties.
+        if (sum < bar || (out != K && sum == bar && k < out)) {
+          bar = sum;
+          out = k;
+          in = m;
+        }
+      }
+    }
+    if (out == K) return;
+    taken[picked[out]] = 0;
+    taken[in] = 1;
+    picked[out] = in;
+  }
+}
+
 // mode_select "medoids": the K candidates that make the expected cost of the nearest mode
 // least, the candidates' probabilities taken as where the future ends. The cost of
 // candidate c for mode m is the distance between their endings, + mode_miss_cost_m when it
@@ -1346,6 +1417,7 @@ void choose_medoids(const float* pb, const bool* vb, const Ends& end,
     for (std::size_t i = 0; i < n; ++i) nearest[i] = std::min(nearest[i], cost[i * n + best]);
   }
   if (picked.empty()) return;  // k = 0
+  swap_medoids(pb, cand, dist, cost, o, picked, taken);
   for (const std::size_t m : picked) chosen.push_back(cand[m]);
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t own = picked.front();

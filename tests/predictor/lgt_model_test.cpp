@@ -918,6 +918,52 @@ TEST(LgtDecoder, MedoidsKeepATightClusterOnOneModeWithAMinimumGap) {
   EXPECT_THROW(model_options_from_json(j.dump()), InputError);
 }
 
+// Three likely clusters on a line, at x = 0, 10 and 20 (0.35, 0.3, 0.35), two modes; a miss
+// (over 2 m) costs 8 m more. The best single mode is the middle one (0.35 x 18 x 2 = 12.6
+// against 15.2 for either end), so the greedy steps take x = 10 first and then x = 0
+// (6.3; the tie with x = 20 goes to the candidate first in probability order). The best
+// pair is the two ends (0.3 x 18 = 5.4), which one swap finds: x = 10 out, x = 20 in. The
+// middle candidate is 10 m from both and goes to the first mode, now x = 20.
+TEST(LgtDecoder, MedoidSwapsReplaceAGreedyChoiceThatNoGoodSetHolds) {
+  LgtModelOptions o;
+  EXPECT_EQ(o.mode_swaps, 6);
+  detail::LgtOutput out;
+  out.trajectories = torch::zeros({1, 3, 60, 2});
+  const float xs[3] = {0.0f, 10.0f, 20.0f};
+  for (int c = 0; c < 3; ++c) out.trajectories[0][c][59][0] = xs[c];
+  out.confidences = torch::log(torch::tensor({{0.35f, 0.3f, 0.35f}}));
+  out.mode_valid = torch::ones({1, 3}, torch::kBool);
+  const auto modes = [&](int swaps) {
+    o.mode_swaps = swaps;
+    const auto sel = detail::select_modes(out, 2, o);
+    const auto p = torch::softmax(sel.confidences, -1);
+    std::vector<std::pair<float, double>> m;  // (ending, probability), in the modes' order
+    for (int k = 0; k < 2; ++k) {
+      m.emplace_back(sel.trajectories[0][k][59][0].item<float>(), p[0][k].item<double>());
+    }
+    return m;
+  };
+  const auto greedy = modes(0);
+  EXPECT_FLOAT_EQ(greedy[0].first, 10.0f);
+  EXPECT_FLOAT_EQ(greedy[1].first, 0.0f);
+  const auto swapped = modes(6);
+  EXPECT_FLOAT_EQ(swapped[0].first, 20.0f);
+  EXPECT_FLOAT_EQ(swapped[1].first, 0.0f);
+  EXPECT_NEAR(swapped[0].second, 0.65, 1e-5);
+  EXPECT_NEAR(swapped[1].second, 0.35, 1e-5);
+  EXPECT_EQ(modes(1)[0].first, 20.0f);  // one swap is all it takes
+  // Saved, and a checkpoint without it gets today's default; out of range is refused.
+  auto j = nlohmann::json::parse(to_json_string(o));
+  j["mode_swaps"] = 2;
+  EXPECT_EQ(model_options_from_json(j.dump()).mode_swaps, 2);
+  j.erase("mode_swaps");
+  EXPECT_EQ(model_options_from_json(j.dump()).mode_swaps, 6);
+  for (const int bad : {-1, 1001}) {
+    j["mode_swaps"] = bad;
+    EXPECT_THROW(model_options_from_json(j.dump()), InputError) << bad;
+  }
+}
+
 // The modes' temperature: the owned masses p (0.5, 0.3, 0.2 of three far-apart candidates)
 // are reported as p^(1/T) renormalised; the modes and their order stay.
 TEST(LgtDecoder, TheModeTemperatureTempersOnlyTheProbabilities) {

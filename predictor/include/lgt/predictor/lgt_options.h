@@ -73,6 +73,10 @@ struct LgtModelOptions {
                                           // chosen one while a candidate farther from all
                                           // is left (a tight cluster keeps its probability
                                           // on one mode); 0 = none, as before 2026-12-24
+  int mode_swaps = 6;                     // "medoids": after the greedy steps, at most this
+                                          // many single swaps that lower the expected cost
+                                          // (each the best one); 0 = greedy only, as before
+                                          // 2026-12-25
   double mode_temperature = 1.0;          // "lane": the six modes' probabilities p are
                                           // reported as p^(1/T), normalised (T < 1
                                           // sharpens; the order and the modes stay); 1 =
