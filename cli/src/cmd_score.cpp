@@ -77,9 +77,10 @@ void add(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--tracks", opts->tracks,
-                  "tracks CSV (time_s,track_id,class,x,y,...; a run's tracks.csv): the "
-                  "plausibility checks then start at each vehicle's t0 position, as in `lgt "
-                  "run`, instead of the first forecast point")
+                  "tracks CSV (time_s,track_id,class,x,y,...; a run's tracks.csv): adds the "
+                  "metrics by how long each vehicle had been seen at t0, and the plausibility "
+                  "checks then start at each vehicle's t0 position, as in `lgt run`, instead "
+                  "of the first forecast point")
       ->check(CLI::ExistingFile);
   cmd->add_option("--net", opts->net,
                   "the network (.net.xml, or an AV2 map .json from `lgt map`): adds the off-road "

@@ -1,9 +1,11 @@
 #include "lgt/sim/results.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -56,10 +58,43 @@ using ForecastKey = std::pair<std::string, std::string>;  // scenario_id, track_
 struct Origin {
   Eigen::Vector2d position;
   std::optional<VehicleBody> body;  // length and heading, for the off-road check of its centre
+  HistoryBin history = HistoryBin::kFull;  // how long the track had been seen at t0
 };
 
+// The history window `lgt run` keeps (RunOptions::history_steps, 50 steps at 0.1 s): a
+// track seen this long at t0 is in the "full" group.
+constexpr double kFullHistoryS = 4.9;
+
+// How long each wanted track had been seen at t0: its rows up to t0 with no gap over 1.5
+// steps between them, the step being the least time between two rows of one track (0.1 s
+// in lgt's files); the "full" group from kFullHistoryS on, as `lgt run` bins its forecasts.
+void bin_histories(const std::map<std::string, std::vector<double>>& times_of,
+                   const std::vector<ForecastKey>& wanted, std::map<ForecastKey, Origin>& out) {
+  double step = std::numeric_limits<double>::infinity();
+  for (const auto& [id, times] : times_of) {
+    for (std::size_t i = 1; i < times.size(); ++i) {
+      if (times[i] > times[i - 1]) step = std::min(step, times[i] - times[i - 1]);
+    }
+  }
+  if (!std::isfinite(step)) step = 0.1;  // no track has two rows: every one is under 2 s
+  const auto capacity = static_cast<std::size_t>(std::lround(kFullHistoryS / step)) + 1;
+  for (const auto& key : wanted) {
+    const auto& times = times_of.at(key.second);
+    const double t0 = core::scenario_time(key.first);
+    auto at = std::upper_bound(times.begin(), times.end(), t0 + 1e-6 * step);
+    std::size_t points = 0;
+    for (double later = t0; at != times.begin(); ++points) {
+      --at;
+      if (later - *at > 1.5 * step) break;
+      later = *at;
+    }
+    out.at(key).history = history_bin(points, capacity, step);
+  }
+}
+
 // The t0 state of each wanted forecast, from tracks.csv rows (time_s, track_id, class, x, y,
-// and when the file has them, as lgt writes it, heading_rad and length_m).
+// and when the file has them, as lgt writes it, heading_rad and length_m), and how long its
+// track had been seen then (bin_histories).
 std::map<ForecastKey, Origin> read_origins(const std::string& tracks_csv,
                                            const std::vector<ForecastKey>& wanted) {
   std::map<std::pair<std::string, std::string>, std::vector<std::string>> by_time;  // t0, id
@@ -70,6 +105,8 @@ std::map<ForecastKey, Origin> read_origins(const std::string& tracks_csv,
                      "cannot open tracks file");
   const bool with_body = in.header_size() >= 7;  // heading_rad, length_m
   std::map<ForecastKey, Origin> out;
+  std::map<std::string, std::vector<double>> times_of;  // the wanted tracks' row times
+  for (const auto& key : wanted) times_of[key.second];
   while (in.next()) {
     const auto& cols = in.fields();
     if (cols.size() < (with_body ? 7u : 5u)) {
@@ -77,6 +114,9 @@ std::map<ForecastKey, Origin> read_origins(const std::string& tracks_csv,
                        (with_body ? "time_s,track_id,class,x,y,heading_rad,length_m,..."
                                   : "time_s,track_id,class,x,y,...") +
                        ", found " + std::to_string(cols.size()) + " columns");
+    }
+    if (const auto track = times_of.find(std::string(cols[1])); track != times_of.end()) {
+      track->second.push_back(core::csv_number(cols[0], in.where()));
     }
     const auto it = by_time.find({std::string(cols[0]), std::string(cols[1])});
     if (it == by_time.end()) continue;
@@ -93,6 +133,8 @@ std::map<ForecastKey, Origin> read_origins(const std::string& tracks_csv,
       throw InputError(tracks_csv + ": no state of track " + key.second + " at t0 of " + key.first);
     }
   }
+  for (auto& [id, times] : times_of) std::sort(times.begin(), times.end());
+  bin_histories(times_of, wanted, out);
   return out;
 }
 
@@ -394,6 +436,7 @@ ExternalScoreResult score_files(const std::string& forecasts_csv, const std::str
     if (!origins.empty()) {
       g.origin_m = origins.at(key).position;
       body = origins.at(key).body;
+      g.history = origins.at(key).history;
     }
     g.plausibility =
         check_forecast(checker, g.origin_m, f.modes, f.probabilities, g.truth, g.cls, body);

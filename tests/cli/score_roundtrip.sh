@@ -2,7 +2,8 @@
 # score_roundtrip.sh LGT RUN_DIR: `lgt score` on a run's forecasts.csv + truth.csv must
 # reproduce the run's overall minFDE6 / minADE6 / count (to the CSV's 1 mm precision); with
 # the run's tracks.csv and network it also reproduces the run's plausibility figures, and
-# both metrics.json files carry the plausibility and calibration fields.
+# both metrics.json files carry the plausibility and calibration fields; with the tracks the
+# metrics by history are the run's too.
 set -euo pipefail
 lgt="$1"; run="$2"
 out="$(mktemp -d)"
@@ -39,6 +40,15 @@ for entry in ("modes", "top_mode", "truth"):
         assert abs(r[k] - f[k]) <= 2e-3, (entry, k, r[k], f[k])
     assert abs(r["wiggle_mean_rad"] - f["wiggle_mean_rad"]) < 1e-3, (entry, r, f)
 assert abs(run["calibration"]["ece"] - full["calibration"]["ece"]) < 1e-3
+# With the tracks, the same history groups as the run (its first minute has young vehicles);
+# without them, none.
+assert len(run["by_history"]) >= 2, run["by_history"]
+assert set(run["by_history"]) == set(full["by_history"]), (run["by_history"], full["by_history"])
+for h, r in run["by_history"].items():
+    f = full["by_history"][h]
+    assert r["count"] == f["count"], (h, r["count"], f["count"])
+    assert abs(r["min_fde6"] - f["min_fde6"]) < 2e-3, (h, r["min_fde6"], f["min_fde6"])
+assert plain["by_history"] == {}, plain["by_history"]
 p = run["plausibility"]
 print("roundtrip ok:", a["count"], "forecasts, minFDE6", round(a["min_fde6"], 3),
       "; acc@0.1s modes %.3f truth %.3f" % (p["modes"]["accel_share_10hz"],

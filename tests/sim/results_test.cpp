@@ -337,5 +337,49 @@ TEST(Results, ScoreFilesChecksPlausibilityFromTracksAndTheLaneGraph) {
   }
 }
 
+// With tracks, lgt score puts each forecast in the history group `lgt run` would: how long
+// its track had been seen at t0, from its rows up to t0 without a gap (at 0.1 s steps, 50
+// rows are the full window). Four vehicles at t0 = 6 s: seen from 0.1 s (60 rows, full),
+// from 1.1 s (50 rows, full), from 1.2 s (49 rows, not full), and from 0.1 s to 2.0 s and
+// again from 4.1 s (the last 20 rows count: 1.9 s, under 2 s).
+TEST(Results, ScoreFilesBinsHistoriesFromTheTracks) {
+  const fs::path dir = fs::temp_directory_path() / "lgt_results_history";
+  fs::create_directories(dir);
+  std::vector<GradedForecast> gs;
+  for (const char* v : {"v1", "v2", "v3", "v4"}) gs.push_back(make_graded(v, 6.0, 0.5));
+  write_forecasts_and_truth(dir, gs);
+  std::ofstream tracks(dir / "tracks.csv");
+  tracks << "time_s,track_id,class,x,y\n";
+  const auto rows = [&](const char* id, int from, int to) {  // tenths of a second
+    for (int t = from; t <= to; ++t) {
+      char line[64];
+      std::snprintf(line, sizeof(line), "%.1f,%s,truck,99.000,50.000\n", t / 10.0, id);
+      tracks << line;
+    }
+  };
+  rows("v1", 1, 60);
+  rows("v2", 11, 60);
+  rows("v3", 12, 60);
+  rows("v4", 1, 20);
+  rows("v4", 41, 60);
+  tracks.close();
+  ScoreFilesOptions o;
+  o.tracks_csv = (dir / "tracks.csv").string();
+  const auto r = score_files((dir / "forecasts.csv").string(), (dir / "truth.csv").string(), o);
+  std::map<std::string, HistoryBin> bin;
+  for (const auto& g : r.graded) {
+    ASSERT_TRUE(g.history.has_value()) << g.forecast.vehicle_id;
+    bin[g.forecast.vehicle_id] = *g.history;
+  }
+  EXPECT_EQ(bin.at("v1"), HistoryBin::kFull);
+  EXPECT_EQ(bin.at("v2"), HistoryBin::kFull);
+  EXPECT_EQ(bin.at("v3"), HistoryBin::k2sToFull);
+  EXPECT_EQ(bin.at("v4"), HistoryBin::kUnder2s);
+  EXPECT_EQ(r.metrics.by_history[static_cast<int>(HistoryBin::kFull)].count(), 2u);
+  // Without tracks nothing says how long a vehicle had been seen: no history group.
+  const auto plain = score_files((dir / "forecasts.csv").string(), (dir / "truth.csv").string());
+  for (const auto& g : plain.graded) EXPECT_FALSE(g.history.has_value());
+}
+
 }  // namespace
 }  // namespace lgt::sim
