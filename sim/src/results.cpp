@@ -133,7 +133,10 @@ std::map<ForecastKey, Origin> read_origins(const std::string& tracks_csv,
       throw InputError(tracks_csv + ": no state of track " + key.second + " at t0 of " + key.first);
     }
   }
-  for (auto& [id, times] : times_of) std::sort(times.begin(), times.end());
+  for (auto& [id, times] : times_of) {  // a row repeated is one step, not two
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end()), times.end());
+  }
   bin_histories(times_of, wanted, out);
   return out;
 }
