@@ -13,8 +13,8 @@ LibTorch's kernels give the same float32 results), reads the checkpoint containe
 (predictor/README.md, "Checkpoints"), loads every parameter by name and saves the
 scripted module. Its forward() follows the TorchScript plugin contract (docs/plugins.md):
 the network, the lane decoder and select_modes (by the checkpoint's mode_select: the
-greedy medoids and their swaps, or paths first and the greedy merge of candidates ending near a more
-probable one), returning the six selected trajectories and
+greedy medoids and their swaps, or paths first and the greedy merge of candidates ending
+near a more probable one), returning the six selected trajectories and
 as scores the logarithms (float64) of the probabilities -p lgt reports for them, which
 lgt computes as the float32 softmax of select_modes' log-probabilities. lgt's softmax of
 these scores gives those probabilities to float64 rounding, renormalised (float32's sum
