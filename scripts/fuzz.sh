@@ -67,6 +67,8 @@ seed_all() {
   local fx="$root/tests/render/data/run_fixture" sc="$build/corpus/score_csv"
   mkdir -p "$sc"
   { cat "$fx/forecasts.csv"; printf -- '----\n'; cat "$fx/truth.csv"; } >"$sc/seed-run_fixture"
+  { cat "$fx/forecasts.csv"; printf -- '----\n'; cat "$fx/truth.csv"; printf -- '----\n'
+    cat "$fx/tracks.csv"; } >"$sc/seed-run_fixture-tracks"
   for f in "$root"/tests/cli/data/score_*_forecasts.csv; do
     { cat "$f"; printf -- '----\n'; cat "$root/tests/cli/data/score_truth.csv"; } >"$sc/seed-$(basename "$f")"
   done
