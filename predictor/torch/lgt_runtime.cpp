@@ -14,6 +14,7 @@
 #include <numeric>
 #include <random>
 #include <sstream>
+#include <thread>
 
 #include "lgt/maps/error.h"
 #include "lgt/predictor/lgt_predictor.h"
@@ -73,12 +74,19 @@ class TorchLgtForecaster final : public ForecasterBackend {
   LgtModelOptions model_options_;
   FeatureOptions features_;
   LgtPredictorOptions options_;
+  std::size_t workers_ = 1;  // threads forecasting parts of a batch, one LibTorch thread each
 };
+
+// A batch is split between workers only if each gets at least this many scenes.
+constexpr std::size_t kScenesPerWorker = 8;
 
 TorchLgtForecaster::TorchLgtForecaster(const std::string& path,
                                        const LgtPredictorOptions& options) {
   keep_tensor_blocks_in_heap();
-  if (options.threads > 0) torch::set_num_threads(options.threads);
+  // More than one thread: as many workers, each forecasting its part of a batch on one
+  // LibTorch thread (forecast()).
+  if (options.threads > 0) torch::set_num_threads(1);
+  if (options.threads > 1) workers_ = static_cast<std::size_t>(options.threads);
   auto ck = detail::load_checkpoint(path);
   model_ = ck.model;
   model_->eval();
@@ -167,16 +175,15 @@ std::vector<Forecast> TorchLgtForecaster::forecast(
     const std::vector<const sim::PlausibilityChecker*>& roads) {
   std::vector<Forecast> out;
   out.reserve(scenes.size());
-  c10::InferenceMode guard;
-  const std::size_t chunk = static_cast<std::size_t>(options_.max_batch);
   const bool check_roads = !options_.keep_off_road_modes && !roads.empty();
-  for (std::size_t start = 0; start < scenes.size(); start += chunk) {
-    const std::vector<const SceneFeatures*> part(
-        scenes.begin() + start, scenes.begin() + std::min(scenes.size(), start + chunk));
+  // Scenes [begin, end) collated, forecast and their modes chosen, into dst.
+  const auto run_part = [&](std::size_t begin, std::size_t end, std::vector<Forecast>& dst) {
+    c10::InferenceMode guard;
+    const std::vector<const SceneFeatures*> part(scenes.begin() + begin, scenes.begin() + end);
     // A candidate stays on the road by the off-road check's own rule, from the target's
     // box centre at t = 0 and with its body when the length is known.
     const detail::CandidateFilter on_road = [&](int64_t b, const float* xy, int64_t steps) {
-      const sim::PlausibilityChecker* road = roads[start + static_cast<std::size_t>(b)];
+      const sim::PlausibilityChecker* road = roads[begin + static_cast<std::size_t>(b)];
       if (road == nullptr || !road->has_graph()) return true;
       const SceneFeatures& f = *part[static_cast<std::size_t>(b)];
       std::vector<Eigen::Vector2d> world;
@@ -192,7 +199,46 @@ std::vector<Forecast> TorchLgtForecaster::forecast(
     const auto batch = detail::collate(part, model_options_);
     to_forecasts(detail::select_modes(model_->forward(batch), model_options_.modes, model_options_,
                                       check_roads ? &on_road : nullptr),
-                 part, out);
+                 part, dst);
+  };
+  const std::size_t chunk = static_cast<std::size_t>(options_.max_batch);
+  for (std::size_t start = 0; start < scenes.size(); start += chunk) {
+    const std::size_t end = std::min(scenes.size(), start + chunk);
+    const std::size_t n = end - start;
+    const std::size_t parts = std::min<std::size_t>(workers_, n / kScenesPerWorker);
+    if (parts <= 1) {
+      run_part(start, end, out);
+      continue;
+    }
+    // One part per worker, each on one LibTorch thread: the network's operations are small,
+    // and a part of the batch per thread keeps both cores busy where the operations' own
+    // parallel regions mostly wait for each other (results/bench_predictor.md).
+    std::vector<std::vector<Forecast>> done(parts);
+    std::vector<std::exception_ptr> failed(parts);
+    const auto bound = [&](std::size_t w) { return start + n * w / parts; };
+    std::vector<std::thread> pool;
+    for (std::size_t w = 1; w < parts; ++w) {
+      pool.emplace_back([&, w] {
+        try {
+          torch::set_num_threads(1);  // this thread's OpenMP and BLAS: one thread
+          run_part(bound(w), bound(w + 1), done[w]);
+        } catch (...) {
+          failed[w] = std::current_exception();
+        }
+      });
+    }
+    try {
+      run_part(bound(0), bound(1), done[0]);
+    } catch (...) {
+      failed[0] = std::current_exception();
+    }
+    for (auto& t : pool) t.join();
+    for (const auto& e : failed) {
+      if (e) std::rethrow_exception(e);
+    }
+    for (auto& d : done) {
+      for (auto& f : d) out.push_back(std::move(f));
+    }
   }
   return out;
 }

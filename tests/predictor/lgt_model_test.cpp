@@ -1697,6 +1697,62 @@ TEST_F(Checkpoints, TheRoadCheckReplacesModesThatLeaveTheRoad) {
   EXPECT_THROW(fc.forecast(in, {&road}), Error);
 }
 
+// Two threads split a batch into two parts, each forecast on its own thread: the same
+// forecasts as one thread (within float rounding: a scene's place in a batch changes the
+// products' blocking), in the same order, each scene with its own road check (scenes
+// alternate between a road that only the target's lane makes and none).
+TEST_F(Checkpoints, TwoWorkersGiveOneThreadsForecastsInOrder) {
+  const auto o = small_options();
+  torch::manual_seed(5);
+  LgtModel m(o);
+  detail::CheckpointMeta meta;
+  meta.model = o;
+  detail::save_checkpoint(path("w.pt"), m, nullptr, meta);
+  maps::LaneSegment lane;
+  lane.id = 0;
+  lane.sumo_lane = "e_0";
+  lane.width_m = 3.2;
+  for (int i = 0; i < 10; ++i) lane.centerline.emplace_back(-50.0 + 450.0 * i / 9.0, 0.0);
+  lane.length_m = 450.0;
+  const maps::LaneGraph graph({lane}, {}, false);
+  const sim::PlausibilityChecker road({}, &graph);
+  const auto s = scenes();
+  std::vector<const SceneFeatures*> in;
+  std::vector<const sim::PlausibilityChecker*> roads;
+  for (int i = 0; i < 20; ++i) {  // 10 scenes a worker, above the 8 a split needs
+    in.push_back(&s[i % 2].features);
+    roads.push_back(i % 4 < 2 ? &road : nullptr);
+  }
+  LgtPredictorOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const auto a = LgtForecaster(path("w.pt"), one).forecast(in, roads);
+  const auto b = LgtForecaster(path("w.pt"), two).forecast(in, roads);
+  ASSERT_EQ(a.size(), in.size());
+  ASSERT_EQ(b.size(), in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    ASSERT_EQ(a[i].modes.size(), b[i].modes.size()) << i;
+    for (std::size_t k = 0; k < a[i].modes.size(); ++k) {
+      EXPECT_NEAR(a[i].probabilities[k], b[i].probabilities[k], 1e-5) << i << " " << k;
+      for (std::size_t t = 0; t < a[i].modes[k].size(); ++t) {
+        EXPECT_LT((a[i].modes[k][t] - b[i].modes[k][t]).norm(), 1e-3) << i << " " << k;
+      }
+    }
+  }
+  // The two scenes' forecasts differ, so the comparison above also checks the order; the
+  // scenes with a road (i % 4 < 2) keep every mode on it, in both workers' parts.
+  double apart = 0.0;
+  for (std::size_t t = 0; t < a[0].modes[0].size(); ++t) {
+    apart = std::max(apart, (a[0].modes[0][t] - a[1].modes[0][t]).norm());
+  }
+  EXPECT_GT(apart, 0.1);
+  for (const auto* f : {&b[0], &b[1], &b[4], &b[17]}) {
+    for (const auto& mode : f->modes) {
+      EXPECT_FALSE(road.leaves_road(Eigen::Vector2d::Zero(), mode, sim::VehicleBody{4.5, 0.0}));
+    }
+  }
+}
+
 std::string expect_input_error(const std::string& p) {
   try {
     detail::load_checkpoint(p);
