@@ -201,6 +201,9 @@ std::vector<Forecast> TorchLgtForecaster::forecast(
                                       check_roads ? &on_road : nullptr),
                  part, dst);
   };
+  // The calling thread may not be the one that made the forecaster (`lgt run` forecasts on
+  // a pipeline thread): its OpenMP and BLAS threads are set here, one when it is a worker.
+  if (options_.threads > 0) torch::set_num_threads(workers_ > 1 ? 1 : options_.threads);
   const std::size_t chunk = static_cast<std::size_t>(options_.max_batch);
   for (std::size_t start = 0; start < scenes.size(); start += chunk) {
     const std::size_t end = std::min(scenes.size(), start + chunk);
