@@ -51,7 +51,9 @@ void add(CLI::App& app) {
   cmd->add_option("--reps", r.reps, "repetitions of each (best is kept)")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
-  cmd->add_option("-j,--threads", r.threads, "CPU threads for the network")
+  cmd->add_option("-j,--threads", r.threads,
+                  "CPU threads for the network (lgt: N workers, each forecasting its part of "
+                  "a tick's vehicles on one thread; torchscript: LibTorch's threads)")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   cmd->add_flag("--serial", r.serial,

@@ -111,7 +111,9 @@ void add(CLI::App& app) {
   cmd->add_option("--every", a->eval.every, "use every n-th sample of each shard")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("-j,--threads", a->eval.threads, "LibTorch CPU threads")
+  cmd->add_option("-j,--threads", a->eval.threads,
+                  "CPU threads for the network (lgt: N workers, each forecasting its part of "
+                  "a batch of samples on one thread; torchscript: LibTorch's threads)")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   cmd->add_flag("-q,--quiet", a->quiet, "no progress line");

@@ -76,7 +76,10 @@ void add(CLI::App& app) {
   cmd->add_option("--every", a->eval.every,
                   "use every n-th sample of each shard (an even subsample)")
       ->capture_default_str();
-  cmd->add_option("-j,--threads", a->eval.threads, "LibTorch CPU threads")->capture_default_str();
+  cmd->add_option("-j,--threads", a->eval.threads,
+                  "CPU threads for the network (lgt: N workers, each forecasting its part of "
+                  "a batch of samples on one thread; torchscript: LibTorch's threads)")
+      ->capture_default_str();
   cmd->add_option("--mode-nms", a->eval.mode_nms_m,
                   "lane decoder: merge candidates whose endings are closer than this (m, "
                   "0..50; default: the checkpoint's)")

@@ -98,7 +98,9 @@ void add_run_options(CLI::App* cmd, RunArgs& a) {
                 "let -o name a folder that holds an earlier run: its run files are removed first");
   cmd->add_flag("--save-forecasts", a.save_forecasts,
                 "also write forecasts.csv, truth.csv and tracks.csv (docs/formats.md)");
-  cmd->add_option("-j,--threads", a.threads, "CPU threads for the network")
+  cmd->add_option("-j,--threads", a.threads,
+                  "CPU threads for the network (lgt: N workers, each forecasting its part of "
+                  "a tick's vehicles on one thread; torchscript: LibTorch's threads)")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   cmd->add_flag("-q,--quiet", a.quiet, "no progress, only the final table");
