@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "commands.h"
 #include "lgt/core/error.h"
@@ -28,7 +29,9 @@ scenarios::RunRequest request_of(const RunArgs& a, const std::atomic<int>& stop)
   if (!fs::exists(rq.sumocfg)) throw InputError(rq.sumocfg + ": scenario file not found");
   rq.predictor = a.predictor;
   rq.model = a.model;
-  rq.threads = a.threads;
+  // Two workers by default where there are two CPU threads: the default run took 0.65-0.68x
+  // the wall time of one (results/bench_predictor.md).
+  rq.threads = a.threads > 0 ? a.threads : (std::thread::hardware_concurrency() >= 2 ? 2 : 1);
   rq.seed = a.seed;
   rq.scale = a.scale;
   rq.end_s = a.end_s;
@@ -100,8 +103,8 @@ void add_run_options(CLI::App* cmd, RunArgs& a) {
                 "also write forecasts.csv, truth.csv and tracks.csv (docs/formats.md)");
   cmd->add_option("-j,--threads", a.threads,
                   "CPU threads for the network (lgt: N workers, each forecasting its part of "
-                  "a tick's vehicles on one thread; torchscript: LibTorch's threads)")
-      ->capture_default_str()
+                  "a tick's vehicles on one thread; torchscript: LibTorch's threads; default: 2 "
+                  "on a machine with two CPU threads or more, else 1)")
       ->check(CLI::Range(1, 64));
   cmd->add_flag("-q,--quiet", a.quiet, "no progress, only the final table");
   cmd->add_option("--drive", a.drive,

@@ -32,7 +32,8 @@ struct RunArgs {
   double drive_share = 0.0;
   std::vector<std::string> drive_classes, drive_from;
   bool no_counterfactual = false;
-  int threads = 1;  // one LibTorch thread: see predictor/README.md, "Threads"
+  int threads = 0;  // 0: two workers on a machine with 2+ CPU threads, else one
+                    // (predictor/README.md, "Threads")
   // Snapshots (pictures of chosen forecasts).
   bool snapshots = false;
   render::SnapshotPolicy snapshot_policy;

@@ -295,6 +295,7 @@ RunOutcome ScenarioRun::run(const fs::path& dir) {
        {"scale", rq.scale},
        {"predictor", out.predictor},
        {"model", model_of(rq)},
+       {"threads", rq.threads},
        {"predict_every_s", rq.predict_every_s},
        {"min_history_s", rq.min_history_s},
        {"end_s", null_unless(rq.end_s > 0.0, rq.end_s)},
