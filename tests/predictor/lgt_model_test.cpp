@@ -1615,6 +1615,26 @@ class Checkpoints : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& n) const { return (dir_ / n).string(); }
+  // A lane-decoder model of random weights (torch seed `seed`) saved as `name`; its path.
+  std::string random_checkpoint(const std::string& name, int seed) const {
+    const auto o = small_options();
+    torch::manual_seed(seed);
+    LgtModel m(o);
+    detail::CheckpointMeta meta;
+    meta.model = o;
+    detail::save_checkpoint(path(name), m, nullptr, meta);
+    return path(name);
+  }
+  // A road that is only one straight lane along y = 0 from x = -50 to 400, 3.2 m wide.
+  static maps::LaneGraph straight_lane() {
+    maps::LaneSegment lane;
+    lane.id = 0;
+    lane.sumo_lane = "e_0";
+    lane.width_m = 3.2;
+    for (int i = 0; i < 10; ++i) lane.centerline.emplace_back(-50.0 + 450.0 * i / 9.0, 0.0);
+    lane.length_m = 450.0;
+    return maps::LaneGraph({lane}, {}, false);
+  }
   fs::path dir_;
 };
 
@@ -1650,20 +1670,9 @@ TEST_F(Checkpoints, SaveThenLoadGivesIdenticalOutputs) {
 // weights forecasts some modes off it; with the check, none of its modes leaves it, and
 // the probabilities still sum to 1. A scene with no road check keeps its forecast.
 TEST_F(Checkpoints, TheRoadCheckReplacesModesThatLeaveTheRoad) {
-  const auto o = small_options();
-  ASSERT_EQ(o.decoder, "lane");
-  torch::manual_seed(3);
-  LgtModel m(o);
-  detail::CheckpointMeta meta;
-  meta.model = o;
-  detail::save_checkpoint(path("road.pt"), m, nullptr, meta);
-  maps::LaneSegment lane;
-  lane.id = 0;
-  lane.sumo_lane = "e_0";
-  lane.width_m = 3.2;
-  for (int i = 0; i < 10; ++i) lane.centerline.emplace_back(-50.0 + 450.0 * i / 9.0, 0.0);
-  lane.length_m = 450.0;
-  const maps::LaneGraph graph({lane}, {}, false);
+  ASSERT_EQ(small_options().decoder, "lane");
+  random_checkpoint("road.pt", 3);
+  const maps::LaneGraph graph = straight_lane();
   const sim::PlausibilityChecker road({}, &graph);
   const auto s = scenes();
   const std::vector<const SceneFeatures*> in = {&s[0].features, &s[1].features};
@@ -1702,19 +1711,8 @@ TEST_F(Checkpoints, TheRoadCheckReplacesModesThatLeaveTheRoad) {
 // products' blocking), in the same order, each scene with its own road check (scenes
 // alternate between a road that only the target's lane makes and none).
 TEST_F(Checkpoints, TwoWorkersGiveOneThreadsForecastsInOrder) {
-  const auto o = small_options();
-  torch::manual_seed(5);
-  LgtModel m(o);
-  detail::CheckpointMeta meta;
-  meta.model = o;
-  detail::save_checkpoint(path("w.pt"), m, nullptr, meta);
-  maps::LaneSegment lane;
-  lane.id = 0;
-  lane.sumo_lane = "e_0";
-  lane.width_m = 3.2;
-  for (int i = 0; i < 10; ++i) lane.centerline.emplace_back(-50.0 + 450.0 * i / 9.0, 0.0);
-  lane.length_m = 450.0;
-  const maps::LaneGraph graph({lane}, {}, false);
+  random_checkpoint("w.pt", 5);
+  const maps::LaneGraph graph = straight_lane();
   const sim::PlausibilityChecker road({}, &graph);
   const auto s = scenes();
   std::vector<const SceneFeatures*> in;
