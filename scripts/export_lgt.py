@@ -13,8 +13,8 @@ LibTorch's kernels give the same float32 results), reads the checkpoint containe
 (predictor/README.md, "Checkpoints"), loads every parameter by name and saves the
 scripted module. Its forward() follows the TorchScript plugin contract (docs/plugins.md):
 the network, the lane decoder and select_modes (by the checkpoint's mode_select: the
-greedy medoids and their swaps, or paths first and the greedy merge of candidates ending
-near a more probable one), returning the six selected trajectories and
+greedy medoids, their swaps and each mode moved to the weighted mean of what it owns, or
+paths first and the greedy merge of candidates ending near a more probable one), returning the six selected trajectories and
 as scores the logarithms (float64) of the probabilities -p lgt reports for them, which
 lgt computes as the float32 softmax of select_modes' log-probabilities. lgt's softmax of
 these scores gives those probabilities to float64 rounding, renormalised (float32's sum
@@ -60,6 +60,7 @@ _FLOAT_OPTIONS = [
     "max_accel_mps2", "max_decel_mps2", "max_lat_accel_mps2", "max_curvature_per_m",
     "path_spacing_m", "max_lateral_offset_m", "mode_nms_m", "mode_path_min_p", "pos_scale_m",
     "vel_scale_mps", "mode_miss_cost_m", "mode_min_gap_m", "mode_temperature",
+    "mode_refine_m",
 ]
 MODEL_OPTIONS = {**{k: int for k in _INT_OPTIONS}, **{k: float for k in _FLOAT_OPTIONS},
                  "decoder": str, "path_sampling": str, "mode_select": str,
@@ -73,7 +74,8 @@ MODEL_OPTION_DEFAULTS = {"mode_path_min_p": 0.02, "path_sampling": "uniform",
                          "junction_priority": False, "rule_profiles": 0,
                          "rule_leader_trend": True,
                          "mode_select": "medoids", "mode_miss_cost_m": 8.0,
-                         "mode_min_gap_m": 1.0, "mode_swaps": 6, "mode_temperature": 1.0}
+                         "mode_min_gap_m": 1.0, "mode_swaps": 6, "mode_temperature": 1.0,
+                         "mode_refine_m": 2.0}
 
 # What lgt's TorchScript path builds the scenes with (FeatureOptions' defaults, features.h;
 # TorchScriptModuleForecaster in predictor/torch/lgt_runtime.cpp). -p lgt builds them with
@@ -468,6 +470,7 @@ class LgtModule(nn.Module):
         self.mode_min_gap_m = float(o["mode_min_gap_m"])
         self.mode_swaps = int(o["mode_swaps"])
         self.mode_temperature = float(o["mode_temperature"])
+        self.mode_refine_m = float(o["mode_refine_m"])
         self.near_sampling = o["path_sampling"] == "near"
         self.turn_signals = o["turn_signals"]
         self.traffic_ahead = o["traffic_ahead"]
@@ -1012,6 +1015,32 @@ class LgtModule(nn.Module):
                 chosen.append(i)
         return chosen, owner
 
+    def refine_mode(self, traj: Tensor, pb: Tensor, vb: List[bool], eb: Tensor,
+                    owner: List[int], q: int) -> Tensor:
+        """refine_mode (lgt_model.cpp) on float64: the mean of the trajectories [C, H, 2] of
+        the candidates mode q owns, weighted by probability x exp(-d^2 / 2 w^2), d the
+        distance of their endings from the mode's, w = min(mode_refine_m, the medoid's
+        distance from the start), after three mean-shift steps; the medoid's own trajectory
+        if the width or the weights vanish."""
+        c = pb.shape[0]
+        width = min(self.mode_refine_m, float(eb[q].norm().item()))
+        if not width > 1e-6:
+            return traj[q]
+        own = torch.tensor([vb[i] and owner[i] == q for i in range(c)], dtype=torch.bool)
+        at = eb[q]
+        weight = torch.zeros([c], dtype=torch.float64)
+        total = 0.0
+        for _ in range(3):
+            d2 = ((eb - at.view(1, 2)) ** 2).sum(1)
+            weight = torch.where(own, pb * torch.exp(-d2 * (0.5 / (width * width))),
+                                 torch.zeros_like(pb))
+            total = float(weight.sum().item())
+            if not total > 0.0:
+                return traj[q]
+            at = (weight.view(c, 1) * eb).sum(0) / total
+        mean = (weight.view(c, 1, 1) * traj.to(torch.float64)).sum(0) / total
+        return mean.to(torch.float32)
+
     def select_modes(self, traj: Tensor, conf: Tensor, valid: Tensor) -> Tuple[Tensor, Tensor]:
         """select_modes (lgt_model.cpp), then the probabilities lgt reports for its output:
         the K = 6 trajectories [B, K, H, 2] and the logarithms of those probabilities."""
@@ -1025,6 +1054,7 @@ class LgtModule(nn.Module):
         ends = traj[:, :, h - 1].to(torch.float64)
         probs64 = prob_t.to(torch.float64)
         picks: List[List[int]] = []
+        refined: List[Tensor] = []
         log_probs: List[List[float]] = []
         for b in range(bsz):
             pb, vb = probs[b], valids[b]
@@ -1048,10 +1078,19 @@ class LgtModule(nn.Module):
                     total += mass[q]
             lp = [math.log(max(1e-12, mass[q] / max(1e-12, total))) for q in chosen]
             unfilled = k - len(chosen)
+            if self.medoids and self.mode_refine_m > 0.0:
+                rows: List[Tensor] = []
+                for q in chosen:
+                    rows.append(self.refine_mode(traj[b], probs64[b], vb, ends[b], owner, q))
+                for _ in range(unfilled):  # as the gather below: the first medoid's own
+                    rows.append(traj[b, chosen[0] if len(chosen) > 0 else 0])
+                refined.append(torch.stack(rows, 0))
             picks.append(chosen + [chosen[0] if len(chosen) > 0 else 0] * unfilled)
             log_probs.append(lp + [-1e9] * unfilled)
         pick = torch.tensor(picks, dtype=torch.long).view(bsz, k)
         selected = traj.gather(1, pick.view(bsz, k, 1, 1).expand(bsz, k, h, 2))
+        if len(refined) > 0:
+            selected = torch.stack(refined, 0)
         # What lgt's LGT predictor reports: softmax of the float32 log-probabilities.
         confidences = torch.tensor(log_probs, dtype=torch.float64).view(bsz, k).to(torch.float32)
         p = torch.softmax(confidences, -1).to(torch.float64)

@@ -108,6 +108,12 @@ void add(CLI::App& app) {
                   "another candidate, each the one that lowers the expected cost most (0..1000; "
                   "0 = greedy only; default: the checkpoint's)")
       ->check(CLI::Range(0, 1000));
+  cmd->add_option("--mode-refine", a->eval.mode_refine_m,
+                  "medoids: move each mode to the mean of the candidates it owns, weighted by "
+                  "probability and a Gaussian around its ending as wide as its distance from "
+                  "the start, at most this (m, 0..50; 0 = the medoids themselves; default: the "
+                  "checkpoint's)")
+      ->check(finite_in(0.0, 50.0));
   cmd->add_option("--mode-temperature", a->eval.mode_temperature,
                   "lane decoder: report the six modes' probabilities p as p^(1/T), "
                   "normalised (T < 1 sharpens them; the modes and their order stay; "

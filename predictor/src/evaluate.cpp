@@ -189,6 +189,7 @@ LgtPredictorOptions lgt_options_of(const EvalOptions& o) {
   po.mode_miss_cost_m = o.mode_miss_cost_m;
   po.mode_min_gap_m = o.mode_min_gap_m;
   po.mode_swaps = o.mode_swaps;
+  po.mode_refine_m = o.mode_refine_m;
   po.mode_temperature = o.mode_temperature;
   po.keep_off_road_modes = o.keep_off_road_modes;
   po.rule_leader_trend = o.rule_leader_trend;

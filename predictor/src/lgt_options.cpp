@@ -175,6 +175,9 @@ void LgtModelOptions::validate() const {
     throw InputError("LGT options: mode_swaps must be in [0, 1000], got " +
                      std::to_string(mode_swaps));
   }
+  if (!(mode_refine_m >= 0 && mode_refine_m <= 50)) {
+    throw InputError("LGT options: mode_refine_m must be in [0, 50]");
+  }
   if (!(mode_temperature > 0) || !std::isfinite(mode_temperature)) {
     throw InputError("LGT options: mode_temperature must be finite and > 0");
   }
@@ -213,6 +216,7 @@ std::string to_json_string(const LgtModelOptions& o) {
   X(mode_miss_cost_m)
   X(mode_min_gap_m)
   X(mode_swaps)
+  X(mode_refine_m)
   X(mode_temperature)
   X(path_sampling)
   X(turn_signals)
@@ -258,6 +262,9 @@ LgtModelOptions model_options_from_json(const std::string& s) {
     }
     if (j.contains("mode_swaps")) {
       read_field(j, "mode_swaps", o.mode_swaps, "LGT model options");
+    }
+    if (j.contains("mode_refine_m")) {
+      read_field(j, "mode_refine_m", o.mode_refine_m, "LGT model options");
     }
     if (j.contains("mode_temperature")) {
       read_field(j, "mode_temperature", o.mode_temperature, "LGT model options");

@@ -1428,6 +1428,52 @@ void choose_medoids(const float* pb, const bool* vb, const Ends& end,
   }
 }
 
+// mode_refine_m: the chosen medoid q's trajectory becomes the mean of the trajectories of
+// the candidates it owns, each weighted by its probability x exp(-d^2 / 2 w^2), d its
+// ending's distance from the mode's and w = min(mode_refine_m, the medoid's distance from
+// the start); three mean-shift steps move the mode's ending to where those weights centre
+// (each step's ending the mean of the endings under the weights at the one before), the
+// trajectory is the mean under the last step's weights. Why: the truth of a fast vehicle
+// often ends between two candidates of one path a few metres apart (on a motorway 2 m are
+// 1 % of 6 s), and the medoid can only be one of them. The width shrinks with the distance
+// because a waiting car's candidates lie centimetres apart, where a 2 m mean would pull its
+// mode off the spot it waits on. A mean of trajectories bounds its accelerations by theirs
+// (each step's change is the same mean of theirs). Writes H x 2 floats to `out`; false
+// (nothing written) when the width or the weights vanish.
+constexpr int kModeRefineSteps = 3;
+
+bool refine_mode(const float* tb, const float* pb, const bool* vb, const Ends& end,
+                 const std::vector<int64_t>& owner, int64_t q, int64_t H, double most,
+                 std::vector<double>& weight, std::vector<double>& acc, float* out) {
+  const auto C = static_cast<int64_t>(end.size());
+  const double width = std::min(most, end[q].norm());  // the frame's origin is the start
+  if (!(width > 1e-6)) return false;
+  const double inv2w2 = 0.5 / (width * width);
+  Eigen::Vector2d at = end[q];
+  double total = 0.0;
+  for (int step = 0; step < kModeRefineSteps; ++step) {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    total = 0.0;
+    for (int64_t c = 0; c < C; ++c) {
+      double w = 0.0;
+      if (vb[c] && owner[c] == q) w = pb[c] * std::exp(-(end[c] - at).squaredNorm() * inv2w2);
+      weight[c] = w;
+      sum += w * end[c];
+      total += w;
+    }
+    if (!(total > 0.0)) return false;
+    at = sum / total;
+  }
+  std::fill(acc.begin(), acc.end(), 0.0);
+  for (int64_t c = 0; c < C; ++c) {
+    if (weight[c] == 0.0) continue;
+    const float* t = tb + c * H * 2;
+    for (int64_t i = 0; i < H * 2; ++i) acc[i] += weight[c] * t[i];
+  }
+  for (int64_t i = 0; i < H * 2; ++i) out[i] = static_cast<float>(acc[i] / total);
+  return true;
+}
+
 }  // namespace
 
 LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o,
@@ -1449,7 +1495,7 @@ LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o
   float* sc = sel.confidences.data_ptr<float>();
   bool* sv = sel.mode_valid.data_ptr<bool>();
   std::vector<int64_t> order(C), chosen, owner(C);
-  std::vector<double> mass(C);
+  std::vector<double> mass(C), weight(C), acc(static_cast<std::size_t>(H * 2));
   const auto usable = std::make_unique<bool[]>(static_cast<std::size_t>(C));
   Ends end(C);
   for (int64_t b = 0; b < B; ++b) {
@@ -1508,10 +1554,16 @@ LgtOutput select_modes(const LgtOutput& out, int64_t k, const LgtModelOptions& o
       for (std::size_t i = 0; i < chosen.size(); ++i) mass[chosen[i]] = chosen_mass[i];
       total = 1.0;
     }
+    const bool refine = o.mode_select == "medoids" && o.mode_refine_m > 0.0;
     for (std::size_t i = 0; i < chosen.size(); ++i) {
       const int64_t q = chosen[i];
-      std::memcpy(st + (b * K + static_cast<int64_t>(i)) * H * 2, tp + (b * C + q) * H * 2,
-                  H * 2 * sizeof(float));
+      float* dst = st + (b * K + static_cast<int64_t>(i)) * H * 2;
+      // The refined mode, unless the road check finds it off the road (then the medoid).
+      const bool refined = refine &&
+                           refine_mode(tp + b * C * H * 2, pb, vb, end, owner, q, H,
+                                       o.mode_refine_m, weight, acc, dst) &&
+                           (keep == nullptr || !*keep || (*keep)(b, dst, H));
+      if (!refined) std::memcpy(dst, tp + (b * C + q) * H * 2, H * 2 * sizeof(float));
       sc[b * K + static_cast<int64_t>(i)] =
           static_cast<float>(std::log(std::max(1e-12, mass[q] / std::max(1e-12, total))));
       sv[b * K + static_cast<int64_t>(i)] = true;

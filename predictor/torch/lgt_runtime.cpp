@@ -115,6 +115,10 @@ TorchLgtForecaster::TorchLgtForecaster(const std::string& path,
     model_options_.mode_swaps = options.mode_swaps;
     model_options_.validate();
   }
+  if (options.mode_refine_m >= 0.0) {
+    model_options_.mode_refine_m = options.mode_refine_m;
+    model_options_.validate();
+  }
   if (options.mode_temperature > 0.0) {
     model_options_.mode_temperature = options.mode_temperature;
     model_options_.validate();

@@ -843,6 +843,7 @@ TEST(LgtDecoder, MedoidsPutOneModeInALikelyClusterAndOneOnTheProbabilityFarFromI
   EXPECT_EQ(o.mode_select, "medoids");
   o.mode_miss_cost_m = 8.0;
   o.mode_nms_m = 2.0;
+  o.mode_refine_m = 0.0;  // the medoids themselves (their refinement: a test below)
   detail::LgtOutput out;
   out.trajectories = torch::zeros({1, 6, 60, 2});
   const float xs[6] = {0, 3, 6, 9, 30, 3};
@@ -873,6 +874,7 @@ TEST(LgtDecoder, MedoidsPutOneModeInALikelyClusterAndOneOnTheProbabilityFarFromI
 TEST(LgtDecoder, MedoidsKeepATightClusterOnOneModeWithAMinimumGap) {
   LgtModelOptions o;
   EXPECT_DOUBLE_EQ(o.mode_min_gap_m, 1.0);
+  o.mode_refine_m = 0.0;  // the medoids themselves
   detail::LgtOutput out;
   out.trajectories = torch::zeros({1, 6, 60, 2});
   const float xs[6] = {0.0f, 0.3f, 0.6f, 10.0f, 20.0f, 30.0f};
@@ -927,6 +929,7 @@ TEST(LgtDecoder, MedoidsKeepATightClusterOnOneModeWithAMinimumGap) {
 TEST(LgtDecoder, MedoidSwapsReplaceAGreedyChoiceThatNoGoodSetHolds) {
   LgtModelOptions o;
   EXPECT_EQ(o.mode_swaps, 6);
+  o.mode_refine_m = 0.0;  // the medoids themselves
   detail::LgtOutput out;
   out.trajectories = torch::zeros({1, 3, 60, 2});
   const float xs[3] = {0.0f, 10.0f, 20.0f};
@@ -960,6 +963,70 @@ TEST(LgtDecoder, MedoidSwapsReplaceAGreedyChoiceThatNoGoodSetHolds) {
   EXPECT_EQ(model_options_from_json(j.dump()).mode_swaps, 6);
   for (const int bad : {-1, 1001}) {
     j["mode_swaps"] = bad;
+    EXPECT_THROW(model_options_from_json(j.dump()), InputError) << bad;
+  }
+}
+
+// Each medoid refined to the weighted mean of the candidates it owns. Two clusters on a
+// line, straight ramps from the origin: x = 100 (0.45) and 101 (0.3), x = 400 (0.2) and 401
+// (0.05); two modes, the medoids 100 and 400. With a wide Gaussian (50 m, the weights ~ the
+// probabilities) the modes end at the probability means, 100.4 and 400.2, and the far
+// cluster does not pull the near one (it owns neither). With 2 m, three mean-shift steps
+// from 100: 100.370, 100.392, 100.394. The probabilities are the owned masses either way.
+TEST(LgtDecoder, RefinedModesAreTheWeightedMeanOfTheCandidatesTheyOwn) {
+  LgtModelOptions o;
+  EXPECT_DOUBLE_EQ(o.mode_refine_m, 2.0);
+  detail::LgtOutput out;
+  const auto ramps = [&](std::array<float, 4> xs, std::array<float, 4> p) {
+    out.trajectories = torch::zeros({1, 4, 60, 2});
+    for (int c = 0; c < 4; ++c) {
+      for (int t = 0; t < 60; ++t) out.trajectories[0][c][t][0] = xs[c] * (t + 1) / 60.0f;
+    }
+    out.confidences = torch::log(torch::tensor({{p[0], p[1], p[2], p[3]}}));
+    out.mode_valid = torch::ones({1, 4}, torch::kBool);
+  };
+  ramps({100.0f, 101.0f, 400.0f, 401.0f}, {0.45f, 0.3f, 0.2f, 0.05f});
+  const auto modes = [&](double width, const detail::CandidateFilter* keep = nullptr) {
+    o.mode_refine_m = width;
+    const auto sel = detail::select_modes(out, 2, o, keep);
+    EXPECT_TRUE(sel.mode_valid.all().item<bool>());
+    const auto p = torch::softmax(sel.confidences, -1);
+    EXPECT_NEAR(p[0][0].item<double>(), 0.75, 1e-5);
+    EXPECT_NEAR(p[0][1].item<double>(), 0.25, 1e-5);
+    return sel.trajectories[0];  // [2, 60, 2]
+  };
+  const auto medoids = modes(0.0);
+  EXPECT_FLOAT_EQ(medoids[0][59][0].item<float>(), 100.0f);
+  EXPECT_FLOAT_EQ(medoids[1][59][0].item<float>(), 400.0f);
+  const auto wide = modes(50.0);
+  EXPECT_NEAR(wide[0][59][0].item<double>(), 100.4, 1e-3);
+  EXPECT_NEAR(wide[1][59][0].item<double>(), 400.2, 1e-3);
+  // The whole trajectory is the mean, not only its ending.
+  EXPECT_NEAR(wide[0][29][0].item<double>(), 100.4 / 2, 1e-3);
+  EXPECT_NEAR(wide[1][29][0].item<double>(), 400.2 / 2, 1e-3);
+  EXPECT_FLOAT_EQ(wide[0][29][1].item<float>(), 0.0f);
+  const auto narrow = modes(2.0);
+  EXPECT_NEAR(narrow[0][59][0].item<double>(), 100.394, 1e-3);
+  // A refined mode the road check rejects gives way to its medoid (here every trajectory
+  // that does not end on a whole metre is "off the road").
+  const detail::CandidateFilter whole = [](int64_t, const float* xy, int64_t steps) {
+    return xy[2 * (steps - 1)] == std::round(xy[2 * (steps - 1)]);
+  };
+  const auto checked = modes(2.0, &whole);
+  EXPECT_FLOAT_EQ(checked[0][59][0].item<float>(), 100.0f);
+  EXPECT_FLOAT_EQ(checked[1][59][0].item<float>(), 400.0f);
+  // A mode near the start keeps its spot: the width is at most its distance from the start,
+  // 0.2 m for a car that waits there and may creep 1 m (a 2 m Gaussian would give 0.59).
+  ramps({0.2f, 1.2f, 30.0f, 31.0f}, {0.45f, 0.3f, 0.2f, 0.05f});
+  EXPECT_NEAR(modes(2.0)[0][59][0].item<double>(), 0.2, 1e-4);
+  // Saved, and a checkpoint without it gets today's default; out of range is refused.
+  auto j = nlohmann::json::parse(to_json_string(o));
+  j["mode_refine_m"] = 1.5;
+  EXPECT_DOUBLE_EQ(model_options_from_json(j.dump()).mode_refine_m, 1.5);
+  j.erase("mode_refine_m");
+  EXPECT_DOUBLE_EQ(model_options_from_json(j.dump()).mode_refine_m, 2.0);
+  for (const double bad : {-1.0, 51.0}) {
+    j["mode_refine_m"] = bad;
     EXPECT_THROW(model_options_from_json(j.dump()), InputError) << bad;
   }
 }
@@ -1030,6 +1097,7 @@ TEST(LgtDecoder, MedoidsWithFewerCandidatesThanModesKeepEveryValidOne) {
 // with nothing kept keeps its choice without the filter.
 TEST(LgtDecoder, ModesTheFilterRejectsGiveWayToTheNextCandidates) {
   LgtModelOptions o;
+  o.mode_refine_m = 0.0;  // the medoids themselves (with the refinement: a test below)
   detail::LgtOutput out;
   out.trajectories = torch::zeros({2, 4, 60, 2});
   const float xs[4] = {0, 10, 20, 30};

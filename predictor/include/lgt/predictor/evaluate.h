@@ -30,6 +30,7 @@ struct EvalOptions {
   double mode_miss_cost_m = -1.0;       // < 0: the checkpoint's
   double mode_min_gap_m = -1.0;         // < 0: the checkpoint's
   int mode_swaps = -1;                  // < 0: the checkpoint's
+  double mode_refine_m = -1.0;          // < 0: the checkpoint's
   double mode_temperature = -1.0;       // <= 0: the checkpoint's
   bool keep_off_road_modes = false;     // LgtPredictorOptions::keep_off_road_modes
   std::string rule_leader_trend;        // LgtPredictorOptions::rule_leader_trend

@@ -77,6 +77,13 @@ struct LgtModelOptions {
                                           // many single swaps that lower the expected cost
                                           // (each the best one); 0 = greedy only, as before
                                           // 2026-12-25
+  double mode_refine_m = 2.0;             // "medoids": each mode becomes the mean of the
+                                          // candidates it owns, weighted by probability x
+                                          // a Gaussian around its ending as wide as its
+                                          // distance from the start, at most this (m),
+                                          // moved there by three mean-shift steps; 0 = the
+                                          // medoids themselves, as before
+                                          // 2026-12-25
   double mode_temperature = 1.0;          // "lane": the six modes' probabilities p are
                                           // reported as p^(1/T), normalised (T < 1
                                           // sharpens; the order and the modes stay); 1 =

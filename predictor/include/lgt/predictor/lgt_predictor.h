@@ -35,6 +35,7 @@ struct LgtPredictorOptions {
   double mode_miss_cost_m = -1.0;
   double mode_min_gap_m = -1.0;  // the medoids' least gap (mode_min_gap_m); < 0: the checkpoint's
   int mode_swaps = -1;           // the medoids' swaps after the greedy steps; < 0: the checkpoint's
+  double mode_refine_m = -1.0;   // the medoids' mean-shift width; < 0: the checkpoint's
   double mode_temperature = -1.0;  // the modes' probability temperature; <= 0: the checkpoint's
   // Whether a lane decoder's candidate that leaves the road may be a mode: false (the
   // default), candidates the road check of LgtForecaster::forecast finds off the road are
