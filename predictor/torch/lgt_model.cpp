@@ -1439,7 +1439,8 @@ void choose_medoids(const float* pb, const bool* vb, const Ends& end,
 // because a waiting car's candidates lie centimetres apart, where a 2 m mean would pull its
 // mode off the spot it waits on. A mean of trajectories bounds its accelerations by theirs
 // (each step's change is the same mean of theirs). Writes H x 2 floats to `out`; false
-// (nothing written) when the width or the weights vanish.
+// (nothing written: the medoid stays) when the width or the weights vanish or only the
+// medoid carries weight.
 constexpr int kModeRefineSteps = 3;
 
 bool refine_mode(const float* tb, const float* pb, const bool* vb, const Ends& end,
@@ -1464,13 +1465,21 @@ bool refine_mode(const float* tb, const float* pb, const bool* vb, const Ends& e
     if (!(total > 0.0)) return false;
     at = sum / total;
   }
+  // Weights below 1e-12 of the sum move no point by a float's last bit: left out, and a
+  // mode that only its medoid weighs is its medoid (false: nothing to check or write).
+  const double least = 1e-12 * total;
+  int64_t used = 0;
+  for (int64_t c = 0; c < C; ++c) used += weight[c] >= least ? 1 : 0;
+  if (used <= 1) return false;
   std::fill(acc.begin(), acc.end(), 0.0);
+  double kept = 0.0;
   for (int64_t c = 0; c < C; ++c) {
-    if (weight[c] == 0.0) continue;
+    if (weight[c] < least) continue;
+    kept += weight[c];
     const float* t = tb + c * H * 2;
     for (int64_t i = 0; i < H * 2; ++i) acc[i] += weight[c] * t[i];
   }
-  for (int64_t i = 0; i < H * 2; ++i) out[i] = static_cast<float>(acc[i] / total);
+  for (int64_t i = 0; i < H * 2; ++i) out[i] = static_cast<float>(acc[i] / kept);
   return true;
 }
 
