@@ -5,7 +5,9 @@
 
 EVAL_JSON   `lgt eval --json` on the held-out shards (open loop; LGT and the baselines)
 CHECKPOINT  the training checkpoint (its header holds the training history)
-RUNS_DIR    closed-loop `lgt run` folders named <scenario>-<predictor> (metrics.json each)
+RUNS_DIR    closed-loop `lgt run` folders named <scenario>-<predictor> (metrics.json each),
+            and optionally <scenario>-<predictor>-s<seed> for runs at other seeds (a table
+            per scenario across its seeds: the spread of one run's figures)
 HEADER_TEXT markdown put under the title: date, commit and the commands that made the inputs
 APPENDIX_MD a markdown file appended at the end (earlier measurements worth keeping)
 
@@ -14,7 +16,7 @@ the same numbers: LGT against the better baseline per network and per manoeuvre 
 more than 200 samples, MR6, minFDE1 / MR1 against lane following, and the plausibility
 limits against the truth and lane following.
 """
-import json, os, struct, sys
+import json, os, re, statistics, struct, sys
 
 COLS = ['b_min_fde6', 'min_ade6', 'min_fde6', 'mr6', 'min_ade1', 'min_fde1', 'mr1']
 NAMES = ['b-minFDE6', 'minADE6', 'minFDE6', 'MR6', 'minADE1', 'minFDE1', 'MR1']
@@ -162,16 +164,77 @@ def targets(ev, runs):
     return out
 
 
+def across_seeds(seeds):
+    """One table per scenario: LGT's figures and its gain over the better baseline at each
+    seed, then their mean and standard deviation (and MR6 pooled over all forecasts)."""
+    L = ['\n## Closed loop across seeds (`lgt run --seed S`, whole scenario)\n',
+         'The same scenario and demand, SUMO seeded differently: how much one run\'s figures '
+         'move. Gains as above (against the better of lane following and constant velocity, '
+         'at the same seed).\n']
+    for scen, by_seed in sorted(seeds.items()):
+        rows = []
+        for seed, by in sorted(by_seed.items()):
+            if 'lgt' not in by:
+                continue
+            lg = by['lgt']['overall']
+            base = [by[p]['overall'] for p in ['lane', 'cv'] if p in by]
+            # The least gain over the better baseline of any manoeuvre class with more than
+            # 200 forecasts, minFDE6 or b-minFDE6 (the target asks 30 %).
+            least = None
+            for mnv, v in by['lgt'].get('by_maneuver', {}).items():
+                others = [by[p]['by_maneuver'][mnv] for p in ['lane', 'cv']
+                          if mnv in by.get(p, {}).get('by_maneuver', {})]
+                if v['count'] <= 200 or not others:
+                    continue
+                for key in ['min_fde6', 'b_min_fde6']:
+                    g = 1 - v[key] / min(o[key] for o in others)
+                    if least is None or g < least[0]:
+                        least = (g, mnv)
+            rows.append((seed, lg, base, by.get('lane', {}).get('overall'), least))
+        if not rows:
+            continue
+        L.append(f'\n**{scen}**\n')
+        L.append('| seed | n | b-minFDE6 | minFDE6 | MR6 | minFDE1 | MR1 | minFDE6 gain | '
+                 'b-minFDE6 gain | least gain of a class > 200 | lane minFDE1 / MR1 |')
+        L.append('|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|')
+        for seed, lg, base, lane, least in rows:
+            g6 = gain(lg['min_fde6'], min(b['min_fde6'] for b in base)) if base else '-'
+            gb = gain(lg['b_min_fde6'], min(b['b_min_fde6'] for b in base)) if base else '-'
+            ln = f"{lane['min_fde1']:.3f} / {lane['mr1']:.3f}" if lane else '-'
+            lc = f'{100 * least[0]:+.0f}% ({least[1]})' if least else '-'
+            L.append(f"| {seed} | {lg['count']} | {lg['b_min_fde6']:.3f} | {lg['min_fde6']:.3f} | "
+                     f"{lg['mr6']:.4f} | {lg['min_fde1']:.3f} | {lg['mr1']:.3f} | {g6} | {gb} | "
+                     f"{lc} | {ln} |")
+        if len(rows) > 1:
+            def spread(key, digits):
+                v = [r[1][key] for r in rows]
+                return f'{statistics.mean(v):.{digits}f} ± {statistics.stdev(v):.{digits}f}'
+            n = sum(r[1]['count'] for r in rows)
+            pooled = sum(r[1]['mr6'] * r[1]['count'] for r in rows) / n
+            L.append(f"| mean ± sd ({len(rows)} seeds) | {n} | {spread('b_min_fde6', 3)} | "
+                     f"{spread('min_fde6', 3)} | {spread('mr6', 4)} | {spread('min_fde1', 3)} | "
+                     f"{spread('mr1', 3)} | | | | |")
+            met = sum(1 for r in rows if r[1]['mr6'] <= 0.2)
+            L.append(f"\nMR6 ≤ 0.20 at {met} of {len(rows)} seeds; pooled over the {n} forecasts "
+                     f"MR6 {pooled:.4f}.")
+    return L
+
+
 def main(eval_json, ckpt, runs_dir, out_md, out_json, header, appendix=None):
     ev = json.load(open(eval_json))
     hdr = checkpoint_header(ckpt)
     st = hdr['train_state']
-    runs = {}
+    runs, seeds = {}, {}
     for d in sorted(os.listdir(runs_dir)):
         m = os.path.join(runs_dir, d, 'metrics.json')
         if os.path.exists(m):
-            scen, pred = d.rsplit('-', 1)
-            runs.setdefault(scen, {})[pred] = json.load(open(m))
+            seeded = re.fullmatch(r'(.+)-([^-]+)-s(\d+)', d)
+            if seeded:
+                scen, pred, seed = seeded.group(1), seeded.group(2), int(seeded.group(3))
+                seeds.setdefault(scen, {}).setdefault(seed, {})[pred] = json.load(open(m))
+            else:
+                scen, pred = d.rsplit('-', 1)
+                runs.setdefault(scen, {})[pred] = json.load(open(m))
     preds = list(ev['predictors'])
     L = ['# LGT on held-out real road networks\n', header.strip() + '\n']
 
@@ -251,6 +314,9 @@ def main(eval_json, ckpt, runs_dir, out_md, out_json, header, appendix=None):
             prow.append(('truth', by_pred[order[0]]['plausibility']['truth']))
             L += plaus_rows(prow)
 
+    if seeds:
+        L += across_seeds(seeds)
+
     L.append('\n## Training\n')
     ranks = st.get('world_size', 1)
     share = f" (rank 0's share of {ranks} data-parallel ranks)" if ranks > 1 else ''
@@ -281,6 +347,17 @@ def main(eval_json, ckpt, runs_dir, out_md, out_json, header, appendix=None):
     ev['training'] = {'checkpoint': ckpt, 'model_options': hdr['model_options'],
                       'feature_options': hdr['feature_options'], 'train_state': st}
     ev['closed_loop'] = runs
+    if seeds:
+        # The figures the table shows, per seed and predictor (the whole metrics.json of 30
+        # runs would be four times the rest of this file).
+        keep = ['overall', 'by_maneuver', 'by_history']
+        ev['closed_loop_seeds'] = {
+            scen: {str(seed): {p: {k: r[k] for k in keep if k in r} |
+                               {'command': r['manifest'].get('command'),
+                                'git_revision': r['manifest'].get('git_revision')}
+                               for p, r in by.items()}
+                   for seed, by in by_seed.items()}
+            for scen, by_seed in seeds.items()}
     for path, text in [(out_json, json.dumps(ev, indent=1)), (out_md, '\n'.join(L) + '\n')]:
         with open(path + '.tmp', 'w') as f:
             f.write(text)
