@@ -751,8 +751,12 @@ class LgtModule(nn.Module):
         gives_way = (variant == 3.0) & (yield_m < path_len - 1.0) \
             & (v0_3 * v0_3 / (2.0 * b3) < yield_m - half3)
         red = red_light | gives_way
-        stop_m = torch.where(gives_way, torch.where(red_light, torch.minimum(light_m, yield_m),
-                                                     yield_m), light_m)
+        # a leader between the target and a red light waits there too: the target stops
+        # behind it, 5 + 2.5 m short of the light (lgt_model.cpp, kRuleQueueBackM)
+        queued = (light > 0.99) & has_leader & (leader_m < light_m - (1.0 + 2.5))
+        light_stop = torch.where(queued, light_m - (5.0 + 2.5), light_m)
+        stop_m = torch.where(gives_way, torch.where(red_light, torch.minimum(light_stop, yield_m),
+                                                     yield_m), light_stop)
         arc = (torch.arange(n_pts, dtype=torch.float32) * spacing).view(1, 1, 1, n_pts)
         lim4 = factor.unsqueeze(-1) * limit.unsqueeze(2)
         budget = lim4 * lim4 + 2.0 * b3.unsqueeze(-1) * arc

@@ -590,6 +590,13 @@ struct RuleSetup {
       v0_3, limit, budget, leader_a, leader_top;
 };
 
+// The leader waits at a red light ahead of it: its front 1 m before the light, so its centre
+// (the leader's arc) is before the light by 1 m + half its assumed 5 m; the target's front
+// then stops the minimum gap (2.5 m) behind the leader's back, 1 + 5 + 2.5 m before the light,
+// i.e. the target's stop point (1 m before which its front stops) moves back by 5 + 2.5 m.
+constexpr double kRuleQueueLeaderBeforeM = 1.0 + 2.5;
+constexpr double kRuleQueueBackM = 5.0 + 2.5;
+
 RuleSetup rule_setup(const LgtBatch& batch, const LgtModelOptions& o) {
   const int64_t B = batch.size(), M = batch.paths.size(1), N = batch.paths.size(2);
   const int64_t H = o.horizon_steps, T = batch.agents.size(2), R = o.rule_profiles;
@@ -652,8 +659,14 @@ RuleSetup rule_setup(const LgtBatch& batch, const LgtModelOptions& o) {
   const auto gives_way =
       (variant == 3.0).logical_and(yield_m < path_len - 1.0).logical_and(can_stop(yield_m));
   const auto red = red_light.logical_or(gives_way);
+  // A leader between the target and a red light (or the end of a lane it must leave) waits
+  // there too: the target stops behind it, kRuleQueueBackM short of the light, not at it.
+  const auto queued = (light > 0.99)
+                          .logical_and(has_leader)
+                          .logical_and(leader_m < light_m - kRuleQueueLeaderBeforeM);
+  const auto light_stop = torch::where(queued, light_m - kRuleQueueBackM, light_m);
   const auto stop_m = torch::where(
-      gives_way, torch::where(red_light, torch::minimum(light_m, yield_m), yield_m), light_m);
+      gives_way, torch::where(red_light, torch::minimum(light_stop, yield_m), yield_m), light_stop);
   // Braking for each slower limit ahead: v^2 <= lim_k^2 + 2 b (s_k - x) for every path
   // point k ahead of the front x, i.e. v^2 <= min over k > x / spacing of (lim_k^2 +
   // 2 b s_k), a suffix minimum, less 2 b x.

@@ -227,8 +227,9 @@ LgtModel with_rule_profiles(LgtModel& model, int profiles);
 // class's default acceleration and deceleration: accelerate (x kRuleDawdleGain, SUMO's
 // mean dawdling) up to the speed factor x the limit under the front, never above what
 // lets it reach each slower limit ahead at that point braking at the deceleration, stop
-// 1 m before a red light (or an amber one it can stop for), keep Krauss's safe speed
-// behind the path's leader (assumed 5 m long, at its speed), brake at most 9 m/s^2.
+// 1 m before a red light (or an amber one it can stop for; behind the path's leader when
+// that is before a red light, where it waits too), keep Krauss's safe speed behind the
+// path's leader (assumed 5 m long, at its speed), brake at most 9 m/s^2.
 // Variant 0: the vehicle's own speed factor (its speed / the limit, when it has kept its
 // speed for 1 s with nobody close ahead; else 1); 1: the factor 1; 2: variant 0 without
 // accelerating; 3: variant 0 stopping 1 m before the first junction lane ahead that the

@@ -1415,6 +1415,34 @@ TEST(LgtRule, ItBrakesForASlowerLimitAheadAndStopsAtARedLight) {
   EXPECT_GT(rule_distance(rule_batch(12.0, 14.0, info), o)[0].item<double>(), 60.0);
 }
 
+TEST(LgtRule, ItStopsBehindALeaderThatMustWaitAtTheRedLightToo) {
+  LgtModelOptions o;
+  o.rule_profiles = 3;
+  // A red light 40 m ahead and a leader at 20 m driving at the target's 10 m/s: the leader
+  // waits at the light (its front 1 m before it), so the target's front stops the minimum
+  // gap behind the 5 m leader, 40 - 1 - 5 - 2.5 = 31.5 m on, not 1 m before the light.
+  auto info = lane_info(0.0, 0.0);
+  info[0][0][PathInfo::kStopM] = 40.0f;
+  info[0][0][PathInfo::kStop] = 1.0f;
+  info[0][0][PathInfo::kLeaderM] = 20.0f;
+  info[0][0][PathInfo::kLeaderSpeed] = 10.0f;
+  auto d = rule_distance(rule_batch(10.0, 14.0, info), o);
+  for (int r = 0; r < 3; ++r) {
+    EXPECT_LE(d[r].item<double>(), 31.6) << r;
+    EXPECT_GT(d[r].item<double>(), 30.0) << r;
+  }
+  // A leader already at the light (its centre within 1 + 2.5 m of it) is past the stop it
+  // would wait at: the target stops 1 m before the light, as with no leader.
+  info[0][0][PathInfo::kLeaderM] = 37.0f;
+  d = rule_distance(rule_batch(10.0, 14.0, info), o);
+  for (int r = 0; r < 3; ++r) EXPECT_GT(d[r].item<double>(), 38.0) << r;
+  // An amber light does not hold the leader (it may be too close to stop): no queue.
+  info[0][0][PathInfo::kLeaderM] = 20.0f;
+  info[0][0][PathInfo::kStop] = 0.5f;
+  d = rule_distance(rule_batch(10.0, 14.0, info), o);
+  for (int r = 0; r < 3; ++r) EXPECT_GT(d[r].item<double>(), 38.0) << r;
+}
+
 TEST(LgtRule, TheFourthVariantGivesWayWhereThePathMustAndOnlyIfItCanStop) {
   LgtModelOptions o;
   o.rule_profiles = 4;
