@@ -14,10 +14,10 @@ LibTorch's kernels give the same float32 results), reads the checkpoint containe
 scripted module. Its forward() follows the TorchScript plugin contract (docs/plugins.md):
 the network, the lane decoder and select_modes (by the checkpoint's mode_select: the
 greedy medoids, their swaps and each mode moved to the weighted mean of what it owns, or
-paths first and the greedy merge of candidates ending near a more probable one), returning the six selected trajectories and
-as scores the logarithms (float64) of the probabilities -p lgt reports for them, which
-lgt computes as the float32 softmax of select_modes' log-probabilities. lgt's softmax of
-these scores gives those probabilities to float64 rounding, renormalised (float32's sum
+paths first and the greedy merge of candidates ending near a more probable one),
+returning the six selected trajectories and as scores the logarithms (float64) of the
+probabilities -p lgt reports for them, which lgt computes as the float32 softmax of
+select_modes' log-probabilities. lgt's softmax of these scores gives those probabilities to float64 rounding, renormalised (float32's sum
 is not exactly 1), and the same order. A selection left unfilled (fewer than six valid
 candidates, which lgt's collate() never builds: every scene has a path of six) repeats
 the first one with score -1e9, probability 0.
@@ -1091,10 +1091,11 @@ class LgtModule(nn.Module):
                 refined.append(torch.stack(rows, 0))
             picks.append(chosen + [chosen[0] if len(chosen) > 0 else 0] * unfilled)
             log_probs.append(lp + [-1e9] * unfilled)
-        pick = torch.tensor(picks, dtype=torch.long).view(bsz, k)
-        selected = traj.gather(1, pick.view(bsz, k, 1, 1).expand(bsz, k, h, 2))
         if len(refined) > 0:
             selected = torch.stack(refined, 0)
+        else:
+            pick = torch.tensor(picks, dtype=torch.long).view(bsz, k)
+            selected = traj.gather(1, pick.view(bsz, k, 1, 1).expand(bsz, k, h, 2))
         # What lgt's LGT predictor reports: softmax of the float32 log-probabilities.
         confidences = torch.tensor(log_probs, dtype=torch.float64).view(bsz, k).to(torch.float32)
         p = torch.softmax(confidences, -1).to(torch.float64)
